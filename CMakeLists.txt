@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(repose VERSION 0.1.0 DESCRIPTION "Rotating-drum DEM, AoR model and service" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Target instruction set. x86-64-v3 (AVX2, FMA, BMI2: every Intel server since Haswell 2013
+# and every AMD EPYC) lets the compiler vectorise the DEM loops; set REPOSE_ARCH=x86-64-v2 for
+# older hosts or "native" for a build that only runs where it was built.
+set(REPOSE_ARCH "x86-64-v3" CACHE STRING "Value passed to -march")
+option(REPOSE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(REPOSE_BUILD_BENCH "Build the Google Benchmark targets in bench/" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(REPOSE_ARCH)
+  add_compile_options(-march=${REPOSE_ARCH} -mtune=generic)
+endif()
+# -O3 for the DEM loops; no -ffast-math: NaN detection and IEEE infinity ("no-slip" walls) matter.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -g -DNDEBUG")
+if(REPOSE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/repose/version.hpp @ONLY)
+add_library(repose_version INTERFACE)
+target_include_directories(repose_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
+
+add_subdirectory(engine)
+add_subdirectory(model)
+add_subdirectory(storage)
+add_subdirectory(api)
+add_subdirectory(server)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(REPOSE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,39 @@
+// JSON <-> DrumSpec: the one parser of simulation specs, shared by `repose run SPEC.json` and
+// POST /v1/jobs, so both accept and reject exactly the same documents. Field names carry their
+// unit (`drum_diameter_m`, `rpm`); every numeric field has an explicit allowed range.
+// Stateless functions; safe to call from any thread.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+
+#include "engine/drum_spec.hpp"
+
+namespace repose::api {
+
+// A rejected spec: which field, and why (the message names the allowed range or values).
+struct SpecError {
+  std::string field;
+  std::string message;
+  bool out_of_range = false;  // true: a well-typed value outside its range (HTTP 422); else 400
+};
+
+// Builds a spec from a JSON object: "preset" (paper|quick|tiny; default "quick") selects the base,
+// then every other key overrides one DrumSpec field. Unknown keys are rejected. Keys listed in
+// `ignored` (e.g. "force" for the job API) are skipped.
+std::optional<SpecError> spec_from_json(const nlohmann::json& body, engine::DrumSpec* out,
+                                        std::initializer_list<const char*> ignored = {});
+
+// Checks every range of an already built spec (what the CLI flags produce, too).
+std::optional<SpecError> validate_spec(const engine::DrumSpec& spec);
+
+// The full resolved spec, every field, including the contact law's name and version, so a
+// stored result says exactly what produced it. Infinite friction is written as the string "inf".
+nlohmann::json spec_to_json(const engine::DrumSpec& spec);
+
+// Canonical hash of a resolved spec (hex), for de-duplicating identical jobs.
+std::string spec_hash(const engine::DrumSpec& spec);
+
+}  // namespace repose::api

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Sets up, builds and runs the whole test suite with CTest, then the fast unit tests again
+# under AddressSanitizer + UndefinedBehaviorSanitizer (skip that with REPOSE_SKIP_ASAN=1).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./deploy/setup.sh
+start=$(date +%s)
+./deploy/build.sh release
+echo "test: release build took $(( $(date +%s) - start )) s"
+ctest --preset release -j "$(nproc)"
+if [[ "${REPOSE_SKIP_ASAN:-0}" != "1" ]]; then
+  start=$(date +%s)
+  ./deploy/build.sh asan
+  echo "test: sanitizer build took $(( $(date +%s) - start )) s"
+  ctest --preset asan -j "$(nproc)"
+fi

@@ -1,0 +1,6 @@
+# repose_engine: the DEM library. Links only the standard library, Eigen and OpenMP; no I/O.
+add_library(repose_engine STATIC
+  drum_spec.cpp
+)
+target_include_directories(repose_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(repose_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -1,0 +1,41 @@
+#include "engine/drum_spec.hpp"
+
+namespace repose::engine {
+
+std::vector<PsdPoint> table1_psd() {
+  // Paper, Table 1 (laser diffraction, volume based), unscaled.
+  return {{506.0e-6, 0.10}, {712.7e-6, 0.25}, {904.6e-6, 0.50}, {1123.0e-6, 0.75}, {1345.0e-6, 0.90}};
+}
+
+std::vector<std::string> preset_names() { return {"paper", "quick", "tiny"}; }
+
+bool preset_spec(std::string_view name, DrumSpec* out) {
+  DrumSpec s;  // defaults are the paper's drum
+  s.psd = table1_psd();
+  if (name == "paper") {
+    s.mode = AorMode::kFixed;
+  } else if (name == "quick") {
+    // Same cross-section and particles; a periodic slice 6 d50 thick (d50 = 4.523 mm).
+    s.periodic_axial = true;
+    s.drum_length_m = 6.0 * 4.523e-3;
+    s.mode = AorMode::kAuto;
+    s.steady_window_s = 10.0;
+    s.max_duration_s = 30.0;
+  } else if (name == "tiny") {
+    // A few hundred particles: 8 cm drum, 2 cm periodic slice, particles x8 instead of x5.
+    s.drum_diameter_m = 0.08;
+    s.drum_length_m = 0.02;
+    s.periodic_axial = true;
+    s.psd_scale = 8.0;
+    s.mode = AorMode::kAuto;
+    s.steady_window_s = 2.0;
+    s.max_duration_s = 5.0;
+    s.settle_max_s = 1.0;
+  } else {
+    return false;
+  }
+  *out = s;
+  return true;
+}
+
+}  // namespace repose::engine

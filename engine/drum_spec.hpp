@@ -1,0 +1,98 @@
+// DrumSpec: every input of one rotating-drum DEM run, in SI units (angles in rad, speeds in
+// rad/s except `rpm`, which is kept because it is the user's own quantity). A plain value type:
+// copy it freely; it is not shared between threads by the engine.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace repose::engine {
+
+// One point of a volume-cumulative particle size distribution.
+struct PsdPoint {
+  double diameter_m;         // unscaled diameter (the spec's psd_scale multiplies it)
+  double cumulative_volume;  // fraction in [0, 1] of solid volume below diameter_m
+};
+
+// How the AoR statistics window is chosen.
+enum class AorMode {
+  kFixed,  // run duration_s, statistics over [stats_from_s, duration_s] (the paper: 30 s, 15-30 s)
+  kAuto,   // stop once steady for steady_window_s (or at max_duration_s), statistics over that window
+};
+
+// Effective-modulus convention: the paper does not say which one MercuryDPM was fed.
+enum class ModulusConvention {
+  kLiteral,   // E* = E_reduced and G* = G_reduced for every pair (contact-model.md §10 default)
+  kPhysical,  // E* = E/(2(1-nu^2)), G* = G/(2(2-nu)) for pairs; rigid-wall values for walls
+};
+
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct DrumSpec {
+  // Geometry: drum axis along y through the origin, gravity along -z.
+  double drum_diameter_m = 0.14;
+  double drum_length_m = 0.18;  // full depth, or the slice thickness when periodic_axial
+  bool periodic_axial = false;  // slice run: periodic in y, no end plates
+
+  // Fill and particles.
+  double fill_fraction = 0.40;         // bulk volume / drum volume
+  double bulk_density_kg_m3 = 368.0;   // loose bulk density of the powder
+  double packing_fraction = 0.58;      // particle density = bulk density / packing fraction
+  std::vector<PsdPoint> psd;           // empty: Table 1 of the paper
+  double psd_scale = 5.0;              // diameters are multiplied by this
+  std::uint64_t seed = 1;              // insertion and size sampling
+  std::int64_t max_particles = 200000; // refuse specs that would need more
+
+  // Material (reduced moduli, see contact-model.md §10).
+  double youngs_modulus_pa = 1.325e6;  // E, already softened x1e-3
+  double shear_modulus_pa = 4.0e5;     // G, already softened x1e-3
+  double poisson_ratio = 0.4;
+  ModulusConvention modulus_convention = ModulusConvention::kLiteral;
+  double restitution = 0.5;
+  double tangential_damping = 0.0;     // gamma_t, dimensionless
+  double rolling_damping_kg_s = 0.0;   // eta_r, absolute
+
+  // Friction per pair kind; kInfinity means no-slip.
+  double mu_s = 0.8;
+  double mu_r = 0.35;
+  double cylinder_mu_s = kInfinity;
+  double cylinder_mu_r = kInfinity;
+  double end_wall_mu_s = 0.0;
+  double end_wall_mu_r = 0.0;
+
+  // Settling (drum at rest) before rotation starts; part of the fill inputs.
+  double settle_mu_s = 0.5;
+  double settle_mu_r = 0.1;
+  double settle_energy_ratio = 1e-3;   // settled once E_kin / E_elastic falls below this
+  double settle_max_s = 5.0;
+
+  // Process.
+  double rpm = 20.0;
+  double gravity_m_s2 = 9.81;
+
+  // Time stepping and AoR sampling.
+  double dt_s = 0.0;                   // 0: dt_rayleigh_fraction x Rayleigh time of R_min
+  double dt_rayleigh_fraction = 0.2;
+  AorMode mode = AorMode::kFixed;
+  double duration_s = 30.0;            // fixed mode
+  double stats_from_s = 15.0;          // fixed mode
+  double steady_window_s = 10.0;       // auto mode
+  double max_duration_s = 60.0;        // auto mode
+  double sample_interval_s = 0.1;
+};
+
+// The named presets: "paper" (full-depth drum as in the study), "quick" (periodic slice of the
+// same cross-section and particles, auto mode) and "tiny" (a few hundred particles, for tests).
+// Returns false for an unknown name and leaves *out untouched.
+bool preset_spec(std::string_view name, DrumSpec* out);
+
+// The preset names, for messages and schemas.
+std::vector<std::string> preset_names();
+
+// The paper's Table 1 (volume-cumulative, unscaled).
+std::vector<PsdPoint> table1_psd();
+
+}  // namespace repose::engine

@@ -1,0 +1,2 @@
+# repose_model: replaced by the owner of model/ with the real library.
+add_library(repose_model INTERFACE)
