@@ -1,0 +1,109 @@
+// Contact laws of the Hertz-Mindlin + rolling-friction model (contact-model.md §2-§4), each a
+// small pure function over plain parameter and state structs, in the spirit of LAMMPS's
+// GRANULAR sub-models: normal, damping, tangential and rolling are separate. SI units.
+// Stateless apart from the per-contact history passed in by reference; thread-safe.
+#pragma once
+
+#include <cmath>
+
+#include "engine/vec3.hpp"
+
+namespace repose::engine {
+
+// One row of the per-pair parameter table. No mixing rule: every pair kind has its own row.
+struct PairParams {
+  double e_star = 0.0;          // effective Young's modulus E* [Pa]
+  double g_star = 0.0;          // effective shear modulus G* [Pa]
+  double gamma_n = 0.0;         // normal damping ratio (dimensionless, from restitution)
+  double gamma_t = 0.0;         // tangential damping ratio (dimensionless)
+  double mu_s = 0.0;            // sliding friction; ignored when sliding_no_slip
+  bool sliding_no_slip = false; // "infinite" sliding friction: the spring never slips
+  double mu_r = 0.0;            // rolling friction (lever arm R*); ignored when rolling_no_slip
+  bool rolling_no_slip = false; // "infinite" rolling friction
+  double eta_r = 0.0;           // rolling damping [kg/s], absolute
+};
+
+// Per-contact history: tangential spring xi and rolling spring xi_r [m]. Zero at creation.
+struct ContactHistory {
+  Vec3 xi;
+  Vec3 xi_r;
+};
+
+// gamma_n from the coefficient of restitution e in (0, 1]: sqrt(5 L / (L + pi^2)), L = ln(e)^2.
+inline double damping_ratio_from_restitution(double e) {
+  if (e <= 0.0) return std::sqrt(5.0);
+  const double l = std::log(e) * std::log(e);
+  return std::sqrt(5.0 * l / (l + M_PI * M_PI));
+}
+
+// Hertz normal force [N] with restitution-derived damping, never clipped at zero.
+//   s = sqrt(R* delta) [m]; k_n = 4/3 E* s; F_n = k_n delta - gamma_n sqrt(m* k_n) u_n.
+// u_n > 0 means the pair separates.
+inline double hertz_normal_force(const PairParams& p, double s, double delta, double m_eff,
+                                 double u_n) {
+  const double kn = (4.0 / 3.0) * p.e_star * s;
+  return kn * delta - p.gamma_n * std::sqrt(m_eff * kn) * u_n;
+}
+
+// Elastic energy stored in a Hertz contact [J]: (8/15) E* sqrt(R*) delta^(5/2).
+inline double hertz_energy(double e_star, double s, double delta) {
+  return (8.0 / 15.0) * e_star * s * delta * delta;
+}
+
+// Rotates a history spring onto the tangent plane of n, keeping its length (objectivity).
+inline Vec3 project_to_tangent_plane(Vec3 spring, Vec3 n) {
+  const double len2 = norm2(spring);
+  if (len2 <= 1e-20) return spring;  // |spring| <= 1e-10 m: left as is
+  Vec3 t = spring - dot(spring, n) * n;
+  const double t2 = norm2(t);
+  if (t2 <= 0.0) return Vec3{};
+  return std::sqrt(len2 / t2) * t;
+}
+
+// Mindlin "no-slip" tangential force [N] (Di Renzo & Di Maio), total-spring form.
+//   kt0 = 8 G* sqrt(R* delta); F_e = -(2/3) kt0 xi; Coulomb test on the elastic part, strict.
+// xi is projected and advanced by u_t dt here. N = |F_n|. Skips (xi untouched) when N = 0 or
+// mu_s = 0 without no-slip.
+inline Vec3 mindlin_tangential_force(const PairParams& p, double kt0, double normal_abs,
+                                     double m_eff, Vec3 n, Vec3 u_t, double dt, Vec3& xi) {
+  if (normal_abs == 0.0 || (!p.sliding_no_slip && p.mu_s == 0.0)) return Vec3{};
+  xi = project_to_tangent_plane(xi, n) + dt * u_t;
+  const double kt = (2.0 / 3.0) * kt0;
+  const Vec3 fe = -kt * xi;
+  const double limit = p.mu_s * normal_abs;
+  if (p.sliding_no_slip || norm2(fe) < limit * limit) {
+    if (p.gamma_t == 0.0) return fe;
+    return fe - p.gamma_t * std::sqrt(m_eff * kt0) * u_t;
+  }
+  const Vec3 ft = (limit / norm(fe)) * fe;
+  xi = (-1.0 / kt) * ft;
+  return ft;
+}
+
+// Rolling resistance torque on P [N m]: linear spring-dashpot-slider with lever arm R*.
+//   v_r = -R* n x (w_P - w_I); F_r = -k_r xi_r - eta_r v_r, capped at mu_r N (test on the total);
+//   T_P = R* n x F_r (the torque on I is -T_P). k_r = kt0 (the Mindlin stiffness, no 2/3).
+inline Vec3 rolling_torque(const PairParams& p, double kr, double normal_abs, double r_eff, Vec3 n,
+                           Vec3 dw, double dt, Vec3& xi_r) {
+  if (normal_abs == 0.0 || (!p.rolling_no_slip && p.mu_r == 0.0)) return Vec3{};
+  const Vec3 v_r = -r_eff * cross(n, dw);
+  xi_r = project_to_tangent_plane(xi_r, n) + dt * v_r;
+  Vec3 fr = -kr * xi_r - p.eta_r * v_r;
+  if (!p.rolling_no_slip) {
+    const double limit = p.mu_r * normal_abs;
+    const double f2 = norm2(fr);
+    if (f2 > limit * limit) {
+      fr = (limit / std::sqrt(f2)) * fr;
+      xi_r = (-1.0 / kr) * (fr + p.eta_r * v_r);
+    }
+  }
+  return r_eff * cross(n, fr);
+}
+
+// Rayleigh time [s] of a sphere of radius r [m]: pi r sqrt(rho/G) / (0.1631 nu + 0.8766),
+// with the material (not effective) shear modulus G [Pa] and the particle density rho [kg/m^3].
+inline double rayleigh_time(double r, double density, double shear_modulus, double poisson) {
+  return M_PI * r * std::sqrt(density / shear_modulus) / (0.1631 * poisson + 0.8766);
+}
+
+}  // namespace repose::engine

@@ -1,0 +1,332 @@
+#include "engine/dem_system.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace repose::engine {
+namespace {
+
+// Everything one contact needs besides the pair's parameters.
+struct ContactInput {
+  Vec3 n;         // unit normal from I towards P
+  double delta;   // overlap [m]
+  double r_eff;   // R* [m]
+  double m_eff;   // m* [kg]
+  Vec3 arm_p;     // c - x_P [m]
+  Vec3 u;         // contact velocity of P relative to I [m/s]
+  Vec3 dw;        // w_P - w_I [rad/s]
+};
+
+struct ContactOutput {
+  Vec3 force;      // on P [N]
+  Vec3 tangential; // tangential part of force, for the partner's torque [N]
+  Vec3 rolling;    // rolling torque on P [N m]
+};
+
+// One contact through the three sub-models: normal, tangential, rolling (contact-model.md §2-5).
+inline ContactOutput resolve_contact(const PairParams& p, const ContactInput& c, double dt,
+                                     ContactHistory& h) {
+  const double u_n = dot(c.u, c.n);
+  const Vec3 u_t = c.u - u_n * c.n;
+  const double s = std::sqrt(c.r_eff * c.delta);
+  const double fn = hertz_normal_force(p, s, c.delta, c.m_eff, u_n);
+  const double normal_abs = std::fabs(fn);
+  const double kt0 = 8.0 * p.g_star * s;
+  ContactOutput out;
+  out.tangential = mindlin_tangential_force(p, kt0, normal_abs, c.m_eff, c.n, u_t, dt, h.xi);
+  out.rolling = rolling_torque(p, kt0, normal_abs, c.r_eff, c.n, c.dw, dt, h.xi_r);
+  out.force = fn * c.n + out.tangential;
+  return out;
+}
+
+// Velocity of a point c of a wall rotating at omega about +y through the origin.
+inline Vec3 wall_velocity(double omega, Vec3 c) { return {omega * c.z, 0.0, -omega * c.x}; }
+
+}  // namespace
+
+DemSystem::DemSystem(const DrumWalls& walls, const ContactTable& table, Vec3 gravity, double dt,
+                     double skin, int threads)
+    : walls_(walls), table_(table), gravity_(gravity), dt_(dt), skin_(skin),
+      threads_(threads < 1 ? 1 : threads) {}
+
+void DemSystem::add_particle(Vec3 x, double radius, double density, Vec3 v, Vec3 w) {
+  p_.add(x, radius, density, v, w);
+  cylinder_history_.push_back({});
+  plate_history_.push_back({});
+  plate_history_.push_back({});
+}
+
+CellGridBox DemSystem::grid_box() const {
+  // The particles' bounding box (cells beyond it would stay empty); the full period in y when
+  // periodic, so that cells wrap.
+  CellGridBox box;
+  box.lo = {1e300, 1e300, 1e300};
+  box.hi = {-1e300, -1e300, -1e300};
+  for (const Vec3& x : p_.x) {
+    box.lo = {std::min(box.lo.x, x.x), std::min(box.lo.y, x.y), std::min(box.lo.z, x.z)};
+    box.hi = {std::max(box.hi.x, x.x), std::max(box.hi.y, x.y), std::max(box.hi.z, x.z)};
+  }
+  if (p_.x.empty()) box.lo = box.hi = Vec3{};
+  box.hi = box.hi + Vec3{1e-9, 1e-9, 1e-9};
+  box.periodic_y = walls_.periodic_axial;
+  if (box.periodic_y) {
+    box.lo.y = -0.5 * walls_.length_m;
+    box.hi.y = 0.5 * walls_.length_m;
+  }
+  return box;
+}
+
+Vec3 DemSystem::pair_offset(Vec3 xi, Vec3 xj) const {
+  Vec3 d = xi - xj;
+  if (walls_.periodic_axial) d.y -= walls_.length_m * std::nearbyint(d.y / walls_.length_m);
+  return d;
+}
+
+void DemSystem::initialise() {
+  rebuild();
+  compute_forces();
+}
+
+void DemSystem::rebuild() {
+  if (walls_.periodic_axial) {
+    const double len = walls_.length_m;
+    for (Vec3& x : p_.x) x.y -= len * std::floor(x.y / len + 0.5);
+  }
+  list_.build(p_.x, p_.r, grid_box(), skin_, threads_);
+  x_at_build_ = p_.x;
+  second_force_.assign(list_.pairs(), Vec3{});
+  second_torque_.assign(list_.pairs(), Vec3{});
+  ++rebuilds_;
+}
+
+void DemSystem::step() {
+  const std::size_t n = p_.size();
+  const double h = 0.5 * dt_;
+  Vec3* x = p_.x.data();
+  Vec3* v = p_.v.data();
+  Vec3* w = p_.w.data();
+  const Vec3* f = p_.f.data();
+  const Vec3* t = p_.t.data();
+  const double* inv_m = p_.inv_m.data();
+  const double* inv_i = p_.inv_i.data();
+  const Vec3* x0 = x_at_build_.data();
+  double max_disp2 = 0.0;
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : max_disp2)
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] += (h * inv_m[i]) * f[i];
+    w[i] += (h * inv_i[i]) * t[i];
+    x[i] += dt_ * v[i];
+    max_disp2 = std::max(max_disp2, norm2(x[i] - x0[i]));
+  }
+  if (4.0 * max_disp2 > skin_ * skin_) rebuild();
+  compute_forces();
+  const Vec3* fn = p_.f.data();
+  const Vec3* tn = p_.t.data();
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] += (h * inv_m[i]) * fn[i];
+    w[i] += (h * inv_i[i]) * tn[i];
+  }
+  time_ += dt_;
+  ++steps_;
+}
+
+void DemSystem::compute_forces() {
+  const std::size_t n = p_.size();
+  const Vec3* x = p_.x.data();
+  const Vec3* v = p_.v.data();
+  const Vec3* w = p_.w.data();
+  const double* r = p_.r.data();
+  const double* m = p_.m.data();
+  Vec3* f = p_.f.data();
+  Vec3* t = p_.t.data();
+  ContactHistory* hist = list_.history().data();
+  Vec3* f2 = second_force_.data();
+  Vec3* t2 = second_torque_.data();
+  const PairParams pp = table_.particle;
+  const double dt = dt_;
+
+  // Pass 1: every pair once. The first member's share is summed locally (only this thread owns
+  // particle i); the second member's share goes to its slot and is gathered in pass 2.
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 fi{}, ti{};
+    const Vec3 xi = x[i], vi = v[i], wi = w[i];
+    const double ri = r[i], mi = m[i];
+    for (std::uint32_t k = list_.begin(i); k < list_.begin(i + 1); ++k) {
+      const std::uint32_t j = list_.partner(k);
+      const Vec3 d = pair_offset(xi, x[j]);
+      const double rs = ri + r[j];
+      const double d2 = norm2(d);
+      if (d2 >= rs * rs) {
+        hist[k] = ContactHistory{};
+        f2[k] = Vec3{};
+        t2[k] = Vec3{};
+        continue;
+      }
+      const double dist = std::sqrt(d2);
+      ContactInput c;
+      c.n = (1.0 / dist) * d;
+      c.delta = rs - dist;
+      c.r_eff = ri * r[j] / rs;
+      c.m_eff = mi * m[j] / (mi + m[j]);
+      c.arm_p = -(ri - 0.5 * c.delta) * c.n;
+      const Vec3 arm_j = (r[j] - 0.5 * c.delta) * c.n;
+      c.u = (vi + cross(wi, c.arm_p)) - (v[j] + cross(w[j], arm_j));
+      c.dw = wi - w[j];
+      const ContactOutput o = resolve_contact(pp, c, dt, hist[k]);
+      fi += o.force;
+      ti += cross(c.arm_p, o.tangential) + o.rolling;
+      f2[k] = -o.force;
+      t2[k] = -cross(arm_j, o.tangential) - o.rolling;
+    }
+    f[i] = fi;
+    t[i] = ti;
+  }
+
+  // Pass 2: gather second-member shares in slot order, then walls and gravity.
+  const double radius = walls_.radius_m;
+  const double half = 0.5 * walls_.length_m;
+  const double omega = walls_.omega_rad_s;
+  const Vec3 wall_spin{0.0, omega, 0.0};
+  const bool cylinder = walls_.cylinder;
+  const bool plates = !walls_.periodic_axial;
+  const PairParams pc = table_.cylinder;
+  const PairParams pe = table_.end_wall;
+  ContactHistory* hc = cylinder_history_.data();
+  ContactHistory* hp = plate_history_.data();
+  const Vec3 g = gravity_;
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 fi = f[i], ti = t[i];
+    for (std::uint32_t k = list_.second_begin(i); k < list_.second_begin(i + 1); ++k) {
+      const std::uint32_t s = list_.second_slot(k);
+      fi += f2[s];
+      ti += t2[s];
+    }
+    const Vec3 xi = x[i];
+    const double ri = r[i];
+    auto wall_contact = [&](const PairParams& p, Vec3 n, double delta, ContactHistory& h) {
+      ContactInput c;
+      c.n = n;
+      c.delta = delta;
+      c.r_eff = ri;
+      c.m_eff = m[i];
+      c.arm_p = -(ri - 0.5 * delta) * n;
+      c.u = v[i] + cross(w[i], c.arm_p) - wall_velocity(omega, xi + c.arm_p);
+      c.dw = w[i] - wall_spin;
+      const ContactOutput o = resolve_contact(p, c, dt, h);
+      fi += o.force;
+      ti += cross(c.arm_p, o.tangential) + o.rolling;
+    };
+    if (cylinder) {
+      const double rho = std::sqrt(xi.x * xi.x + xi.z * xi.z);
+      const double delta = ri - (radius - rho);
+      if (delta > 0.0 && rho > 0.0) {
+        wall_contact(pc, Vec3{-xi.x / rho, 0.0, -xi.z / rho}, delta, hc[i]);
+      } else {
+        hc[i] = ContactHistory{};
+      }
+    }
+    if (plates) {
+      const double d_top = ri - (half - xi.y);
+      if (d_top > 0.0) {
+        wall_contact(pe, Vec3{0.0, -1.0, 0.0}, d_top, hp[2 * i]);
+      } else {
+        hp[2 * i] = ContactHistory{};
+      }
+      const double d_bottom = ri - (xi.y + half);
+      if (d_bottom > 0.0) {
+        wall_contact(pe, Vec3{0.0, 1.0, 0.0}, d_bottom, hp[2 * i + 1]);
+      } else {
+        hp[2 * i + 1] = ContactHistory{};
+      }
+    }
+    f[i] = fi + m[i] * g;
+    t[i] = ti;
+  }
+}
+
+double DemSystem::kinetic_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    e += 0.5 * p_.m[i] * norm2(p_.v[i]) + 0.5 / p_.inv_i[i] * norm2(p_.w[i]);
+  }
+  return e;
+}
+
+double DemSystem::elastic_energy() const {
+  double e = 0.0;
+  auto spring_energy = [&](const PairParams& p, double r_eff, double delta,
+                           const ContactHistory& h) {
+    const double s = std::sqrt(r_eff * delta);
+    const double kt0 = 8.0 * p.g_star * s;
+    return hertz_energy(p.e_star, s, delta) + 0.5 * (2.0 / 3.0) * kt0 * norm2(h.xi) +
+           0.5 * kt0 * norm2(h.xi_r);
+  };
+  const auto& hist = list_.history();
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    for (std::uint32_t k = list_.begin(i); k < list_.begin(i + 1); ++k) {
+      const std::uint32_t j = list_.partner(k);
+      const double rs = p_.r[i] + p_.r[j];
+      const double dist = norm(pair_offset(p_.x[i], p_.x[j]));
+      if (dist < rs) e += spring_energy(table_.particle, p_.r[i] * p_.r[j] / rs, rs - dist, hist[k]);
+    }
+    const Vec3 xi = p_.x[i];
+    const double ri = p_.r[i];
+    if (walls_.cylinder) {
+      const double delta = ri - (walls_.radius_m - std::sqrt(xi.x * xi.x + xi.z * xi.z));
+      if (delta > 0.0) e += spring_energy(table_.cylinder, ri, delta, cylinder_history_[i]);
+    }
+    if (!walls_.periodic_axial) {
+      const double half = 0.5 * walls_.length_m;
+      const double d_top = ri - (half - xi.y);
+      const double d_bottom = ri - (xi.y + half);
+      if (d_top > 0.0) e += spring_energy(table_.end_wall, ri, d_top, plate_history_[2 * i]);
+      if (d_bottom > 0.0) e += spring_energy(table_.end_wall, ri, d_bottom, plate_history_[2 * i + 1]);
+    }
+  }
+  return e;
+}
+
+Vec3 DemSystem::centre_of_mass() const {
+  Vec3 s{};
+  double mass = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    s += p_.m[i] * p_.x[i];
+    mass += p_.m[i];
+  }
+  return mass > 0.0 ? (1.0 / mass) * s : s;
+}
+
+Vec3 DemSystem::momentum() const {
+  Vec3 s{};
+  for (std::size_t i = 0; i < p_.size(); ++i) s += p_.m[i] * p_.v[i];
+  return s;
+}
+
+bool DemSystem::healthy() const {
+  const double lim_r = walls_.radius_m * 1.05;
+  const double lim_y = 0.5 * walls_.length_m * 1.05 + 0.01;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const Vec3 x = p_.x[i], v = p_.v[i];
+    if (!std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z)) return false;
+    if (walls_.cylinder && x.x * x.x + x.z * x.z > lim_r * lim_r) return false;
+    if (!walls_.periodic_axial && std::fabs(x.y) > lim_y) return false;
+  }
+  return true;
+}
+
+std::size_t DemSystem::contact_count() const {
+  std::size_t c = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    for (std::uint32_t k = list_.begin(i); k < list_.begin(i + 1); ++k) {
+      const std::uint32_t j = list_.partner(k);
+      const double rs = p_.r[i] + p_.r[j];
+      if (norm2(pair_offset(p_.x[i], p_.x[j])) < rs * rs) ++c;
+    }
+  }
+  return c;
+}
+
+}  // namespace repose::engine

@@ -1,0 +1,84 @@
+// DemSystem: spheres in a drum (walls.hpp), Hertz-Mindlin + rolling contacts from an explicit
+// per-pair table, advanced by velocity Verlet (kick-drift-kick) with rotation. SI units.
+// Forces are computed in parallel with OpenMP; every sum runs in a fixed order, so results are
+// bit-identical for any thread count. One instance per run; not thread-safe to share.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/contact_laws.hpp"
+#include "engine/neighbor_list.hpp"
+#include "engine/particles.hpp"
+#include "engine/walls.hpp"
+
+namespace repose::engine {
+
+// Explicit parameters per pair kind; no mixing rule.
+struct ContactTable {
+  PairParams particle;  // particle-particle
+  PairParams cylinder;  // particle-cylinder
+  PairParams end_wall;  // particle-end plate
+};
+
+class DemSystem {
+ public:
+  DemSystem(const DrumWalls& walls, const ContactTable& table, Vec3 gravity, double dt,
+            double skin, int threads);
+
+  void add_particle(Vec3 x, double radius, double density, Vec3 v = {}, Vec3 w = {});
+  // Computes the forces of the current state; call once after adding particles.
+  void initialise();
+  // Advances one step of dt.
+  void step();
+
+  void set_table(const ContactTable& table) { table_ = table; }
+  void set_omega(double omega_rad_s) { walls_.omega_rad_s = omega_rad_s; }
+  void set_gravity(Vec3 g) { gravity_ = g; }
+  void set_threads(int threads) { threads_ = threads < 1 ? 1 : threads; }
+
+  const Particles& particles() const { return p_; }
+  Particles& particles() { return p_; }
+  const DrumWalls& walls() const { return walls_; }
+  const ContactTable& table() const { return table_; }
+  double dt() const { return dt_; }
+  double time() const { return time_; }
+  std::int64_t steps() const { return steps_; }
+  std::int64_t rebuilds() const { return rebuilds_; }
+  std::size_t neighbor_pairs() const { return list_.pairs(); }
+
+  double kinetic_energy() const;  // translational + rotational [J]
+  double elastic_energy() const;  // normal, tangential and rolling springs [J]
+  Vec3 centre_of_mass() const;    // mass weighted [m]
+  Vec3 momentum() const;          // [kg m/s]
+  // False if any position or velocity is not finite, or a particle left the drum.
+  bool healthy() const;
+  // Count of particle-particle contacts (overlap > 0) in the current state.
+  std::size_t contact_count() const;
+
+ private:
+  Vec3 pair_offset(Vec3 xi, Vec3 xj) const;  // xi - xj, minimum image when periodic
+  void rebuild();
+  void compute_forces();
+  CellGridBox grid_box() const;
+
+  DrumWalls walls_;
+  ContactTable table_;
+  Vec3 gravity_;
+  double dt_;
+  double skin_;
+  int threads_;
+  double time_ = 0.0;
+  std::int64_t steps_ = 0;
+  std::int64_t rebuilds_ = 0;
+
+  Particles p_;
+  NeighborList list_;
+  std::vector<Vec3> x_at_build_;
+  std::vector<Vec3> second_force_;   // per slot: force on the second member
+  std::vector<Vec3> second_torque_;  // per slot: torque on the second member
+  std::vector<ContactHistory> cylinder_history_;  // per particle
+  std::vector<ContactHistory> plate_history_;     // per particle, 2 plates
+};
+
+}  // namespace repose::engine

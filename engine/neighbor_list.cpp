@@ -1,0 +1,166 @@
+#include "engine/neighbor_list.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace repose::engine {
+namespace {
+
+struct Grid {
+  int nx, ny, nz;
+  double sx, sy, sz;  // cell size per axis
+  Vec3 lo;
+  bool periodic_y;
+
+  int clamp(int v, int n) const { return v < 0 ? 0 : (v >= n ? n - 1 : v); }
+  std::uint32_t cell(Vec3 p) const {
+    const int cx = clamp(static_cast<int>(std::floor((p.x - lo.x) / sx)), nx);
+    const int cy = clamp(static_cast<int>(std::floor((p.y - lo.y) / sy)), ny);
+    const int cz = clamp(static_cast<int>(std::floor((p.z - lo.z) / sz)), nz);
+    return static_cast<std::uint32_t>((cz * ny + cy) * nx + cx);
+  }
+  // The distinct cells around cell c (at most 27), sorted.
+  int around(std::uint32_t c, std::array<std::uint32_t, 27>& out) const {
+    const int cx = static_cast<int>(c % nx);
+    const int cy = static_cast<int>((c / nx) % ny);
+    const int cz = static_cast<int>(c / (nx * ny));
+    int k = 0;
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int z = cz + dz;
+      if (z < 0 || z >= nz) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        int y = cy + dy;
+        if (periodic_y) {
+          y = (y + ny) % ny;
+        } else if (y < 0 || y >= ny) {
+          continue;
+        }
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int x = cx + dx;
+          if (x < 0 || x >= nx) continue;
+          out[k++] = static_cast<std::uint32_t>((z * ny + y) * nx + x);
+        }
+      }
+    }
+    std::sort(out.begin(), out.begin() + k);
+    return static_cast<int>(std::unique(out.begin(), out.begin() + k) - out.begin());
+  }
+};
+
+// Cells at least `cell` wide; widened when the box is so sparse that the grid would hold more
+// than a few cells per particle (wider cells stay correct, they only add candidates).
+Grid make_grid(const CellGridBox& box, double cell, std::size_t particles) {
+  Grid g{};
+  g.lo = box.lo;
+  g.periodic_y = box.periodic_y;
+  const double max_cells = 4.0 * static_cast<double>(particles) + 64.0;
+  auto count = [&cell](double extent) { return std::max(1, static_cast<int>(extent / cell)); };
+  for (;;) {
+    g.nx = count(box.hi.x - box.lo.x);
+    g.ny = count(box.hi.y - box.lo.y);
+    g.nz = count(box.hi.z - box.lo.z);
+    if (static_cast<double>(g.nx) * g.ny * g.nz <= max_cells) break;
+    cell *= 1.25;
+  }
+  g.sx = (box.hi.x - box.lo.x) / g.nx;
+  g.sy = (box.hi.y - box.lo.y) / g.ny;
+  g.sz = (box.hi.z - box.lo.z) / g.nz;
+  return g;
+}
+
+}  // namespace
+
+void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& r,
+                         const CellGridBox& box, double skin, int threads) {
+  const std::size_t n = x.size();
+  double r_max = 0.0;
+  for (double ri : r) r_max = std::max(r_max, ri);
+  const Grid grid = make_grid(box, 2.0 * r_max + skin, n);
+  const double period = box.hi.y - box.lo.y;
+  const std::size_t ncell = static_cast<std::size_t>(grid.nx) * grid.ny * grid.nz;
+
+  // Counting sort of particles into cells; within a cell, particles stay in index order.
+  cell_of_.resize(n);
+  cell_start_.assign(ncell + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    cell_of_[i] = grid.cell(x[i]);
+    ++cell_start_[cell_of_[i] + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_items_.resize(n);
+  {
+    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) cell_items_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  }
+
+  auto visit = [&](std::size_t i, auto&& emit) {
+    std::array<std::uint32_t, 27> cells;
+    const int nc = grid.around(cell_of_[i], cells);
+    const Vec3 xi = x[i];
+    for (int c = 0; c < nc; ++c) {
+      for (std::uint32_t k = cell_start_[cells[c]]; k < cell_start_[cells[c] + 1]; ++k) {
+        const std::uint32_t j = cell_items_[k];
+        if (j <= i) continue;
+        Vec3 d = xi - x[j];
+        if (grid.periodic_y) d.y -= period * std::nearbyint(d.y / period);
+        const double cut = r[i] + r[j] + skin;
+        if (norm2(d) < cut * cut) emit(j);
+      }
+    }
+  };
+
+  // Pass 1: count; pass 2: fill and sort each particle's partners.
+  count_.assign(n, 0);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t c = 0;
+    visit(i, [&c](std::uint32_t) { ++c; });
+    count_[i] = c;
+  }
+  new_begin_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) new_begin_[i + 1] = new_begin_[i] + count_[i];
+  new_j_.resize(new_begin_[n]);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t k = new_begin_[i];
+    visit(i, [&](std::uint32_t j) { new_j_[k++] = j; });
+    std::sort(new_j_.begin() + new_begin_[i], new_j_.begin() + new_begin_[i + 1]);
+  }
+
+  // Carry contact history over: both lists are sorted by (i, j).
+  new_history_.assign(new_j_.size(), ContactHistory{});
+  if (!j_.empty() && begin_.size() == n + 1) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t a = begin_[i], b = new_begin_[i];
+      const std::uint32_t ae = begin_[i + 1], be = new_begin_[i + 1];
+      while (a < ae && b < be) {
+        if (j_[a] < new_j_[b]) {
+          ++a;
+        } else if (new_j_[b] < j_[a]) {
+          ++b;
+        } else {
+          new_history_[b++] = history_[a++];
+        }
+      }
+    }
+  }
+  begin_.swap(new_begin_);
+  j_.swap(new_j_);
+  history_.swap(new_history_);
+
+  i_.resize(j_.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k) i_[k] = static_cast<std::uint32_t>(i);
+
+  // Transposed index: for each j, the slots where it is the second member, in slot order.
+  second_begin_.assign(n + 1, 0);
+  for (std::uint32_t j : j_) ++second_begin_[j + 1];
+  for (std::size_t i = 0; i < n; ++i) second_begin_[i + 1] += second_begin_[i];
+  second_slot_.resize(j_.size());
+  std::vector<std::uint32_t> fill(second_begin_.begin(), second_begin_.end() - 1);
+  for (std::uint32_t k = 0; k < j_.size(); ++k) second_slot_[fill[j_[k]]++] = k;
+}
+
+}  // namespace repose::engine

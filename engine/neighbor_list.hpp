@@ -1,0 +1,54 @@
+// NeighborList: half Verlet list (each pair once, i < j) of spheres closer than r_i + r_j + skin,
+// built from a cell list whose cells are 2 r_max + skin wide, so size ratios such as the paper's
+// 1:4 cost only the candidates each pair really needs. Contact history lives per list slot and is
+// carried over on rebuild by merging the old and new sorted lists. Periodic in y on request.
+// Builds use OpenMP with a result independent of the thread count. Not thread-safe to share.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/contact_laws.hpp"
+#include "engine/vec3.hpp"
+
+namespace repose::engine {
+
+struct CellGridBox {
+  Vec3 lo;                      // lower corner [m]
+  Vec3 hi;                      // upper corner [m]
+  bool periodic_y = false;      // y wraps with period hi.y - lo.y
+};
+
+class NeighborList {
+ public:
+  // Rebuilds the list for positions x and radii r (positions outside the box are clamped to its
+  // edge cells; with periodic_y they must already be wrapped into [lo.y, hi.y)).
+  void build(const std::vector<Vec3>& x, const std::vector<double>& r, const CellGridBox& box,
+             double skin, int threads);
+
+  std::size_t pairs() const { return j_.size(); }
+  // Slots of particle i as the first member: [begin(i), begin(i+1)).
+  std::uint32_t begin(std::size_t i) const { return begin_[i]; }
+  std::uint32_t partner(std::size_t slot) const { return j_[slot]; }
+  // Slots where particle j is the second member, in increasing slot order.
+  std::uint32_t second_begin(std::size_t j) const { return second_begin_[j]; }
+  std::uint32_t second_slot(std::size_t k) const { return second_slot_[k]; }
+
+  std::vector<ContactHistory>& history() { return history_; }
+  const std::vector<ContactHistory>& history() const { return history_; }
+  const std::vector<std::uint32_t>& first_of_slot() const { return i_; }
+
+ private:
+  std::vector<std::uint32_t> begin_;         // n + 1
+  std::vector<std::uint32_t> i_;             // first member per slot
+  std::vector<std::uint32_t> j_;             // second member per slot
+  std::vector<ContactHistory> history_;      // per slot
+  std::vector<std::uint32_t> second_begin_;  // n + 1
+  std::vector<std::uint32_t> second_slot_;
+  // Cell list scratch, kept to avoid reallocating at every rebuild.
+  std::vector<std::uint32_t> cell_of_, cell_start_, cell_items_, count_;
+  std::vector<std::uint32_t> new_begin_, new_j_;
+  std::vector<ContactHistory> new_history_;
+};
+
+}  // namespace repose::engine
