@@ -1,3 +1,26 @@
 # repose_api: request->response handlers, spec and CSV parsing (no sockets).
-add_library(repose_api INTERFACE)
-target_link_libraries(repose_api INTERFACE repose_engine nlohmann_json::nlohmann_json)
+add_library(repose_api STATIC
+  csv_table.cpp
+  diagnosis_json.cpp
+  diagnosis_routes.cpp
+  diagnosis_simulate.cpp
+  measurements_csv.cpp
+  results_csv.cpp
+  run_result_json.cpp
+  spec_json.cpp
+  # HTTP API handlers (service):
+  error.cpp
+  http_types.cpp
+  job_json.cpp
+  job_routes.cpp
+  metrics.cpp
+  model_registry.cpp
+  model_routes.cpp
+  openapi.cpp
+  query.cpp
+  result_routes.cpp
+  router.cpp
+  system_routes.cpp
+)
+target_link_libraries(repose_api PUBLIC repose_engine repose_model repose_storage repose_version nlohmann_json::nlohmann_json)
+target_include_directories(repose_api PUBLIC ${PROJECT_SOURCE_DIR})

@@ -60,7 +60,9 @@ struct RunControl {
   const SettledBed* settled_bed = nullptr;     // reuse this bed (its fill_key must match)
 };
 
-enum class RunStatus { kDone, kCancelled, kUnstable };
+// kInvalid: the spec cannot be run as given (its PSD table is malformed, it needs more than
+// max_particles, or its particles do not fit); `error` says which.
+enum class RunStatus { kDone, kCancelled, kUnstable, kInvalid };
 
 struct AorStats {
   double mean_deg = 0.0;
@@ -91,8 +93,22 @@ struct DrumResult {
   SettledBed bed;                   // the bed this run started from (for caching)
 };
 
-// Fills and settles a bed for spec (drum at rest).
-SettledBed settle_bed(const DrumSpec& spec, const RunControl& control);
+// Expected particle count for spec (solid volume / mean particle volume); 0 if the PSD is invalid.
+std::int64_t estimated_particles(const DrumSpec& spec);
+
+// The time step the run will use [s]: dt_s if given, else dt_rayleigh_fraction x the Rayleigh
+// time of the PSD's smallest radius, shortened so that sample_interval_s is a whole number of
+// steps. 0 if the PSD is invalid.
+double run_time_step(const DrumSpec& spec);
+
+// Fills and settles a bed for spec with the drum at rest (control.settled_bed is ignored).
+struct SettleResult {
+  RunStatus status = RunStatus::kDone;  // kDone, kCancelled, kUnstable or kInvalid
+  std::string error;
+  SettledBed bed;
+  double wall_time_s = 0.0;
+};
+SettleResult settle_bed(const DrumSpec& spec, const RunControl& control);
 
 // The whole run: settle (or reuse control.settled_bed), rotate, measure.
 DrumResult run_drum(const DrumSpec& spec, const RunControl& control);

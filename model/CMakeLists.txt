@@ -1,2 +1,19 @@
-# repose_model: replaced by the owner of model/ with the real library.
-add_library(repose_model INTERFACE)
+# repose_model: AoR model forms, chi-square fit, prediction with intervals, inversion, sweep
+# design. Pure numerics on Eigen (JSON conversion via header-only nlohmann); no I/O.
+add_library(repose_model STATIC
+  design.cpp
+  diagnosis.cpp
+  diagnosis_stats.cpp
+  effects.cpp
+  fit.cpp
+  fitted_model.cpp
+  form.cpp
+  invert.cpp
+  measurements.cpp
+  model_json.cpp
+  observation.cpp
+  predict.cpp
+  reference_models.cpp
+)
+target_include_directories(repose_model PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(repose_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)

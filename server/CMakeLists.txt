@@ -1,6 +1,32 @@
+# repose_server: the daemon behind `repose serve` (Beast listener and sessions, worker pool,
+# refit loop, signals).
+add_library(repose_server STATIC
+  engine_runner.cpp
+  http_server.cpp
+  log.cpp
+  refit_loop.cpp
+  service.cpp
+  worker_pool.cpp
+)
+target_include_directories(repose_server PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(repose_server PUBLIC repose_api repose_storage repose_model repose_engine
+  repose_version Boost::boost Threads::Threads)
+
 # The `repose` executable: main plus one file per subcommand in cli/.
 add_executable(repose
   main.cpp
+  cli/bench_command.cpp
+  cli/run_command.cpp
+  cli/spec_args.cpp
+  cli/vtk_writer.cpp
+  cli/diagnose_command.cpp
+  cli/calibrate_command.cpp
+  cli/design_command.cpp
+  cli/fit_command.cpp
+  cli/model_source.cpp
+  cli/predict_command.cpp
+  cli/serve_command.cpp
 )
 target_include_directories(repose PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(repose PRIVATE repose_api repose_engine repose_version CLI11::CLI11)
+target_link_libraries(repose PRIVATE repose_api repose_model repose_engine repose_version CLI11::CLI11)
+target_link_libraries(repose PRIVATE repose_server)

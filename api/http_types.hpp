@@ -1,0 +1,32 @@
+// Request and Response as the handlers see them: plain values, no sockets, so every handler can
+// be called directly from a test. The server converts to and from Beast messages.
+#pragma once
+
+#include <map>
+#include <string>
+#include <string_view>
+
+namespace repose::api {
+
+struct Request {
+  std::string method;  // "GET", "POST", "DELETE", ...
+  std::string path;    // the target without its query string, e.g. "/v1/jobs/3"
+  std::map<std::string, std::string> query;  // decoded query parameters (last one wins)
+  std::string body;
+  std::string content_type;
+  std::string accept;
+  std::string authorization;
+  std::map<std::string, std::string> path_params;  // filled by the router: {id} -> "3"
+};
+
+struct Response {
+  int status = 200;
+  std::string content_type = "application/json";
+  std::string body;
+};
+
+// Splits "path?a=1&b=x%20y" into the request's path and decoded query map. Returns false when
+// the target is not an origin-form path or a %-escape is malformed.
+bool parse_target(std::string_view target, Request* request);
+
+}  // namespace repose::api

@@ -1,0 +1,39 @@
+// Metrics: request counts per route and status, a request-latency histogram, and engine
+// throughput, rendered as Prometheus text together with the store's job counts.
+// Thread-safe: record() is called by every server thread.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <map>
+#include <mutex>
+#include <string>
+#include <tuple>
+
+#include "storage/store.hpp"
+
+namespace repose::api {
+
+class Metrics {
+ public:
+  static constexpr std::array<double, 12> kLatencyBucketsS = {
+      0.0001, 0.00025, 0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.5, 2.5};
+
+  void record(const std::string& method, const std::string& route, int status, double seconds);
+  void set_particle_steps_per_s(double value) { particle_steps_per_s_.store(value); }
+  void add_refit() { refits_.fetch_add(1); }
+
+  // Prometheus text exposition format 0.0.4.
+  std::string render(storage::Store& store, std::size_t running_workers) const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<std::tuple<std::string, std::string, int>, std::uint64_t> requests_;
+  std::array<std::uint64_t, kLatencyBucketsS.size()> buckets_{};
+  std::uint64_t latency_count_ = 0;
+  double latency_sum_s_ = 0.0;
+  std::atomic<double> particle_steps_per_s_{0.0};
+  std::atomic<std::uint64_t> refits_{0};
+};
+
+}  // namespace repose::api

@@ -1,0 +1,301 @@
+#include "api/model_routes.hpp"
+
+#include <cstdio>
+
+#include "api/error.hpp"
+#include "api/query.hpp"
+#include "engine/drum_spec.hpp"
+#include "model/invert.hpp"
+#include "model/model_json.hpp"
+#include "model/predict.hpp"
+
+namespace repose::api {
+namespace {
+
+// Query and field ranges at the API edge.
+constexpr double kMuMax = 2.0;
+constexpr double kRpmMin = 0.1, kRpmMax = 200.0;
+constexpr double kDiameterMin = 0.01, kDiameterMax = 10.0;
+constexpr double kAorMax = 90.0;
+
+Response json_response(const nlohmann::json& body, int status = 200) {
+  Response r;
+  r.status = status;
+  r.body = body.dump();
+  return r;
+}
+
+std::string preset_of(const std::string& value, const std::string& field) {
+  for (const auto& name : engine::preset_names()) {
+    if (name == value) return value;
+  }
+  throw ApiError(422, "out_of_range", field + " must be one of paper, quick, tiny", field);
+}
+
+std::string query_preset(const Request& request) {
+  auto it = request.query.find("preset");
+  return it == request.query.end() ? "paper" : preset_of(it->second, "preset");
+}
+
+std::string body_preset(const nlohmann::json& body) {
+  auto it = body.find("preset");
+  if (it == body.end()) return "paper";
+  if (!it->is_string()) throw ApiError(400, "bad_request", "preset must be a string", "preset");
+  return preset_of(it->get<std::string>(), "preset");
+}
+
+double preset_diameter(const std::string& preset) {
+  engine::DrumSpec spec;
+  engine::preset_spec(preset, &spec);
+  return spec.drum_diameter_m;
+}
+
+model::Observation query_point(double mu_s, double mu_r, double rpm, double diameter_m) {
+  model::Observation o;
+  o.mu_s = mu_s;
+  o.mu_r = mu_r;
+  o.drum_diameter_m = diameter_m;
+  o.froude = model::froude_from_rpm(rpm, diameter_m);
+  return o;
+}
+
+// The hot path: formatted directly, no JSON tree.
+std::string prediction_body(const model::Prediction& p, double froude, std::int64_t version,
+                            const std::string& preset) {
+  char buffer[384];
+  const int n = std::snprintf(
+      buffer, sizeof buffer,
+      "{\"aor_deg\":%.10g,\"ci95_deg\":[%.10g,%.10g],\"pi95_deg\":[%.10g,%.10g],"
+      "\"se_mean_deg\":%.6g,\"froude\":%.10g,\"model_version\":%lld,\"preset\":\"%s\","
+      "\"extrapolation\":%s}",
+      p.aor_deg, p.ci95_deg[0], p.ci95_deg[1], p.pi95_deg[0], p.pi95_deg[1], p.se_mean_deg, froude,
+      static_cast<long long>(version), preset.c_str(), p.extrapolation ? "true" : "false");
+  return std::string(buffer, static_cast<std::size_t>(n));
+}
+
+Response get_predict(ServiceContext& ctx, const Request& request) {
+  check_query_names(request, {"mu_s", "mu_r", "rpm", "diameter_m", "preset"});
+  const double mu_s = query_double(request, "mu_s", 0.0, kMuMax);
+  const double mu_r = query_double(request, "mu_r", 0.0, kMuMax);
+  const double rpm = query_double(request, "rpm", kRpmMin, kRpmMax);
+  const std::string preset = query_preset(request);
+  const double d = query_optional_double(request, "diameter_m", kDiameterMin, kDiameterMax)
+                       .value_or(preset_diameter(preset));
+  const auto active = ctx.models.get(preset);
+  const auto q = query_point(mu_s, mu_r, rpm, d);
+  Response r;
+  r.body = prediction_body(model::predict(active->model, q), q.froude, active->version, preset);
+  return r;
+}
+
+Response post_predict(ServiceContext& ctx, const Request& request) {
+  const nlohmann::json body = parse_json_object(request.body);
+  check_keys(body, {"preset", "points"});
+  const std::string preset = body_preset(body);
+  auto it = body.find("points");
+  if (it == body.end() || !it->is_array()) {
+    throw ApiError(400, "bad_request", "points must be an array of {mu_s, mu_r, rpm}", "points");
+  }
+  if (it->size() > kMaxBatchPoints) {
+    throw ApiError(422, "out_of_range",
+                   "points may hold at most " + std::to_string(kMaxBatchPoints) + " entries",
+                   "points");
+  }
+  const double default_d = preset_diameter(preset);
+  std::vector<model::Observation> queries;
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    const auto& p = (*it)[i];
+    const std::string where = "points[" + std::to_string(i) + "].";
+    if (!p.is_object()) throw ApiError(400, "bad_request", where + " must be an object", "points");
+    check_keys(p, {"mu_s", "mu_r", "rpm", "diameter_m"}, where);
+    queries.push_back(query_point(json_double(p, "mu_s", 0, kMuMax, where),
+                                  json_double(p, "mu_r", 0, kMuMax, where),
+                                  json_double(p, "rpm", kRpmMin, kRpmMax, where),
+                                  json_optional_double(p, "diameter_m", kDiameterMin, kDiameterMax,
+                                                       where)
+                                      .value_or(default_d)));
+  }
+  const auto active = ctx.models.get(preset);
+  std::vector<model::Prediction> out(queries.size());
+  model::predict_batch(active->model, queries, out);
+  nlohmann::json predictions = nlohmann::json::array();
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    nlohmann::json one = model::prediction_to_json(out[i]);
+    one["froude"] = queries[i].froude;
+    predictions.push_back(one);
+  }
+  return json_response({{"model_version", active->version},
+                        {"preset", preset},
+                        {"predictions", predictions}});
+}
+
+Response get_predict_rpm(ServiceContext& ctx, const Request& request) {
+  check_query_names(request, {"mu_s", "mu_r", "aor_deg", "diameter_m", "preset", "extrapolate"});
+  const double mu_s = query_double(request, "mu_s", 0.0, kMuMax);
+  const double mu_r = query_double(request, "mu_r", 0.0, kMuMax);
+  const double aor = query_double(request, "aor_deg", 0.0, kAorMax);
+  const std::string preset = query_preset(request);
+  const double d = query_optional_double(request, "diameter_m", kDiameterMin, kDiameterMax)
+                       .value_or(preset_diameter(preset));
+  bool extrapolate = false;
+  if (auto it = request.query.find("extrapolate"); it != request.query.end()) {
+    if (it->second != "true" && it->second != "false") {
+      throw ApiError(400, "bad_request", "extrapolate must be true or false", "extrapolate");
+    }
+    extrapolate = it->second == "true";
+  }
+  const auto active = ctx.models.get(preset);
+  const auto at = query_point(mu_s, mu_r, 1.0, d);
+  const auto s = model::rpm_for_target(active->model, at, aor, extrapolate);
+  nlohmann::json out = {{"reachable", s.reachable},
+                        {"rpm_range", {s.rpm_range.lo, s.rpm_range.hi}},
+                        {"aor_range_deg", {s.aor_range_deg.lo, s.aor_range_deg.hi}},
+                        {"message", s.message},
+                        {"model_version", active->version},
+                        {"preset", preset}};
+  out["rpm"] = s.reachable ? nlohmann::json(s.rpm) : nlohmann::json(nullptr);
+  out["froude"] = s.reachable ? nlohmann::json(s.froude) : nlohmann::json(nullptr);
+  return json_response(out);
+}
+
+nlohmann::json locus_point_json(const model::LocusPoint& p) {
+  return {{"mu_s", p.mu_s}, {"mu_r", p.mu_r}, {"mu_r_lo", p.mu_r_lo}, {"mu_r_hi", p.mu_r_hi},
+          {"chi2", p.chi2}};
+}
+
+Response post_calibrate(ServiceContext& ctx, const Request& request) {
+  const nlohmann::json body = parse_json_object(request.body);
+  check_keys(body, {"preset", "measurements", "drum_diameter_m", "prior_mu_s"});
+  const std::string preset = body_preset(body);
+  const double d = json_optional_double(body, "drum_diameter_m", kDiameterMin, kDiameterMax)
+                       .value_or(preset_diameter(preset));
+  model::CalibrateOptions options;
+  options.prior_mu_s = json_optional_double(body, "prior_mu_s", 0.05, 1.0).value_or(0.8);
+  auto it = body.find("measurements");
+  if (it == body.end() || !it->is_array() || it->empty()) {
+    throw ApiError(400, "bad_request",
+                   "measurements must be a non-empty array of {rpm, aor_deg, aor_sd_deg}",
+                   "measurements");
+  }
+  if (it->size() > kMaxBatchPoints) {
+    throw ApiError(422, "out_of_range", "at most 10000 measurements", "measurements");
+  }
+  std::vector<model::Observation> measured;
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    const auto& m = (*it)[i];
+    const std::string where = "measurements[" + std::to_string(i) + "].";
+    if (!m.is_object()) {
+      throw ApiError(400, "bad_request", where + " must be an object", "measurements");
+    }
+    check_keys(m, {"rpm", "aor_deg", "aor_sd_deg"}, where);
+    model::Observation o = query_point(0, 0, json_double(m, "rpm", kRpmMin, kRpmMax, where), d);
+    o.aor_deg = json_double(m, "aor_deg", 0, kAorMax, where);
+    o.sd_deg = json_optional_double(m, "aor_sd_deg", 1e-3, 45, where).value_or(0.5);
+    measured.push_back(o);
+  }
+  const auto active = ctx.models.get(preset);
+  const auto c = model::calibrate(active->model, measured, options);
+  nlohmann::json locus = nlohmann::json::array();
+  for (const auto& p : c.locus) locus.push_back(locus_point_json(p));
+  nlohmann::json out = {{"model_version", active->version},
+                        {"preset", preset},
+                        {"n", c.n},
+                        {"chi2_min", c.chi2_min},
+                        {"dof", c.dof},
+                        {"separable", c.separable},
+                        {"friction_factor", c.friction_factor},
+                        {"friction_factor_se", c.friction_factor_se},
+                        {"found", c.found},
+                        {"prior_on_locus", c.prior_on_locus},
+                        {"identifiability", c.identifiability},
+                        {"locus", locus}};
+  out["chosen"] = c.found ? locus_point_json(c.chosen) : nlohmann::json(nullptr);
+  return json_response(out);
+}
+
+nlohmann::json active_model_json(const ActiveModel& m) {
+  nlohmann::json j = model::model_to_json(m.model);
+  j["version"] = m.version;
+  j["preset"] = m.preset;
+  j["fitted_at"] = m.fitted_at.empty() ? nlohmann::json(nullptr) : nlohmann::json(m.fitted_at);
+  return j;
+}
+
+Response get_model(ServiceContext& ctx, const Request& request) {
+  check_query_names(request, {"preset"});
+  const std::string preset = query_preset(request);
+  nlohmann::json j = active_model_json(*ctx.models.get(preset));
+  j["requested_preset"] = preset;
+  return json_response(j);
+}
+
+Response get_model_versions(ServiceContext& ctx, const Request& request) {
+  check_query_names(request, {"preset"});
+  std::string preset;
+  if (auto it = request.query.find("preset"); it != request.query.end()) {
+    preset = preset_of(it->second, "preset");
+  }
+  nlohmann::json versions = nlohmann::json::array();
+  const auto reference = ctx.models.reference();
+  versions.push_back({{"version", 0},
+                      {"preset", nullptr},
+                      {"form", reference->model.form.name},
+                      {"model", reference->model.name},
+                      {"n", nullptr},
+                      {"chi2_dof", nullptr},
+                      {"fitted_at", nullptr}});
+  for (const auto& v : ctx.store.list_model_versions(preset)) {
+    nlohmann::json chi2 = std::isfinite(v.chi2_dof) ? nlohmann::json(v.chi2_dof) : nullptr;
+    versions.push_back({{"version", v.id},
+                        {"preset", v.preset},
+                        {"form", v.form},
+                        {"coefficients", nlohmann::json::parse(v.coefficients_json, nullptr, false)},
+                        {"n", v.n},
+                        {"chi2_dof", chi2},
+                        {"result_ids", v.result_ids},
+                        {"fitted_at", v.fitted_at}});
+  }
+  return json_response({{"versions", versions}});
+}
+
+}  // namespace
+
+void add_model_routes(Router& router, ServiceContext& ctx) {
+  ServiceContext* c = &ctx;
+  const ParamDoc preset{"preset", "string", false,
+                        "fidelity whose fitted model answers: paper (default), quick, tiny"};
+  router.add({"GET", "/v1/model", [c](const Request& r) { return get_model(*c, r); },
+              {"The model answering predictions: version, form, coefficients, stderr, chi2_dof, "
+               "n, domain, fitted_at",
+               {preset}, "", {200, 422}}});
+  router.add({"GET", "/v1/model/versions",
+              [c](const Request& r) { return get_model_versions(*c, r); },
+              {"Every stored model version (0 is the built-in paper model)", {preset}, "",
+               {200, 422}}});
+  router.add({"GET", "/v1/predict", [c](const Request& r) { return get_predict(*c, r); },
+              {"Predicted dynamic AoR with its 95 % interval",
+               {{"mu_s", "number", true, "sliding friction, 0..2"},
+                {"mu_r", "number", true, "rolling friction, 0..2"},
+                {"rpm", "number", true, "drum speed, 0.1..200"},
+                {"diameter_m", "number", false, "drum diameter, default the preset's"},
+                preset},
+               "", {200, 400, 422}}});
+  router.add({"POST", "/v1/predict", [c](const Request& r) { return post_predict(*c, r); },
+              {"Batch prediction: {\"points\":[{\"mu_s\",\"mu_r\",\"rpm\"[,\"diameter_m\"]}]}",
+               {}, "application/json", {200, 400, 422}}});
+  router.add({"GET", "/v1/predict/rpm", [c](const Request& r) { return get_predict_rpm(*c, r); },
+              {"Drum speed giving a target AoR at given frictions",
+               {{"mu_s", "number", true, "0..2"},
+                {"mu_r", "number", true, "0..2"},
+                {"aor_deg", "number", true, "target AoR, 0..90"},
+                {"diameter_m", "number", false, "drum diameter"},
+                {"extrapolate", "string", false, "true|false (default false)"},
+                preset},
+               "", {200, 400, 422}}});
+  router.add({"POST", "/v1/calibrate", [c](const Request& r) { return post_calibrate(*c, r); },
+              {"Friction locus and chosen point from AoR measured at speeds: "
+               "{\"measurements\":[{\"rpm\",\"aor_deg\",\"aor_sd_deg\"}],\"prior_mu_s\"}",
+               {}, "application/json", {200, 400, 422}}});
+}
+
+}  // namespace repose::api

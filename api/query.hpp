@@ -1,0 +1,37 @@
+// Typed, range-checked access to query parameters and JSON body fields. Each getter throws
+// ApiError naming the field: 400 when missing or not a number, 422 when outside [min, max].
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <string>
+
+#include "api/http_types.hpp"
+
+namespace repose::api {
+
+double query_double(const Request& request, const std::string& name, double min, double max);
+std::optional<double> query_optional_double(const Request& request, const std::string& name,
+                                            double min, double max);
+std::int64_t query_int(const Request& request, const std::string& name, std::int64_t fallback,
+                       std::int64_t min, std::int64_t max);
+// Rejects (400) any query parameter not in `allowed`.
+void check_query_names(const Request& request, const std::set<std::string>& allowed);
+
+// Parses the body as a JSON object (400 on malformed JSON or a non-object).
+nlohmann::json parse_json_object(const std::string& body);
+// Rejects (400) any key of `object` not in `allowed`; `where` prefixes the field name.
+void check_keys(const nlohmann::json& object, const std::set<std::string>& allowed,
+                const std::string& where = {});
+double json_double(const nlohmann::json& object, const std::string& name, double min, double max,
+                   const std::string& where = {});
+std::optional<double> json_optional_double(const nlohmann::json& object, const std::string& name,
+                                           double min, double max, const std::string& where = {});
+
+// The id path parameter as a positive integer (404 when it is not one: no such resource).
+std::int64_t path_id(const Request& request);
+
+}  // namespace repose::api

@@ -1,0 +1,17 @@
+// Routes of the steady-state results: GET /v1/results (JSON, or CSV in the `repose fit` format
+// with Accept: text/csv) and POST /v1/results/import (a CSV in that format, computed elsewhere,
+// tagged with its source and the preset/fidelity it belongs to).
+#pragma once
+
+#include "api/router.hpp"
+#include "api/service_context.hpp"
+
+namespace repose::api {
+
+void add_result_routes(Router& router, ServiceContext& context);
+
+// The results as CSV readable by `repose fit` (rpm, mu_s, mu_r, aor_deg, aor_sd_deg,
+// drum_diameter_m; source and preset as labels).
+std::string results_to_csv(const std::vector<storage::ResultRecord>& results);
+
+}  // namespace repose::api

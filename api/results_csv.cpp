@@ -1,0 +1,108 @@
+#include "api/results_csv.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace repose::api {
+namespace {
+
+struct Rule {
+  const char* name;
+  double lo, hi;
+  bool lo_open, hi_open;
+};
+
+constexpr Rule kRules[] = {
+    {"rpm", 0.0, 200.0, true, false},           {"froude", 0.0, 1.0, true, true},
+    {"mu_s", 0.0, 10.0, false, false},          {"mu_r", 0.0, 10.0, false, false},
+    {"aor_deg", 0.0, 90.0, true, true},         {"aor_sd_deg", 0.0, 90.0, true, false},
+    {"drum_diameter_m", 0.0, 10.0, true, false}};
+
+std::string range_text(const Rule& r) {
+  std::ostringstream s;
+  s << (r.lo_open ? "(" : "[") << r.lo << ", " << r.hi << (r.hi_open ? ")" : "]");
+  return s.str();
+}
+
+double checked(const CsvTable& t, std::size_t row, int col, const Rule& r) {
+  const double v = t.number(row, static_cast<std::size_t>(col));
+  const bool ok = (r.lo_open ? v > r.lo : v >= r.lo) && (r.hi_open ? v < r.hi : v <= r.hi);
+  if (!ok) {
+    std::ostringstream s;
+    s << v << " is outside the allowed range " << range_text(r);
+    throw CsvError(t.line(row), static_cast<std::size_t>(col) + 1, r.name, s.str());
+  }
+  return v;
+}
+
+}  // namespace
+
+ResultsCsv parse_results_csv(std::string_view text, ResultsKind kind) {
+  std::map<std::string, ColumnType, std::less<>> declared;
+  for (const Rule& r : kRules) declared[r.name] = ColumnType::kNumber;
+  const CsvTable t = CsvTable::parse(text, declared);
+  auto col = [&](const char* name) { return t.index(name); };
+  const int c_rpm = col("rpm"), c_fr = col("froude"), c_s = col("mu_s"), c_r = col("mu_r"),
+            c_aor = col("aor_deg"), c_sd = col("aor_sd_deg"), c_d = col("drum_diameter_m");
+  auto missing = [&](const std::string& what) {
+    throw CsvError(
+        1, 0, "", "missing column " + what + "; the header has: " + [&] {
+          std::string h;
+          for (const auto& n : t.names()) h += (h.empty() ? "" : ",") + n;
+          return h;
+        }());
+  };
+  if (c_rpm < 0 && c_fr < 0) missing("'rpm' (or 'froude')");
+  if (c_aor < 0) missing("'aor_deg'");
+  if (kind == ResultsKind::kResults) {
+    if (c_s < 0) missing("'mu_s'");
+    if (c_r < 0) missing("'mu_r'");
+  }
+  if (t.rows() == 0) throw CsvError(1, 0, "", "no data rows after the header");
+
+  const auto rule = [](const char* name) -> const Rule& {
+    for (const Rule& r : kRules)
+      if (std::string_view(r.name) == name) return r;
+    return kRules[0];
+  };
+  ResultsCsv out;
+  out.has_sd = c_sd >= 0;
+  std::vector<int> cov_cols;
+  for (std::size_t c = 0; c < t.columns(); ++c) {
+    if (declared.count(t.names()[c]) || t.type(c) != ColumnType::kNumber) continue;
+    cov_cols.push_back(static_cast<int>(c));
+    out.covariates.push_back(t.names()[c]);
+  }
+  out.observations.reserve(t.rows());
+  for (std::size_t row = 0; row < t.rows(); ++row) {
+    model::Observation o;
+    o.drum_diameter_m =
+        c_d >= 0 ? checked(t, row, c_d, rule("drum_diameter_m")) : model::kPaperDrumDiameterM;
+    if (c_fr >= 0) {
+      o.froude = checked(t, row, c_fr, rule("froude"));
+      if (c_rpm >= 0) {
+        const double rpm = checked(t, row, c_rpm, rule("rpm"));
+        const double fr = model::froude_from_rpm(rpm, o.drum_diameter_m);
+        if (std::abs(fr - o.froude) > 0.005 * fr + 1e-4) {
+          std::ostringstream s;
+          s << "froude " << o.froude << " disagrees with rpm " << rpm << " (Fr " << fr
+            << " for D = " << o.drum_diameter_m << " m); give one of them";
+          throw CsvError(t.line(row), static_cast<std::size_t>(c_fr) + 1, "froude", s.str());
+        }
+      }
+    } else {
+      o.froude = model::froude_from_rpm(checked(t, row, c_rpm, rule("rpm")), o.drum_diameter_m);
+    }
+    if (c_s >= 0) o.mu_s = checked(t, row, c_s, rule("mu_s"));
+    if (c_r >= 0) o.mu_r = checked(t, row, c_r, rule("mu_r"));
+    o.aor_deg = checked(t, row, c_aor, rule("aor_deg"));
+    o.sd_deg = c_sd >= 0 ? checked(t, row, c_sd, rule("aor_sd_deg")) : 1.0;
+    for (std::size_t k = 0; k < cov_cols.size(); ++k)
+      o.covariates[out.covariates[k]] = t.number(row, static_cast<std::size_t>(cov_cols[k]));
+    out.observations.push_back(std::move(o));
+    out.lines.push_back(t.line(row));
+  }
+  return out;
+}
+
+}  // namespace repose::api

@@ -1,0 +1,34 @@
+// The drum results / measurement CSV format read by `repose fit` and `repose calibrate`:
+//   rpm or froude (one is required; both must agree), mu_s, mu_r, aor_deg,
+//   optional aor_sd_deg (> 0), optional drum_diameter_m (> 0, default 0.14).
+// Every other numeric column becomes a named covariate of each observation (drum_length_m,
+// fill_fraction, humidity, ...); label columns (e.g. `source`) are ignored. For measurements
+// (calibrate) mu_s and mu_r are optional. Errors are CsvError naming line, column and the allowed
+// range. Stateless; thread-safe.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "api/csv_table.hpp"
+#include "model/observation.hpp"
+
+namespace repose::api {
+
+enum class ResultsKind {
+  kResults,       // mu_s and mu_r required (simulation results to fit)
+  kMeasurements,  // mu_s and mu_r optional (experiments to calibrate against)
+};
+
+struct ResultsCsv {
+  std::vector<model::Observation> observations;
+  std::vector<std::size_t> lines;       // source line of each observation
+  bool has_sd = false;                  // aor_sd_deg given (else sd_deg = 1, unit weights)
+  std::vector<std::string> covariates;  // names of the extra numeric columns
+};
+
+// Throws CsvError (also for a file with a header but no data rows).
+ResultsCsv parse_results_csv(std::string_view text, ResultsKind kind = ResultsKind::kResults);
+
+}  // namespace repose::api

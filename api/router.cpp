@@ -1,0 +1,91 @@
+#include "api/router.hpp"
+
+#include <exception>
+
+#include "api/error.hpp"
+
+namespace repose::api {
+namespace {
+
+std::vector<std::string_view> split_path(std::string_view path) {
+  std::vector<std::string_view> parts;
+  std::size_t start = 1;
+  while (start <= path.size()) {
+    std::size_t slash = path.find('/', start);
+    if (slash == std::string_view::npos) slash = path.size();
+    parts.push_back(path.substr(start, slash - start));
+    start = slash + 1;
+  }
+  return parts;
+}
+
+bool match(std::string_view pattern, std::string_view path,
+           std::map<std::string, std::string>* params) {
+  const auto want = split_path(pattern);
+  const auto have = split_path(path);
+  if (want.size() != have.size()) return false;
+  std::map<std::string, std::string> found;
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    if (want[i].size() > 2 && want[i].front() == '{' && want[i].back() == '}') {
+      if (have[i].empty()) return false;
+      found[std::string(want[i].substr(1, want[i].size() - 2))] = std::string(have[i]);
+    } else if (want[i] != have[i]) {
+      return false;
+    }
+  }
+  *params = std::move(found);
+  return true;
+}
+
+bool equal_constant_time(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  unsigned char diff = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) diff |= static_cast<unsigned char>(a[i] ^ b[i]);
+  return diff == 0;
+}
+
+}  // namespace
+
+void Router::add(Route route) { routes_.push_back(std::move(route)); }
+
+Response Router::dispatch(Request& request, std::string* pattern) const {
+  if (pattern) *pattern = "unmatched";
+  const Route* found = nullptr;
+  bool path_known = false;
+  std::string allowed;
+  for (const Route& route : routes_) {
+    std::map<std::string, std::string> params;
+    if (!match(route.pattern, request.path, &params)) continue;
+    path_known = true;
+    allowed += (allowed.empty() ? "" : ", ") + route.method;
+    if (route.method == request.method) {
+      found = &route;
+      request.path_params = std::move(params);
+      break;
+    }
+  }
+  if (!found) {
+    if (path_known) {
+      return error_response(405, "method_not_allowed",
+                            request.method + " is not allowed on " + request.path +
+                                " (allowed: " + allowed + ")");
+    }
+    return error_response(404, "not_found", "no route " + request.path);
+  }
+  if (pattern) *pattern = found->pattern;
+  if (found->mutating && !token_.empty() &&
+      !equal_constant_time(request.authorization, "Bearer " + token_)) {
+    return error_response(401, "unauthorized",
+                          "this server requires 'Authorization: Bearer <token>' on " +
+                              found->method + " requests");
+  }
+  try {
+    return found->handler(request);
+  } catch (const ApiError& e) {
+    return error_response(e);
+  } catch (const std::exception& e) {
+    return error_response(500, "internal", e.what());
+  }
+}
+
+}  // namespace repose::api

@@ -1,0 +1,59 @@
+// Router: the table of routes of the HTTP API. A route is a method, a path pattern with {name}
+// segments, a handler (a plain function of Request -> Response) and the facts the OpenAPI
+// document is generated from, so every routed path is documented by construction.
+// Add routes before serving; dispatch() is then const and safe from many threads.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "api/http_types.hpp"
+
+namespace repose::api {
+
+struct ParamDoc {
+  std::string name;
+  std::string type;  // "number" | "integer" | "string"
+  bool required = false;
+  std::string description;
+};
+
+struct RouteDoc {
+  std::string summary;
+  std::vector<ParamDoc> query;
+  std::string request_body;        // "" none, else the media type ("application/json", "text/csv")
+  std::vector<int> responses;      // status codes besides the errors common to all
+  std::vector<std::string> produces = {"application/json"};
+};
+
+using Handler = std::function<Response(const Request&)>;
+
+struct Route {
+  std::string method;
+  std::string pattern;  // "/v1/jobs/{id}"
+  Handler handler;
+  RouteDoc doc;
+  bool mutating = false;  // needs the bearer token when the server has one
+};
+
+class Router {
+ public:
+  void add(Route route);
+  // Requires `Authorization: Bearer <token>` on mutating routes (empty token: no auth).
+  void set_token(std::string token) { token_ = std::move(token); }
+  bool has_token() const { return !token_.empty(); }
+
+  // Finds the route, fills request.path_params, checks auth, runs the handler and turns an
+  // ApiError or any other exception into the JSON error format. *pattern receives the matched
+  // pattern (for metrics), or "unmatched".
+  Response dispatch(Request& request, std::string* pattern = nullptr) const;
+
+  const std::vector<Route>& routes() const { return routes_; }
+
+ private:
+  std::vector<Route> routes_;
+  std::string token_;
+};
+
+}  // namespace repose::api

@@ -1,0 +1,31 @@
+// What the route handlers share: the store, the models answering predictions, the metrics, and
+// hooks into the server (wake the workers, stop a running job, schedule a refit). The server owns
+// every member; handlers only borrow them. Hooks may be empty (plain handler tests).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "api/metrics.hpp"
+#include "api/model_registry.hpp"
+#include "storage/store.hpp"
+
+namespace repose::api {
+
+struct ServiceHooks {
+  std::function<void()> job_queued;                   // a job was committed as queued
+  std::function<void(std::int64_t)> cancel_running;   // stop this running job now
+  std::function<void(const std::string&)> results_landed;  // new results of a preset: refit
+  std::function<std::size_t()> busy_workers;          // for /metrics
+};
+
+struct ServiceContext {
+  storage::Store& store;
+  ModelRegistry& models;
+  Metrics& metrics;
+  ServiceHooks hooks;
+  std::string engine_version;  // stamped on every engine result
+};
+
+}  // namespace repose::api

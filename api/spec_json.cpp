@@ -1,0 +1,279 @@
+#include "api/spec_json.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <sstream>
+
+#include "engine/drum_run.hpp"
+#include "repose/version.hpp"
+
+namespace repose::api {
+namespace {
+
+using engine::DrumSpec;
+using nlohmann::json;
+
+// Hard limits that no spec may exceed, whatever it sets max_particles to.
+constexpr double kParticleLimit = 300000;
+constexpr double kDurationLimit = 600;  // simulated seconds
+
+enum class Kind { kNumber, kInteger, kFriction, kBool, kMode, kConvention, kPsd };
+
+struct Field {
+  const char* name;
+  Kind kind;
+  double lo, hi;       // allowed closed range for numbers
+  bool lo_open;        // true: lo itself is not allowed
+  std::function<double&(DrumSpec&)> number;  // for kNumber and kFriction
+};
+
+std::string range_text(const Field& f) {
+  std::ostringstream o;
+  o << (f.lo_open ? "(" : "[") << f.lo << ", " << f.hi << "]";
+  if (f.kind == Kind::kFriction) o << " or \"inf\"";
+  return o.str();
+}
+
+#define NUM(member, lo, hi) \
+  Field{#member, Kind::kNumber, lo, hi, false, [](DrumSpec& s) -> double& { return s.member; }}
+#define NUM_OPEN(member, lo, hi) \
+  Field{#member, Kind::kNumber, lo, hi, true, [](DrumSpec& s) -> double& { return s.member; }}
+#define FRICTION(member, hi)                                                                  \
+  Field{#member, Kind::kFriction, 0.0, hi, false,                                            \
+        [](DrumSpec& s) -> double& { return s.member; }}
+
+const std::vector<Field>& fields() {
+  static const std::vector<Field> table = {
+      NUM_OPEN(drum_diameter_m, 0.01, 2.0),
+      NUM_OPEN(drum_length_m, 0.002, 2.0),
+      Field{"periodic_axial", Kind::kBool, 0, 1, false, nullptr},
+      NUM_OPEN(fill_fraction, 0.02, 0.85),
+      NUM(bulk_density_kg_m3, 10.0, 20000.0),
+      NUM(packing_fraction, 0.3, 0.74),
+      Field{"psd", Kind::kPsd, 0, 0, false, nullptr},
+      NUM_OPEN(psd_scale, 0.0, 100.0),
+      Field{"seed", Kind::kInteger, 0, 9007199254740992.0, false, nullptr},
+      Field{"max_particles", Kind::kInteger, 1, kParticleLimit, false, nullptr},
+      NUM(youngs_modulus_pa, 1e3, 1e12),
+      NUM(shear_modulus_pa, 1e3, 1e12),
+      NUM(poisson_ratio, 0.0, 0.499),
+      Field{"modulus_convention", Kind::kConvention, 0, 0, false, nullptr},
+      NUM_OPEN(restitution, 0.0, 1.0),
+      NUM(tangential_damping, 0.0, 10.0),
+      NUM(rolling_damping_kg_s, 0.0, 1e3),
+      NUM(mu_s, 0.0, 10.0),
+      NUM(mu_r, 0.0, 10.0),
+      FRICTION(cylinder_mu_s, 10.0),
+      FRICTION(cylinder_mu_r, 10.0),
+      FRICTION(end_wall_mu_s, 10.0),
+      FRICTION(end_wall_mu_r, 10.0),
+      NUM(settle_mu_s, 0.0, 10.0),
+      NUM(settle_mu_r, 0.0, 10.0),
+      NUM_OPEN(settle_energy_ratio, 0.0, 1.0),
+      NUM(settle_max_s, 0.05, 60.0),
+      NUM(rpm, 0.0, 200.0),
+      NUM(gravity_m_s2, 0.1, 100.0),
+      NUM(dt_s, 0.0, 1e-3),
+      NUM_OPEN(dt_rayleigh_fraction, 0.0, 0.5),
+      Field{"mode", Kind::kMode, 0, 0, false, nullptr},
+      NUM(duration_s, 0.2, kDurationLimit),
+      NUM(stats_from_s, 0.0, kDurationLimit),
+      NUM(steady_window_s, 0.2, kDurationLimit),
+      NUM(max_duration_s, 0.2, kDurationLimit),
+      NUM(sample_interval_s, 0.01, 1.0),
+  };
+  return table;
+}
+
+#undef NUM
+#undef NUM_OPEN
+#undef FRICTION
+
+SpecError type_error(const std::string& field, const std::string& what) {
+  return {field, field + " must be " + what, false};
+}
+
+SpecError range_error(const Field& f, double v) {
+  std::ostringstream o;
+  o << f.name << " = " << v << " is outside the allowed range " << range_text(f);
+  return {f.name, o.str(), true};
+}
+
+bool in_range(const Field& f, double v) {
+  if (std::isnan(v)) return false;
+  if (f.kind == Kind::kFriction && std::isinf(v) && v > 0) return true;
+  return (f.lo_open ? v > f.lo : v >= f.lo) && v <= f.hi;
+}
+
+std::optional<SpecError> apply_field(const Field& f, const json& v, DrumSpec* s) {
+  switch (f.kind) {
+    case Kind::kNumber:
+    case Kind::kFriction: {
+      double x;
+      if (v.is_number()) {
+        x = v.get<double>();
+      } else if (f.kind == Kind::kFriction && v.is_string() && v.get<std::string>() == "inf") {
+        x = std::numeric_limits<double>::infinity();
+      } else {
+        return type_error(f.name, f.kind == Kind::kFriction ? "a number or \"inf\"" : "a number");
+      }
+      if (!in_range(f, x)) return range_error(f, x);
+      f.number(*s) = x;
+      return std::nullopt;
+    }
+    case Kind::kInteger: {
+      if (!v.is_number_integer() && !(v.is_number() && std::floor(v.get<double>()) == v.get<double>()))
+        return type_error(f.name, "an integer");
+      const double x = v.get<double>();
+      if (!in_range(f, x)) return range_error(f, x);
+      if (std::string(f.name) == "seed") s->seed = static_cast<std::uint64_t>(x);
+      else s->max_particles = static_cast<std::int64_t>(x);
+      return std::nullopt;
+    }
+    case Kind::kBool:
+      if (!v.is_boolean()) return type_error(f.name, "true or false");
+      s->periodic_axial = v.get<bool>();
+      return std::nullopt;
+    case Kind::kMode: {
+      if (!v.is_string()) return type_error(f.name, "\"fixed\" or \"auto\"");
+      const std::string m = v.get<std::string>();
+      if (m == "fixed") s->mode = engine::AorMode::kFixed;
+      else if (m == "auto") s->mode = engine::AorMode::kAuto;
+      else return SpecError{f.name, "mode must be \"fixed\" or \"auto\", not \"" + m + "\"", true};
+      return std::nullopt;
+    }
+    case Kind::kConvention: {
+      if (!v.is_string()) return type_error(f.name, "\"literal\" or \"physical\"");
+      const std::string m = v.get<std::string>();
+      if (m == "literal") s->modulus_convention = engine::ModulusConvention::kLiteral;
+      else if (m == "physical") s->modulus_convention = engine::ModulusConvention::kPhysical;
+      else
+        return SpecError{f.name, "modulus_convention must be \"literal\" or \"physical\"", true};
+      return std::nullopt;
+    }
+    case Kind::kPsd: {
+      if (!v.is_array() || v.size() < 2 || v.size() > 100)
+        return type_error(f.name, "an array of 2 to 100 {\"diameter_m\", \"cumulative_volume\"} points");
+      std::vector<engine::PsdPoint> psd;
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const json& q = v[i];
+        const std::string where = "psd[" + std::to_string(i) + "]";
+        if (!q.is_object() || !q.contains("diameter_m") || !q.contains("cumulative_volume") ||
+            q.size() != 2 || !q["diameter_m"].is_number() || !q["cumulative_volume"].is_number())
+          return type_error(where, "{\"diameter_m\": number, \"cumulative_volume\": number}");
+        psd.push_back({q["diameter_m"].get<double>(), q["cumulative_volume"].get<double>()});
+      }
+      s->psd = psd;
+      return std::nullopt;
+    }
+  }
+  return std::nullopt;
+}
+
+std::string json_number_text(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::optional<SpecError> validate_spec(const DrumSpec& s) {
+  DrumSpec copy = s;
+  for (const Field& f : fields()) {
+    if (f.number && !in_range(f, f.number(copy))) return range_error(f, f.number(copy));
+  }
+  if (s.mode == engine::AorMode::kFixed && s.stats_from_s >= s.duration_s)
+    return SpecError{"stats_from_s", "stats_from_s must be below duration_s (" +
+                                         json_number_text(s.duration_s) + ")", true};
+  if (s.mode == engine::AorMode::kAuto && s.steady_window_s >= s.max_duration_s)
+    return SpecError{"steady_window_s", "steady_window_s must be below max_duration_s (" +
+                                            json_number_text(s.max_duration_s) + ")", true};
+  if (s.max_particles > kParticleLimit)
+    return SpecError{"max_particles", "max_particles must be at most 300000", true};
+  const std::int64_t n = engine::estimated_particles(s);
+  if (n <= 0)
+    return SpecError{"psd", "psd must be increasing in diameter and cumulative volume, within [0, 1]",
+                     true};
+  if (n > s.max_particles)
+    return SpecError{"fill_fraction",
+                     "this fill needs about " + std::to_string(n) +
+                         " particles, more than max_particles = " + std::to_string(s.max_particles),
+                     true};
+  return std::nullopt;
+}
+
+std::optional<SpecError> spec_from_json(const json& body, DrumSpec* out,
+                                        std::initializer_list<const char*> ignored) {
+  if (!body.is_object()) return SpecError{"", "the spec must be a JSON object", false};
+  std::string preset = "quick";
+  if (body.contains("preset")) {
+    if (!body["preset"].is_string()) return type_error("preset", "a string: paper, quick or tiny");
+    preset = body["preset"].get<std::string>();
+  }
+  DrumSpec spec;
+  if (!engine::preset_spec(preset, &spec))
+    return SpecError{"preset", "preset must be one of paper, quick, tiny (got \"" + preset + "\")",
+                     true};
+  for (auto it = body.begin(); it != body.end(); ++it) {
+    const std::string& key = it.key();
+    if (key == "preset" || key == "engine_version" || key == "contact_law") continue;
+    bool skip = false;
+    for (const char* name : ignored) skip = skip || key == name;
+    if (skip) continue;
+    const Field* field = nullptr;
+    for (const Field& f : fields())
+      if (key == f.name) field = &f;
+    if (field == nullptr) return SpecError{key, "unknown field \"" + key + "\"", false};
+    if (auto err = apply_field(*field, it.value(), &spec)) return err;
+  }
+  if (auto err = validate_spec(spec)) return err;
+  *out = spec;
+  return std::nullopt;
+}
+
+json spec_to_json(const DrumSpec& s) {
+  DrumSpec copy = s;
+  json j;
+  for (const Field& f : fields()) {
+    if (f.number) {
+      const double v = f.number(copy);
+      j[f.name] = std::isinf(v) ? json("inf") : json(v);
+    }
+  }
+  j["periodic_axial"] = s.periodic_axial;
+  j["seed"] = s.seed;
+  j["max_particles"] = s.max_particles;
+  j["mode"] = s.mode == engine::AorMode::kFixed ? "fixed" : "auto";
+  j["modulus_convention"] =
+      s.modulus_convention == engine::ModulusConvention::kLiteral ? "literal" : "physical";
+  json psd = json::array();
+  for (const auto& q : s.psd.empty() ? engine::table1_psd() : s.psd)
+    psd.push_back({{"diameter_m", q.diameter_m}, {"cumulative_volume", q.cumulative_volume}});
+  j["psd"] = psd;
+  j["engine_version"] = kVersion;
+  j["contact_law"] = {
+      {"name", "hertz-mindlin-rolling"},
+      {"version", "mercurydpm-2023.04"},
+      {"normal", "Hertz, k_n = 4/3 E* sqrt(R* delta), restitution damping, not clipped"},
+      {"tangential", "Mindlin no-slip, F = -(2/3) 8 G* sqrt(R* delta) xi, history projected"},
+      {"rolling", "spring-dashpot-slider, k_r = 8 G* sqrt(R* delta), lever arm R*, cap mu_r N"},
+  };
+  return j;
+}
+
+std::string spec_hash(const DrumSpec& s) {
+  const std::string text = spec_to_json(s).dump();
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+}  // namespace repose::api

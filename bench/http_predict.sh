@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# Load test of GET /v1/predict with wrk (64 keep-alive connections, 20 s), against the same JSON
+# body served as a static file by nginx in the same run (the ceiling for this machine), and once
+# more while a job runs on every core. Prints requests/s and latency percentiles of each.
+# Tools: deploy/setup.sh --bench (wrk, nginx-light). Needs a built `repose` (deploy/build.sh).
+# Usage: bench/http_predict.sh [path/to/repose]   env: DURATION=20s CONNECTIONS=64 THREADS=2
+set -euo pipefail
+cd "$(dirname "$0")/.."
+repose="${1:-${REPOSE_BIN:-./build/release/repose}}"
+duration="${DURATION:-20s}"
+connections="${CONNECTIONS:-64}"
+wrk_threads="${THREADS:-2}"
+for tool in wrk nginx curl; do
+  command -v "$tool" >/dev/null || { echo "bench: $tool missing; run deploy/setup.sh --bench" >&2; exit 1; }
+done
+[[ -x "$repose" ]] || { echo "bench: $repose not built; run deploy/build.sh release --target repose" >&2; exit 1; }
+
+work="$(mktemp -d)"
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
+  wait 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+free_port() { python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])'; }
+
+# The service, logging one line per request to a file as in production.
+"$repose" serve --db "$work/repose.db" --host 127.0.0.1 --port 0 --workers 1 \
+  --threads-per-job "$(nproc)" 2>"$work/serve.log" &
+pids+=($!)
+for _ in $(seq 200); do
+  port=$(sed -n 's/.*listening on http:\/\/127\.0\.0\.1:\([0-9]*\).*/\1/p' "$work/serve.log")
+  [[ -n "$port" ]] && break
+  sleep 0.05
+done
+[[ -n "${port:-}" ]] || { echo "bench: repose serve did not start:" >&2; cat "$work/serve.log" >&2; exit 1; }
+query="/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20"
+curl -sf "http://127.0.0.1:$port$query" >"$work/predict.json"
+
+# nginx serving the identical body as a static file (access log off: the ceiling).
+nginx_port=$(free_port)
+mkdir -p "$work/www/v1"
+cp "$work/predict.json" "$work/www/v1/predict"
+cat >"$work/nginx.conf" <<NGINX
+worker_processes auto;
+daemon off;
+pid $work/nginx.pid;
+error_log $work/nginx-error.log;
+events { worker_connections 1024; }
+http {
+  access_log off;
+  default_type application/json;
+  client_body_temp_path $work/tmp; proxy_temp_path $work/tmp; fastcgi_temp_path $work/tmp;
+  uwsgi_temp_path $work/tmp; scgi_temp_path $work/tmp;
+  server { listen 127.0.0.1:$nginx_port; root $work/www; location / { try_files \$uri =404; } }
+}
+NGINX
+mkdir -p "$work/tmp"
+nginx -p "$work" -c "$work/nginx.conf" -e "$work/nginx-error.log" &
+pids+=($!)
+for _ in $(seq 100); do curl -sf "http://127.0.0.1:$nginx_port/v1/predict" >/dev/null && break; sleep 0.05; done
+cmp -s <(curl -sf "http://127.0.0.1:$nginx_port/v1/predict") "$work/predict.json" ||
+  { echo "bench: nginx does not serve the same body" >&2; exit 1; }
+
+run_wrk() {  # name url
+  local out="$work/$1.wrk"
+  wrk -t"$wrk_threads" -c"$connections" -d"$duration" --latency "$2" >"$out"
+  local rps p50 p90 p99 errors
+  rps=$(awk '/Requests\/sec/ {print $2}' "$out")
+  p50=$(awk '$1=="50%" {print $2}' "$out")
+  p90=$(awk '$1=="90%" {print $2}' "$out")
+  p99=$(awk '$1=="99%" {print $2}' "$out")
+  errors=$(awk '/Non-2xx|Socket errors/ {print}' "$out" | tr '\n' ' ')
+  printf '%-28s %12s req/s   p50 %9s   p90 %9s   p99 %9s   %s\n' "$1" "$rps" "$p50" "$p90" "$p99" "$errors"
+  echo "$1 $rps $p99" >>"$work/summary"
+}
+
+echo "bench: wrk -t$wrk_threads -c$connections -d$duration on $(nproc) cores; body $(wc -c <"$work/predict.json") bytes"
+run_wrk "nginx static file" "http://127.0.0.1:$nginx_port/v1/predict"
+run_wrk "repose GET /v1/predict" "http://127.0.0.1:$port$query"
+
+# The same load with a quick-preset job running on every core.
+job=$(curl -sf -X POST "http://127.0.0.1:$port/v1/jobs" \
+  -d '{"preset":"quick","mu_s":0.5,"mu_r":0.1,"rpm":20,"force":true}' |
+  python3 -c 'import json,sys; print(json.load(sys.stdin)["id"])')
+for _ in $(seq 600); do
+  status=$(curl -sf "http://127.0.0.1:$port/v1/jobs/$job" | python3 -c 'import json,sys; print(json.load(sys.stdin)["status"])')
+  [[ "$status" == "running" ]] && break
+  sleep 0.1
+done
+sleep 1
+run_wrk "repose, job on all cores" "http://127.0.0.1:$port$query"
+curl -sf -X DELETE "http://127.0.0.1:$port/v1/jobs/$job" >/dev/null || true
+
+python3 - "$work/summary" <<'PY'
+import sys
+def ms(v):
+    for unit, f in (("us", 1e-3), ("ms", 1.0), ("s", 1e3)):
+        if v.endswith(unit): return float(v[: -len(unit)]) * f
+    return float(v)
+rows = [l.split() for l in open(sys.argv[1])]
+n_rps, n_p99 = float(rows[0][-2]), ms(rows[0][-1])
+r_rps, r_p99 = float(rows[1][-2]), ms(rows[1][-1])
+j_p99 = ms(rows[2][-1])
+print(f"repose / nginx: {100 * r_rps / n_rps:.0f} % of the requests/s (target >= 50 %), "
+      f"p99 {r_p99 / n_p99:.1f} x nginx's (target <= 2); with a job on all cores p99 {j_p99:.1f} ms "
+      f"(target < 50 ms)")
+PY

@@ -1,0 +1,58 @@
+#include "engine/aor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace repose::engine {
+
+double aor_from_centre_of_mass(Vec3 c, Vec3 g) {
+  const Vec3 perp{c.x, 0.0, c.z};
+  const Vec3 gp{g.x, 0.0, g.z};
+  const double len = norm(perp) * norm(gp);
+  if (len == 0.0) return 0.0;
+  return std::acos(std::clamp(dot(perp, gp) / len, -1.0, 1.0));
+}
+
+void window_stats(const std::vector<double>& t, const std::vector<double>& y, double from,
+                  double to, double* mean, double* std) {
+  double s = 0.0, s2 = 0.0;
+  int n = 0;
+  const double eps = 1e-9;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < from - eps || t[i] > to + eps) continue;
+    s += y[i];
+    ++n;
+  }
+  *mean = n > 0 ? s / n : 0.0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < from - eps || t[i] > to + eps) continue;
+    s2 += (y[i] - *mean) * (y[i] - *mean);
+  }
+  *std = n > 1 ? std::sqrt(s2 / (n - 1)) : 0.0;
+}
+
+SteadyState find_steady(const std::vector<double>& t, const std::vector<double>& y, int window) {
+  SteadyState out;
+  const int n = static_cast<int>(y.size());
+  if (window < 2 || n < 2 * window) return out;
+  std::vector<double> mean(n, 0.0);
+  double s = 0.0;
+  for (int i = 0; i < n; ++i) {
+    s += y[i];
+    if (i >= window) s -= y[i - window];
+    if (i >= window - 1) mean[i] = s / window;
+  }
+  const double m_last = mean[n - 1];
+  double v = 0.0;
+  for (int i = n - window; i < n; ++i) v += (y[i] - m_last) * (y[i] - m_last);
+  const double s_last = std::sqrt(v / (window - 1));
+  int onset = n - 1;
+  while (onset - 1 >= window - 1 && std::fabs(mean[onset - 1] - m_last) <= s_last) --onset;
+  out.steady = true;
+  out.from_s = t[onset];
+  out.to_s = t[n - 1];
+  window_stats(t, y, out.from_s, out.to_s, &out.mean, &out.std);
+  return out;
+}
+
+}  // namespace repose::engine

@@ -1,0 +1,34 @@
+// Dynamic angle of repose and its steady state (paper §3; contact-model.md §9).
+// aor_from_centre_of_mass: the angle between gravity and the line from the drum axis to the
+// bed's centre of mass, in the plane normal to the axis (y); unsigned, so it does not depend on
+// the direction of rotation. find_steady: the paper's moving-window rule. Pure functions.
+#pragma once
+
+#include <vector>
+
+#include "engine/vec3.hpp"
+
+namespace repose::engine {
+
+// AoR [rad] for a centre of mass c (relative to a point on the axis) and gravity g (any length,
+// normal to y). Returns 0 when c lies on the axis.
+double aor_from_centre_of_mass(Vec3 c, Vec3 g);
+
+struct SteadyState {
+  bool steady = false;   // a steady stretch ends at the last sample
+  double from_s = 0.0;   // its onset (time of the first in-band moving window's last sample)
+  double to_s = 0.0;     // the last sample's time
+  double mean = 0.0;     // mean and sample standard deviation of the series over [from, to]
+  double std = 0.0;
+};
+
+// Moving mean and standard deviation over windows of `window` samples (the paper: 1 s). The
+// series is steady from the earliest window after which every moving mean stays within
+// [m - s, m + s], m and s being the mean and std of the last window. Needs at least two windows.
+SteadyState find_steady(const std::vector<double>& t, const std::vector<double>& y, int window);
+
+// Mean and sample standard deviation of y over samples with from <= t <= to.
+void window_stats(const std::vector<double>& t, const std::vector<double>& y, double from,
+                  double to, double* mean, double* std);
+
+}  // namespace repose::engine

@@ -1,0 +1,66 @@
+#include "engine/drum_setup.hpp"
+
+#include <cmath>
+
+namespace repose::engine {
+namespace {
+
+PairParams pair(const DrumSpec& s, double e_star, double g_star, double mu_s, double mu_r) {
+  PairParams p;
+  p.e_star = e_star;
+  p.g_star = g_star;
+  p.gamma_n = damping_ratio_from_restitution(s.restitution);
+  p.gamma_t = s.tangential_damping;
+  p.eta_r = s.rolling_damping_kg_s;
+  p.sliding_no_slip = std::isinf(mu_s);
+  p.mu_s = p.sliding_no_slip ? 0.0 : mu_s;
+  p.rolling_no_slip = std::isinf(mu_r);
+  p.mu_r = p.rolling_no_slip ? 0.0 : mu_r;
+  return p;
+}
+
+}  // namespace
+
+double omega_of(const DrumSpec& s) { return s.rpm * 2.0 * M_PI / 60.0; }
+
+std::vector<PsdPoint> psd_of(const DrumSpec& s) { return s.psd.empty() ? table1_psd() : s.psd; }
+
+ContactTable contact_table(const DrumSpec& s, double mu_s, double mu_r) {
+  double e_pp = s.youngs_modulus_pa, g_pp = s.shear_modulus_pa;
+  double e_pw = e_pp, g_pw = g_pp;
+  if (s.modulus_convention == ModulusConvention::kPhysical) {
+    const double nu = s.poisson_ratio;
+    e_pp = s.youngs_modulus_pa / (2.0 * (1.0 - nu * nu));
+    g_pp = s.shear_modulus_pa / (2.0 * (2.0 - nu));
+    e_pw = 2.0 * e_pp;  // a rigid wall: only the particle deforms
+    g_pw = 2.0 * g_pp;
+  }
+  ContactTable t;
+  t.particle = pair(s, e_pp, g_pp, mu_s, mu_r);
+  t.cylinder = pair(s, e_pw, g_pw, s.cylinder_mu_s, s.cylinder_mu_r);
+  t.end_wall = pair(s, e_pw, g_pw, s.end_wall_mu_s, s.end_wall_mu_r);
+  return t;
+}
+
+DrumWalls walls_of(const DrumSpec& s, double omega) {
+  DrumWalls w;
+  w.radius_m = 0.5 * s.drum_diameter_m;
+  w.length_m = s.drum_length_m;
+  w.periodic_axial = s.periodic_axial;
+  w.omega_rad_s = omega;
+  return w;
+}
+
+double skin_of(const SizeDistribution& psd) { return 0.5 * psd.min_radius(); }
+
+DemSystem rotating_system(const DrumSpec& spec, const SettledBed& bed, const SizeDistribution& psd,
+                          double dt, int threads) {
+  DemSystem sys(walls_of(spec, omega_of(spec)), contact_table(spec, spec.mu_s, spec.mu_r),
+                Vec3{0, 0, -spec.gravity_m_s2}, dt, skin_of(psd), threads);
+  for (std::size_t i = 0; i < bed.radius_m.size(); ++i)
+    sys.add_particle(bed.position_m[i], bed.radius_m[i], bed.particle_density_kg_m3);
+  sys.initialise();
+  return sys;
+}
+
+}  // namespace repose::engine

@@ -1,0 +1,111 @@
+// Residual diagnosis of a measured dataset against a baseline model, and tracing of the effect
+// the baseline lacks. The baseline is either refit to the data (its identifiable parameters:
+// `a`, `b` when the speed varies, c..f only when mu_s and mu_r both vary enough) or held fixed
+// (`paper`, `paper-table4`, a model file). Every candidate from effects.hpp is fitted as the
+// baseline plus one coefficient and ranked by cross-validated RMSE (leave-one-out up to
+// DiagnosisOptions::loo_max_n rows, k-fold above). The best is accepted only when the evidence
+// is clear on every count: its nested F-test p-value times the number of candidates tried
+// (Bonferroni) is below alpha, the BIC with a 2 ln(candidates) penalty falls, and the
+// cross-validated RMSE drops by at least min_cv_gain. On data without an effect the report
+// names none. Pure function of its inputs (uses fit.hpp); thread-safe.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/diagnosis_stats.hpp"
+#include "model/effects.hpp"
+#include "model/fitted_model.hpp"
+#include "model/measurements.hpp"
+
+namespace repose::model {
+
+struct Baseline {
+  std::string name;  // reported as `baseline`
+  Model model;       // refit: the starting point and the values of parameters not refit
+  bool refit = true;
+};
+
+// The default baseline: the base form refit to the data, starting from the paper's coefficients.
+Baseline refit_baseline();
+// A named reference model or a loaded model held fixed.
+Baseline fixed_baseline(const Model& model);
+
+struct DiagnosisOptions {
+  double alpha = 0.01;              // family-wise false-discovery probability
+  double min_cv_gain = 0.05;        // required relative drop of the cross-validated RMSE
+  double simpler_tolerance = 0.02;  // a simpler candidate within this CV margin is preferred
+  std::size_t loo_max_n = 30;       // leave-one-out up to this many rows, k-fold above
+  int k_folds = 10;
+  std::uint64_t fold_seed = 1;  // assignment of rows to folds (k-fold only)
+  CandidateOptions candidates;  // baseline_fixed is set from the baseline
+};
+
+// Error figures of one model on the dataset.
+struct ErrorFigures {
+  int n_free = 0;                      // free parameters fitted to the data
+  int dof = 0;                         // n - n_free
+  double rmse_deg = 0.0;               // sqrt(mean residual^2)
+  double cv_rmse_deg = 0.0;            // cross-validated RMSE (refit per fold)
+  std::string cv_method;               // "loo" or "k-fold(K)"
+  double bias_deg = 0.0;               // mean(measured - model)
+  double chi2 = 0.0;                   // with the stated aor_sd_deg (unit weights when none)
+  std::optional<double> chi2_dof;      // chi2 / dof; empty without sd or when dof <= 0
+  std::optional<double> chi2_p_value;  // P(chi2(dof) > chi2); empty likewise
+  std::vector<double> residuals_deg;   // measured - model, per row
+};
+
+struct CandidateResult {
+  EffectCandidate candidate;
+  bool fitted = false;      // false: the fit failed (see `failed`)
+  std::string coefficient;  // its name in the extended model
+  double value = 0.0;       // its fitted value
+  double stderr_value = 0.0;
+  ErrorFigures figures;
+  NestedComparison vs_baseline;
+  double p_bonferroni = 1.0;         // min(1, f_p_value * candidates tried)
+  double delta_bic_penalised = 0.0;  // delta_bic + 2 ln(candidates tried)
+  double cv_gain = 0.0;              // 1 - cv_rmse / baseline cv_rmse
+  bool clear = false;                // meets every acceptance criterion
+  std::string failed;                // the criteria it misses, in words
+  Model model;                       // the extended fit on all rows
+};
+
+struct DiagnosisReport {
+  std::size_t n = 0;
+  std::string baseline;
+  std::vector<std::string> baseline_free;  // parameters refit to the data
+  Model baseline_model;
+  ErrorFigures before;
+  std::vector<CandidateResult> candidates;  // ranked by cv_rmse_deg, best first
+  std::optional<std::size_t> accepted;      // index into candidates
+  ErrorFigures after;                       // the accepted model's, else equal to before
+  Model after_model;                        // the extended model, else the baseline model
+  std::vector<std::string> skipped_constant;
+  std::string verdict;  // the decision in words
+};
+
+// The baseline extended by one term whose coefficient is given (e.g. sized from engine runs),
+// not fitted to the measurements: the baseline's free parameters are refit with the term held,
+// and the figures use the same cross-validation as diagnose(). Every row must carry the term's
+// variables. Throws MeasurementError as diagnose() does.
+struct FixedExtension {
+  Model model;
+  ErrorFigures figures;
+};
+FixedExtension extend_with_fixed_term(const MeasurementSet& set, const Baseline& baseline,
+                                      const Term& term, double coefficient,
+                                      const DiagnosisOptions& options = {});
+
+// Smallest dataset the diagnosis accepts for this baseline: free parameters + 2.
+std::size_t minimum_rows(const MeasurementSet& set, const Baseline& baseline);
+
+// Throws MeasurementError for too few rows (naming the minimum) or a covariate restriction
+// that names a missing or constant column.
+DiagnosisReport diagnose(const MeasurementSet& set, const Baseline& baseline,
+                         const DiagnosisOptions& options = {});
+
+}  // namespace repose::model

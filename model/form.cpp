@@ -1,0 +1,188 @@
+#include "model/form.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace repose::model {
+namespace {
+
+constexpr const char* kBaseNames[kBaseParams] = {"a", "b", "c", "d", "e", "f"};
+
+bool needs_y(TermKind k) {
+  return k == TermKind::kProduct || k == TermKind::kRatio;
+}
+
+double lookup(const Observation& obs, const std::string& name) {
+  if (const auto v = variable(obs, name)) return *v;
+  throw std::invalid_argument("model term needs variable '" + name +
+                              "', which the observation does not have");
+}
+
+double term_phi(const Term& t, const Observation& obs) {
+  const double x = lookup(obs, t.x) - t.x0;
+  switch (t.kind) {
+    case TermKind::kLinear:
+      return x;
+    case TermKind::kSquare:
+      return x * x;
+    case TermKind::kProduct:
+      return x * (lookup(obs, t.y) - t.y0);
+    case TermKind::kRatio:
+      return x / lookup(obs, t.y);
+  }
+  return 0.0;
+}
+
+std::string offset_text(const std::string& v, double v0) {
+  if (v0 == 0.0) return v;
+  std::ostringstream s;
+  s << "(" << v << " - " << v0 << ")";
+  return s.str();
+}
+
+}  // namespace
+
+Form base_form() {
+  return Form{};
+}
+
+std::vector<std::string> parameter_names(const Form& form) {
+  std::vector<std::string> names(std::begin(kBaseNames), std::end(kBaseNames));
+  for (const Term& t : form.terms) names.push_back(t.coefficient);
+  return names;
+}
+
+std::size_t parameter_count(const Form& form) {
+  return kBaseParams + form.terms.size();
+}
+
+int parameter_index(const Form& form, std::string_view name) {
+  for (std::size_t i = 0; i < kBaseParams; ++i)
+    if (name == kBaseNames[i]) return static_cast<int>(i);
+  for (std::size_t i = 0; i < form.terms.size(); ++i)
+    if (name == form.terms[i].coefficient) return static_cast<int>(kBaseParams + i);
+  return -1;
+}
+
+std::string describe(const Form& form) {
+  std::string s = "a*(1 + b*Fr)*(1 + f*mu_s^2*(mu_r + c)/((mu_s^2 + e)*(mu_r + d)))";
+  for (const Term& t : form.terms) {
+    const std::string x = offset_text(t.x, t.x0);
+    std::string phi;
+    switch (t.kind) {
+      case TermKind::kLinear:
+        phi = x;
+        break;
+      case TermKind::kSquare:
+        phi = x + "^2";
+        break;
+      case TermKind::kProduct:
+        phi = x + "*" + offset_text(t.y, t.y0);
+        break;
+      case TermKind::kRatio:
+        phi = x + "/" + t.y;
+        break;
+    }
+    s += "*(1 + " + t.coefficient + "*" + phi + ")";
+  }
+  return s;
+}
+
+std::string validate(const Form& form) {
+  if (parameter_count(form) > kMaxParams)
+    return "form has " + std::to_string(parameter_count(form)) + " parameters; at most " +
+           std::to_string(kMaxParams) + " allowed";
+  std::set<std::string> seen(std::begin(kBaseNames), std::end(kBaseNames));
+  for (const Term& t : form.terms) {
+    if (t.coefficient.empty()) return "a term has an empty coefficient name";
+    if (!seen.insert(t.coefficient).second)
+      return "coefficient name '" + t.coefficient + "' is used twice";
+    if (t.x.empty()) return "term '" + t.coefficient + "' has no variable x";
+    if (needs_y(t.kind) && t.y.empty())
+      return "term '" + t.coefficient + "' (product/ratio) has no variable y";
+    if (!std::isfinite(t.x0) || !std::isfinite(t.y0))
+      return "term '" + t.coefficient + "' has a non-finite centre";
+  }
+  return {};
+}
+
+std::vector<std::string> extra_variables(const Form& form) {
+  std::vector<std::string> out;
+  auto add = [&](const std::string& v) {
+    if (v.empty() || v == "froude" || v == "mu_s" || v == "mu_r") return;
+    if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
+  };
+  for (const Term& t : form.terms) {
+    add(t.x);
+    if (needs_y(t.kind)) add(t.y);
+  }
+  return out;
+}
+
+double friction_factor(std::span<const double> p, double mu_s, double mu_r) {
+  const double s2 = mu_s * mu_s;
+  return 1.0 + p[5] * s2 * (mu_r + p[2]) / ((s2 + p[4]) * (mu_r + p[3]));
+}
+
+double evaluate(const Form& form, std::span<const double> p, const Observation& obs,
+                std::span<double> grad) {
+  const std::size_t nt = form.terms.size();
+  if (p.size() != kBaseParams + nt || nt > kMaxParams - kBaseParams ||
+      (!grad.empty() && grad.size() != p.size()))
+    throw std::invalid_argument("evaluate: parameter or gradient count does not match the form");
+  const double a = p[0], b = p[1], c = p[2], d = p[3], e = p[4], f = p[5];
+  const double fr = obs.froude;
+  const double s2 = obs.mu_s * obs.mu_s;
+  const double speed = 1.0 + b * fr;
+  const double ratio_s = s2 / (s2 + e);
+  const double ratio_r = (obs.mu_r + c) / (obs.mu_r + d);
+  const double q = ratio_s * ratio_r;  // friction part without f
+  const double fric = 1.0 + f * q;
+  double extra = 1.0;
+  // Term factors; at most kMaxParams - kBaseParams of them.
+  double factors[kMaxParams];
+  double phis[kMaxParams];
+  for (std::size_t i = 0; i < nt; ++i) {
+    phis[i] = term_phi(form.terms[i], obs);
+    factors[i] = 1.0 + p[kBaseParams + i] * phis[i];
+    extra *= factors[i];
+  }
+  const double base = a * speed * fric;
+  const double value = base * extra;
+  if (!grad.empty()) {
+    grad[0] = speed * fric * extra;
+    grad[1] = a * fr * fric * extra;
+    const double af = a * speed * f * extra;
+    grad[2] = af * ratio_s / (obs.mu_r + d);
+    grad[3] = -af * ratio_s * ratio_r / (obs.mu_r + d);
+    grad[4] = -af * ratio_r * s2 / ((s2 + e) * (s2 + e));
+    grad[5] = a * speed * q * extra;
+    for (std::size_t i = 0; i < nt; ++i) {
+      // d/dk_i of base * prod_j factors_j = base * phi_i * prod_{j != i} factors_j
+      double others = 1.0;
+      for (std::size_t j = 0; j < nt; ++j)
+        if (j != i) others *= factors[j];
+      grad[kBaseParams + i] = base * phis[i] * others;
+    }
+  }
+  return value;
+}
+
+bool speed_separable(const Form& form) {
+  auto is_speed = [](const std::string& v) {
+    return v == "froude" || v == "rpm" || v == "drum_diameter_m";
+  };
+  auto is_friction = [](const std::string& v) { return v == "mu_s" || v == "mu_r"; };
+  for (const Term& t : form.terms) {
+    const bool two = needs_y(t.kind);
+    const bool speed = is_speed(t.x) || (two && is_speed(t.y));
+    const bool friction = is_friction(t.x) || (two && is_friction(t.y));
+    if (speed && friction) return false;
+  }
+  return true;
+}
+
+}  // namespace repose::model

@@ -1,0 +1,54 @@
+#include "model/predict.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace repose::model {
+
+bool outside_domain(const Model& model, const Observation& q) {
+  const Domain& d = model.domain;
+  if (!d.froude.contains(q.froude) || !d.mu_s.contains(q.mu_s) || !d.mu_r.contains(q.mu_r))
+    return true;
+  for (const std::string& v : extra_variables(model.form)) {
+    const auto range = d.covariates.find(v);
+    const auto value = variable(q, v);
+    if (range == d.covariates.end() || !value) continue;
+    if (!range->second.contains(*value)) return true;
+  }
+  return false;
+}
+
+Prediction predict(const Model& model, const Observation& q) {
+  const std::size_t np = static_cast<std::size_t>(model.params.size());
+  if (np > kMaxParams || model.covariance.rows() != model.params.size() ||
+      model.covariance.cols() != model.params.size())
+    throw std::invalid_argument("predict: model parameters and covariance do not match");
+  double grad[kMaxParams];
+  Prediction p;
+  p.aor_deg = evaluate(model.form, std::span<const double>(model.params.data(), np), q,
+                       std::span<double>(grad, np));
+  double var = 0.0;
+  const double* c = model.covariance.data();  // column-major, symmetric
+  for (std::size_t j = 0; j < np; ++j) {
+    double row = 0.0;
+    for (std::size_t i = 0; i < np; ++i) row += c[j * np + i] * grad[i];
+    var += grad[j] * row;
+  }
+  p.se_mean_deg = std::sqrt(std::max(var, 0.0));
+  const double half_ci = kZ95 * p.se_mean_deg;
+  const double half_pi = kZ95 * std::sqrt(p.se_mean_deg * p.se_mean_deg +
+                                          model.residual_sd_deg * model.residual_sd_deg);
+  p.ci95_deg = {p.aor_deg - half_ci, p.aor_deg + half_ci};
+  p.pi95_deg = {p.aor_deg - half_pi, p.aor_deg + half_pi};
+  p.extrapolation = outside_domain(model, q);
+  return p;
+}
+
+void predict_batch(const Model& model, std::span<const Observation> queries,
+                   std::span<Prediction> out) {
+  if (out.size() != queries.size())
+    throw std::invalid_argument("predict_batch: output size differs from query count");
+  for (std::size_t i = 0; i < queries.size(); ++i) out[i] = predict(model, queries[i]);
+}
+
+}  // namespace repose::model

@@ -1,0 +1,37 @@
+// Prediction of the AoR with 95 % intervals from a Model:
+//   ci95_deg: interval for the MEAN AoR at the query (delta method, gradient' C gradient),
+//   pi95_deg: interval for a NEW observation there (adds Model::residual_sd_deg in quadrature).
+// Both use the normal 1.96 factor. `extrapolation` is set when the query lies outside the domain
+// the model was fitted on. Pure functions; thread-safe; no allocation per call for forms without
+// covariate terms.
+#pragma once
+
+#include <array>
+#include <span>
+
+#include "model/fitted_model.hpp"
+#include "model/observation.hpp"
+
+namespace repose::model {
+
+inline constexpr double kZ95 = 1.959963984540054;
+
+struct Prediction {
+  double aor_deg = 0.0;
+  double se_mean_deg = 0.0;  // standard error of the mean prediction
+  std::array<double, 2> ci95_deg{};
+  std::array<double, 2> pi95_deg{};
+  bool extrapolation = false;
+};
+
+// Uses obs.froude, mu_s, mu_r and any covariates the form's terms need (aor_deg, sd_deg ignored).
+Prediction predict(const Model& model, const Observation& query);
+
+// The same for many queries; out.size() must equal queries.size().
+void predict_batch(const Model& model, std::span<const Observation> queries,
+                   std::span<Prediction> out);
+
+// True when the query lies outside the model's fitted domain (Fr, mu_s, mu_r, covariates used).
+bool outside_domain(const Model& model, const Observation& query);
+
+}  // namespace repose::model

@@ -1,0 +1,219 @@
+// `repose diagnose MEASURED.csv`: residuals of measured AoR against a baseline, the effect the
+// model lacks (if the evidence is clear), the extended model and the error before and after.
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "api/diagnosis_json.hpp"
+#include "api/diagnosis_simulate.hpp"
+#include "api/measurements_csv.hpp"
+#include "model/diagnosis.hpp"
+#include "model/model_json.hpp"
+#include "server/cli/commands.hpp"
+#include "server/cli/model_source.hpp"
+
+namespace repose::cli {
+namespace {
+
+struct DiagnoseArgs {
+  std::string file;
+  std::string baseline = "refit";
+  bool json = false;
+  std::optional<double> mu_s, mu_r;
+  double diameter_m = model::kPaperDrumDiameterM;
+  model::DiagnosisOptions options;
+  std::vector<std::string> covariates;
+  bool no_compounds = false;
+  std::string out;
+  bool simulate = false;
+  api::SimulationPlan plan;
+  int sim_threads = 0;
+};
+
+// "refit", or a model name or file (see model_source.hpp) held fixed.
+model::Baseline load_baseline(const std::string& spec) {
+  if (spec == "refit") return model::refit_baseline();
+  return model::fixed_baseline(load_model(spec));
+}
+
+void print_figures(std::ostream& o, const char* label, const model::ErrorFigures& e) {
+  o << "  " << label << ": rmse " << e.rmse_deg << " deg, " << e.cv_method << " rmse "
+    << e.cv_rmse_deg << " deg, bias " << e.bias_deg << " deg";
+  if (e.chi2_dof) o << ", chi2/dof " << *e.chi2_dof << " (p " << *e.chi2_p_value << ")";
+  o << ", free parameters " << e.n_free << "\n";
+}
+
+void print_text(std::ostream& o, const model::DiagnosisReport& r) {
+  o.precision(4);
+  o << "diagnosis of " << r.n << " measurements against baseline '" << r.baseline << "'";
+  if (!r.baseline_free.empty()) {
+    o << " (refit:";
+    for (const auto& p : r.baseline_free) o << " " << p;
+    o << ")";
+  }
+  o << "\n";
+  print_figures(o, "before", r.before);
+  o << "  residuals (deg):";
+  for (double v : r.before.residuals_deg) o << " " << v;
+  o << "\n";
+  if (!r.skipped_constant.empty()) {
+    o << "  constant columns (cannot carry an effect):";
+    for (const auto& s : r.skipped_constant) o << " " << s;
+    o << "\n";
+  }
+  o << "  candidates (best first):\n";
+  const std::size_t show = std::min<std::size_t>(r.candidates.size(), 10);
+  for (std::size_t i = 0; i < show; ++i) {
+    const auto& c = r.candidates[i];
+    o << "    " << c.candidate.term << ": cv rmse " << c.figures.cv_rmse_deg << " deg, p "
+      << c.vs_baseline.f_p_value << ", Bonferroni p " << c.p_bonferroni << ", dBIC+pen "
+      << c.delta_bic_penalised << (c.clear ? "  [clear]" : "") << "\n";
+  }
+  if (r.candidates.size() > show) o << "    ... " << r.candidates.size() - show << " more\n";
+  if (r.accepted) {
+    const auto& c = r.candidates[*r.accepted];
+    o << "  effect: " << model::expression(c.candidate) << ", " << c.coefficient << " = " << c.value
+      << " +- " << c.stderr_value << "\n";
+    print_figures(o, "after", r.after);
+  } else {
+    o << "  effect: none\n";
+  }
+  o << "  verdict: " << r.verdict << "\n";
+}
+
+// The variable to trace with the engine: the one named, else the accepted effect's first
+// simulable variable.
+std::string simulation_variable(const DiagnoseArgs& a, const model::DiagnosisReport& r) {
+  if (!a.plan.variable.empty()) return a.plan.variable;
+  if (r.accepted)
+    for (const auto& v : r.candidates[*r.accepted].candidate.variables)
+      if (api::is_simulable(v)) return v;
+  throw std::invalid_argument(
+      "--simulate: no accepted effect the engine can vary; name one with --sim-variable "
+      "(end_wall_mu_s, fill_fraction, drum_length_m, drum_diameter_m, psd_scale)");
+}
+
+void print_simulation(std::ostream& o, const api::SimulatedEffect& s) {
+  o << "  engine tracing of " << s.variable << " (" << s.runs.size() << " runs, preset " << s.preset
+    << "):\n";
+  for (const auto& r : s.runs)
+    o << "    " << s.variable << " = " << r.value << ", Fr " << r.froude << ": AoR " << r.aor_deg
+      << " +- " << r.aor_sd_deg << " deg" << (r.steady ? "" : " (not steady)") << "\n";
+  o << "    " << s.term.coefficient << " = " << s.coefficient << " +- " << s.coefficient_stderr
+    << "; at the measured drum (" << s.variable << " = " << s.plant_value << ") the AoR changes by "
+    << 100.0 * s.relative_effect << " +- " << 100.0 * s.relative_effect_stderr << " %\n";
+  print_figures(o, "with it", s.measured.figures);
+}
+
+void run_diagnose(const DiagnoseArgs& a) {
+  model::MeasurementSet set;
+  model::Baseline baseline;
+  model::DiagnosisReport report;
+  model::DiagnosisOptions options = a.options;
+  options.candidates.only_covariates = a.covariates;
+  options.candidates.compounds = !a.no_compounds;
+  try {
+    baseline = load_baseline(a.baseline);
+    set = api::parse_measurements_csv(
+        read_text_file(a.file), {.mu_s = a.mu_s, .mu_r = a.mu_r, .drum_diameter_m = a.diameter_m});
+    set.name = a.file;
+    report = model::diagnose(set, baseline, options);
+  } catch (const std::exception& e) {
+    std::cerr << "repose diagnose: " << a.file << ": " << e.what() << "\n";
+    throw CLI::RuntimeError(2);
+  }
+  nlohmann::json j = api::diagnosis_to_json(report, options);
+  std::optional<api::SimulatedEffect> simulated;
+  if (a.simulate) {
+    try {
+      api::SimulationPlan plan = a.plan;
+      plan.variable = simulation_variable(a, report);
+      engine::RunControl control;
+      control.threads = a.sim_threads > 0 ? a.sim_threads : 1;
+      simulated = api::simulate_effect(set, baseline, plan, control, options);
+    } catch (const std::exception& e) {
+      std::cerr << "repose diagnose --simulate: " << e.what() << "\n";
+      throw CLI::RuntimeError(2);
+    }
+    j["simulation"] = api::simulated_effect_to_json(*simulated);
+  }
+  if (!a.out.empty()) {
+    std::ofstream out(a.out);
+    out << model::model_to_json(report.after_model).dump(2) << "\n";
+    if (!out) {
+      std::cerr << "repose diagnose: cannot write '" << a.out << "'\n";
+      throw CLI::RuntimeError(1);
+    }
+  }
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    print_text(std::cout, report);
+    if (simulated) print_simulation(std::cout, *simulated);
+  }
+}
+
+}  // namespace
+
+void add_diagnose_command(CLI::App& app) {
+  auto args = std::make_shared<DiagnoseArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "diagnose",
+      "Residuals of measured AoR against a baseline model, the effect the model lacks (traced "
+      "among every numeric column, a nonlinearity in Fr and products/ratios of two columns), "
+      "the extended model and the error before and after");
+  cmd->add_option("MEASURED.csv", args->file,
+                  "measurements: rpm (or froude), aor_deg, mu_s, mu_r, optional aor_sd_deg, "
+                  "drum_diameter_m; any other numeric column is a candidate covariate")
+      ->required();
+  cmd->add_option("--baseline", args->baseline,
+                  "refit (the base form refit to the data; default), paper, paper-table4, or a "
+                  "model JSON file");
+  cmd->add_flag("--json", args->json, "print one JSON document");
+  cmd->add_option("--mu-s", args->mu_s, "assumed mu_s when the file has no mu_s column");
+  cmd->add_option("--mu-r", args->mu_r, "assumed mu_r when the file has no mu_r column");
+  cmd->add_option("--diameter-m", args->diameter_m,
+                  "drum diameter when the file has no drum_diameter_m column")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--alpha", args->options.alpha,
+                  "family-wise false-discovery probability (Bonferroni over all candidates)")
+      ->check(CLI::Range(1e-9, 0.5));
+  cmd->add_option("--min-cv-gain", args->options.min_cv_gain,
+                  "relative drop of the cross-validated RMSE an effect must bring")
+      ->check(CLI::Range(0.0, 0.99));
+  cmd->add_option("--covariates", args->covariates,
+                  "only these columns are candidates (comma separated)")
+      ->delimiter(',');
+  cmd->add_flag("--no-compounds", args->no_compounds,
+                "do not try products and ratios of two columns");
+  cmd->add_option("--out", args->out, "write the extended model (JSON) to this file");
+  cmd->add_flag("--simulate", args->simulate,
+                "trace the effect with engine runs that vary it around the measured conditions");
+  cmd->add_option("--sim-variable", args->plan.variable,
+                  "quantity the engine varies: end_wall_mu_s, fill_fraction, drum_length_m, "
+                  "drum_diameter_m, psd_scale (default: the accepted effect's)");
+  cmd->add_option("--sim-at", args->plan.plant_value,
+                  "the measured drum's value of that quantity when it is not a column (e.g. the "
+                  "end windows' wall friction)");
+  cmd->add_option("--sim-values", args->plan.values,
+                  "values to simulate (default: the baseline's own value and the measured one)")
+      ->delimiter(',');
+  cmd->add_option("--sim-preset", args->plan.preset,
+                  "engine preset of the runs (tiny, quick, paper)")
+      ->capture_default_str();
+  cmd->add_option("--sim-speeds", args->plan.max_speeds, "at most this many measured speeds")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 20));
+  cmd->add_option("--sim-repeats", args->plan.repeats, "runs per value and speed (fill seeds)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 20));
+  cmd->add_option("--sim-threads", args->sim_threads, "OpenMP threads per run (default 1)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--sim-seed", args->plan.seed, "first fill seed")->capture_default_str();
+  cmd->callback([args] { run_diagnose(*args); });
+}
+
+}  // namespace repose::cli

@@ -1,0 +1,98 @@
+// `repose predict --mu-s X --mu-r X --rpm X [--diameter-m D] [--model paper|paper-table4|FILE]
+// [--json]`: the AoR with a 95 % interval for the mean (ci95_deg) and for a new observation
+// (pi95_deg), and whether the query extrapolates beyond the model's fitted domain.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "model/model_json.hpp"
+#include "model/predict.hpp"
+#include "server/cli/commands.hpp"
+#include "server/cli/model_source.hpp"
+
+namespace repose::cli {
+namespace {
+
+struct PredictArgs {
+  double mu_s = 0, mu_r = 0, rpm = 0;
+  double diameter_m = model::kPaperDrumDiameterM;
+  std::string model = "paper";
+  std::vector<std::string> covariates;
+  bool json = false;
+};
+
+void run(const PredictArgs& a) {
+  const model::Model m = load_model(a.model);
+  model::Observation q;
+  q.mu_s = a.mu_s;
+  q.mu_r = a.mu_r;
+  q.drum_diameter_m = a.diameter_m;
+  q.froude = model::froude_from_rpm(a.rpm, a.diameter_m);
+  for (const std::string& kv : a.covariates) {
+    const auto eq = kv.find('=');
+    double v = 0;
+    try {
+      if (eq == std::string::npos || eq == 0) throw std::invalid_argument(kv);
+      std::size_t used = 0;
+      v = std::stod(kv.substr(eq + 1), &used);
+      if (used != kv.size() - eq - 1 || !std::isfinite(v)) throw std::invalid_argument(kv);
+    } catch (const std::exception&) {
+      throw std::invalid_argument("--covariate '" + kv + "': expected NAME=NUMBER");
+    }
+    q.covariates[kv.substr(0, eq)] = v;
+  }
+  const model::Prediction p = model::predict(m, q);
+  if (a.json) {
+    nlohmann::json j = model::prediction_to_json(p);
+    j["model"] = m.name;
+    j["mu_s"] = a.mu_s;
+    j["mu_r"] = a.mu_r;
+    j["rpm"] = a.rpm;
+    j["froude"] = q.froude;
+    j["drum_diameter_m"] = a.diameter_m;
+    j["intervals"] =
+        "ci95_deg: mean AoR (delta method); pi95_deg: a new observation (adds residual scatter " +
+        std::to_string(m.residual_sd_deg) + " deg)";
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout.precision(4);
+  std::cout << "AoR " << p.aor_deg << " deg (model " << m.name << ", Fr " << q.froude << ")\n"
+            << "  95% CI of the mean   [" << p.ci95_deg[0] << ", " << p.ci95_deg[1] << "] deg\n"
+            << "  95% PI new result    [" << p.pi95_deg[0] << ", " << p.pi95_deg[1] << "] deg\n";
+  if (p.extrapolation) std::cout << "  extrapolation: the query lies outside the fitted domain\n";
+}
+
+}  // namespace
+
+void add_predict_command(CLI::App& app) {
+  auto a = std::make_shared<PredictArgs>();
+  CLI::App* cmd = app.add_subcommand("predict", "Predict the dynamic AoR with 95% intervals");
+  cmd->add_option("--mu-s", a->mu_s, "sliding friction coefficient, [0, 10]")
+      ->required()
+      ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--mu-r", a->mu_r, "rolling friction coefficient, [0, 10]")
+      ->required()
+      ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--rpm", a->rpm, "drum speed in rpm, (0, 200]")
+      ->required()
+      ->check(CLI::Range(1e-9, 200.0));
+  cmd->add_option("--diameter-m", a->diameter_m, "drum diameter in m, (0, 10] (default 0.14)")
+      ->check(CLI::Range(1e-9, 10.0));
+  cmd->add_option("--model", a->model, "paper (default), paper-table4, or a model JSON file");
+  cmd->add_option("--covariate", a->covariates,
+                  "NAME=VALUE for a covariate an extended model form uses (repeatable)");
+  cmd->add_flag("--json", a->json, "print JSON");
+  cmd->callback([a] {
+    try {
+      run(*a);
+    } catch (const std::exception& e) {
+      std::cerr << "repose predict: " << e.what() << "\n";
+      throw CLI::RuntimeError(2);
+    }
+  });
+}
+
+}  // namespace repose::cli

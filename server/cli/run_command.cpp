@@ -1,0 +1,115 @@
+// `repose run`: one drum simulation from a preset or SPEC.json, printed as one JSON object.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "api/run_result_json.hpp"
+#include "server/cli/commands.hpp"
+#include "server/cli/spec_args.hpp"
+#include "server/cli/vtk_writer.hpp"
+
+namespace repose::cli {
+namespace {
+
+struct RunArgs {
+  SpecArgs spec;
+  int threads = 1;
+  std::string out_dir;
+  double vtk_every_s = 0.0;
+  bool json = false;
+};
+
+void print_summary(const nlohmann::json& j) {
+  std::cout << "AoR " << j["aor_mean_deg"].get<double>() << " +- " << j["aor_std_deg"].get<double>()
+            << " deg over " << j["steady_from_s"].get<double>() << "-" << j["steady_to_s"].get<double>()
+            << " s (" << (j["steady"].get<bool>() ? "steady" : "NOT steady") << "), "
+            << j["n_particles"] << " particles, " << j["steps"] << " steps of " << j["dt_s"]
+            << " s, " << j["particle_steps_per_s"].get<double>() << " particle-steps/s, bulk density "
+            << j["bulk_density_kg_m3"].get<double>() << " kg/m^3\n";
+}
+
+int run(const RunArgs& a) {
+  auto spec = a.spec.resolve();
+  if (!spec) return 2;
+  if (a.vtk_every_s > 0.0 && a.out_dir.empty()) {
+    std::cerr << "error: --vtk-every needs --out DIR\n";
+    return 2;
+  }
+  if (!a.out_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(a.out_dir, ec);
+    if (ec) {
+      std::cerr << "error: cannot create --out directory " << a.out_dir << ": " << ec.message() << "\n";
+      return 2;
+    }
+  }
+  double settle_wall = 0.0;
+  bool cached = false;
+  auto bed = obtain_bed(*spec, a.spec, a.threads, !a.json, &settle_wall, &cached);
+  if (!bed) return 1;
+
+  engine::RunControl control;
+  control.threads = a.threads;
+  control.settled_bed = &*bed;
+  if (!a.json) {
+    control.on_progress = [](const engine::RunProgress& p) {
+      std::cerr << "rotate: t = " << p.sim_time_s << " s, AoR " << p.current_aor_deg << " deg"
+                << (p.steady ? " (steady)" : "") << ", eta " << p.eta_s << " s\n";
+    };
+  }
+  std::unique_ptr<VtkWriter> vtk;
+  bool vtk_ok = true;
+  if (a.vtk_every_s > 0.0) {
+    vtk = std::make_unique<VtkWriter>(a.out_dir);
+    control.snapshot_interval_s = a.vtk_every_s;
+    control.on_snapshot = [&](const engine::ParticleSnapshot& s) { vtk_ok = vtk->write(s) && vtk_ok; };
+  }
+  engine::DrumResult result = engine::run_drum(*spec, control);
+  result.settle_wall_time_s = settle_wall;
+  if (!cached) result.settle_steps = bed->settle_steps;
+  nlohmann::json j = api::run_result_to_json(*spec, result);
+  j["bed_from_cache"] = cached;
+  if (!a.out_dir.empty()) {
+    std::ofstream series(a.out_dir + "/series.csv");
+    series << "t_s,aor_deg\n";
+    series.precision(10);
+    for (std::size_t i = 0; i < result.t_s.size(); ++i)
+      series << result.t_s[i] << ',' << result.aor_deg[i] << '\n';
+    std::ofstream(a.out_dir + "/result.json") << j.dump(2) << '\n';
+    if (!series || (vtk && !(vtk->finish() && vtk_ok))) {
+      std::cerr << "error: writing output to " << a.out_dir << " failed\n";
+      return 1;
+    }
+  }
+  if (a.json) {
+    std::cout << j.dump(2) << '\n';
+  } else {
+    print_summary(j);
+  }
+  if (result.status != engine::RunStatus::kDone) {
+    std::cerr << "error: run " << api::run_status_name(result.status) << ": " << result.error << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "Simulate one rotating drum and measure its AoR");
+  args->spec.add_to(cmd, true);
+  cmd->add_option("--threads", args->threads, "OpenMP threads")->check(CLI::Range(1, 1024));
+  cmd->add_option("--out", args->out_dir, "Write series.csv, result.json (and VTK files) here");
+  cmd->add_option("--vtk-every", args->vtk_every_s, "Write a ParaView snapshot every SECONDS")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--json", args->json, "Print the result as one JSON object");
+  cmd->callback([args]() {
+    const int rc = run(*args);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace repose::cli

@@ -1,0 +1,41 @@
+// repose serve: the HTTP daemon (job queue, workers, refit on landing, predictions).
+#include "server/cli/commands.hpp"
+#include "server/service.hpp"
+
+namespace repose::cli {
+
+void add_serve_command(CLI::App& app) {
+  auto options = std::make_shared<server::ServeOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "serve",
+      "Run the HTTP service: durable job queue on SQLite, engine workers, refit on landing, "
+      "predictions. Stops cleanly on SIGTERM/SIGINT.");
+  cmd->add_option("--db", options->db_path, "SQLite file (created with its folder)")
+      ->capture_default_str();
+  cmd->add_option("--host", options->host, "address to bind (non-loopback needs --token-file)")
+      ->capture_default_str();
+  cmd->add_option("--port", options->port, "TCP port (0: any free port, printed in the log)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 65535));
+  cmd->add_option("--workers", options->workers,
+                  "jobs run at once (default: cores / threads-per-job)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--threads-per-job", options->threads_per_job,
+                  "OpenMP threads per job (default: min(cores, 4))")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--io-threads", options->io_threads, "HTTP threads (default: min(cores, 4))")
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--token-file", options->token_file,
+                  "file holding a bearer token required on every mutating request");
+  cmd->add_option("--min-fit-results", options->min_fit_results,
+                  "results of a preset needed before it is refitted (until then the paper "
+                  "model, version 0, answers)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  cmd->callback([options] {
+    const int code = server::run_serve(*options);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace repose::cli

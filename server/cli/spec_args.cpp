@@ -1,0 +1,103 @@
+#include "server/cli/spec_args.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "api/run_result_json.hpp"
+#include "api/spec_json.hpp"
+#include "storage/bed_cache.hpp"
+
+namespace repose::cli {
+
+void SpecArgs::add_to(CLI::App* cmd, bool positional_spec) {
+  if (positional_spec)
+    cmd->add_option("spec", spec_file, "SPEC.json: a spec object (fields as in POST /v1/jobs)");
+  cmd->add_option("--preset", preset, "Base preset: paper, quick or tiny (default: the spec's, else quick)");
+  cmd->add_option("--mu-s", mu_s, "Particle sliding friction mu_s");
+  cmd->add_option("--mu-r", mu_r, "Particle rolling friction mu_r (lever arm R*)");
+  cmd->add_option("--rpm", rpm, "Drum speed [rpm]");
+  cmd->add_option("--seed", seed, "Seed of the fill (sizes and positions)");
+  cmd->add_option("--bed-cache", bed_cache,
+                  "Directory of cached settled beds (default var/beds; empty to disable)");
+}
+
+std::optional<engine::DrumSpec> SpecArgs::resolve() const {
+  nlohmann::json body = nlohmann::json::object();
+  if (!spec_file.empty()) {
+    std::ifstream in(spec_file);
+    if (!in) {
+      std::cerr << "error: cannot read spec file " << spec_file << "\n";
+      return std::nullopt;
+    }
+    std::stringstream text;
+    text << in.rdbuf();
+    try {
+      body = nlohmann::json::parse(text.str());
+    } catch (const nlohmann::json::parse_error& e) {
+      std::cerr << "error: " << spec_file << " is not valid JSON: " << e.what() << "\n";
+      return std::nullopt;
+    }
+  }
+  if (!body.is_object()) {
+    std::cerr << "error: " << spec_file << " must hold a JSON object\n";
+    return std::nullopt;
+  }
+  if (!preset.empty()) body["preset"] = preset;
+  if (mu_s) body["mu_s"] = *mu_s;
+  if (mu_r) body["mu_r"] = *mu_r;
+  if (rpm) body["rpm"] = *rpm;
+  if (seed) {
+    if (*seed < 0) {
+      std::cerr << "error: seed must be a non-negative integer\n";
+      return std::nullopt;
+    }
+    body["seed"] = *seed;
+  }
+  engine::DrumSpec spec;
+  if (auto err = api::spec_from_json(body, &spec)) {
+    std::cerr << "error: " << (err->field.empty() ? "" : err->field + ": ") << err->message << "\n";
+    return std::nullopt;
+  }
+  return spec;
+}
+
+std::optional<engine::SettledBed> obtain_bed(const engine::DrumSpec& spec, const SpecArgs& args,
+                                             int threads, bool verbose, double* settle_wall_s,
+                                             bool* from_cache) {
+  const std::string key = engine::fill_key(spec);
+  *from_cache = false;
+  *settle_wall_s = 0.0;
+  std::optional<storage::BedCache> cache;
+  if (!args.bed_cache.empty()) cache.emplace(args.bed_cache);
+  if (cache) {
+    if (auto bed = cache->load(key)) {
+      *from_cache = true;
+      if (verbose) std::cerr << "bed: " << bed->radius_m.size() << " particles from cache " << key << "\n";
+      return bed;
+    }
+  }
+  engine::RunControl control;
+  control.threads = threads;
+  if (verbose) {
+    control.on_progress = [](const engine::RunProgress& p) {
+      std::cerr << "settle: t = " << p.sim_time_s << " s, " << p.particle_steps_per_s
+                << " particle-steps/s\n";
+    };
+  }
+  engine::SettleResult s = engine::settle_bed(spec, control);
+  if (s.status != engine::RunStatus::kDone) {
+    std::cerr << "error: settling failed (" << api::run_status_name(s.status) << "): " << s.error
+              << "\n";
+    return std::nullopt;
+  }
+  *settle_wall_s = s.wall_time_s;
+  if (verbose)
+    std::cerr << "bed: " << s.bed.radius_m.size() << " particles settled in " << s.bed.settle_time_s
+              << " s simulated (" << s.wall_time_s << " s wall)\n";
+  if (cache && !cache->store(s.bed))
+    std::cerr << "warning: could not write the bed cache in " << cache->directory() << "\n";
+  return s.bed;
+}
+
+}  // namespace repose::cli

@@ -1,0 +1,35 @@
+// Command-line spec assembly shared by `repose run` and `repose bench`: an optional SPEC.json,
+// then --preset and the flag overrides, all validated by api::spec_from_json (the same parser as
+// POST /v1/jobs). Errors are printed naming the field; the caller exits non-zero.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+#include "engine/drum_run.hpp"
+#include "engine/drum_spec.hpp"
+
+namespace repose::cli {
+
+struct SpecArgs {
+  std::string spec_file;
+  std::string preset;
+  std::optional<double> mu_s, mu_r, rpm;
+  std::optional<long long> seed;
+  std::string bed_cache = "var/beds";  // "" disables the settled-bed cache
+
+  // Adds --preset, --mu-s, --mu-r, --rpm, --seed, --bed-cache to cmd (and SPEC.json if positional).
+  void add_to(CLI::App* cmd, bool positional_spec);
+  // The resolved spec, or nullopt after printing the error to stderr.
+  std::optional<engine::DrumSpec> resolve() const;
+};
+
+// The settled bed for spec: from the cache when present, else settled now (and cached).
+// Prints progress to stderr when verbose. nullopt after printing why it failed.
+std::optional<engine::SettledBed> obtain_bed(const engine::DrumSpec& spec, const SpecArgs& args,
+                                             int threads, bool verbose, double* settle_wall_s,
+                                             bool* from_cache);
+
+}  // namespace repose::cli

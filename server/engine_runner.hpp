@@ -1,0 +1,16 @@
+// The JobRunner that runs a stored job through the DEM engine in-process: parses the job's spec
+// with the one spec parser, runs run_drum with `threads` OpenMP threads, forwards progress and
+// turns the DrumResult into a result record (done), a reason (failed/unstable) or cancelled.
+// Settled beds are cached on disk by fill key (storage::BedCache in bed_dir), so a sweep fills
+// each bed once, also across restarts.
+#pragma once
+
+#include <string>
+
+#include "server/worker_pool.hpp"
+
+namespace repose::server {
+
+JobRunner make_engine_runner(int threads, std::string engine_version, std::string bed_dir);
+
+}  // namespace repose::server

@@ -1,0 +1,238 @@
+#include "server/http_server.hpp"
+
+#include <boost/asio/dispatch.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/post.hpp>
+#include <boost/asio/strand.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "api/error.hpp"
+#include "server/log.hpp"
+
+namespace repose::server {
+namespace {
+
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace net = boost::asio;
+using tcp = net::ip::tcp;
+
+constexpr auto kIdleTimeout = std::chrono::seconds(60);
+constexpr auto kDrainTimeout = std::chrono::seconds(5);
+
+struct Shared {
+  const api::Router& router;
+  api::Metrics& metrics;
+  bool log_requests;
+};
+
+// One connection: reads a request, answers it, and reads the next while the client keeps the
+// connection alive. Owned by the shared_ptrs held in its pending completion handlers; it is
+// destroyed (and the socket closed) when no operation is pending any more.
+class Session : public std::enable_shared_from_this<Session> {
+ public:
+  Session(tcp::socket&& socket, const Shared& shared) : stream_(std::move(socket)), shared_(shared) {}
+
+  void run() {
+    net::dispatch(stream_.get_executor(),
+                  beast::bind_front_handler(&Session::do_read, shared_from_this()));
+  }
+
+ private:
+  void do_read() {
+    parser_.emplace();
+    parser_->body_limit(kMaxBodyBytes);
+    parser_->header_limit(16 * 1024);
+    stream_.expires_after(kIdleTimeout);
+    http::async_read(stream_, buffer_, *parser_,
+                     beast::bind_front_handler(&Session::on_read, shared_from_this()));
+  }
+
+  void on_read(beast::error_code ec, std::size_t) {
+    if (ec == http::error::end_of_stream) return do_close();
+    if (ec == http::error::body_limit || ec == http::error::header_limit) {
+      const bool body = ec == http::error::body_limit;
+      api::Response r = api::error_response(
+          413, "too_large",
+          body ? "the request body exceeds " + std::to_string(kMaxBodyBytes) + " bytes"
+               : "the request header exceeds 16384 bytes");
+      const auto& header = parser_->get();
+      started_ = std::chrono::steady_clock::now();
+      method_ = std::string(header.method_string());
+      target_ = std::string(header.target());
+      return send(std::move(r), 11, false, "too_large");
+    }
+    if (ec) return;  // timeout, reset or garbage: drop the connection
+    handle(parser_->release());
+  }
+
+  void handle(http::request<http::string_body>&& req) {
+    started_ = std::chrono::steady_clock::now();
+    api::Request request;
+    method_ = std::string(req.method_string());
+    target_ = std::string(req.target());
+    request.method = method_;
+    std::string pattern = "unmatched";
+    api::Response response;
+    if (!api::parse_target(target_, &request)) {
+      response = api::error_response(400, "bad_request", "malformed request target");
+    } else {
+      request.body = std::move(req.body());
+      request.content_type = std::string(req[http::field::content_type]);
+      request.accept = std::string(req[http::field::accept]);
+      request.authorization = std::string(req[http::field::authorization]);
+      response = shared_.router.dispatch(request, &pattern);
+    }
+    send(std::move(response), req.version(), req.keep_alive(), pattern);
+  }
+
+  void send(api::Response&& response, unsigned version, bool keep_alive,
+            const std::string& pattern) {
+    res_ = {};
+    res_.version(version);
+    res_.result(static_cast<unsigned>(response.status));
+    res_.set(http::field::server, "repose");
+    res_.set(http::field::content_type, response.content_type);
+    res_.keep_alive(keep_alive);
+    res_.body() = std::move(response.body);
+    res_.prepare_payload();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    shared_.metrics.record(method_, pattern, response.status, seconds);
+    if (shared_.log_requests) {
+      char tail[96];
+      std::snprintf(tail, sizeof tail, " %d %zuB %.3fms", response.status, res_.body().size(),
+                    seconds * 1e3);
+      log_line("http " + method_ + " " + target_ + tail);
+    }
+    http::async_write(stream_, res_,
+                      beast::bind_front_handler(&Session::on_write, shared_from_this(),
+                                                !keep_alive));
+  }
+
+  void on_write(bool close, beast::error_code ec, std::size_t) {
+    if (ec) return;
+    if (close) return drain();
+    do_read();
+  }
+
+  // After an early answer (413), stop sending and read what the client still sends until it
+  // closes, so the kernel does not reset the connection before the client has read the answer.
+  void drain() {
+    beast::error_code ignored;
+    stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+    stream_.expires_after(kDrainTimeout);
+    scratch_.resize(64 * 1024);
+    stream_.async_read_some(net::buffer(scratch_),
+                            beast::bind_front_handler(&Session::on_drain, shared_from_this()));
+  }
+
+  void on_drain(beast::error_code ec, std::size_t) {
+    if (ec) return;
+    stream_.async_read_some(net::buffer(scratch_),
+                            beast::bind_front_handler(&Session::on_drain, shared_from_this()));
+  }
+
+  void do_close() {
+    beast::error_code ignored;
+    stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+  }
+
+  beast::tcp_stream stream_;
+  const Shared& shared_;
+  beast::flat_buffer buffer_;
+  std::optional<http::request_parser<http::string_body>> parser_;
+  http::response<http::string_body> res_;
+  std::vector<char> scratch_;
+  std::chrono::steady_clock::time_point started_;
+  std::string method_, target_;
+};
+
+// Accepts connections and starts one Session per connection, each on its own strand.
+class Listener : public std::enable_shared_from_this<Listener> {
+ public:
+  Listener(net::io_context& ioc, const tcp::endpoint& endpoint, const Shared& shared)
+      : ioc_(ioc), acceptor_(net::make_strand(ioc)), shared_(shared) {
+    acceptor_.open(endpoint.protocol());
+    acceptor_.set_option(net::socket_base::reuse_address(true));
+    acceptor_.bind(endpoint);
+    acceptor_.listen(net::socket_base::max_listen_connections);
+  }
+
+  std::uint16_t port() const { return acceptor_.local_endpoint().port(); }
+
+  void run() { do_accept(); }
+
+  void stop() {
+    net::post(acceptor_.get_executor(), [self = shared_from_this()] {
+      beast::error_code ignored;
+      self->acceptor_.close(ignored);
+    });
+  }
+
+ private:
+  void do_accept() {
+    acceptor_.async_accept(net::make_strand(ioc_),
+                           beast::bind_front_handler(&Listener::on_accept, shared_from_this()));
+  }
+
+  void on_accept(beast::error_code ec, tcp::socket socket) {
+    if (!acceptor_.is_open()) return;
+    if (!ec) {
+      beast::error_code ignored;
+      socket.set_option(tcp::no_delay(true), ignored);
+      std::make_shared<Session>(std::move(socket), shared_)->run();
+    }
+    do_accept();
+  }
+
+  net::io_context& ioc_;
+  tcp::acceptor acceptor_;
+  const Shared& shared_;
+};
+
+}  // namespace
+
+struct HttpServer::Impl {
+  Shared shared;
+  std::optional<net::io_context> ioc;
+  std::shared_ptr<Listener> listener;
+  std::vector<std::thread> threads;
+};
+
+HttpServer::HttpServer(const api::Router& router, api::Metrics& metrics, bool log_requests)
+    : impl_(new Impl{Shared{router, metrics, log_requests}, std::nullopt, nullptr, {}}) {}
+
+HttpServer::~HttpServer() { stop(); }
+
+void HttpServer::start(const std::string& host, std::uint16_t port, int threads) {
+  threads = std::max(1, threads);
+  impl_->ioc.emplace(threads);
+  const tcp::endpoint endpoint(net::ip::make_address(host), port);
+  impl_->listener = std::make_shared<Listener>(*impl_->ioc, endpoint, impl_->shared);
+  impl_->listener->run();
+  for (int i = 0; i < threads; ++i) {
+    impl_->threads.emplace_back([this] { impl_->ioc->run(); });
+  }
+}
+
+std::uint16_t HttpServer::port() const { return impl_->listener ? impl_->listener->port() : 0; }
+
+void HttpServer::stop() {
+  if (!impl_->ioc) return;
+  if (impl_->listener) impl_->listener->stop();
+  impl_->ioc->stop();
+  for (auto& t : impl_->threads) t.join();
+  impl_->threads.clear();
+  impl_->listener.reset();
+  impl_->ioc.reset();
+}
+
+}  // namespace repose::server

@@ -1,0 +1,36 @@
+// HttpServer: the Beast/Asio HTTP/1.1 listener and its per-connection sessions. Each session
+// reads one request at a time (keep-alive), hands it to the Router as a plain api::Request, writes
+// the response, logs one line and records metrics. Bodies over kMaxBodyBytes get 413.
+// Runs its own io threads; start() and stop() from one controlling thread.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "api/metrics.hpp"
+#include "api/router.hpp"
+
+namespace repose::server {
+
+inline constexpr std::size_t kMaxBodyBytes = 1 << 20;  // 1 MiB
+
+class HttpServer {
+ public:
+  HttpServer(const api::Router& router, api::Metrics& metrics, bool log_requests = true);
+  ~HttpServer();
+  HttpServer(const HttpServer&) = delete;
+  HttpServer& operator=(const HttpServer&) = delete;
+
+  // Binds host:port (port 0: any free port) and starts `threads` io threads. Throws on failure.
+  void start(const std::string& host, std::uint16_t port, int threads);
+  std::uint16_t port() const;
+  // Stops accepting, closes the io context and joins its threads.
+  void stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace repose::server

@@ -1,0 +1,142 @@
+#include "server/refit_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "engine/drum_spec.hpp"
+#include "model/fit.hpp"
+#include "model/model_json.hpp"
+#include "server/log.hpp"
+
+namespace repose::server {
+namespace {
+
+// Results arriving within this window after the first are fitted together.
+constexpr auto kCoalesceWindow = std::chrono::milliseconds(250);
+// Floor on a result's sd (deg): a run with a perfectly flat series must not get infinite weight.
+constexpr double kMinSdDeg = 0.1;
+
+std::shared_ptr<const api::ActiveModel> active_from_record(const storage::ModelVersionRecord& v) {
+  auto active = std::make_shared<api::ActiveModel>();
+  active->version = v.id;
+  active->preset = v.preset;
+  active->model = model::model_from_json(nlohmann::json::parse(v.model_json));
+  active->fitted_at = v.fitted_at;
+  return active;
+}
+
+}  // namespace
+
+RefitLoop::RefitLoop(storage::Store& store, api::ModelRegistry& models, api::Metrics& metrics,
+                     int min_results)
+    : store_(store), models_(models), metrics_(metrics), min_results_(std::max(1, min_results)) {}
+
+RefitLoop::~RefitLoop() { stop(); }
+
+void RefitLoop::start() {
+  for (const auto& preset : engine::preset_names()) {
+    try {
+      if (auto v = store_.latest_model_version(preset)) {
+        models_.install(active_from_record(*v));
+        log_line("model: " + preset + " answers with stored version " + std::to_string(v->id));
+      }
+    } catch (const std::exception& e) {
+      log_line("model: stored version of " + preset + " unreadable: " + e.what());
+    }
+  }
+  thread_ = std::thread([this] { run(); });
+}
+
+void RefitLoop::schedule(const std::string& preset) {
+  {
+    std::lock_guard lock(mutex_);
+    dirty_.insert(preset);
+  }
+  wake_.notify_all();
+}
+
+void RefitLoop::stop() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void RefitLoop::run() {
+  std::unique_lock lock(mutex_);
+  while (true) {
+    wake_.wait(lock, [&] { return stopping_ || !dirty_.empty(); });
+    if (stopping_) return;
+    // Coalesce a burst: wait a little for more results before fitting.
+    wake_.wait_for(lock, kCoalesceWindow, [&] { return stopping_; });
+    if (stopping_) return;
+    std::set<std::string> presets;
+    presets.swap(dirty_);
+    lock.unlock();
+    for (const auto& preset : presets) {
+      try {
+        refit(preset);
+      } catch (const std::exception& e) {
+        log_line("refit " + preset + " failed: " + e.what());
+      }
+    }
+    lock.lock();
+  }
+}
+
+bool RefitLoop::refit(const std::string& preset) {
+  const auto results = store_.list_results(preset, 1'000'000, 0);
+  if (static_cast<int>(results.size()) < min_results_) {
+    log_line("refit " + preset + ": " + std::to_string(results.size()) + " results, need " +
+             std::to_string(min_results_) + "; the reference model keeps answering");
+    return false;
+  }
+  std::vector<model::Observation> data;
+  std::vector<std::int64_t> ids;
+  for (const auto& r : results) {
+    model::Observation o;
+    o.froude = model::froude_from_rpm(r.rpm, r.drum_diameter_m);
+    o.mu_s = r.mu_s;
+    o.mu_r = r.mu_r;
+    o.aor_deg = r.aor_mean_deg;
+    o.sd_deg = std::max(r.aor_std_deg, kMinSdDeg);
+    o.drum_diameter_m = r.drum_diameter_m;
+    data.push_back(o);
+    ids.push_back(r.id);
+  }
+  const auto started = std::chrono::steady_clock::now();
+  model::FitOptions options;
+  options.model_name = "fit:" + preset;
+  model::Model fitted = model::fit(model::base_form(), data, options);
+  fitted.provenance = "refit of " + std::to_string(data.size()) + " " + preset + " results";
+
+  const nlohmann::json doc = model::model_to_json(fitted);
+  storage::ModelVersionRecord record;
+  record.preset = preset;
+  record.form = fitted.form.name;
+  record.coefficients_json = doc.at("coefficients").dump();
+  record.covariance_json = doc.at("covariance").dump();
+  record.stderr_json = doc.at("stderr").dump();
+  record.chi2_dof = fitted.stats.chi2_dof;
+  record.n = static_cast<std::int64_t>(fitted.stats.n);
+  record.domain_json = doc.at("domain").dump();
+  record.result_ids = ids;
+  record.model_json = doc.dump();
+  record.id = store_.insert_model_version(record);
+  const auto stored = store_.latest_model_version(preset);
+  models_.install(active_from_record(stored ? *stored : record));
+  metrics_.add_refit();
+  char tail[128];
+  std::snprintf(tail, sizeof tail, ": version %lld from %zu results, chi2/dof %.3g, %.0f ms",
+                static_cast<long long>(record.id), data.size(), fitted.stats.chi2_dof,
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                          started)
+                    .count());
+  log_line("refit " + preset + tail);
+  return true;
+}
+
+}  // namespace repose::server

@@ -1,0 +1,133 @@
+#include "server/service.hpp"
+
+#include <pthread.h>
+#include <signal.h>
+
+#include <boost/asio/ip/address.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "api/diagnosis_routes.hpp"
+#include "api/job_routes.hpp"
+#include "api/model_routes.hpp"
+#include "api/result_routes.hpp"
+#include "api/system_routes.hpp"
+#include "repose/version.hpp"
+#include "server/engine_runner.hpp"
+#include "server/http_server.hpp"
+#include "server/log.hpp"
+#include "server/refit_loop.hpp"
+#include "server/worker_pool.hpp"
+
+namespace repose::server {
+namespace {
+
+int cores() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
+
+bool read_token(const std::string& path, std::string* token) {
+  std::ifstream in(path);
+  if (!in) return false;
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto first = text.find_first_not_of(" \t\r\n");
+  const auto last = text.find_last_not_of(" \t\r\n");
+  *token = first == std::string::npos ? "" : text.substr(first, last - first + 1);
+  return true;
+}
+
+}  // namespace
+
+void build_router(api::Router& router, api::ServiceContext& context) {
+  api::add_job_routes(router, context);
+  api::add_sweep_routes(router, context);
+  api::add_result_routes(router, context);
+  api::add_model_routes(router, context);
+  api::add_diagnosis_routes(router, context);
+  // Routes of other issues go here.
+  api::add_system_routes(router, context);
+}
+
+int run_serve(ServeOptions o) {
+  boost::system::error_code ec;
+  const auto address = boost::asio::ip::make_address(o.host, ec);
+  if (ec) {
+    std::cerr << "serve: --host '" << o.host << "' is not an IP address\n";
+    return 2;
+  }
+  std::string token;
+  if (!o.token_file.empty()) {
+    if (!read_token(o.token_file, &token) || token.empty()) {
+      std::cerr << "serve: --token-file " << o.token_file << " is missing or empty\n";
+      return 2;
+    }
+  } else if (!address.is_loopback()) {
+    std::cerr << "serve: refusing to bind " << o.host
+              << " (not loopback) without --token-file: anyone on the network could queue jobs\n";
+    return 2;
+  }
+  if (o.threads_per_job <= 0) o.threads_per_job = std::min(cores(), 4);
+  if (o.workers <= 0) o.workers = std::max(1, cores() / o.threads_per_job);
+  if (o.io_threads <= 0) o.io_threads = std::min(cores(), 4);
+
+  // SIGTERM/SIGINT are taken by sigwait below; every thread started from here inherits the mask.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  try {
+    const std::filesystem::path db(o.db_path);
+    if (db.has_parent_path()) std::filesystem::create_directories(db.parent_path());
+    storage::Store store(o.db_path);
+    const std::filesystem::path bed_dir =
+        (db.has_parent_path() ? db.parent_path() : std::filesystem::path(".")) / "beds";
+    const auto recovery = store.recover_interrupted(3);
+    log_line("store " + o.db_path + ": schema " + std::to_string(store.schema_version()) + ", " +
+             std::to_string(recovery.requeued) + " interrupted jobs queued again, " +
+             std::to_string(recovery.failed) + " failed after 3 interruptions");
+
+    api::ModelRegistry models;
+    api::Metrics metrics;
+    RefitLoop refits(store, models, metrics, o.min_fit_results);
+    WorkerPool pool(
+        store, make_engine_runner(o.threads_per_job, kVersion, bed_dir.string()), o.workers,
+        [&refits](const storage::ResultRecord& r) { refits.schedule(r.preset); },
+        [&metrics](double pss) { metrics.set_particle_steps_per_s(pss); });
+
+    api::ServiceContext context{store, models, metrics, {}, kVersion};
+    context.hooks.job_queued = [&pool] { pool.notify(); };
+    context.hooks.cancel_running = [&pool](std::int64_t id) { pool.cancel(id); };
+    context.hooks.results_landed = [&refits](const std::string& p) { refits.schedule(p); };
+    context.hooks.busy_workers = [&pool] { return pool.busy(); };
+    api::Router router;
+    build_router(router, context);
+    router.set_token(token);
+
+    HttpServer http(router, metrics, o.log_requests);
+    http.start(o.host, o.port, o.io_threads);
+    refits.start();
+    pool.start();
+    log_line("listening on http://" + o.host + ":" + std::to_string(http.port()) + " (" +
+             std::to_string(o.workers) + " workers x " + std::to_string(o.threads_per_job) +
+             " threads, " + std::to_string(o.io_threads) + " io threads" +
+             (token.empty() ? "" : ", bearer token required") + ")");
+
+    int received = 0;
+    sigwait(&signals, &received);
+    log_line(std::string("signal ") + (received == SIGTERM ? "SIGTERM" : "SIGINT") +
+             ": stopping; running jobs go back to the queue");
+    http.stop();
+    pool.stop();
+    refits.stop();
+    log_line("stopped");
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "serve: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace repose::server

@@ -1,0 +1,118 @@
+// The records kept in the store: jobs and their queue states, AoR series, steady-state results,
+// model versions, sweeps and measurements. Plain value types; units in the field names.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace repose::storage {
+
+enum class JobStatus { kQueued, kRunning, kDone, kFailed, kCancelled };
+
+std::string_view to_string(JobStatus status);
+std::optional<JobStatus> parse_job_status(std::string_view text);
+const std::vector<JobStatus>& all_job_statuses();
+
+struct JobRecord {
+  std::int64_t id = 0;
+  std::string request_json;  // the spec document as posted
+  std::string spec_json;     // the full resolved spec
+  std::string spec_hash;
+  std::string preset;
+  JobStatus status = JobStatus::kQueued;
+  double progress = 0.0;  // 0..1
+  std::optional<double> eta_s;
+  std::string phase;
+  std::optional<double> current_aor_deg;
+  bool steady = false;
+  int attempts = 0;  // runs interrupted by a server crash
+  std::string error;
+  bool cancel_requested = false;
+  std::string created_at, started_at, finished_at, updated_at;
+};
+
+// What a new job needs; the store fills in the rest.
+struct NewJob {
+  std::string request_json;
+  std::string spec_json;
+  std::string spec_hash;
+  std::string preset;
+};
+
+// A running job's latest progress report.
+struct JobProgress {
+  std::string phase;
+  double fraction = 0.0;
+  double eta_s = 0.0;
+  double current_aor_deg = 0.0;
+  bool steady = false;
+};
+
+struct Series {
+  std::vector<double> t_s;
+  std::vector<double> aor_deg;
+};
+
+// One steady-state AoR result, from a finished job or imported.
+struct ResultRecord {
+  std::int64_t id = 0;
+  std::optional<std::int64_t> job_id;
+  std::string source = "engine";  // engine | import:<tag>
+  std::string preset;
+  double mu_s = 0.0;
+  double mu_r = 0.0;
+  double rpm = 0.0;
+  double drum_diameter_m = 0.0;
+  double aor_mean_deg = 0.0;
+  double aor_std_deg = 0.0;
+  std::optional<double> steady_from_s;
+  std::optional<double> steady_to_s;
+  bool steady = false;
+  std::optional<std::int64_t> n_particles;
+  std::optional<double> wall_time_s;
+  std::optional<double> particle_steps_per_s;
+  std::string engine_version;
+  std::string contact_law;
+  std::string spec_json;
+  std::string created_at;
+};
+
+// One fitted model; the JSON fields hold arrays/objects as text.
+struct ModelVersionRecord {
+  std::int64_t id = 0;
+  std::string preset;
+  std::string form;
+  std::string coefficients_json;
+  std::string covariance_json;
+  std::string stderr_json;
+  double chi2_dof = 0.0;
+  std::int64_t n = 0;
+  std::string domain_json;
+  std::vector<std::int64_t> result_ids;
+  std::string model_json;  // the whole model, enough to predict with it again
+  std::string fitted_at;
+};
+
+struct SweepRecord {
+  std::int64_t id = 0;
+  std::string kind;
+  std::string request_json;
+  std::string created_at;
+  std::vector<std::int64_t> job_ids;
+};
+
+struct MeasurementRecord {
+  std::int64_t id = 0;
+  std::string material;
+  double rpm = 0.0;
+  double aor_deg = 0.0;
+  std::optional<double> aor_std_deg;
+  std::optional<double> drum_diameter_m;
+  std::string source;
+  std::string created_at;
+};
+
+}  // namespace repose::storage

@@ -1,0 +1,150 @@
+#include "storage/schema.hpp"
+
+#include <string>
+
+namespace repose::storage {
+
+const std::vector<std::string_view>& migrations() {
+  static const std::vector<std::string_view> kMigrations = {
+      // 1: jobs and their queue states, AoR series, steady-state results, model versions,
+      // measurements, sweeps. Times are ISO-8601 UTC text.
+      R"sql(
+CREATE TABLE sweeps (
+  id           INTEGER PRIMARY KEY,
+  kind         TEXT NOT NULL,              -- grid | sobol | adaptive | ...
+  request_json TEXT NOT NULL,              -- the POST /v1/sweeps body
+  created_at   TEXT NOT NULL
+);
+CREATE TABLE jobs (
+  id               INTEGER PRIMARY KEY,
+  request_json     TEXT NOT NULL,          -- the spec as posted (what the worker parses)
+  spec_json        TEXT NOT NULL,          -- full resolved spec (api::spec_to_json)
+  spec_hash        TEXT NOT NULL,          -- api::spec_hash, for de-duplication
+  preset           TEXT NOT NULL,          -- fidelity: paper | quick | tiny
+  status           TEXT NOT NULL CHECK (status IN ('queued','running','done','failed','cancelled')),
+  progress         REAL NOT NULL DEFAULT 0, -- 0..1
+  eta_s            REAL,
+  phase            TEXT,                   -- fill | settle | rotate while running
+  current_aor_deg  REAL,
+  steady           INTEGER NOT NULL DEFAULT 0,
+  attempts         INTEGER NOT NULL DEFAULT 0, -- runs interrupted by a server crash
+  error            TEXT,
+  cancel_requested INTEGER NOT NULL DEFAULT 0,
+  created_at       TEXT NOT NULL,
+  started_at       TEXT,
+  finished_at      TEXT,
+  updated_at       TEXT NOT NULL
+);
+CREATE INDEX jobs_status ON jobs(status, id);
+CREATE INDEX jobs_hash ON jobs(spec_hash);
+CREATE TABLE sweep_jobs (
+  sweep_id INTEGER NOT NULL REFERENCES sweeps(id),
+  job_id   INTEGER NOT NULL REFERENCES jobs(id),
+  PRIMARY KEY (sweep_id, job_id)
+) WITHOUT ROWID;
+CREATE TABLE series (
+  job_id  INTEGER NOT NULL REFERENCES jobs(id) ON DELETE CASCADE,
+  idx     INTEGER NOT NULL,
+  t_s     REAL NOT NULL,                   -- rotation time
+  aor_deg REAL NOT NULL,
+  PRIMARY KEY (job_id, idx)
+) WITHOUT ROWID;
+CREATE TABLE results (
+  id               INTEGER PRIMARY KEY,
+  job_id           INTEGER UNIQUE REFERENCES jobs(id),  -- NULL for imported results
+  source           TEXT NOT NULL,          -- engine | import:<tag>
+  preset           TEXT NOT NULL,          -- fidelity; fits never mix presets
+  mu_s             REAL NOT NULL,
+  mu_r             REAL NOT NULL,
+  rpm              REAL NOT NULL,
+  drum_diameter_m  REAL NOT NULL,
+  aor_mean_deg     REAL NOT NULL,
+  aor_std_deg      REAL NOT NULL,
+  steady_from_s    REAL,
+  steady_to_s      REAL,
+  steady           INTEGER NOT NULL,
+  n_particles      INTEGER,
+  wall_time_s      REAL,
+  particle_steps_per_s REAL,
+  engine_version   TEXT NOT NULL,          -- repose version that computed it, or the import tag
+  contact_law      TEXT NOT NULL,          -- contact-law name and version
+  spec_json        TEXT,
+  created_at       TEXT NOT NULL
+);
+CREATE INDEX results_preset ON results(preset, id);
+CREATE TABLE model_versions (
+  id               INTEGER PRIMARY KEY,    -- the model version (0 is the built-in paper model)
+  preset           TEXT NOT NULL,
+  form             TEXT NOT NULL,
+  coefficients_json TEXT NOT NULL,
+  covariance_json  TEXT NOT NULL,
+  stderr_json      TEXT NOT NULL,
+  chi2_dof         REAL NOT NULL,
+  n                INTEGER NOT NULL,
+  domain_json      TEXT NOT NULL,
+  result_ids_json  TEXT NOT NULL,          -- results used by the fit
+  model_json       TEXT NOT NULL,          -- the whole fitted model (model::model_to_json)
+  fitted_at        TEXT NOT NULL
+);
+CREATE TABLE measurements (
+  id               INTEGER PRIMARY KEY,
+  material         TEXT NOT NULL,
+  rpm              REAL NOT NULL,
+  aor_deg          REAL NOT NULL,
+  aor_std_deg      REAL,
+  drum_diameter_m  REAL,
+  source           TEXT NOT NULL,
+  created_at       TEXT NOT NULL
+);
+)sql",
+      // 2 (closed loop, issue 6): named measured datasets with arbitrary columns, kept as the
+      // posted document and re-parsed by api/measurements_csv; model extensions found on them
+      // with their before/after figures.
+      R"sql(
+CREATE TABLE measurement_datasets (
+  id          INTEGER PRIMARY KEY,
+  name        TEXT NOT NULL UNIQUE,
+  format      TEXT NOT NULL,               -- csv | json
+  body        TEXT NOT NULL,               -- the dataset as posted
+  n           INTEGER NOT NULL,
+  columns_json TEXT NOT NULL,              -- {"covariates":[..],"labels":[..]}
+  created_at  TEXT NOT NULL
+);
+CREATE TABLE model_extensions (
+  id               INTEGER PRIMARY KEY,
+  dataset_id       INTEGER NOT NULL REFERENCES measurement_datasets(id),
+  baseline         TEXT NOT NULL,
+  term             TEXT NOT NULL,
+  model_version_id INTEGER REFERENCES model_versions(id),
+  before_json      TEXT NOT NULL,
+  after_json       TEXT NOT NULL,
+  diagnosis_json   TEXT NOT NULL,
+  created_at       TEXT NOT NULL
+);
+)sql",
+  };
+  return kMigrations;
+}
+
+int migrate(Connection& connection) {
+  const auto& all = migrations();
+  int version = 0;
+  {
+    Statement query(connection.handle(), "PRAGMA user_version");
+    if (query.step()) version = static_cast<int>(query.column_int(0));
+  }
+  if (version > static_cast<int>(all.size())) {
+    throw SqliteError("database schema version " + std::to_string(version) +
+                      " is newer than this build knows (" + std::to_string(all.size()) + ")");
+  }
+  for (int next = version + 1; next <= static_cast<int>(all.size()); ++next) {
+    Transaction tx(connection);
+    connection.exec(all[static_cast<std::size_t>(next - 1)]);
+    connection.exec("PRAGMA user_version = " + std::to_string(next));
+    tx.commit();
+    version = next;
+  }
+  return version;
+}
+
+}  // namespace repose::storage

@@ -1,0 +1,3 @@
+repose_test(api_service_tests LABEL unit SOURCES router_test.cpp model_routes_test.cpp
+  result_routes_test.cpp LIBS repose_api)
+repose_test(diagnosis_api_tests LABEL unit SOURCES diagnosis_routes_test.cpp LIBS repose_api)

@@ -1,0 +1,112 @@
+// The closed-loop routes without sockets: datasets stored only when valid, the diagnosis of a
+// stored dataset, and an extension stored with its before/after figures and installed as the
+// preset's model version.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "api/diagnosis_routes.hpp"
+#include "model/observation.hpp"
+#include "storage/measurement_store.hpp"
+#include "tests/api/service_fixture.hpp"
+
+namespace repose::api {
+namespace {
+
+using nlohmann::json;
+
+class DiagnosisRoutes : public ServiceFixture {
+ protected:
+  void SetUp() override {
+    ServiceFixture::SetUp();
+    add_diagnosis_routes(router_, *context_);
+  }
+  Response post_csv(const std::string& name, const std::string& csv) {
+    Request r;
+    r.method = "POST";
+    EXPECT_TRUE(parse_target("/v1/measurements?name=" + name, &r));
+    r.content_type = "text/csv";
+    r.body = csv;
+    return router_.dispatch(r);
+  }
+};
+
+// 30 measurements whose AoR rises 4 % over the humidity range, among an unrelated column.
+std::string humid_csv() {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, 0.3);
+  std::ostringstream s;
+  s << "rpm,mu_s,mu_r,aor_deg,aor_sd_deg,humidity_pct,temperature_c,lot\n";
+  for (int i = 0; i < 30; ++i) {
+    const double rpm = 2 + 43 * u(rng), h = 20 + 60 * u(rng), t = 15 + 20 * u(rng);
+    const double fr = model::froude_from_rpm(rpm, 0.14);
+    const double aor = 35.88 * (1 + 0.616 * fr) * (1 + 0.04 * (h - 50) / 30) + noise(rng);
+    s << rpm << ",0.8,0.35," << aor << ",0.3," << h << "," << t << ",lot" << i % 3 << "\n";
+  }
+  return s.str();
+}
+
+TEST_F(DiagnosisRoutes, StoresOnlyValidDatasets) {
+  EXPECT_EQ(post_csv("a", humid_csv()).status, 201);
+  EXPECT_EQ(post_csv("a", humid_csv()).status, 409);
+  const Response bad = post_csv("b", "rpm,mu_s,mu_r,aor_deg\n5,0.8,0.35,37\n10,0.8,0.35,nan\n");
+  EXPECT_EQ(bad.status, 400);
+  EXPECT_NE(bad.body.find("line 3"), std::string::npos) << bad.body;
+  EXPECT_EQ(post_csv("c", "rpm,mu_s,mu_r\n5,0.8,0.35\n").status, 400);
+  const Response js = call("POST", "/v1/measurements",
+                           R"({"name":"j","mu_s":0.8,"mu_r":0.35,"rows":[)"
+                           R"({"rpm":5,"aor_deg":37.2},{"rpm":10,"aor_deg":37.9},)"
+                           R"({"rpm":20,"aor_deg":40.3},{"rpm":30,"aor_deg":42.7}]})");
+  EXPECT_EQ(js.status, 201) << js.body;
+  const json list = json::parse(call("GET", "/v1/measurements").body);
+  ASSERT_EQ(list.at("datasets").size(), 2u);  // a and j; the bad ones left nothing behind
+  EXPECT_EQ(list["datasets"][0]["columns"]["covariates"],
+            json::array({"humidity_pct", "temperature_c"}));
+}
+
+TEST_F(DiagnosisRoutes, DiagnosisAndExtension) {
+  ASSERT_EQ(post_csv("plant", humid_csv()).status, 201);
+  const Response d = call("GET", "/v1/diagnosis?dataset=plant");
+  ASSERT_EQ(d.status, 200) << d.body;
+  const json dj = json::parse(d.body);
+  ASSERT_FALSE(dj.at("effect").is_null()) << dj.at("verdict");
+  EXPECT_EQ(dj["effect"]["variables"], json::array({"humidity_pct"}));
+  EXPECT_LT(dj["after"]["loo_rmse_deg"].get<double>(),
+            0.75 * dj["before"]["loo_rmse_deg"].get<double>());
+  EXPECT_EQ(call("GET", "/v1/diagnosis?dataset=nope").status, 404);
+  EXPECT_EQ(call("GET", "/v1/diagnosis?dataset=plant&baseline=magic").status, 422);
+
+  const Response e = call("POST", "/v1/model/extend", R"({"dataset":"plant","preset":"quick"})");
+  ASSERT_EQ(e.status, 201) << e.body;
+  const json ej = json::parse(e.body);
+  const auto active = models_.get("quick");
+  EXPECT_EQ(active->version, ej.at("model_version").get<std::int64_t>());
+  ASSERT_EQ(active->model.form.terms.size(), 1u);
+  EXPECT_EQ(active->model.form.terms[0].x, "humidity_pct");
+  ASSERT_EQ(store_->list_model_versions("quick").size(), 1u);
+  storage::MeasurementStore ms(store_->path());
+  const auto ext = ms.list_extensions(ms.get_dataset("plant")->id);
+  ASSERT_EQ(ext.size(), 1u);
+  EXPECT_EQ(ext[0].term, "linear(humidity_pct)");
+  EXPECT_EQ(json::parse(ext[0].before_json).at("loo_rmse_deg"), dj["before"]["loo_rmse_deg"]);
+}
+
+TEST_F(DiagnosisRoutes, NoEffectStoresNoVersion) {
+  ASSERT_EQ(post_csv("t4",
+                     "rpm,mu_s,mu_r,aor_deg,aor_sd_deg\n5,0.8,0.35,37.25,0.33\n"
+                     "10,0.8,0.35,37.94,1.4\n20,0.8,0.35,40.28,0.67\n30,0.8,0.35,42.71,0.91\n")
+                .status,
+            201);
+  const Response e = call("POST", "/v1/model/extend", R"({"dataset":"t4"})");
+  EXPECT_EQ(e.status, 422) << e.body;
+  EXPECT_TRUE(store_->list_model_versions("").empty());
+  EXPECT_EQ(models_.get("paper")->version, 0);
+}
+
+}  // namespace
+}  // namespace repose::api

@@ -1,0 +1,143 @@
+#include "api/model_routes.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "api/system_routes.hpp"
+#include "service_fixture.hpp"
+
+namespace repose::api {
+namespace {
+
+// The paper's eq. 3 with its printed coefficients, written out independently of model/.
+double paper_eq3(double mu_s, double mu_r, double rpm, double diameter_m, double a = 19.07) {
+  const double b = 0.82, c = 0.11, d = 0.35, e = 0.02, f = 1.37;
+  const double w = rpm * 2.0 * std::numbers::pi / 60.0;
+  const double fr = std::sqrt(w * w * diameter_m / (2.0 * 9.81));
+  return a * (1 + b * fr) * (1 + f * mu_s * mu_s * (mu_r + c) / ((mu_s * mu_s + e) * (mu_r + d)));
+}
+
+class ModelRoutes : public ServiceFixture {
+ protected:
+  void SetUp() override {
+    ServiceFixture::SetUp();
+    add_model_routes(router_, *context_);
+    add_system_routes(router_, *context_);
+  }
+};
+
+TEST_F(ModelRoutes, PredictUsesReferenceModelVersionZero) {
+  Response r = call("GET", "/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20&diameter_m=0.14");
+  ASSERT_EQ(r.status, 200) << r.body;
+  const auto j = nlohmann::json::parse(r.body);
+  EXPECT_NEAR(j.at("aor_deg").get<double>(), paper_eq3(0.8, 0.35, 20, 0.14), 1e-6);
+  EXPECT_EQ(j.at("model_version"), 0);
+  EXPECT_EQ(j.at("preset"), "paper");
+  EXPECT_FALSE(j.at("extrapolation").get<bool>());
+  const auto ci = j.at("ci95_deg");
+  EXPECT_LT(ci[0].get<double>(), j["aor_deg"].get<double>());
+  EXPECT_GT(ci[1].get<double>(), j["aor_deg"].get<double>());
+}
+
+TEST_F(ModelRoutes, PredictSwitchesAtomicallyToAnInstalledModel) {
+  auto active = std::make_shared<ActiveModel>(*models_.reference());
+  active->version = 7;
+  active->preset = "tiny";
+  active->model.params[0] = 25.0;  // a
+  models_.install(active);
+  const auto tiny = nlohmann::json::parse(
+      call("GET", "/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&diameter_m=0.14&preset=tiny").body);
+  EXPECT_EQ(tiny.at("model_version"), 7);
+  EXPECT_NEAR(tiny.at("aor_deg").get<double>(), paper_eq3(0.5, 0.2, 10, 0.14, 25.0), 1e-6);
+  // Other presets still answer with version 0: fidelities never mix.
+  const auto paper =
+      nlohmann::json::parse(call("GET", "/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10").body);
+  EXPECT_EQ(paper.at("model_version"), 0);
+}
+
+TEST_F(ModelRoutes, PredictRejectsBadQueriesNamingTheField) {
+  auto field = [&](const std::string& target, int status) {
+    Response r = call("GET", target);
+    EXPECT_EQ(r.status, status) << target << " " << r.body;
+    return nlohmann::json::parse(r.body)["error"]["field"].get<std::string>();
+  };
+  EXPECT_EQ(field("/v1/predict?mu_s=0.5&mu_r=0.2", 400), "rpm");
+  EXPECT_EQ(field("/v1/predict?mu_s=x&mu_r=0.2&rpm=10", 400), "mu_s");
+  EXPECT_EQ(field("/v1/predict?mu_s=0.5&mu_r=5&rpm=10", 422), "mu_r");
+  EXPECT_EQ(field("/v1/predict?mu_s=0.5&mu_r=0.2&rpm=1000", 422), "rpm");
+  EXPECT_EQ(field("/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&diameter_m=0", 422), "diameter_m");
+  EXPECT_EQ(field("/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&preset=huge", 422), "preset");
+  EXPECT_EQ(field("/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&colour=red", 400), "colour");
+}
+
+TEST_F(ModelRoutes, BatchPredictMatchesSingleQueries) {
+  Response r = call("POST", "/v1/predict",
+                    R"({"points":[{"mu_s":0.8,"mu_r":0.35,"rpm":5},{"mu_s":0.2,"mu_r":0.1,"rpm":30}]})");
+  ASSERT_EQ(r.status, 200) << r.body;
+  const auto j = nlohmann::json::parse(r.body);
+  ASSERT_EQ(j.at("predictions").size(), 2u);
+  EXPECT_NEAR(j["predictions"][0]["aor_deg"].get<double>(), paper_eq3(0.8, 0.35, 5, 0.14), 1e-6);
+  EXPECT_NEAR(j["predictions"][1]["aor_deg"].get<double>(), paper_eq3(0.2, 0.1, 30, 0.14), 1e-6);
+  Response bad = call("POST", "/v1/predict", R"({"points":[{"mu_s":0.8,"mu_r":0.35,"rpm":-1}]})");
+  EXPECT_EQ(bad.status, 422);
+  EXPECT_EQ(nlohmann::json::parse(bad.body)["error"]["field"], "points[0].rpm");
+}
+
+TEST_F(ModelRoutes, RpmInverseRecoversTheSpeed) {
+  const double target = paper_eq3(0.8, 0.35, 12, 0.14);
+  Response r = call("GET", "/v1/predict/rpm?mu_s=0.8&mu_r=0.35&aor_deg=" + std::to_string(target));
+  ASSERT_EQ(r.status, 200) << r.body;
+  const auto j = nlohmann::json::parse(r.body);
+  ASSERT_TRUE(j.at("reachable").get<bool>()) << r.body;
+  EXPECT_NEAR(j.at("rpm").get<double>(), 12.0, 0.05);
+}
+
+TEST_F(ModelRoutes, CalibrateFindsConsistentFrictions) {
+  nlohmann::json body = {{"measurements", nlohmann::json::array()}, {"prior_mu_s", 0.8}};
+  for (double rpm : {5.0, 10.0, 20.0, 30.0}) {
+    body["measurements"].push_back(
+        {{"rpm", rpm}, {"aor_deg", paper_eq3(0.8, 0.35, rpm, 0.14)}, {"aor_sd_deg", 0.3}});
+  }
+  Response r = call("POST", "/v1/calibrate", body.dump());
+  ASSERT_EQ(r.status, 200) << r.body;
+  const auto j = nlohmann::json::parse(r.body);
+  ASSERT_TRUE(j.at("found").get<bool>());
+  EXPECT_NEAR(j["chosen"]["mu_s"].get<double>(), 0.8, 0.02);
+  EXPECT_LE(j["chosen"]["mu_r_lo"].get<double>(), 0.35);
+  EXPECT_GE(j["chosen"]["mu_r_hi"].get<double>(), 0.35);
+}
+
+TEST_F(ModelRoutes, ModelAndVersionsDescribeTheReference) {
+  const auto m = nlohmann::json::parse(call("GET", "/v1/model").body);
+  EXPECT_EQ(m.at("version"), 0);
+  EXPECT_NEAR(m.at("coefficients").at("a").get<double>(), 19.07, 1e-9);
+  EXPECT_TRUE(m.contains("stderr"));
+  EXPECT_TRUE(m.contains("domain"));
+  const auto v = nlohmann::json::parse(call("GET", "/v1/model/versions").body);
+  ASSERT_EQ(v.at("versions").size(), 1u);
+  EXPECT_EQ(v["versions"][0]["version"], 0);
+}
+
+TEST_F(ModelRoutes, HealthMetricsAndOpenApi) {
+  EXPECT_EQ(nlohmann::json::parse(call("GET", "/v1/health").body).at("status"), "ok");
+  metrics_.record("GET", "/v1/predict", 200, 0.0003);
+  Response m = call("GET", "/metrics");
+  EXPECT_EQ(m.content_type.rfind("text/plain", 0), 0u);
+  EXPECT_NE(m.body.find("repose_jobs{status=\"queued\"} 0"), std::string::npos);
+  EXPECT_NE(m.body.find("repose_queue_depth 0"), std::string::npos);
+  EXPECT_NE(m.body.find("repose_http_requests_total{method=\"GET\",route=\"/v1/predict\",status="
+                        "\"200\"} 1"),
+            std::string::npos);
+  EXPECT_NE(m.body.find("repose_http_request_duration_seconds_bucket{le=\"0.0005\"} 1"),
+            std::string::npos);
+  const auto doc = nlohmann::json::parse(call("GET", "/openapi.json").body);
+  for (const auto& route : router_.routes()) {
+    EXPECT_TRUE(doc["paths"].contains(route.pattern)) << route.pattern;
+  }
+}
+
+}  // namespace
+}  // namespace repose::api

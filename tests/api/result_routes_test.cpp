@@ -1,0 +1,64 @@
+#include "api/result_routes.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "service_fixture.hpp"
+
+namespace repose::api {
+namespace {
+
+class ResultRoutes : public ServiceFixture {
+ protected:
+  void SetUp() override {
+    ServiceFixture::SetUp();
+    context_->hooks.results_landed = [this](const std::string& p) { landed_.push_back(p); };
+    add_result_routes(router_, *context_);
+  }
+  std::vector<std::string> landed_;
+};
+
+TEST_F(ResultRoutes, ImportStoresTaggedResultsAndTriggersARefit) {
+  const std::string csv =
+      "rpm,mu_s,mu_r,aor_deg,aor_sd_deg\n"
+      "10,0.5,0.2,30.5,0.4\n"
+      "20,0.8,0.35,36.0,0.3\n";
+  Response r = call("POST", "/v1/results/import?preset=quick&source=mercurydpm", csv);
+  ASSERT_EQ(r.status, 200) << r.body;
+  EXPECT_EQ(nlohmann::json::parse(r.body).at("imported"), 2);
+  EXPECT_EQ(landed_, std::vector<std::string>{"quick"});
+  const auto list = nlohmann::json::parse(call("GET", "/v1/results?preset=quick").body);
+  ASSERT_EQ(list.at("results").size(), 2u);
+  EXPECT_EQ(list["results"][0]["source"], "import:mercurydpm");
+  EXPECT_DOUBLE_EQ(list["results"][1]["aor_mean_deg"].get<double>(), 36.0);
+  EXPECT_NEAR(list["results"][1]["rpm"].get<double>(), 20.0, 1e-9);
+  EXPECT_EQ(nlohmann::json::parse(call("GET", "/v1/results?preset=paper").body)["total"], 0);
+}
+
+TEST_F(ResultRoutes, CsvOutputRoundTripsThroughImport) {
+  call("POST", "/v1/results/import?preset=tiny", "rpm,mu_s,mu_r,aor_deg,aor_sd_deg\n15,0.4,0.1,28,0.5\n");
+  Response csv = call("GET", "/v1/results", "", "text/csv");
+  EXPECT_EQ(csv.content_type, "text/csv");
+  EXPECT_EQ(csv.body.substr(0, csv.body.find('\n')),
+            "source,preset,rpm,mu_s,mu_r,aor_deg,aor_sd_deg,drum_diameter_m");
+  Response again = call("POST", "/v1/results/import?preset=tiny&source=copy", csv.body);
+  ASSERT_EQ(again.status, 200) << again.body;
+  const auto list = nlohmann::json::parse(call("GET", "/v1/results?preset=tiny").body);
+  ASSERT_EQ(list["results"].size(), 2u);
+  EXPECT_DOUBLE_EQ(list["results"][1]["aor_mean_deg"].get<double>(), 28.0);
+  EXPECT_DOUBLE_EQ(list["results"][1]["mu_s"].get<double>(), 0.4);
+}
+
+TEST_F(ResultRoutes, BadCsvAndBadPresetAreRejected) {
+  Response bad = call("POST", "/v1/results/import?preset=tiny", "rpm,mu_s,mu_r,aor_deg\n10,abc,0.1,30\n");
+  EXPECT_EQ(bad.status, 400);
+  EXPECT_EQ(nlohmann::json::parse(bad.body)["error"]["code"], "bad_csv");
+  EXPECT_EQ(call("POST", "/v1/results/import", "rpm,mu_s,mu_r,aor_deg\n10,0.5,0.1,30\n").status,
+            400);
+  EXPECT_EQ(call("POST", "/v1/results/import?preset=big", "x").status, 422);
+  EXPECT_EQ(call("GET", "/v1/results?limit=0").status, 422);
+  EXPECT_TRUE(landed_.empty());
+}
+
+}  // namespace
+}  // namespace repose::api

@@ -1,0 +1,43 @@
+// The false-discovery rate of the diagnosis on null sets (noise and unrelated columns only),
+// counted over many seeds and sizes, and its power on small effects: the rule must hold the
+// family-wise rate alpha = 0.01 without missing effects of a size the data can show.
+#include <gtest/gtest.h>
+
+#include "model/diagnosis.hpp"
+#include "tests/model/diagnosis_synthetic.hpp"
+
+namespace repose::model {
+namespace {
+
+using testing::make_synthetic;
+using testing::SyntheticEffect;
+
+bool discovers(const testing::SyntheticSpec& spec) {
+  return diagnose(measurements_from_columns(make_synthetic(spec).columns), refit_baseline())
+      .accepted.has_value();
+}
+
+TEST(DiagnosisFdr, NullSetsStayBelowAlpha) {
+  // 240 null sets with 6 unrelated columns (52 candidates each). With a true rate of 1 % the
+  // count exceeds 6 with probability about 0.01; Bonferroni keeps the real rate under it.
+  int discoveries = 0;
+  const int sets = 240;
+  for (int s = 0; s < sets; ++s) {
+    const std::size_t n = s % 3 == 0 ? 8 : (s % 3 == 1 ? 20 : 45);
+    discoveries += discovers({.n = n, .seed = 100000u + s});
+  }
+  EXPECT_LE(discoveries, 6) << discoveries << " false discoveries in " << sets << " null sets";
+}
+
+TEST(DiagnosisFdr, SmallCovariateEffectsAreStillFound) {
+  // A 2 % effect over the column's range (about +-0.75 deg against 0.35 deg noise) at n = 40.
+  int found = 0;
+  const int sets = 40;
+  for (int s = 0; s < sets; ++s)
+    found += discovers(
+        {.n = 40, .seed = 200000u + s, .effect = SyntheticEffect::kCovariate, .size = 0.02});
+  EXPECT_GE(found, 36) << found << " of " << sets;
+}
+
+}  // namespace
+}  // namespace repose::model

@@ -1,0 +1,121 @@
+// Synthetic measured datasets for the diagnosis tests: the truth is the Table 4 fit column
+// 35.88 (1 + 0.616 Fr) at mu_s = 0.8, mu_r = 0.35 (optionally with a friction part), times an
+// effect no column announces, plus Gaussian noise, among unrelated covariate columns and a label
+// column. Deterministic per seed.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "model/measurements.hpp"
+#include "model/observation.hpp"
+
+namespace repose::model::testing {
+
+enum class SyntheticEffect { kNone, kCovariate, kSpeedSquare, kProduct, kRatio };
+
+struct SyntheticSpec {
+  std::size_t n = 30;
+  std::uint64_t seed = 1;
+  SyntheticEffect effect = SyntheticEffect::kNone;
+  double size = 0.04;             // relative size of the effect over the covariate's range
+  double noise_sd_deg = 0.35;     // true scatter
+  double stated_sd_factor = 1.0;  // aor_sd_deg column = factor x true scatter
+  bool with_sd_column = true;
+};
+
+// The unrelated covariates every set carries, with their ranges.
+struct CovariateRange {
+  const char* name;
+  double lo, hi;
+};
+inline const std::vector<CovariateRange>& synthetic_covariates() {
+  static const std::vector<CovariateRange> c = {
+      {"humidity_pct", 20.0, 80.0},  {"temperature_c", 15.0, 35.0}, {"fill_fraction", 0.25, 0.50},
+      {"drum_length_m", 0.10, 0.30}, {"d50_mm", 0.5, 1.5},          {"end_wall_mu_s", 0.05, 0.60},
+  };
+  return c;
+}
+
+struct SyntheticSet {
+  MeasurementColumns columns;
+  std::vector<std::string> truth_variables;  // empty for kNone
+};
+
+inline SyntheticSet make_synthetic(const SyntheticSpec& spec) {
+  std::mt19937_64 rng(spec.seed * 7919 + 17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, spec.noise_sd_deg);
+  const auto& cov = synthetic_covariates();
+  // Which covariates carry the effect depends on the seed, so tests cover several columns.
+  const std::size_t i1 = spec.seed % cov.size();
+  const std::size_t i2 = (i1 + 1 + spec.seed / cov.size() % (cov.size() - 1)) % cov.size();
+
+  SyntheticSet out;
+  MeasurementColumns& c = out.columns;
+  c.numeric_names = {"rpm", "mu_s", "mu_r", "aor_deg"};
+  if (spec.with_sd_column) c.numeric_names.push_back("aor_sd_deg");
+  for (const auto& cr : cov) c.numeric_names.push_back(cr.name);
+  c.numeric.assign(c.numeric_names.size(), {});
+  c.label_names = {"batch"};
+  c.labels.assign(1, {});
+  for (std::size_t i = 0; i < spec.n; ++i) {
+    const double rpm = 2.0 + 43.0 * u(rng);
+    const double fr = froude_from_rpm(rpm, kPaperDrumDiameterM);
+    std::vector<double> x;
+    for (const auto& cr : cov) x.push_back(cr.lo + (cr.hi - cr.lo) * u(rng));
+    auto rel = [&](std::size_t k) {  // -1..1 over the covariate's range
+      return (x[k] - 0.5 * (cov[k].lo + cov[k].hi)) / (0.5 * (cov[k].hi - cov[k].lo));
+    };
+    double factor = 1.0;
+    switch (spec.effect) {
+      case SyntheticEffect::kNone:
+        break;
+      case SyntheticEffect::kCovariate:
+        factor = 1.0 + spec.size * rel(i1);
+        break;
+      case SyntheticEffect::kSpeedSquare:
+        factor = 1.0 + spec.size * fr * fr / (0.4 * 0.4);  // size at Fr = 0.4
+        break;
+      case SyntheticEffect::kProduct: {
+        const double m1 = 0.5 * (cov[i1].lo + cov[i1].hi), m2 = 0.5 * (cov[i2].lo + cov[i2].hi);
+        factor = 1.0 + spec.size * (x[i1] * x[i2] / (m1 * m2) - 1.0);
+        break;
+      }
+      case SyntheticEffect::kRatio: {
+        const double m1 = 0.5 * (cov[i1].lo + cov[i1].hi), m2 = 0.5 * (cov[i2].lo + cov[i2].hi);
+        factor = 1.0 + spec.size * ((x[i1] / x[i2]) / (m1 / m2) - 1.0);
+        break;
+      }
+    }
+    const double aor = 35.88 * (1.0 + 0.616 * fr) * factor + noise(rng);
+    std::size_t k = 0;
+    c.numeric[k++].push_back(rpm);
+    c.numeric[k++].push_back(0.8);
+    c.numeric[k++].push_back(0.35);
+    c.numeric[k++].push_back(aor);
+    if (spec.with_sd_column) c.numeric[k++].push_back(spec.noise_sd_deg * spec.stated_sd_factor);
+    for (double v : x) c.numeric[k++].push_back(v);
+    c.labels[0].push_back(i % 2 ? "lot-a" : "lot-b");
+  }
+  switch (spec.effect) {
+    case SyntheticEffect::kNone:
+      break;
+    case SyntheticEffect::kCovariate:
+      out.truth_variables = {cov[i1].name};
+      break;
+    case SyntheticEffect::kSpeedSquare:
+      out.truth_variables = {"froude"};
+      break;
+    case SyntheticEffect::kProduct:
+    case SyntheticEffect::kRatio:
+      out.truth_variables = {cov[i1].name, cov[i2].name};
+      break;
+  }
+  return out;
+}
+
+}  // namespace repose::model::testing

@@ -1,0 +1,130 @@
+#include "model/form.hpp"
+
+#include <gtest/gtest.h>
+
+#include "model/model_json.hpp"
+#include "model/reference_models.hpp"
+
+namespace repose::model {
+namespace {
+
+Form extended_form() {
+  Form f = base_form();
+  f.name = "paper-eq3+test";
+  f.version = 2;
+  f.terms.push_back({"k_len", TermKind::kLinear, "drum_length_m", 0.18, "", 0.0});
+  f.terms.push_back({"k_fr2", TermKind::kSquare, "froude", 0.0, "", 0.0});
+  f.terms.push_back({"k_prod", TermKind::kProduct, "humidity", 0.5, "mu_s", 0.0});
+  f.terms.push_back({"k_ratio", TermKind::kRatio, "mu_r", 0.0, "mu_s", 0.0});
+  return f;
+}
+
+Observation sample() {
+  Observation o;
+  o.froude = 0.17;
+  o.mu_s = 0.6;
+  o.mu_r = 0.3;
+  o.covariates["drum_length_m"] = 0.25;
+  o.covariates["humidity"] = 0.4;
+  return o;
+}
+
+TEST(Froude, ReproducesPaperTable3) {
+  EXPECT_NEAR(froude_from_rpm(5, 0.14), 0.0442, 5e-5);
+  EXPECT_NEAR(froude_from_rpm(10, 0.14), 0.0885, 5e-5);
+  EXPECT_NEAR(froude_from_rpm(20, 0.14), 0.1769, 5e-5);
+  EXPECT_NEAR(froude_from_rpm(30, 0.14), 0.2654, 5e-5);
+  EXPECT_NEAR(rpm_from_froude(froude_from_rpm(17.3, 0.3), 0.3), 17.3, 1e-12);
+}
+
+TEST(Form, BaseFormMatchesEquation3ByHand) {
+  const Eigen::VectorXd p = paper_coefficients();
+  Observation o = sample();
+  const double s2 = 0.36;
+  const double expected =
+      19.07 * (1 + 0.82 * 0.17) * (1 + 1.37 * s2 * (0.3 + 0.11) / ((s2 + 0.02) * (0.3 + 0.35)));
+  EXPECT_NEAR(evaluate(base_form(), std::span<const double>(p.data(), 6), o), expected, 1e-12);
+}
+
+TEST(Form, AnalyticGradientMatchesFiniteDifferences) {
+  const Form f = extended_form();
+  ASSERT_EQ(validate(f), "");
+  ASSERT_EQ(parameter_count(f), 10u);
+  std::vector<double> p = {19.07, 0.82, 0.11, 0.35, 0.02, 1.37, 0.3, -0.5, 0.2, 0.1};
+  std::vector<double> g(p.size());
+  const Observation o = sample();
+  evaluate(f, p, o, g);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double h = 1e-6 * std::max(1.0, std::abs(p[i]));
+    auto q = p;
+    q[i] += h;
+    const double up = evaluate(f, q, o);
+    q[i] -= 2 * h;
+    const double down = evaluate(f, q, o);
+    EXPECT_NEAR(g[i], (up - down) / (2 * h), 1e-5 * std::max(1.0, std::abs(g[i]))) << "param " << i;
+  }
+}
+
+TEST(Form, TermsMultiplyTheBase) {
+  Form f = base_form();
+  f.terms.push_back({"k_len", TermKind::kLinear, "drum_length_m", 0.18, "", 0.0});
+  std::vector<double> p = {19.07, 0.82, 0.11, 0.35, 0.02, 1.37, 2.0};
+  const Observation o = sample();
+  const double base = evaluate(base_form(), std::span<const double>(p.data(), 6), o);
+  EXPECT_NEAR(evaluate(f, p, o), base * (1 + 2.0 * (0.25 - 0.18)), 1e-12);
+}
+
+TEST(Form, MissingVariableThrowsNamingIt) {
+  Form f = base_form();
+  f.terms.push_back({"k_h", TermKind::kLinear, "humidity", 0.0, "", 0.0});
+  std::vector<double> p = {19.07, 0.82, 0.11, 0.35, 0.02, 1.37, 1.0};
+  Observation o;
+  o.froude = 0.1;
+  o.mu_s = 0.5;
+  o.mu_r = 0.5;
+  try {
+    evaluate(f, p, o);
+    FAIL() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("humidity"), std::string::npos);
+  }
+}
+
+TEST(Form, ValidateRejectsBadTerms) {
+  Form f = base_form();
+  f.terms.push_back({"b", TermKind::kLinear, "humidity", 0.0, "", 0.0});
+  EXPECT_NE(validate(f), "");
+  f.terms = {{"k", TermKind::kRatio, "humidity", 0.0, "", 0.0}};
+  EXPECT_NE(validate(f), "");
+  f.terms = {{"", TermKind::kLinear, "humidity", 0.0, "", 0.0}};
+  EXPECT_NE(validate(f), "");
+}
+
+TEST(Form, SeparabilityFollowsTheTerms) {
+  EXPECT_TRUE(speed_separable(base_form()));
+  Form f = base_form();
+  f.terms.push_back({"k", TermKind::kSquare, "froude", 0.0, "", 0.0});
+  EXPECT_TRUE(speed_separable(f));
+  f.terms.push_back({"k2", TermKind::kProduct, "froude", 0.0, "mu_s", 0.0});
+  EXPECT_FALSE(speed_separable(f));
+}
+
+TEST(FormJson, RoundTripKeepsEveryTerm) {
+  const Form f = extended_form();
+  const Form g = form_from_json(nlohmann::json::parse(form_to_json(f).dump()));
+  EXPECT_EQ(g.name, f.name);
+  EXPECT_EQ(g.version, f.version);
+  ASSERT_EQ(g.terms.size(), f.terms.size());
+  std::vector<double> p = {19.07, 0.82, 0.11, 0.35, 0.02, 1.37, 0.3, -0.5, 0.2, 0.1};
+  EXPECT_DOUBLE_EQ(evaluate(f, p, sample()), evaluate(g, p, sample()));
+  EXPECT_EQ(describe(f), describe(g));
+}
+
+TEST(FormJson, RejectsUnknownKind) {
+  nlohmann::json j = form_to_json(extended_form());
+  j["terms"][0]["kind"] = "cubic";
+  EXPECT_THROW(form_from_json(j), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace repose::model

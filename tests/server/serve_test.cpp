@@ -1,0 +1,353 @@
+// Tests against the real `repose serve` binary: a process on 127.0.0.1 with a free port and a
+// SQLite file in a temporary folder, spoken to over real HTTP.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sqlite3.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "http_client.hpp"
+#include "server_process.hpp"
+
+namespace repose::testing {
+namespace {
+
+using namespace std::chrono_literals;
+using nlohmann::json;
+
+class ServeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           (std::string("repose_serve_") +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+            std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override {
+    server_.reset();
+    if (!HasFailure()) std::filesystem::remove_all(dir_);
+  }
+
+  ServerProcess& start(std::vector<std::string> args = {"--workers", "1", "--threads-per-job",
+                                                        "1"}) {
+    server_ = std::make_unique<ServerProcess>(dir_, std::move(args));
+    server_->start();
+    return *server_;
+  }
+
+  HttpReply call(const std::string& method, const std::string& target,
+                 const std::string& body = {},
+                 const std::map<std::string, std::string>& headers = {}) {
+    return http(server_->port(), method, target, body, headers);
+  }
+  json get_json(const std::string& target) {
+    const auto r = call("GET", target);
+    EXPECT_EQ(r.status, 200) << target << ": " << r.body;
+    return json::parse(r.body);
+  }
+
+  // Polls the job until its status is `want` (or any final state), up to `timeout`.
+  json wait_job(std::int64_t id, const std::string& want, std::chrono::seconds timeout = 120s) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    json job;
+    while (std::chrono::steady_clock::now() < deadline) {
+      job = get_json("/v1/jobs/" + std::to_string(id));
+      const std::string s = job.at("status");
+      if (s == want) return job;
+      if (want != "running" && (s == "done" || s == "failed" || s == "cancelled")) return job;
+      std::this_thread::sleep_for(50ms);
+    }
+    return job;
+  }
+
+  std::int64_t count_rows(const std::string& sql) {
+    sqlite3* db = nullptr;
+    sqlite3_open_v2((dir_ / "repose.db").c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
+    sqlite3_stmt* stmt = nullptr;
+    sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt, nullptr);
+    std::int64_t n = -1;
+    if (sqlite3_step(stmt) == SQLITE_ROW) n = sqlite3_column_int64(stmt, 0);
+    sqlite3_finalize(stmt);
+    sqlite3_close(db);
+    return n;
+  }
+
+  static std::string tiny_job(double mu_s = 0.5, double mu_r = 0.1, double rpm = 20) {
+    return json{{"preset", "tiny"}, {"mu_s", mu_s}, {"mu_r", mu_r}, {"rpm", rpm}}.dump();
+  }
+
+  std::filesystem::path dir_;
+  std::unique_ptr<ServerProcess> server_;
+};
+
+TEST_F(ServeTest, TinyJobPostPollDoneWithSeries) {
+  start();
+  const auto posted = call("POST", "/v1/jobs", tiny_job());
+  ASSERT_EQ(posted.status, 202) << posted.body;
+  const auto id = json::parse(posted.body).at("id").get<std::int64_t>();
+  EXPECT_EQ(json::parse(posted.body).at("status"), "queued");
+  const json done = wait_job(id, "done");
+  ASSERT_EQ(done.at("status"), "done") << done.dump();
+  const json result = done.at("result");
+  const double aor = result.at("aor_mean_deg");
+  EXPECT_GT(aor, 5.0);
+  EXPECT_LT(aor, 80.0);
+  EXPECT_GE(result.at("aor_std_deg").get<double>(), 0.0);
+  EXPECT_TRUE(result.contains("steady_from_s"));
+  EXPECT_EQ(done.at("progress"), 1.0);
+
+  const json series = get_json("/v1/jobs/" + std::to_string(id) + "/series");
+  ASSERT_FALSE(series.at("t_s").empty());
+  EXPECT_EQ(series.at("t_s").size(), series.at("aor_deg").size());
+  const auto csv =
+      call("GET", "/v1/jobs/" + std::to_string(id) + "/series", "", {{"Accept", "text/csv"}});
+  EXPECT_EQ(csv.headers["content-type"], "text/csv");
+  EXPECT_EQ(csv.body.rfind("t_s,aor_deg\n", 0), 0u);
+
+  // The same spec again is the same job; with force it is a new one.
+  const auto again = call("POST", "/v1/jobs", tiny_job());
+  EXPECT_EQ(again.status, 200);
+  EXPECT_EQ(json::parse(again.body).at("id"), id);
+  json forced = json::parse(tiny_job());
+  forced["force"] = true;
+  const auto third = call("POST", "/v1/jobs", forced.dump());
+  EXPECT_EQ(third.status, 202);
+  EXPECT_NE(json::parse(third.body).at("id"), id);
+
+  const json results = get_json("/v1/results?preset=tiny");
+  ASSERT_EQ(results.at("results").size(), 1u);
+  EXPECT_EQ(results["results"][0]["job_id"], id);
+  EXPECT_FALSE(results["results"][0]["engine_version"].get<std::string>().empty());
+  EXPECT_FALSE(results["results"][0]["contact_law"].get<std::string>().empty());
+}
+
+TEST_F(ServeTest, PredictSwitchesToTheRefitModel) {
+  start({"--workers", "1", "--threads-per-job", "1", "--min-fit-results", "6"});
+  const std::string q = "/v1/predict?mu_s=0.5&mu_r=0.2&rpm=15&preset=quick";
+  const json before = get_json(q);
+  EXPECT_EQ(before.at("model_version"), 0);
+  // Results of eq. 3 with every coefficient as printed except a = 25: the refit must move the
+  // prediction from the paper value (a = 19.07) to the a = 25 one.
+  std::string csv = "rpm,mu_s,mu_r,aor_deg,aor_sd_deg\n";
+  auto law = [](double rpm, double ms, double mr) {
+    const double w = rpm * 2 * 3.141592653589793 / 60;
+    const double fr = std::sqrt(w * w * 0.14 / (2 * 9.81));
+    return 25.0 * (1 + 0.82 * fr) * (1 + 1.37 * ms * ms * (mr + 0.11) / ((ms * ms + 0.02) * (mr + 0.35)));
+  };
+  for (double rpm : {5.0, 10.0, 20.0, 30.0})
+    for (double ms : {0.2, 0.5, 0.8})
+      for (double mr : {0.1, 0.35}) {
+        csv += std::to_string(rpm) + "," + std::to_string(ms) + "," + std::to_string(mr) + "," +
+               std::to_string(law(rpm, ms, mr)) + ",0.3\n";
+      }
+  const auto imported = call("POST", "/v1/results/import?preset=quick&source=synthetic", csv);
+  ASSERT_EQ(imported.status, 200) << imported.body;
+  json after;
+  for (int i = 0; i < 200; ++i) {
+    after = get_json(q);
+    if (after.at("model_version") != 0) break;
+    std::this_thread::sleep_for(50ms);
+  }
+  ASSERT_NE(after.at("model_version"), 0) << server_->log();
+  EXPECT_NEAR(after.at("aor_deg").get<double>(), law(15, 0.5, 0.2), 0.1);
+  EXPECT_GT(std::abs(before.at("aor_deg").get<double>() - law(15, 0.5, 0.2)), 3.0);
+  // Other presets still use the reference model.
+  EXPECT_EQ(get_json("/v1/predict?mu_s=0.5&mu_r=0.2&rpm=15").at("model_version"), 0);
+  const json model = get_json("/v1/model?preset=quick");
+  EXPECT_EQ(model.at("version"), after.at("model_version"));
+  EXPECT_EQ(model.at("n"), 24);
+  const json versions = get_json("/v1/model/versions?preset=quick");
+  EXPECT_EQ(versions.at("versions").size(), 2u);  // version 0 and the fit
+}
+
+TEST_F(ServeTest, EveryErrorCode) {
+  start();
+  auto code = [&](const HttpReply& r) { return json::parse(r.body).at("error"); };
+  const auto bad_json = call("POST", "/v1/jobs", "{\"preset\":");
+  EXPECT_EQ(bad_json.status, 400);
+  EXPECT_EQ(code(bad_json).at("code"), "bad_json");
+  const auto unknown_field = call("POST", "/v1/jobs", R"({"preset":"tiny","colour":"red"})");
+  EXPECT_EQ(unknown_field.status, 400);
+  EXPECT_EQ(code(unknown_field).at("field"), "colour");
+  const auto not_found = call("GET", "/v1/jobs/99999");
+  EXPECT_EQ(not_found.status, 404);
+  EXPECT_EQ(code(not_found).at("code"), "not_found");
+  EXPECT_EQ(call("GET", "/v1/nowhere").status, 404);
+  EXPECT_EQ(call("PUT", "/v1/jobs").status, 405);
+  const auto range = call("POST", "/v1/jobs", R"({"preset":"tiny","mu_s":-3})");
+  EXPECT_EQ(range.status, 422);
+  EXPECT_EQ(code(range).at("field"), "mu_s");
+  const auto query = call("GET", "/v1/predict?mu_s=0.5&mu_r=0.2&rpm=500");
+  EXPECT_EQ(query.status, 422);
+  EXPECT_EQ(code(query).at("field"), "rpm");
+  // 413: a body over 1 MiB, answered as soon as the header announces it.
+  {
+    HttpConnection c(server_->port());
+    const auto big = c.request_head_only("POST", "/v1/jobs", (1u << 20) + 1);
+    EXPECT_EQ(big.status, 413);
+    EXPECT_EQ(json::parse(big.body).at("error").at("code"), "too_large");
+  }
+  // A full 2 MiB body sent anyway still gets its 413.
+  const auto big_sent = call("POST", "/v1/jobs", std::string(2u << 20, 'x'));
+  EXPECT_EQ(big_sent.status, 413);
+  // 409: cancelling a job that has already finished.
+  const auto posted = call("POST", "/v1/jobs", R"({"preset":"tiny","mu_s":0.3})");
+  const auto id = json::parse(posted.body).at("id").get<std::int64_t>();
+  EXPECT_EQ(call("DELETE", "/v1/jobs/" + std::to_string(id)).status < 300, true);
+  const auto conflict = call("DELETE", "/v1/jobs/" + std::to_string(id));
+  EXPECT_EQ(conflict.status, 409);
+  EXPECT_EQ(code(conflict).at("code"), "conflict");
+  // Keep-alive: several requests on one connection.
+  HttpConnection keep(server_->port());
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(keep.request("GET", "/v1/health").status, 200);
+}
+
+TEST_F(ServeTest, FiftyConcurrentPostsGiveFiftyDurableJobs) {
+  start();
+  std::vector<std::thread> threads;
+  std::mutex m;
+  std::set<std::int64_t> ids;
+  std::atomic<int> accepted{0};
+  for (int i = 0; i < 50; ++i) {
+    threads.emplace_back([&, i] {
+      const auto r = call("POST", "/v1/jobs", tiny_job(0.1 + 0.01 * i, 0.1, 10 + i * 0.1));
+      if (r.status == 202) {
+        ++accepted;
+        std::lock_guard lock(m);
+        ids.insert(json::parse(r.body).at("id").get<std::int64_t>());
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(accepted.load(), 50);
+  EXPECT_EQ(ids.size(), 50u);
+  // Durable: a hard kill right after the answers loses none of them.
+  server_->kill_hard();
+  EXPECT_EQ(count_rows("SELECT COUNT(*) FROM jobs"), 50);
+  start();
+  EXPECT_EQ(get_json("/v1/jobs?limit=1000").at("total"), 50);
+}
+
+TEST_F(ServeTest, KillNineDuringARunningJobThenRestartCompletesIt) {
+  start();
+  const auto posted = call("POST", "/v1/jobs", tiny_job(0.6, 0.2, 25));
+  const auto id = json::parse(posted.body).at("id").get<std::int64_t>();
+  const json running = wait_job(id, "running");
+  ASSERT_EQ(running.at("status"), "running");
+  std::this_thread::sleep_for(300ms);
+  server_->kill_hard();
+  start();
+  EXPECT_NE(server_->log().find("1 interrupted jobs queued again"), std::string::npos)
+      << server_->log();
+  const json done = wait_job(id, "done");
+  ASSERT_EQ(done.at("status"), "done") << done.dump();
+  EXPECT_EQ(done.at("attempts"), 1);
+  EXPECT_EQ(count_rows("SELECT COUNT(*) FROM jobs"), 1);
+  EXPECT_EQ(count_rows("SELECT COUNT(*) FROM results WHERE job_id = " + std::to_string(id)), 1);
+  const json series = get_json("/v1/jobs/" + std::to_string(id) + "/series");
+  // One run's series, not two interleaved: strictly increasing times.
+  const auto& t = series.at("t_s");
+  for (std::size_t i = 1; i < t.size(); ++i) EXPECT_GT(t[i].get<double>(), t[i - 1].get<double>());
+}
+
+TEST_F(ServeTest, SigtermRequeuesTheRunningJobAndExitsZero) {
+  start();
+  const auto posted = call("POST", "/v1/jobs", tiny_job(0.7, 0.3, 15));
+  const auto id = json::parse(posted.body).at("id").get<std::int64_t>();
+  ASSERT_EQ(wait_job(id, "running").at("status"), "running");
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(server_->stop(SIGTERM), 0);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 5s);
+  EXPECT_EQ(count_rows("SELECT COUNT(*) FROM jobs WHERE status = 'queued' AND attempts = 0"), 1);
+  start();
+  EXPECT_EQ(wait_job(id, "done").at("status"), "done");
+}
+
+TEST_F(ServeTest, CancelStopsARunningJobWithinOneSecond) {
+  start();
+  const auto posted = call("POST", "/v1/jobs", R"({"preset":"quick","mu_s":0.5,"mu_r":0.1})");
+  const auto id = json::parse(posted.body).at("id").get<std::int64_t>();
+  ASSERT_EQ(wait_job(id, "running").at("status"), "running");
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(call("DELETE", "/v1/jobs/" + std::to_string(id)).status, 202);
+  const json job = wait_job(id, "cancelled", 5s);
+  EXPECT_EQ(job.at("status"), "cancelled");
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 1500ms);
+}
+
+TEST_F(ServeTest, TokenIsRequiredOnMutatingRequests) {
+  {
+    std::ofstream(dir_ / "token") << "abc123\n";
+  }
+  start({"--workers", "1", "--threads-per-job", "1", "--token-file", (dir_ / "token").string()});
+  EXPECT_EQ(call("POST", "/v1/jobs", tiny_job()).status, 401);
+  EXPECT_EQ(call("POST", "/v1/jobs", tiny_job(), {{"Authorization", "Bearer nope"}}).status, 401);
+  EXPECT_EQ(call("POST", "/v1/jobs", tiny_job(), {{"Authorization", "Bearer abc123"}}).status, 202);
+  EXPECT_EQ(call("DELETE", "/v1/jobs/1").status, 401);
+  EXPECT_EQ(call("GET", "/v1/jobs/1").status, 200);
+  EXPECT_EQ(call("GET", "/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10").status, 200);
+}
+
+TEST_F(ServeTest, NonLoopbackWithoutTokenRefusesToStart) {
+  ServerProcess open_server(dir_, {}, "0.0.0.0");
+  EXPECT_THROW(open_server.start(), std::runtime_error);
+  EXPECT_NE(open_server.log().find("refusing to bind 0.0.0.0"), std::string::npos);
+}
+
+TEST_F(ServeTest, OpenApiListsEveryRoute) {
+  start();
+  const json doc = get_json("/openapi.json");
+  EXPECT_EQ(doc.at("openapi"), "3.1.0");
+  const std::vector<std::pair<std::string, std::string>> routes = {
+      {"get", "/v1/health"},          {"post", "/v1/jobs"},
+      {"get", "/v1/jobs"},            {"get", "/v1/jobs/{id}"},
+      {"get", "/v1/jobs/{id}/series"}, {"delete", "/v1/jobs/{id}"},
+      {"post", "/v1/sweeps"},         {"get", "/v1/sweeps/{id}"},
+      {"get", "/v1/results"},         {"post", "/v1/results/import"},
+      {"get", "/v1/model"},           {"get", "/v1/model/versions"},
+      {"get", "/v1/predict"},         {"post", "/v1/predict"},
+      {"get", "/v1/predict/rpm"},     {"post", "/v1/calibrate"},
+      {"get", "/metrics"},            {"get", "/openapi.json"}};
+  for (const auto& [method, path] : routes) {
+    ASSERT_TRUE(doc.at("paths").contains(path)) << path;
+    EXPECT_TRUE(doc["paths"][path].contains(method)) << method << " " << path;
+  }
+  // And every documented GET path is routed (a 404 may only say the resource is missing).
+  for (const auto& [path, ops] : doc.at("paths").items()) {
+    if (!ops.contains("get")) continue;
+    std::string target = path;
+    if (auto at = target.find("{id}"); at != std::string::npos) target.replace(at, 4, "1");
+    const auto r = call("GET", target);
+    if (r.status == 404) {
+      EXPECT_EQ(json::parse(r.body)["error"]["field"], "id") << path;
+    }
+  }
+  const auto metrics = call("GET", "/metrics");
+  EXPECT_NE(metrics.body.find("repose_queue_depth"), std::string::npos);
+  EXPECT_NE(metrics.body.find("repose_http_request_duration_seconds_bucket"), std::string::npos);
+}
+
+TEST_F(ServeTest, SweepCreatesItsJobs) {
+  start();
+  const auto r = call("POST", "/v1/sweeps",
+                      R"({"preset":"tiny","grid":{"mu_s":[0.3,0.6],"mu_r":[0.1],"rpm":[10,20]}})");
+  ASSERT_EQ(r.status, 202) << r.body;
+  const json sweep = json::parse(r.body);
+  EXPECT_EQ(sweep.at("job_ids").size(), 4u);
+  const json got = get_json("/v1/sweeps/" + std::to_string(sweep.at("id").get<int>()));
+  EXPECT_EQ(got.at("total"), 4);
+  int sum = 0;
+  for (const auto& [k, v] : got.at("counts").items()) sum += v.get<int>();
+  EXPECT_EQ(sum, 4);
+  const auto bad = call("POST", "/v1/sweeps", R"({"preset":"tiny","design":"sobol","n":100000})");
+  EXPECT_EQ(bad.status, 422);
+}
+
+}  // namespace
+}  // namespace repose::testing

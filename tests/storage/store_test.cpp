@@ -1,0 +1,263 @@
+#include "storage/store.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <set>
+#include <thread>
+
+namespace repose::storage {
+namespace {
+
+class StoreTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("repose_store_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    path_ = (dir_ / "test.db").string();
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  static NewJob job(const std::string& hash, const std::string& preset = "tiny") {
+    const std::string doc = "{\"preset\":\"" + preset + "\"}";
+    return {doc, doc, hash, preset};
+  }
+
+  std::filesystem::path dir_;
+  std::string path_;
+};
+
+TEST_F(StoreTest, CreatesSchemaInWalMode) {
+  Store store(path_);
+  EXPECT_EQ(store.schema_version(), 1);
+  Connection raw(path_);
+  Statement q(raw.handle(), "PRAGMA journal_mode");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.column_text(0), "wal");
+  Statement t(raw.handle(),
+              "SELECT COUNT(*) FROM sqlite_master WHERE type='table' AND name IN ('jobs','series',"
+              "'results','model_versions','measurements','sweeps','sweep_jobs')");
+  ASSERT_TRUE(t.step());
+  EXPECT_EQ(t.column_int(0), 7);
+}
+
+TEST_F(StoreTest, ReopeningKeepsDataAndVersion) {
+  std::int64_t id = 0;
+  {
+    Store store(path_);
+    id = store.insert_job(job("h1"), false).job.id;
+  }
+  Store again(path_);
+  EXPECT_EQ(again.schema_version(), 1);
+  auto j = again.get_job(id);
+  ASSERT_TRUE(j);
+  EXPECT_EQ(j->status, JobStatus::kQueued);
+  EXPECT_EQ(j->spec_hash, "h1");
+}
+
+TEST_F(StoreTest, DeduplicatesByHashUnlessForced) {
+  Store store(path_);
+  auto a = store.insert_job(job("same"), false);
+  auto b = store.insert_job(job("same"), false);
+  auto c = store.insert_job(job("same"), true);
+  EXPECT_TRUE(a.created);
+  EXPECT_FALSE(b.created);
+  EXPECT_EQ(a.job.id, b.job.id);
+  EXPECT_TRUE(c.created);
+  EXPECT_NE(c.job.id, a.job.id);
+}
+
+TEST_F(StoreTest, FailedJobIsNotReusedForSameHash) {
+  Store store(path_);
+  auto a = store.insert_job(job("x"), false);
+  ASSERT_TRUE(store.claim_next_job());
+  store.fail_job(a.job.id, "unstable", {});
+  auto b = store.insert_job(job("x"), false);
+  EXPECT_TRUE(b.created);
+}
+
+TEST_F(StoreTest, ClaimsOldestFirstAndOnlyOnce) {
+  Store store(path_);
+  auto a = store.insert_job(job("a"), false).job.id;
+  auto b = store.insert_job(job("b"), false).job.id;
+  auto first = store.claim_next_job();
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->id, a);
+  EXPECT_EQ(first->status, JobStatus::kRunning);
+  EXPECT_FALSE(first->started_at.empty());
+  EXPECT_EQ(store.claim_next_job()->id, b);
+  EXPECT_FALSE(store.claim_next_job());
+}
+
+TEST_F(StoreTest, ConcurrentClaimsNeverShareAJob) {
+  Store store(path_);
+  constexpr int kJobs = 40;
+  for (int i = 0; i < kJobs; ++i) store.insert_job(job(std::to_string(i) + "-h"), false);
+  std::mutex m;
+  std::multiset<std::int64_t> claimed;
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&] {
+      while (auto j = store.claim_next_job()) {
+        std::lock_guard lock(m);
+        claimed.insert(j->id);
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(claimed.size(), static_cast<std::size_t>(kJobs));
+  EXPECT_EQ(std::set<std::int64_t>(claimed.begin(), claimed.end()).size(),
+            static_cast<std::size_t>(kJobs));
+}
+
+TEST_F(StoreTest, CompleteWritesResultAndSeriesTogether) {
+  Store store(path_);
+  auto id = store.insert_job(job("a"), false).job.id;
+  store.claim_next_job();
+  store.update_progress(id, {"rotate", 0.5, 3.0, 31.5, true});
+  auto mid = store.get_job(id);
+  EXPECT_DOUBLE_EQ(mid->progress, 0.5);
+  EXPECT_DOUBLE_EQ(*mid->current_aor_deg, 31.5);
+  EXPECT_EQ(mid->phase, "rotate");
+  ResultRecord r;
+  r.preset = "tiny";
+  r.mu_s = 0.5;
+  r.mu_r = 0.1;
+  r.rpm = 20;
+  r.drum_diameter_m = 0.08;
+  r.aor_mean_deg = 30.25;
+  r.aor_std_deg = 1.5;
+  r.steady = true;
+  r.engine_version = "0.1.0";
+  r.contact_law = "hertz-mindlin/1";
+  const std::int64_t rid = store.complete_job(id, r, {{0.1, 0.2, 0.3}, {29, 30, 31}});
+  auto done = store.get_job(id);
+  EXPECT_EQ(done->status, JobStatus::kDone);
+  EXPECT_DOUBLE_EQ(done->progress, 1.0);
+  auto s = store.get_series(id);
+  ASSERT_EQ(s.t_s.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.aor_deg[2], 31);
+  auto res = store.result_for_job(id);
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->id, rid);
+  EXPECT_DOUBLE_EQ(res->aor_mean_deg, 30.25);
+  EXPECT_EQ(res->contact_law, "hertz-mindlin/1");
+  EXPECT_EQ(store.count_results("tiny"), 1);
+  EXPECT_EQ(store.count_results("paper"), 0);
+}
+
+TEST_F(StoreTest, CancelQueuedAtOnceRunningOnRequest) {
+  Store store(path_);
+  auto a = store.insert_job(job("a"), false).job.id;
+  auto b = store.insert_job(job("b"), false).job.id;
+  store.claim_next_job();  // a runs
+  EXPECT_EQ(store.request_cancel(b), Store::CancelOutcome::kCancelled);
+  EXPECT_EQ(store.get_job(b)->status, JobStatus::kCancelled);
+  EXPECT_EQ(store.request_cancel(a), Store::CancelOutcome::kRequested);
+  EXPECT_TRUE(store.cancel_requested(a));
+  store.mark_cancelled(a, {});
+  EXPECT_EQ(store.get_job(a)->status, JobStatus::kCancelled);
+  EXPECT_EQ(store.request_cancel(a), Store::CancelOutcome::kAlreadyFinished);
+  EXPECT_EQ(store.request_cancel(999), Store::CancelOutcome::kNotFound);
+}
+
+TEST_F(StoreTest, RecoveryRequeuesThenFailsAfterThreeInterruptions) {
+  Store store(path_);
+  auto id = store.insert_job(job("a"), false).job.id;
+  for (int attempt = 1; attempt <= 2; ++attempt) {
+    ASSERT_TRUE(store.claim_next_job());
+    auto rec = store.recover_interrupted(3);
+    EXPECT_EQ(rec.requeued, 1);
+    EXPECT_EQ(rec.failed, 0);
+    auto j = store.get_job(id);
+    EXPECT_EQ(j->status, JobStatus::kQueued);
+    EXPECT_EQ(j->attempts, attempt);
+  }
+  ASSERT_TRUE(store.claim_next_job());
+  auto rec = store.recover_interrupted(3);
+  EXPECT_EQ(rec.failed, 1);
+  auto j = store.get_job(id);
+  EXPECT_EQ(j->status, JobStatus::kFailed);
+  EXPECT_EQ(j->attempts, 3);
+  EXPECT_NE(j->error.find("3 times"), std::string::npos);
+}
+
+TEST_F(StoreTest, GracefulRequeueDoesNotCountAnAttempt) {
+  Store store(path_);
+  auto id = store.insert_job(job("a"), false).job.id;
+  store.claim_next_job();
+  store.requeue_job(id);
+  auto j = store.get_job(id);
+  EXPECT_EQ(j->status, JobStatus::kQueued);
+  EXPECT_EQ(j->attempts, 0);
+}
+
+TEST_F(StoreTest, ListsAndCountsByStatus) {
+  Store store(path_);
+  for (int i = 0; i < 5; ++i) store.insert_job(job(std::to_string(i) + "-h"), false);
+  store.claim_next_job();
+  auto counts = store.count_jobs_by_status();
+  EXPECT_EQ(counts[JobStatus::kQueued], 4);
+  EXPECT_EQ(counts[JobStatus::kRunning], 1);
+  auto page = store.list_jobs(JobStatus::kQueued, 2, 0);
+  ASSERT_EQ(page.size(), 2u);
+  EXPECT_GT(page[0].id, page[1].id);
+  EXPECT_EQ(store.list_jobs(std::nullopt, 10, 4).size(), 1u);
+}
+
+TEST_F(StoreTest, SweepLinksDeduplicatedJobs) {
+  Store store(path_);
+  auto existing = store.insert_job(job("a"), false).job.id;
+  auto sweep = store.create_sweep("grid", "{}", {job("a"), job("b"), job("c")}, false);
+  ASSERT_EQ(sweep.job_ids.size(), 3u);
+  EXPECT_EQ(sweep.job_ids[0], existing);
+  auto again = store.get_sweep(sweep.id);
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->job_ids.size(), 3u);
+  EXPECT_EQ(store.count_sweep_jobs_by_status(sweep.id)[JobStatus::kQueued], 3);
+  EXPECT_FALSE(store.get_sweep(sweep.id + 1));
+}
+
+TEST_F(StoreTest, ModelVersionsAreKeptPerPreset) {
+  Store store(path_);
+  ModelVersionRecord m;
+  m.preset = "tiny";
+  m.form = "linear";
+  m.coefficients_json = "[1,2]";
+  m.covariance_json = "[[1,0],[0,1]]";
+  m.stderr_json = "[1,1]";
+  m.domain_json = "{}";
+  m.result_ids = {3, 5, 8};
+  m.model_json = "{}";
+  m.n = 3;
+  const auto v1 = store.insert_model_version(m);
+  m.preset = "paper";
+  store.insert_model_version(m);
+  auto latest = store.latest_model_version("tiny");
+  ASSERT_TRUE(latest);
+  EXPECT_EQ(latest->id, v1);
+  EXPECT_EQ(latest->result_ids, (std::vector<std::int64_t>{3, 5, 8}));
+  EXPECT_EQ(store.list_model_versions("").size(), 2u);
+  EXPECT_FALSE(store.latest_model_version("quick"));
+}
+
+TEST_F(StoreTest, MeasurementsRoundTrip) {
+  Store store(path_);
+  MeasurementRecord m;
+  m.material = "lactose";
+  m.rpm = 10;
+  m.aor_deg = 38.5;
+  m.source = "lab";
+  store.insert_measurement(m);
+  auto all = store.list_measurements("lactose");
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_DOUBLE_EQ(all[0].aor_deg, 38.5);
+  EXPECT_FALSE(all[0].aor_std_deg);
+}
+
+}  // namespace
+}  // namespace repose::storage
