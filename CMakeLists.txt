@@ -21,8 +21,9 @@ if(REPOSE_ARCH)
   add_compile_options(-march=${REPOSE_ARCH} -mtune=generic)
 endif()
 # -O3 for the DEM loops; no -ffast-math: NaN detection and IEEE infinity ("no-slip" walls) matter.
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -g -DNDEBUG")
+# -fno-math-errno only drops the errno write of sqrt, so sqrt compiles to one instruction.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -fno-math-errno -DNDEBUG")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -fno-math-errno -g -DNDEBUG")
 if(REPOSE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

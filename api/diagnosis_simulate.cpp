@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <stdexcept>
 
@@ -79,7 +80,9 @@ SimulatedEffect simulate_effect(const model::MeasurementSet& set, const model::B
                                 "' is not a quantity the engine can vary (end_wall_mu_s, "
                                 "fill_fraction, drum_length_m, drum_diameter_m, psd_scale)");
   engine::DrumSpec spec;
-  if (!engine::preset_spec(plan.preset, &spec))
+  if (plan.spec)
+    spec = *plan.spec;
+  else if (!engine::preset_spec(plan.preset, &spec))
     throw std::invalid_argument("simulate: unknown preset '" + plan.preset + "'");
   if (plan.repeats < 1) throw std::invalid_argument("simulate: repeats must be >= 1");
   const bool end_walls = plan.variable == "end_wall_mu_s";
@@ -118,6 +121,7 @@ SimulatedEffect simulate_effect(const model::MeasurementSet& set, const model::B
   const std::vector<double> froudes = spread(set.values("froude"), plan.max_speeds);
 
   std::vector<model::Observation> sims;
+  std::map<std::string, engine::SettledBed> beds;  // by fill_key
   for (double v : values) {
     for (double fr : froudes) {
       for (int r = 0; r < plan.repeats; ++r) {
@@ -125,12 +129,16 @@ SimulatedEffect simulate_effect(const model::MeasurementSet& set, const model::B
         set_variable(&s, plan.variable, v);
         s.rpm = model::rpm_from_froude(fr, s.drum_diameter_m);
         s.seed = plan.seed + static_cast<std::uint64_t>(r);
-        const engine::DrumResult res = engine::run_drum(s, control);
+        engine::RunControl run_control = control;
+        const auto bed = beds.find(engine::fill_key(s));
+        if (bed != beds.end()) run_control.settled_bed = &bed->second;
+        engine::DrumResult res = engine::run_drum(s, run_control);
         if (res.status == engine::RunStatus::kCancelled)
           throw std::runtime_error("simulate: cancelled");
         if (res.status != engine::RunStatus::kDone || !(res.aor.mean_deg > 0.0))
           throw std::runtime_error("simulate: run at " + plan.variable + " = " + std::to_string(v) +
                                    " gave no AoR: " + res.error);
+        if (bed == beds.end()) beds.emplace(engine::fill_key(s), std::move(res.bed));
         SimulatedRun run{v,
                          fr,
                          s.rpm,

@@ -23,12 +23,13 @@ const std::vector<std::string>& simulable_variables();
 bool is_simulable(const std::string& variable);
 
 struct SimulationPlan {
-  std::string variable;               // one of simulable_variables()
-  std::vector<double> values;         // empty: reference value and the plant value (see below)
-  std::optional<double> plant_value;  // the measured drum's value when it is not a column
-  std::string preset = "quick";       // engine preset the runs start from
-  std::size_t max_speeds = 4;         // at most this many of the measured speeds (spread out)
-  int repeats = 1;                    // runs per (value, speed), different fill seeds
+  std::string variable;                  // one of simulable_variables()
+  std::vector<double> values;            // empty: reference value and the plant value (see below)
+  std::optional<double> plant_value;     // the measured drum's value when it is not a column
+  std::string preset = "quick";          // engine preset the runs start from
+  std::optional<engine::DrumSpec> spec;  // start from this instead (preset is then a label)
+  std::size_t max_speeds = 4;            // at most this many of the measured speeds (spread out)
+  int repeats = 1;                       // runs per (value, speed), different fill seeds
   std::uint64_t seed = 1;
 };
 
@@ -56,7 +57,8 @@ struct SimulatedEffect {
   model::FixedExtension measured;  // the baseline with the simulated term on the measurements
 };
 
-// Builds the runs' specs, runs them (progress through `control`), fits and applies the effect.
+// Builds the runs' specs, runs them (progress through `control`; a settled bed is reused for
+// every speed of one value), fits and applies the effect.
 // Throws std::invalid_argument for an unknown variable or preset, a missing plant value, or
 // fewer than two distinct values; std::runtime_error when a run is cancelled or unstable.
 SimulatedEffect simulate_effect(const model::MeasurementSet& set, const model::Baseline& baseline,

@@ -75,6 +75,8 @@ std::string series_to_csv(const storage::Series& series) {
   return out;
 }
 
-bool wants_csv(const std::string& accept) { return accept.find("text/csv") != std::string::npos; }
+bool wants_csv(const std::string& accept) {
+  return accept.find("text/csv") != std::string::npos;
+}
 
 }  // namespace repose::api

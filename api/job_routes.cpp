@@ -22,8 +22,8 @@ storage::NewJob new_job(const nlohmann::json& doc, const std::string& where = {}
   engine::DrumSpec spec;
   if (auto error = spec_from_json(doc, &spec)) {
     throw ApiError(error->out_of_range ? 422 : 400,
-                   error->out_of_range ? "out_of_range" : "invalid_spec",
-                   where + error->message, where + error->field);
+                   error->out_of_range ? "out_of_range" : "invalid_spec", where + error->message,
+                   where + error->field);
   }
   storage::NewJob job;
   job.request_json = doc.dump();
@@ -38,7 +38,8 @@ storage::NewJob new_job(const nlohmann::json& doc, const std::string& where = {}
 bool read_force(nlohmann::json* body) {
   bool force = false;
   if (auto it = body->find("force"); it != body->end()) {
-    if (!it->is_boolean()) throw ApiError(400, "bad_request", "force must be true or false", "force");
+    if (!it->is_boolean())
+      throw ApiError(400, "bad_request", "force must be true or false", "force");
     force = it->get<bool>();
     body->erase("force");
   }
@@ -83,8 +84,8 @@ Response list_jobs(ServiceContext& ctx, const Request& request) {
   for (const auto& [s, n] : counts) {
     if (!status || s == *status) total += n;
   }
-  return json_response(200, {{"jobs", jobs}, {"total", total}, {"limit", limit},
-                             {"offset", offset}});
+  return json_response(200,
+                       {{"jobs", jobs}, {"total", total}, {"limit", limit}, {"offset", offset}});
 }
 
 Response get_job(ServiceContext& ctx, const Request& request) {
@@ -170,7 +171,8 @@ std::vector<SweepPoint> design_points(ServiceContext& ctx, const nlohmann::json&
     obs = model::paper_grid(drum_diameter_m);
   } else {
     const double n = json_double(body, "n", 1, static_cast<double>(kMaxSweepJobs));
-    const auto seed = static_cast<std::uint64_t>(json_optional_double(body, "seed", 0, 1e15).value_or(1));
+    const auto seed =
+        static_cast<std::uint64_t>(json_optional_double(body, "seed", 0, 1e15).value_or(1));
     const auto count = static_cast<std::size_t>(n);
     if (kind == "sobol") {
       obs = model::sobol_design(count, box, seed);
@@ -181,8 +183,8 @@ std::vector<SweepPoint> design_points(ServiceContext& ctx, const nlohmann::json&
       const auto candidates = model::sobol_design(1024, box, seed);
       obs = model::adaptive_next(active->model, candidates, count, 0.34);
     } else {
-      throw ApiError(422, "out_of_range",
-                     "design must be one of paper-grid, sobol, lhs, adaptive", "design");
+      throw ApiError(422, "out_of_range", "design must be one of paper-grid, sobol, lhs, adaptive",
+                     "design");
     }
   }
   std::vector<SweepPoint> points;
@@ -201,15 +203,15 @@ Response post_sweep(ServiceContext& ctx, const Request& request) {
     base = *it;
   }
   if (body.contains("preset")) base["preset"] = body["preset"];
-  const std::string preset =
-      base.contains("preset") && base["preset"].is_string() ? base["preset"].get<std::string>()
-                                                            : std::string("quick");
+  const std::string preset = base.contains("preset") && base["preset"].is_string()
+                                 ? base["preset"].get<std::string>()
+                                 : std::string("quick");
   // Validate the base alone first, so its errors name base fields.
   engine::DrumSpec base_spec;
   if (auto error = spec_from_json(base, &base_spec)) {
     throw ApiError(error->out_of_range ? 422 : 400,
-                   error->out_of_range ? "out_of_range" : "invalid_spec",
-                   "base." + error->message, "base." + error->field);
+                   error->out_of_range ? "out_of_range" : "invalid_spec", "base." + error->message,
+                   "base." + error->field);
   }
   std::vector<SweepPoint> points;
   std::string kind;
@@ -262,50 +264,75 @@ Response get_sweep(ServiceContext& ctx, const Request& request) {
   for (const auto& [s, n] : ctx.store.count_sweep_jobs_by_status(id)) {
     counts[std::string(storage::to_string(s))] = n;
   }
-  return json_response(200, {{"id", sweep->id},
-                             {"kind", sweep->kind},
-                             {"created_at", sweep->created_at},
-                             {"total", sweep->job_ids.size()},
-                             {"counts", counts},
-                             {"job_ids", sweep->job_ids},
-                             {"request", nlohmann::json::parse(sweep->request_json, nullptr, false)}});
+  return json_response(200,
+                       {{"id", sweep->id},
+                        {"kind", sweep->kind},
+                        {"created_at", sweep->created_at},
+                        {"total", sweep->job_ids.size()},
+                        {"counts", counts},
+                        {"job_ids", sweep->job_ids},
+                        {"request", nlohmann::json::parse(sweep->request_json, nullptr, false)}});
 }
 
 }  // namespace
 
 void add_job_routes(Router& router, ServiceContext& ctx) {
   ServiceContext* c = &ctx;
-  router.add({"POST", "/v1/jobs", [c](const Request& r) { return post_job(*c, r); },
+  router.add({"POST",
+              "/v1/jobs",
+              [c](const Request& r) { return post_job(*c, r); },
               {"Queue a drum run: preset (paper|quick|tiny) plus spec overrides; \"force\": true "
                "queues even when an identical spec exists",
-               {}, "application/json", {200, 202, 400, 422}},
+               {},
+               "application/json",
+               {200, 202, 400, 422}},
               true});
-  router.add({"GET", "/v1/jobs", [c](const Request& r) { return list_jobs(*c, r); },
+  router.add({"GET",
+              "/v1/jobs",
+              [c](const Request& r) { return list_jobs(*c, r); },
               {"List jobs, newest first",
                {{"status", "string", false, "queued|running|done|failed|cancelled"},
                 {"limit", "integer", false, "1..1000, default 100"},
                 {"offset", "integer", false, "default 0"}},
-               "", {200, 422}}});
-  router.add({"GET", "/v1/jobs/{id}", [c](const Request& r) { return get_job(*c, r); },
+               "",
+               {200, 422}}});
+  router.add({"GET",
+              "/v1/jobs/{id}",
+              [c](const Request& r) { return get_job(*c, r); },
               {"One job: status, progress, eta_s, result when done, error when failed",
-               {}, "", {200, 404}}});
-  router.add({"GET", "/v1/jobs/{id}/series", [c](const Request& r) { return get_series(*c, r); },
+               {},
+               "",
+               {200, 404}}});
+  router.add({"GET",
+              "/v1/jobs/{id}/series",
+              [c](const Request& r) { return get_series(*c, r); },
               {"AoR time series of a job (JSON, or CSV with Accept: text/csv)",
-               {}, "", {200, 404}, {"application/json", "text/csv"}}});
-  router.add({"DELETE", "/v1/jobs/{id}", [c](const Request& r) { return delete_job(*c, r); },
+               {},
+               "",
+               {200, 404},
+               {"application/json", "text/csv"}}});
+  router.add({"DELETE",
+              "/v1/jobs/{id}",
+              [c](const Request& r) { return delete_job(*c, r); },
               {"Cancel a job (a running one stops within 1 s)", {}, "", {200, 202, 404, 409}},
               true});
 }
 
 void add_sweep_routes(Router& router, ServiceContext& ctx) {
   ServiceContext* c = &ctx;
-  router.add({"POST", "/v1/sweeps", [c](const Request& r) { return post_sweep(*c, r); },
+  router.add({"POST",
+              "/v1/sweeps",
+              [c](const Request& r) { return post_sweep(*c, r); },
               {"Queue a sweep: {\"grid\":{\"mu_s\":[..],\"mu_r\":[..],\"rpm\":[..]}} or "
                "{\"design\":\"paper-grid|sobol|lhs|adaptive\",\"n\":N}, with \"preset\" and "
                "\"base\" spec overrides",
-               {}, "application/json", {202, 400, 422}},
+               {},
+               "application/json",
+               {202, 400, 422}},
               true});
-  router.add({"GET", "/v1/sweeps/{id}", [c](const Request& r) { return get_sweep(*c, r); },
+  router.add({"GET",
+              "/v1/sweeps/{id}",
+              [c](const Request& r) { return get_sweep(*c, r); },
               {"A sweep, its jobs and their per-status counts", {}, "", {200, 404}}});
 }
 

@@ -1,6 +1,7 @@
 #include "api/model_routes.hpp"
 
 #include <cstdio>
+#include <set>
 
 #include "api/error.hpp"
 #include "api/query.hpp"
@@ -17,6 +18,7 @@ constexpr double kMuMax = 2.0;
 constexpr double kRpmMin = 0.1, kRpmMax = 200.0;
 constexpr double kDiameterMin = 0.01, kDiameterMax = 10.0;
 constexpr double kAorMax = 90.0;
+constexpr double kCovariateLimit = 1e12;  // covariates: any finite value of sane magnitude
 
 Response json_response(const nlohmann::json& body, int status = 200) {
   Response r;
@@ -59,6 +61,29 @@ model::Observation query_point(double mu_s, double mu_r, double rpm, double diam
   return o;
 }
 
+// The covariates the model's extra terms read (e.g. humidity_pct), beyond the built-in variables:
+// each is a further query parameter (or point field) of that name.
+std::vector<std::string> covariate_names(const model::Model& m) {
+  std::vector<std::string> names;
+  for (const auto& v : model::extra_variables(m.form)) {
+    if (!model::is_builtin_variable(v)) names.push_back(v);
+  }
+  return names;
+}
+
+std::set<std::string> with_covariates(std::set<std::string> base,
+                                      const std::vector<std::string>& covariates) {
+  base.insert(covariates.begin(), covariates.end());
+  return base;
+}
+
+void read_query_covariates(const Request& request, const std::vector<std::string>& names,
+                           model::Observation* o) {
+  for (const auto& name : names) {
+    o->covariates[name] = query_double(request, name, -kCovariateLimit, kCovariateLimit);
+  }
+}
+
 // The hot path: formatted directly, no JSON tree.
 std::string prediction_body(const model::Prediction& p, double froude, std::int64_t version,
                             const std::string& preset) {
@@ -74,15 +99,18 @@ std::string prediction_body(const model::Prediction& p, double froude, std::int6
 }
 
 Response get_predict(ServiceContext& ctx, const Request& request) {
-  check_query_names(request, {"mu_s", "mu_r", "rpm", "diameter_m", "preset"});
+  const std::string preset = query_preset(request);
+  const auto active = ctx.models.get(preset);
+  const auto covariates = covariate_names(active->model);
+  check_query_names(request,
+                    with_covariates({"mu_s", "mu_r", "rpm", "diameter_m", "preset"}, covariates));
   const double mu_s = query_double(request, "mu_s", 0.0, kMuMax);
   const double mu_r = query_double(request, "mu_r", 0.0, kMuMax);
   const double rpm = query_double(request, "rpm", kRpmMin, kRpmMax);
-  const std::string preset = query_preset(request);
   const double d = query_optional_double(request, "diameter_m", kDiameterMin, kDiameterMax)
                        .value_or(preset_diameter(preset));
-  const auto active = ctx.models.get(preset);
-  const auto q = query_point(mu_s, mu_r, rpm, d);
+  auto q = query_point(mu_s, mu_r, rpm, d);
+  read_query_covariates(request, covariates, &q);
   Response r;
   r.body = prediction_body(model::predict(active->model, q), q.froude, active->version, preset);
   return r;
@@ -102,20 +130,25 @@ Response post_predict(ServiceContext& ctx, const Request& request) {
                    "points");
   }
   const double default_d = preset_diameter(preset);
+  const auto active = ctx.models.get(preset);
+  const auto covariates = covariate_names(active->model);
+  const auto allowed = with_covariates({"mu_s", "mu_r", "rpm", "diameter_m"}, covariates);
   std::vector<model::Observation> queries;
   for (std::size_t i = 0; i < it->size(); ++i) {
     const auto& p = (*it)[i];
     const std::string where = "points[" + std::to_string(i) + "].";
     if (!p.is_object()) throw ApiError(400, "bad_request", where + " must be an object", "points");
-    check_keys(p, {"mu_s", "mu_r", "rpm", "diameter_m"}, where);
-    queries.push_back(query_point(json_double(p, "mu_s", 0, kMuMax, where),
-                                  json_double(p, "mu_r", 0, kMuMax, where),
-                                  json_double(p, "rpm", kRpmMin, kRpmMax, where),
-                                  json_optional_double(p, "diameter_m", kDiameterMin, kDiameterMax,
-                                                       where)
-                                      .value_or(default_d)));
+    check_keys(p, allowed, where);
+    queries.push_back(query_point(
+        json_double(p, "mu_s", 0, kMuMax, where), json_double(p, "mu_r", 0, kMuMax, where),
+        json_double(p, "rpm", kRpmMin, kRpmMax, where),
+        json_optional_double(p, "diameter_m", kDiameterMin, kDiameterMax, where)
+            .value_or(default_d)));
+    for (const auto& name : covariates) {
+      queries.back().covariates[name] =
+          json_double(p, name, -kCovariateLimit, kCovariateLimit, where);
+    }
   }
-  const auto active = ctx.models.get(preset);
   std::vector<model::Prediction> out(queries.size());
   model::predict_batch(active->model, queries, out);
   nlohmann::json predictions = nlohmann::json::array();
@@ -124,17 +157,20 @@ Response post_predict(ServiceContext& ctx, const Request& request) {
     one["froude"] = queries[i].froude;
     predictions.push_back(one);
   }
-  return json_response({{"model_version", active->version},
-                        {"preset", preset},
-                        {"predictions", predictions}});
+  return json_response(
+      {{"model_version", active->version}, {"preset", preset}, {"predictions", predictions}});
 }
 
 Response get_predict_rpm(ServiceContext& ctx, const Request& request) {
-  check_query_names(request, {"mu_s", "mu_r", "aor_deg", "diameter_m", "preset", "extrapolate"});
+  const std::string preset = query_preset(request);
+  const auto active = ctx.models.get(preset);
+  const auto covariates = covariate_names(active->model);
+  check_query_names(
+      request, with_covariates({"mu_s", "mu_r", "aor_deg", "diameter_m", "preset", "extrapolate"},
+                               covariates));
   const double mu_s = query_double(request, "mu_s", 0.0, kMuMax);
   const double mu_r = query_double(request, "mu_r", 0.0, kMuMax);
   const double aor = query_double(request, "aor_deg", 0.0, kAorMax);
-  const std::string preset = query_preset(request);
   const double d = query_optional_double(request, "diameter_m", kDiameterMin, kDiameterMax)
                        .value_or(preset_diameter(preset));
   bool extrapolate = false;
@@ -144,8 +180,8 @@ Response get_predict_rpm(ServiceContext& ctx, const Request& request) {
     }
     extrapolate = it->second == "true";
   }
-  const auto active = ctx.models.get(preset);
-  const auto at = query_point(mu_s, mu_r, 1.0, d);
+  auto at = query_point(mu_s, mu_r, 1.0, d);
+  read_query_covariates(request, covariates, &at);
   const auto s = model::rpm_for_target(active->model, at, aor, extrapolate);
   nlohmann::json out = {{"reachable", s.reachable},
                         {"rpm_range", {s.rpm_range.lo, s.rpm_range.hi}},
@@ -159,7 +195,10 @@ Response get_predict_rpm(ServiceContext& ctx, const Request& request) {
 }
 
 nlohmann::json locus_point_json(const model::LocusPoint& p) {
-  return {{"mu_s", p.mu_s}, {"mu_r", p.mu_r}, {"mu_r_lo", p.mu_r_lo}, {"mu_r_hi", p.mu_r_hi},
+  return {{"mu_s", p.mu_s},
+          {"mu_r", p.mu_r},
+          {"mu_r_lo", p.mu_r_lo},
+          {"mu_r_hi", p.mu_r_hi},
           {"chi2", p.chi2}};
 }
 
@@ -246,14 +285,15 @@ Response get_model_versions(ServiceContext& ctx, const Request& request) {
                       {"fitted_at", nullptr}});
   for (const auto& v : ctx.store.list_model_versions(preset)) {
     nlohmann::json chi2 = std::isfinite(v.chi2_dof) ? nlohmann::json(v.chi2_dof) : nullptr;
-    versions.push_back({{"version", v.id},
-                        {"preset", v.preset},
-                        {"form", v.form},
-                        {"coefficients", nlohmann::json::parse(v.coefficients_json, nullptr, false)},
-                        {"n", v.n},
-                        {"chi2_dof", chi2},
-                        {"result_ids", v.result_ids},
-                        {"fitted_at", v.fitted_at}});
+    versions.push_back(
+        {{"version", v.id},
+         {"preset", v.preset},
+         {"form", v.form},
+         {"coefficients", nlohmann::json::parse(v.coefficients_json, nullptr, false)},
+         {"n", v.n},
+         {"chi2_dof", chi2},
+         {"result_ids", v.result_ids},
+         {"fitted_at", v.fitted_at}});
   }
   return json_response({{"versions", versions}});
 }
@@ -264,26 +304,41 @@ void add_model_routes(Router& router, ServiceContext& ctx) {
   ServiceContext* c = &ctx;
   const ParamDoc preset{"preset", "string", false,
                         "fidelity whose fitted model answers: paper (default), quick, tiny"};
-  router.add({"GET", "/v1/model", [c](const Request& r) { return get_model(*c, r); },
+  router.add({"GET",
+              "/v1/model",
+              [c](const Request& r) { return get_model(*c, r); },
               {"The model answering predictions: version, form, coefficients, stderr, chi2_dof, "
                "n, domain, fitted_at",
-               {preset}, "", {200, 422}}});
-  router.add({"GET", "/v1/model/versions",
-              [c](const Request& r) { return get_model_versions(*c, r); },
-              {"Every stored model version (0 is the built-in paper model)", {preset}, "",
+               {preset},
+               "",
                {200, 422}}});
-  router.add({"GET", "/v1/predict", [c](const Request& r) { return get_predict(*c, r); },
-              {"Predicted dynamic AoR with its 95 % interval",
+  router.add(
+      {"GET",
+       "/v1/model/versions",
+       [c](const Request& r) { return get_model_versions(*c, r); },
+       {"Every stored model version (0 is the built-in paper model)", {preset}, "", {200, 422}}});
+  router.add({"GET",
+              "/v1/predict",
+              [c](const Request& r) { return get_predict(*c, r); },
+              {"Predicted dynamic AoR with its 95 % interval; a model with covariate terms (e.g. "
+               "humidity_pct) needs one more number parameter per covariate, named as in /v1/model",
                {{"mu_s", "number", true, "sliding friction, 0..2"},
                 {"mu_r", "number", true, "rolling friction, 0..2"},
                 {"rpm", "number", true, "drum speed, 0.1..200"},
                 {"diameter_m", "number", false, "drum diameter, default the preset's"},
                 preset},
-               "", {200, 400, 422}}});
-  router.add({"POST", "/v1/predict", [c](const Request& r) { return post_predict(*c, r); },
+               "",
+               {200, 400, 422}}});
+  router.add({"POST",
+              "/v1/predict",
+              [c](const Request& r) { return post_predict(*c, r); },
               {"Batch prediction: {\"points\":[{\"mu_s\",\"mu_r\",\"rpm\"[,\"diameter_m\"]}]}",
-               {}, "application/json", {200, 400, 422}}});
-  router.add({"GET", "/v1/predict/rpm", [c](const Request& r) { return get_predict_rpm(*c, r); },
+               {},
+               "application/json",
+               {200, 400, 422}}});
+  router.add({"GET",
+              "/v1/predict/rpm",
+              [c](const Request& r) { return get_predict_rpm(*c, r); },
               {"Drum speed giving a target AoR at given frictions",
                {{"mu_s", "number", true, "0..2"},
                 {"mu_r", "number", true, "0..2"},
@@ -291,11 +346,16 @@ void add_model_routes(Router& router, ServiceContext& ctx) {
                 {"diameter_m", "number", false, "drum diameter"},
                 {"extrapolate", "string", false, "true|false (default false)"},
                 preset},
-               "", {200, 400, 422}}});
-  router.add({"POST", "/v1/calibrate", [c](const Request& r) { return post_calibrate(*c, r); },
+               "",
+               {200, 400, 422}}});
+  router.add({"POST",
+              "/v1/calibrate",
+              [c](const Request& r) { return post_calibrate(*c, r); },
               {"Friction locus and chosen point from AoR measured at speeds: "
                "{\"measurements\":[{\"rpm\",\"aor_deg\",\"aor_sd_deg\"}],\"prior_mu_s\"}",
-               {}, "application/json", {200, 400, 422}}});
+               {},
+               "application/json",
+               {200, 400, 422}}});
 }
 
 }  // namespace repose::api

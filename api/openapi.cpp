@@ -6,11 +6,16 @@ namespace repose::api {
 namespace {
 
 const std::map<int, std::string>& status_texts() {
-  static const std::map<int, std::string> kTexts = {
-      {200, "OK"},           {202, "Accepted"},         {400, "Malformed request"},
-      {401, "Unauthorized"}, {404, "Not found"},        {405, "Method not allowed"},
-      {409, "Conflict"},     {413, "Body too large"},   {422, "Value out of range"},
-      {500, "Internal error"}};
+  static const std::map<int, std::string> kTexts = {{200, "OK"},
+                                                    {202, "Accepted"},
+                                                    {400, "Malformed request"},
+                                                    {401, "Unauthorized"},
+                                                    {404, "Not found"},
+                                                    {405, "Method not allowed"},
+                                                    {409, "Conflict"},
+                                                    {413, "Body too large"},
+                                                    {422, "Value out of range"},
+                                                    {500, "Internal error"}};
   return kTexts;
 }
 
@@ -53,7 +58,8 @@ nlohmann::json openapi_document(const Router& router, const std::string& version
     for (int status : route.doc.responses) {
       const std::string text = status_texts().count(status) ? status_texts().at(status) : "";
       if (status >= 400) {
-        responses[std::to_string(status)] = {{"description", text}, {"content", error_schema_ref()}};
+        responses[std::to_string(status)] = {{"description", text},
+                                             {"content", error_schema_ref()}};
       } else {
         nlohmann::json content = nlohmann::json::object();
         for (const auto& media : route.doc.produces) content[media] = nlohmann::json::object();

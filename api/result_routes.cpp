@@ -46,11 +46,12 @@ Response get_results(ServiceContext& ctx, const Request& request) {
   }
   nlohmann::json list = nlohmann::json::array();
   for (const auto& result : results) list.push_back(result_to_json(result));
-  r.body = nlohmann::json{{"results", list},
-                          {"total", ctx.store.count_results(preset)},
-                          {"limit", limit},
-                          {"offset", offset}}
-               .dump();
+  r.body = nlohmann::json{
+      {"results", list},
+      {"total", ctx.store.count_results(preset)},
+      {"limit", limit},
+      {"offset",
+       offset}}.dump();
   return r;
 }
 
@@ -87,7 +88,9 @@ Response import_results(ServiceContext& ctx, const Request& request) {
   const auto ids = ctx.store.insert_results(records);
   if (ctx.hooks.results_landed) ctx.hooks.results_landed(preset);
   Response r;
-  r.body = nlohmann::json{{"imported", ids.size()}, {"ids", ids}, {"preset", preset},
+  r.body = nlohmann::json{{"imported", ids.size()},
+                          {"ids", ids},
+                          {"preset", preset},
                           {"source", "import:" + source}}
                .dump();
   return r;
@@ -109,19 +112,25 @@ std::string results_to_csv(const std::vector<storage::ResultRecord>& results) {
 
 void add_result_routes(Router& router, ServiceContext& ctx) {
   ServiceContext* c = &ctx;
-  router.add({"GET", "/v1/results", [c](const Request& r) { return get_results(*c, r); },
+  router.add({"GET",
+              "/v1/results",
+              [c](const Request& r) { return get_results(*c, r); },
               {"Steady-state results, oldest first (CSV with Accept: text/csv or format=csv)",
                {{"preset", "string", false, "paper|quick|tiny"},
                 {"limit", "integer", false, "1..100000, default 1000"},
                 {"offset", "integer", false, "default 0"},
                 {"format", "string", false, "json|csv"}},
-               "", {200, 422}, {"application/json", "text/csv"}}});
-  router.add({"POST", "/v1/results/import",
+               "",
+               {200, 422},
+               {"application/json", "text/csv"}}});
+  router.add({"POST",
+              "/v1/results/import",
               [c](const Request& r) { return import_results(*c, r); },
               {"Import results computed elsewhere (CSV in the `repose fit` format)",
                {{"preset", "string", true, "fidelity the results belong to: paper|quick|tiny"},
                 {"source", "string", false, "tag, e.g. mercurydpm (stored as import:<tag>)"}},
-               "text/csv", {200, 400, 422}},
+               "text/csv",
+               {200, 400, 422}},
               true});
 }
 

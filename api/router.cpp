@@ -46,7 +46,9 @@ bool equal_constant_time(std::string_view a, std::string_view b) {
 
 }  // namespace
 
-void Router::add(Route route) { routes_.push_back(std::move(route)); }
+void Router::add(Route route) {
+  routes_.push_back(std::move(route));
+}
 
 Response Router::dispatch(Request& request, std::string* pattern) const {
   if (pattern) *pattern = "unmatched";
@@ -66,18 +68,18 @@ Response Router::dispatch(Request& request, std::string* pattern) const {
   }
   if (!found) {
     if (path_known) {
-      return error_response(405, "method_not_allowed",
-                            request.method + " is not allowed on " + request.path +
-                                " (allowed: " + allowed + ")");
+      return error_response(
+          405, "method_not_allowed",
+          request.method + " is not allowed on " + request.path + " (allowed: " + allowed + ")");
     }
     return error_response(404, "not_found", "no route " + request.path);
   }
   if (pattern) *pattern = found->pattern;
   if (found->mutating && !token_.empty() &&
       !equal_constant_time(request.authorization, "Bearer " + token_)) {
-    return error_response(401, "unauthorized",
-                          "this server requires 'Authorization: Bearer <token>' on " +
-                              found->method + " requests");
+    return error_response(
+        401, "unauthorized",
+        "this server requires 'Authorization: Bearer <token>' on " + found->method + " requests");
   }
   try {
     return found->handler(request);

@@ -22,8 +22,8 @@ struct ParamDoc {
 struct RouteDoc {
   std::string summary;
   std::vector<ParamDoc> query;
-  std::string request_body;        // "" none, else the media type ("application/json", "text/csv")
-  std::vector<int> responses;      // status codes besides the errors common to all
+  std::string request_body;    // "" none, else the media type ("application/json", "text/csv")
+  std::vector<int> responses;  // status codes besides the errors common to all
   std::vector<std::string> produces = {"application/json"};
 };
 

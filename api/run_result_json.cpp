@@ -58,6 +58,9 @@ nlohmann::json run_result_to_json(const engine::DrumSpec& spec, const engine::Dr
       {"requested_psd_d10_d50_d90_m", requested_psd},
       {"engine_version", kVersion},
       {"fill_key", r.bed.fill_key},
+      {"bed_settled", r.bed.settled},
+      {"bed_energy_ratio", r.bed.final_energy_ratio},
+      {"bed_settle_time_s", r.bed.settle_time_s},
       {"spec", spec_to_json(spec)},
   };
   if (!r.error.empty()) j["error"] = r.error;

@@ -14,10 +14,10 @@
 namespace repose::api {
 
 struct ServiceHooks {
-  std::function<void()> job_queued;                   // a job was committed as queued
-  std::function<void(std::int64_t)> cancel_running;   // stop this running job now
+  std::function<void()> job_queued;                        // a job was committed as queued
+  std::function<void(std::int64_t)> cancel_running;        // stop this running job now
   std::function<void(const std::string&)> results_landed;  // new results of a preset: refit
-  std::function<std::size_t()> busy_workers;          // for /metrics
+  std::function<std::size_t()> busy_workers;               // for /metrics
 };
 
 struct ServiceContext {

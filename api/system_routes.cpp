@@ -6,7 +6,8 @@ namespace repose::api {
 
 void add_system_routes(Router& router, ServiceContext& ctx) {
   ServiceContext* c = &ctx;
-  router.add({"GET", "/v1/health",
+  router.add({"GET",
+              "/v1/health",
               [c](const Request&) {
                 Response r;
                 r.body = nlohmann::json{{"status", "ok"},
@@ -16,7 +17,8 @@ void add_system_routes(Router& router, ServiceContext& ctx) {
                 return r;
               },
               {"Liveness and versions", {}, "", {200}}});
-  router.add({"GET", "/metrics",
+  router.add({"GET",
+              "/metrics",
               [c](const Request&) {
                 Response r;
                 r.content_type = "text/plain; version=0.0.4";
@@ -26,10 +28,14 @@ void add_system_routes(Router& router, ServiceContext& ctx) {
               },
               {"Prometheus metrics: jobs by status, queue depth, request counts and latency, "
                "engine particle-steps/s",
-               {}, "", {200}, {"text/plain"}}});
+               {},
+               "",
+               {200},
+               {"text/plain"}}});
   // Built per request from the table, so routes added after this one are listed too.
   const Router* table = &router;
-  router.add({"GET", "/openapi.json",
+  router.add({"GET",
+              "/openapi.json",
               [c, table](const Request&) {
                 Response r;
                 r.body = openapi_document(*table, c->engine_version).dump();

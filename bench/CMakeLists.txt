@@ -5,3 +5,7 @@ target_link_libraries(model_bench PRIVATE repose_model benchmark::benchmark)
 # The sweep-design comparison reported in docs/model.md (a plain program: `design_study [SEEDS]`).
 add_executable(design_study design_study.cpp)
 target_link_libraries(design_study PRIVATE repose_model)
+
+# DEM inner loop: one contact, and whole steps of the tiny drum.
+add_executable(engine_bench engine_bench.cpp)
+target_link_libraries(engine_bench PRIVATE repose_engine benchmark::benchmark)

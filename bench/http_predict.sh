@@ -16,6 +16,7 @@ done
 [[ -x "$repose" ]] || { echo "bench: $repose not built; run deploy/build.sh release --target repose" >&2; exit 1; }
 
 work="$(mktemp -d)"
+chmod 755 "$work"  # nginx workers run as an unprivileged user when started as root
 pids=()
 cleanup() {
   for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
@@ -64,8 +65,10 @@ for _ in $(seq 100); do curl -sf "http://127.0.0.1:$nginx_port/v1/predict" >/dev
 cmp -s <(curl -sf "http://127.0.0.1:$nginx_port/v1/predict") "$work/predict.json" ||
   { echo "bench: nginx does not serve the same body" >&2; exit 1; }
 
-run_wrk() {  # name url
-  local out="$work/$1.wrk"
+runs=0
+run_wrk() {  # label url
+  runs=$((runs + 1))
+  local out="$work/run$runs.wrk"
   wrk -t"$wrk_threads" -c"$connections" -d"$duration" --latency "$2" >"$out"
   local rps p50 p90 p99 errors
   rps=$(awk '/Requests\/sec/ {print $2}' "$out")

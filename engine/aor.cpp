@@ -31,7 +31,8 @@ void window_stats(const std::vector<double>& t, const std::vector<double>& y, do
   *std = n > 1 ? std::sqrt(s2 / (n - 1)) : 0.0;
 }
 
-SteadyState find_steady(const std::vector<double>& t, const std::vector<double>& y, int window) {
+SteadyState find_steady(const std::vector<double>& t, const std::vector<double>& y, int window,
+                        double band_sigmas) {
   SteadyState out;
   const int n = static_cast<int>(y.size());
   if (window < 2 || n < 2 * window) return out;
@@ -45,9 +46,9 @@ SteadyState find_steady(const std::vector<double>& t, const std::vector<double>&
   const double m_last = mean[n - 1];
   double v = 0.0;
   for (int i = n - window; i < n; ++i) v += (y[i] - m_last) * (y[i] - m_last);
-  const double s_last = std::sqrt(v / (window - 1));
+  const double band = band_sigmas * std::sqrt(v / (window - 1));
   int onset = n - 1;
-  while (onset - 1 >= window - 1 && std::fabs(mean[onset - 1] - m_last) <= s_last) --onset;
+  while (onset - 1 >= window - 1 && std::fabs(mean[onset - 1] - m_last) <= band) --onset;
   out.steady = true;
   out.from_s = t[onset];
   out.to_s = t[n - 1];

@@ -24,8 +24,12 @@ struct SteadyState {
 
 // Moving mean and standard deviation over windows of `window` samples (the paper: 1 s). The
 // series is steady from the earliest window after which every moving mean stays within
-// [m - s, m + s], m and s being the mean and std of the last window. Needs at least two windows.
-SteadyState find_steady(const std::vector<double>& t, const std::vector<double>& y, int window);
+// [m - k s, m + k s], m and s being the mean and std of the last window. The paper's reading is
+// k = 1; the engine uses k = 2 (kSteadyBandSigmas) because m is itself a 1 s average whose own
+// noise would otherwise reset the onset at random. Needs at least two windows.
+inline constexpr double kSteadyBandSigmas = 2.0;
+SteadyState find_steady(const std::vector<double>& t, const std::vector<double>& y, int window,
+                        double band_sigmas = kSteadyBandSigmas);
 
 // Mean and sample standard deviation of y over samples with from <= t <= to.
 void window_stats(const std::vector<double>& t, const std::vector<double>& y, double from,

@@ -67,8 +67,11 @@ SettleOutcome settle(const DrumSpec& spec, const RunControl& control, const Size
     return out;
   }
   const double rho = particle_density(spec);
-  DemSystem sys(walls_of(spec, 0.0), contact_table(spec, spec.settle_mu_s, spec.settle_mu_r),
-                Vec3{0, 0, -spec.gravity_m_s2}, dt, skin_of(psd), control.threads);
+  ContactTable table = contact_table(spec, spec.settle_mu_s, spec.settle_mu_r);
+  for (PairParams* p : {&table.particle, &table.cylinder, &table.end_wall})
+    p->gamma_t = std::max(p->gamma_t, p->gamma_n);
+  DemSystem sys(walls_of(spec, 0.0), table, Vec3{0, 0, -spec.gravity_m_s2}, dt, skin_of(psd),
+                control.threads);
   for (std::size_t i = 0; i < radii.size(); ++i) sys.add_particle(positions[i], radii[i], rho);
   sys.initialise();
   // Free fall from the top of the drum lasts about sqrt(2 D / g); do not test before that.
@@ -76,6 +79,8 @@ SettleOutcome settle(const DrumSpec& spec, const RunControl& control, const Size
   const auto t0 = Clock::now();
   auto last_report = t0;
   const int check_every = 200;
+  double ratio = 1e300;
+  bool settled = false;
   while (sys.time() < spec.settle_max_s) {
     for (int k = 0; k < check_every; ++k) sys.step();
     if (control.cancel && control.cancel->load()) {
@@ -99,7 +104,11 @@ SettleOutcome settle(const DrumSpec& spec, const RunControl& control, const Size
     }
     if (sys.time() < t_min) continue;
     const double elastic = sys.elastic_energy();
-    if (elastic > 0.0 && sys.kinetic_energy() < spec.settle_energy_ratio * elastic) break;
+    ratio = elastic > 0.0 ? sys.kinetic_energy() / elastic : 1e300;
+    if (ratio < spec.settle_energy_ratio) {
+      settled = true;
+      break;
+    }
   }
   // Store the bed in spatial (cell) order so that neighbours are near in memory.
   const auto& p = sys.particles();
@@ -118,6 +127,8 @@ SettleOutcome settle(const DrumSpec& spec, const RunControl& control, const Size
   out.bed.particle_density_kg_m3 = rho;
   out.bed.settle_time_s = sys.time();
   out.bed.settle_steps = sys.steps();
+  out.bed.final_energy_ratio = ratio;
+  out.bed.settled = settled;
   for (std::size_t i : order) {
     out.bed.position_m.push_back(p.x[i]);
     out.bed.radius_m.push_back(p.r[i]);
@@ -128,7 +139,7 @@ SettleOutcome settle(const DrumSpec& spec, const RunControl& control, const Size
 }  // namespace
 
 std::string fill_key(const DrumSpec& s) {
-  std::string key = "fill-v1;";
+  std::string key = "fill-v2;";
   append(key, "D", s.drum_diameter_m);
   append(key, "L", s.drum_length_m);
   append(key, "periodic", s.periodic_axial ? 1 : 0);

@@ -63,9 +63,11 @@ struct DrumSpec {
   double end_wall_mu_s = 0.0;
   double end_wall_mu_r = 0.0;
 
-  // Settling (drum at rest) before rotation starts; part of the fill inputs.
+  // Settling (drum at rest) before rotation starts; part of the fill inputs. While settling, the
+  // tangential springs are damped like the normal ones (gamma_t = gamma_n) and rolling springs are
+  // off by default, so elastic oscillations die out and the energy criterion can be met.
   double settle_mu_s = 0.5;
-  double settle_mu_r = 0.1;
+  double settle_mu_r = 0.0;
   double settle_energy_ratio = 1e-3;   // settled once E_kin / E_elastic falls below this
   double settle_max_s = 5.0;
 

@@ -38,7 +38,8 @@ struct Shared {
 // destroyed (and the socket closed) when no operation is pending any more.
 class Session : public std::enable_shared_from_this<Session> {
  public:
-  Session(tcp::socket&& socket, const Shared& shared) : stream_(std::move(socket)), shared_(shared) {}
+  Session(tcp::socket&& socket, const Shared& shared)
+      : stream_(std::move(socket)), shared_(shared) {}
 
   void run() {
     net::dispatch(stream_.get_executor(),
@@ -112,9 +113,9 @@ class Session : public std::enable_shared_from_this<Session> {
                     seconds * 1e3);
       log_line("http " + method_ + " " + target_ + tail);
     }
-    http::async_write(stream_, res_,
-                      beast::bind_front_handler(&Session::on_write, shared_from_this(),
-                                                !keep_alive));
+    http::async_write(
+        stream_, res_,
+        beast::bind_front_handler(&Session::on_write, shared_from_this(), !keep_alive));
   }
 
   void on_write(bool close, beast::error_code ec, std::size_t) {
@@ -210,7 +211,9 @@ struct HttpServer::Impl {
 HttpServer::HttpServer(const api::Router& router, api::Metrics& metrics, bool log_requests)
     : impl_(new Impl{Shared{router, metrics, log_requests}, std::nullopt, nullptr, {}}) {}
 
-HttpServer::~HttpServer() { stop(); }
+HttpServer::~HttpServer() {
+  stop();
+}
 
 void HttpServer::start(const std::string& host, std::uint16_t port, int threads) {
   threads = std::max(1, threads);
@@ -223,7 +226,9 @@ void HttpServer::start(const std::string& host, std::uint16_t port, int threads)
   }
 }
 
-std::uint16_t HttpServer::port() const { return impl_->listener ? impl_->listener->port() : 0; }
+std::uint16_t HttpServer::port() const {
+  return impl_->listener ? impl_->listener->port() : 0;
+}
 
 void HttpServer::stop() {
   if (!impl_->ioc) return;

@@ -32,7 +32,9 @@ RefitLoop::RefitLoop(storage::Store& store, api::ModelRegistry& models, api::Met
                      int min_results)
     : store_(store), models_(models), metrics_(metrics), min_results_(std::max(1, min_results)) {}
 
-RefitLoop::~RefitLoop() { stop(); }
+RefitLoop::~RefitLoop() {
+  stop();
+}
 
 void RefitLoop::start() {
   for (const auto& preset : engine::preset_names()) {
@@ -88,6 +90,14 @@ void RefitLoop::run() {
 }
 
 bool RefitLoop::refit(const std::string& preset) {
+  // A model extended by the closed loop (covariate terms the stored results do not carry) keeps
+  // answering: a base-form refit would silently drop the extension.
+  const auto current = models_.get(preset);
+  if (current->version != 0 && !model::extra_variables(current->model.form).empty()) {
+    log_line("refit " + preset + ": version " + std::to_string(current->version) +
+             " is an extended model (" + current->model.form.name + "); it keeps answering");
+    return false;
+  }
   const auto results = store_.list_results(preset, 1'000'000, 0);
   if (static_cast<int>(results.size()) < min_results_) {
     log_line("refit " + preset + ": " + std::to_string(results.size()) + " results, need " +
@@ -130,11 +140,11 @@ bool RefitLoop::refit(const std::string& preset) {
   models_.install(active_from_record(stored ? *stored : record));
   metrics_.add_refit();
   char tail[128];
-  std::snprintf(tail, sizeof tail, ": version %lld from %zu results, chi2/dof %.3g, %.0f ms",
-                static_cast<long long>(record.id), data.size(), fitted.stats.chi2_dof,
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
-                                                          started)
-                    .count());
+  std::snprintf(
+      tail, sizeof tail, ": version %lld from %zu results, chi2/dof %.3g, %.0f ms",
+      static_cast<long long>(record.id), data.size(), fitted.stats.chi2_dof,
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+          .count());
   log_line("refit " + preset + tail);
   return true;
 }

@@ -2,7 +2,8 @@
 // preset land. Requests arriving while a fit is pending or running are coalesced into one more
 // fit. Each fit uses only the preset's own results (fidelities never mix), is stored as a new
 // model version and then installed in the registry, which predictions read atomically. A preset
-// with fewer than min_results results keeps the reference model (version 0).
+// with fewer than min_results results keeps the reference model (version 0); a preset whose model
+// was extended with covariate terms (closed loop) keeps that model.
 // Thread-safe: schedule() may be called from any thread.
 #pragma once
 

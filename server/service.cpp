@@ -25,7 +25,9 @@
 namespace repose::server {
 namespace {
 
-int cores() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
+int cores() {
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
 
 bool read_token(const std::string& path, std::string* token) {
   std::ifstream in(path);

@@ -23,7 +23,9 @@ WorkerPool::WorkerPool(storage::Store& store, JobRunner runner, int workers,
       on_result_(std::move(on_result)),
       on_throughput_(std::move(on_throughput)) {}
 
-WorkerPool::~WorkerPool() { stop(); }
+WorkerPool::~WorkerPool() {
+  stop();
+}
 
 void WorkerPool::start() {
   for (int i = 0; i < workers_; ++i) threads_.emplace_back([this, i] { run_worker(i); });
@@ -75,8 +77,7 @@ void WorkerPool::run_worker(int index) {
     // Nothing queued: sleep until notified (or a second passes, to pick up jobs queued by
     // another process on the same file).
     std::unique_lock lock(mutex_);
-    wake_.wait_for(lock, std::chrono::seconds(1),
-                   [&] { return stopping_ || generation_ != seen; });
+    wake_.wait_for(lock, std::chrono::seconds(1), [&] { return stopping_ || generation_ != seen; });
   }
 }
 

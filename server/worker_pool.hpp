@@ -35,9 +35,9 @@ struct JobOutcome {
 
 // Runs one job on the calling thread. Must return soon (within ~1 s) after *cancel turns true,
 // with kind kCancelled.
-using JobRunner = std::function<JobOutcome(const storage::JobRecord& job,
-                                           const std::atomic<bool>& cancel,
-                                           const std::function<void(const RunReport&)>& report)>;
+using JobRunner =
+    std::function<JobOutcome(const storage::JobRecord& job, const std::atomic<bool>& cancel,
+                             const std::function<void(const RunReport&)>& report)>;
 
 class WorkerPool {
  public:
@@ -48,8 +48,8 @@ class WorkerPool {
   ~WorkerPool();
 
   void start();
-  void notify();                  // a job was queued
-  void cancel(std::int64_t id);   // stop this job if a worker runs it
+  void notify();                 // a job was queued
+  void cancel(std::int64_t id);  // stop this job if a worker runs it
   std::size_t busy() const { return busy_.load(); }
   // Stops claiming, asks running jobs to stop at a clean point, puts them back to queued and
   // joins the threads.
@@ -68,7 +68,7 @@ class WorkerPool {
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stopping_ = false;
-  std::uint64_t generation_ = 0;  // bumped by notify()
+  std::uint64_t generation_ = 0;                                        // bumped by notify()
   std::map<std::int64_t, std::shared_ptr<std::atomic<bool>>> running_;  // job id -> cancel flag
   std::atomic<std::size_t> busy_{0};
   std::vector<std::thread> threads_;

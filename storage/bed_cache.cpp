@@ -9,7 +9,7 @@
 namespace repose::storage {
 namespace {
 
-constexpr char kMagic[8] = {'R', 'P', 'S', 'B', 'E', 'D', '0', '1'};
+constexpr char kMagic[8] = {'R', 'P', 'S', 'B', 'E', 'D', '0', '2'};
 
 template <typename T>
 void put(std::ofstream& out, const T& v) {
@@ -36,7 +36,8 @@ std::optional<engine::SettledBed> BedCache::load(const std::string& fill_key) co
   bed.fill_key.resize(key_len);
   if (!in.read(bed.fill_key.data(), key_len) || bed.fill_key != fill_key) return std::nullopt;
   if (!get(in, bed.particle_density_kg_m3) || !get(in, bed.settle_time_s) ||
-      !get(in, bed.settle_steps) || !get(in, n) || n > 10000000)
+      !get(in, bed.settle_steps) || !get(in, bed.final_energy_ratio) || !get(in, bed.settled) ||
+      !get(in, n) || n > 10000000)
     return std::nullopt;
   bed.position_m.resize(n);
   bed.radius_m.resize(n);
@@ -63,6 +64,8 @@ bool BedCache::store(const engine::SettledBed& bed) const {
     put(out, bed.particle_density_kg_m3);
     put(out, bed.settle_time_s);
     put(out, bed.settle_steps);
+    put(out, bed.final_energy_ratio);
+    put(out, bed.settled);
     put(out, static_cast<std::uint64_t>(bed.position_m.size()));
     for (const auto& x : bed.position_m) {
       put(out, x.x);

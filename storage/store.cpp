@@ -25,7 +25,8 @@ std::string sql_now(std::string text) {
 }
 
 constexpr const char* kJobColumns =
-    "id, request_json, spec_json, spec_hash, preset, status, progress, eta_s, phase, current_aor_deg, steady, "
+    "id, request_json, spec_json, spec_hash, preset, status, progress, eta_s, phase, "
+    "current_aor_deg, steady, "
     "attempts, error, cancel_requested, created_at, started_at, finished_at, updated_at";
 
 JobRecord read_job(const Statement& q) {
@@ -238,7 +239,8 @@ void Store::write_series_locked(std::int64_t job_id, const Series& series) {
   Statement del(db_->handle(), "DELETE FROM series WHERE job_id = ?1");
   del.bind(1, job_id);
   del.run();
-  Statement ins(db_->handle(), "INSERT INTO series (job_id, idx, t_s, aor_deg) VALUES (?1,?2,?3,?4)");
+  Statement ins(db_->handle(),
+                "INSERT INTO series (job_id, idx, t_s, aor_deg) VALUES (?1,?2,?3,?4)");
   const std::size_t n = std::min(series.t_s.size(), series.aor_deg.size());
   for (std::size_t i = 0; i < n; ++i) {
     ins.reset();

@@ -58,6 +58,39 @@ TEST_F(ModelRoutes, PredictSwitchesAtomicallyToAnInstalledModel) {
   EXPECT_EQ(paper.at("model_version"), 0);
 }
 
+TEST_F(ModelRoutes, ACovariateTermNeedsItsQueryParameter) {
+  auto active = std::make_shared<ActiveModel>(*models_.reference());
+  active->version = 3;
+  active->preset = "quick";
+  model::Term humidity;
+  humidity.coefficient = "k_h";
+  humidity.kind = model::TermKind::kLinear;
+  humidity.x = "humidity_pct";
+  humidity.x0 = 50.0;
+  active->model.form.terms.push_back(humidity);
+  Eigen::VectorXd p(7);
+  p << active->model.params, 0.01;
+  active->model.params = p;
+  active->model.covariance = Eigen::MatrixXd::Zero(7, 7);
+  active->model.fixed.assign(7, false);
+  active->model.at_bound.assign(7, false);
+  models_.install(active);
+  const std::string base = "/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&diameter_m=0.14&preset=quick";
+  Response missing = call("GET", base);
+  EXPECT_EQ(missing.status, 400) << missing.body;
+  EXPECT_EQ(nlohmann::json::parse(missing.body)["error"]["field"], "humidity_pct");
+  Response ok = call("GET", base + "&humidity_pct=60");
+  ASSERT_EQ(ok.status, 200) << ok.body;
+  EXPECT_NEAR(nlohmann::json::parse(ok.body).at("aor_deg").get<double>(),
+              paper_eq3(0.5, 0.2, 10, 0.14) * (1 + 0.01 * (60 - 50)), 1e-6);
+  Response batch = call("POST", "/v1/predict",
+                        R"({"preset":"quick","points":[{"mu_s":0.5,"mu_r":0.2,"rpm":10,)"
+                        R"("diameter_m":0.14,"humidity_pct":40}]})");
+  ASSERT_EQ(batch.status, 200) << batch.body;
+  EXPECT_NEAR(nlohmann::json::parse(batch.body)["predictions"][0]["aor_deg"].get<double>(),
+              paper_eq3(0.5, 0.2, 10, 0.14) * 0.9, 1e-6);
+}
+
 TEST_F(ModelRoutes, PredictRejectsBadQueriesNamingTheField) {
   auto field = [&](const std::string& target, int status) {
     Response r = call("GET", target);
@@ -74,8 +107,9 @@ TEST_F(ModelRoutes, PredictRejectsBadQueriesNamingTheField) {
 }
 
 TEST_F(ModelRoutes, BatchPredictMatchesSingleQueries) {
-  Response r = call("POST", "/v1/predict",
-                    R"({"points":[{"mu_s":0.8,"mu_r":0.35,"rpm":5},{"mu_s":0.2,"mu_r":0.1,"rpm":30}]})");
+  Response r =
+      call("POST", "/v1/predict",
+           R"({"points":[{"mu_s":0.8,"mu_r":0.35,"rpm":5},{"mu_s":0.2,"mu_r":0.1,"rpm":30}]})");
   ASSERT_EQ(r.status, 200) << r.body;
   const auto j = nlohmann::json::parse(r.body);
   ASSERT_EQ(j.at("predictions").size(), 2u);

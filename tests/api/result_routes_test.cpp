@@ -36,7 +36,8 @@ TEST_F(ResultRoutes, ImportStoresTaggedResultsAndTriggersARefit) {
 }
 
 TEST_F(ResultRoutes, CsvOutputRoundTripsThroughImport) {
-  call("POST", "/v1/results/import?preset=tiny", "rpm,mu_s,mu_r,aor_deg,aor_sd_deg\n15,0.4,0.1,28,0.5\n");
+  call("POST", "/v1/results/import?preset=tiny",
+       "rpm,mu_s,mu_r,aor_deg,aor_sd_deg\n15,0.4,0.1,28,0.5\n");
   Response csv = call("GET", "/v1/results", "", "text/csv");
   EXPECT_EQ(csv.content_type, "text/csv");
   EXPECT_EQ(csv.body.substr(0, csv.body.find('\n')),
@@ -50,7 +51,8 @@ TEST_F(ResultRoutes, CsvOutputRoundTripsThroughImport) {
 }
 
 TEST_F(ResultRoutes, BadCsvAndBadPresetAreRejected) {
-  Response bad = call("POST", "/v1/results/import?preset=tiny", "rpm,mu_s,mu_r,aor_deg\n10,abc,0.1,30\n");
+  Response bad =
+      call("POST", "/v1/results/import?preset=tiny", "rpm,mu_s,mu_r,aor_deg\n10,abc,0.1,30\n");
   EXPECT_EQ(bad.status, 400);
   EXPECT_EQ(nlohmann::json::parse(bad.body)["error"]["code"], "bad_csv");
   EXPECT_EQ(call("POST", "/v1/results/import", "rpm,mu_s,mu_r,aor_deg\n10,0.5,0.1,30\n").status,

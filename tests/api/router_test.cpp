@@ -19,18 +19,22 @@ Request make(const std::string& method, const std::string& target, const std::st
   return r;
 }
 
-nlohmann::json error_of(const Response& r) { return nlohmann::json::parse(r.body).at("error"); }
+nlohmann::json error_of(const Response& r) {
+  return nlohmann::json::parse(r.body).at("error");
+}
 
 Router sample_router() {
   Router router;
-  router.add({"GET", "/v1/things/{id}",
+  router.add({"GET",
+              "/v1/things/{id}",
               [](const Request& r) {
                 Response out;
                 out.body = nlohmann::json{{"id", path_id(r)}}.dump();
                 return out;
               },
               {"one thing", {}, "", {200, 404}}});
-  router.add({"POST", "/v1/things",
+  router.add({"POST",
+              "/v1/things",
               [](const Request& r) {
                 auto body = parse_json_object(r.body);
                 check_keys(body, {"size"});
@@ -41,7 +45,9 @@ Router sample_router() {
               },
               {"make a thing", {}, "application/json", {202}},
               true});
-  router.add({"GET", "/v1/fail", [](const Request&) -> Response { throw std::runtime_error("boom"); },
+  router.add({"GET",
+              "/v1/fail",
+              [](const Request&) -> Response { throw std::runtime_error("boom"); },
               {"always fails", {}, "", {200}}});
   return router;
 }

@@ -30,8 +30,8 @@ class ServiceFixture : public ::testing::Test {
     std::filesystem::remove_all(dir_);
   }
 
-  Response call(const std::string& method, const std::string& target,
-                const std::string& body = {}, const std::string& accept = {}) {
+  Response call(const std::string& method, const std::string& target, const std::string& body = {},
+                const std::string& accept = {}) {
     Request r;
     r.method = method;
     EXPECT_TRUE(parse_target(target, &r)) << target;

@@ -3,6 +3,8 @@
 // family-wise rate alpha = 0.01 without missing effects of a size the data can show.
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "model/diagnosis.hpp"
 #include "tests/model/diagnosis_synthetic.hpp"
 
@@ -26,6 +28,7 @@ TEST(DiagnosisFdr, NullSetsStayBelowAlpha) {
     const std::size_t n = s % 3 == 0 ? 8 : (s % 3 == 1 ? 20 : 45);
     discoveries += discovers({.n = n, .seed = 100000u + s});
   }
+  std::cout << "false discoveries: " << discoveries << " of " << sets << " null sets\n";
   EXPECT_LE(discoveries, 6) << discoveries << " false discoveries in " << sets << " null sets";
 }
 
@@ -36,6 +39,7 @@ TEST(DiagnosisFdr, SmallCovariateEffectsAreStillFound) {
   for (int s = 0; s < sets; ++s)
     found += discovers(
         {.n = 40, .seed = 200000u + s, .effect = SyntheticEffect::kCovariate, .size = 0.02});
+  std::cout << "found: " << found << " of " << sets << " sets with a 2 % effect\n";
   EXPECT_GE(found, 36) << found << " of " << sets;
 }
 

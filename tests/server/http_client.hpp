@@ -110,9 +110,8 @@ class HttpConnection {
       value.erase(0, value.find_first_not_of(' '));
       reply.headers[name] = value;
     }
-    const std::size_t length = reply.headers.count("content-length")
-                                   ? std::stoul(reply.headers["content-length"])
-                                   : 0;
+    const std::size_t length =
+        reply.headers.count("content-length") ? std::stoul(reply.headers["content-length"]) : 0;
     while (buffer_.size() < length) {
       if (!fill()) throw std::runtime_error("connection closed inside a body");
     }

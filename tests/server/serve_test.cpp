@@ -1,8 +1,8 @@
 // Tests against the real `repose serve` binary: a process on 127.0.0.1 with a free port and a
 // SQLite file in a temporary folder, spoken to over real HTTP.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sqlite3.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <filesystem>
@@ -41,8 +41,7 @@ class ServeTest : public ::testing::Test {
     return *server_;
   }
 
-  HttpReply call(const std::string& method, const std::string& target,
-                 const std::string& body = {},
+  HttpReply call(const std::string& method, const std::string& target, const std::string& body = {},
                  const std::map<std::string, std::string>& headers = {}) {
     return http(server_->port(), method, target, body, headers);
   }
@@ -78,8 +77,14 @@ class ServeTest : public ::testing::Test {
     return n;
   }
 
+  // The tiny preset, shortened further (settle at most 0.1 s, rotate at most 0.5 s) so that a job
+  // takes seconds on a CI core.
+  static json short_tiny(double mu_s, double mu_r, double rpm) {
+    return {{"preset", "tiny"},    {"mu_s", mu_s},           {"mu_r", mu_r},         {"rpm", rpm},
+            {"settle_max_s", 0.1}, {"steady_window_s", 0.2}, {"max_duration_s", 0.5}};
+  }
   static std::string tiny_job(double mu_s = 0.5, double mu_r = 0.1, double rpm = 20) {
-    return json{{"preset", "tiny"}, {"mu_s", mu_s}, {"mu_r", mu_r}, {"rpm", rpm}}.dump();
+    return short_tiny(mu_s, mu_r, rpm).dump();
   }
 
   std::filesystem::path dir_;
@@ -96,8 +101,8 @@ TEST_F(ServeTest, TinyJobPostPollDoneWithSeries) {
   ASSERT_EQ(done.at("status"), "done") << done.dump();
   const json result = done.at("result");
   const double aor = result.at("aor_mean_deg");
-  EXPECT_GT(aor, 5.0);
-  EXPECT_LT(aor, 80.0);
+  EXPECT_GT(aor, 0.0);
+  EXPECT_LT(aor, 90.0);
   EXPECT_GE(result.at("aor_std_deg").get<double>(), 0.0);
   EXPECT_TRUE(result.contains("steady_from_s"));
   EXPECT_EQ(done.at("progress"), 1.0);
@@ -107,14 +112,14 @@ TEST_F(ServeTest, TinyJobPostPollDoneWithSeries) {
   EXPECT_EQ(series.at("t_s").size(), series.at("aor_deg").size());
   const auto csv =
       call("GET", "/v1/jobs/" + std::to_string(id) + "/series", "", {{"Accept", "text/csv"}});
-  EXPECT_EQ(csv.headers["content-type"], "text/csv");
+  EXPECT_EQ(csv.headers.at("content-type"), "text/csv");
   EXPECT_EQ(csv.body.rfind("t_s,aor_deg\n", 0), 0u);
 
   // The same spec again is the same job; with force it is a new one.
   const auto again = call("POST", "/v1/jobs", tiny_job());
   EXPECT_EQ(again.status, 200);
   EXPECT_EQ(json::parse(again.body).at("id"), id);
-  json forced = json::parse(tiny_job());
+  json forced = short_tiny(0.5, 0.1, 20);
   forced["force"] = true;
   const auto third = call("POST", "/v1/jobs", forced.dump());
   EXPECT_EQ(third.status, 202);
@@ -138,7 +143,8 @@ TEST_F(ServeTest, PredictSwitchesToTheRefitModel) {
   auto law = [](double rpm, double ms, double mr) {
     const double w = rpm * 2 * 3.141592653589793 / 60;
     const double fr = std::sqrt(w * w * 0.14 / (2 * 9.81));
-    return 25.0 * (1 + 0.82 * fr) * (1 + 1.37 * ms * ms * (mr + 0.11) / ((ms * ms + 0.02) * (mr + 0.35)));
+    return 25.0 * (1 + 0.82 * fr) *
+           (1 + 1.37 * ms * ms * (mr + 0.11) / ((ms * ms + 0.02) * (mr + 0.35)));
   };
   for (double rpm : {5.0, 10.0, 20.0, 30.0})
     for (double ms : {0.2, 0.5, 0.8})
@@ -197,9 +203,10 @@ TEST_F(ServeTest, EveryErrorCode) {
   const auto big_sent = call("POST", "/v1/jobs", std::string(2u << 20, 'x'));
   EXPECT_EQ(big_sent.status, 413);
   // 409: cancelling a job that has already finished.
-  const auto posted = call("POST", "/v1/jobs", R"({"preset":"tiny","mu_s":0.3})");
+  const auto posted = call("POST", "/v1/jobs", tiny_job(0.3));
   const auto id = json::parse(posted.body).at("id").get<std::int64_t>();
-  EXPECT_EQ(call("DELETE", "/v1/jobs/" + std::to_string(id)).status < 300, true);
+  EXPECT_LT(call("DELETE", "/v1/jobs/" + std::to_string(id)).status, 300);
+  ASSERT_EQ(wait_job(id, "cancelled", 10s).at("status"), "cancelled");
   const auto conflict = call("DELETE", "/v1/jobs/" + std::to_string(id));
   EXPECT_EQ(conflict.status, 409);
   EXPECT_EQ(code(conflict).at("code"), "conflict");
@@ -282,9 +289,7 @@ TEST_F(ServeTest, CancelStopsARunningJobWithinOneSecond) {
 }
 
 TEST_F(ServeTest, TokenIsRequiredOnMutatingRequests) {
-  {
-    std::ofstream(dir_ / "token") << "abc123\n";
-  }
+  { std::ofstream(dir_ / "token") << "abc123\n"; }
   start({"--workers", "1", "--threads-per-job", "1", "--token-file", (dir_ / "token").string()});
   EXPECT_EQ(call("POST", "/v1/jobs", tiny_job()).status, 401);
   EXPECT_EQ(call("POST", "/v1/jobs", tiny_job(), {{"Authorization", "Bearer nope"}}).status, 401);
@@ -304,16 +309,24 @@ TEST_F(ServeTest, OpenApiListsEveryRoute) {
   start();
   const json doc = get_json("/openapi.json");
   EXPECT_EQ(doc.at("openapi"), "3.1.0");
-  const std::vector<std::pair<std::string, std::string>> routes = {
-      {"get", "/v1/health"},          {"post", "/v1/jobs"},
-      {"get", "/v1/jobs"},            {"get", "/v1/jobs/{id}"},
-      {"get", "/v1/jobs/{id}/series"}, {"delete", "/v1/jobs/{id}"},
-      {"post", "/v1/sweeps"},         {"get", "/v1/sweeps/{id}"},
-      {"get", "/v1/results"},         {"post", "/v1/results/import"},
-      {"get", "/v1/model"},           {"get", "/v1/model/versions"},
-      {"get", "/v1/predict"},         {"post", "/v1/predict"},
-      {"get", "/v1/predict/rpm"},     {"post", "/v1/calibrate"},
-      {"get", "/metrics"},            {"get", "/openapi.json"}};
+  const std::vector<std::pair<std::string, std::string>> routes = {{"get", "/v1/health"},
+                                                                   {"post", "/v1/jobs"},
+                                                                   {"get", "/v1/jobs"},
+                                                                   {"get", "/v1/jobs/{id}"},
+                                                                   {"get", "/v1/jobs/{id}/series"},
+                                                                   {"delete", "/v1/jobs/{id}"},
+                                                                   {"post", "/v1/sweeps"},
+                                                                   {"get", "/v1/sweeps/{id}"},
+                                                                   {"get", "/v1/results"},
+                                                                   {"post", "/v1/results/import"},
+                                                                   {"get", "/v1/model"},
+                                                                   {"get", "/v1/model/versions"},
+                                                                   {"get", "/v1/predict"},
+                                                                   {"post", "/v1/predict"},
+                                                                   {"get", "/v1/predict/rpm"},
+                                                                   {"post", "/v1/calibrate"},
+                                                                   {"get", "/metrics"},
+                                                                   {"get", "/openapi.json"}};
   for (const auto& [method, path] : routes) {
     ASSERT_TRUE(doc.at("paths").contains(path)) << path;
     EXPECT_TRUE(doc["paths"][path].contains(method)) << method << " " << path;

@@ -28,10 +28,13 @@ class ServerProcess {
   ~ServerProcess() { kill_hard(); }
 
   void start() {
-    ++starts_;
-    log_ = dir_ / ("server-" + std::to_string(starts_) + ".log");
-    std::vector<std::string> args = {REPOSE_BINARY, "serve", "--db", (dir_ / "repose.db").string(),
-                                     "--host", host_, "--port", "0"};
+    // A fresh log name per start, so the port of an earlier run is never read back.
+    static int starts = 0;
+    log_ = dir_ / ("server-" + std::to_string(++starts) + ".log");
+    std::filesystem::remove(log_);
+    std::vector<std::string> args = {
+        REPOSE_BINARY, "serve", "--db",   (dir_ / "repose.db").string(),
+        "--host",      host_,   "--port", "0"};
     args.insert(args.end(), extra_.begin(), extra_.end());
     pid_ = ::fork();
     if (pid_ == 0) {
@@ -103,7 +106,6 @@ class ServerProcess {
   std::filesystem::path log_;
   pid_t pid_ = -1;
   std::uint16_t port_ = 0;
-  int starts_ = 0;
 };
 
 }  // namespace repose::testing

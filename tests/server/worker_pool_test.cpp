@@ -81,8 +81,8 @@ TEST_F(WorkerPoolTest, RunsEveryQueuedJobOnceAndStoresItsResult) {
   std::vector<std::int64_t> ids;
   for (int i = 0; i < 6; ++i) ids.push_back(queue("h" + std::to_string(i)));
   std::atomic<int> results{0};
-  WorkerPool pool(*store_, stepping_runner(3), 2, [&](const storage::ResultRecord&) { ++results; },
-                  nullptr);
+  WorkerPool pool(
+      *store_, stepping_runner(3), 2, [&](const storage::ResultRecord&) { ++results; }, nullptr);
   pool.start();
   pool.notify();
   ASSERT_TRUE(wait_for([&] { return results.load() == 6; }));
@@ -102,11 +102,13 @@ TEST_F(WorkerPoolTest, CancelStopsARunningJobWithinOneSecond) {
   const auto id = queue("long");
   WorkerPool pool(*store_, stepping_runner(100000), 1, nullptr, nullptr);
   pool.start();
-  ASSERT_TRUE(wait_for([&] { return store_->get_job(id)->status == storage::JobStatus::kRunning; }));
+  ASSERT_TRUE(
+      wait_for([&] { return store_->get_job(id)->status == storage::JobStatus::kRunning; }));
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(store_->request_cancel(id), storage::Store::CancelOutcome::kRequested);
   pool.cancel(id);
-  ASSERT_TRUE(wait_for([&] { return store_->get_job(id)->status == storage::JobStatus::kCancelled; }));
+  ASSERT_TRUE(
+      wait_for([&] { return store_->get_job(id)->status == storage::JobStatus::kCancelled; }));
   EXPECT_LT(std::chrono::steady_clock::now() - t0, 1s);
   pool.stop();
 }
@@ -153,8 +155,9 @@ storage::ResultRecord synthetic(double mu_s, double mu_r, double rpm) {
   r.mu_r = mu_r;
   r.rpm = rpm;
   r.drum_diameter_m = d;
-  r.aor_mean_deg = 25.0 * (1 + 0.82 * fr) *
-                   (1 + 1.37 * mu_s * mu_s * (mu_r + 0.11) / ((mu_s * mu_s + 0.02) * (mu_r + 0.35)));
+  r.aor_mean_deg =
+      25.0 * (1 + 0.82 * fr) *
+      (1 + 1.37 * mu_s * mu_s * (mu_r + 0.11) / ((mu_s * mu_s + 0.02) * (mu_r + 0.35)));
   r.aor_std_deg = 0.3;
   r.steady = true;
   r.engine_version = "test";
@@ -203,6 +206,26 @@ TEST_F(WorkerPoolTest, TooFewResultsKeepTheReferenceModel) {
   store_->insert_results({synthetic(0.5, 0.2, 10), synthetic(0.8, 0.35, 20)});
   EXPECT_FALSE(refits.refit("quick"));
   EXPECT_EQ(models.get("quick")->version, 0);
+  EXPECT_TRUE(store_->list_model_versions("").empty());
+}
+
+TEST_F(WorkerPoolTest, RefitKeepsAModelExtendedWithCovariates) {
+  api::ModelRegistry models;
+  api::Metrics metrics;
+  auto extended = std::make_shared<api::ActiveModel>(*models.reference());
+  extended->version = 5;
+  extended->preset = "quick";
+  model::Term humidity;
+  humidity.coefficient = "k_h";
+  humidity.kind = model::TermKind::kLinear;
+  humidity.x = "humidity_pct";
+  humidity.x0 = 50.0;
+  extended->model.form.terms.push_back(humidity);
+  models.install(extended);
+  RefitLoop refits(*store_, models, metrics, 1);
+  store_->insert_results({synthetic(0.5, 0.2, 10), synthetic(0.8, 0.35, 20)});
+  EXPECT_FALSE(refits.refit("quick"));
+  EXPECT_EQ(models.get("quick")->version, 5);
   EXPECT_TRUE(store_->list_model_versions("").empty());
 }
 

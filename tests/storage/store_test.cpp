@@ -1,5 +1,7 @@
 #include "storage/store.hpp"
 
+#include "storage/schema.hpp"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -33,8 +35,11 @@ class StoreTest : public ::testing::Test {
 
 TEST_F(StoreTest, CreatesSchemaInWalMode) {
   Store store(path_);
-  EXPECT_EQ(store.schema_version(), 1);
+  EXPECT_EQ(store.schema_version(), static_cast<int>(migrations().size()));
   Connection raw(path_);
+  Statement v(raw.handle(), "PRAGMA user_version");
+  ASSERT_TRUE(v.step());
+  EXPECT_EQ(v.column_int(0), store.schema_version());
   Statement q(raw.handle(), "PRAGMA journal_mode");
   ASSERT_TRUE(q.step());
   EXPECT_EQ(q.column_text(0), "wal");
@@ -52,11 +57,19 @@ TEST_F(StoreTest, ReopeningKeepsDataAndVersion) {
     id = store.insert_job(job("h1"), false).job.id;
   }
   Store again(path_);
-  EXPECT_EQ(again.schema_version(), 1);
+  EXPECT_EQ(again.schema_version(), static_cast<int>(migrations().size()));
   auto j = again.get_job(id);
   ASSERT_TRUE(j);
   EXPECT_EQ(j->status, JobStatus::kQueued);
   EXPECT_EQ(j->spec_hash, "h1");
+}
+
+TEST_F(StoreTest, RefusesAFileFromANewerSchema) {
+  {
+    Connection raw(path_);
+    raw.exec("PRAGMA user_version = 999");
+  }
+  EXPECT_THROW(Store store(path_), SqliteError);
 }
 
 TEST_F(StoreTest, DeduplicatesByHashUnlessForced) {

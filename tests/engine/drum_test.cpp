@@ -1,0 +1,69 @@
+// The tiny drum end to end: a bed at rest has AoR about 0, and the dynamic AoR rises with
+// sliding friction, with rolling friction and with speed (the paper's Fig. 6 trends).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/aor.hpp"
+#include "engine/drum_run.hpp"
+
+namespace repose::engine {
+namespace {
+
+class TinyDrum : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    preset_spec("tiny", &base_);
+    RunControl c;
+    SettleResult s = settle_bed(base_, c);
+    ASSERT_EQ(s.status, RunStatus::kDone) << s.error;
+    bed_ = new SettledBed(std::move(s.bed));
+  }
+  static void TearDownTestSuite() { delete bed_; }
+
+  static double aor(double mu_s, double mu_r, double rpm) {
+    DrumSpec spec = base_;
+    spec.mu_s = mu_s;
+    spec.mu_r = mu_r;
+    spec.rpm = rpm;
+    RunControl c;
+    c.settled_bed = bed_;
+    const DrumResult r = run_drum(spec, c);
+    EXPECT_EQ(r.status, RunStatus::kDone) << r.error;
+    return r.aor.mean_deg;
+  }
+
+  static DrumSpec base_;
+  static SettledBed* bed_;
+};
+
+DrumSpec TinyDrum::base_;
+SettledBed* TinyDrum::bed_ = nullptr;
+
+TEST_F(TinyDrum, BedAtRestHasNoAngle) {
+  Vec3 c{};
+  double m = 0;
+  for (std::size_t i = 0; i < bed_->radius_m.size(); ++i) {
+    const double mi = std::pow(bed_->radius_m[i], 3);
+    c += mi * bed_->position_m[i];
+    m += mi;
+  }
+  EXPECT_LT(aor_from_centre_of_mass((1.0 / m) * c, Vec3{0, 0, -9.81}) * 180 / M_PI, 3.0);
+}
+
+TEST_F(TinyDrum, AorRisesWithSlidingFriction) { EXPECT_GT(aor(0.8, 0.1, 20), aor(0.1, 0.1, 20) + 3.0); }
+
+TEST_F(TinyDrum, AorRisesWithRollingFriction) { EXPECT_GT(aor(0.5, 0.6, 20), aor(0.5, 0.02, 20) + 3.0); }
+
+TEST_F(TinyDrum, AorRisesWithSpeed) { EXPECT_GT(aor(0.5, 0.2, 45), aor(0.5, 0.2, 5) + 2.0); }
+
+TEST_F(TinyDrum, CancelStopsTheRun) {
+  std::atomic<bool> cancel{true};
+  RunControl c;
+  c.settled_bed = bed_;
+  c.cancel = &cancel;
+  EXPECT_EQ(run_drum(base_, c).status, RunStatus::kCancelled);
+}
+
+}  // namespace
+}  // namespace repose::engine
