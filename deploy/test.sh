@@ -10,7 +10,7 @@ echo "test: release build took $(( $(date +%s) - start )) s"
 ctest --preset release -j "$(nproc)"
 if [[ "${REPOSE_SKIP_ASAN:-0}" != "1" ]]; then
   start=$(date +%s)
-  ./deploy/build.sh asan
+  ./deploy/build.sh asan --target unit_tests
   echo "test: sanitizer build took $(( $(date +%s) - start )) s"
   ctest --preset asan -j "$(nproc)"
 fi
