@@ -9,10 +9,14 @@ namespace repose::api {
 
 const char* run_status_name(engine::RunStatus status) {
   switch (status) {
-    case engine::RunStatus::kDone: return "done";
-    case engine::RunStatus::kCancelled: return "cancelled";
-    case engine::RunStatus::kUnstable: return "unstable";
-    case engine::RunStatus::kInvalid: return "invalid";
+    case engine::RunStatus::kDone:
+      return "done";
+    case engine::RunStatus::kCancelled:
+      return "cancelled";
+    case engine::RunStatus::kUnstable:
+      return "unstable";
+    case engine::RunStatus::kInvalid:
+      return "invalid";
   }
   return "invalid";
 }
@@ -22,7 +26,8 @@ nlohmann::json run_result_to_json(const engine::DrumSpec& spec, const engine::Dr
   engine::SizeDistribution psd;
   nlohmann::json requested_psd = nullptr;
   if (engine::SizeDistribution::build(spec.psd.empty() ? engine::table1_psd() : spec.psd,
-                                      spec.psd_scale, &psd).empty()) {
+                                      spec.psd_scale, &psd)
+          .empty()) {
     auto at = [&psd](double p) {
       const auto& d = psd.diameters();
       const auto& c = psd.cumulative();

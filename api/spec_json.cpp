@@ -24,8 +24,8 @@ enum class Kind { kNumber, kInteger, kFriction, kBool, kMode, kConvention, kPsd 
 struct Field {
   const char* name;
   Kind kind;
-  double lo, hi;       // allowed closed range for numbers
-  bool lo_open;        // true: lo itself is not allowed
+  double lo, hi;                             // allowed closed range for numbers
+  bool lo_open;                              // true: lo itself is not allowed
   std::function<double&(DrumSpec&)> number;  // for kNumber and kFriction
 };
 
@@ -36,13 +36,18 @@ std::string range_text(const Field& f) {
   return o.str();
 }
 
-#define NUM(member, lo, hi) \
-  Field{#member, Kind::kNumber, lo, hi, false, [](DrumSpec& s) -> double& { return s.member; }}
-#define NUM_OPEN(member, lo, hi) \
-  Field{#member, Kind::kNumber, lo, hi, true, [](DrumSpec& s) -> double& { return s.member; }}
-#define FRICTION(member, hi)                                                                  \
-  Field{#member, Kind::kFriction, 0.0, hi, false,                                            \
-        [](DrumSpec& s) -> double& { return s.member; }}
+#define NUM(member, lo, hi)                                                                 \
+  Field {                                                                                   \
+#member, Kind::kNumber, lo, hi, false, [](DrumSpec & s) -> double& { return s.member; } \
+  }
+#define NUM_OPEN(member, lo, hi)                                                           \
+  Field {                                                                                  \
+#member, Kind::kNumber, lo, hi, true, [](DrumSpec & s) -> double& { return s.member; } \
+  }
+#define FRICTION(member, hi)                                                                   \
+  Field {                                                                                      \
+#member, Kind::kFriction, 0.0, hi, false, [](DrumSpec & s) -> double& { return s.member; } \
+  }
 
 const std::vector<Field>& fields() {
   static const std::vector<Field> table = {
@@ -124,12 +129,15 @@ std::optional<SpecError> apply_field(const Field& f, const json& v, DrumSpec* s)
       return std::nullopt;
     }
     case Kind::kInteger: {
-      if (!v.is_number_integer() && !(v.is_number() && std::floor(v.get<double>()) == v.get<double>()))
+      if (!v.is_number_integer() &&
+          !(v.is_number() && std::floor(v.get<double>()) == v.get<double>()))
         return type_error(f.name, "an integer");
       const double x = v.get<double>();
       if (!in_range(f, x)) return range_error(f, x);
-      if (std::string(f.name) == "seed") s->seed = static_cast<std::uint64_t>(x);
-      else s->max_particles = static_cast<std::int64_t>(x);
+      if (std::string(f.name) == "seed")
+        s->seed = static_cast<std::uint64_t>(x);
+      else
+        s->max_particles = static_cast<std::int64_t>(x);
       return std::nullopt;
     }
     case Kind::kBool:
@@ -139,23 +147,29 @@ std::optional<SpecError> apply_field(const Field& f, const json& v, DrumSpec* s)
     case Kind::kMode: {
       if (!v.is_string()) return type_error(f.name, "\"fixed\" or \"auto\"");
       const std::string m = v.get<std::string>();
-      if (m == "fixed") s->mode = engine::AorMode::kFixed;
-      else if (m == "auto") s->mode = engine::AorMode::kAuto;
-      else return SpecError{f.name, "mode must be \"fixed\" or \"auto\", not \"" + m + "\"", true};
+      if (m == "fixed")
+        s->mode = engine::AorMode::kFixed;
+      else if (m == "auto")
+        s->mode = engine::AorMode::kAuto;
+      else
+        return SpecError{f.name, "mode must be \"fixed\" or \"auto\", not \"" + m + "\"", true};
       return std::nullopt;
     }
     case Kind::kConvention: {
       if (!v.is_string()) return type_error(f.name, "\"literal\" or \"physical\"");
       const std::string m = v.get<std::string>();
-      if (m == "literal") s->modulus_convention = engine::ModulusConvention::kLiteral;
-      else if (m == "physical") s->modulus_convention = engine::ModulusConvention::kPhysical;
+      if (m == "literal")
+        s->modulus_convention = engine::ModulusConvention::kLiteral;
+      else if (m == "physical")
+        s->modulus_convention = engine::ModulusConvention::kPhysical;
       else
         return SpecError{f.name, "modulus_convention must be \"literal\" or \"physical\"", true};
       return std::nullopt;
     }
     case Kind::kPsd: {
       if (!v.is_array() || v.size() < 2 || v.size() > 100)
-        return type_error(f.name, "an array of 2 to 100 {\"diameter_m\", \"cumulative_volume\"} points");
+        return type_error(f.name,
+                          "an array of 2 to 100 {\"diameter_m\", \"cumulative_volume\"} points");
       std::vector<engine::PsdPoint> psd;
       for (std::size_t i = 0; i < v.size(); ++i) {
         const json& q = v[i];
@@ -186,17 +200,20 @@ std::optional<SpecError> validate_spec(const DrumSpec& s) {
     if (f.number && !in_range(f, f.number(copy))) return range_error(f, f.number(copy));
   }
   if (s.mode == engine::AorMode::kFixed && s.stats_from_s >= s.duration_s)
-    return SpecError{"stats_from_s", "stats_from_s must be below duration_s (" +
-                                         json_number_text(s.duration_s) + ")", true};
+    return SpecError{
+        "stats_from_s",
+        "stats_from_s must be below duration_s (" + json_number_text(s.duration_s) + ")", true};
   if (s.mode == engine::AorMode::kAuto && s.steady_window_s >= s.max_duration_s)
-    return SpecError{"steady_window_s", "steady_window_s must be below max_duration_s (" +
-                                            json_number_text(s.max_duration_s) + ")", true};
+    return SpecError{
+        "steady_window_s",
+        "steady_window_s must be below max_duration_s (" + json_number_text(s.max_duration_s) + ")",
+        true};
   if (s.max_particles > kParticleLimit)
     return SpecError{"max_particles", "max_particles must be at most 300000", true};
   const std::int64_t n = engine::estimated_particles(s);
   if (n <= 0)
-    return SpecError{"psd", "psd must be increasing in diameter and cumulative volume, within [0, 1]",
-                     true};
+    return SpecError{
+        "psd", "psd must be increasing in diameter and cumulative volume, within [0, 1]", true};
   if (n > s.max_particles)
     return SpecError{"fill_fraction",
                      "this fill needs about " + std::to_string(n) +

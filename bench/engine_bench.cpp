@@ -43,7 +43,8 @@ void BM_TinyDrumStep(benchmark::State& state) {
   preset_spec("tiny", &spec);
   SizeDistribution psd;
   SizeDistribution::build(table1_psd(), spec.psd_scale, &psd);
-  DemSystem sys = rotating_system(spec, bed, psd, run_time_step(spec), static_cast<int>(state.range(0)));
+  DemSystem sys =
+      rotating_system(spec, bed, psd, run_time_step(spec), static_cast<int>(state.range(0)));
   for (auto _ : state) sys.step();
   state.counters["particle_steps_per_s"] = benchmark::Counter(
       static_cast<double>(bed.radius_m.size()) * state.iterations(), benchmark::Counter::kIsRate);

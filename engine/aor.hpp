@@ -15,10 +15,10 @@ namespace repose::engine {
 double aor_from_centre_of_mass(Vec3 c, Vec3 g);
 
 struct SteadyState {
-  bool steady = false;   // a steady stretch ends at the last sample
-  double from_s = 0.0;   // its onset (time of the first in-band moving window's last sample)
-  double to_s = 0.0;     // the last sample's time
-  double mean = 0.0;     // mean and sample standard deviation of the series over [from, to]
+  bool steady = false;  // a steady stretch ends at the last sample
+  double from_s = 0.0;  // its onset (time of the first in-band moving window's last sample)
+  double to_s = 0.0;    // the last sample's time
+  double mean = 0.0;    // mean and sample standard deviation of the series over [from, to]
   double std = 0.0;
 };
 

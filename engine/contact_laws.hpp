@@ -12,15 +12,15 @@ namespace repose::engine {
 
 // One row of the per-pair parameter table. No mixing rule: every pair kind has its own row.
 struct PairParams {
-  double e_star = 0.0;          // effective Young's modulus E* [Pa]
-  double g_star = 0.0;          // effective shear modulus G* [Pa]
-  double gamma_n = 0.0;         // normal damping ratio (dimensionless, from restitution)
-  double gamma_t = 0.0;         // tangential damping ratio (dimensionless)
-  double mu_s = 0.0;            // sliding friction; ignored when sliding_no_slip
-  bool sliding_no_slip = false; // "infinite" sliding friction: the spring never slips
-  double mu_r = 0.0;            // rolling friction (lever arm R*); ignored when rolling_no_slip
-  bool rolling_no_slip = false; // "infinite" rolling friction
-  double eta_r = 0.0;           // rolling damping [kg/s], absolute
+  double e_star = 0.0;           // effective Young's modulus E* [Pa]
+  double g_star = 0.0;           // effective shear modulus G* [Pa]
+  double gamma_n = 0.0;          // normal damping ratio (dimensionless, from restitution)
+  double gamma_t = 0.0;          // tangential damping ratio (dimensionless)
+  double mu_s = 0.0;             // sliding friction; ignored when sliding_no_slip
+  bool sliding_no_slip = false;  // "infinite" sliding friction: the spring never slips
+  double mu_r = 0.0;             // rolling friction (lever arm R*); ignored when rolling_no_slip
+  bool rolling_no_slip = false;  // "infinite" rolling friction
+  double eta_r = 0.0;            // rolling damping [kg/s], absolute
 };
 
 // Per-contact history: tangential spring xi and rolling spring xi_r [m]. Zero at creation.

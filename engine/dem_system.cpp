@@ -8,19 +8,19 @@ namespace {
 
 // Everything one contact needs besides the pair's parameters.
 struct ContactInput {
-  Vec3 n;         // unit normal from I towards P
-  double delta;   // overlap [m]
-  double r_eff;   // R* [m]
-  double m_eff;   // m* [kg]
-  Vec3 arm_p;     // c - x_P [m]
-  Vec3 u;         // contact velocity of P relative to I [m/s]
-  Vec3 dw;        // w_P - w_I [rad/s]
+  Vec3 n;        // unit normal from I towards P
+  double delta;  // overlap [m]
+  double r_eff;  // R* [m]
+  double m_eff;  // m* [kg]
+  Vec3 arm_p;    // c - x_P [m]
+  Vec3 u;        // contact velocity of P relative to I [m/s]
+  Vec3 dw;       // w_P - w_I [rad/s]
 };
 
 struct ContactOutput {
-  Vec3 force;      // on P [N]
-  Vec3 tangential; // tangential part of force, for the partner's torque [N]
-  Vec3 rolling;    // rolling torque on P [N m]
+  Vec3 force;       // on P [N]
+  Vec3 tangential;  // tangential part of force, for the partner's torque [N]
+  Vec3 rolling;     // rolling torque on P [N m]
 };
 
 // One contact through the three sub-models: normal, tangential, rolling (contact-model.md §2-5).
@@ -40,13 +40,19 @@ inline ContactOutput resolve_contact(const PairParams& p, const ContactInput& c,
 }
 
 // Velocity of a point c of a wall rotating at omega about +y through the origin.
-inline Vec3 wall_velocity(double omega, Vec3 c) { return {omega * c.z, 0.0, -omega * c.x}; }
+inline Vec3 wall_velocity(double omega, Vec3 c) {
+  return {omega * c.z, 0.0, -omega * c.x};
+}
 
 }  // namespace
 
 DemSystem::DemSystem(const DrumWalls& walls, const ContactTable& table, Vec3 gravity, double dt,
                      double skin, int threads)
-    : walls_(walls), table_(table), gravity_(gravity), dt_(dt), skin_(skin),
+    : walls_(walls),
+      table_(table),
+      gravity_(gravity),
+      dt_(dt),
+      skin_(skin),
       threads_(threads < 1 ? 1 : threads) {}
 
 void DemSystem::add_particle(Vec3 x, double radius, double density, Vec3 v, Vec3 w) {
@@ -270,7 +276,8 @@ double DemSystem::elastic_energy() const {
       const std::uint32_t j = list_.partner(k);
       const double rs = p_.r[i] + p_.r[j];
       const double dist = norm(pair_offset(p_.x[i], p_.x[j]));
-      if (dist < rs) e += spring_energy(table_.particle, p_.r[i] * p_.r[j] / rs, rs - dist, hist[k]);
+      if (dist < rs)
+        e += spring_energy(table_.particle, p_.r[i] * p_.r[j] / rs, rs - dist, hist[k]);
     }
     const Vec3 xi = p_.x[i];
     const double ri = p_.r[i];
@@ -283,7 +290,8 @@ double DemSystem::elastic_energy() const {
       const double d_top = ri - (half - xi.y);
       const double d_bottom = ri - (xi.y + half);
       if (d_top > 0.0) e += spring_energy(table_.end_wall, ri, d_top, plate_history_[2 * i]);
-      if (d_bottom > 0.0) e += spring_energy(table_.end_wall, ri, d_bottom, plate_history_[2 * i + 1]);
+      if (d_bottom > 0.0)
+        e += spring_energy(table_.end_wall, ri, d_bottom, plate_history_[2 * i + 1]);
     }
   }
   return e;

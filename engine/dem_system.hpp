@@ -23,8 +23,8 @@ struct ContactTable {
 
 class DemSystem {
  public:
-  DemSystem(const DrumWalls& walls, const ContactTable& table, Vec3 gravity, double dt,
-            double skin, int threads);
+  DemSystem(const DrumWalls& walls, const ContactTable& table, Vec3 gravity, double dt, double skin,
+            int threads);
 
   void add_particle(Vec3 x, double radius, double density, Vec3 v = {}, Vec3 w = {});
   // Computes the forces of the current state; call once after adding particles.
@@ -75,8 +75,8 @@ class DemSystem {
   Particles p_;
   NeighborList list_;
   std::vector<Vec3> x_at_build_;
-  std::vector<Vec3> second_force_;   // per slot: force on the second member
-  std::vector<Vec3> second_torque_;  // per slot: torque on the second member
+  std::vector<Vec3> second_force_;                // per slot: force on the second member
+  std::vector<Vec3> second_torque_;               // per slot: torque on the second member
   std::vector<ContactHistory> cylinder_history_;  // per particle
   std::vector<ContactHistory> plate_history_;     // per particle, 2 plates
 };

@@ -17,10 +17,10 @@ struct BenchResult {
   int threads = 1;
   double wall_time_s = 0.0;  // the timed steps only
   double particle_steps_per_s = 0.0;
-  std::int64_t rebuilds = 0;          // neighbour-list rebuilds during the timed steps
-  std::int64_t neighbor_pairs = 0;    // at the end
-  std::int64_t contacts = 0;          // particle-particle contacts at the end
-  double aor_deg = 0.0;               // at the end, to show the bed flows
+  std::int64_t rebuilds = 0;        // neighbour-list rebuilds during the timed steps
+  std::int64_t neighbor_pairs = 0;  // at the end
+  std::int64_t contacts = 0;        // particle-particle contacts at the end
+  double aor_deg = 0.0;             // at the end, to show the bed flows
 };
 
 BenchResult bench_drum(const DrumSpec& spec, const SettledBed& bed, std::int64_t warmup_steps,

@@ -91,9 +91,8 @@ SettleOutcome settle(const DrumSpec& spec, const RunControl& control, const Size
       out.error = "settling became unstable (non-finite state or a particle left the drum)";
       return out;
     }
-    if (control.on_progress &&
-        std::chrono::duration<double>(Clock::now() - last_report).count() >=
-            control.progress_interval_wall_s) {
+    if (control.on_progress && std::chrono::duration<double>(Clock::now() - last_report).count() >=
+                                   control.progress_interval_wall_s) {
       last_report = Clock::now();
       RunProgress p;
       p.phase = "settle";
@@ -182,9 +181,9 @@ double run_time_step(const DrumSpec& spec) {
   if (spec.dt_s > 0.0) return spec.dt_s;
   SizeDistribution psd;
   if (!SizeDistribution::build(psd_of(spec), spec.psd_scale, &psd).empty()) return 0.0;
-  const double raw = spec.dt_rayleigh_fraction *
-                     rayleigh_time(psd.min_radius(), particle_density(spec),
-                                   spec.shear_modulus_pa, spec.poisson_ratio);
+  const double raw =
+      spec.dt_rayleigh_fraction * rayleigh_time(psd.min_radius(), particle_density(spec),
+                                                spec.shear_modulus_pa, spec.poisson_ratio);
   const double per_sample = std::ceil(spec.sample_interval_s / raw - 1e-9);
   return spec.sample_interval_s / per_sample;
 }
@@ -253,9 +252,8 @@ DrumResult run_drum(const DrumSpec& spec, const RunControl& control) {
   res.n_particles = static_cast<std::int64_t>(n);
   res.particle_density_kg_m3 = bed.particle_density_kg_m3;
   const double radius = 0.5 * spec.drum_diameter_m;
-  const BedMetrics metrics =
-      measure_bed(bed.position_m, bed.radius_m, bed.particle_density_kg_m3, radius,
-                  spec.drum_length_m);
+  const BedMetrics metrics = measure_bed(bed.position_m, bed.radius_m, bed.particle_density_kg_m3,
+                                         radius, spec.drum_length_m);
   res.bulk_density_kg_m3 = metrics.bulk_density_kg_m3;
   res.fill_fraction = metrics.fill_fraction;
   res.psd_d10_d50_d90_m[0] = volume_percentile_diameter(bed.radius_m, 0.10);

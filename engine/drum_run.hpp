@@ -33,10 +33,10 @@ std::string fill_key(const DrumSpec& spec);
 
 // Where a run stands; handed to RunControl::on_progress.
 struct RunProgress {
-  std::string phase;           // "fill", "settle" or "rotate"
-  double sim_time_s = 0.0;     // time since rotation started (settle: since insertion)
-  double fraction = 0.0;       // 0..1 of the whole run (an upper-bound estimate in auto mode)
-  double eta_s = 0.0;          // wall seconds left, estimated
+  std::string phase;        // "fill", "settle" or "rotate"
+  double sim_time_s = 0.0;  // time since rotation started (settle: since insertion)
+  double fraction = 0.0;    // 0..1 of the whole run (an upper-bound estimate in auto mode)
+  double eta_s = 0.0;       // wall seconds left, estimated
   double current_aor_deg = 0.0;
   bool steady = false;         // the steady-state test holds now
   double steady_from_s = 0.0;  // onset of the current steady stretch, when steady
@@ -58,8 +58,8 @@ struct RunControl {
   std::function<void(const RunProgress&)> on_progress;
   double progress_interval_wall_s = 1.0;
   std::function<void(const ParticleSnapshot&)> on_snapshot;
-  double snapshot_interval_s = 0.0;            // 0: no snapshots
-  const SettledBed* settled_bed = nullptr;     // reuse this bed (its fill_key must match)
+  double snapshot_interval_s = 0.0;         // 0: no snapshots
+  const SettledBed* settled_bed = nullptr;  // reuse this bed (its fill_key must match)
 };
 
 // kInvalid: the spec cannot be run as given (its PSD table is malformed, it needs more than
@@ -76,23 +76,23 @@ struct AorStats {
 
 struct DrumResult {
   RunStatus status = RunStatus::kDone;
-  std::string error;                // why, when kUnstable
+  std::string error;  // why, when kUnstable
   AorStats aor;
-  std::vector<double> t_s;          // AoR series, rotation time
+  std::vector<double> t_s;  // AoR series, rotation time
   std::vector<double> aor_deg;
   std::int64_t n_particles = 0;
-  std::int64_t steps = 0;           // rotation steps
-  std::int64_t settle_steps = 0;    // 0 when the bed came from RunControl::settled_bed
+  std::int64_t steps = 0;         // rotation steps
+  std::int64_t settle_steps = 0;  // 0 when the bed came from RunControl::settled_bed
   double dt_s = 0.0;
   double sim_time_s = 0.0;
-  double wall_time_s = 0.0;         // rotation only
+  double wall_time_s = 0.0;  // rotation only
   double settle_wall_time_s = 0.0;
   double particle_steps_per_s = 0.0;
-  double bulk_density_kg_m3 = 0.0;  // measured on the settled bed
-  double fill_fraction = 0.0;       // realised bulk fill of the settled bed
+  double bulk_density_kg_m3 = 0.0;          // measured on the settled bed
+  double fill_fraction = 0.0;               // realised bulk fill of the settled bed
   double psd_d10_d50_d90_m[3] = {0, 0, 0};  // realised, volume based
   double particle_density_kg_m3 = 0.0;
-  SettledBed bed;                   // the bed this run started from (for caching)
+  SettledBed bed;  // the bed this run started from (for caching)
 };
 
 // Expected particle count for spec (solid volume / mean particle volume); 0 if the PSD is invalid.

@@ -21,9 +21,13 @@ PairParams pair(const DrumSpec& s, double e_star, double g_star, double mu_s, do
 
 }  // namespace
 
-double omega_of(const DrumSpec& s) { return s.rpm * 2.0 * M_PI / 60.0; }
+double omega_of(const DrumSpec& s) {
+  return s.rpm * 2.0 * M_PI / 60.0;
+}
 
-std::vector<PsdPoint> psd_of(const DrumSpec& s) { return s.psd.empty() ? table1_psd() : s.psd; }
+std::vector<PsdPoint> psd_of(const DrumSpec& s) {
+  return s.psd.empty() ? table1_psd() : s.psd;
+}
 
 ContactTable contact_table(const DrumSpec& s, double mu_s, double mu_r) {
   double e_pp = s.youngs_modulus_pa, g_pp = s.shear_modulus_pa;
@@ -51,7 +55,9 @@ DrumWalls walls_of(const DrumSpec& s, double omega) {
   return w;
 }
 
-double skin_of(const SizeDistribution& psd) { return 0.5 * psd.min_radius(); }
+double skin_of(const SizeDistribution& psd) {
+  return 0.5 * psd.min_radius();
+}
 
 DemSystem rotating_system(const DrumSpec& spec, const SettledBed& bed, const SizeDistribution& psd,
                           double dt, int threads) {

@@ -4,10 +4,13 @@ namespace repose::engine {
 
 std::vector<PsdPoint> table1_psd() {
   // Paper, Table 1 (laser diffraction, volume based), unscaled.
-  return {{506.0e-6, 0.10}, {712.7e-6, 0.25}, {904.6e-6, 0.50}, {1123.0e-6, 0.75}, {1345.0e-6, 0.90}};
+  return {
+      {506.0e-6, 0.10}, {712.7e-6, 0.25}, {904.6e-6, 0.50}, {1123.0e-6, 0.75}, {1345.0e-6, 0.90}};
 }
 
-std::vector<std::string> preset_names() { return {"paper", "quick", "tiny"}; }
+std::vector<std::string> preset_names() {
+  return {"paper", "quick", "tiny"};
+}
 
 bool preset_spec(std::string_view name, DrumSpec* out) {
   DrumSpec s;  // defaults are the paper's drum

@@ -20,7 +20,8 @@ struct PsdPoint {
 // How the AoR statistics window is chosen.
 enum class AorMode {
   kFixed,  // run duration_s, statistics over [stats_from_s, duration_s] (the paper: 30 s, 15-30 s)
-  kAuto,   // stop once steady for steady_window_s (or at max_duration_s), statistics over that window
+  kAuto,   // stop once steady for steady_window_s (or at max_duration_s), statistics over that
+           // window
 };
 
 // Effective-modulus convention: the paper does not say which one MercuryDPM was fed.
@@ -38,13 +39,13 @@ struct DrumSpec {
   bool periodic_axial = false;  // slice run: periodic in y, no end plates
 
   // Fill and particles.
-  double fill_fraction = 0.40;         // bulk volume / drum volume
-  double bulk_density_kg_m3 = 368.0;   // loose bulk density of the powder
-  double packing_fraction = 0.58;      // particle density = bulk density / packing fraction
-  std::vector<PsdPoint> psd;           // empty: Table 1 of the paper
-  double psd_scale = 5.0;              // diameters are multiplied by this
-  std::uint64_t seed = 1;              // insertion and size sampling
-  std::int64_t max_particles = 200000; // refuse specs that would need more
+  double fill_fraction = 0.40;          // bulk volume / drum volume
+  double bulk_density_kg_m3 = 368.0;    // loose bulk density of the powder
+  double packing_fraction = 0.58;       // particle density = bulk density / packing fraction
+  std::vector<PsdPoint> psd;            // empty: Table 1 of the paper
+  double psd_scale = 5.0;               // diameters are multiplied by this
+  std::uint64_t seed = 1;               // insertion and size sampling
+  std::int64_t max_particles = 200000;  // refuse specs that would need more
 
   // Material (reduced moduli, see contact-model.md §10).
   double youngs_modulus_pa = 1.325e6;  // E, already softened x1e-3
@@ -52,8 +53,8 @@ struct DrumSpec {
   double poisson_ratio = 0.4;
   ModulusConvention modulus_convention = ModulusConvention::kLiteral;
   double restitution = 0.5;
-  double tangential_damping = 0.0;     // gamma_t, dimensionless
-  double rolling_damping_kg_s = 0.0;   // eta_r, absolute
+  double tangential_damping = 0.0;    // gamma_t, dimensionless
+  double rolling_damping_kg_s = 0.0;  // eta_r, absolute
 
   // Friction per pair kind; kInfinity means no-slip.
   double mu_s = 0.8;
@@ -68,7 +69,7 @@ struct DrumSpec {
   // off by default, so elastic oscillations die out and the energy criterion can be met.
   double settle_mu_s = 0.5;
   double settle_mu_r = 0.0;
-  double settle_energy_ratio = 1e-3;   // settled once E_kin / E_elastic falls below this
+  double settle_energy_ratio = 1e-3;  // settled once E_kin / E_elastic falls below this
   double settle_max_s = 5.0;
 
   // Process.
@@ -76,13 +77,13 @@ struct DrumSpec {
   double gravity_m_s2 = 9.81;
 
   // Time stepping and AoR sampling.
-  double dt_s = 0.0;                   // 0: dt_rayleigh_fraction x Rayleigh time of R_min
+  double dt_s = 0.0;  // 0: dt_rayleigh_fraction x Rayleigh time of R_min
   double dt_rayleigh_fraction = 0.2;
   AorMode mode = AorMode::kFixed;
-  double duration_s = 30.0;            // fixed mode
-  double stats_from_s = 15.0;          // fixed mode
-  double steady_window_s = 10.0;       // auto mode
-  double max_duration_s = 60.0;        // auto mode
+  double duration_s = 30.0;       // fixed mode
+  double stats_from_s = 15.0;     // fixed mode
+  double steady_window_s = 10.0;  // auto mode
+  double max_duration_s = 60.0;   // auto mode
   double sample_interval_s = 0.1;
 };
 

@@ -91,7 +91,8 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   cell_items_.resize(n);
   {
     std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) cell_items_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < n; ++i)
+      cell_items_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
   auto visit = [&](std::size_t i, auto&& emit) {

@@ -14,9 +14,9 @@
 namespace repose::engine {
 
 struct CellGridBox {
-  Vec3 lo;                      // lower corner [m]
-  Vec3 hi;                      // upper corner [m]
-  bool periodic_y = false;      // y wraps with period hi.y - lo.y
+  Vec3 lo;                  // lower corner [m]
+  Vec3 hi;                  // upper corner [m]
+  bool periodic_y = false;  // y wraps with period hi.y - lo.y
 };
 
 class NeighborList {

@@ -60,8 +60,8 @@ double SizeDistribution::mean_volume() const {
 
 double SizeDistribution::sample_radius(Random& rng) const {
   const double u = rng.uniform();
-  const std::size_t b =
-      static_cast<std::size_t>(std::upper_bound(number_.begin(), number_.end(), u) - number_.begin());
+  const std::size_t b = static_cast<std::size_t>(
+      std::upper_bound(number_.begin(), number_.end(), u) - number_.begin());
   const std::size_t bin = std::min(b, number_.size() - 1);
   return 0.5 * rng.uniform(d_[bin], d_[bin + 1]);
 }

@@ -16,8 +16,7 @@ class SizeDistribution {
  public:
   // `table` is unscaled and volume-cumulative; diameters are multiplied by `scale`. Returns an
   // empty error on success, else what is wrong with the table.
-  static std::string build(const std::vector<PsdPoint>& table, double scale,
-                           SizeDistribution* out);
+  static std::string build(const std::vector<PsdPoint>& table, double scale, SizeDistribution* out);
 
   double min_radius() const { return 0.5 * d_.front(); }
   double max_radius() const { return 0.5 * d_.back(); }

@@ -22,7 +22,9 @@ bool get(std::ifstream& in, T& v) {
 
 }  // namespace
 
-std::string BedCache::path_of(const std::string& key) const { return dir_ + "/" + key + ".bed"; }
+std::string BedCache::path_of(const std::string& key) const {
+  return dir_ + "/" + key + ".bed";
+}
 
 std::optional<engine::SettledBed> BedCache::load(const std::string& fill_key) const {
   std::ifstream in(path_of(fill_key), std::ios::binary);

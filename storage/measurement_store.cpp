@@ -23,7 +23,8 @@ std::string ids_json(const std::vector<std::int64_t>& ids) {
     if (i) s += ',';
     s += std::to_string(ids[i]);
   }
-  return s + "]";
+  s += ']';
+  return s;
 }
 
 DatasetRecord read_dataset(const Statement& q, bool with_body) {

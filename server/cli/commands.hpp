@@ -8,7 +8,7 @@ namespace repose::cli {
 
 void add_run_command(CLI::App& app);        // repose run [SPEC.json] --preset ...
 void add_bench_command(CLI::App& app);      // repose bench --preset --steps --threads
-void add_diagnose_command(CLI::App& app);  // repose diagnose MEASURED.csv
+void add_diagnose_command(CLI::App& app);   // repose diagnose MEASURED.csv
 void add_fit_command(CLI::App& app);        // repose fit RESULTS.csv
 void add_predict_command(CLI::App& app);    // repose predict --mu-s --mu-r --rpm
 void add_calibrate_command(CLI::App& app);  // repose calibrate MEASURED.csv

@@ -23,10 +23,11 @@ struct RunArgs {
 
 void print_summary(const nlohmann::json& j) {
   std::cout << "AoR " << j["aor_mean_deg"].get<double>() << " +- " << j["aor_std_deg"].get<double>()
-            << " deg over " << j["steady_from_s"].get<double>() << "-" << j["steady_to_s"].get<double>()
-            << " s (" << (j["steady"].get<bool>() ? "steady" : "NOT steady") << "), "
-            << j["n_particles"] << " particles, " << j["steps"] << " steps of " << j["dt_s"]
-            << " s, " << j["particle_steps_per_s"].get<double>() << " particle-steps/s, bulk density "
+            << " deg over " << j["steady_from_s"].get<double>() << "-"
+            << j["steady_to_s"].get<double>() << " s ("
+            << (j["steady"].get<bool>() ? "steady" : "NOT steady") << "), " << j["n_particles"]
+            << " particles, " << j["steps"] << " steps of " << j["dt_s"] << " s, "
+            << j["particle_steps_per_s"].get<double>() << " particle-steps/s, bulk density "
             << j["bulk_density_kg_m3"].get<double>() << " kg/m^3\n";
 }
 
@@ -41,7 +42,8 @@ int run(const RunArgs& a) {
     std::error_code ec;
     std::filesystem::create_directories(a.out_dir, ec);
     if (ec) {
-      std::cerr << "error: cannot create --out directory " << a.out_dir << ": " << ec.message() << "\n";
+      std::cerr << "error: cannot create --out directory " << a.out_dir << ": " << ec.message()
+                << "\n";
       return 2;
     }
   }
@@ -64,7 +66,9 @@ int run(const RunArgs& a) {
   if (a.vtk_every_s > 0.0) {
     vtk = std::make_unique<VtkWriter>(a.out_dir);
     control.snapshot_interval_s = a.vtk_every_s;
-    control.on_snapshot = [&](const engine::ParticleSnapshot& s) { vtk_ok = vtk->write(s) && vtk_ok; };
+    control.on_snapshot = [&](const engine::ParticleSnapshot& s) {
+      vtk_ok = vtk->write(s) && vtk_ok;
+    };
   }
   engine::DrumResult result = engine::run_drum(*spec, control);
   result.settle_wall_time_s = settle_wall;
@@ -89,7 +93,8 @@ int run(const RunArgs& a) {
     print_summary(j);
   }
   if (result.status != engine::RunStatus::kDone) {
-    std::cerr << "error: run " << api::run_status_name(result.status) << ": " << result.error << "\n";
+    std::cerr << "error: run " << api::run_status_name(result.status) << ": " << result.error
+              << "\n";
     return 1;
   }
   return 0;

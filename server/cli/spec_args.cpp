@@ -13,7 +13,8 @@ namespace repose::cli {
 void SpecArgs::add_to(CLI::App* cmd, bool positional_spec) {
   if (positional_spec)
     cmd->add_option("spec", spec_file, "SPEC.json: a spec object (fields as in POST /v1/jobs)");
-  cmd->add_option("--preset", preset, "Base preset: paper, quick or tiny (default: the spec's, else quick)");
+  cmd->add_option("--preset", preset,
+                  "Base preset: paper, quick or tiny (default: the spec's, else quick)");
   cmd->add_option("--mu-s", mu_s, "Particle sliding friction mu_s");
   cmd->add_option("--mu-r", mu_r, "Particle rolling friction mu_r (lever arm R*)");
   cmd->add_option("--rpm", rpm, "Drum speed [rpm]");
@@ -73,7 +74,8 @@ std::optional<engine::SettledBed> obtain_bed(const engine::DrumSpec& spec, const
   if (cache) {
     if (auto bed = cache->load(key)) {
       *from_cache = true;
-      if (verbose) std::cerr << "bed: " << bed->radius_m.size() << " particles from cache " << key << "\n";
+      if (verbose)
+        std::cerr << "bed: " << bed->radius_m.size() << " particles from cache " << key << "\n";
       return bed;
     }
   }

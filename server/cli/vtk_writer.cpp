@@ -24,7 +24,8 @@ bool VtkWriter::write(const engine::ParticleSnapshot& snap) {
   const std::size_t n = snap.position_m->size();
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
          "byte_order=\"LittleEndian\">\n<PolyData>\n<Piece NumberOfPoints=\""
-      << n << "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
+      << n
+      << "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
   out << "<Points>\n";
   vectors(out, "position_m", *snap.position_m);
   out << "</Points>\n<PointData Scalars=\"radius_m\" Vectors=\"velocity_m_s\">\n";

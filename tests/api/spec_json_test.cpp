@@ -52,8 +52,11 @@ TEST(SpecJson, ErrorsNameTheFieldAndRange) {
 
 TEST(SpecJson, RoundTripKeepsEveryFieldAndHash) {
   engine::DrumSpec a;
-  ASSERT_FALSE(spec_from_json({{"preset", "quick"}, {"mu_s", 0.45}, {"seed", 9},
-                               {"modulus_convention", "physical"}, {"mode", "fixed"}},
+  ASSERT_FALSE(spec_from_json({{"preset", "quick"},
+                               {"mu_s", 0.45},
+                               {"seed", 9},
+                               {"modulus_convention", "physical"},
+                               {"mode", "fixed"}},
                               &a));
   json j = spec_to_json(a);
   EXPECT_EQ(j["contact_law"]["name"], "hertz-mindlin-rolling");

@@ -59,7 +59,8 @@ TEST(Collision, UndampedHertzContactTimeMatchesTheory) {
   const double r = 1e-3;
   for (double v : {0.1, 1.0}) {
     const Collision c = collide(1.0, v, r);
-    const double theory = 2.214 * std::pow(testing::kDensity / 1.325e6, 0.4) * std::pow(v, -0.2) * 2 * r;
+    const double theory =
+        2.214 * std::pow(testing::kDensity / 1.325e6, 0.4) * std::pow(v, -0.2) * 2 * r;
     EXPECT_NEAR(c.contact_time_s / theory, 1.0, 0.02) << "v = " << v;
     EXPECT_NEAR(c.restitution, 1.0, 1e-3);
   }

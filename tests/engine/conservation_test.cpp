@@ -57,7 +57,8 @@ TEST(Conservation, MomentumWithFrictionAndRolling) {
   auto angular = [&sys]() {
     const auto& p = sys.particles();
     Vec3 l{};
-    for (std::size_t i = 0; i < p.size(); ++i) l += p.m[i] * cross(p.x[i], p.v[i]) + (1.0 / p.inv_i[i]) * p.w[i];
+    for (std::size_t i = 0; i < p.size(); ++i)
+      l += p.m[i] * cross(p.x[i], p.v[i]) + (1.0 / p.inv_i[i]) * p.w[i];
     return l;
   };
   const Vec3 p0 = sys.momentum(), l0 = angular();

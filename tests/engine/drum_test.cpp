@@ -51,11 +51,17 @@ TEST_F(TinyDrum, BedAtRestHasNoAngle) {
   EXPECT_LT(aor_from_centre_of_mass((1.0 / m) * c, Vec3{0, 0, -9.81}) * 180 / M_PI, 3.0);
 }
 
-TEST_F(TinyDrum, AorRisesWithSlidingFriction) { EXPECT_GT(aor(0.8, 0.1, 20), aor(0.1, 0.1, 20) + 3.0); }
+TEST_F(TinyDrum, AorRisesWithSlidingFriction) {
+  EXPECT_GT(aor(0.8, 0.1, 20), aor(0.1, 0.1, 20) + 3.0);
+}
 
-TEST_F(TinyDrum, AorRisesWithRollingFriction) { EXPECT_GT(aor(0.5, 0.6, 20), aor(0.5, 0.02, 20) + 3.0); }
+TEST_F(TinyDrum, AorRisesWithRollingFriction) {
+  EXPECT_GT(aor(0.5, 0.6, 20), aor(0.5, 0.02, 20) + 3.0);
+}
 
-TEST_F(TinyDrum, AorRisesWithSpeed) { EXPECT_GT(aor(0.5, 0.2, 45), aor(0.5, 0.2, 5) + 2.0); }
+TEST_F(TinyDrum, AorRisesWithSpeed) {
+  EXPECT_GT(aor(0.5, 0.2, 45), aor(0.5, 0.2, 5) + 2.0);
+}
 
 TEST_F(TinyDrum, CancelStopsTheRun) {
   std::atomic<bool> cancel{true};

@@ -66,7 +66,8 @@ TEST(Fill, InsertionIsNonOverlappingAndInsideTheDrum) {
   Random rng(3);
   const auto radii = sample_radii(psd, target_solid_volume(spec), rng);
   std::vector<Vec3> x;
-  ASSERT_EQ(insert_particles(radii, 0.5 * spec.drum_diameter_m, spec.drum_length_m, true, rng, &x), "");
+  ASSERT_EQ(insert_particles(radii, 0.5 * spec.drum_diameter_m, spec.drum_length_m, true, rng, &x),
+            "");
   const double big_r = 0.5 * spec.drum_diameter_m, len = spec.drum_length_m;
   for (std::size_t i = 0; i < x.size(); ++i) {
     EXPECT_LE(std::hypot(x[i].x, x[i].z) + radii[i], big_r + 1e-12);
