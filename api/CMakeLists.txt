@@ -24,3 +24,8 @@ add_library(repose_api STATIC
 )
 target_link_libraries(repose_api PUBLIC repose_engine repose_model repose_storage repose_version nlohmann_json::nlohmann_json)
 target_include_directories(repose_api PUBLIC ${PROJECT_SOURCE_DIR})
+
+# The dashboard (web/index.html) compiled into the binary, served at GET /.
+file(READ ${PROJECT_SOURCE_DIR}/web/index.html REPOSE_DASHBOARD_HTML)
+configure_file(dashboard_html.hpp.in ${PROJECT_BINARY_DIR}/generated/repose/dashboard_html.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/web/index.html)

@@ -1,11 +1,25 @@
 #include "api/system_routes.hpp"
 
 #include "api/openapi.hpp"
+#include "repose/dashboard_html.hpp"
 
 namespace repose::api {
 
 void add_system_routes(Router& router, ServiceContext& ctx) {
   ServiceContext* c = &ctx;
+  router.add({"GET",
+              "/",
+              [](const Request&) {
+                Response r;
+                r.content_type = "text/html; charset=utf-8";
+                r.body = kDashboardHtml;
+                return r;
+              },
+              {"Dashboard page (web/index.html): health, model, jobs, a predict form",
+               {},
+               "",
+               {200},
+               {"text/html"}}});
   router.add({"GET",
               "/v1/health",
               [c](const Request&) {
