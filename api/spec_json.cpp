@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "engine/drum_run.hpp"
+#include "engine/fnv1a.hpp"
 #include "repose/version.hpp"
 
 namespace repose::api {
@@ -282,15 +283,7 @@ json spec_to_json(const DrumSpec& s) {
 }
 
 std::string spec_hash(const DrumSpec& s) {
-  const std::string text = spec_to_json(s).dump();
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return engine::fnv1a_hex(spec_to_json(s).dump());
 }
 
 }  // namespace repose::api

@@ -11,6 +11,7 @@
 #include "engine/dem_system.hpp"
 #include "engine/drum_setup.hpp"
 #include "engine/fill.hpp"
+#include "engine/fnv1a.hpp"
 #include "engine/psd.hpp"
 
 namespace repose::engine {
@@ -26,17 +27,6 @@ void append(std::string& key, const char* name, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%s=%.17g;", name, v);
   key += buf;
-}
-
-std::string fnv1a_hex(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
 }
 
 struct SettleOutcome {
