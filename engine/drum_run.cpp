@@ -223,13 +223,9 @@ DrumResult run_drum(const DrumSpec& spec, const RunControl& control) {
     }
     res.bed = *control.settled_bed;
   } else {
-    SettleOutcome s = settle(spec, control, psd, dt);
-    if (s.cancelled) {
-      res.status = RunStatus::kCancelled;
-      return res;
-    }
-    if (!s.error.empty()) {
-      res.status = s.invalid ? RunStatus::kInvalid : RunStatus::kUnstable;
+    SettleResult s = settle_bed(spec, control);
+    if (s.status != RunStatus::kDone) {
+      res.status = s.status;
       res.error = s.error;
       return res;
     }
