@@ -2,6 +2,7 @@
 add_library(repose_engine STATIC
   aor.cpp
   bed_metrics.cpp
+  contact_batch.cpp
   dem_system.cpp
   drum_bench.cpp
   drum_run.cpp
@@ -14,3 +15,6 @@ add_library(repose_engine STATIC
 )
 target_include_directories(repose_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(repose_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+# The contact laws choose values instead of branching so that contact batches vectorise; GCC
+# if-converts them only when floating-point operations may not trap (no effect on results).
+target_compile_options(repose_engine PRIVATE -fno-trapping-math)

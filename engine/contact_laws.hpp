@@ -50,54 +50,63 @@ inline double hertz_energy(double e_star, double s, double delta) {
   return (8.0 / 15.0) * e_star * s * delta * delta;
 }
 
+// The laws below compute every branch and choose at the end, so that a loop over many contacts
+// (contact_batch.hpp) vectorises; the results are those of the plain if/else reading.
+
+// The Coulomb coefficient of a law: mu, or +infinity with the no-slip flag. Arithmetic rather than
+// a branch (ns / (1 - ns) is 0 or +inf), so a loop over contacts stays vectorisable.
+inline double coulomb_cap(double mu, bool no_slip) {
+  const double ns = no_slip ? 1.0 : 0.0;
+  return mu + ns / (1.0 - ns);
+}
+
 // Rotates a history spring onto the tangent plane of n, keeping its length (objectivity).
+// A spring of at most 1e-10 m is left as is; one along n becomes zero.
 inline Vec3 project_to_tangent_plane(Vec3 spring, Vec3 n) {
   const double len2 = norm2(spring);
-  if (len2 <= 1e-20) return spring;  // |spring| <= 1e-10 m: left as is
-  Vec3 t = spring - dot(spring, n) * n;
+  const Vec3 t = spring - dot(spring, n) * n;
   const double t2 = norm2(t);
-  if (t2 <= 0.0) return Vec3{};
-  return std::sqrt(len2 / t2) * t;
+  const Vec3 rotated = std::sqrt(len2 / t2) * t;
+  return select(len2 <= 1e-20, spring, select(t2 <= 0.0, Vec3{}, rotated));
 }
 
 // Mindlin "no-slip" tangential force [N] (Di Renzo & Di Maio), total-spring form.
 //   kt0 = 8 G* sqrt(R* delta); F_e = -(2/3) kt0 xi; Coulomb test on the elastic part, strict.
-// xi is projected and advanced by u_t dt here. N = |F_n|. Skips (xi untouched) when N = 0 or
-// mu_s = 0 without no-slip.
+// xi is projected and advanced by u_t dt here. N = |F_n|. Inactive (zero force, xi untouched)
+// when N = 0, or mu_s = 0 without no-slip.
 inline Vec3 mindlin_tangential_force(const PairParams& p, double kt0, double normal_abs,
                                      double m_eff, Vec3 n, Vec3 u_t, double dt, Vec3& xi) {
-  if (normal_abs == 0.0 || (!p.sliding_no_slip && p.mu_s == 0.0)) return Vec3{};
-  xi = project_to_tangent_plane(xi, n) + dt * u_t;
+  const double limit = coulomb_cap(p.mu_s, p.sliding_no_slip) * normal_abs;  // +inf: no slip
+  const bool active = limit > 0.0;
+  const Vec3 advanced = project_to_tangent_plane(xi, n) + dt * u_t;
   const double kt = (2.0 / 3.0) * kt0;
-  const Vec3 fe = -kt * xi;
-  const double limit = p.mu_s * normal_abs;
-  if (p.sliding_no_slip || norm2(fe) < limit * limit) {
-    if (p.gamma_t == 0.0) return fe;
-    return fe - p.gamma_t * std::sqrt(m_eff * kt0) * u_t;
-  }
-  const Vec3 ft = (limit / norm(fe)) * fe;
-  xi = (-1.0 / kt) * ft;
-  return ft;
+  const Vec3 fe = -kt * advanced;
+  const double fe2 = norm2(fe);
+  const bool stick = fe2 < limit * limit;
+  const Vec3 f_stick = fe - (p.gamma_t * std::sqrt(m_eff * kt0)) * u_t;
+  const Vec3 f_slip = (limit / std::sqrt(fe2)) * fe;
+  const Vec3 xi_slip = (-1.0 / kt) * f_slip;
+  xi = select(active, select(stick, advanced, xi_slip), xi);
+  return select(active, select(stick, f_stick, f_slip), Vec3{});
 }
 
 // Rolling resistance torque on P [N m]: linear spring-dashpot-slider with lever arm R*.
 //   v_r = -R* n x (w_P - w_I); F_r = -k_r xi_r - eta_r v_r, capped at mu_r N (test on the total);
 //   T_P = R* n x F_r (the torque on I is -T_P). k_r = kt0 (the Mindlin stiffness, no 2/3).
+// Inactive (zero torque, xi_r untouched) when N = 0, or mu_r = 0 without no-slip.
 inline Vec3 rolling_torque(const PairParams& p, double kr, double normal_abs, double r_eff, Vec3 n,
                            Vec3 dw, double dt, Vec3& xi_r) {
-  if (normal_abs == 0.0 || (!p.rolling_no_slip && p.mu_r == 0.0)) return Vec3{};
+  const double limit = coulomb_cap(p.mu_r, p.rolling_no_slip) * normal_abs;  // +inf: no slip
+  const bool active = limit > 0.0;
   const Vec3 v_r = -r_eff * cross(n, dw);
-  xi_r = project_to_tangent_plane(xi_r, n) + dt * v_r;
-  Vec3 fr = -kr * xi_r - p.eta_r * v_r;
-  if (!p.rolling_no_slip) {
-    const double limit = p.mu_r * normal_abs;
-    const double f2 = norm2(fr);
-    if (f2 > limit * limit) {
-      fr = (limit / std::sqrt(f2)) * fr;
-      xi_r = (-1.0 / kr) * (fr + p.eta_r * v_r);
-    }
-  }
-  return r_eff * cross(n, fr);
+  const Vec3 advanced = project_to_tangent_plane(xi_r, n) + dt * v_r;
+  const Vec3 fr = -kr * advanced - p.eta_r * v_r;
+  const double f2 = norm2(fr);
+  const bool slip = f2 > limit * limit;
+  const Vec3 fr_slip = (limit / std::sqrt(f2)) * fr;
+  const Vec3 xi_slip = (-1.0 / kr) * (fr_slip + p.eta_r * v_r);
+  xi_r = select(active, select(slip, xi_slip, advanced), xi_r);
+  return select(active, r_eff * cross(n, select(slip, fr_slip, fr)), Vec3{});
 }
 
 // Rayleigh time [s] of a sphere of radius r [m]: pi r sqrt(rho/G) / (0.1631 nu + 0.8766),

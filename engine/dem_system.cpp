@@ -3,41 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/contact_batch.hpp"
+
 namespace repose::engine {
 namespace {
-
-// Everything one contact needs besides the pair's parameters.
-struct ContactInput {
-  Vec3 n;        // unit normal from I towards P
-  double delta;  // overlap [m]
-  double r_eff;  // R* [m]
-  double m_eff;  // m* [kg]
-  Vec3 arm_p;    // c - x_P [m]
-  Vec3 u;        // contact velocity of P relative to I [m/s]
-  Vec3 dw;       // w_P - w_I [rad/s]
-};
-
-struct ContactOutput {
-  Vec3 force;       // on P [N]
-  Vec3 tangential;  // tangential part of force, for the partner's torque [N]
-  Vec3 rolling;     // rolling torque on P [N m]
-};
-
-// One contact through the three sub-models: normal, tangential, rolling (contact-model.md §2-5).
-inline ContactOutput resolve_contact(const PairParams& p, const ContactInput& c, double dt,
-                                     ContactHistory& h) {
-  const double u_n = dot(c.u, c.n);
-  const Vec3 u_t = c.u - u_n * c.n;
-  const double s = std::sqrt(c.r_eff * c.delta);
-  const double fn = hertz_normal_force(p, s, c.delta, c.m_eff, u_n);
-  const double normal_abs = std::fabs(fn);
-  const double kt0 = 8.0 * p.g_star * s;
-  ContactOutput out;
-  out.tangential = mindlin_tangential_force(p, kt0, normal_abs, c.m_eff, c.n, u_t, dt, h.xi);
-  out.rolling = rolling_torque(p, kt0, normal_abs, c.r_eff, c.n, c.dw, dt, h.xi_r);
-  out.force = fn * c.n + out.tangential;
-  return out;
-}
 
 // Velocity of a point c of a wall rotating at omega about +y through the origin.
 inline Vec3 wall_velocity(double omega, Vec3 c) {
@@ -100,9 +69,28 @@ void DemSystem::rebuild() {
   }
   list_.build(p_.x, p_.r, grid_box(), skin_, threads_);
   x_at_build_ = p_.x;
-  second_force_.assign(list_.pairs(), Vec3{});
-  second_torque_.assign(list_.pairs(), Vec3{});
+  // Every slot starts as touching, so the first force pass clears what it must and writes the
+  // second-member shares of the rest; shares are read only behind the flag.
+  touching_.assign(list_.pairs(), 1);
+  second_force_.resize(list_.pairs());
+  second_torque_.resize(list_.pairs());
   ++rebuilds_;
+}
+
+bool DemSystem::needs_rebuild() const {
+  // A pair outside the list was at least r_i + r_j + skin apart at the build, so it can touch
+  // only once |dx_i| + |dx_j| > skin: the two largest displacements decide.
+  double first = 0.0, second = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const double d2 = norm2(p_.x[i] - x_at_build_[i]);
+    if (d2 > first) {
+      second = first;
+      first = d2;
+    } else if (d2 > second) {
+      second = d2;
+    }
+  }
+  return std::sqrt(first) + std::sqrt(second) > skin_;
 }
 
 void DemSystem::step() {
@@ -124,7 +112,7 @@ void DemSystem::step() {
     x[i] += dt_ * v[i];
     max_disp2 = std::max(max_disp2, norm2(x[i] - x0[i]));
   }
-  if (4.0 * max_disp2 > skin_ * skin_) rebuild();
+  if (4.0 * max_disp2 > skin_ * skin_ && needs_rebuild()) rebuild();
   compute_forces();
   const Vec3* fn = p_.f.data();
   const Vec3* tn = p_.t.data();
@@ -149,48 +137,74 @@ void DemSystem::compute_forces() {
   ContactHistory* hist = list_.history().data();
   Vec3* f2 = second_force_.data();
   Vec3* t2 = second_torque_.data();
+  std::uint8_t* touching = touching_.data();
   const PairParams pp = table_.particle;
   const double dt = dt_;
 
-  // Pass 1: every pair once. The first member's share is summed locally (only this thread owns
-  // particle i); the second member's share goes to its slot and is gathered in pass 2.
+  // Pass 1: every pair once, in blocks of kBlock first members. Touching pairs are gathered into
+  // a batch and resolved several at a time; the first member's share is summed into f, t in slot
+  // order (only this block owns those particles), the second member's share goes to the slot's
+  // transposed entry and is gathered in pass 2. A batch depends only on its block, never on the
+  // thread that runs it, so results are bit-identical for any thread count. Slots not in contact
+  // write nothing unless they were touching the step before.
+  constexpr std::size_t kBlock = 16;
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
 #pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec3 fi{}, ti{};
-    const Vec3 xi = x[i], vi = v[i], wi = w[i];
-    const double ri = r[i], mi = m[i];
-    for (std::uint32_t k = list_.begin(i); k < list_.begin(i + 1); ++k) {
-      const std::uint32_t j = list_.partner(k);
-      const Vec3 d = pair_offset(xi, x[j]);
-      const double rs = ri + r[j];
-      const double d2 = norm2(d);
-      if (d2 >= rs * rs) {
-        hist[k] = ContactHistory{};
-        f2[k] = Vec3{};
-        t2[k] = Vec3{};
-        continue;
+  for (std::size_t blk = 0; blk < blocks; ++blk) {
+    ContactBatch batch;
+    auto flush = [&] {
+      resolve_batch(pp, dt, batch);
+      for (int c = 0; c < batch.size; ++c) {
+        const std::uint32_t i = batch.particle[c], k = batch.slot[c], q = batch.entry[c];
+        f[i] += Vec3{batch.fx[c], batch.fy[c], batch.fz[c]};
+        t[i] += Vec3{batch.tpx[c], batch.tpy[c], batch.tpz[c]};
+        f2[q] = -Vec3{batch.fx[c], batch.fy[c], batch.fz[c]};
+        t2[q] = Vec3{batch.tix[c], batch.tiy[c], batch.tiz[c]};
+        hist[k].xi = Vec3{batch.sx[c], batch.sy[c], batch.sz[c]};
+        hist[k].xi_r = Vec3{batch.rx[c], batch.ry[c], batch.rz[c]};
       }
-      const double dist = std::sqrt(d2);
-      ContactInput c;
-      c.n = (1.0 / dist) * d;
-      c.delta = rs - dist;
-      c.r_eff = ri * r[j] / rs;
-      c.m_eff = mi * m[j] / (mi + m[j]);
-      c.arm_p = -(ri - 0.5 * c.delta) * c.n;
-      const Vec3 arm_j = (r[j] - 0.5 * c.delta) * c.n;
-      c.u = (vi + cross(wi, c.arm_p)) - (v[j] + cross(w[j], arm_j));
-      c.dw = wi - w[j];
-      const ContactOutput o = resolve_contact(pp, c, dt, hist[k]);
-      fi += o.force;
-      ti += cross(c.arm_p, o.tangential) + o.rolling;
-      f2[k] = -o.force;
-      t2[k] = -cross(arm_j, o.tangential) - o.rolling;
+      batch.size = 0;
+    };
+    const std::size_t end = std::min(n, (blk + 1) * kBlock);
+    for (std::size_t i = blk * kBlock; i < end; ++i) {
+      f[i] = Vec3{};
+      t[i] = Vec3{};
+      const Vec3 xi = x[i], vi = v[i], wi = w[i];
+      const double ri = r[i], mi = m[i];
+      for (std::uint32_t k = list_.begin(i); k < list_.begin(i + 1); ++k) {
+        const std::uint32_t j = list_.partner(k);
+        const Vec3 d = pair_offset(xi, x[j]);
+        const double rs = ri + r[j];
+        if (norm2(d) >= rs * rs) {
+          if (touching[k]) {
+            hist[k] = ContactHistory{};
+            touching[k] = 0;
+          }
+          continue;
+        }
+        touching[k] = 1;
+        const int c = batch.size++;
+        batch.dx[c] = d.x, batch.dy[c] = d.y, batch.dz[c] = d.z;
+        batch.rp[c] = ri, batch.ri[c] = r[j];
+        batch.mp[c] = mi, batch.mi[c] = m[j];
+        const Vec3 dv = vi - v[j];
+        batch.vx[c] = dv.x, batch.vy[c] = dv.y, batch.vz[c] = dv.z;
+        batch.wpx[c] = wi.x, batch.wpy[c] = wi.y, batch.wpz[c] = wi.z;
+        batch.wix[c] = w[j].x, batch.wiy[c] = w[j].y, batch.wiz[c] = w[j].z;
+        const ContactHistory& h = hist[k];
+        batch.sx[c] = h.xi.x, batch.sy[c] = h.xi.y, batch.sz[c] = h.xi.z;
+        batch.rx[c] = h.xi_r.x, batch.ry[c] = h.xi_r.y, batch.rz[c] = h.xi_r.z;
+        batch.particle[c] = static_cast<std::uint32_t>(i);
+        batch.slot[c] = k;
+        batch.entry[c] = list_.transposed_entry(k);
+        if (batch.size == ContactBatch::kCapacity) flush();
+      }
     }
-    f[i] = fi;
-    t[i] = ti;
+    flush();
   }
 
-  // Pass 2: gather second-member shares in slot order, then walls and gravity.
+  // Pass 2: gather second-member shares (stored in transposed order, so each particle reads a
+  // contiguous run) in slot order, then walls and gravity.
   const double radius = walls_.radius_m;
   const double half = 0.5 * walls_.length_m;
   const double omega = walls_.omega_rad_s;
@@ -205,10 +219,11 @@ void DemSystem::compute_forces() {
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 fi = f[i], ti = t[i];
-    for (std::uint32_t k = list_.second_begin(i); k < list_.second_begin(i + 1); ++k) {
-      const std::uint32_t s = list_.second_slot(k);
-      fi += f2[s];
-      ti += t2[s];
+    for (std::uint32_t q = list_.second_begin(i); q < list_.second_begin(i + 1); ++q) {
+      if (touching[list_.second_slot(q)]) {
+        fi += f2[q];
+        ti += t2[q];
+      }
     }
     const Vec3 xi = x[i];
     const double ri = r[i];
@@ -218,12 +233,12 @@ void DemSystem::compute_forces() {
       c.delta = delta;
       c.r_eff = ri;
       c.m_eff = m[i];
-      c.arm_p = -(ri - 0.5 * delta) * n;
-      c.u = v[i] + cross(w[i], c.arm_p) - wall_velocity(omega, xi + c.arm_p);
+      const Vec3 arm = -(ri - 0.5 * delta) * n;
+      c.u = v[i] + cross(w[i], arm) - wall_velocity(omega, xi + arm);
       c.dw = w[i] - wall_spin;
-      const ContactOutput o = resolve_contact(p, c, dt, h);
+      const ContactOutput o = resolve_contact(p, c, dt, h.xi, h.xi_r);
       fi += o.force;
-      ti += cross(c.arm_p, o.tangential) + o.rolling;
+      ti += cross(arm, o.tangential) + o.rolling;
     };
     if (cylinder) {
       const double rho = std::sqrt(xi.x * xi.x + xi.z * xi.z);

@@ -59,6 +59,7 @@ class DemSystem {
  private:
   Vec3 pair_offset(Vec3 xi, Vec3 xj) const;  // xi - xj, minimum image when periodic
   void rebuild();
+  bool needs_rebuild() const;
   void compute_forces();
   CellGridBox grid_box() const;
 
@@ -75,8 +76,9 @@ class DemSystem {
   Particles p_;
   NeighborList list_;
   std::vector<Vec3> x_at_build_;
-  std::vector<Vec3> second_force_;                // per slot: force on the second member
-  std::vector<Vec3> second_torque_;               // per slot: torque on the second member
+  std::vector<std::uint8_t> touching_;  // per slot: in contact at the last evaluation
+  std::vector<Vec3> second_force_;      // per transposed entry: force on the second member
+  std::vector<Vec3> second_torque_;     // per transposed entry: torque on the second one
   std::vector<ContactHistory> cylinder_history_;  // per particle
   std::vector<ContactHistory> plate_history_;     // per particle, 2 plates
 };

@@ -151,17 +151,18 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   j_.swap(new_j_);
   history_.swap(new_history_);
 
-  i_.resize(j_.size());
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k) i_[k] = static_cast<std::uint32_t>(i);
-
   // Transposed index: for each j, the slots where it is the second member, in slot order.
   second_begin_.assign(n + 1, 0);
   for (std::uint32_t j : j_) ++second_begin_[j + 1];
   for (std::size_t i = 0; i < n; ++i) second_begin_[i + 1] += second_begin_[i];
   second_slot_.resize(j_.size());
   std::vector<std::uint32_t> fill(second_begin_.begin(), second_begin_.end() - 1);
-  for (std::uint32_t k = 0; k < j_.size(); ++k) second_slot_[fill[j_[k]]++] = k;
+  entry_of_slot_.resize(j_.size());
+  for (std::uint32_t k = 0; k < j_.size(); ++k) {
+    const std::uint32_t q = fill[j_[k]]++;
+    second_slot_[q] = k;
+    entry_of_slot_[k] = q;
+  }
 }
 
 }  // namespace repose::engine

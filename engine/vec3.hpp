@@ -48,5 +48,9 @@ inline double norm2(Vec3 a) {
 inline double norm(Vec3 a) {
   return std::sqrt(dot(a, a));
 }
+// Component-wise choice; both sides are already computed, so loops over it stay branch-free.
+inline Vec3 select(bool c, Vec3 a, Vec3 b) {
+  return {c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z};
+}
 
 }  // namespace repose::engine
