@@ -60,8 +60,8 @@ struct ContactBatch {
   double fx[kCapacity], fy[kCapacity], fz[kCapacity];
   double tpx[kCapacity], tpy[kCapacity], tpz[kCapacity];
   double tix[kCapacity], tiy[kCapacity], tiz[kCapacity];
-  // Bookkeeping for the caller: first member, list slot and transposed entry of each contact.
-  std::uint32_t particle[kCapacity], slot[kCapacity], entry[kCapacity];
+  // Bookkeeping for the caller: first and second member and list slot of each contact.
+  std::uint32_t particle[kCapacity], partner[kCapacity], slot[kCapacity];
 };
 
 // Resolves contacts [0, b.size) of b with the particle-particle parameters p.

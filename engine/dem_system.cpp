@@ -22,6 +22,7 @@ DemSystem::DemSystem(const DrumWalls& walls, const ContactTable& table, Vec3 gra
       gravity_(gravity),
       dt_(dt),
       skin_(skin),
+      inv_length_(1.0 / walls.length_m),
       threads_(threads < 1 ? 1 : threads) {}
 
 void DemSystem::add_particle(Vec3 x, double radius, double density, Vec3 v, Vec3 w) {
@@ -53,7 +54,7 @@ CellGridBox DemSystem::grid_box() const {
 
 Vec3 DemSystem::pair_offset(Vec3 xi, Vec3 xj) const {
   Vec3 d = xi - xj;
-  if (walls_.periodic_axial) d.y -= walls_.length_m * std::nearbyint(d.y / walls_.length_m);
+  if (walls_.periodic_axial) d.y -= walls_.length_m * std::nearbyint(d.y * inv_length_);
   return d;
 }
 
@@ -72,6 +73,7 @@ void DemSystem::rebuild() {
   // Every slot starts as touching, so the first force pass clears what it must and writes the
   // second-member shares of the rest; shares are read only behind the flag.
   touching_.assign(list_.pairs(), 1);
+  touching_entry_.assign(list_.pairs(), 1);
   second_force_.resize(list_.pairs());
   second_torque_.resize(list_.pairs());
   ++rebuilds_;
@@ -149,13 +151,29 @@ void DemSystem::compute_forces() {
   // write nothing unless they were touching the step before.
   constexpr std::size_t kBlock = 16;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  std::uint8_t* touching_t = touching_entry_.data();
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t blk = 0; blk < blocks; ++blk) {
     ContactBatch batch;
+    // Fills the batch's remaining inputs from its (particle, partner, slot) rows, resolves it and
+    // scatters the results.
     auto flush = [&] {
+      for (int c = 0; c < batch.size; ++c) {
+        const std::uint32_t i = batch.particle[c], j = batch.partner[c], k = batch.slot[c];
+        batch.rp[c] = r[i], batch.ri[c] = r[j];
+        batch.mp[c] = m[i], batch.mi[c] = m[j];
+        const Vec3 dv = v[i] - v[j];
+        batch.vx[c] = dv.x, batch.vy[c] = dv.y, batch.vz[c] = dv.z;
+        batch.wpx[c] = w[i].x, batch.wpy[c] = w[i].y, batch.wpz[c] = w[i].z;
+        batch.wix[c] = w[j].x, batch.wiy[c] = w[j].y, batch.wiz[c] = w[j].z;
+        const ContactHistory& h = hist[k];
+        batch.sx[c] = h.xi.x, batch.sy[c] = h.xi.y, batch.sz[c] = h.xi.z;
+        batch.rx[c] = h.xi_r.x, batch.ry[c] = h.xi_r.y, batch.rz[c] = h.xi_r.z;
+      }
       resolve_batch(pp, dt, batch);
       for (int c = 0; c < batch.size; ++c) {
-        const std::uint32_t i = batch.particle[c], k = batch.slot[c], q = batch.entry[c];
+        const std::uint32_t i = batch.particle[c], k = batch.slot[c];
+        const std::uint32_t q = list_.transposed_entry(k);
         f[i] += Vec3{batch.fx[c], batch.fy[c], batch.fz[c]};
         t[i] += Vec3{batch.tpx[c], batch.tpy[c], batch.tpz[c]};
         f2[q] = -Vec3{batch.fx[c], batch.fy[c], batch.fz[c]};
@@ -169,34 +187,26 @@ void DemSystem::compute_forces() {
     for (std::size_t i = blk * kBlock; i < end; ++i) {
       f[i] = Vec3{};
       t[i] = Vec3{};
-      const Vec3 xi = x[i], vi = v[i], wi = w[i];
-      const double ri = r[i], mi = m[i];
+      const Vec3 xi = x[i];
+      const double ri = r[i];
+      // Every slot is written to the next batch row; only a touching one advances the row, so
+      // the contact test does not branch.
       for (std::uint32_t k = list_.begin(i); k < list_.begin(i + 1); ++k) {
         const std::uint32_t j = list_.partner(k);
         const Vec3 d = pair_offset(xi, x[j]);
         const double rs = ri + r[j];
-        if (norm2(d) >= rs * rs) {
-          if (touching[k]) {
-            hist[k] = ContactHistory{};
-            touching[k] = 0;
-          }
-          continue;
+        const std::uint8_t in = norm2(d) < rs * rs ? 1 : 0;
+        if (in != touching[k]) {  // contact made or broken: rare
+          touching[k] = in;
+          touching_t[list_.transposed_entry(k)] = in;
+          if (!in) hist[k] = ContactHistory{};
         }
-        touching[k] = 1;
-        const int c = batch.size++;
-        batch.dx[c] = d.x, batch.dy[c] = d.y, batch.dz[c] = d.z;
-        batch.rp[c] = ri, batch.ri[c] = r[j];
-        batch.mp[c] = mi, batch.mi[c] = m[j];
-        const Vec3 dv = vi - v[j];
-        batch.vx[c] = dv.x, batch.vy[c] = dv.y, batch.vz[c] = dv.z;
-        batch.wpx[c] = wi.x, batch.wpy[c] = wi.y, batch.wpz[c] = wi.z;
-        batch.wix[c] = w[j].x, batch.wiy[c] = w[j].y, batch.wiz[c] = w[j].z;
-        const ContactHistory& h = hist[k];
-        batch.sx[c] = h.xi.x, batch.sy[c] = h.xi.y, batch.sz[c] = h.xi.z;
-        batch.rx[c] = h.xi_r.x, batch.ry[c] = h.xi_r.y, batch.rz[c] = h.xi_r.z;
+        const int c = batch.size;
         batch.particle[c] = static_cast<std::uint32_t>(i);
+        batch.partner[c] = j;
         batch.slot[c] = k;
-        batch.entry[c] = list_.transposed_entry(k);
+        batch.dx[c] = d.x, batch.dy[c] = d.y, batch.dz[c] = d.z;
+        batch.size += in;
         if (batch.size == ContactBatch::kCapacity) flush();
       }
     }
@@ -220,10 +230,9 @@ void DemSystem::compute_forces() {
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 fi = f[i], ti = t[i];
     for (std::uint32_t q = list_.second_begin(i); q < list_.second_begin(i + 1); ++q) {
-      if (touching[list_.second_slot(q)]) {
-        fi += f2[q];
-        ti += t2[q];
-      }
+      const bool on = touching_t[q] != 0;
+      fi += select(on, f2[q], Vec3{});
+      ti += select(on, t2[q], Vec3{});
     }
     const Vec3 xi = x[i];
     const double ri = r[i];

@@ -68,6 +68,7 @@ class DemSystem {
   Vec3 gravity_;
   double dt_;
   double skin_;
+  double inv_length_;  // 1 / drum length [1/m]
   int threads_;
   double time_ = 0.0;
   std::int64_t steps_ = 0;
@@ -76,9 +77,10 @@ class DemSystem {
   Particles p_;
   NeighborList list_;
   std::vector<Vec3> x_at_build_;
-  std::vector<std::uint8_t> touching_;  // per slot: in contact at the last evaluation
-  std::vector<Vec3> second_force_;      // per transposed entry: force on the second member
-  std::vector<Vec3> second_torque_;     // per transposed entry: torque on the second one
+  std::vector<std::uint8_t> touching_;        // per slot: in contact at the last evaluation
+  std::vector<std::uint8_t> touching_entry_;  // the same per transposed entry
+  std::vector<Vec3> second_force_;            // per transposed entry: force on the second member
+  std::vector<Vec3> second_torque_;           // per transposed entry: torque on the second one
   std::vector<ContactHistory> cylinder_history_;  // per particle
   std::vector<ContactHistory> plate_history_;     // per particle, 2 plates
 };

@@ -20,7 +20,8 @@ struct Grid {
     const int cz = clamp(static_cast<int>(std::floor((p.z - lo.z) / sz)), nz);
     return static_cast<std::uint32_t>((cz * ny + cy) * nx + cx);
   }
-  // The distinct cells around cell c (at most 27), sorted.
+  // The distinct cells around cell c (at most 27). A periodic axis of fewer than three cells
+  // reaches the same cell twice; only then are the cells sorted to drop the repeats.
   int around(std::uint32_t c, std::array<std::uint32_t, 27>& out) const {
     const int cx = static_cast<int>(c % nx);
     const int cy = static_cast<int>((c / nx) % ny);
@@ -43,6 +44,7 @@ struct Grid {
         }
       }
     }
+    if (!periodic_y || ny >= 3) return k;
     std::sort(out.begin(), out.begin() + k);
     return static_cast<int>(std::unique(out.begin(), out.begin() + k) - out.begin());
   }
