@@ -56,7 +56,7 @@ DrumWalls walls_of(const DrumSpec& s, double omega) {
 }
 
 double skin_of(const SizeDistribution& psd) {
-  return 0.5 * psd.min_radius();
+  return psd.min_radius();
 }
 
 DemSystem rotating_system(const DrumSpec& spec, const SettledBed& bed, const SizeDistribution& psd,

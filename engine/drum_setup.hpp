@@ -22,7 +22,8 @@ ContactTable contact_table(const DrumSpec& spec, double mu_s, double mu_r);
 
 DrumWalls walls_of(const DrumSpec& spec, double omega);
 
-// Verlet skin [m]: half the smallest radius.
+// Verlet skin [m]: the smallest radius. Measured on the quick drum, 0.5 R_min rebuilt every ~20
+// steps and ran ~20 % slower; 1 to 2 R_min are within noise of each other.
 double skin_of(const SizeDistribution& psd);
 
 // A rotating system holding the particles of `bed`, forces initialised.
