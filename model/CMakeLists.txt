@@ -5,6 +5,7 @@ add_library(repose_model STATIC
   diagnosis.cpp
   diagnosis_stats.cpp
   effects.cpp
+  extension.cpp
   fit.cpp
   fitted_model.cpp
   form.cpp

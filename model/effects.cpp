@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 
 namespace repose::model {
@@ -9,6 +10,14 @@ namespace {
 
 double mean(const std::vector<double>& v) {
   return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+// Mean over the rows of op(x, y).
+template <class Op>
+double mean_of(const std::vector<double>& x, const std::vector<double>& y, Op op) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) sum += op(x[i], y[i]);
+  return sum / static_cast<double>(x.size());
 }
 
 // A divisor must keep one sign and stay away from zero.
@@ -21,7 +30,7 @@ EffectCandidate single(const std::string& x, double x0) {
   EffectCandidate c;
   c.term = "linear(" + x + ")";
   c.variables = {x};
-  c.form_term = Term{"k_" + x, TermKind::kLinear, x, x0, "", 0.0};
+  c.form_term = Term{"k_" + x, TermKind::kLinear, x, x0, "", 0.0, 0.0};
   return c;
 }
 
@@ -92,7 +101,7 @@ std::vector<EffectCandidate> generate_candidates(const MeasurementSet& set,
       EffectCandidate sq;
       sq.term = "square(froude)";
       sq.variables = {"froude"};
-      sq.form_term = Term{"k_froude_sq", TermKind::kSquare, "froude", mean(fr), "", 0.0};
+      sq.form_term = Term{"k_froude_sq", TermKind::kSquare, "froude", mean(fr), "", 0.0, 0.0};
       out.push_back(sq);
     }
   }
@@ -110,7 +119,13 @@ std::vector<EffectCandidate> generate_candidates(const MeasurementSet& set,
       p.term = "product(" + x + "," + y + ")";
       p.variables = {x, y};
       p.complexity = 2;
-      p.form_term = Term{"k_" + x + "_times_" + y, TermKind::kProduct, x, 0.0, y, 0.0};
+      p.form_term = Term{"k_" + x + "_times_" + y,
+                         TermKind::kProduct,
+                         x,
+                         0.0,
+                         y,
+                         0.0,
+                         mean_of(set.values(x), set.values(y), std::multiplies<>{})};
       out.push_back(p);
       for (int dir = 0; dir < 2; ++dir) {
         const std::string& num = dir == 0 ? x : y;
@@ -120,7 +135,13 @@ std::vector<EffectCandidate> generate_candidates(const MeasurementSet& set,
         r.term = "ratio(" + num + "," + den + ")";
         r.variables = {num, den};
         r.complexity = 2;
-        r.form_term = Term{"k_" + num + "_over_" + den, TermKind::kRatio, num, 0.0, den, 0.0};
+        r.form_term = Term{"k_" + num + "_over_" + den,
+                           TermKind::kRatio,
+                           num,
+                           0.0,
+                           den,
+                           0.0,
+                           mean_of(set.values(num), set.values(den), std::divides<>{})};
         out.push_back(r);
       }
     }

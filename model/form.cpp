@@ -29,9 +29,9 @@ double term_phi(const Term& t, const Observation& obs) {
     case TermKind::kSquare:
       return x * x;
     case TermKind::kProduct:
-      return x * (lookup(obs, t.y) - t.y0);
+      return x * (lookup(obs, t.y) - t.y0) - t.offset;
     case TermKind::kRatio:
-      return x / lookup(obs, t.y);
+      return x / lookup(obs, t.y) - t.offset;
   }
   return 0.0;
 }
@@ -80,10 +80,10 @@ std::string describe(const Form& form) {
         phi = x + "^2";
         break;
       case TermKind::kProduct:
-        phi = x + "*" + offset_text(t.y, t.y0);
+        phi = offset_text(x + "*" + offset_text(t.y, t.y0), t.offset);
         break;
       case TermKind::kRatio:
-        phi = x + "/" + t.y;
+        phi = offset_text(x + "/" + t.y, t.offset);
         break;
     }
     s += "*(1 + " + t.coefficient + "*" + phi + ")";
@@ -103,7 +103,7 @@ std::string validate(const Form& form) {
     if (t.x.empty()) return "term '" + t.coefficient + "' has no variable x";
     if (needs_y(t.kind) && t.y.empty())
       return "term '" + t.coefficient + "' (product/ratio) has no variable y";
-    if (!std::isfinite(t.x0) || !std::isfinite(t.y0))
+    if (!std::isfinite(t.x0) || !std::isfinite(t.y0) || !std::isfinite(t.offset))
       return "term '" + t.coefficient + "' has a non-finite centre";
   }
   return {};

@@ -32,6 +32,9 @@ struct Term {
   double x0 = 0.0;
   std::string y;  // second variable name (product, ratio)
   double y0 = 0.0;
+  // Subtracted from a product's or ratio's value: centring it on the data's mean keeps the term
+  // from also acting as a level shift, which a fixed baseline cannot absorb.
+  double offset = 0.0;
 };
 
 struct Form {

@@ -87,6 +87,7 @@ json form_to_json(const Form& form) {
         {"coefficient", t.coefficient}, {"kind", kind_name(t.kind)}, {"x", t.x}, {"x0", t.x0}};
     if (t.kind == TermKind::kProduct || t.kind == TermKind::kRatio) jt["y"] = t.y;
     if (t.kind == TermKind::kProduct) jt["y0"] = t.y0;
+    if (t.kind == TermKind::kProduct || t.kind == TermKind::kRatio) jt["offset"] = t.offset;
     terms.push_back(jt);
   }
   return {{"name", form.name},
@@ -111,6 +112,7 @@ Form form_from_json(const json& j) {
       t.x0 = jt.value("x0", 0.0);
       t.y = jt.value("y", std::string());
       t.y0 = jt.value("y0", 0.0);
+      t.offset = jt.value("offset", 0.0);
       f.terms.push_back(t);
     }
   }

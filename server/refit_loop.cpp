@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "engine/drum_spec.hpp"
+#include "model/extension.hpp"
 #include "model/fit.hpp"
 #include "model/model_json.hpp"
 #include "server/log.hpp"
@@ -90,14 +91,10 @@ void RefitLoop::run() {
 }
 
 bool RefitLoop::refit(const std::string& preset) {
-  // A model extended by the closed loop (covariate terms the stored results do not carry) keeps
-  // answering: a base-form refit would silently drop the extension.
+  // A model extended by the closed loop has terms in covariates the stored results do not carry:
+  // the base form is refitted to the results and the extension's terms are carried onto it.
   const auto current = models_.get(preset);
-  if (current->version != 0 && !model::extra_variables(current->model.form).empty()) {
-    log_line("refit " + preset + ": version " + std::to_string(current->version) +
-             " is an extended model (" + current->model.form.name + "); it keeps answering");
-    return false;
-  }
+  const bool extended = current->version != 0 && !current->model.form.terms.empty();
   const auto results = store_.list_results(preset, 1'000'000, 0);
   if (static_cast<int>(results.size()) < min_results_) {
     log_line("refit " + preset + ": " + std::to_string(results.size()) + " results, need " +
@@ -122,6 +119,7 @@ bool RefitLoop::refit(const std::string& preset) {
   options.model_name = "fit:" + preset;
   model::Model fitted = model::fit(model::base_form(), data, options);
   fitted.provenance = "refit of " + std::to_string(data.size()) + " " + preset + " results";
+  if (extended) fitted = model::carry_extension(fitted, current->model);
 
   const nlohmann::json doc = model::model_to_json(fitted);
   storage::ModelVersionRecord record;

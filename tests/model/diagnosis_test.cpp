@@ -127,6 +127,23 @@ TEST(Diagnosis, FixedBaselineFindsCovariateAndNothingOnNull) {
   }
 }
 
+TEST(Diagnosis, FixedBaselineFindsACompoundThatAveragesOut) {
+  // A fixed baseline has no free level: an uncentred 1 + k x y would also shift the level, so
+  // the compound must be centred on the data to describe an effect that averages out.
+  const Model table4 = *reference_model("paper-table4");
+  for (std::uint64_t seed : {31, 32, 33}) {
+    const auto syn =
+        make_synthetic({.n = 60, .seed = seed, .effect = SyntheticEffect::kProduct, .size = 0.04});
+    const DiagnosisReport r =
+        diagnose(measurements_from_columns(syn.columns), fixed_baseline(table4));
+    ASSERT_TRUE(r.accepted) << "seed " << seed << ": " << r.verdict;
+    EXPECT_EQ(accepted_variables(r),
+              std::set<std::string>(syn.truth_variables.begin(), syn.truth_variables.end()))
+        << "seed " << seed << ": " << r.verdict;
+    EXPECT_LT(r.after.cv_rmse_deg, 0.75 * r.before.cv_rmse_deg) << r.verdict;
+  }
+}
+
 TEST(Diagnosis, FixedPaperBaselineOnTable4DataNeedsAFlatterSpeedSlope) {
   // Data exactly on the Table 4 fit column, 35.88 (1 + 0.616 Fr), with small noise, against the
   // printed coefficients (b = 0.82): the slope correction is the effect and b falls to ~0.62.

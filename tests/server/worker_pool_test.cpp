@@ -209,9 +209,10 @@ TEST_F(WorkerPoolTest, TooFewResultsKeepTheReferenceModel) {
   EXPECT_TRUE(store_->list_model_versions("").empty());
 }
 
-TEST_F(WorkerPoolTest, RefitKeepsAModelExtendedWithCovariates) {
+TEST_F(WorkerPoolTest, RefitCarriesAClosedLoopExtensionOntoTheNewFit) {
   api::ModelRegistry models;
   api::Metrics metrics;
+  // An extended model: the reference form times (1 + k_h (humidity_pct - 50)), k_h = 0.002.
   auto extended = std::make_shared<api::ActiveModel>(*models.reference());
   extended->version = 5;
   extended->preset = "quick";
@@ -220,13 +221,44 @@ TEST_F(WorkerPoolTest, RefitKeepsAModelExtendedWithCovariates) {
   humidity.kind = model::TermKind::kLinear;
   humidity.x = "humidity_pct";
   humidity.x0 = 50.0;
-  extended->model.form.terms.push_back(humidity);
+  auto& m = extended->model;
+  m.form.terms.push_back(humidity);
+  m.params.conservativeResize(7);
+  m.params[6] = 0.002;
+  m.covariance = Eigen::MatrixXd::Zero(7, 7);
+  m.covariance(6, 6) = 1e-8;
+  m.domain.covariates["humidity_pct"] = {30.0, 70.0};
   models.install(extended);
-  RefitLoop refits(*store_, models, metrics, 1);
-  store_->insert_results({synthetic(0.5, 0.2, 10), synthetic(0.8, 0.35, 20)});
-  EXPECT_FALSE(refits.refit("quick"));
-  EXPECT_EQ(models.get("quick")->version, 5);
-  EXPECT_TRUE(store_->list_model_versions("").empty());
+
+  RefitLoop refits(*store_, models, metrics, 8);
+  std::vector<storage::ResultRecord> results;
+  for (double rpm : {5.0, 10.0, 20.0, 30.0})
+    for (double mu_s : {0.2, 0.5, 0.8})
+      for (double mu_r : {0.1, 0.35}) results.push_back(synthetic(mu_s, mu_r, rpm));
+  store_->insert_results(results);
+  ASSERT_TRUE(refits.refit("quick"));
+
+  const auto now = models.get("quick");
+  EXPECT_NE(now->version, 5);  // a new stored version answers
+  ASSERT_EQ(now->model.form.terms.size(), 1u);
+  EXPECT_EQ(now->model.form.terms[0].x, "humidity_pct");
+  EXPECT_DOUBLE_EQ(now->model.param("k_h"), 0.002);
+  // The base now follows the new results: at the centre humidity the data-generating law, and
+  // 10 points above it 2 % more.
+  model::Observation q;
+  q.mu_s = 0.6;
+  q.mu_r = 0.25;
+  q.drum_diameter_m = 0.14;
+  q.froude = model::froude_from_rpm(15, 0.14);
+  q.covariates["humidity_pct"] = 50.0;
+  const double truth = synthetic(0.6, 0.25, 15).aor_mean_deg;
+  EXPECT_NEAR(model::predict(now->model, q).aor_deg, truth, 0.1);
+  q.covariates["humidity_pct"] = 60.0;
+  EXPECT_NEAR(model::predict(now->model, q).aor_deg, truth * 1.02, 0.1);
+  const auto versions = store_->list_model_versions("quick");
+  ASSERT_EQ(versions.size(), 1u);
+  EXPECT_EQ(versions[0].id, now->version);
+  EXPECT_EQ(versions[0].n, 24);
 }
 
 TEST_F(WorkerPoolTest, StoredModelIsReinstalledOnStart) {
