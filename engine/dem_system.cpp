@@ -30,6 +30,7 @@ void DemSystem::add_particle(Vec3 x, double radius, double density, Vec3 v, Vec3
   cylinder_history_.push_back({});
   plate_history_.push_back({});
   plate_history_.push_back({});
+  wall_touch_.push_back(0);
 }
 
 CellGridBox DemSystem::grid_box() const {
@@ -225,6 +226,7 @@ void DemSystem::compute_forces() {
   const PairParams pe = table_.end_wall;
   ContactHistory* hc = cylinder_history_.data();
   ContactHistory* hp = plate_history_.data();
+  std::uint8_t* wall_touch = wall_touch_.data();
   const Vec3 g = gravity_;
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t i = 0; i < n; ++i) {
@@ -249,28 +251,27 @@ void DemSystem::compute_forces() {
       fi += o.force;
       ti += cross(arm, o.tangential) + o.rolling;
     };
+    // A wall history is cleared when its contact ends, not rewritten at every step without one.
+    auto wall = [&](bool in_contact, int bit, const PairParams& p, Vec3 n, double delta,
+                    ContactHistory& h) {
+      if (in_contact) {
+        wall_contact(p, n, delta, h);
+        wall_touch[i] |= bit;
+      } else if (wall_touch[i] & bit) {
+        h = ContactHistory{};
+        wall_touch[i] &= ~bit;
+      }
+    };
     if (cylinder) {
       const double rho = std::sqrt(xi.x * xi.x + xi.z * xi.z);
       const double delta = ri - (radius - rho);
-      if (delta > 0.0 && rho > 0.0) {
-        wall_contact(pc, Vec3{-xi.x / rho, 0.0, -xi.z / rho}, delta, hc[i]);
-      } else {
-        hc[i] = ContactHistory{};
-      }
+      wall(delta > 0.0 && rho > 0.0, 1, pc, Vec3{-xi.x / rho, 0.0, -xi.z / rho}, delta, hc[i]);
     }
     if (plates) {
       const double d_top = ri - (half - xi.y);
-      if (d_top > 0.0) {
-        wall_contact(pe, Vec3{0.0, -1.0, 0.0}, d_top, hp[2 * i]);
-      } else {
-        hp[2 * i] = ContactHistory{};
-      }
+      wall(d_top > 0.0, 2, pe, Vec3{0.0, -1.0, 0.0}, d_top, hp[2 * i]);
       const double d_bottom = ri - (xi.y + half);
-      if (d_bottom > 0.0) {
-        wall_contact(pe, Vec3{0.0, 1.0, 0.0}, d_bottom, hp[2 * i + 1]);
-      } else {
-        hp[2 * i + 1] = ContactHistory{};
-      }
+      wall(d_bottom > 0.0, 4, pe, Vec3{0.0, 1.0, 0.0}, d_bottom, hp[2 * i + 1]);
     }
     f[i] = fi + m[i] * g;
     t[i] = ti;

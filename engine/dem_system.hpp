@@ -83,6 +83,7 @@ class DemSystem {
   std::vector<Vec3> second_torque_;           // per transposed entry: torque on the second one
   std::vector<ContactHistory> cylinder_history_;  // per particle
   std::vector<ContactHistory> plate_history_;     // per particle, 2 plates
+  std::vector<std::uint8_t> wall_touch_;          // per particle: bits cylinder, top, bottom
 };
 
 }  // namespace repose::engine
