@@ -64,11 +64,48 @@ void DemSystem::initialise() {
   compute_forces();
 }
 
+void DemSystem::sort_spatially() {
+  const std::size_t n = p_.size();
+  if (n == 0) return;
+  const CellGridBox box = grid_box();
+  double r_max = 0.0;
+  for (double r : p_.r) r_max = std::max(r_max, r);
+  const double cell = 2.0 * r_max + skin_;
+  auto cells = [&](double extent) { return std::max(1.0, std::floor(extent / cell)); };
+  const double nx = cells(box.hi.x - box.lo.x), ny = cells(box.hi.y - box.lo.y);
+  auto index = [&](double v, double lo, double count) {
+    return std::clamp(std::floor((v - lo) / cell), 0.0, count - 1.0);
+  };
+  std::vector<double> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 x = p_.x[i];
+    key[i] =
+        (index(x.z, box.lo.z, 1e9) * ny + index(x.y, box.lo.y, ny)) * nx + index(x.x, box.lo.x, nx);
+  }
+  std::vector<std::uint32_t> old_of_new(n), new_of_old(n);
+  for (std::size_t i = 0; i < n; ++i) old_of_new[i] = static_cast<std::uint32_t>(i);
+  std::stable_sort(old_of_new.begin(), old_of_new.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  for (std::size_t k = 0; k < n; ++k) new_of_old[old_of_new[k]] = static_cast<std::uint32_t>(k);
+
+  p_.permute(old_of_new);
+  reorder(cylinder_history_, old_of_new);
+  reorder(wall_touch_, old_of_new);
+  std::vector<ContactHistory> plates(plate_history_.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    plates[2 * k] = plate_history_[2 * old_of_new[k]];
+    plates[2 * k + 1] = plate_history_[2 * old_of_new[k] + 1];
+  }
+  plate_history_.swap(plates);
+  list_.renumber(new_of_old);
+}
+
 void DemSystem::rebuild() {
   if (walls_.periodic_axial) {
     const double len = walls_.length_m;
     for (Vec3& x : p_.x) x.y -= len * std::floor(x.y / len + 0.5);
   }
+  if (sort_every_ > 0 && rebuilds_ % sort_every_ == 0) sort_spatially();
   list_.build(p_.x, p_.r, grid_box(), skin_, threads_);
   x_at_build_ = p_.x;
   // Every slot starts as touching, so the first force pass clears what it must and writes the
@@ -117,12 +154,17 @@ void DemSystem::step() {
   }
   if (4.0 * max_disp2 > skin_ * skin_ && needs_rebuild()) rebuild();
   compute_forces();
-  const Vec3* fn = p_.f.data();
-  const Vec3* tn = p_.t.data();
+  // A rebuild may have re-sorted (reallocated) the arrays: take them afresh.
+  Vec3* v2 = p_.v.data();
+  Vec3* w2 = p_.w.data();
+  const Vec3* f2 = p_.f.data();
+  const Vec3* t2 = p_.t.data();
+  const double* inv_m2 = p_.inv_m.data();
+  const double* inv_i2 = p_.inv_i.data();
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t i = 0; i < n; ++i) {
-    v[i] += (h * inv_m[i]) * fn[i];
-    w[i] += (h * inv_i[i]) * tn[i];
+    v2[i] += (h * inv_m2[i]) * f2[i];
+    w2[i] += (h * inv_i2[i]) * t2[i];
   }
   time_ += dt_;
   ++steps_;

@@ -36,6 +36,10 @@ class DemSystem {
   void set_omega(double omega_rad_s) { walls_.omega_rad_s = omega_rad_s; }
   void set_gravity(Vec3 g) { gravity_ = g; }
   void set_threads(int threads) { threads_ = threads < 1 ? 1 : threads; }
+  // Every `rebuilds` neighbour-list rebuilds (0: never, the default) the particles are renumbered
+  // in cell order, so that neighbours stay near in memory as a bed mixes; contact histories
+  // follow, and Particles::id keeps each particle's identity.
+  void set_sort_interval(int rebuilds) { sort_every_ = rebuilds < 0 ? 0 : rebuilds; }
 
   const Particles& particles() const { return p_; }
   Particles& particles() { return p_; }
@@ -59,6 +63,7 @@ class DemSystem {
  private:
   Vec3 pair_offset(Vec3 xi, Vec3 xj) const;  // xi - xj, minimum image when periodic
   void rebuild();
+  void sort_spatially();
   bool needs_rebuild() const;
   void compute_forces();
   CellGridBox grid_box() const;
@@ -70,6 +75,7 @@ class DemSystem {
   double skin_;
   double inv_length_;  // 1 / drum length [1/m]
   int threads_;
+  int sort_every_ = 0;
   double time_ = 0.0;
   std::int64_t steps_ = 0;
   std::int64_t rebuilds_ = 0;

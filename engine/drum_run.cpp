@@ -63,6 +63,7 @@ SettleOutcome settle(const DrumSpec& spec, const RunControl& control, const Size
   DemSystem sys(walls_of(spec, 0.0), table, Vec3{0, 0, -spec.gravity_m_s2}, dt, skin_of(psd),
                 control.threads);
   for (std::size_t i = 0; i < radii.size(); ++i) sys.add_particle(positions[i], radii[i], rho);
+  sys.set_sort_interval(kSortInterval);
   sys.initialise();
   // Free fall from the top of the drum lasts about sqrt(2 D / g); do not test before that.
   const double t_min = std::sqrt(2.0 * spec.drum_diameter_m / spec.gravity_m_s2);

@@ -65,6 +65,7 @@ DemSystem rotating_system(const DrumSpec& spec, const SettledBed& bed, const Siz
                 Vec3{0, 0, -spec.gravity_m_s2}, dt, skin_of(psd), threads);
   for (std::size_t i = 0; i < bed.radius_m.size(); ++i)
     sys.add_particle(bed.position_m[i], bed.radius_m[i], bed.particle_density_kg_m3);
+  sys.set_sort_interval(kSortInterval);
   sys.initialise();
   return sys;
 }

@@ -26,6 +26,10 @@ DrumWalls walls_of(const DrumSpec& spec, double omega);
 // steps and ran ~20 % slower; 1 to 2 R_min are within noise of each other.
 double skin_of(const SizeDistribution& psd);
 
+// Neighbour-list rebuilds between spatial re-sorts of a drum's particles (DemSystem): a flowing
+// bed mixes in a few drum turns, and a partner far away in memory costs a cache miss.
+inline constexpr int kSortInterval = 10;
+
 // A rotating system holding the particles of `bed`, forces initialised.
 DemSystem rotating_system(const DrumSpec& spec, const SettledBed& bed, const SizeDistribution& psd,
                           double dt, int threads);

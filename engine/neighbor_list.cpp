@@ -167,4 +167,34 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   }
 }
 
+void NeighborList::renumber(const std::vector<std::uint32_t>& new_of_old) {
+  const std::size_t n = new_of_old.size();
+  if (begin_.size() != n + 1) return;  // nothing stored for this particle count
+  struct Row {
+    std::uint64_t key;  // new (first << 32 | second)
+    ContactHistory h;
+  };
+  std::vector<Row> rows;
+  rows.reserve(j_.size());
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::uint32_t k = begin_[a]; k < begin_[a + 1]; ++k) {
+      std::uint64_t p = new_of_old[a], q = new_of_old[j_[k]];
+      ContactHistory h = history_[k];
+      if (p > q) {
+        std::swap(p, q);
+        h.xi = -h.xi;
+      }
+      rows.push_back({p << 32 | q, h});
+    }
+  }
+  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.key < b.key; });
+  begin_.assign(n + 1, 0);
+  for (const Row& r : rows) ++begin_[(r.key >> 32) + 1];
+  for (std::size_t i = 0; i < n; ++i) begin_[i + 1] += begin_[i];
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    j_[k] = static_cast<std::uint32_t>(rows[k].key & 0xffffffffu);
+    history_[k] = rows[k].h;
+  }
+}
+
 }  // namespace repose::engine

@@ -26,6 +26,13 @@ class NeighborList {
   void build(const std::vector<Vec3>& x, const std::vector<double>& r, const CellGridBox& box,
              double skin, int threads);
 
+  // Renames the particles (old index a becomes new_of_old[a]) in the stored pairs and their
+  // histories, so that the next build() carries the histories over to the new numbering. A pair
+  // whose members swap roles negates its tangential spring (P's displacement relative to I); its
+  // rolling spring stays (the normal and w_P - w_I both change sign). Until build() only the
+  // pairs and histories are valid.
+  void renumber(const std::vector<std::uint32_t>& new_of_old);
+
   std::size_t pairs() const { return j_.size(); }
   // Slots of particle i as the first member: [begin(i), begin(i+1)).
   std::uint32_t begin(std::size_t i) const { return begin_[i]; }
