@@ -328,6 +328,12 @@ double DemSystem::kinetic_energy() const {
   return e;
 }
 
+double DemSystem::translational_kinetic_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) e += 0.5 * p_.m[i] * norm2(p_.v[i]);
+  return e;
+}
+
 double DemSystem::elastic_energy() const {
   double e = 0.0;
   auto spring_energy = [&](const PairParams& p, double r_eff, double delta,

@@ -51,10 +51,11 @@ class DemSystem {
   std::int64_t rebuilds() const { return rebuilds_; }
   std::size_t neighbor_pairs() const { return list_.pairs(); }
 
-  double kinetic_energy() const;  // translational + rotational [J]
-  double elastic_energy() const;  // normal, tangential and rolling springs [J]
-  Vec3 centre_of_mass() const;    // mass weighted [m]
-  Vec3 momentum() const;          // [kg m/s]
+  double kinetic_energy() const;                // translational + rotational [J]
+  double translational_kinetic_energy() const;  // sum of m v^2 / 2 [J]
+  double elastic_energy() const;                // normal, tangential and rolling springs [J]
+  Vec3 centre_of_mass() const;                  // mass weighted [m]
+  Vec3 momentum() const;                        // [kg m/s]
   // False if any position or velocity is not finite, or a particle left the drum.
   bool healthy() const;
   // Count of particle-particle contacts (overlap > 0) in the current state.

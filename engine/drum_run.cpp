@@ -94,7 +94,10 @@ SettleOutcome settle(const DrumSpec& spec, const RunControl& control, const Size
     }
     if (sys.time() < t_min) continue;
     const double elastic = sys.elastic_energy();
-    ratio = elastic > 0.0 ? sys.kinetic_energy() / elastic : 1e300;
+    // Translational energy only (MercuryDPM's getKineticEnergy() is translational too): the model
+    // has no twisting friction, so a particle resting on one contact can spin about its normal
+    // for ever; that spin moves nothing, but it kept the full ratio at ~1e-2 indefinitely.
+    ratio = elastic > 0.0 ? sys.translational_kinetic_energy() / elastic : 1e300;
     if (ratio < spec.settle_energy_ratio) {
       settled = true;
       break;

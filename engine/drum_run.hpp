@@ -24,7 +24,7 @@ struct SettledBed {
   double particle_density_kg_m3 = 0.0;
   double settle_time_s = 0.0;
   std::int64_t settle_steps = 0;
-  double final_energy_ratio = 0.0;  // E_kin / E_elastic when settling stopped
+  double final_energy_ratio = 0.0;  // translational E_kin / E_elastic when settling stopped
   bool settled = false;             // the ratio fell below settle_energy_ratio (else settle_max_s)
 };
 

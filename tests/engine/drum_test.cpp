@@ -49,6 +49,9 @@ TEST_F(TinyDrum, BedAtRestHasNoAngle) {
     m += mi;
   }
   EXPECT_LT(aor_from_centre_of_mass((1.0 / m) * c, Vec3{0, 0, -9.81}) * 180 / M_PI, 3.0);
+  // Settled by the energy criterion, not stopped at settle_max_s.
+  EXPECT_TRUE(bed_->settled) << "E_kin/E_el " << bed_->final_energy_ratio;
+  EXPECT_LT(bed_->settle_time_s, base_.settle_max_s);
 }
 
 TEST_F(TinyDrum, AorRisesWithSlidingFriction) {
@@ -60,7 +63,10 @@ TEST_F(TinyDrum, AorRisesWithRollingFriction) {
 }
 
 TEST_F(TinyDrum, AorRisesWithSpeed) {
-  EXPECT_GT(aor(0.5, 0.2, 45), aor(0.5, 0.2, 5) + 2.0);
+  // 10 and 60 rpm: Fr 0.064 and 0.40 in the 8 cm drum, about +10 deg by the paper's law. Slower
+  // speeds slump in this small drum: within the preset's 5 s the bed turns less than half a
+  // revolution, and the angle scatters by several degrees.
+  EXPECT_GT(aor(0.5, 0.2, 60), aor(0.5, 0.2, 10) + 3.0);
 }
 
 TEST_F(TinyDrum, CancelStopsTheRun) {
