@@ -28,8 +28,9 @@ liggghts_rate() {  # $1 = ranks
     out=$(cd "$work" && mpirun --allow-run-as-root -np "$1" --bind-to core liggghts \
           -in liggghts-drum.in -var nbench "$steps" -var dt "$dt" -log none)
   fi
+  # "Loop time of T on P procs for S steps with N atoms[, finish time ...]"
   loop=$(printf '%s\n' "$out" | grep '^Loop time' | tail -n1 | awk '{print $4}')
-  atoms=$(printf '%s\n' "$out" | grep '^Loop time' | tail -n1 | awk '{print $(NF-1)}')
+  atoms=$(printf '%s\n' "$out" | grep '^Loop time' | tail -n1 | sed -E 's/.* with ([0-9]+) atoms.*/\1/')
   awk -v a="$atoms" -v s="$steps" -v t="$loop" 'BEGIN{printf "%.4g", a*s/t}'
 }
 
