@@ -2,8 +2,8 @@
 // varying covariate as a multiplicative term (1 + k (x - x0)), a nonlinearity in Fr
 // (1 + k (Fr - Fr0)^2), and compound effects of two covariates, the product x*y and both ratios
 // x/y and y/x, centred on their dataset means, (1 + k (x y - <x y>)), (1 + k (x / y - <x / y>)),
-// so that a compound cannot pass for a level shift. Against a fixed baseline (no free parameters) two more
-// corrections are candidates: a free scale `a` and a free speed slope `b`. Pure functions;
+// so that a compound cannot pass for a level shift. Against a fixed baseline (no free parameters)
+// two more corrections are candidates: a free scale `a` and a free speed slope `b`. Pure functions;
 // thread-safe.
 #pragma once
 
