@@ -4,25 +4,13 @@
 
 #include <cstring>
 
-#include "engine/drum_setup.hpp"
-#include "engine/fill.hpp"
+#include "tests/engine/inserted_tiny_drum.hpp"
 
 namespace repose::engine {
 namespace {
 
 std::vector<Vec3> trajectory_end(int threads) {
-  DrumSpec spec;
-  preset_spec("tiny", &spec);
-  SizeDistribution psd;
-  SizeDistribution::build(table1_psd(), spec.psd_scale, &psd);
-  Random rng(spec.seed);
-  const auto radii = sample_radii(psd, target_solid_volume(spec), rng);
-  SettledBed bed;
-  insert_particles(radii, 0.5 * spec.drum_diameter_m, spec.drum_length_m, true, rng,
-                   &bed.position_m);
-  bed.radius_m = radii;
-  bed.particle_density_kg_m3 = particle_density(spec);
-  DemSystem sys = rotating_system(spec, bed, psd, run_time_step(spec), threads);
+  DemSystem sys = testing::inserted_tiny_drum(threads);
   for (int s = 0; s < 4000; ++s) sys.step();  // falling, colliding, some contacts
   EXPECT_GT(sys.contact_count(), 0u);
   return sys.particles().x;

@@ -6,25 +6,13 @@
 
 #include <algorithm>
 
-#include "engine/drum_setup.hpp"
-#include "engine/fill.hpp"
+#include "tests/engine/inserted_tiny_drum.hpp"
 
 namespace repose::engine {
 namespace {
 
 DemSystem tiny_drum(int sort_interval) {
-  DrumSpec spec;
-  preset_spec("tiny", &spec);
-  SizeDistribution psd;
-  SizeDistribution::build(table1_psd(), spec.psd_scale, &psd);
-  Random rng(spec.seed);
-  const auto radii = sample_radii(psd, target_solid_volume(spec), rng);
-  SettledBed bed;
-  insert_particles(radii, 0.5 * spec.drum_diameter_m, spec.drum_length_m, true, rng,
-                   &bed.position_m);
-  bed.radius_m = radii;
-  bed.particle_density_kg_m3 = particle_density(spec);
-  DemSystem sys = rotating_system(spec, bed, psd, run_time_step(spec), 1);
+  DemSystem sys = testing::inserted_tiny_drum(1);
   sys.set_sort_interval(sort_interval);  // after the set-up's own sort at initialise()
   return sys;
 }
