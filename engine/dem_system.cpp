@@ -133,6 +133,21 @@ bool DemSystem::needs_rebuild() const {
   return std::sqrt(first) + std::sqrt(second) > skin_;
 }
 
+void DemSystem::kick(double h) {
+  const std::size_t n = p_.size();
+  Vec3* v = p_.v.data();
+  Vec3* w = p_.w.data();
+  const Vec3* f = p_.f.data();
+  const Vec3* t = p_.t.data();
+  const double* inv_m = p_.inv_m.data();
+  const double* inv_i = p_.inv_i.data();
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] += (h * inv_m[i]) * f[i];
+    w[i] += (h * inv_i[i]) * t[i];
+  }
+}
+
 void DemSystem::step() {
   const std::size_t n = p_.size();
   const double h = 0.5 * dt_;
@@ -154,18 +169,7 @@ void DemSystem::step() {
   }
   if (4.0 * max_disp2 > skin_ * skin_ && needs_rebuild()) rebuild();
   compute_forces();
-  // A rebuild may have re-sorted (reallocated) the arrays: take them afresh.
-  Vec3* v2 = p_.v.data();
-  Vec3* w2 = p_.w.data();
-  const Vec3* f2 = p_.f.data();
-  const Vec3* t2 = p_.t.data();
-  const double* inv_m2 = p_.inv_m.data();
-  const double* inv_i2 = p_.inv_i.data();
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::size_t i = 0; i < n; ++i) {
-    v2[i] += (h * inv_m2[i]) * f2[i];
-    w2[i] += (h * inv_i2[i]) * t2[i];
-  }
+  kick(h);  // after a rebuild, whose re-sort may have reallocated the arrays used above
   time_ += dt_;
   ++steps_;
 }

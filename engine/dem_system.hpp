@@ -64,6 +64,7 @@ class DemSystem {
  private:
   Vec3 pair_offset(Vec3 xi, Vec3 xj) const;  // xi - xj, minimum image when periodic
   void rebuild();
+  void kick(double h);  // v and w advanced by h [s] under the current forces and torques
   void sort_spatially();
   bool needs_rebuild() const;
   void compute_forces();
