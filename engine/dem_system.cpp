@@ -108,12 +108,17 @@ void DemSystem::rebuild() {
   if (sort_every_ > 0 && rebuilds_ % sort_every_ == 0) sort_spatially();
   list_.build(p_.x, p_.r, grid_box(), skin_, threads_);
   x_at_build_ = p_.x;
-  // Every slot starts as touching, so the first force pass clears what it must and writes the
-  // second-member shares of the rest; shares are read only behind the flag.
-  touching_.assign(list_.pairs(), 1);
-  touching_entry_.assign(list_.pairs(), 1);
-  second_force_.resize(list_.pairs());
-  second_torque_.resize(list_.pairs());
+  // A slot with a carried spring was touching at the last evaluation (a touching contact with
+  // zero springs has nothing to clear). Second-member shares are zero except behind a contact,
+  // so the gather reads them without a flag.
+  const std::vector<ContactHistory>& hist = list_.history();
+  touching_.resize(list_.pairs());
+  for (std::size_t k = 0; k < hist.size(); ++k) {
+    const ContactHistory& h = hist[k];
+    touching_[k] = norm2(h.xi) + norm2(h.xi_r) > 0.0 ? 1 : 0;
+  }
+  second_force_.assign(list_.pairs(), Vec3{});
+  second_torque_.assign(list_.pairs(), Vec3{});
   ++rebuilds_;
 }
 
@@ -198,7 +203,6 @@ void DemSystem::compute_forces() {
   // write nothing unless they were touching the step before.
   constexpr std::size_t kBlock = 16;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
-  std::uint8_t* touching_t = touching_entry_.data();
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t blk = 0; blk < blocks; ++blk) {
     ContactBatch batch;
@@ -245,14 +249,24 @@ void DemSystem::compute_forces() {
         const std::uint8_t in = norm2(d) < rs * rs ? 1 : 0;
         if (in != touching[k]) {  // contact made or broken: rare
           touching[k] = in;
-          touching_t[list_.transposed_entry(k)] = in;
-          if (!in) hist[k] = ContactHistory{};
+          if (!in) {
+            hist[k] = ContactHistory{};
+            const std::uint32_t q = list_.transposed_entry(k);
+            f2[q] = Vec3{};
+            t2[q] = Vec3{};
+          }
         }
         const int c = batch.size;
         batch.particle[c] = static_cast<std::uint32_t>(i);
         batch.partner[c] = j;
         batch.slot[c] = k;
         batch.dx[c] = d.x, batch.dy[c] = d.y, batch.dz[c] = d.z;
+        // The flush reads the spring and the partner's velocities of a touching row: start those
+        // loads now (a non-touching row prefetches its own, already cached, particle).
+        const std::uint32_t jp = in ? j : static_cast<std::uint32_t>(i);
+        __builtin_prefetch(&hist[k]);
+        __builtin_prefetch(&v[jp]);
+        __builtin_prefetch(&w[jp]);
         batch.size += in;
         if (batch.size == ContactBatch::kCapacity) flush();
       }
@@ -261,66 +275,85 @@ void DemSystem::compute_forces() {
   }
 
   // Pass 2: gather second-member shares (stored in transposed order, so each particle reads a
-  // contiguous run) in slot order, then walls and gravity.
+  // contiguous run) in slot order, then walls (only for the few particles near one, or leaving
+  // one) and gravity.
   const double radius = walls_.radius_m;
   const double half = 0.5 * walls_.length_m;
-  const double omega = walls_.omega_rad_s;
-  const Vec3 wall_spin{0.0, omega, 0.0};
   const bool cylinder = walls_.cylinder;
   const bool plates = !walls_.periodic_axial;
-  const PairParams pc = table_.cylinder;
-  const PairParams pe = table_.end_wall;
-  ContactHistory* hc = cylinder_history_.data();
-  ContactHistory* hp = plate_history_.data();
-  std::uint8_t* wall_touch = wall_touch_.data();
+  const std::uint8_t* wall_touch = wall_touch_.data();
   const Vec3 g = gravity_;
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 fi = f[i], ti = t[i];
     for (std::uint32_t q = list_.second_begin(i); q < list_.second_begin(i + 1); ++q) {
-      const bool on = touching_t[q] != 0;
-      fi += select(on, f2[q], Vec3{});
-      ti += select(on, t2[q], Vec3{});
+      fi += f2[q];
+      ti += t2[q];
     }
     const Vec3 xi = x[i];
     const double ri = r[i];
-    auto wall_contact = [&](const PairParams& p, Vec3 n, double delta, ContactHistory& h) {
-      ContactInput c;
-      c.n = n;
-      c.delta = delta;
-      c.r_eff = ri;
-      c.m_eff = m[i];
-      const Vec3 arm = -(ri - 0.5 * delta) * n;
-      c.u = v[i] + cross(w[i], arm) - wall_velocity(omega, xi + arm);
-      c.dw = w[i] - wall_spin;
-      const ContactOutput o = resolve_contact(p, c, dt, h.xi, h.xi_r);
-      fi += o.force;
-      ti += cross(arm, o.tangential) + o.rolling;
-    };
-    // A wall history is cleared when its contact ends, not rewritten at every step without one.
-    auto wall = [&](bool in_contact, int bit, const PairParams& p, Vec3 n, double delta,
-                    ContactHistory& h) {
-      if (in_contact) {
-        wall_contact(p, n, delta, h);
-        wall_touch[i] |= bit;
-      } else if (wall_touch[i] & bit) {
-        h = ContactHistory{};
-        wall_touch[i] &= ~bit;
-      }
-    };
-    if (cylinder) {
-      const double rho = std::sqrt(xi.x * xi.x + xi.z * xi.z);
-      const double delta = ri - (radius - rho);
-      wall(delta > 0.0 && rho > 0.0, 1, pc, Vec3{-xi.x / rho, 0.0, -xi.z / rho}, delta, hc[i]);
-    }
-    if (plates) {
-      const double d_top = ri - (half - xi.y);
-      wall(d_top > 0.0, 2, pe, Vec3{0.0, -1.0, 0.0}, d_top, hp[2 * i]);
-      const double d_bottom = ri - (xi.y + half);
-      wall(d_bottom > 0.0, 4, pe, Vec3{0.0, 1.0, 0.0}, d_bottom, hp[2 * i + 1]);
-    }
+    const double reach = radius - ri;
+    const bool near_cylinder = cylinder && xi.x * xi.x + xi.z * xi.z > reach * reach;
+    const bool near_plate = plates && (ri - (half - xi.y) > 0.0 || ri - (xi.y + half) > 0.0);
+    if (near_cylinder || near_plate || wall_touch[i] != 0) wall_forces(i, fi, ti);
     f[i] = fi + m[i] * g;
     t[i] = ti;
+  }
+}
+
+void DemSystem::wall_forces(std::size_t i, Vec3& fi, Vec3& ti) {
+  const Vec3 xi = p_.x[i];
+  const Vec3 vi = p_.v[i];
+  const Vec3 wi = p_.w[i];
+  const double ri = p_.r[i];
+  const double mi = p_.m[i];
+  const double omega = walls_.omega_rad_s;
+  std::uint8_t& touch = wall_touch_[i];
+  auto wall_contact = [&](const PairParams& p, Vec3 n, double delta, ContactHistory& h) {
+    ContactInput c;
+    c.n = n;
+    c.delta = delta;
+    c.r_eff = ri;
+    c.m_eff = mi;
+    const Vec3 arm = -(ri - 0.5 * delta) * n;
+    c.u = vi + cross(wi, arm) - wall_velocity(omega, xi + arm);
+    c.dw = wi - Vec3{0.0, omega, 0.0};
+    const ContactOutput o = resolve_contact(p, c, dt_, h.xi, h.xi_r);
+    fi += o.force;
+    ti += cross(arm, o.tangential) + o.rolling;
+  };
+  // A wall history is cleared when its contact ends, not rewritten at every step without one.
+  auto wall = [&](bool in_contact, int bit, const PairParams& p, Vec3 n, double delta,
+                  ContactHistory& h) {
+    if (in_contact) {
+      wall_contact(p, n, delta, h);
+      touch |= bit;
+    } else if (touch & bit) {
+      h = ContactHistory{};
+      touch &= ~bit;
+    }
+  };
+  if (walls_.cylinder) {
+    const double radius = walls_.radius_m;
+    const double rho2 = xi.x * xi.x + xi.z * xi.z;
+    const double reach = radius - ri;
+    ContactHistory& h = cylinder_history_[i];
+    if (rho2 > reach * reach) {
+      const double rho = std::sqrt(rho2);
+      const double delta = ri - (radius - rho);
+      wall(delta > 0.0 && rho > 0.0, 1, table_.cylinder, Vec3{-xi.x / rho, 0.0, -xi.z / rho}, delta,
+           h);
+    } else {
+      wall(false, 1, table_.cylinder, Vec3{}, 0.0, h);
+    }
+  }
+  if (!walls_.periodic_axial) {
+    const double half = 0.5 * walls_.length_m;
+    const double d_top = ri - (half - xi.y);
+    wall(d_top > 0.0, 2, table_.end_wall, Vec3{0.0, -1.0, 0.0}, d_top, plate_history_[2 * i]);
+    const double d_bottom = ri - (xi.y + half);
+    wall(d_bottom > 0.0, 4, table_.end_wall, Vec3{0.0, 1.0, 0.0}, d_bottom,
+         plate_history_[2 * i + 1]);
   }
 }
 

@@ -68,6 +68,8 @@ class DemSystem {
   void sort_spatially();
   bool needs_rebuild() const;
   void compute_forces();
+  // Adds the cylinder's and plates' force and torque on particle i (and keeps their histories).
+  void wall_forces(std::size_t i, Vec3& fi, Vec3& ti);
   CellGridBox grid_box() const;
 
   DrumWalls walls_;
@@ -86,9 +88,8 @@ class DemSystem {
   NeighborList list_;
   std::vector<Vec3> x_at_build_;
   std::vector<std::uint8_t> touching_;        // per slot: in contact at the last evaluation
-  std::vector<std::uint8_t> touching_entry_;  // the same per transposed entry
-  std::vector<Vec3> second_force_;            // per transposed entry: force on the second member
-  std::vector<Vec3> second_torque_;           // per transposed entry: torque on the second one
+  std::vector<Vec3> second_force_;   // per transposed entry: force on the second member, or 0
+  std::vector<Vec3> second_torque_;  // per transposed entry: torque on the second one, or 0
   std::vector<ContactHistory> cylinder_history_;  // per particle
   std::vector<ContactHistory> plate_history_;     // per particle, 2 plates
   std::vector<std::uint8_t> wall_touch_;          // per particle: bits cylinder, top, bottom
