@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include <omp.h>
+
 namespace repose::engine {
 namespace {
 
@@ -113,22 +115,31 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     }
   };
 
-  // Pass 1: count; pass 2: fill and sort each particle's partners.
+  // One visit per particle: each thread appends the sorted partners of its contiguous range to
+  // its own buffer, then the buffers are laid end to end (in particle order, whatever the count).
+  const int parts = threads < 1 ? 1 : threads;
+  part_j_.resize(static_cast<std::size_t>(parts));
   count_.assign(n, 0);
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t c = 0;
-    visit(i, [&c](std::uint32_t) { ++c; });
-    count_[i] = c;
-  }
-  new_begin_.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) new_begin_[i + 1] = new_begin_[i] + count_[i];
-  new_j_.resize(new_begin_[n]);
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t k = new_begin_[i];
-    visit(i, [&](std::uint32_t j) { new_j_[k++] = j; });
-    std::sort(new_j_.begin() + new_begin_[i], new_j_.begin() + new_begin_[i + 1]);
+#pragma omp parallel num_threads(parts)
+  {
+    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
+    std::vector<std::uint32_t>& out = part_j_[tid];
+    out.clear();
+    for (std::size_t i = n * tid / nt; i < n * (tid + 1) / nt; ++i) {
+      const std::size_t from = out.size();
+      visit(i, [&out](std::uint32_t j) { out.push_back(j); });
+      std::sort(out.begin() + static_cast<std::ptrdiff_t>(from), out.end());
+      count_[i] = static_cast<std::uint32_t>(out.size() - from);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      new_begin_.assign(n + 1, 0);
+      for (std::size_t i = 0; i < n; ++i) new_begin_[i + 1] = new_begin_[i] + count_[i];
+      new_j_.resize(new_begin_[n]);
+    }
+    std::copy(out.begin(), out.end(), new_j_.begin() + new_begin_[n * tid / nt]);
   }
 
   // Carry contact history over: both lists are sorted by (i, j).

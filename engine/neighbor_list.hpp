@@ -57,6 +57,7 @@ class NeighborList {
   // Cell list scratch, kept to avoid reallocating at every rebuild.
   std::vector<std::uint32_t> cell_of_, cell_start_, cell_items_, count_;
   std::vector<std::uint32_t> new_begin_, new_j_;
+  std::vector<std::vector<std::uint32_t>> part_j_;  // per thread: partners found by one build
   std::vector<ContactHistory> new_history_;
 };
 
