@@ -87,9 +87,9 @@ class DemSystem {
   Particles p_;
   NeighborList list_;
   std::vector<Vec3> x_at_build_;
-  std::vector<std::uint8_t> touching_;        // per slot: in contact at the last evaluation
-  std::vector<Vec3> second_force_;   // per transposed entry: force on the second member, or 0
-  std::vector<Vec3> second_torque_;  // per transposed entry: torque on the second one, or 0
+  std::vector<std::uint8_t> touching_;  // per slot: in contact at the last evaluation
+  std::vector<Vec3> second_force_;      // per transposed entry: force on the second member, or 0
+  std::vector<Vec3> second_torque_;     // per transposed entry: torque on the second one, or 0
   std::vector<ContactHistory> cylinder_history_;  // per particle
   std::vector<ContactHistory> plate_history_;     // per particle, 2 plates
   std::vector<std::uint8_t> wall_touch_;          // per particle: bits cylinder, top, bottom
