@@ -117,8 +117,7 @@ void DemSystem::rebuild() {
     const ContactHistory& h = hist[k];
     touching_[k] = norm2(h.xi) + norm2(h.xi_r) > 0.0 ? 1 : 0;
   }
-  second_force_.assign(list_.pairs(), Vec3{});
-  second_torque_.assign(list_.pairs(), Vec3{});
+  second_share_.assign(list_.pairs(), Share{});
   ++rebuilds_;
 }
 
@@ -189,8 +188,7 @@ void DemSystem::compute_forces() {
   Vec3* f = p_.f.data();
   Vec3* t = p_.t.data();
   ContactHistory* hist = list_.history().data();
-  Vec3* f2 = second_force_.data();
-  Vec3* t2 = second_torque_.data();
+  Share* share = second_share_.data();
   std::uint8_t* touching = touching_.data();
   const PairParams pp = table_.particle;
   const double dt = dt_;
@@ -227,8 +225,8 @@ void DemSystem::compute_forces() {
         const std::uint32_t q = list_.transposed_entry(k);
         f[i] += Vec3{batch.fx[c], batch.fy[c], batch.fz[c]};
         t[i] += Vec3{batch.tpx[c], batch.tpy[c], batch.tpz[c]};
-        f2[q] = -Vec3{batch.fx[c], batch.fy[c], batch.fz[c]};
-        t2[q] = Vec3{batch.tix[c], batch.tiy[c], batch.tiz[c]};
+        share[q].force = -Vec3{batch.fx[c], batch.fy[c], batch.fz[c]};
+        share[q].torque = Vec3{batch.tix[c], batch.tiy[c], batch.tiz[c]};
         hist[k].xi = Vec3{batch.sx[c], batch.sy[c], batch.sz[c]};
         hist[k].xi_r = Vec3{batch.rx[c], batch.ry[c], batch.rz[c]};
       }
@@ -252,8 +250,7 @@ void DemSystem::compute_forces() {
           if (!in) {
             hist[k] = ContactHistory{};
             const std::uint32_t q = list_.transposed_entry(k);
-            f2[q] = Vec3{};
-            t2[q] = Vec3{};
+            share[q] = Share{};
           }
         }
         const int c = batch.size;
@@ -287,8 +284,8 @@ void DemSystem::compute_forces() {
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 fi = f[i], ti = t[i];
     for (std::uint32_t q = list_.second_begin(i); q < list_.second_begin(i + 1); ++q) {
-      fi += f2[q];
-      ti += t2[q];
+      fi += share[q].force;
+      ti += share[q].torque;
     }
     const Vec3 xi = x[i];
     const double ri = r[i];

@@ -88,8 +88,13 @@ class DemSystem {
   NeighborList list_;
   std::vector<Vec3> x_at_build_;
   std::vector<std::uint8_t> touching_;  // per slot: in contact at the last evaluation
-  std::vector<Vec3> second_force_;      // per transposed entry: force on the second member, or 0
-  std::vector<Vec3> second_torque_;     // per transposed entry: torque on the second one, or 0
+  // Per transposed entry: force and torque on the second member of a touching pair, else 0; one
+  // 48-byte record, so a contact's share is mostly one cache line.
+  struct Share {
+    Vec3 force;
+    Vec3 torque;
+  };
+  std::vector<Share> second_share_;
   std::vector<ContactHistory> cylinder_history_;  // per particle
   std::vector<ContactHistory> plate_history_;     // per particle, 2 plates
   std::vector<std::uint8_t> wall_touch_;          // per particle: bits cylinder, top, bottom
