@@ -119,7 +119,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   // its own buffer, then the buffers are laid end to end (in particle order, whatever the count).
   const int parts = threads < 1 ? 1 : threads;
   part_j_.resize(static_cast<std::size_t>(parts));
-  count_.assign(n, 0);
+  count_.resize(n);  // every entry is written by the visit below
 #pragma omp parallel num_threads(parts)
   {
     const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
