@@ -61,7 +61,7 @@ Vec3 DemSystem::pair_offset(Vec3 xi, Vec3 xj) const {
 
 void DemSystem::initialise() {
   rebuild();
-  compute_forces();
+  compute_forces(0.0);
 }
 
 void DemSystem::sort_spatially() {
@@ -117,7 +117,7 @@ void DemSystem::rebuild() {
     const ContactHistory& h = hist[k];
     touching_[k] = norm2(h.xi) + norm2(h.xi_r) > 0.0 ? 1 : 0;
   }
-  second_share_.assign(list_.pairs(), Share{});
+  second_share_.assign(list_.pairs(), PairShare{});
   ++rebuilds_;
 }
 
@@ -135,21 +135,6 @@ bool DemSystem::needs_rebuild() const {
     }
   }
   return std::sqrt(first) + std::sqrt(second) > skin_;
-}
-
-void DemSystem::kick(double h) {
-  const std::size_t n = p_.size();
-  Vec3* v = p_.v.data();
-  Vec3* w = p_.w.data();
-  const Vec3* f = p_.f.data();
-  const Vec3* t = p_.t.data();
-  const double* inv_m = p_.inv_m.data();
-  const double* inv_i = p_.inv_i.data();
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::size_t i = 0; i < n; ++i) {
-    v[i] += (h * inv_m[i]) * f[i];
-    w[i] += (h * inv_i[i]) * t[i];
-  }
 }
 
 void DemSystem::step() {
@@ -172,118 +157,185 @@ void DemSystem::step() {
     max_disp2 = std::max(max_disp2, norm2(x[i] - x0[i]));
   }
   if (4.0 * max_disp2 > skin_ * skin_ && needs_rebuild()) rebuild();
-  compute_forces();
-  kick(h);  // after a rebuild, whose re-sort may have reallocated the arrays used above
+  compute_forces(h);
   time_ += dt_;
   ++steps_;
 }
 
-void DemSystem::compute_forces() {
-  const std::size_t n = p_.size();
-  const Vec3* x = p_.x.data();
-  const Vec3* v = p_.v.data();
-  const Vec3* w = p_.w.data();
-  const double* r = p_.r.data();
-  const double* m = p_.m.data();
-  Vec3* f = p_.f.data();
-  Vec3* t = p_.t.data();
-  ContactHistory* hist = list_.history().data();
-  Share* share = second_share_.data();
-  std::uint8_t* touching = touching_.data();
-  const PairParams pp = table_.particle;
-  const double dt = dt_;
+void DemSystem::compute_forces(double kick_h) {
+  pair_pass();
+  second_member_pass(kick_h);
+}
 
-  // Pass 1: every pair once, in blocks of kBlock first members. Touching pairs are gathered into
-  // a batch and resolved several at a time; the first member's share is summed into f, t in slot
-  // order (only this block owns those particles), the second member's share goes to the slot's
-  // transposed entry and is gathered in pass 2. A batch depends only on its block, never on the
-  // thread that runs it, so results are bit-identical for any thread count. Slots not in contact
-  // write nothing unless they were touching the step before.
+namespace {
+
+// Everything the pair pass reads and writes, as raw pointers copied into locals by pair_block,
+// so that the compiler keeps them in registers (stores through the byte-sized touching flags
+// may alias anything reached through memory).
+struct PairPassArrays {
+  const Vec3* x;
+  const Vec3* v;
+  const Vec3* w;
+  const double* r;
+  const double* m;
+  Vec3* f;
+  Vec3* t;
+  ContactHistory* hist;
+  PairShare* share;
+  std::uint8_t* touching;
+  const std::uint32_t* begin;
+  const std::uint32_t* partner;
+  const std::uint32_t* entry;
+  PairParams params;
+  double dt;
+  double period;      // axial period [m] when kPeriodic
+  double inv_period;  // its inverse [1/m]
+};
+
+// The pairs whose first member is in [i0, i1): each touching one goes to a batch, which is
+// resolved several contacts at a time when full. The first member's share is summed into f, t
+// in slot order (only this block owns those particles); the second member's share goes to the
+// slot's transposed entry. Slots not in contact write only a batch row, which the next one
+// overwrites, unless the contact has just broken.
+template <bool kPeriodic>
+void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
+  const Vec3* const x = a.x;
+  const Vec3* const v = a.v;
+  const Vec3* const w = a.w;
+  const double* const r = a.r;
+  const double* const m = a.m;
+  Vec3* const f = a.f;
+  Vec3* const t = a.t;
+  ContactHistory* const hist = a.hist;
+  PairShare* const share = a.share;
+  std::uint8_t* const touching = a.touching;
+  const std::uint32_t* const begin = a.begin;
+  const std::uint32_t* const partner = a.partner;
+  const std::uint32_t* const entry = a.entry;
+  const PairParams pp = a.params;
+  const double dt = a.dt, period = a.period, inv_period = a.inv_period;
+
+  ContactBatch batch;
+  int size = 0;
+  auto flush = [&] {
+    for (int c = 0; c < size; ++c) {
+      const std::uint32_t i = batch.particle[c], j = batch.partner[c], k = batch.slot[c];
+      batch.rp[c] = r[i], batch.ri[c] = r[j];
+      batch.mp[c] = m[i], batch.mi[c] = m[j];
+      const Vec3 dv = v[i] - v[j];
+      batch.vx[c] = dv.x, batch.vy[c] = dv.y, batch.vz[c] = dv.z;
+      batch.wpx[c] = w[i].x, batch.wpy[c] = w[i].y, batch.wpz[c] = w[i].z;
+      batch.wix[c] = w[j].x, batch.wiy[c] = w[j].y, batch.wiz[c] = w[j].z;
+      const ContactHistory& h = hist[k];
+      batch.sx[c] = h.xi.x, batch.sy[c] = h.xi.y, batch.sz[c] = h.xi.z;
+      batch.rx[c] = h.xi_r.x, batch.ry[c] = h.xi_r.y, batch.rz[c] = h.xi_r.z;
+    }
+    batch.size = size;
+    resolve_batch(pp, dt, batch);
+    for (int c = 0; c < size; ++c) {
+      const std::uint32_t i = batch.particle[c], k = batch.slot[c];
+      f[i] += Vec3{batch.fx[c], batch.fy[c], batch.fz[c]};
+      t[i] += Vec3{batch.tpx[c], batch.tpy[c], batch.tpz[c]};
+      PairShare& s = share[entry[k]];
+      s.force = -Vec3{batch.fx[c], batch.fy[c], batch.fz[c]};
+      s.torque = Vec3{batch.tix[c], batch.tiy[c], batch.tiz[c]};
+      hist[k].xi = Vec3{batch.sx[c], batch.sy[c], batch.sz[c]};
+      hist[k].xi_r = Vec3{batch.rx[c], batch.ry[c], batch.rz[c]};
+    }
+    size = 0;
+  };
+  for (std::size_t i = i0; i < i1; ++i) {
+    f[i] = Vec3{};
+    t[i] = Vec3{};
+    const Vec3 xi = x[i];
+    const double ri = r[i];
+    const std::uint32_t k_end = begin[i + 1];
+    for (std::uint32_t k = begin[i]; k < k_end; ++k) {
+      const std::uint32_t j = partner[k];
+      Vec3 d = xi - x[j];
+      if constexpr (kPeriodic) d.y -= period * std::nearbyint(d.y * inv_period);
+      const double rs = ri + r[j];
+      const int in = norm2(d) < rs * rs ? 1 : 0;
+      if (in != touching[k]) [[unlikely]] {  // contact made or broken
+        touching[k] = static_cast<std::uint8_t>(in);
+        if (in == 0) {
+          hist[k] = ContactHistory{};
+          share[entry[k]] = PairShare{};
+        }
+      }
+      // Every slot is written to the next batch row; only a touching one advances the row, so
+      // the contact test does not branch.
+      batch.particle[size] = static_cast<std::uint32_t>(i);
+      batch.partner[size] = j;
+      batch.slot[size] = k;
+      batch.dx[size] = d.x, batch.dy[size] = d.y, batch.dz[size] = d.z;
+      size += in;
+      if (size == ContactBatch::kCapacity) flush();
+    }
+  }
+  flush();
+}
+
+}  // namespace
+
+void DemSystem::pair_pass() {
+  const std::size_t n = p_.size();
+  PairPassArrays a;
+  a.x = p_.x.data(), a.v = p_.v.data(), a.w = p_.w.data();
+  a.r = p_.r.data(), a.m = p_.m.data();
+  a.f = p_.f.data(), a.t = p_.t.data();
+  a.hist = list_.history().data();
+  a.share = second_share_.data();
+  a.touching = touching_.data();
+  a.begin = list_.begins(), a.partner = list_.partners(), a.entry = list_.transposed_entries();
+  a.params = table_.particle;
+  a.dt = dt_;
+  a.period = walls_.length_m, a.inv_period = inv_length_;
+  const bool periodic = walls_.periodic_axial;
+  // Blocks of kBlock first members. A batch depends only on its block, never on the thread that
+  // runs it, so results are bit-identical for any thread count.
   constexpr std::size_t kBlock = 16;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t blk = 0; blk < blocks; ++blk) {
-    ContactBatch batch;
-    // Fills the batch's remaining inputs from its (particle, partner, slot) rows, resolves it and
-    // scatters the results.
-    auto flush = [&] {
-      for (int c = 0; c < batch.size; ++c) {
-        const std::uint32_t i = batch.particle[c], j = batch.partner[c], k = batch.slot[c];
-        batch.rp[c] = r[i], batch.ri[c] = r[j];
-        batch.mp[c] = m[i], batch.mi[c] = m[j];
-        const Vec3 dv = v[i] - v[j];
-        batch.vx[c] = dv.x, batch.vy[c] = dv.y, batch.vz[c] = dv.z;
-        batch.wpx[c] = w[i].x, batch.wpy[c] = w[i].y, batch.wpz[c] = w[i].z;
-        batch.wix[c] = w[j].x, batch.wiy[c] = w[j].y, batch.wiz[c] = w[j].z;
-        const ContactHistory& h = hist[k];
-        batch.sx[c] = h.xi.x, batch.sy[c] = h.xi.y, batch.sz[c] = h.xi.z;
-        batch.rx[c] = h.xi_r.x, batch.ry[c] = h.xi_r.y, batch.rz[c] = h.xi_r.z;
-      }
-      resolve_batch(pp, dt, batch);
-      for (int c = 0; c < batch.size; ++c) {
-        const std::uint32_t i = batch.particle[c], k = batch.slot[c];
-        const std::uint32_t q = list_.transposed_entry(k);
-        f[i] += Vec3{batch.fx[c], batch.fy[c], batch.fz[c]};
-        t[i] += Vec3{batch.tpx[c], batch.tpy[c], batch.tpz[c]};
-        share[q].force = -Vec3{batch.fx[c], batch.fy[c], batch.fz[c]};
-        share[q].torque = Vec3{batch.tix[c], batch.tiy[c], batch.tiz[c]};
-        hist[k].xi = Vec3{batch.sx[c], batch.sy[c], batch.sz[c]};
-        hist[k].xi_r = Vec3{batch.rx[c], batch.ry[c], batch.rz[c]};
-      }
-      batch.size = 0;
-    };
-    const std::size_t end = std::min(n, (blk + 1) * kBlock);
-    for (std::size_t i = blk * kBlock; i < end; ++i) {
-      f[i] = Vec3{};
-      t[i] = Vec3{};
-      const Vec3 xi = x[i];
-      const double ri = r[i];
-      // Every slot is written to the next batch row; only a touching one advances the row, so
-      // the contact test does not branch.
-      for (std::uint32_t k = list_.begin(i); k < list_.begin(i + 1); ++k) {
-        const std::uint32_t j = list_.partner(k);
-        const Vec3 d = pair_offset(xi, x[j]);
-        const double rs = ri + r[j];
-        const std::uint8_t in = norm2(d) < rs * rs ? 1 : 0;
-        if (in != touching[k]) {  // contact made or broken: rare
-          touching[k] = in;
-          if (!in) {
-            hist[k] = ContactHistory{};
-            const std::uint32_t q = list_.transposed_entry(k);
-            share[q] = Share{};
-          }
-        }
-        const int c = batch.size;
-        batch.particle[c] = static_cast<std::uint32_t>(i);
-        batch.partner[c] = j;
-        batch.slot[c] = k;
-        batch.dx[c] = d.x, batch.dy[c] = d.y, batch.dz[c] = d.z;
-        // The flush reads the spring and the partner's velocities of a touching row: start those
-        // loads now (a non-touching row prefetches its own, already cached, particle).
-        const std::uint32_t jp = in ? j : static_cast<std::uint32_t>(i);
-        __builtin_prefetch(&hist[k]);
-        __builtin_prefetch(&v[jp]);
-        __builtin_prefetch(&w[jp]);
-        batch.size += in;
-        if (batch.size == ContactBatch::kCapacity) flush();
-      }
+    const std::size_t i0 = blk * kBlock, i1 = std::min(n, i0 + kBlock);
+    if (periodic) {
+      pair_block<true>(a, i0, i1);
+    } else {
+      pair_block<false>(a, i0, i1);
     }
-    flush();
   }
+}
 
-  // Pass 2: gather second-member shares (stored in transposed order, so each particle reads a
+void DemSystem::second_member_pass(double kick_h) {
+  // Gathers second-member shares (stored in transposed order, so each particle reads a
   // contiguous run) in slot order, then walls (only for the few particles near one, or leaving
-  // one) and gravity.
+  // one) and gravity, then the closing half-kick.
+  const std::size_t n = p_.size();
+  const Vec3* const x = p_.x.data();
+  const double* const r = p_.r.data();
+  const double* const m = p_.m.data();
+  const double* const inv_m = p_.inv_m.data();
+  const double* const inv_i = p_.inv_i.data();
+  Vec3* const v = p_.v.data();
+  Vec3* const w = p_.w.data();
+  Vec3* const f = p_.f.data();
+  Vec3* const t = p_.t.data();
+  const PairShare* const share = second_share_.data();
+  const std::uint32_t* const second_begin = list_.second_begins();
+  const std::uint8_t* const wall_touch = wall_touch_.data();
   const double radius = walls_.radius_m;
   const double half = 0.5 * walls_.length_m;
   const bool cylinder = walls_.cylinder;
   const bool plates = !walls_.periodic_axial;
-  const std::uint8_t* wall_touch = wall_touch_.data();
   const Vec3 g = gravity_;
+  const bool kick = kick_h > 0.0;
+  const double h = kick_h;
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 fi = f[i], ti = t[i];
-    for (std::uint32_t q = list_.second_begin(i); q < list_.second_begin(i + 1); ++q) {
+    const std::uint32_t q_end = second_begin[i + 1];
+    for (std::uint32_t q = second_begin[i]; q < q_end; ++q) {
       fi += share[q].force;
       ti += share[q].torque;
     }
@@ -293,8 +345,13 @@ void DemSystem::compute_forces() {
     const bool near_cylinder = cylinder && xi.x * xi.x + xi.z * xi.z > reach * reach;
     const bool near_plate = plates && (ri - (half - xi.y) > 0.0 || ri - (xi.y + half) > 0.0);
     if (near_cylinder || near_plate || wall_touch[i] != 0) wall_forces(i, fi, ti);
-    f[i] = fi + m[i] * g;
+    fi += m[i] * g;
+    f[i] = fi;
     t[i] = ti;
+    if (kick) {
+      v[i] += (h * inv_m[i]) * fi;
+      w[i] += (h * inv_i[i]) * ti;
+    }
   }
 }
 

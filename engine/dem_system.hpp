@@ -21,6 +21,14 @@ struct ContactTable {
   PairParams end_wall;  // particle-end plate
 };
 
+// Force [N] and torque [N m] of a particle-particle contact on its pair's second member, kept
+// per transposed list entry (zero unless the pair touches); one 48-byte record, so a contact's
+// share is mostly one cache line.
+struct PairShare {
+  Vec3 force;
+  Vec3 torque;
+};
+
 class DemSystem {
  public:
   DemSystem(const DrumWalls& walls, const ContactTable& table, Vec3 gravity, double dt, double skin,
@@ -64,10 +72,13 @@ class DemSystem {
  private:
   Vec3 pair_offset(Vec3 xi, Vec3 xj) const;  // xi - xj, minimum image when periodic
   void rebuild();
-  void kick(double h);  // v and w advanced by h [s] under the current forces and torques
   void sort_spatially();
   bool needs_rebuild() const;
-  void compute_forces();
+  // Forces and torques of the current state; then, if kick_h > 0, v and w advanced by kick_h [s]
+  // under them (the closing half-kick, fused into the last sweep over the particles).
+  void compute_forces(double kick_h);
+  void pair_pass();
+  void second_member_pass(double kick_h);
   // Adds the cylinder's and plates' force and torque on particle i (and keeps their histories).
   void wall_forces(std::size_t i, Vec3& fi, Vec3& ti);
   CellGridBox grid_box() const;
@@ -88,13 +99,7 @@ class DemSystem {
   NeighborList list_;
   std::vector<Vec3> x_at_build_;
   std::vector<std::uint8_t> touching_;  // per slot: in contact at the last evaluation
-  // Per transposed entry: force and torque on the second member of a touching pair, else 0; one
-  // 48-byte record, so a contact's share is mostly one cache line.
-  struct Share {
-    Vec3 force;
-    Vec3 torque;
-  };
-  std::vector<Share> second_share_;
+  std::vector<PairShare> second_share_;  // per transposed entry
   std::vector<ContactHistory> cylinder_history_;  // per particle
   std::vector<ContactHistory> plate_history_;     // per particle, 2 plates
   std::vector<std::uint8_t> wall_touch_;          // per particle: bits cylinder, top, bottom

@@ -43,6 +43,12 @@ class NeighborList {
   std::uint32_t second_begin(std::size_t j) const { return second_begin_[j]; }
   std::uint32_t second_slot(std::size_t q) const { return second_slot_[q]; }
   std::uint32_t transposed_entry(std::size_t slot) const { return entry_of_slot_[slot]; }
+  // The same arrays as raw pointers for the force loops (n + 1 begins, one entry per slot);
+  // valid until the next build() or renumber().
+  const std::uint32_t* begins() const { return begin_.data(); }
+  const std::uint32_t* partners() const { return j_.data(); }
+  const std::uint32_t* second_begins() const { return second_begin_.data(); }
+  const std::uint32_t* transposed_entries() const { return entry_of_slot_.data(); }
 
   std::vector<ContactHistory>& history() { return history_; }
   const std::vector<ContactHistory>& history() const { return history_; }
