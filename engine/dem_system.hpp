@@ -98,8 +98,8 @@ class DemSystem {
   Particles p_;
   NeighborList list_;
   std::vector<Vec3> x_at_build_;
-  std::vector<std::uint8_t> touching_;  // per slot: in contact at the last evaluation
-  std::vector<PairShare> second_share_;  // per transposed entry
+  std::vector<std::uint8_t> touching_;            // per slot: in contact at the last evaluation
+  std::vector<PairShare> second_share_;           // per transposed entry
   std::vector<ContactHistory> cylinder_history_;  // per particle
   std::vector<ContactHistory> plate_history_;     // per particle, 2 plates
   std::vector<std::uint8_t> wall_touch_;          // per particle: bits cylinder, top, bottom
