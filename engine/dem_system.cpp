@@ -255,7 +255,10 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
       Vec3 d = xi - x[j];
       if constexpr (kPeriodic) d.y -= period * std::nearbyint(d.y * inv_period);
       const double rs = ri + r[j];
-      const int in = norm2(d) < rs * rs ? 1 : 0;
+      int in = norm2(d) < rs * rs ? 1 : 0;
+      // Opaque to the optimiser: without this it turns the test into a jump on the comparison,
+      // which mispredicts on about a third of the slots.
+      asm("" : "+r"(in));
       if (in != touching[k]) [[unlikely]] {  // contact made or broken
         touching[k] = static_cast<std::uint8_t>(in);
         if (in == 0) {
