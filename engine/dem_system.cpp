@@ -71,16 +71,23 @@ void DemSystem::sort_spatially() {
   double r_max = 0.0;
   for (double r : p_.r) r_max = std::max(r_max, r);
   const double cell = 2.0 * r_max + skin_;
-  auto cells = [&](double extent) { return std::max(1.0, std::floor(extent / cell)); };
-  const double nx = cells(box.hi.x - box.lo.x), ny = cells(box.hi.y - box.lo.y);
-  auto index = [&](double v, double lo, double count) {
-    return std::clamp(std::floor((v - lo) / cell), 0.0, count - 1.0);
+  // Cells in order of the longest axis first, so that one layer of cells across it holds as few
+  // particles as possible: a particle's neighbours then lie within about a layer of it in memory.
+  const double lo[3] = {box.lo.x, box.lo.y, box.lo.z};
+  const double extent[3] = {box.hi.x - box.lo.x, box.hi.y - box.lo.y, box.hi.z - box.lo.z};
+  int axis[3] = {0, 1, 2};
+  std::stable_sort(axis, axis + 3, [&](int a, int b) { return extent[a] > extent[b]; });
+  auto cells = [&](double e) { return std::max(1.0, std::floor(e / cell)); };
+  const double n_mid = cells(extent[axis[1]]), n_minor = cells(extent[axis[2]]);
+  auto index = [&](double v, int a, double count) {
+    return std::clamp(std::floor((v - lo[a]) / cell), 0.0, count - 1.0);
   };
   std::vector<double> key(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 x = p_.x[i];
+    const double c[3] = {p_.x[i].x, p_.x[i].y, p_.x[i].z};
     key[i] =
-        (index(x.z, box.lo.z, 1e9) * ny + index(x.y, box.lo.y, ny)) * nx + index(x.x, box.lo.x, nx);
+        (index(c[axis[0]], axis[0], 1e9) * n_mid + index(c[axis[1]], axis[1], n_mid)) * n_minor +
+        index(c[axis[2]], axis[2], n_minor);
   }
   std::vector<std::uint32_t> old_of_new(n), new_of_old(n);
   for (std::size_t i = 0; i < n; ++i) old_of_new[i] = static_cast<std::uint32_t>(i);
