@@ -279,6 +279,9 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
       batch.partner[size] = j;
       batch.slot[size] = k;
       batch.dx[size] = d.x, batch.dy[size] = d.y, batch.dz[size] = d.z;
+      // The flush reads a touching slot's springs and writes its share, which lies far from the
+      // slots around it (transposed order): start both now, for every slot.
+      __builtin_prefetch(&hist[k]), __builtin_prefetch(&share[entry[k]], 1);
       size += in;
       if (size == ContactBatch::kCapacity) flush();
     }
