@@ -1,6 +1,12 @@
 repose_test(engine_unit_tests LABEL unit
-  SOURCES aor_test.cpp collision_test.cpp conservation_test.cpp contact_laws_test.cpp
+  SOURCES aor_test.cpp collision_test.cpp conservation_test.cpp contact_batch_test.cpp
+          contact_laws_test.cpp
           determinism_test.cpp incline_test.cpp oblique_impact_test.cpp psd_test.cpp
           rotating_wall_test.cpp spatial_sort_test.cpp
   LIBS repose_engine)
 repose_test(engine_drum_tests LABEL slow SOURCES drum_test.cpp LIBS repose_engine)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_test(NAME EngineBuild.Avx512ObjectExportsOnlyItsLoop
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/avx512_exports_check.sh $<TARGET_FILE:repose_engine>)
+  set_tests_properties(EngineBuild.Avx512ObjectExportsOnlyItsLoop PROPERTIES LABELS unit)
+endif()

@@ -1,0 +1,96 @@
+// The batched contact loop against the single-contact laws, and its instruction-set variants
+// against each other (they must agree bit for bit, or results would depend on the CPU).
+#include "engine/contact_batch.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "engine/contact_batch_kernels.hpp"
+
+namespace repose::engine {
+namespace {
+
+PairParams paper_like_params() {
+  PairParams p;
+  p.e_star = 1.12e6;
+  p.g_star = 2.0e5;
+  p.gamma_n = damping_ratio_from_restitution(0.5);
+  p.gamma_t = p.gamma_n;
+  p.mu_s = 0.8;
+  p.mu_r = 0.35;
+  return p;
+}
+
+// A batch of `size` overlapping pairs with random geometry, velocities and springs; the springs
+// span sticking and slipping contacts (up to 1e-4 m against overlaps of up to 1e-4 m).
+ContactBatch random_batch(int size, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), radius(1.2e-3, 3.4e-3);
+  ContactBatch b;
+  b.size = size;
+  for (int c = 0; c < size; ++c) {
+    b.rp[c] = radius(rng), b.ri[c] = radius(rng);
+    b.mp[c] = 600.0 * 4.18879 * std::pow(b.rp[c], 3),
+    b.mi[c] = 600.0 * 4.18879 * std::pow(b.ri[c], 3);
+    const Vec3 dir{unit(rng), unit(rng), unit(rng)};
+    const double dist = (b.rp[c] + b.ri[c]) * (1.0 - 0.03 * (0.5 + 0.5 * unit(rng)));
+    const Vec3 d = (dist / norm(dir)) * dir;
+    b.dx[c] = d.x, b.dy[c] = d.y, b.dz[c] = d.z;
+    b.vx[c] = 0.2 * unit(rng), b.vy[c] = 0.2 * unit(rng), b.vz[c] = 0.2 * unit(rng);
+    b.wpx[c] = 50 * unit(rng), b.wpy[c] = 50 * unit(rng), b.wpz[c] = 50 * unit(rng);
+    b.wix[c] = 50 * unit(rng), b.wiy[c] = 50 * unit(rng), b.wiz[c] = 50 * unit(rng);
+    b.sx[c] = 1e-4 * unit(rng), b.sy[c] = 1e-4 * unit(rng), b.sz[c] = 1e-4 * unit(rng);
+    b.rx[c] = 1e-4 * unit(rng), b.ry[c] = 1e-4 * unit(rng), b.rz[c] = 1e-4 * unit(rng);
+  }
+  return b;
+}
+
+TEST(ContactBatch, MatchesTheSingleContactLaws) {
+  const PairParams p = paper_like_params();
+  const double dt = 2.4e-5;
+  ContactBatch b = random_batch(ContactBatch::kCapacity, 7);
+  const ContactBatch in = b;
+  resolve_batch(p, dt, b);
+  for (int c = 0; c < in.size; ++c) {
+    const Vec3 d{in.dx[c], in.dy[c], in.dz[c]};
+    const double rp = in.rp[c], ri = in.ri[c], dist = norm(d);
+    ContactInput ci;
+    ci.n = (1.0 / dist) * d;
+    ci.delta = rp + ri - dist;
+    ci.r_eff = rp * ri / (rp + ri);
+    ci.m_eff = in.mp[c] * in.mi[c] / (in.mp[c] + in.mi[c]);
+    const Vec3 arm_p = -(rp - 0.5 * ci.delta) * ci.n, arm_i = (ri - 0.5 * ci.delta) * ci.n;
+    const Vec3 wp{in.wpx[c], in.wpy[c], in.wpz[c]}, wi{in.wix[c], in.wiy[c], in.wiz[c]};
+    ci.u = Vec3{in.vx[c], in.vy[c], in.vz[c]} + cross(wp, arm_p) - cross(wi, arm_i);
+    ci.dw = wp - wi;
+    Vec3 xi{in.sx[c], in.sy[c], in.sz[c]}, xi_r{in.rx[c], in.ry[c], in.rz[c]};
+    const ContactOutput o = resolve_contact(p, ci, dt, xi, xi_r);
+    const Vec3 tp = cross(arm_p, o.tangential) + o.rolling;
+    const double f_scale = norm(o.force), t_scale = norm(tp) + 1e-30;
+    EXPECT_NEAR(b.fx[c], o.force.x, 1e-12 * f_scale) << c;
+    EXPECT_NEAR(b.fy[c], o.force.y, 1e-12 * f_scale) << c;
+    EXPECT_NEAR(b.fz[c], o.force.z, 1e-12 * f_scale) << c;
+    EXPECT_NEAR(b.tpx[c], tp.x, 1e-12 * t_scale) << c;
+    EXPECT_NEAR(b.tpz[c], tp.z, 1e-12 * t_scale) << c;
+    EXPECT_NEAR(b.sx[c], xi.x, 1e-12 * norm(xi) + 1e-30) << c;
+    EXPECT_NEAR(b.rz[c], xi_r.z, 1e-12 * norm(xi_r) + 1e-30) << c;
+  }
+}
+
+TEST(ContactBatch, Avx512LoopAgreesBitForBitWithThePortableOne) {
+  if (!avx512_kernel_available()) GTEST_SKIP() << "no x86-64-v4 loop in this build or CPU";
+  const PairParams p = paper_like_params();
+  for (int size : {ContactBatch::kCapacity, 61, 3}) {
+    ContactBatch a = random_batch(size, 11 + static_cast<unsigned>(size));
+    ContactBatch b = a;
+    resolve_batch_portable(p, 2.4e-5, a);
+    resolve_batch_avx512(p, 2.4e-5, b);
+    EXPECT_EQ(std::memcmp(&a, &b, sizeof(ContactBatch)), 0) << "size " << size;
+  }
+}
+
+}  // namespace
+}  // namespace repose::engine
