@@ -24,6 +24,14 @@ endif()
 # -fno-math-errno only drops the errno write of sqrt, so sqrt compiles to one instruction.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -fno-math-errno -DNDEBUG")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -fno-math-errno -g -DNDEBUG")
+# An AVX-512 build of the contact batches, chosen at run time where the CPU has it
+# (engine/contact_batch.cpp). Only in optimised builds, where the contact laws are inlined into
+# it; a test checks that its object exports nothing else.
+set(REPOSE_AVX512_KERNEL OFF)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT REPOSE_SANITIZE
+   AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+  set(REPOSE_AVX512_KERNEL ON)
+endif()
 if(REPOSE_SANITIZE)
   add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)

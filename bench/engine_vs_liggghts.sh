@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Side-by-side DEM speed on the paper's drum: `repose bench --preset paper` against LIGGGHTS 3.8
 # (Debian package) running the deck in ../shared/peer, at the same time step, on one thread/rank
-# and on two, in the same run. Prints particle-steps/s of both and the ratio.
-# Usage: bench/engine_vs_liggghts.sh [STEPS]   (env REPOSE=path/to/repose, PEER=path/to/peer)
+# and on two, in the same run. Each engine runs REPEATS times per thread count, the two
+# alternating, so that both see the same machine; prints every figure, the median of each and
+# the ratio of the medians.
+# Usage: bench/engine_vs_liggghts.sh [STEPS] [REPEATS]   (env REPOSE=path/to/repose, PEER=path/to/peer)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 steps="${1:-3000}"
+repeats="${2:-3}"
 repose="${REPOSE:-build/release/server/repose}"
 peer="${PEER:-../shared/peer}"
 dt="2.4455857e-05"  # the paper preset's step: 0.2 x Rayleigh time, 4089 steps per 0.1 s
@@ -39,11 +42,20 @@ repose_rate() {  # $1 = threads
     python3 -c 'import json,sys; j=json.load(sys.stdin); print("%.4g %d %.1f" % (j["particle_steps_per_s"], j["n_particles"], j["peak_rss_mb"]))'
 }
 
-echo "paper drum, $steps timed steps, dt = $dt s"
-printf '%-8s %-22s %-22s %s\n' threads "repose [p-steps/s]" "LIGGGHTS [p-steps/s]" ratio
+median() { tr ' ' '\n' | grep . | sort -g | awk '{a[NR]=$1} END{print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
+
+echo "paper drum, $steps timed steps, dt = $dt s, $repeats alternating runs of each"
+printf '%-8s %-22s %-22s %s\n' threads "repose [p-steps/s]" "LIGGGHTS [p-steps/s]" "ratio of medians"
 for n in 1 2; do
-  read -r r np rss < <(repose_rate "$n")
-  l=$(liggghts_rate "$n")
-  ratio=$(awk -v a="$r" -v b="$l" 'BEGIN{printf "%.2f", a/b}')
-  printf '%-8s %-22s %-22s %s   (repose: %s particles, peak %s MB)\n' "$n" "$r" "$l" "$ratio" "$np" "$rss"
+  rs="" ls=""
+  for ((k = 0; k < repeats; k++)); do
+    read -r r np rss < <(repose_rate "$n")
+    rs="$rs $r"
+    ls="$ls $(liggghts_rate "$n")"
+  done
+  rm=$(echo "$rs" | median)
+  lm=$(echo "$ls" | median)
+  ratio=$(awk -v a="$rm" -v b="$lm" 'BEGIN{printf "%.2f", a/b}')
+  printf '%-8s %-22s %-22s %s   (repose: %s particles, peak %s MB)\n' "$n" "$rm" "$lm" "$ratio" "$np" "$rss"
+  echo "         runs: repose$rs; LIGGGHTS$ls"
 done

@@ -18,10 +18,9 @@ target_link_libraries(repose_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 # The contact laws choose values instead of branching so that contact batches vectorise; GCC
 # if-converts them only when floating-point operations may not trap (no effect on results).
 target_compile_options(repose_engine PRIVATE -fno-trapping-math)
-# On x86-64 the contact batches also get an AVX-512 build, chosen at run time where the CPU has it.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+if(REPOSE_AVX512_KERNEL)
   target_sources(repose_engine PRIVATE contact_batch_avx512.cpp)
   set_source_files_properties(contact_batch_avx512.cpp PROPERTIES
     COMPILE_OPTIONS "-march=x86-64-v4;-mprefer-vector-width=512")
-  target_compile_definitions(repose_engine PRIVATE REPOSE_AVX512_KERNEL)
+  target_compile_definitions(repose_engine PUBLIC REPOSE_AVX512_KERNEL)
 endif()

@@ -10,7 +10,9 @@ namespace repose::engine {
 void resolve_batch_portable(const PairParams& p, double dt, ContactBatch& b);
 // True when this build has the x86-64-v4 (AVX-512) loop and this CPU can run it.
 bool avx512_kernel_available();
+#ifdef REPOSE_AVX512_KERNEL
 // The loop compiled for x86-64-v4; call only when avx512_kernel_available().
 void resolve_batch_avx512(const PairParams& p, double dt, ContactBatch& b);
+#endif
 
 }  // namespace repose::engine

@@ -5,7 +5,7 @@ repose_test(engine_unit_tests LABEL unit
           rotating_wall_test.cpp spatial_sort_test.cpp
   LIBS repose_engine)
 repose_test(engine_drum_tests LABEL slow SOURCES drum_test.cpp LIBS repose_engine)
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+if(REPOSE_AVX512_KERNEL)
   add_test(NAME EngineBuild.Avx512ObjectExportsOnlyItsLoop
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/avx512_exports_check.sh $<TARGET_FILE:repose_engine>)
   set_tests_properties(EngineBuild.Avx512ObjectExportsOnlyItsLoop PROPERTIES LABELS unit)

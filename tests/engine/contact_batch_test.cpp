@@ -81,7 +81,8 @@ TEST(ContactBatch, MatchesTheSingleContactLaws) {
 }
 
 TEST(ContactBatch, Avx512LoopAgreesBitForBitWithThePortableOne) {
-  if (!avx512_kernel_available()) GTEST_SKIP() << "no x86-64-v4 loop in this build or CPU";
+#ifdef REPOSE_AVX512_KERNEL
+  if (!avx512_kernel_available()) GTEST_SKIP() << "this CPU has no x86-64-v4";
   const PairParams p = paper_like_params();
   for (int size : {ContactBatch::kCapacity, 61, 3}) {
     ContactBatch a = random_batch(size, 11 + static_cast<unsigned>(size));
@@ -90,6 +91,9 @@ TEST(ContactBatch, Avx512LoopAgreesBitForBitWithThePortableOne) {
     resolve_batch_avx512(p, 2.4e-5, b);
     EXPECT_EQ(std::memcmp(&a, &b, sizeof(ContactBatch)), 0) << "size " << size;
   }
+#else
+  GTEST_SKIP() << "this build has no AVX-512 loop (not x86-64, not optimised, or sanitized)";
+#endif
 }
 
 }  // namespace
