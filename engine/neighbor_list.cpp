@@ -99,20 +99,33 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
       cell_items_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
-  auto visit = [&](std::size_t i, auto&& emit) {
+  // Appends to out[used...] the partners j > i of particle i closer than r_i + r_j + skin, in
+  // cell order. Items of a cell are in index order, so each cell is entered past its last j <= i;
+  // every candidate is written and only a near one kept, so the test does not branch.
+  auto visit = [&](std::size_t i, std::vector<std::uint32_t>& out, std::size_t used) {
     std::array<std::uint32_t, 27> cells;
     const int nc = grid.around(cell_of_[i], cells);
+    std::size_t room = 0;
+    for (int c = 0; c < nc; ++c) room += cell_start_[cells[c] + 1] - cell_start_[cells[c]];
+    if (out.size() < used + room) out.resize(2 * (used + room));
+    std::uint32_t* const dst = out.data();
+    const std::uint32_t* const items = cell_items_.data();
     const Vec3 xi = x[i];
+    const double ri = r[i];
     for (int c = 0; c < nc; ++c) {
-      for (std::uint32_t k = cell_start_[cells[c]]; k < cell_start_[cells[c] + 1]; ++k) {
-        const std::uint32_t j = cell_items_[k];
-        if (j <= i) continue;
+      const std::uint32_t* const first = items + cell_start_[cells[c]];
+      const std::uint32_t* const last = items + cell_start_[cells[c] + 1];
+      for (const std::uint32_t* it = std::upper_bound(first, last, static_cast<std::uint32_t>(i));
+           it != last; ++it) {
+        const std::uint32_t j = *it;
         Vec3 d = xi - x[j];
         if (grid.periodic_y) d.y -= period * std::nearbyint(d.y / period);
-        const double cut = r[i] + r[j] + skin;
-        if (norm2(d) < cut * cut) emit(j);
+        const double cut = ri + r[j] + skin;
+        dst[used] = j;
+        used += norm2(d) < cut * cut ? 1 : 0;
       }
     }
+    return used;
   };
 
   // One visit per particle: each thread appends the sorted partners of its contiguous range to
@@ -125,12 +138,13 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
     std::vector<std::uint32_t>& out = part_j_[tid];
-    out.clear();
+    std::size_t used = 0;
     for (std::size_t i = n * tid / nt; i < n * (tid + 1) / nt; ++i) {
-      const std::size_t from = out.size();
-      visit(i, [&out](std::uint32_t j) { out.push_back(j); });
-      std::sort(out.begin() + static_cast<std::ptrdiff_t>(from), out.end());
-      count_[i] = static_cast<std::uint32_t>(out.size() - from);
+      const std::size_t from = used;
+      used = visit(i, out, used);
+      std::sort(out.begin() + static_cast<std::ptrdiff_t>(from),
+                out.begin() + static_cast<std::ptrdiff_t>(used));
+      count_[i] = static_cast<std::uint32_t>(used - from);
     }
 #pragma omp barrier
 #pragma omp single
@@ -139,7 +153,8 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
       for (std::size_t i = 0; i < n; ++i) new_begin_[i + 1] = new_begin_[i] + count_[i];
       new_j_.resize(new_begin_[n]);
     }
-    std::copy(out.begin(), out.end(), new_j_.begin() + new_begin_[n * tid / nt]);
+    std::copy(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(used),
+              new_j_.begin() + new_begin_[n * tid / nt]);
   }
 
   // Carry contact history over: both lists are sorted by (i, j).
