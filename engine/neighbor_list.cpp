@@ -183,14 +183,9 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   second_begin_.assign(n + 1, 0);
   for (std::uint32_t j : j_) ++second_begin_[j + 1];
   for (std::size_t i = 0; i < n; ++i) second_begin_[i + 1] += second_begin_[i];
-  second_slot_.resize(j_.size());
   std::vector<std::uint32_t> fill(second_begin_.begin(), second_begin_.end() - 1);
   entry_of_slot_.resize(j_.size());
-  for (std::uint32_t k = 0; k < j_.size(); ++k) {
-    const std::uint32_t q = fill[j_[k]]++;
-    second_slot_[q] = k;
-    entry_of_slot_[k] = q;
-  }
+  for (std::uint32_t k = 0; k < j_.size(); ++k) entry_of_slot_[k] = fill[j_[k]]++;
 }
 
 void NeighborList::renumber(const std::vector<std::uint32_t>& new_of_old) {

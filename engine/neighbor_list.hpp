@@ -37,14 +37,10 @@ class NeighborList {
   // Slots of particle i as the first member: [begin(i), begin(i+1)).
   std::uint32_t begin(std::size_t i) const { return begin_[i]; }
   std::uint32_t partner(std::size_t slot) const { return j_[slot]; }
-  // Slots where particle j is the second member, in increasing slot order: the entries
-  // [second_begin(j), second_begin(j+1)) of the transposed order; second_slot maps an entry back
-  // to its slot and transposed_entry a slot to its entry.
-  std::uint32_t second_begin(std::size_t j) const { return second_begin_[j]; }
-  std::uint32_t second_slot(std::size_t q) const { return second_slot_[q]; }
-  std::uint32_t transposed_entry(std::size_t slot) const { return entry_of_slot_[slot]; }
-  // The same arrays as raw pointers for the force loops (n + 1 begins, one entry per slot);
-  // valid until the next build() or renumber().
+  // Slots where particle j is the second member, in increasing slot order, are the entries
+  // [second_begins()[j], second_begins()[j+1]) of the transposed order; transposed_entries()[k]
+  // is slot k's entry. These and the arrays above as raw pointers for the force loops (n + 1
+  // begins, one entry per slot); valid until the next build() or renumber().
   const std::uint32_t* begins() const { return begin_.data(); }
   const std::uint32_t* partners() const { return j_.data(); }
   const std::uint32_t* second_begins() const { return second_begin_.data(); }
@@ -58,7 +54,6 @@ class NeighborList {
   std::vector<std::uint32_t> j_;             // second member per slot
   std::vector<ContactHistory> history_;      // per slot
   std::vector<std::uint32_t> second_begin_;  // n + 1
-  std::vector<std::uint32_t> second_slot_;
   std::vector<std::uint32_t> entry_of_slot_;
   // Cell list scratch, kept to avoid reallocating at every rebuild.
   std::vector<std::uint32_t> cell_of_, cell_start_, cell_items_, count_;
