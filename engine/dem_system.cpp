@@ -13,6 +13,11 @@ inline Vec3 wall_velocity(double omega, Vec3 c) {
   return {omega * c.z, 0.0, -omega * c.x};
 }
 
+// The axial offset dy [m] wrapped to the nearest image of a period [m] (inv_period = 1/period).
+inline double nearest_image(double dy, double period, double inv_period) {
+  return dy - period * std::nearbyint(dy * inv_period);
+}
+
 }  // namespace
 
 DemSystem::DemSystem(const DrumWalls& walls, const ContactTable& table, Vec3 gravity, double dt,
@@ -55,7 +60,7 @@ CellGridBox DemSystem::grid_box() const {
 
 Vec3 DemSystem::pair_offset(Vec3 xi, Vec3 xj) const {
   Vec3 d = xi - xj;
-  if (walls_.periodic_axial) d.y -= walls_.length_m * std::nearbyint(d.y * inv_length_);
+  if (walls_.periodic_axial) d.y = nearest_image(d.y, walls_.length_m, inv_length_);
   return d;
 }
 
@@ -260,7 +265,7 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
     for (std::uint32_t k = begin[i]; k < k_end; ++k) {
       const std::uint32_t j = partner[k];
       Vec3 d = xi - x[j];
-      if constexpr (kPeriodic) d.y -= period * std::nearbyint(d.y * inv_period);
+      if constexpr (kPeriodic) d.y = nearest_image(d.y, period, inv_period);
       const double rs = ri + r[j];
       int in = norm2(d) < rs * rs ? 1 : 0;
       // Opaque to the optimiser: without this it turns the test into a jump on the comparison,
