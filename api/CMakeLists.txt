@@ -1,6 +1,7 @@
 # repose_api: request->response handlers, spec and CSV parsing (no sockets).
 add_library(repose_api STATIC
   csv_table.cpp
+  utf8.cpp
   diagnosis_json.cpp
   diagnosis_routes.cpp
   diagnosis_simulate.cpp
@@ -13,6 +14,7 @@ add_library(repose_api STATIC
   http_types.cpp
   job_json.cpp
   job_routes.cpp
+  json_response.cpp
   metrics.cpp
   model_registry.cpp
   model_routes.cpp

@@ -1,7 +1,10 @@
 #include "api/csv_table.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+
+#include "api/utf8.hpp"
 
 namespace repose::api {
 namespace {
@@ -82,6 +85,11 @@ CsvError::CsvError(std::size_t line, std::size_t column, std::string column_name
 CsvTable CsvTable::parse(std::string_view text,
                          const std::map<std::string, ColumnType, std::less<>>& declared) {
   if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  if (const std::size_t bad = invalid_utf8_offset(text); bad != std::string_view::npos) {
+    const std::size_t line =
+        1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + bad, '\n'));
+    throw CsvError(line, 0, "", "the text is not valid UTF-8 (byte " + std::to_string(bad) + ")");
+  }
   std::vector<std::pair<std::size_t, std::vector<std::string>>> raw;
   std::size_t line_no = 0;
   bool have_header = false;

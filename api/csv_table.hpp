@@ -32,9 +32,9 @@ class CsvError : public std::runtime_error {
 
 class CsvTable {
  public:
-  // Throws CsvError for: no header, empty or duplicate column names, a row with the wrong number
-  // of cells, a bad cell in a numeric column (text, empty, NaN, inf), an undeclared column mixing
-  // numbers and text, an unterminated quote.
+  // Throws CsvError for: text that is not UTF-8, no header, empty or duplicate column names, a row
+  // with the wrong number of cells, a bad cell in a numeric column (text, empty, NaN, inf), an
+  // undeclared column mixing numbers and text, an unterminated quote.
   static CsvTable parse(std::string_view text,
                         const std::map<std::string, ColumnType, std::less<>>& declared = {});
 

@@ -5,6 +5,7 @@
 #include "api/csv_table.hpp"
 #include "api/diagnosis_json.hpp"
 #include "api/error.hpp"
+#include "api/json_response.hpp"
 #include "api/measurements_csv.hpp"
 #include "api/query.hpp"
 #include "engine/drum_spec.hpp"
@@ -17,13 +18,6 @@ namespace repose::api {
 namespace {
 
 using nlohmann::json;
-
-Response json_response(const json& body, int status = 200) {
-  Response r;
-  r.status = status;
-  r.body = body.dump();
-  return r;
-}
 
 bool is_csv(const Request& r) {
   return r.content_type.rfind("text/csv", 0) == 0;
@@ -140,14 +134,14 @@ Response post_measurements(storage::MeasurementStore& store, const Request& req)
     const auto it = req.query.find("name");
     if (it == req.query.end() || it->second.empty())
       throw ApiError(400, "bad_request", "a CSV dataset needs ?name=", "name");
-    name = it->second;
+    name = checked_label(it->second, "name");
     format = "csv";
   } else {
     const json j = parse_json_object(req.body);
     check_keys(j, {"name", "rows", "mu_s", "mu_r", "drum_diameter_m"});
     if (!j.contains("name") || !j.at("name").is_string() || j.at("name").get<std::string>().empty())
       throw ApiError(400, "bad_request", "name must be a non-empty string", "name");
-    name = j.at("name").get<std::string>();
+    name = checked_label(j.at("name").get<std::string>(), "name");
     format = "json";
   }
   // Everything is checked before anything is stored.
@@ -160,13 +154,12 @@ Response post_measurements(storage::MeasurementStore& store, const Request& req)
   const auto stored = store.insert_dataset(rec);
   if (!stored)
     throw ApiError(409, "conflict", "a dataset named '" + name + "' exists already", "name");
-  return json_response({{"id", stored->id},
-                        {"name", stored->name},
-                        {"n", stored->n},
-                        {"covariates", set.covariates},
-                        {"labels", labels},
-                        {"created_at", stored->created_at}},
-                       201);
+  return json_response(201, {{"id", stored->id},
+                             {"name", stored->name},
+                             {"n", stored->n},
+                             {"covariates", set.covariates},
+                             {"labels", labels},
+                             {"created_at", stored->created_at}});
 }
 
 Response list_measurements(storage::MeasurementStore& store) {
@@ -178,7 +171,7 @@ Response list_measurements(storage::MeasurementStore& store) {
                    {"n", d.n},
                    {"columns", json::parse(d.columns_json)},
                    {"created_at", d.created_at}});
-  return json_response({{"datasets", out}});
+  return json_response(200, {{"datasets", out}});
 }
 
 Response get_diagnosis(ServiceContext& ctx, storage::MeasurementStore& store, const Request& req) {
@@ -194,7 +187,7 @@ Response get_diagnosis(ServiceContext& ctx, storage::MeasurementStore& store, co
   if (auto a = query_optional_double(req, "alpha", 1e-9, 0.5)) opt.alpha = *a;
   json j = diagnosis_to_json(run_diagnosis(l.set, baseline, opt), opt);
   j["dataset"] = l.record.name;
-  return json_response(j);
+  return json_response(200, j);
 }
 
 Response post_extend(ServiceContext& ctx, storage::MeasurementStore& store, const Request& req) {
@@ -245,16 +238,15 @@ Response post_extend(ServiceContext& ctx, storage::MeasurementStore& store, cons
   active->model = m;
   active->fitted_at = version.fitted_at;
   ctx.models.install(active);
-  return json_response({{"model_version", version.id},
-                        {"extension_id", ext.id},
-                        {"preset", preset},
-                        {"dataset", l.record.name},
-                        {"baseline", rep.baseline},
-                        {"effect", diag.at("effect")},
-                        {"before", diag.at("before")},
-                        {"after", diag.at("after")},
-                        {"model", doc}},
-                       201);
+  return json_response(201, {{"model_version", version.id},
+                             {"extension_id", ext.id},
+                             {"preset", preset},
+                             {"dataset", l.record.name},
+                             {"baseline", rep.baseline},
+                             {"effect", diag.at("effect")},
+                             {"before", diag.at("before")},
+                             {"after", diag.at("after")},
+                             {"model", doc}});
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #include "api/error.hpp"
 
-#include <nlohmann/json.hpp>
+#include "api/json_response.hpp"
 
 namespace repose::api {
 
@@ -8,10 +8,7 @@ Response error_response(int status, const std::string& code, const std::string& 
                         const std::string& field) {
   nlohmann::json e = {{"code", code}, {"message", message}};
   e["field"] = field.empty() ? nlohmann::json(nullptr) : nlohmann::json(field);
-  Response r;
-  r.status = status;
-  r.body = nlohmann::json{{"error", e}}.dump();
-  return r;
+  return json_response(status, nlohmann::json{{"error", e}});
 }
 
 }  // namespace repose::api

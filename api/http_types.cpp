@@ -1,5 +1,7 @@
 #include "api/http_types.hpp"
 
+#include "api/utf8.hpp"
+
 namespace repose::api {
 namespace {
 
@@ -26,7 +28,7 @@ bool decode(std::string_view in, std::string* out) {
       *out += in[i];
     }
   }
-  return true;
+  return is_valid_utf8(*out);
 }
 
 }  // namespace

@@ -1,29 +1,40 @@
 #include "api/job_routes.hpp"
 
+#include <cstdio>
+
 #include "api/error.hpp"
 #include "api/job_json.hpp"
+#include "api/json_response.hpp"
 #include "api/query.hpp"
 #include "api/spec_json.hpp"
+#include "engine/drum_run.hpp"
 #include "model/design.hpp"
 #include "model/observation.hpp"
 
 namespace repose::api {
 namespace {
 
-Response json_response(int status, const nlohmann::json& body) {
-  Response r;
-  r.status = status;
-  r.body = body.dump();
-  return r;
+// A rejected spec as the API's error: `where` prefixes the field ("base.", "point 3: ").
+ApiError spec_error(const SpecError& e, const std::string& where) {
+  if (e.unknown_field) return ApiError(400, "unknown_field", where + e.message, where + e.field);
+  if (e.out_of_range) return ApiError(422, "out_of_range", where + e.message, where + e.field);
+  return ApiError(400, "invalid_spec", where + e.message, where + e.field);
 }
 
 // Validates one spec document (without "force") and turns it into a job to insert.
-storage::NewJob new_job(const nlohmann::json& doc, const std::string& where = {}) {
+storage::NewJob new_job(const nlohmann::json& doc, double max_particle_steps,
+                        const std::string& where = {}) {
   engine::DrumSpec spec;
-  if (auto error = spec_from_json(doc, &spec)) {
-    throw ApiError(error->out_of_range ? 422 : 400,
-                   error->out_of_range ? "out_of_range" : "invalid_spec", where + error->message,
-                   where + error->field);
+  if (auto error = spec_from_json(doc, &spec)) throw spec_error(*error, where);
+  if (const double cost = engine::max_particle_steps(spec); cost > max_particle_steps) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "this run may cost up to %.3g particle-steps (%lld particles), more than this "
+                  "server's limit of %.3g per job: shorten duration_s/max_duration_s or use fewer "
+                  "particles",
+                  cost, static_cast<long long>(engine::estimated_particles(spec)),
+                  max_particle_steps);
+    throw ApiError(422, "too_costly", where + text, where + "duration_s");
   }
   storage::NewJob job;
   job.request_json = doc.dump();
@@ -55,7 +66,7 @@ storage::JobRecord existing_job(ServiceContext& ctx, const Request& request) {
 Response post_job(ServiceContext& ctx, const Request& request) {
   nlohmann::json body = parse_json_object(request.body);
   const bool force = read_force(&body);
-  const storage::NewJob job = new_job(body);
+  const storage::NewJob job = new_job(body, ctx.max_job_particle_steps);
   const auto inserted = ctx.store.insert_job(job, force);
   if (inserted.created && ctx.hooks.job_queued) ctx.hooks.job_queued();
   nlohmann::json out = job_to_json(inserted.job, std::nullopt);
@@ -170,10 +181,11 @@ std::vector<SweepPoint> design_points(ServiceContext& ctx, const nlohmann::json&
   if (kind == "paper-grid") {
     obs = model::paper_grid(drum_diameter_m);
   } else {
-    const double n = json_double(body, "n", 1, static_cast<double>(kMaxSweepJobs));
-    const auto seed =
-        static_cast<std::uint64_t>(json_optional_double(body, "seed", 0, 1e15).value_or(1));
-    const auto count = static_cast<std::size_t>(n);
+    const auto n = json_optional_int(body, "n", 1, static_cast<std::int64_t>(kMaxSweepJobs));
+    if (!n) throw ApiError(400, "bad_request", "missing field n", "n");
+    const auto seed = static_cast<std::uint64_t>(
+        json_optional_int(body, "seed", 0, 1'000'000'000'000'000).value_or(1));
+    const auto count = static_cast<std::size_t>(*n);
     if (kind == "sobol") {
       obs = model::sobol_design(count, box, seed);
     } else if (kind == "lhs") {
@@ -208,11 +220,7 @@ Response post_sweep(ServiceContext& ctx, const Request& request) {
                                  : std::string("quick");
   // Validate the base alone first, so its errors name base fields.
   engine::DrumSpec base_spec;
-  if (auto error = spec_from_json(base, &base_spec)) {
-    throw ApiError(error->out_of_range ? 422 : 400,
-                   error->out_of_range ? "out_of_range" : "invalid_spec", "base." + error->message,
-                   "base." + error->field);
-  }
+  if (auto error = spec_from_json(base, &base_spec)) throw spec_error(*error, "base.");
   std::vector<SweepPoint> points;
   std::string kind;
   if (body.contains("grid")) {
@@ -244,7 +252,7 @@ Response post_sweep(ServiceContext& ctx, const Request& request) {
     doc["mu_s"] = points[i].mu_s;
     doc["mu_r"] = points[i].mu_r;
     doc["rpm"] = points[i].rpm;
-    jobs.push_back(new_job(doc, "point " + std::to_string(i) + ": "));
+    jobs.push_back(new_job(doc, ctx.max_job_particle_steps, "point " + std::to_string(i) + ": "));
   }
   nlohmann::json request_doc = body;
   request_doc["force"] = force;

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "api/error.hpp"
+#include "api/json_response.hpp"
 #include "api/query.hpp"
 #include "engine/drum_spec.hpp"
 #include "model/invert.hpp"
@@ -19,13 +20,6 @@ constexpr double kRpmMin = 0.1, kRpmMax = 200.0;
 constexpr double kDiameterMin = 0.01, kDiameterMax = 10.0;
 constexpr double kAorMax = 90.0;
 constexpr double kCovariateLimit = 1e12;  // covariates: any finite value of sane magnitude
-
-Response json_response(const nlohmann::json& body, int status = 200) {
-  Response r;
-  r.status = status;
-  r.body = body.dump();
-  return r;
-}
 
 std::string preset_of(const std::string& value, const std::string& field) {
   for (const auto& name : engine::preset_names()) {
@@ -111,8 +105,12 @@ Response get_predict(ServiceContext& ctx, const Request& request) {
                        .value_or(preset_diameter(preset));
   auto q = query_point(mu_s, mu_r, rpm, d);
   read_query_covariates(request, covariates, &q);
+  model::Prediction p = model::predict(active->model, q);
+  if (const std::string why = model::physical_check(&p, q.froude); !why.empty()) {
+    throw ApiError(422, "not_physical", why, "rpm");
+  }
   Response r;
-  r.body = prediction_body(model::predict(active->model, q), q.froude, active->version, preset);
+  r.body = prediction_body(p, q.froude, active->version, preset);
   return r;
 }
 
@@ -153,12 +151,16 @@ Response post_predict(ServiceContext& ctx, const Request& request) {
   model::predict_batch(active->model, queries, out);
   nlohmann::json predictions = nlohmann::json::array();
   for (std::size_t i = 0; i < out.size(); ++i) {
+    if (const std::string why = model::physical_check(&out[i], queries[i].froude); !why.empty()) {
+      const std::string field = "points[" + std::to_string(i) + "].rpm";
+      throw ApiError(422, "not_physical", field + ": " + why, field);
+    }
     nlohmann::json one = model::prediction_to_json(out[i]);
     one["froude"] = queries[i].froude;
     predictions.push_back(one);
   }
   return json_response(
-      {{"model_version", active->version}, {"preset", preset}, {"predictions", predictions}});
+      200, {{"model_version", active->version}, {"preset", preset}, {"predictions", predictions}});
 }
 
 Response get_predict_rpm(ServiceContext& ctx, const Request& request) {
@@ -191,7 +193,7 @@ Response get_predict_rpm(ServiceContext& ctx, const Request& request) {
                         {"preset", preset}};
   out["rpm"] = s.reachable ? nlohmann::json(s.rpm) : nlohmann::json(nullptr);
   out["froude"] = s.reachable ? nlohmann::json(s.froude) : nlohmann::json(nullptr);
-  return json_response(out);
+  return json_response(200, out);
 }
 
 nlohmann::json locus_point_json(const model::LocusPoint& p) {
@@ -249,7 +251,7 @@ Response post_calibrate(ServiceContext& ctx, const Request& request) {
                         {"identifiability", c.identifiability},
                         {"locus", locus}};
   out["chosen"] = c.found ? locus_point_json(c.chosen) : nlohmann::json(nullptr);
-  return json_response(out);
+  return json_response(200, out);
 }
 
 nlohmann::json active_model_json(const ActiveModel& m) {
@@ -265,7 +267,7 @@ Response get_model(ServiceContext& ctx, const Request& request) {
   const std::string preset = query_preset(request);
   nlohmann::json j = active_model_json(*ctx.models.get(preset));
   j["requested_preset"] = preset;
-  return json_response(j);
+  return json_response(200, j);
 }
 
 Response get_model_versions(ServiceContext& ctx, const Request& request) {
@@ -295,7 +297,7 @@ Response get_model_versions(ServiceContext& ctx, const Request& request) {
          {"result_ids", v.result_ids},
          {"fitted_at", v.fitted_at}});
   }
-  return json_response({{"versions", versions}});
+  return json_response(200, {{"versions", versions}});
 }
 
 }  // namespace

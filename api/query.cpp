@@ -1,5 +1,6 @@
 #include "api/query.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -73,7 +74,42 @@ void check_query_names(const Request& request, const std::set<std::string>& allo
   }
 }
 
+namespace {
+
+// Deepest nesting of [ and { outside strings; stops counting once past `limit`.
+int json_depth(std::string_view text, int limit) {
+  int depth = 0, deepest = 0;
+  bool in_string = false, escaped = false;
+  for (const char c : text) {
+    if (in_string) {
+      if (escaped) {
+        escaped = false;
+      } else if (c == '\\') {
+        escaped = true;
+      } else if (c == '"') {
+        in_string = false;
+      }
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+      if (deepest > limit) return deepest;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+}  // namespace
+
 nlohmann::json parse_json_object(const std::string& body) {
+  if (json_depth(body, kMaxJsonDepth) > kMaxJsonDepth) {
+    throw ApiError(400, "bad_json",
+                   "the body nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  }
   nlohmann::json j = nlohmann::json::parse(body, nullptr, false);
   if (j.is_discarded()) throw ApiError(400, "bad_json", "the body is not valid JSON");
   if (!j.is_object()) throw ApiError(400, "bad_json", "the body must be a JSON object");
@@ -106,6 +142,42 @@ double json_double(const nlohmann::json& object, const std::string& name, double
   auto value = json_optional_double(object, name, min, max, where);
   if (!value) throw ApiError(400, "bad_request", "missing field " + where + name, where + name);
   return *value;
+}
+
+std::optional<std::int64_t> json_optional_int(const nlohmann::json& object, const std::string& name,
+                                              std::int64_t min, std::int64_t max,
+                                              const std::string& where) {
+  auto it = object.find(name);
+  if (it == object.end() || it->is_null()) return std::nullopt;
+  if (!it->is_number_integer()) {
+    throw ApiError(400, "bad_request", where + name + " must be an integer", where + name);
+  }
+  const bool negative =
+      it->is_number_integer() && !it->is_number_unsigned() && it->get<std::int64_t>() < 0;
+  const std::int64_t value =
+      negative ? it->get<std::int64_t>()
+               : static_cast<std::int64_t>(std::min<std::uint64_t>(
+                     it->get<std::uint64_t>(), static_cast<std::uint64_t>(INT64_MAX)));
+  if (value < min || value > max) {
+    throw ApiError(
+        422, "out_of_range",
+        where + name + " must be in [" + std::to_string(min) + ", " + std::to_string(max) + "]",
+        where + name);
+  }
+  return value;
+}
+
+std::string checked_label(const std::string& value, const std::string& field) {
+  const bool ok =
+      !value.empty() && value.size() <= 64 && std::all_of(value.begin(), value.end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+               c == '.' || c == '_' || c == '-';
+      });
+  if (!ok) {
+    throw ApiError(422, "out_of_range",
+                   field + " must be 1 to 64 characters from A-Z a-z 0-9 . _ -", field);
+  }
+  return value;
 }
 
 std::int64_t path_id(const Request& request) {

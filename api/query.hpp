@@ -21,7 +21,11 @@ std::int64_t query_int(const Request& request, const std::string& name, std::int
 // Rejects (400) any query parameter not in `allowed`.
 void check_query_names(const Request& request, const std::set<std::string>& allowed);
 
-// Parses the body as a JSON object (400 on malformed JSON or a non-object).
+// Nesting depth allowed in any JSON body (objects and arrays); the deepest valid spec needs 3.
+inline constexpr int kMaxJsonDepth = 32;
+
+// Parses the body as a JSON object: 400 on malformed JSON, a non-object, or nesting deeper than
+// kMaxJsonDepth (checked on the raw text before parsing, so no deep tree is ever built).
 nlohmann::json parse_json_object(const std::string& body);
 // Rejects (400) any key of `object` not in `allowed`; `where` prefixes the field name.
 void check_keys(const nlohmann::json& object, const std::set<std::string>& allowed,
@@ -30,6 +34,15 @@ double json_double(const nlohmann::json& object, const std::string& name, double
                    const std::string& where = {});
 std::optional<double> json_optional_double(const nlohmann::json& object, const std::string& name,
                                            double min, double max, const std::string& where = {});
+
+// An integer field in [min, max] (400 when present but not an integer, e.g. 1.5).
+std::optional<std::int64_t> json_optional_int(const nlohmann::json& object, const std::string& name,
+                                              std::int64_t min, std::int64_t max,
+                                              const std::string& where = {});
+
+// A name the service stores and echoes (dataset name, import source tag): 1 to 64 characters
+// from [A-Za-z0-9._-]; 422 naming `field` otherwise.
+std::string checked_label(const std::string& value, const std::string& field);
 
 // The id path parameter as a positive integer (404 when it is not one: no such resource).
 std::int64_t path_id(const Request& request);

@@ -4,6 +4,7 @@
 
 #include "api/error.hpp"
 #include "api/job_json.hpp"
+#include "api/json_response.hpp"
 #include "api/query.hpp"
 #include "api/results_csv.hpp"
 #include "engine/drum_spec.hpp"
@@ -46,23 +47,18 @@ Response get_results(ServiceContext& ctx, const Request& request) {
   }
   nlohmann::json list = nlohmann::json::array();
   for (const auto& result : results) list.push_back(result_to_json(result));
-  r.body = nlohmann::json{
-      {"results", list},
-      {"total", ctx.store.count_results(preset)},
-      {"limit", limit},
-      {"offset",
-       offset}}.dump();
-  return r;
+  return json_response(200, {{"results", list},
+                             {"total", ctx.store.count_results(preset)},
+                             {"limit", limit},
+                             {"offset", offset}});
 }
 
 Response import_results(ServiceContext& ctx, const Request& request) {
   check_query_names(request, {"preset", "source"});
   const std::string preset = preset_param(request, true);
   auto src = request.query.find("source");
-  const std::string source = src == request.query.end() ? "external" : src->second;
-  if (source.empty() || source.size() > 64) {
-    throw ApiError(422, "out_of_range", "source must be 1 to 64 characters", "source");
-  }
+  const std::string source =
+      src == request.query.end() ? "external" : checked_label(src->second, "source");
   ResultsCsv csv;
   try {
     csv = parse_results_csv(request.body, ResultsKind::kResults);
@@ -87,13 +83,9 @@ Response import_results(ServiceContext& ctx, const Request& request) {
   }
   const auto ids = ctx.store.insert_results(records);
   if (ctx.hooks.results_landed) ctx.hooks.results_landed(preset);
-  Response r;
-  r.body = nlohmann::json{{"imported", ids.size()},
-                          {"ids", ids},
-                          {"preset", preset},
-                          {"source", "import:" + source}}
-               .dump();
-  return r;
+  return json_response(
+      200,
+      {{"imported", ids.size()}, {"ids", ids}, {"preset", preset}, {"source", "import:" + source}});
 }
 
 }  // namespace

@@ -12,11 +12,15 @@ struct Rule {
   bool lo_open, hi_open;
 };
 
-constexpr Rule kRules[] = {
-    {"rpm", 0.0, 200.0, true, false},           {"froude", 0.0, 1.0, true, true},
-    {"mu_s", 0.0, 10.0, false, false},          {"mu_r", 0.0, 10.0, false, false},
-    {"aor_deg", 0.0, 90.0, true, true},         {"aor_sd_deg", 0.0, 90.0, true, false},
-    {"drum_diameter_m", 0.0, 10.0, true, false}};
+// The same bounds as a job spec and a prediction: rpm from 0.1, drum from 1 cm. A stated sd
+// below 0.01 deg would weigh its row 1e4 times over one measured to 1 deg and swamp a fit.
+constexpr Rule kRules[] = {{"rpm", 0.1, 200.0, false, false},
+                           {"froude", 1e-4, 1.0, false, true},
+                           {"mu_s", 0.0, 10.0, false, false},
+                           {"mu_r", 0.0, 10.0, false, false},
+                           {"aor_deg", 0.0, 90.0, true, true},
+                           {"aor_sd_deg", 0.01, 90.0, false, false},
+                           {"drum_diameter_m", 0.01, 10.0, false, false}};
 
 std::string range_text(const Rule& r) {
   std::ostringstream s;

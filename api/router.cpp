@@ -1,8 +1,10 @@
 #include "api/router.hpp"
 
+#include <atomic>
 #include <exception>
 
 #include "api/error.hpp"
+#include "storage/sqlite.hpp"
 
 namespace repose::api {
 namespace {
@@ -50,7 +52,16 @@ void Router::add(Route route) {
   routes_.push_back(std::move(route));
 }
 
-Response Router::dispatch(Request& request, std::string* pattern) const {
+Response Router::internal_error(const std::string& route, const std::string& detail) const {
+  static std::atomic<std::uint64_t> next_reference{1};
+  const std::uint64_t ref = next_reference.fetch_add(1);
+  if (error_log_)
+    error_log_("internal error #" + std::to_string(ref) + " in " + route + ": " + detail);
+  return error_response(500, "internal",
+                        "internal error #" + std::to_string(ref) + " (details in the server log)");
+}
+
+Response Router::dispatch(Request& request, std::string* pattern) const noexcept try {
   if (pattern) *pattern = "unmatched";
   const Route* found = nullptr;
   bool path_known = false;
@@ -81,13 +92,33 @@ Response Router::dispatch(Request& request, std::string* pattern) const {
         401, "unauthorized",
         "this server requires 'Authorization: Bearer <token>' on " + found->method + " requests");
   }
+  const std::string route = found->method + " " + found->pattern;
   try {
     return found->handler(request);
   } catch (const ApiError& e) {
     return error_response(e);
+  } catch (const storage::SqliteError& e) {
+    if (e.code() == SQLITE_FULL) {
+      if (error_log_) error_log_(route + ": " + e.what());
+      return error_response(507, "storage_full",
+                            "the database disk is full; nothing was stored, retry once space is "
+                            "freed");
+    }
+    if (e.code() == SQLITE_BUSY || e.code() == SQLITE_LOCKED) {
+      return error_response(503, "busy", "the database is busy; nothing was stored, retry");
+    }
+    return internal_error(route, e.what());
   } catch (const std::exception& e) {
-    return error_response(500, "internal", e.what());
+    return internal_error(route, e.what());
+  } catch (...) {
+    return internal_error(route, "unknown exception");
   }
+} catch (...) {
+  // Only reachable when building an answer itself fails (e.g. out of memory).
+  Response r;
+  r.status = 500;
+  r.body = R"({"error":{"code":"internal","message":"internal error","field":null}})";
+  return r;
 }
 
 }  // namespace repose::api

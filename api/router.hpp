@@ -44,16 +44,24 @@ class Router {
   void set_token(std::string token) { token_ = std::move(token); }
   bool has_token() const { return !token_.empty(); }
 
-  // Finds the route, fills request.path_params, checks auth, runs the handler and turns an
-  // ApiError or any other exception into the JSON error format. *pattern receives the matched
-  // pattern (for metrics), or "unmatched".
-  Response dispatch(Request& request, std::string* pattern = nullptr) const;
+  // Where internal failures are reported in full (the client gets only a reference to them).
+  void set_error_log(std::function<void(const std::string&)> log) { error_log_ = std::move(log); }
+
+  // Finds the route, fills request.path_params, checks auth, runs the handler and turns every
+  // exception into the JSON error format: an ApiError as it says, a full disk 507 and a busy
+  // database 503 (both retryable), anything else 500. Messages of unexpected failures (SQL text,
+  // file names) go to the error log, never to the client. Never throws. *pattern receives the
+  // matched pattern (for metrics), or "unmatched".
+  Response dispatch(Request& request, std::string* pattern = nullptr) const noexcept;
 
   const std::vector<Route>& routes() const { return routes_; }
 
  private:
+  Response internal_error(const std::string& route, const std::string& detail) const;
+
   std::vector<Route> routes_;
   std::string token_;
+  std::function<void(const std::string&)> error_log_;
 };
 
 }  // namespace repose::api

@@ -13,6 +13,9 @@
 
 namespace repose::api {
 
+// About three paper-fidelity runs (each ~3.2e10), ~2.5 h on one core at 1.1e7 particle-steps/s.
+inline constexpr double kDefaultMaxJobParticleSteps = 1e11;
+
 struct ServiceHooks {
   std::function<void()> job_queued;                        // a job was committed as queued
   std::function<void(std::int64_t)> cancel_running;        // stop this running job now
@@ -26,6 +29,8 @@ struct ServiceContext {
   Metrics& metrics;
   ServiceHooks hooks;
   std::string engine_version;  // stamped on every engine result
+  // Jobs whose worst-case cost (engine::max_particle_steps) exceeds this are refused (422).
+  double max_job_particle_steps = kDefaultMaxJobParticleSteps;
 };
 
 }  // namespace repose::api

@@ -79,7 +79,7 @@ const std::vector<Field>& fields() {
       NUM(settle_mu_r, 0.0, 10.0),
       NUM_OPEN(settle_energy_ratio, 0.0, 1.0),
       NUM(settle_max_s, 0.05, 60.0),
-      NUM(rpm, 0.0, 200.0),
+      NUM(rpm, 0.1, 200.0),
       NUM(gravity_m_s2, 0.1, 100.0),
       NUM(dt_s, 0.0, 1e-3),
       NUM_OPEN(dt_rayleigh_fraction, 0.0, 0.5),
@@ -244,7 +244,7 @@ std::optional<SpecError> spec_from_json(const json& body, DrumSpec* out,
     const Field* field = nullptr;
     for (const Field& f : fields())
       if (key == f.name) field = &f;
-    if (field == nullptr) return SpecError{key, "unknown field \"" + key + "\"", false};
+    if (field == nullptr) return SpecError{key, "unknown field \"" + key + "\"", false, true};
     if (auto err = apply_field(*field, it.value(), &spec)) return err;
   }
   if (auto err = validate_spec(spec)) return err;

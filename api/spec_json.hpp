@@ -17,7 +17,8 @@ namespace repose::api {
 struct SpecError {
   std::string field;
   std::string message;
-  bool out_of_range = false;  // true: a well-typed value outside its range (HTTP 422); else 400
+  bool out_of_range = false;   // true: a well-typed value outside its range (HTTP 422); else 400
+  bool unknown_field = false;  // true: a key the spec does not have (HTTP 400 unknown_field)
 };
 
 // Builds a spec from a JSON object: "preset" (paper|quick|tiny; default "quick") selects the base,

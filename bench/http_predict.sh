@@ -6,7 +6,7 @@
 # Usage: bench/http_predict.sh [path/to/repose]   env: DURATION=20s CONNECTIONS=64 THREADS=2
 set -euo pipefail
 cd "$(dirname "$0")/.."
-repose="${1:-${REPOSE_BIN:-./build/release/repose}}"
+repose="${1:-${REPOSE_BIN:-./build/release/server/repose}}"
 duration="${DURATION:-20s}"
 connections="${CONNECTIONS:-64}"
 wrk_threads="${THREADS:-2}"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs the whole test suite with CTest, then the fast unit tests again
-# under AddressSanitizer + UndefinedBehaviorSanitizer (skip that with REPOSE_SKIP_ASAN=1).
+# Sets up, builds and runs the whole test suite with CTest and the README's run command, then the
+# fast unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer (skip that with
+# REPOSE_SKIP_ASAN=1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./deploy/setup.sh
@@ -8,6 +9,8 @@ start=$(date +%s)
 ./deploy/build.sh release
 echo "test: release build took $(( $(date +%s) - start )) s"
 ctest --preset release -j "$(nproc)"
+# The README's first command, run as a user runs it (build, start, health, predict, stop).
+tests/deploy/run_command_test.sh
 if [[ "${REPOSE_SKIP_ASAN:-0}" != "1" ]]; then
   start=$(date +%s)
   ./deploy/build.sh asan --target unit_tests

@@ -182,6 +182,14 @@ double run_time_step(const DrumSpec& spec) {
   return spec.sample_interval_s / per_sample;
 }
 
+double max_particle_steps(const DrumSpec& spec) {
+  const double dt = run_time_step(spec);
+  if (dt <= 0.0) return 0.0;
+  const double rotate_s = spec.mode == AorMode::kFixed ? spec.duration_s : spec.max_duration_s;
+  return static_cast<double>(estimated_particles(spec)) *
+         std::ceil((spec.settle_max_s + rotate_s) / dt);
+}
+
 SettleResult settle_bed(const DrumSpec& spec, const RunControl& control) {
   SettleResult res;
   SizeDistribution psd;

@@ -103,6 +103,11 @@ std::int64_t estimated_particles(const DrumSpec& spec);
 // steps. 0 if the PSD is invalid.
 double run_time_step(const DrumSpec& spec);
 
+// Upper bound on the particle-steps a run of spec costs: estimated_particles x the steps of the
+// longest settle (settle_max_s) and rotation (duration_s, or max_duration_s in auto mode) it may
+// take. 0 if the PSD is invalid. Multiply by ~1e-7 s for the wall time on one core.
+double max_particle_steps(const DrumSpec& spec);
+
 // Fills and settles a bed for spec with the drum at rest (control.settled_bed is ignored).
 struct SettleResult {
   RunStatus status = RunStatus::kDone;  // kDone, kCancelled, kUnstable or kInvalid

@@ -1,6 +1,8 @@
 #include "model/predict.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace repose::model {
@@ -42,6 +44,29 @@ Prediction predict(const Model& model, const Observation& q) {
   p.pi95_deg = {p.aor_deg - half_pi, p.aor_deg + half_pi};
   p.extrapolation = outside_domain(model, q);
   return p;
+}
+
+std::string physical_check(Prediction* p, double froude) {
+  char text[160];
+  if (!(froude < kCriticalFroude)) {
+    std::snprintf(text, sizeof text,
+                  "Froude number %.3g is at or above %.0f: the bed centrifuges and has no angle "
+                  "of repose",
+                  froude, kCriticalFroude);
+    return text;
+  }
+  if (!(p->aor_deg > 0.0 && p->aor_deg < 90.0)) {
+    std::snprintf(text, sizeof text,
+                  "the model gives %.4g deg here, outside (0, 90): this query is too far outside "
+                  "the fitted domain for the model to mean anything",
+                  p->aor_deg);
+    return text;
+  }
+  for (auto* interval : {&p->ci95_deg, &p->pi95_deg}) {
+    (*interval)[0] = std::clamp((*interval)[0], 0.0, 90.0);
+    (*interval)[1] = std::clamp((*interval)[1], 0.0, 90.0);
+  }
+  return {};
 }
 
 void predict_batch(const Model& model, std::span<const Observation> queries,

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <span>
+#include <string>
 
 #include "model/fitted_model.hpp"
 #include "model/observation.hpp"
@@ -30,6 +31,15 @@ Prediction predict(const Model& model, const Observation& query);
 // The same for many queries; out.size() must equal queries.size().
 void predict_batch(const Model& model, std::span<const Observation> queries,
                    std::span<Prediction> out);
+
+// At and above Fr = 1 the bed centrifuges (it rides round with the wall): no angle of repose.
+inline constexpr double kCriticalFroude = 1.0;
+
+// Why `p`, predicted at Froude number `froude`, is not a physical angle of repose: Fr at or
+// above kCriticalFroude, or a model value outside (0, 90) deg (the empirical form grows without
+// bound far outside its domain). Empty when it is one; then its intervals are clipped to
+// [0, 90] deg. Callers refuse the prediction with the reason rather than clamp its value.
+std::string physical_check(Prediction* p, double froude);
 
 // True when the query lies outside the model's fitted domain (Fr, mu_s, mu_r, covariates used).
 bool outside_domain(const Model& model, const Observation& query);

@@ -7,10 +7,13 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <mutex>
 #include <optional>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
 #include "api/error.hpp"
@@ -26,11 +29,21 @@ using tcp = net::ip::tcp;
 
 constexpr auto kIdleTimeout = std::chrono::seconds(60);
 constexpr auto kDrainTimeout = std::chrono::seconds(5);
+constexpr auto kStopTimeout = std::chrono::seconds(10);  // for answers in flight at stop()
 
+class Session;
+
+// What the listener and every session share. The registry lets stop() reach open sessions: idle
+// ones are closed at once, busy ones finish the request they are answering and then close.
 struct Shared {
+  Shared(const api::Router& r, api::Metrics& m, bool log)
+      : router(r), metrics(m), log_requests(log) {}
   const api::Router& router;
   api::Metrics& metrics;
   bool log_requests;
+  std::atomic<bool> stopping{false};
+  std::mutex mutex;
+  std::unordered_map<const Session*, std::weak_ptr<Session>> sessions;
 };
 
 // One connection: reads a request, answers it, and reads the next while the client keeps the
@@ -38,16 +51,36 @@ struct Shared {
 // destroyed (and the socket closed) when no operation is pending any more.
 class Session : public std::enable_shared_from_this<Session> {
  public:
-  Session(tcp::socket&& socket, const Shared& shared)
-      : stream_(std::move(socket)), shared_(shared) {}
+  Session(tcp::socket&& socket, Shared& shared) : stream_(std::move(socket)), shared_(shared) {}
+  ~Session() {
+    std::lock_guard lock(shared_.mutex);
+    shared_.sessions.erase(this);
+  }
 
   void run() {
+    {
+      std::lock_guard lock(shared_.mutex);
+      shared_.sessions.emplace(this, weak_from_this());
+    }
     net::dispatch(stream_.get_executor(),
                   beast::bind_front_handler(&Session::do_read, shared_from_this()));
   }
 
+  // The server is stopping: close now when waiting for a request, else after this answer.
+  void stop() {
+    net::dispatch(stream_.get_executor(), [self = shared_from_this()] {
+      if (!self->busy_) {
+        beast::error_code ignored;
+        self->stream_.socket().shutdown(tcp::socket::shutdown_both, ignored);
+        self->stream_.socket().close(ignored);
+      }
+    });
+  }
+
  private:
   void do_read() {
+    busy_ = false;
+    if (shared_.stopping) return do_close();
     parser_.emplace();
     parser_->body_limit(kMaxBodyBytes);
     parser_->header_limit(16 * 1024);
@@ -57,6 +90,7 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   void on_read(beast::error_code ec, std::size_t) {
+    busy_ = true;
     if (ec == http::error::end_of_stream) return do_close();
     if (ec == http::error::body_limit || ec == http::error::header_limit) {
       const bool body = ec == http::error::body_limit;
@@ -70,7 +104,17 @@ class Session : public std::enable_shared_from_this<Session> {
       target_ = std::string(header.target());
       return send(std::move(r), 11, false, "too_large");
     }
-    if (ec) return;  // timeout, reset or garbage: drop the connection
+    if (ec.category() == beast::error_code(http::error::bad_version).category() &&
+        ec != http::error::partial_message) {
+      // A malformed request (bad request line, header or chunk): say so, then close.
+      started_ = std::chrono::steady_clock::now();
+      method_ = "-";
+      target_ = "-";
+      return send(
+          api::error_response(400, "bad_request", "malformed HTTP request: " + ec.message()), 11,
+          false, "malformed");
+    }
+    if (ec) return;  // timeout, reset or a request cut short: drop the connection
     handle(parser_->release());
   }
 
@@ -83,7 +127,9 @@ class Session : public std::enable_shared_from_this<Session> {
     std::string pattern = "unmatched";
     api::Response response;
     if (!api::parse_target(target_, &request)) {
-      response = api::error_response(400, "bad_request", "malformed request target");
+      response = api::error_response(
+          400, "bad_request",
+          "malformed request target: not an origin-form path, a bad %-escape, or not UTF-8");
     } else {
       request.body = std::move(req.body());
       request.content_type = std::string(req[http::field::content_type]);
@@ -101,7 +147,7 @@ class Session : public std::enable_shared_from_this<Session> {
     res_.result(static_cast<unsigned>(response.status));
     res_.set(http::field::server, "repose");
     res_.set(http::field::content_type, response.content_type);
-    res_.keep_alive(keep_alive);
+    res_.keep_alive(keep_alive && !shared_.stopping);
     res_.body() = std::move(response.body);
     res_.prepare_payload();
     const double seconds =
@@ -120,7 +166,7 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void on_write(bool close, beast::error_code ec, std::size_t) {
     if (ec) return;
-    if (close) return drain();
+    if (close || shared_.stopping) return drain();
     do_read();
   }
 
@@ -147,7 +193,8 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   beast::tcp_stream stream_;
-  const Shared& shared_;
+  Shared& shared_;
+  bool busy_ = false;  // between a complete read and the end of its answer (strand-only)
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
   http::response<http::string_body> res_;
@@ -159,7 +206,7 @@ class Session : public std::enable_shared_from_this<Session> {
 // Accepts connections and starts one Session per connection, each on its own strand.
 class Listener : public std::enable_shared_from_this<Listener> {
  public:
-  Listener(net::io_context& ioc, const tcp::endpoint& endpoint, const Shared& shared)
+  Listener(net::io_context& ioc, const tcp::endpoint& endpoint, Shared& shared)
       : ioc_(ioc), acceptor_(net::make_strand(ioc)), shared_(shared) {
     acceptor_.open(endpoint.protocol());
     acceptor_.set_option(net::socket_base::reuse_address(true));
@@ -196,12 +243,14 @@ class Listener : public std::enable_shared_from_this<Listener> {
 
   net::io_context& ioc_;
   tcp::acceptor acceptor_;
-  const Shared& shared_;
+  Shared& shared_;
 };
 
 }  // namespace
 
 struct HttpServer::Impl {
+  Impl(const api::Router& router, api::Metrics& metrics, bool log_requests)
+      : shared{router, metrics, log_requests} {}
   Shared shared;
   std::optional<net::io_context> ioc;
   std::shared_ptr<Listener> listener;
@@ -209,7 +258,7 @@ struct HttpServer::Impl {
 };
 
 HttpServer::HttpServer(const api::Router& router, api::Metrics& metrics, bool log_requests)
-    : impl_(new Impl{Shared{router, metrics, log_requests}, std::nullopt, nullptr, {}}) {}
+    : impl_(std::make_unique<Impl>(router, metrics, log_requests)) {}
 
 HttpServer::~HttpServer() {
   stop();
@@ -233,6 +282,25 @@ std::uint16_t HttpServer::port() const {
 void HttpServer::stop() {
   if (!impl_->ioc) return;
   if (impl_->listener) impl_->listener->stop();
+  // Drain: no new connections, idle ones closed, requests being answered get their answer.
+  impl_->shared.stopping = true;
+  std::vector<std::shared_ptr<Session>> open;
+  {
+    std::lock_guard lock(impl_->shared.mutex);
+    for (auto& [key, weak] : impl_->shared.sessions) {
+      if (auto session = weak.lock()) open.push_back(std::move(session));
+    }
+  }
+  for (auto& session : open) session->stop();
+  open.clear();
+  const auto deadline = std::chrono::steady_clock::now() + kStopTimeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    {
+      std::lock_guard lock(impl_->shared.mutex);
+      if (impl_->shared.sessions.empty()) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   impl_->ioc->stop();
   for (auto& t : impl_->threads) t.join();
   impl_->threads.clear();

@@ -1,6 +1,7 @@
 // HttpServer: the Beast/Asio HTTP/1.1 listener and its per-connection sessions. Each session
 // reads one request at a time (keep-alive), hands it to the Router as a plain api::Request, writes
-// the response, logs one line and records metrics. Bodies over kMaxBodyBytes get 413.
+// the response, logs one line and records metrics. Bodies over kMaxBodyBytes get 413, malformed
+// HTTP 400 (then the connection closes).
 // Runs its own io threads; start() and stop() from one controlling thread.
 #pragma once
 
@@ -25,7 +26,8 @@ class HttpServer {
   // Binds host:port (port 0: any free port) and starts `threads` io threads. Throws on failure.
   void start(const std::string& host, std::uint16_t port, int threads);
   std::uint16_t port() const;
-  // Stops accepting, closes the io context and joins its threads.
+  // Stops accepting, closes idle connections, waits (up to 10 s) until every request being
+  // answered has had its answer written, then stops the io context and joins its threads.
   void stop();
 
  private:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "engine/drum_spec.hpp"
@@ -25,6 +26,15 @@ std::shared_ptr<const api::ActiveModel> active_from_record(const storage::ModelV
   active->model = model::model_from_json(nlohmann::json::parse(v.model_json));
   active->fitted_at = v.fitted_at;
   return active;
+}
+
+// Why a fit must not answer predictions (empty when it may): a model with non-finite numbers
+// would answer NaN, and a fit with no degrees of freedom left has no error estimate.
+std::string unusable(const model::Model& m) {
+  if (m.stats.dof <= 0) return "no degrees of freedom: more results needed";
+  if (!std::isfinite(m.stats.chi2_dof)) return "chi2/dof is not finite";
+  if (!m.params.allFinite() || !m.covariance.allFinite()) return "non-finite coefficients";
+  return {};
 }
 
 }  // namespace
@@ -120,6 +130,11 @@ bool RefitLoop::refit(const std::string& preset) {
   model::Model fitted = model::fit(model::base_form(), data, options);
   fitted.provenance = "refit of " + std::to_string(data.size()) + " " + preset + " results";
   if (extended) fitted = model::carry_extension(fitted, current->model);
+  if (const std::string why = unusable(fitted); !why.empty()) {
+    log_line("refit " + preset + ": not published (" + why + "); version " +
+             std::to_string(current->version) + " keeps answering");
+    return false;
+  }
 
   const nlohmann::json doc = model::model_to_json(fitted);
   storage::ModelVersionRecord record;

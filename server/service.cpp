@@ -100,6 +100,7 @@ int run_serve(ServeOptions o) {
         [&metrics](double pss) { metrics.set_particle_steps_per_s(pss); });
 
     api::ServiceContext context{store, models, metrics, {}, kVersion};
+    context.max_job_particle_steps = o.max_job_particle_steps;
     context.hooks.job_queued = [&pool] { pool.notify(); };
     context.hooks.cancel_running = [&pool](std::int64_t id) { pool.cancel(id); };
     context.hooks.results_landed = [&refits](const std::string& p) { refits.schedule(p); };
@@ -107,6 +108,7 @@ int run_serve(ServeOptions o) {
     api::Router router;
     build_router(router, context);
     router.set_token(token);
+    router.set_error_log([](const std::string& line) { log_line(line); });
 
     HttpServer http(router, metrics, o.log_requests);
     http.start(o.host, o.port, o.io_threads);

@@ -22,6 +22,7 @@ struct ServeOptions {
   std::string token_file;     // bearer token required on mutating requests when set
   int min_fit_results = 8;    // results of a preset needed before its first refit
   bool log_requests = true;
+  double max_job_particle_steps = api::kDefaultMaxJobParticleSteps;
 };
 
 // Every route of the service (jobs, sweeps, results, model, predict, system).

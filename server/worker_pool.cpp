@@ -81,6 +81,73 @@ void WorkerPool::run_worker(int index) {
   }
 }
 
+// One attempt at storing what a run ended with. Throws when the store refuses (disk full, ...).
+void WorkerPool::store_outcome(const storage::JobRecord& job, JobOutcome& outcome, bool stopping) {
+  switch (outcome.kind) {
+    case JobOutcome::Kind::kDone: {
+      const std::int64_t result_id = store_.complete_job(job.id, outcome.result, outcome.series);
+      outcome.result.id = result_id;
+      outcome.result.job_id = job.id;
+      char tail[96];
+      std::snprintf(tail, sizeof tail, " running -> done (aor %.2f deg, result %lld)",
+                    outcome.result.aor_mean_deg, static_cast<long long>(result_id));
+      log_line(job_label(job) + tail);
+      if (on_result_) on_result_(outcome.result);
+      return;
+    }
+    case JobOutcome::Kind::kFailed:
+      store_.fail_job(job.id, outcome.error, outcome.series);
+      log_line(job_label(job) + " running -> failed: " + outcome.error);
+      return;
+    case JobOutcome::Kind::kCancelled:
+      if (store_.cancel_requested(job.id)) {
+        store_.mark_cancelled(job.id, outcome.series);
+        log_line(job_label(job) + " running -> cancelled");
+      } else if (stopping) {
+        store_.requeue_job(job.id);
+        log_line(job_label(job) + " running -> queued (server stopping)");
+      } else {
+        store_.fail_job(job.id, "the run stopped without a cancel request", outcome.series);
+        log_line(job_label(job) + " running -> failed: stopped without a cancel request");
+      }
+      return;
+  }
+}
+
+// Stores the outcome, retrying while the store refuses (a full disk frees up, a lock clears):
+// every kRecordRetry, kRecordAttempts times. A result that still cannot be stored is given up
+// as the job's failure ("could not be stored") so that a smaller write may still succeed; when
+// the pool stops meanwhile the job goes back to the queue. Only if even that write fails is the
+// job left `running`, for the next start's recovery to requeue.
+void WorkerPool::record_outcome(const storage::JobRecord& job, JobOutcome& outcome, bool stopping) {
+  for (int attempt = 1;; ++attempt) {
+    try {
+      store_outcome(job, outcome, stopping);
+      return;
+    } catch (const std::exception& e) {
+      log_line(job_label(job) + ": recording the outcome failed (attempt " +
+               std::to_string(attempt) + "): " + e.what());
+    }
+    {
+      std::unique_lock lock(mutex_);
+      if (!stopping_) wake_.wait_for(lock, kRecordRetry, [&] { return stopping_; });
+      stopping = stopping || stopping_;
+    }
+    if (stopping && outcome.kind != JobOutcome::Kind::kCancelled) {
+      outcome = JobOutcome{JobOutcome::Kind::kCancelled, {}, std::move(outcome.series), {}};
+    } else if (attempt >= kRecordAttempts && outcome.kind == JobOutcome::Kind::kDone) {
+      outcome = JobOutcome{JobOutcome::Kind::kFailed,
+                           {},
+                           {},
+                           "the result could not be stored after " + std::to_string(attempt) +
+                               " attempts (see the server log)"};
+    } else if (attempt >= 2 * kRecordAttempts) {
+      log_line(job_label(job) + ": giving up; left running for the next start to requeue");
+      return;
+    }
+  }
+}
+
 void WorkerPool::run_one(const storage::JobRecord& job, int index) {
   auto cancel = std::make_shared<std::atomic<bool>>(false);
   {
@@ -111,39 +178,7 @@ void WorkerPool::run_one(const storage::JobRecord& job, int index) {
     running_.erase(job.id);
     stopping = stopping_;
   }
-  try {
-    switch (outcome.kind) {
-      case JobOutcome::Kind::kDone: {
-        const std::int64_t result_id = store_.complete_job(job.id, outcome.result, outcome.series);
-        outcome.result.id = result_id;
-        outcome.result.job_id = job.id;
-        char tail[96];
-        std::snprintf(tail, sizeof tail, " running -> done (aor %.2f deg, result %lld)",
-                      outcome.result.aor_mean_deg, static_cast<long long>(result_id));
-        log_line(job_label(job) + tail);
-        if (on_result_) on_result_(outcome.result);
-        break;
-      }
-      case JobOutcome::Kind::kFailed:
-        store_.fail_job(job.id, outcome.error, outcome.series);
-        log_line(job_label(job) + " running -> failed: " + outcome.error);
-        break;
-      case JobOutcome::Kind::kCancelled:
-        if (store_.cancel_requested(job.id)) {
-          store_.mark_cancelled(job.id, outcome.series);
-          log_line(job_label(job) + " running -> cancelled");
-        } else if (stopping) {
-          store_.requeue_job(job.id);
-          log_line(job_label(job) + " running -> queued (server stopping)");
-        } else {
-          store_.fail_job(job.id, "the run stopped without a cancel request", outcome.series);
-          log_line(job_label(job) + " running -> failed: stopped without a cancel request");
-        }
-        break;
-    }
-  } catch (const std::exception& e) {
-    log_line(job_label(job) + ": recording the outcome failed: " + e.what());
-  }
+  record_outcome(job, outcome, stopping);
   busy_.fetch_sub(1);
 }
 

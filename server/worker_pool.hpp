@@ -1,10 +1,13 @@
 // WorkerPool: N threads that claim queued jobs from the store (transactionally), run each through
 // a JobRunner and record the outcome: done (result + series in one transaction), failed (with the
-// reason), cancelled, or - when the pool is stopping - back to queued. Thread-safe: notify(),
-// cancel() and busy() may be called from any thread; start()/stop() from the owning thread.
+// reason), cancelled, or - when the pool is stopping - back to queued. A write the store refuses
+// (disk full) is retried; a job is never left `running` while the store accepts any write.
+// Thread-safe: notify(), cancel() and busy() may be called from any thread; start()/stop() from the
+// owning thread.
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -41,6 +44,10 @@ using JobRunner =
 
 class WorkerPool {
  public:
+  // A refused write of an outcome is retried this often, this many times (then smaller writes).
+  static constexpr std::chrono::seconds kRecordRetry{2};
+  static constexpr int kRecordAttempts = 15;
+
   // on_result is called (on the worker thread) after a result was committed.
   WorkerPool(storage::Store& store, JobRunner runner, int workers,
              std::function<void(const storage::ResultRecord&)> on_result,
@@ -58,6 +65,8 @@ class WorkerPool {
  private:
   void run_worker(int index);
   void run_one(const storage::JobRecord& job, int index);
+  void store_outcome(const storage::JobRecord& job, JobOutcome& outcome, bool stopping);
+  void record_outcome(const storage::JobRecord& job, JobOutcome& outcome, bool stopping);
 
   storage::Store& store_;
   JobRunner runner_;

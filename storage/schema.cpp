@@ -135,7 +135,8 @@ int migrate(Connection& connection) {
   }
   if (version > static_cast<int>(all.size())) {
     throw SqliteError("database schema version " + std::to_string(version) +
-                      " is newer than this build knows (" + std::to_string(all.size()) + ")");
+                          " is newer than this build knows (" + std::to_string(all.size()) + ")",
+                      SQLITE_MISMATCH);
   }
   for (int next = version + 1; next <= static_cast<int>(all.size()); ++next) {
     Transaction tx(connection);

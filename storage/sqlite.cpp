@@ -4,7 +4,8 @@ namespace repose::storage {
 namespace {
 
 [[noreturn]] void fail(sqlite3* db, std::string_view what) {
-  throw SqliteError(std::string(what) + ": " + (db ? sqlite3_errmsg(db) : "out of memory"));
+  throw SqliteError(std::string(what) + ": " + (db ? sqlite3_errmsg(db) : "out of memory"),
+                    db ? (sqlite3_errcode(db) & 0xff) : SQLITE_NOMEM);
 }
 
 }  // namespace
@@ -101,9 +102,10 @@ Connection::Connection(const std::string& path) {
   const int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX;
   if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string message = std::string("open ") + path + ": " + sqlite3_errmsg(db_);
+    const int code = sqlite3_errcode(db_) & 0xff;
     sqlite3_close(db_);
     db_ = nullptr;
-    throw SqliteError(message);
+    throw SqliteError(message, code);
   }
   sqlite3_busy_timeout(db_, 5000);
 }
@@ -115,10 +117,11 @@ Connection::~Connection() {
 void Connection::exec(std::string_view sql) {
   char* message = nullptr;
   const std::string text(sql);
-  if (sqlite3_exec(db_, text.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
+  const int rc = sqlite3_exec(db_, text.c_str(), nullptr, nullptr, &message);
+  if (rc != SQLITE_OK) {
     std::string error = message ? message : "unknown error";
     sqlite3_free(message);
-    throw SqliteError("exec '" + text + "': " + error);
+    throw SqliteError("exec '" + text + "': " + error, rc & 0xff);
   }
 }
 

@@ -12,10 +12,15 @@
 
 namespace repose::storage {
 
-// Any SQLite failure; the message carries SQLite's own text and the statement.
+// Any SQLite failure; the message carries SQLite's own text and the statement (for logs, not for
+// clients), code() SQLite's primary result code (SQLITE_FULL, SQLITE_BUSY, ...).
 class SqliteError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  SqliteError(const std::string& message, int code) : std::runtime_error(message), code_(code) {}
+  int code() const { return code_; }
+
+ private:
+  int code_;
 };
 
 // One prepared statement. Parameters are 1-based, columns 0-based (SQLite's convention).

@@ -135,6 +135,18 @@ Store::Store(const std::string& path) : path_(path), db_(std::make_unique<Connec
   schema_version_ = migrate(*db_);
 }
 
+void Store::set_size_limit(std::int64_t bytes) {
+  std::lock_guard lock(mutex_);
+  std::int64_t page_size = 4096;
+  {
+    Statement q(db_->handle(), "PRAGMA page_size");
+    if (q.step()) page_size = q.column_int(0);
+  }
+  // SQLite's default (and largest) cap stands for "no limit".
+  const std::int64_t pages = bytes > 0 ? std::max<std::int64_t>(1, bytes / page_size) : 4294967294;
+  db_->exec("PRAGMA max_page_count=" + std::to_string(pages));
+}
+
 // --- jobs ---------------------------------------------------------------------------------------
 
 Store::Inserted Store::insert_job_locked(const NewJob& job, bool force) {

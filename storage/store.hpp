@@ -22,6 +22,9 @@ class Store {
   explicit Store(const std::string& path);
 
   int schema_version() const { return schema_version_; }
+  // Caps the file at about `bytes` (PRAGMA max_page_count; never below its current size); 0
+  // lifts the cap. A write past it fails with SQLITE_FULL, exactly as on a full disk.
+  void set_size_limit(std::int64_t bytes);
   const std::string& path() const { return path_; }
 
   // --- jobs -----------------------------------------------------------------------------------

@@ -43,7 +43,10 @@ void run(const PredictArgs& a) {
     }
     q.covariates[kv.substr(0, eq)] = v;
   }
-  const model::Prediction p = model::predict(m, q);
+  model::Prediction p = model::predict(m, q);
+  if (const std::string why = model::physical_check(&p, q.froude); !why.empty()) {
+    throw std::invalid_argument("no prediction: " + why);
+  }
   if (a.json) {
     nlohmann::json j = model::prediction_to_json(p);
     j["model"] = m.name;

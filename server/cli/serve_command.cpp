@@ -32,6 +32,11 @@ void add_serve_command(CLI::App& app) {
                   "model, version 0, answers)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--max-job-particle-steps", options->max_job_particle_steps,
+                  "refuse jobs whose worst-case cost exceeds this many particle-steps "
+                  "(a paper-preset run is about 3.7e10)")
+      ->capture_default_str()
+      ->check(CLI::Range(1e3, 1e16));
   cmd->callback([options] {
     const int code = server::run_serve(*options);
     if (code != 0) throw CLI::RuntimeError(code);

@@ -120,7 +120,8 @@ TEST(Router, ErrorsCarryCodeMessageAndField) {
   Request boom = make("GET", "/v1/fail");
   Response d = router.dispatch(boom);
   EXPECT_EQ(d.status, 500);
-  EXPECT_EQ(error_of(d).at("message"), "boom");
+  EXPECT_EQ(error_of(d).at("code"), "internal");
+  EXPECT_EQ(d.body.find("boom"), std::string::npos) << "internal details reach the client";
 }
 
 TEST(Router, TokenGuardsOnlyMutatingRoutes) {

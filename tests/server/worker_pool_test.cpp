@@ -125,6 +125,57 @@ TEST_F(WorkerPoolTest, StopPutsRunningJobsBackInTheQueue) {
   EXPECT_EQ(store_->count_results(""), 0);
 }
 
+// The store fills up (SQLITE_FULL, as on a full disk) just as a run ends: its result is kept and
+// written once space returns, and the job is never seen done without its result.
+TEST_F(WorkerPoolTest, AResultRefusedByAFullStoreIsWrittenOnceSpaceReturns) {
+  const auto id = queue("full");
+  std::atomic<int> results{0};
+  const JobRunner inner = stepping_runner(3);
+  WorkerPool pool(
+      *store_,
+      [&](const storage::JobRecord& job, const std::atomic<bool>& cancel,
+          const std::function<void(const RunReport&)>& report) {
+        JobOutcome out = inner(job, cancel, report);
+        out.series.t_s.assign(20000, 1.0);  // more pages than the full file can take
+        out.series.aor_deg.assign(20000, 31.0);
+        store_->set_size_limit(1);
+        return out;
+      },
+      1, [&](const storage::ResultRecord&) { ++results; }, nullptr);
+  pool.start();
+  std::this_thread::sleep_for(WorkerPool::kRecordRetry + 1s);
+  EXPECT_EQ(store_->get_job(id)->status, storage::JobStatus::kRunning);
+  EXPECT_EQ(store_->count_results(""), 0);
+  store_->set_size_limit(0);
+  ASSERT_TRUE(wait_for([&] { return results.load() == 1; }, WorkerPool::kRecordRetry * 2 + 1s));
+  pool.stop();
+  EXPECT_EQ(store_->get_job(id)->status, storage::JobStatus::kDone);
+  EXPECT_EQ(store_->get_series(id).t_s.size(), 20000u);
+  EXPECT_EQ(store_->count_results(""), 1);
+}
+
+// Stopping while the store is full: the job goes back to the queue rather than staying running.
+TEST_F(WorkerPoolTest, StoppingWhileTheStoreIsFullRequeuesTheJob) {
+  const auto id = queue("full-stop");
+  const JobRunner inner = stepping_runner(3);
+  WorkerPool pool(
+      *store_,
+      [&](const storage::JobRecord& job, const std::atomic<bool>& cancel,
+          const std::function<void(const RunReport&)>& report) {
+        JobOutcome out = inner(job, cancel, report);
+        out.series.t_s.assign(20000, 1.0);
+        out.series.aor_deg.assign(20000, 31.0);
+        store_->set_size_limit(1);
+        return out;
+      },
+      1, nullptr, nullptr);
+  pool.start();
+  std::this_thread::sleep_for(500ms);
+  pool.stop();
+  EXPECT_EQ(store_->get_job(id)->status, storage::JobStatus::kQueued);
+  EXPECT_EQ(store_->count_results(""), 0);
+}
+
 TEST_F(WorkerPoolTest, AFailingRunIsFailedWithItsReasonAndGivesNoResult) {
   const auto id = queue("bad");
   WorkerPool pool(
