@@ -1,8 +1,20 @@
 #include "api/model_registry.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include "model/model_json.hpp"
 #include "model/reference_models.hpp"
 
 namespace repose::api {
+
+std::shared_ptr<const ActiveModel> active_from_record(const storage::ModelVersionRecord& v) {
+  auto active = std::make_shared<ActiveModel>();
+  active->version = v.id;
+  active->preset = v.preset;
+  active->model = model::model_from_json(nlohmann::json::parse(v.model_json));
+  active->fitted_at = v.fitted_at;
+  return active;
+}
 
 ModelRegistry::ModelRegistry() {
   auto ref = std::make_shared<ActiveModel>();
@@ -16,6 +28,20 @@ std::shared_ptr<const ActiveModel> ModelRegistry::get(const std::string& preset)
   std::lock_guard lock(mutex_);
   auto it = by_preset_.find(preset);
   return it == by_preset_.end() ? reference_ : it->second;
+}
+
+std::shared_ptr<const ActiveModel> ModelRegistry::version(std::int64_t id,
+                                                          storage::Store& store) const {
+  if (id == 0) return reference_;
+  {
+    std::lock_guard lock(mutex_);
+    if (auto it = by_version_.find(id); it != by_version_.end()) return it->second;
+  }
+  const auto record = store.get_model_version(id);
+  if (!record) return nullptr;
+  auto active = active_from_record(*record);
+  std::lock_guard lock(mutex_);
+  return by_version_.emplace(id, std::move(active)).first->second;
 }
 
 void ModelRegistry::install(std::shared_ptr<const ActiveModel> model) {

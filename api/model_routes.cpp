@@ -1,6 +1,8 @@
 #include "api/model_routes.hpp"
 
 #include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <set>
 
 #include "api/error.hpp"
@@ -28,16 +30,54 @@ std::string preset_of(const std::string& value, const std::string& field) {
   throw ApiError(422, "out_of_range", field + " must be one of paper, quick, tiny", field);
 }
 
-std::string query_preset(const Request& request) {
-  auto it = request.query.find("preset");
-  return it == request.query.end() ? "paper" : preset_of(it->second, "preset");
+// The model a request is answered with: a pinned version (model_version, 0 = the paper model),
+// else the preset's current one. A pinned fit belongs to one preset; naming another is a 422.
+struct Answering {
+  std::shared_ptr<const ActiveModel> active;
+  std::string preset;
+};
+
+Answering answering(ServiceContext& ctx, std::optional<std::string> preset,
+                    std::optional<std::int64_t> version) {
+  if (!version) {
+    const std::string p = preset.value_or("paper");
+    return {ctx.models.get(p), p};
+  }
+  auto active = ctx.models.version(*version, ctx.store);
+  if (!active) {
+    throw ApiError(404, "not_found",
+                   "no model version " + std::to_string(*version) + " (see /v1/model/versions)",
+                   "model_version");
+  }
+  if (*version == 0) return {active, preset.value_or("paper")};
+  if (preset && *preset != active->preset) {
+    throw ApiError(422, "out_of_range",
+                   "model_version " + std::to_string(*version) + " is a fit of preset " +
+                       active->preset + ", not " + *preset,
+                   "model_version");
+  }
+  return {active, active->preset};
 }
 
-std::string body_preset(const nlohmann::json& body) {
-  auto it = body.find("preset");
-  if (it == body.end()) return "paper";
-  if (!it->is_string()) throw ApiError(400, "bad_request", "preset must be a string", "preset");
-  return preset_of(it->get<std::string>(), "preset");
+Answering query_model(ServiceContext& ctx, const Request& request) {
+  std::optional<std::string> preset;
+  if (auto it = request.query.find("preset"); it != request.query.end()) {
+    preset = preset_of(it->second, "preset");
+  }
+  std::optional<std::int64_t> version;
+  if (request.query.count("model_version")) {
+    version = query_int(request, "model_version", 0, 0, INT64_MAX);
+  }
+  return answering(ctx, preset, version);
+}
+
+Answering body_model(ServiceContext& ctx, const nlohmann::json& body) {
+  std::optional<std::string> preset;
+  if (auto it = body.find("preset"); it != body.end()) {
+    if (!it->is_string()) throw ApiError(400, "bad_request", "preset must be a string", "preset");
+    preset = preset_of(it->get<std::string>(), "preset");
+  }
+  return answering(ctx, preset, json_optional_int(body, "model_version", 0, INT64_MAX));
 }
 
 double preset_diameter(const std::string& preset) {
@@ -79,25 +119,26 @@ void read_query_covariates(const Request& request, const std::vector<std::string
 }
 
 // The hot path: formatted directly, no JSON tree.
-std::string prediction_body(const model::Prediction& p, double froude, std::int64_t version,
-                            const std::string& preset) {
-  char buffer[384];
+std::string prediction_body(const model::Prediction& p, const model::Observation& q,
+                            std::int64_t version, const std::string& preset) {
+  char buffer[448];
   const int n = std::snprintf(
       buffer, sizeof buffer,
       "{\"aor_deg\":%.10g,\"ci95_deg\":[%.10g,%.10g],\"pi95_deg\":[%.10g,%.10g],"
-      "\"se_mean_deg\":%.6g,\"froude\":%.10g,\"model_version\":%lld,\"preset\":\"%s\","
-      "\"extrapolation\":%s}",
-      p.aor_deg, p.ci95_deg[0], p.ci95_deg[1], p.pi95_deg[0], p.pi95_deg[1], p.se_mean_deg, froude,
-      static_cast<long long>(version), preset.c_str(), p.extrapolation ? "true" : "false");
+      "\"se_mean_deg\":%.6g,\"froude\":%.10g,\"drum_diameter_m\":%.10g,\"model_version\":%lld,"
+      "\"preset\":\"%s\",\"extrapolation\":%s}",
+      p.aor_deg, p.ci95_deg[0], p.ci95_deg[1], p.pi95_deg[0], p.pi95_deg[1], p.se_mean_deg,
+      q.froude, q.drum_diameter_m, static_cast<long long>(version), preset.c_str(),
+      p.extrapolation ? "true" : "false");
   return std::string(buffer, static_cast<std::size_t>(n));
 }
 
 Response get_predict(ServiceContext& ctx, const Request& request) {
-  const std::string preset = query_preset(request);
-  const auto active = ctx.models.get(preset);
+  const auto [active, preset] = query_model(ctx, request);
   const auto covariates = covariate_names(active->model);
-  check_query_names(request,
-                    with_covariates({"mu_s", "mu_r", "rpm", "diameter_m", "preset"}, covariates));
+  check_query_names(
+      request, with_covariates({"mu_s", "mu_r", "rpm", "diameter_m", "preset", "model_version"},
+                               covariates));
   const double mu_s = query_double(request, "mu_s", 0.0, kMuMax);
   const double mu_r = query_double(request, "mu_r", 0.0, kMuMax);
   const double rpm = query_double(request, "rpm", kRpmMin, kRpmMax);
@@ -110,14 +151,14 @@ Response get_predict(ServiceContext& ctx, const Request& request) {
     throw ApiError(422, "not_physical", why, "rpm");
   }
   Response r;
-  r.body = prediction_body(p, q.froude, active->version, preset);
+  r.body = prediction_body(p, q, active->version, preset);
   return r;
 }
 
 Response post_predict(ServiceContext& ctx, const Request& request) {
   const nlohmann::json body = parse_json_object(request.body);
-  check_keys(body, {"preset", "points"});
-  const std::string preset = body_preset(body);
+  check_keys(body, {"preset", "model_version", "points"});
+  const auto [active, preset] = body_model(ctx, body);
   auto it = body.find("points");
   if (it == body.end() || !it->is_array()) {
     throw ApiError(400, "bad_request", "points must be an array of {mu_s, mu_r, rpm}", "points");
@@ -128,7 +169,6 @@ Response post_predict(ServiceContext& ctx, const Request& request) {
                    "points");
   }
   const double default_d = preset_diameter(preset);
-  const auto active = ctx.models.get(preset);
   const auto covariates = covariate_names(active->model);
   const auto allowed = with_covariates({"mu_s", "mu_r", "rpm", "diameter_m"}, covariates);
   std::vector<model::Observation> queries;
@@ -157,19 +197,26 @@ Response post_predict(ServiceContext& ctx, const Request& request) {
     }
     nlohmann::json one = model::prediction_to_json(out[i]);
     one["froude"] = queries[i].froude;
+    one["drum_diameter_m"] = queries[i].drum_diameter_m;
     predictions.push_back(one);
   }
   return json_response(
       200, {{"model_version", active->version}, {"preset", preset}, {"predictions", predictions}});
 }
 
+// Ends of searched ranges to 9 significant digits: 5, not 4.999999999999999.
+double rounded(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", v);
+  return std::strtod(text, nullptr);
+}
+
 Response get_predict_rpm(ServiceContext& ctx, const Request& request) {
-  const std::string preset = query_preset(request);
-  const auto active = ctx.models.get(preset);
+  const auto [active, preset] = query_model(ctx, request);
   const auto covariates = covariate_names(active->model);
-  check_query_names(
-      request, with_covariates({"mu_s", "mu_r", "aor_deg", "diameter_m", "preset", "extrapolate"},
-                               covariates));
+  check_query_names(request, with_covariates({"mu_s", "mu_r", "aor_deg", "diameter_m", "preset",
+                                              "extrapolate", "model_version"},
+                                             covariates));
   const double mu_s = query_double(request, "mu_s", 0.0, kMuMax);
   const double mu_r = query_double(request, "mu_r", 0.0, kMuMax);
   const double aor = query_double(request, "aor_deg", 0.0, kAorMax);
@@ -185,12 +232,15 @@ Response get_predict_rpm(ServiceContext& ctx, const Request& request) {
   auto at = query_point(mu_s, mu_r, 1.0, d);
   read_query_covariates(request, covariates, &at);
   const auto s = model::rpm_for_target(active->model, at, aor, extrapolate);
-  nlohmann::json out = {{"reachable", s.reachable},
-                        {"rpm_range", {s.rpm_range.lo, s.rpm_range.hi}},
-                        {"aor_range_deg", {s.aor_range_deg.lo, s.aor_range_deg.hi}},
-                        {"message", s.message},
-                        {"model_version", active->version},
-                        {"preset", preset}};
+  nlohmann::json out = {
+      {"reachable", s.reachable},
+      {"rpm_range", {rounded(s.rpm_range.lo), rounded(s.rpm_range.hi)}},
+      {"aor_range_deg", {rounded(s.aor_range_deg.lo), rounded(s.aor_range_deg.hi)}},
+      {"extrapolation", s.extrapolation},
+      {"message", s.message},
+      {"drum_diameter_m", d},
+      {"model_version", active->version},
+      {"preset", preset}};
   out["rpm"] = s.reachable ? nlohmann::json(s.rpm) : nlohmann::json(nullptr);
   out["froude"] = s.reachable ? nlohmann::json(s.froude) : nlohmann::json(nullptr);
   return json_response(200, out);
@@ -206,8 +256,8 @@ nlohmann::json locus_point_json(const model::LocusPoint& p) {
 
 Response post_calibrate(ServiceContext& ctx, const Request& request) {
   const nlohmann::json body = parse_json_object(request.body);
-  check_keys(body, {"preset", "measurements", "drum_diameter_m", "prior_mu_s"});
-  const std::string preset = body_preset(body);
+  check_keys(body, {"preset", "model_version", "measurements", "drum_diameter_m", "prior_mu_s"});
+  const auto [active, preset] = body_model(ctx, body);
   const double d = json_optional_double(body, "drum_diameter_m", kDiameterMin, kDiameterMax)
                        .value_or(preset_diameter(preset));
   model::CalibrateOptions options;
@@ -234,7 +284,6 @@ Response post_calibrate(ServiceContext& ctx, const Request& request) {
     o.sd_deg = json_optional_double(m, "aor_sd_deg", 1e-3, 45, where).value_or(0.5);
     measured.push_back(o);
   }
-  const auto active = ctx.models.get(preset);
   const auto c = model::calibrate(active->model, measured, options);
   nlohmann::json locus = nlohmann::json::array();
   for (const auto& p : c.locus) locus.push_back(locus_point_json(p));
@@ -263,9 +312,9 @@ nlohmann::json active_model_json(const ActiveModel& m) {
 }
 
 Response get_model(ServiceContext& ctx, const Request& request) {
-  check_query_names(request, {"preset"});
-  const std::string preset = query_preset(request);
-  nlohmann::json j = active_model_json(*ctx.models.get(preset));
+  check_query_names(request, {"preset", "model_version"});
+  const auto [active, preset] = query_model(ctx, request);
+  nlohmann::json j = active_model_json(*active);
   j["requested_preset"] = preset;
   return json_response(200, j);
 }
@@ -306,12 +355,15 @@ void add_model_routes(Router& router, ServiceContext& ctx) {
   ServiceContext* c = &ctx;
   const ParamDoc preset{"preset", "string", false,
                         "fidelity whose fitted model answers: paper (default), quick, tiny"};
+  const ParamDoc version{"model_version", "integer", false,
+                         "answer with this stored version (0: the paper model) instead of the "
+                         "preset's current one; 404 when unknown"};
   router.add({"GET",
               "/v1/model",
               [c](const Request& r) { return get_model(*c, r); },
               {"The model answering predictions: version, form, coefficients, stderr, chi2_dof, "
                "n, domain, fitted_at",
-               {preset},
+               {preset, version},
                "",
                {200, 422}}});
   router.add(
@@ -328,7 +380,8 @@ void add_model_routes(Router& router, ServiceContext& ctx) {
                 {"mu_r", "number", true, "rolling friction, 0..2"},
                 {"rpm", "number", true, "drum speed, 0.1..200"},
                 {"diameter_m", "number", false, "drum diameter, default the preset's"},
-                preset},
+                preset,
+                version},
                "",
                {200, 400, 422}}});
   router.add({"POST",
@@ -347,7 +400,8 @@ void add_model_routes(Router& router, ServiceContext& ctx) {
                 {"aor_deg", "number", true, "target AoR, 0..90"},
                 {"diameter_m", "number", false, "drum diameter"},
                 {"extrapolate", "string", false, "true|false (default false)"},
-                preset},
+                preset,
+                version},
                "",
                {200, 400, 422}}});
   router.add({"POST",

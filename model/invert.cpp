@@ -290,7 +290,14 @@ SpeedSolution rpm_for_target(const Model& model, const Observation& at, double t
       s.froude = d0 == 0.0 ? a : 0.5 * (a + b);
       s.rpm = rpm_from_froude(s.froude, at.drum_diameter_m);
       s.reachable = true;
-      s.message = "reachable";
+      o.froude = s.froude;
+      s.extrapolation = outside_domain(model, o);
+      s.message = s.extrapolation ? "reachable by extrapolation: outside the fitted domain (Fr " +
+                                        fmt(model.domain.froude.lo, 3) + " to " +
+                                        fmt(model.domain.froude.hi, 3) + ", drum " +
+                                        fmt(model.domain.drum_diameter_m.lo, 3) + " to " +
+                                        fmt(model.domain.drum_diameter_m.hi, 3) + " m)"
+                                  : "reachable";
       return s;
     }
   }

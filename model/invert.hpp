@@ -67,6 +67,7 @@ struct SpeedSolution {
   double froude = 0.0;  // when reachable
   Range rpm_range;      // speeds searched (the fitted Fr domain, or 0 < Fr < 1 with extrapolation)
   Range aor_range_deg;  // AoR reachable over rpm_range at these frictions
+  bool extrapolation = false;  // reachable, but at a point outside the model's fitted domain
   std::string message;
 };
 

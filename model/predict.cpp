@@ -11,6 +11,8 @@ bool outside_domain(const Model& model, const Observation& q) {
   const Domain& d = model.domain;
   if (!d.froude.contains(q.froude) || !d.mu_s.contains(q.mu_s) || !d.mu_r.contains(q.mu_r))
     return true;
+  // A domain without a diameter (hi = 0) is from a model file that did not record one.
+  if (d.drum_diameter_m.hi > 0 && !d.drum_diameter_m.contains(q.drum_diameter_m)) return true;
   for (const std::string& v : extra_variables(model.form)) {
     const auto range = d.covariates.find(v);
     const auto value = variable(q, v);

@@ -41,7 +41,8 @@ inline constexpr double kCriticalFroude = 1.0;
 // [0, 90] deg. Callers refuse the prediction with the reason rather than clamp its value.
 std::string physical_check(Prediction* p, double froude);
 
-// True when the query lies outside the model's fitted domain (Fr, mu_s, mu_r, covariates used).
+// True when the query lies outside the model's fitted domain (Fr, mu_s, mu_r, drum diameter,
+// covariates used).
 bool outside_domain(const Model& model, const Observation& query);
 
 }  // namespace repose::model

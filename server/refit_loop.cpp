@@ -19,15 +19,6 @@ constexpr auto kCoalesceWindow = std::chrono::milliseconds(250);
 // Floor on a result's sd (deg): a run with a perfectly flat series must not get infinite weight.
 constexpr double kMinSdDeg = 0.1;
 
-std::shared_ptr<const api::ActiveModel> active_from_record(const storage::ModelVersionRecord& v) {
-  auto active = std::make_shared<api::ActiveModel>();
-  active->version = v.id;
-  active->preset = v.preset;
-  active->model = model::model_from_json(nlohmann::json::parse(v.model_json));
-  active->fitted_at = v.fitted_at;
-  return active;
-}
-
 // Why a fit must not answer predictions (empty when it may): a model with non-finite numbers
 // would answer NaN, and a fit with no degrees of freedom left has no error estimate.
 std::string unusable(const model::Model& m) {
@@ -51,7 +42,7 @@ void RefitLoop::start() {
   for (const auto& preset : engine::preset_names()) {
     try {
       if (auto v = store_.latest_model_version(preset)) {
-        models_.install(active_from_record(*v));
+        models_.install(api::active_from_record(*v));
         log_line("model: " + preset + " answers with stored version " + std::to_string(v->id));
       }
     } catch (const std::exception& e) {
@@ -150,7 +141,7 @@ bool RefitLoop::refit(const std::string& preset) {
   record.model_json = doc.dump();
   record.id = store_.insert_model_version(record);
   const auto stored = store_.latest_model_version(preset);
-  models_.install(active_from_record(stored ? *stored : record));
+  models_.install(api::active_from_record(stored ? *stored : record));
   metrics_.add_refit();
   char tail[128];
   std::snprintf(

@@ -481,6 +481,15 @@ std::optional<ModelVersionRecord> Store::latest_model_version(const std::string&
   return read_model(q);
 }
 
+std::optional<ModelVersionRecord> Store::get_model_version(std::int64_t id) {
+  std::lock_guard lock(mutex_);
+  Statement q(db_->handle(),
+              std::string("SELECT ") + kModelColumns + " FROM model_versions WHERE id = ?1");
+  q.bind(1, id);
+  if (!q.step()) return std::nullopt;
+  return read_model(q);
+}
+
 // --- sweeps -------------------------------------------------------------------------------------
 
 SweepRecord Store::create_sweep(const std::string& kind, const std::string& request_json,

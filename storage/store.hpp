@@ -80,6 +80,7 @@ class Store {
   std::int64_t insert_model_version(ModelVersionRecord record);
   std::vector<ModelVersionRecord> list_model_versions(const std::string& preset);
   std::optional<ModelVersionRecord> latest_model_version(const std::string& preset);
+  std::optional<ModelVersionRecord> get_model_version(std::int64_t id);
 
   // --- sweeps ---------------------------------------------------------------------------------
   // Creates the sweep and all its jobs in one transaction (identical specs de-duplicated as in

@@ -7,6 +7,8 @@
 #include <numbers>
 
 #include "api/system_routes.hpp"
+#include "model/model_json.hpp"
+#include "model/reference_models.hpp"
 #include "service_fixture.hpp"
 
 namespace repose::api {
@@ -127,6 +129,99 @@ TEST_F(ModelRoutes, RpmInverseRecoversTheSpeed) {
   const auto j = nlohmann::json::parse(r.body);
   ASSERT_TRUE(j.at("reachable").get<bool>()) << r.body;
   EXPECT_NEAR(j.at("rpm").get<double>(), 12.0, 0.05);
+}
+
+// Stores a version of the paper model with a = `a` for `preset`, as a refit would.
+std::int64_t store_version(storage::Store& store, const std::string& preset, double a) {
+  model::Model m = *model::reference_model("paper");
+  m.params[0] = a;
+  const nlohmann::json doc = model::model_to_json(m);
+  storage::ModelVersionRecord v;
+  v.preset = preset;
+  v.form = m.form.name;
+  v.coefficients_json = doc.at("coefficients").dump();
+  v.covariance_json = doc.at("covariance").dump();
+  v.stderr_json = doc.at("stderr").dump();
+  v.chi2_dof = 1.0;
+  v.n = 10;
+  v.domain_json = doc.at("domain").dump();
+  v.model_json = doc.dump();
+  return store.insert_model_version(v);
+}
+
+TEST_F(ModelRoutes, PredictionsCanBePinnedToAModelVersion) {
+  const auto v1 = store_version(*store_, "quick", 21.0);
+  const auto v2 = store_version(*store_, "quick", 23.0);
+  auto newest = std::make_shared<ActiveModel>(*active_from_record(*store_->get_model_version(v2)));
+  models_.install(newest);  // quick now answers with v2
+  auto aor = [&](const std::string& target) {
+    const Response r = call("GET", target);
+    EXPECT_EQ(r.status, 200) << target << " " << r.body;
+    return nlohmann::json::parse(r.body);
+  };
+  const std::string q = "/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&diameter_m=0.14";
+  EXPECT_EQ(aor(q + "&preset=quick").at("model_version"), v2);
+  const auto pinned = aor(q + "&model_version=" + std::to_string(v1));
+  EXPECT_EQ(pinned.at("model_version"), v1);
+  EXPECT_EQ(pinned.at("preset"), "quick");
+  EXPECT_NEAR(pinned.at("aor_deg").get<double>(), paper_eq3(0.5, 0.2, 10, 0.14, 21.0), 1e-6);
+  EXPECT_NEAR(aor(q + "&preset=quick&model_version=0").at("aor_deg").get<double>(),
+              paper_eq3(0.5, 0.2, 10, 0.14), 1e-6);
+  // The batch, the speed inverse and the model route take the same pin.
+  const Response batch =
+      call("POST", "/v1/predict",
+           R"({"model_version":)" + std::to_string(v1) +
+               R"(,"points":[{"mu_s":0.5,"mu_r":0.2,"rpm":10,"diameter_m":0.14}]})");
+  ASSERT_EQ(batch.status, 200) << batch.body;
+  EXPECT_NEAR(nlohmann::json::parse(batch.body)["predictions"][0]["aor_deg"].get<double>(),
+              paper_eq3(0.5, 0.2, 10, 0.14, 21.0), 1e-6);
+  EXPECT_EQ(aor("/v1/predict/rpm?mu_s=0.5&mu_r=0.2&aor_deg=30&model_version=" +
+                std::to_string(v1))
+                .at("model_version"),
+            v1);
+  EXPECT_EQ(aor("/v1/model?model_version=" + std::to_string(v1)).at("version"), v1);
+  // Unknown versions are 404; a fit of another preset is 422.
+  const Response unknown = call("GET", q + "&model_version=999");
+  EXPECT_EQ(unknown.status, 404);
+  EXPECT_EQ(nlohmann::json::parse(unknown.body)["error"]["field"], "model_version");
+  EXPECT_EQ(call("GET", q + "&preset=tiny&model_version=" + std::to_string(v1)).status, 422);
+  EXPECT_EQ(call("GET", q + "&model_version=-1").status, 422);
+}
+
+TEST_F(ModelRoutes, PredictionsEchoTheDrumAndFlagItsDomain) {
+  // The paper model was fitted on the 14 cm drum only.
+  const auto paper =
+      nlohmann::json::parse(call("GET", "/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20").body);
+  EXPECT_DOUBLE_EQ(paper.at("drum_diameter_m").get<double>(), 0.14);
+  EXPECT_FALSE(paper.at("extrapolation").get<bool>());
+  const auto wide = nlohmann::json::parse(
+      call("GET", "/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20&diameter_m=1.0").body);
+  EXPECT_DOUBLE_EQ(wide.at("drum_diameter_m").get<double>(), 1.0);
+  EXPECT_TRUE(wide.at("extrapolation").get<bool>());
+  // preset=tiny uses the tiny drum (8 cm), and says so.
+  const auto tiny = nlohmann::json::parse(
+      call("GET", "/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20&preset=tiny").body);
+  EXPECT_DOUBLE_EQ(tiny.at("drum_diameter_m").get<double>(), 0.08);
+  EXPECT_TRUE(tiny.at("extrapolation").get<bool>());
+}
+
+TEST_F(ModelRoutes, RpmInverseFlagsAnAnswerOutsideTheFittedDomain) {
+  const auto in = nlohmann::json::parse(
+      call("GET", "/v1/predict/rpm?mu_s=0.8&mu_r=0.35&aor_deg=40").body);
+  ASSERT_TRUE(in.at("reachable").get<bool>());
+  EXPECT_FALSE(in.at("extrapolation").get<bool>());
+  EXPECT_EQ(in.at("message"), "reachable");
+  EXPECT_DOUBLE_EQ(in.at("drum_diameter_m").get<double>(), 0.14);
+  // The paper domain ends at 30 rpm (Fr 0.27); 60 deg needs a far higher speed.
+  const auto out = nlohmann::json::parse(
+      call("GET", "/v1/predict/rpm?mu_s=0.8&mu_r=0.35&aor_deg=60&extrapolate=true").body);
+  ASSERT_TRUE(out.at("reachable").get<bool>()) << out;
+  EXPECT_GT(out.at("rpm").get<double>(), 30.0);
+  EXPECT_TRUE(out.at("extrapolation").get<bool>());
+  EXPECT_NE(out.at("message").get<std::string>().find("extrapolation"), std::string::npos);
+  // Range ends are printed as the numbers they are.
+  EXPECT_EQ(in.at("rpm_range")[0].dump(), "5.0");
+  EXPECT_EQ(in.at("rpm_range")[1].dump(), "30.0");
 }
 
 TEST_F(ModelRoutes, CalibrateFindsConsistentFrictions) {
