@@ -7,6 +7,7 @@
 
 #include "api/error.hpp"
 #include "api/json_response.hpp"
+#include "api/prediction_limits.hpp"
 #include "api/query.hpp"
 #include "engine/drum_spec.hpp"
 #include "model/invert.hpp"
@@ -16,11 +17,11 @@
 namespace repose::api {
 namespace {
 
-// Query and field ranges at the API edge.
-constexpr double kMuMax = 2.0;
-constexpr double kRpmMin = 0.1, kRpmMax = 200.0;
-constexpr double kDiameterMin = 0.01, kDiameterMax = 10.0;
-constexpr double kAorMax = 90.0;
+// Query and field ranges at the API edge (shared with `repose predict`).
+constexpr double kMuMax = kPredictMuMax;
+constexpr double kRpmMin = kPredictRpmMin, kRpmMax = kPredictRpmMax;
+constexpr double kDiameterMin = kPredictDiameterMinM, kDiameterMax = kPredictDiameterMaxM;
+constexpr double kAorMax = kPredictAorMaxDeg;
 constexpr double kCovariateLimit = 1e12;  // covariates: any finite value of sane magnitude
 
 std::string preset_of(const std::string& value, const std::string& field) {

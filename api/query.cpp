@@ -106,6 +106,10 @@ int json_depth(std::string_view text, int limit) {
 }  // namespace
 
 nlohmann::json parse_json_object(const std::string& body) {
+  // The parser would stop at a NUL and ignore whatever follows it.
+  if (body.find('\0') != std::string::npos) {
+    throw ApiError(400, "bad_json", "the body contains a NUL byte");
+  }
   if (json_depth(body, kMaxJsonDepth) > kMaxJsonDepth) {
     throw ApiError(400, "bad_json",
                    "the body nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");

@@ -36,6 +36,15 @@ struct SettleOutcome {
   bool invalid = false;
 };
 
+// When the rotation is expected to end [s of rotation]: duration_s in fixed mode; in auto mode
+// the end of the steady window, counted from the current steady stretch's onset when the series
+// is steady, else from now (the soonest it can end), never past max_duration_s.
+double expected_rotation_end(const DrumSpec& spec, const SteadyState& steady, double now_s) {
+  if (spec.mode == AorMode::kFixed) return spec.duration_s;
+  const double end = (steady.steady ? steady.from_s : now_s) + spec.steady_window_s;
+  return std::min(spec.max_duration_s, std::max(now_s, end));
+}
+
 SettleOutcome settle(const DrumSpec& spec, const RunControl& control, const SizeDistribution& psd,
                      double dt) {
   SettleOutcome out;
@@ -89,6 +98,10 @@ SettleOutcome settle(const DrumSpec& spec, const RunControl& control, const Size
       p.phase = "settle";
       p.sim_time_s = sys.time();
       p.fraction = 0.0;
+      // At most what is left of settle_max_s, then the rotation, at this run's measured rate.
+      const double rotate_s =
+          spec.mode == AorMode::kFixed ? spec.duration_s : expected_rotation_end(spec, {}, 0.0);
+      p.eta_s = (spec.settle_max_s - sys.time() + rotate_s) * seconds_since(t0) / sys.time();
       p.particle_steps_per_s = sys.steps() * static_cast<double>(radii.size()) / seconds_since(t0);
       control.on_progress(p);
     }
@@ -271,6 +284,7 @@ DrumResult run_drum(const DrumSpec& spec, const RunControl& control) {
   auto last_report = t0;
   auto last_snapshot_t = -1e300;
   SteadyState steady;
+  double fraction = 0.0;  // reported progress; never goes back
   auto emit_snapshot = [&]() {
     if (!control.on_snapshot || control.snapshot_interval_s <= 0.0) return;
     if (sys.time() - last_snapshot_t < control.snapshot_interval_s - 0.5 * dt) return;
@@ -303,9 +317,12 @@ DrumResult run_drum(const DrumSpec& spec, const RunControl& control) {
         RunProgress p;
         p.phase = "rotate";
         p.sim_time_s = sys.time();
-        p.fraction = std::min(1.0, sys.time() / t_end);
         const double wall = seconds_since(t0);
-        p.eta_s = p.fraction > 0.0 ? wall * (1.0 - p.fraction) / p.fraction : 0.0;
+        const double t_expected = expected_rotation_end(spec, steady, sys.time());
+        fraction = std::max(fraction, std::min(1.0, sys.time() / t_expected));
+        p.fraction = fraction;
+        // Wall seconds per simulated second, measured on this run so far.
+        p.eta_s = sys.time() > 0.0 ? (t_expected - sys.time()) * wall / sys.time() : 0.0;
         p.current_aor_deg = res.aor_deg.empty() ? 0.0 : res.aor_deg.back();
         p.steady = steady.steady && steady.to_s - steady.from_s >= 1.0;
         p.steady_from_s = steady.from_s;

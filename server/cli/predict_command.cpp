@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "api/prediction_limits.hpp"
 #include "model/model_json.hpp"
 #include "model/predict.hpp"
 #include "server/cli/commands.hpp"
@@ -73,17 +74,18 @@ void run(const PredictArgs& a) {
 void add_predict_command(CLI::App& app) {
   auto a = std::make_shared<PredictArgs>();
   CLI::App* cmd = app.add_subcommand("predict", "Predict the dynamic AoR with 95% intervals");
-  cmd->add_option("--mu-s", a->mu_s, "sliding friction coefficient, [0, 10]")
+  // The same limits as HTTP predictions.
+  cmd->add_option("--mu-s", a->mu_s, "sliding friction coefficient, [0, 2]")
       ->required()
-      ->check(CLI::Range(0.0, 10.0));
-  cmd->add_option("--mu-r", a->mu_r, "rolling friction coefficient, [0, 10]")
+      ->check(CLI::Range(0.0, api::kPredictMuMax));
+  cmd->add_option("--mu-r", a->mu_r, "rolling friction coefficient, [0, 2]")
       ->required()
-      ->check(CLI::Range(0.0, 10.0));
-  cmd->add_option("--rpm", a->rpm, "drum speed in rpm, (0, 200]")
+      ->check(CLI::Range(0.0, api::kPredictMuMax));
+  cmd->add_option("--rpm", a->rpm, "drum speed in rpm, [0.1, 200]")
       ->required()
-      ->check(CLI::Range(1e-9, 200.0));
-  cmd->add_option("--diameter-m", a->diameter_m, "drum diameter in m, (0, 10] (default 0.14)")
-      ->check(CLI::Range(1e-9, 10.0));
+      ->check(CLI::Range(api::kPredictRpmMin, api::kPredictRpmMax));
+  cmd->add_option("--diameter-m", a->diameter_m, "drum diameter in m, [0.01, 10] (default 0.14)")
+      ->check(CLI::Range(api::kPredictDiameterMinM, api::kPredictDiameterMaxM));
   cmd->add_option("--model", a->model, "paper (default), paper-table4, or a model JSON file");
   cmd->add_option("--covariate", a->covariates,
                   "NAME=VALUE for a covariate an extended model form uses (repeatable)");

@@ -80,6 +80,8 @@ TEST(ParseJson, OneDepthLimitForEveryBody) {
   EXPECT_THROW(parse_json_object("{\"x\":" + std::string(kMaxJsonDepth, '[') +
                                  std::string(kMaxJsonDepth, ']') + "}"),
                ApiError);
+  // A NUL ends the text for the parser: what follows it must not be silently ignored.
+  EXPECT_THROW(parse_json_object(std::string("{\"a\":1}\0{\"x\":1}", 15)), ApiError);
   // Brackets inside strings are text, not nesting.
   EXPECT_NO_THROW(parse_json_object("{\"x\":\"" + std::string(1000, '[') + "\\\"[\"}"));
 }

@@ -2,7 +2,9 @@
 // sliding friction, with rolling friction and with speed (the paper's Fig. 6 trends).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <vector>
 
 #include "engine/aor.hpp"
 #include "engine/drum_run.hpp"
@@ -67,6 +69,66 @@ TEST_F(TinyDrum, AorRisesWithSpeed) {
   // speeds slump in this small drum: within the preset's 5 s the bed turns less than half a
   // revolution, and the angle scatters by several degrees.
   EXPECT_GT(aor(0.5, 0.2, 60), aor(0.5, 0.2, 10) + 3.0);
+}
+
+struct Report {
+  double wall_s, sim_s, fraction, eta_s;
+};
+
+// Every rotation report of one run from the cached bed, with its wall clock.
+std::vector<Report> rotation_reports(const DrumSpec& spec, const SettledBed* bed,
+                                     double* total_wall_s) {
+  std::vector<Report> out;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto since = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  RunControl c;
+  c.settled_bed = bed;
+  c.progress_interval_wall_s = 0.05;
+  c.on_progress = [&](const RunProgress& p) {
+    if (p.phase == "rotate") out.push_back({since(), p.sim_time_s, p.fraction, p.eta_s});
+  };
+  EXPECT_EQ(run_drum(spec, c).status, RunStatus::kDone);
+  *total_wall_s = since();
+  return out;
+}
+
+// Auto mode stops once steady: progress is measured against the soonest end the steady rule
+// allows (onset + steady_window_s), not max_duration_s, and never goes back. The steady onset is
+// found in hindsight, so the end can still come before the estimate: the last report is at least
+// the fraction of the run done, well above the old measure against max_duration_s.
+TEST_F(TinyDrum, AutoModeProgressRunsToTheSteadyEnd) {
+  DrumSpec spec = base_;
+  spec.mode = AorMode::kAuto;
+  spec.steady_window_s = 1.0;
+  spec.max_duration_s = 5.0;
+  double total = 0;
+  const auto reports = rotation_reports(spec, bed_, &total);
+  ASSERT_GE(reports.size(), 5u);
+  for (std::size_t i = 1; i < reports.size(); ++i)
+    EXPECT_GE(reports[i].fraction, reports[i - 1].fraction);
+  const double old_measure = reports.back().sim_s / spec.max_duration_s;
+  EXPECT_GT(reports.back().fraction, 0.5);
+  EXPECT_GT(reports.back().fraction, old_measure + 0.1);
+  EXPECT_GE(reports.back().eta_s, 0.0);
+  EXPECT_LT(reports.back().eta_s, 2.0 * total);
+}
+
+// Fixed mode: the ETA from the run's own rate predicts the end; at mid-run it is within 50 %
+// of the time that was really left.
+TEST_F(TinyDrum, FixedModeEtaPredictsTheEnd) {
+  DrumSpec spec = base_;
+  spec.mode = AorMode::kFixed;
+  spec.duration_s = 2.0;
+  spec.stats_from_s = 1.0;
+  double total = 0;
+  const auto reports = rotation_reports(spec, bed_, &total);
+  ASSERT_GE(reports.size(), 5u);
+  const Report& mid = reports[reports.size() / 2];
+  const double left = total - mid.wall_s;
+  EXPECT_NEAR(mid.eta_s, left, 0.5 * left) << "at " << mid.wall_s << " s of " << total;
+  EXPECT_NEAR(mid.fraction, mid.wall_s / total, 0.25);
 }
 
 TEST_F(TinyDrum, CancelStopsTheRun) {

@@ -1,0 +1,9 @@
+# The hostile-request test (issue 12): the real `repose serve` binary against every request the
+# issue names and 20,000 generated hostile ones (seeded: the same seed sends the same bytes); the
+# daemon must stay up, answer each with a 4xx JSON error (or close the connection on malformed
+# HTTP and non-HTTP bytes) and still finish a legitimate job. Python 3 standard library only.
+find_package(Python3 3.9 COMPONENTS Interpreter REQUIRED)
+add_test(NAME hostile_requests
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile_requests.py
+                 $<TARGET_FILE:repose> --seed 12 --count 20000)
+set_tests_properties(hostile_requests PROPERTIES LABELS slow TIMEOUT 300)
