@@ -57,6 +57,14 @@ nlohmann::json job_to_json(const storage::JobRecord& job,
                       {"finished_at", text_or_null(job.finished_at)},
                       {"updated_at", job.updated_at}};
   j["spec"] = nlohmann::json::parse(job.spec_json, nullptr, false);
+  // The inputs that tell jobs of a sweep apart, without reading the whole spec.
+  nlohmann::json inputs = nlohmann::json::object();
+  if (j["spec"].is_object()) {
+    for (const char* k : {"mu_s", "mu_r", "rpm", "drum_diameter_m", "seed"}) {
+      if (j["spec"].contains(k)) inputs[k] = j["spec"][k];
+    }
+  }
+  j["inputs"] = inputs;
   if (result) j["result"] = result_to_json(*result);
   return j;
 }

@@ -1,5 +1,7 @@
 #include "api/job_routes.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "api/error.hpp"
@@ -88,7 +90,9 @@ Response list_jobs(ServiceContext& ctx, const Request& request) {
   const std::int64_t offset = query_int(request, "offset", 0, 0, INT64_MAX / 2);
   nlohmann::json jobs = nlohmann::json::array();
   for (const auto& job : ctx.store.list_jobs(status, limit, offset)) {
-    jobs.push_back(job_to_json(job, std::nullopt));
+    std::optional<storage::ResultRecord> result;
+    if (job.status == storage::JobStatus::kDone) result = ctx.store.result_for_job(job.id);
+    jobs.push_back(job_to_json(job, result));
   }
   const auto counts = ctx.store.count_jobs_by_status();
   std::int64_t total = 0;
@@ -272,12 +276,29 @@ Response get_sweep(ServiceContext& ctx, const Request& request) {
   for (const auto& [s, n] : ctx.store.count_sweep_jobs_by_status(id)) {
     counts[std::string(storage::to_string(s))] = n;
   }
+  // Overall progress: finished jobs count 1, running ones their own fraction. ETA: the longest
+  // running job, then the queued ones at the sweep's mean run time, spread over the workers.
+  const auto p = ctx.store.sweep_progress(id);
+  const double progress =
+      p.total > 0 ? (static_cast<double>(p.finished) + p.running_progress) / p.total : 1.0;
+  nlohmann::json eta = nullptr;
+  if (p.queued == 0 && p.running == 0) {
+    eta = 0.0;
+  } else if (p.mean_job_wall_s) {
+    const int workers = std::max(1, ctx.workers);
+    eta = p.running_max_eta_s.value_or(0.0) +
+          std::ceil(static_cast<double>(p.queued) / workers) * *p.mean_job_wall_s;
+  } else if (p.queued == 0 && p.running_max_eta_s) {
+    eta = *p.running_max_eta_s;
+  }
   return json_response(200,
                        {{"id", sweep->id},
                         {"kind", sweep->kind},
                         {"created_at", sweep->created_at},
                         {"total", sweep->job_ids.size()},
                         {"counts", counts},
+                        {"progress", progress},
+                        {"eta_s", eta},
                         {"job_ids", sweep->job_ids},
                         {"request", nlohmann::json::parse(sweep->request_json, nullptr, false)}});
 }

@@ -31,6 +31,7 @@ struct ServiceContext {
   std::string engine_version;  // stamped on every engine result
   // Jobs whose worst-case cost (engine::max_particle_steps) exceeds this are refused (422).
   double max_job_particle_steps = kDefaultMaxJobParticleSteps;
+  int workers = 1;  // jobs run at once (for sweep ETAs)
 };
 
 }  // namespace repose::api

@@ -101,6 +101,7 @@ int run_serve(ServeOptions o) {
 
     api::ServiceContext context{store, models, metrics, {}, kVersion};
     context.max_job_particle_steps = o.max_job_particle_steps;
+    context.workers = o.workers;
     context.hooks.job_queued = [&pool] { pool.notify(); };
     context.hooks.cancel_running = [&pool](std::int64_t id) { pool.cancel(id); };
     context.hooks.results_landed = [&refits](const std::string& p) { refits.schedule(p); };

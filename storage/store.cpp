@@ -552,6 +552,32 @@ std::map<JobStatus, std::int64_t> Store::count_sweep_jobs_by_status(std::int64_t
   return out;
 }
 
+Store::SweepProgress Store::sweep_progress(std::int64_t sweep_id) {
+  std::lock_guard lock(mutex_);
+  SweepProgress p;
+  Statement q(
+      db_->handle(),
+      "SELECT COUNT(*), "
+      "  COALESCE(SUM(j.status IN ('done','failed','cancelled')), 0), "
+      "  COALESCE(SUM(j.status = 'queued'), 0), COALESCE(SUM(j.status = 'running'), 0), "
+      "  COALESCE(SUM(CASE WHEN j.status = 'running' THEN j.progress END), 0), "
+      "  MAX(CASE WHEN j.status = 'running' THEN j.eta_s END), "
+      "  (SELECT AVG(r.wall_time_s) FROM results r JOIN sweep_jobs t ON t.job_id = r.job_id "
+      "   WHERE t.sweep_id = ?1) "
+      "FROM sweep_jobs s JOIN jobs j ON j.id = s.job_id WHERE s.sweep_id = ?1");
+  q.bind(1, sweep_id);
+  if (q.step()) {
+    p.total = q.column_int(0);
+    p.finished = q.column_int(1);
+    p.queued = q.column_int(2);
+    p.running = q.column_int(3);
+    p.running_progress = q.column_double(4);
+    p.running_max_eta_s = q.column_optional_double(5);
+    p.mean_job_wall_s = q.column_optional_double(6);
+  }
+  return p;
+}
+
 // --- measurements -------------------------------------------------------------------------------
 
 std::int64_t Store::insert_measurement(MeasurementRecord m) {

@@ -89,6 +89,14 @@ class Store {
                            const std::vector<NewJob>& jobs, bool force);
   std::optional<SweepRecord> get_sweep(std::int64_t id);
   std::map<JobStatus, std::int64_t> count_sweep_jobs_by_status(std::int64_t sweep_id);
+  // Where a sweep's jobs stand, for its overall progress and ETA.
+  struct SweepProgress {
+    std::int64_t total = 0, finished = 0, queued = 0, running = 0;
+    double running_progress = 0.0;            // sum of the running jobs' progress (0..1 each)
+    std::optional<double> running_max_eta_s;  // the longest ETA among running jobs
+    std::optional<double> mean_job_wall_s;    // mean wall time of the sweep's finished runs
+  };
+  SweepProgress sweep_progress(std::int64_t sweep_id);
 
   // --- measurements ---------------------------------------------------------------------------
   std::int64_t insert_measurement(MeasurementRecord record);

@@ -1,0 +1,77 @@
+// Job and sweep routes without sockets: what a dashboard or an integrator polls.
+#include "api/job_routes.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/api/service_fixture.hpp"
+
+namespace repose::api {
+namespace {
+
+using nlohmann::json;
+
+class JobRoutes : public ServiceFixture {
+ protected:
+  void SetUp() override {
+    ServiceFixture::SetUp();
+    add_job_routes(router_, *context_);
+    add_sweep_routes(router_, *context_);
+  }
+  // Runs the oldest queued job to done with this AoR and wall time, as a worker would.
+  void finish_next(double aor_deg, double wall_s) {
+    const auto job = store_->claim_next_job();
+    ASSERT_TRUE(job);
+    storage::ResultRecord r;
+    r.preset = job->preset;
+    r.aor_mean_deg = aor_deg;
+    r.wall_time_s = wall_s;
+    r.engine_version = "test";
+    r.contact_law = "test";
+    store_->complete_job(job->id, r, {});
+  }
+};
+
+TEST_F(JobRoutes, TheListCarriesEachJobsInputsAndResult) {
+  ASSERT_EQ(call("POST", "/v1/jobs", R"({"preset":"tiny","mu_s":0.5,"mu_r":0.1,"rpm":20})").status,
+            202);
+  ASSERT_EQ(call("POST", "/v1/jobs", R"({"preset":"tiny","mu_s":0.7,"mu_r":0.2,"rpm":30})").status,
+            202);
+  finish_next(43.01, 5.0);
+  const json list = json::parse(call("GET", "/v1/jobs").body);
+  ASSERT_EQ(list.at("jobs").size(), 2u);
+  const json& newest = list["jobs"][0];  // newest first: still queued
+  EXPECT_DOUBLE_EQ(newest["inputs"]["mu_s"].get<double>(), 0.7);
+  EXPECT_DOUBLE_EQ(newest["inputs"]["rpm"].get<double>(), 30.0);
+  EXPECT_FALSE(newest.contains("result"));
+  const json& done = list["jobs"][1];
+  EXPECT_EQ(done["status"], "done");
+  EXPECT_DOUBLE_EQ(done["inputs"]["mu_r"].get<double>(), 0.1);
+  EXPECT_DOUBLE_EQ(done["result"]["aor_mean_deg"].get<double>(), 43.01);
+}
+
+TEST_F(JobRoutes, ASweepReportsOverallProgressAndEta) {
+  const Response posted =
+      call("POST", "/v1/sweeps",
+           R"({"preset":"tiny","grid":{"mu_s":[0.3,0.5],"mu_r":[0.1,0.2],"rpm":[20]}})");
+  ASSERT_EQ(posted.status, 202) << posted.body;
+  const std::string path =
+      "/v1/sweeps/" + std::to_string(json::parse(posted.body)["id"].get<int>());
+  json s = json::parse(call("GET", path).body);
+  EXPECT_DOUBLE_EQ(s.at("progress").get<double>(), 0.0);
+  EXPECT_TRUE(s.at("eta_s").is_null());  // nothing has run: no rate to go by
+  finish_next(40.0, 20.0);
+  const auto running = store_->claim_next_job();
+  ASSERT_TRUE(running);
+  store_->update_progress(running->id, {"rotate", 0.5, 10.0, 41.0, false});
+  s = json::parse(call("GET", path).body);
+  // (1 done + 0.5 of one running) of 4; 10 s for the running job, then 2 queued x 20 s on one
+  // worker.
+  EXPECT_DOUBLE_EQ(s.at("progress").get<double>(), 1.5 / 4.0);
+  EXPECT_DOUBLE_EQ(s.at("eta_s").get<double>(), 10.0 + 2 * 20.0);
+  context_->workers = 2;
+  EXPECT_DOUBLE_EQ(json::parse(call("GET", path).body).at("eta_s").get<double>(), 10.0 + 20.0);
+}
+
+}  // namespace
+}  // namespace repose::api
