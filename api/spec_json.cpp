@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "engine/drum_run.hpp"
@@ -255,8 +256,13 @@ std::optional<SpecError> spec_from_json(const json& body, DrumSpec* out,
 json spec_to_json(const DrumSpec& s) {
   DrumSpec copy = s;
   json j;
+  // Each mode's own stopping fields only: an auto-mode run never reads duration_s/stats_from_s.
+  const bool fixed = s.mode == engine::AorMode::kFixed;
+  const std::set<std::string> unused =
+      fixed ? std::set<std::string>{"steady_window_s", "max_duration_s"}
+            : std::set<std::string>{"duration_s", "stats_from_s"};
   for (const Field& f : fields()) {
-    if (f.number) {
+    if (f.number && !unused.count(f.name)) {
       const double v = f.number(copy);
       j[f.name] = std::isinf(v) ? json("inf") : json(v);
     }

@@ -1,5 +1,6 @@
 // `repose fit RESULTS.csv [--json] [--out MODEL.json]`: chi-square fit of the paper's eq. 3 to
 // drum results; prints coefficients with standard errors, chi2/dof, RMSE, n and the domain.
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -57,6 +58,13 @@ void run(const FitArgs& a) {
   opt.prior_mode = a.prior == "never"    ? model::PriorMode::kNever
                    : a.prior == "always" ? model::PriorMode::kAlways
                                          : model::PriorMode::kAuto;
+  const std::size_t free = model::kBaseParams - std::min(a.fixed.size(), model::kBaseParams);
+  if (csv.observations.size() <= free) {
+    throw std::invalid_argument(
+        std::to_string(csv.observations.size()) + " results cannot fit " + std::to_string(free) +
+        " free parameters with an error estimate: give at least " + std::to_string(free + 1) +
+        " results, or hold parameters at the paper's values with --fix");
+  }
   const model::Model m = model::fit(model::base_form(), csv.observations, opt);
   const nlohmann::json j = model::model_to_json(m);
   if (!a.out.empty()) {

@@ -57,8 +57,10 @@ int run(const RunArgs& a) {
   control.settled_bed = &*bed;
   if (!a.json) {
     control.on_progress = [](const engine::RunProgress& p) {
-      std::cerr << "rotate: t = " << p.sim_time_s << " s, AoR " << p.current_aor_deg << " deg"
-                << (p.steady ? " (steady)" : "") << ", eta " << p.eta_s << " s\n";
+      std::cerr << "rotate: t = " << p.sim_time_s << " of ~"
+                << (p.fraction > 0 ? p.sim_time_s / p.fraction : 0.0) << " s, AoR "
+                << p.current_aor_deg << " deg" << (p.steady ? " (steady)" : "") << ", eta "
+                << p.eta_s << " s\n";
     };
   }
   std::unique_ptr<VtkWriter> vtk;

@@ -1,5 +1,7 @@
 #include "server/cli/spec_args.hpp"
 
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -10,17 +12,44 @@
 
 namespace repose::cli {
 
+std::string default_bed_cache() {
+  namespace fs = std::filesystem;
+  if (const char* dir = std::getenv("REPOSE_STATE_DIR"); dir && *dir) {
+    return (fs::path(dir) / "beds").string();
+  }
+  if (const char* dir = std::getenv("XDG_STATE_HOME"); dir && *dir) {
+    return (fs::path(dir) / "repose" / "beds").string();
+  }
+  if (const char* home = std::getenv("HOME"); home && *home) {
+    return (fs::path(home) / ".local" / "state" / "repose" / "beds").string();
+  }
+  return (fs::temp_directory_path() / "repose" / "beds").string();
+}
+
 void SpecArgs::add_to(CLI::App* cmd, bool positional_spec) {
   if (positional_spec)
     cmd->add_option("spec", spec_file, "SPEC.json: a spec object (fields as in POST /v1/jobs)");
   cmd->add_option("--preset", preset,
                   "Base preset: paper, quick or tiny (default: the spec's, else quick)");
-  cmd->add_option("--mu-s", mu_s, "Particle sliding friction mu_s");
-  cmd->add_option("--mu-r", mu_r, "Particle rolling friction mu_r (lever arm R*)");
-  cmd->add_option("--rpm", rpm, "Drum speed [rpm]");
-  cmd->add_option("--seed", seed, "Seed of the fill (sizes and positions)");
-  cmd->add_option("--bed-cache", bed_cache,
-                  "Directory of cached settled beds (default var/beds; empty to disable)");
+  engine::DrumSpec d;  // every preset shares these defaults
+  engine::preset_spec("quick", &d);
+  auto text = [](double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+  };
+  cmd->add_option(
+      "--mu-s", mu_s,
+      "Particle sliding friction mu_s (default: the spec's, else " + text(d.mu_s) + ")");
+  cmd->add_option("--mu-r", mu_r,
+                  "Particle rolling friction mu_r, lever arm R* (default: the spec's, else " +
+                      text(d.mu_r) + ")");
+  cmd->add_option("--rpm", rpm, "Drum speed [rpm] (default: the spec's, else " + text(d.rpm) + ")");
+  cmd->add_option("--seed", seed,
+                  "Seed of the fill, sizes and positions (default: the spec's, else " +
+                      std::to_string(d.seed) + ")");
+  cmd->add_option("--bed-cache", bed_cache, "Directory of cached settled beds (empty to disable)")
+      ->capture_default_str();
 }
 
 std::optional<engine::DrumSpec> SpecArgs::resolve() const {
@@ -82,9 +111,10 @@ std::optional<engine::SettledBed> obtain_bed(const engine::DrumSpec& spec, const
   engine::RunControl control;
   control.threads = threads;
   if (verbose) {
-    control.on_progress = [](const engine::RunProgress& p) {
-      std::cerr << "settle: t = " << p.sim_time_s << " s, " << p.particle_steps_per_s
-                << " particle-steps/s\n";
+    control.on_progress = [&spec](const engine::RunProgress& p) {
+      std::cerr << "settle: t = " << p.sim_time_s << " of at most " << spec.settle_max_s << " s, "
+                << p.particle_steps_per_s << " particle-steps/s, eta (whole run) " << p.eta_s
+                << " s\n";
     };
   }
   engine::SettleResult s = engine::settle_bed(spec, control);

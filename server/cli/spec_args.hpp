@@ -13,12 +13,16 @@
 
 namespace repose::cli {
 
+// Where settled beds are cached unless --bed-cache says otherwise: $REPOSE_STATE_DIR/beds, else
+// $XDG_STATE_HOME/repose/beds, else ~/.local/state/repose/beds (never the working directory).
+std::string default_bed_cache();
+
 struct SpecArgs {
   std::string spec_file;
   std::string preset;
   std::optional<double> mu_s, mu_r, rpm;
   std::optional<long long> seed;
-  std::string bed_cache = "var/beds";  // "" disables the settled-bed cache
+  std::string bed_cache = default_bed_cache();  // "" disables the settled-bed cache
 
   // Adds --preset, --mu-s, --mu-r, --rpm, --seed, --bed-cache to cmd (and SPEC.json if positional).
   void add_to(CLI::App* cmd, bool positional_spec);
