@@ -14,6 +14,7 @@ endif()
 # older hosts or "native" for a build that only runs where it was built.
 set(REPOSE_ARCH "x86-64-v3" CACHE STRING "Value passed to -march")
 option(REPOSE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(REPOSE_TSAN "Build with ThreadSanitizer (the tsan preset; not with REPOSE_SANITIZE)" OFF)
 option(REPOSE_BUILD_BENCH "Build the Google Benchmark targets in bench/" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -28,7 +29,7 @@ set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -fno-math-errno -g -DNDEBUG")
 # (engine/contact_batch.cpp). Only in optimised builds, where the contact laws are inlined into
 # it; a test checks that its object exports nothing else.
 set(REPOSE_AVX512_KERNEL OFF)
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT REPOSE_SANITIZE
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT REPOSE_SANITIZE AND NOT REPOSE_TSAN
    AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
   set(REPOSE_AVX512_KERNEL ON)
 endif()
@@ -36,6 +37,15 @@ if(REPOSE_SANITIZE)
   add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(REPOSE_TSAN)
+  if(REPOSE_SANITIZE)
+    message(FATAL_ERROR "REPOSE_TSAN and REPOSE_SANITIZE cannot be combined")
+  endif()
+  # -Wno-tsan: Boost.Asio's std::atomic_thread_fence is not modelled by TSan; that can only add
+  # false reports, and the tests run clean without them.
+  add_compile_options(-O1 -g -fsanitize=thread -fno-omit-frame-pointer -Wno-tsan)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -65,4 +75,8 @@ endif()
 if(REPOSE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+option(REPOSE_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+if(REPOSE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -2,6 +2,8 @@
 # Installs, only when missing, the Debian packages Repose needs to build, test and run.
 # Idempotent: a machine that has them all is left untouched and apt-get is never called.
 # Usage: deploy/setup.sh [--bench]   (--bench adds the tools bench/ scripts use: wrk, nginx-light)
+#        deploy/setup.sh --fuzz      (--fuzz adds clang with libFuzzer and its OpenMP runtime, for
+#                                     the fuzz preset and bench/fuzz.sh)
 set -euo pipefail
 
 packages=(
@@ -12,6 +14,9 @@ packages=(
 )
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(wrk nginx-light linux-perf valgrind hyperfine)
+fi
+if [[ "${1:-}" == "--fuzz" ]]; then
+  packages+=(clang libclang-rt-14-dev libomp-dev)
 fi
 
 missing=()

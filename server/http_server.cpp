@@ -3,6 +3,7 @@
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/post.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <boost/asio/strand.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
@@ -10,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <future>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -29,7 +31,10 @@ using tcp = net::ip::tcp;
 
 constexpr auto kIdleTimeout = std::chrono::seconds(60);
 constexpr auto kDrainTimeout = std::chrono::seconds(5);
-constexpr auto kStopTimeout = std::chrono::seconds(10);  // for answers in flight at stop()
+constexpr auto kStopTimeout = std::chrono::seconds(10);      // for answers in flight at stop()
+constexpr auto kStopDrainTimeout = std::chrono::seconds(1);  // a client's close, when stopping
+constexpr auto kStopGrace = std::chrono::milliseconds(200);  // for a request on its way at stop()
+constexpr auto kListenerStopTimeout = std::chrono::seconds(5);
 
 class Session;
 
@@ -66,21 +71,24 @@ class Session : public std::enable_shared_from_this<Session> {
                   beast::bind_front_handler(&Session::do_read, shared_from_this()));
   }
 
-  // The server is stopping: close now when waiting for a request, else after this answer.
+  // The server is stopping: a connection being answered closes after its answer; one with part
+  // of a request in hand reads the rest; an idle one gets kStopGrace for a request already on its
+  // way (it is answered, then the connection closes), then is closed.
   void stop() {
     net::dispatch(stream_.get_executor(), [self = shared_from_this()] {
-      if (!self->busy_) {
-        beast::error_code ignored;
-        self->stream_.socket().shutdown(tcp::socket::shutdown_both, ignored);
-        self->stream_.socket().close(ignored);
-      }
+      if (self->busy_) return;
+      beast::error_code ec;
+      const bool arriving = self->buffer_.size() > 0 ||
+                            (self->parser_ && self->parser_->got_some()) ||
+                            self->stream_.socket().available(ec) > 0;
+      if (!arriving) self->close_unless_busy_after(kStopGrace);
     });
   }
 
  private:
   void do_read() {
     busy_ = false;
-    if (shared_.stopping) return do_close();
+    if (shared_.stopping) close_unless_busy_after(kStopGrace);
     parser_.emplace();
     parser_->body_limit(kMaxBodyBytes);
     parser_->header_limit(16 * 1024);
@@ -147,7 +155,9 @@ class Session : public std::enable_shared_from_this<Session> {
     res_.result(static_cast<unsigned>(response.status));
     res_.set(http::field::server, "repose");
     res_.set(http::field::content_type, response.content_type);
-    res_.keep_alive(keep_alive && !shared_.stopping);
+    // Once stopping, every answer closes its connection (and says so).
+    keep_alive = keep_alive && !shared_.stopping;
+    res_.keep_alive(keep_alive);
     res_.body() = std::move(response.body);
     res_.prepare_payload();
     const double seconds =
@@ -164,9 +174,11 @@ class Session : public std::enable_shared_from_this<Session> {
         beast::bind_front_handler(&Session::on_write, shared_from_this(), !keep_alive));
   }
 
+  // An answer that promised keep-alive is followed by a read even when the server began stopping
+  // meanwhile: the client may already have sent its next request (do_read gives it kStopGrace).
   void on_write(bool close, beast::error_code ec, std::size_t) {
     if (ec) return;
-    if (close || shared_.stopping) return drain();
+    if (close) return drain();
     do_read();
   }
 
@@ -175,7 +187,7 @@ class Session : public std::enable_shared_from_this<Session> {
   void drain() {
     beast::error_code ignored;
     stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
-    stream_.expires_after(kDrainTimeout);
+    stream_.expires_after(shared_.stopping ? kStopDrainTimeout : kDrainTimeout);
     scratch_.resize(64 * 1024);
     stream_.async_read_some(net::buffer(scratch_),
                             beast::bind_front_handler(&Session::on_drain, shared_from_this()));
@@ -187,12 +199,22 @@ class Session : public std::enable_shared_from_this<Session> {
                             beast::bind_front_handler(&Session::on_drain, shared_from_this()));
   }
 
+  void close_unless_busy_after(std::chrono::milliseconds grace) {
+    grace_.expires_after(grace);
+    grace_.async_wait([self = shared_from_this()](beast::error_code ec) {
+      if (ec || self->busy_) return;
+      self->stream_.socket().shutdown(tcp::socket::shutdown_both, ec);
+      self->stream_.socket().close(ec);
+    });
+  }
+
   void do_close() {
     beast::error_code ignored;
     stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
   }
 
   beast::tcp_stream stream_;
+  net::steady_timer grace_{stream_.get_executor()};  // closes an idle connection when stopping
   Shared& shared_;
   bool busy_ = false;  // between a complete read and the end of its answer (strand-only)
   beast::flat_buffer buffer_;
@@ -218,11 +240,24 @@ class Listener : public std::enable_shared_from_this<Listener> {
 
   void run() { do_accept(); }
 
-  void stop() {
-    net::post(acceptor_.get_executor(), [self = shared_from_this()] {
-      beast::error_code ignored;
-      self->acceptor_.close(ignored);
+  // Stops accepting. Connections already waiting in the backlog (a request may be on its way on
+  // them) are accepted first, so that they are answered rather than reset. Returns when the
+  // acceptor is closed, or after `timeout` when every io thread stays busy.
+  void stop(std::chrono::seconds timeout) {
+    auto done = std::make_shared<std::promise<void>>();
+    std::future<void> closed = done->get_future();
+    net::post(acceptor_.get_executor(), [self = shared_from_this(), done] {
+      beast::error_code ec;
+      self->acceptor_.non_blocking(true, ec);
+      while (!ec) {
+        tcp::socket socket(net::make_strand(self->ioc_));
+        self->acceptor_.accept(socket, ec);
+        if (!ec) self->start_session(std::move(socket));
+      }
+      self->acceptor_.close(ec);
+      done->set_value();
     });
+    closed.wait_for(timeout);
   }
 
  private:
@@ -233,12 +268,14 @@ class Listener : public std::enable_shared_from_this<Listener> {
 
   void on_accept(beast::error_code ec, tcp::socket socket) {
     if (!acceptor_.is_open()) return;
-    if (!ec) {
-      beast::error_code ignored;
-      socket.set_option(tcp::no_delay(true), ignored);
-      std::make_shared<Session>(std::move(socket), shared_)->run();
-    }
+    if (!ec) start_session(std::move(socket));
     do_accept();
+  }
+
+  void start_session(tcp::socket socket) {
+    beast::error_code ignored;
+    socket.set_option(tcp::no_delay(true), ignored);
+    std::make_shared<Session>(std::move(socket), shared_)->run();
   }
 
   net::io_context& ioc_;
@@ -281,9 +318,10 @@ std::uint16_t HttpServer::port() const {
 
 void HttpServer::stop() {
   if (!impl_->ioc) return;
-  if (impl_->listener) impl_->listener->stop();
-  // Drain: no new connections, idle ones closed, requests being answered get their answer.
+  // Drain: no new connections; idle ones closed after a short grace; requests being answered,
+  // or arriving on connections already made, get their answer.
   impl_->shared.stopping = true;
+  if (impl_->listener) impl_->listener->stop(kListenerStopTimeout);
   std::vector<std::shared_ptr<Session>> open;
   {
     std::lock_guard lock(impl_->shared.mutex);

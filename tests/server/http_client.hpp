@@ -61,6 +61,15 @@ class HttpConnection {
     return read_reply();
   }
 
+  // Sends these bytes as they are (a malformed request, say) and reads the answer.
+  HttpReply raw(const std::string& bytes) {
+    send_all(bytes);
+    return read_reply();
+  }
+  // The two halves of raw(), for a test that acts between sending and reading.
+  void send(const std::string& bytes) { send_all(bytes); }
+  HttpReply read() { return read_reply(); }
+
   // Sends only the head of a request announcing `length` body bytes, then reads the answer.
   HttpReply request_head_only(const std::string& method, const std::string& target,
                               std::size_t length) {

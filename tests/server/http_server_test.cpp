@@ -1,0 +1,144 @@
+// The HTTP server in-process: many concurrent keep-alive clients, malformed requests answered
+// with a JSON 400, and stop() while answers are in flight (each request already received gets
+// its whole answer). Also run under ThreadSanitizer (the `tsan` preset).
+#include "server/http_server.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/server/http_client.hpp"
+
+namespace repose::server {
+namespace {
+
+using namespace std::chrono_literals;
+
+class HttpServerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    router_.add({"GET",
+                 "/echo/{id}",
+                 [](const api::Request& r) {
+                   api::Response out;
+                   out.body = "{\"id\":\"" + r.path_params.at("id") + "\"}";
+                   return out;
+                 },
+                 {"echo", {}, "", {200}}});
+    router_.add({"GET",
+                 "/slow",
+                 [this](const api::Request&) {
+                   ++slow_started_;
+                   std::this_thread::sleep_for(300ms);
+                   api::Response out;
+                   out.body = "{\"slow\":true}";
+                   return out;
+                 },
+                 {"slow", {}, "", {200}}});
+    server_ = std::make_unique<HttpServer>(router_, metrics_, false);
+    server_->start("127.0.0.1", 0, 4);
+  }
+  void TearDown() override { server_->stop(); }
+
+  api::Router router_;
+  api::Metrics metrics_;
+  std::unique_ptr<HttpServer> server_;
+  std::atomic<int> slow_started_{0};
+};
+
+TEST_F(HttpServerTest, ConcurrentKeepAliveClientsEachGetTheirOwnAnswers) {
+  std::atomic<int> wrong{0};
+  std::vector<std::thread> clients;
+  for (int c = 0; c < 8; ++c) {
+    clients.emplace_back([&, c] {
+      testing::HttpConnection conn(server_->port());
+      for (int i = 0; i < 50; ++i) {
+        const std::string id = std::to_string(c) + "-" + std::to_string(i);
+        const auto reply = conn.request("GET", "/echo/" + id, {}, {{"Connection", "keep-alive"}});
+        if (reply.status != 200 || reply.body != "{\"id\":\"" + id + "\"}") ++wrong;
+      }
+    });
+  }
+  for (auto& t : clients) t.join();
+  EXPECT_EQ(wrong.load(), 0);
+}
+
+TEST_F(HttpServerTest, MalformedRequestsGetAJsonBadRequest) {
+  for (const char* raw :
+       {"GARBAGE\r\n\r\n", "GET / HTTP/9.1\r\n\r\n",
+        "GET / HTTP/1.1\r\nContent-Length: 5\r\nContent-Length: 7\r\n\r\nhello"}) {
+    testing::HttpConnection conn(server_->port());
+    const auto reply = conn.raw(raw);
+    EXPECT_EQ(reply.status, 400) << raw;
+    EXPECT_NE(reply.body.find("\"code\":\"bad_request\""), std::string::npos) << reply.body;
+  }
+  // Bytes that decode to invalid UTF-8 are refused before any handler sees them.
+  testing::HttpConnection conn(server_->port());
+  EXPECT_EQ(conn.request("GET", "/echo/%FF").status, 400);
+}
+
+TEST_F(HttpServerTest, StopAnswersEveryRequestAlreadyReceived) {
+  constexpr int kClients = 6;
+  std::atomic<int> answered{0}, failed{0};
+  std::vector<std::thread> clients;
+  for (int c = 0; c < kClients; ++c) {
+    clients.emplace_back([&] {
+      try {
+        testing::HttpConnection conn(server_->port());
+        const auto reply = conn.request("GET", "/slow");
+        if (reply.status == 200 && reply.body == "{\"slow\":true}")
+          ++answered;
+        else
+          ++failed;
+      } catch (const std::exception&) {
+        ++failed;
+      }
+    });
+  }
+  // Every handler is running (the requests were received) when stop() begins.
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (slow_started_.load() < kClients && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(5ms);
+  }
+  ASSERT_EQ(slow_started_.load(), kClients);
+  // An idle keep-alive connection is closed by stop(), not waited for.
+  testing::HttpConnection idle(server_->port());
+  const auto t0 = std::chrono::steady_clock::now();
+  server_->stop();
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 5s);
+  for (auto& t : clients) t.join();
+  EXPECT_EQ(answered.load(), kClients);
+  EXPECT_EQ(failed.load(), 0);
+}
+
+// A request whose bytes have arrived while every io thread is busy is not "idle": stop() answers
+// it too (once, such requests were dropped with their connection).
+TEST_F(HttpServerTest, StopAnswersARequestWaitingForABusyIoThread) {
+  HttpServer one(router_, metrics_, false);
+  one.start("127.0.0.1", 0, 1);
+  testing::HttpConnection waiting(one.port());
+  ASSERT_EQ(waiting.request("GET", "/echo/first").status, 200);  // accepted, now idle
+  std::thread slow([&] {
+    testing::HttpConnection c(one.port());
+    EXPECT_EQ(c.request("GET", "/slow").status, 200);
+  });
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (slow_started_.load() < 1 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(2ms);
+  }
+  ASSERT_EQ(slow_started_.load(), 1);
+  // The only io thread is in the slow handler: this request waits in the socket.
+  waiting.send("GET /echo/second HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
+  one.stop();
+  const auto reply = waiting.read();
+  EXPECT_EQ(reply.status, 200);
+  EXPECT_EQ(reply.body, "{\"id\":\"second\"}");
+  slow.join();
+}
+
+}  // namespace
+}  // namespace repose::server
