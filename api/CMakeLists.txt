@@ -18,11 +18,18 @@ add_library(repose_api STATIC
   metrics.cpp
   model_registry.cpp
   model_routes.cpp
-  openapi.cpp
   query.cpp
+  param_doc.cpp
   result_routes.cpp
   router.cpp
   system_routes.cpp
+  # The OpenAPI document and the schemas of its bodies:
+  openapi.cpp
+  json_schema.cpp
+  openapi_schemas.cpp
+  job_schemas.cpp
+  model_schemas.cpp
+  diagnosis_schemas.cpp
 )
 target_link_libraries(repose_api PUBLIC repose_engine repose_model repose_storage repose_version nlohmann_json::nlohmann_json)
 target_include_directories(repose_api PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,11 +1,14 @@
 #include "api/diagnosis_routes.hpp"
 
 #include <memory>
+#include <set>
+#include <sstream>
 
 #include "api/csv_table.hpp"
 #include "api/diagnosis_json.hpp"
 #include "api/error.hpp"
 #include "api/json_response.hpp"
+#include "api/json_schema.hpp"
 #include "api/measurements_csv.hpp"
 #include "api/query.hpp"
 #include "engine/drum_spec.hpp"
@@ -18,6 +21,94 @@ namespace repose::api {
 namespace {
 
 using nlohmann::json;
+
+// --- the parameters and fields the handlers read, and the OpenAPI document lists -------------
+
+const ParamDoc& csv_name_param() {
+  static const ParamDoc p{.name = "name",
+                          .description =
+                              "the dataset's name (CSV bodies; a JSON body names it "
+                              "in its own name field)",
+                          .pattern = kLabelPattern};
+  return p;
+}
+const ParamDoc& name_field() {
+  static const ParamDoc p{.name = "name",
+                          .required = true,
+                          .description = "the dataset's name",
+                          .pattern = kLabelPattern};
+  return p;
+}
+// Values for every row when the data has no such column.
+const ParamDoc& default_mu_s_field() {
+  static const ParamDoc p{.name = "mu_s",
+                          .type = ParamType::kNumber,
+                          .description = "sliding friction of every row without a mu_s column",
+                          .min = 0.0,
+                          .max = 10.0};
+  return p;
+}
+const ParamDoc& default_mu_r_field() {
+  static const ParamDoc p{.name = "mu_r",
+                          .type = ParamType::kNumber,
+                          .description = "rolling friction of every row without a mu_r column",
+                          .min = 0.0,
+                          .max = 10.0};
+  return p;
+}
+const ParamDoc& default_diameter_field() {
+  static const ParamDoc p{.name = "drum_diameter_m",
+                          .type = ParamType::kNumber,
+                          .description = "drum diameter of every row without such a column, m",
+                          .min = 1e-3,
+                          .max = 10.0,
+                          .fallback = model::kPaperDrumDiameterM};
+  return p;
+}
+
+std::vector<std::string> baseline_names() {
+  std::vector<std::string> names = {"refit", "current"};
+  for (const auto& n : model::reference_model_names()) names.push_back(n);
+  return names;
+}
+const ParamDoc& dataset_param() {
+  static const ParamDoc p{
+      .name = "dataset", .required = true, .description = "a stored dataset's name"};
+  return p;
+}
+const ParamDoc& baseline_param() {
+  static const ParamDoc p{.name = "baseline",
+                          .description =
+                              "the model the residuals are taken from: refit (the "
+                              "base form refit to the data), current (the preset's "
+                              "answering model), or a reference model held fixed",
+                          .values = baseline_names(),
+                          .fallback = "refit"};
+  return p;
+}
+const ParamDoc& preset_param() {
+  static const ParamDoc p{.name = "preset",
+                          .description =
+                              "the preset `current` means, and the one an extension "
+                              "is stored for",
+                          .values = engine::preset_names(),
+                          .fallback = "paper"};
+  return p;
+}
+const ParamDoc& alpha_param() {
+  static const ParamDoc p{.name = "alpha",
+                          .type = ParamType::kNumber,
+                          .description = "family-wise false-discovery probability",
+                          .min = 1e-9,
+                          .max = 0.5,
+                          .fallback = model::DiagnosisOptions{}.alpha};
+  return p;
+}
+const std::vector<ParamDoc>& diagnosis_fields() {
+  static const std::vector<ParamDoc> q = {dataset_param(), baseline_param(), preset_param(),
+                                          alpha_param()};
+  return q;
+}
 
 bool is_csv(const Request& r) {
   return r.content_type.rfind("text/csv", 0) == 0;
@@ -65,9 +156,9 @@ model::MeasurementSet measurements_from_json(const json& body) {
     c.source_line.push_back(i + 1);  // 1-based row number in messages
   }
   model::MeasurementDefaults d;
-  d.mu_s = json_optional_double(body, "mu_s", 0.0, 10.0);
-  d.mu_r = json_optional_double(body, "mu_r", 0.0, 10.0);
-  if (auto v = json_optional_double(body, "drum_diameter_m", 1e-3, 10.0)) d.drum_diameter_m = *v;
+  d.mu_s = json_optional_double(body, default_mu_s_field());
+  d.mu_r = json_optional_double(body, default_mu_r_field());
+  if (auto v = json_optional_double(body, default_diameter_field())) d.drum_diameter_m = *v;
   return model::measurements_from_columns(c, d);
 }
 
@@ -97,12 +188,6 @@ Loaded load_dataset(storage::MeasurementStore& store, const std::string& name) {
   return l;
 }
 
-std::string preset_or(const std::string& value) {
-  for (const auto& p : engine::preset_names())
-    if (p == value) return value;
-  throw ApiError(422, "out_of_range", "preset must be one of paper, quick, tiny", "preset");
-}
-
 // refit, paper, paper-table4, or current (the model the preset answers predictions with now).
 model::Baseline baseline_of(ServiceContext& ctx, const std::string& name,
                             const std::string& preset) {
@@ -113,7 +198,7 @@ model::Baseline baseline_of(ServiceContext& ctx, const std::string& name,
     return b;
   }
   if (auto m = model::reference_model(name)) return model::fixed_baseline(*m);
-  throw ApiError(422, "out_of_range", "baseline must be one of refit, current, paper, paper-table4",
+  throw ApiError(422, "out_of_range", "baseline must be " + one_of_text(baseline_names()),
                  "baseline");
 }
 
@@ -130,15 +215,16 @@ model::DiagnosisReport run_diagnosis(const model::MeasurementSet& set,
 Response post_measurements(storage::MeasurementStore& store, const Request& req) {
   std::string name, format, body = req.body;
   if (is_csv(req)) {
-    check_query_names(req, {"name"});
-    const auto it = req.query.find("name");
-    if (it == req.query.end() || it->second.empty())
+    check_query_params(req, {csv_name_param()});
+    const auto value = param_string(req, csv_name_param());
+    if (!value || value->empty())
       throw ApiError(400, "bad_request", "a CSV dataset needs ?name=", "name");
-    name = checked_label(it->second, "name");
+    name = checked_label(*value, "name");
     format = "csv";
   } else {
     const json j = parse_json_object(req.body);
-    check_keys(j, {"name", "rows", "mu_s", "mu_r", "drum_diameter_m"});
+    check_keys(j, {name_field().name, "rows", default_mu_s_field().name, default_mu_r_field().name,
+                   default_diameter_field().name});
     if (!j.contains("name") || !j.at("name").is_string() || j.at("name").get<std::string>().empty())
       throw ApiError(400, "bad_request", "name must be a non-empty string", "name");
     name = checked_label(j.at("name").get<std::string>(), "name");
@@ -175,16 +261,16 @@ Response list_measurements(storage::MeasurementStore& store) {
 }
 
 Response get_diagnosis(ServiceContext& ctx, storage::MeasurementStore& store, const Request& req) {
-  check_query_names(req, {"dataset", "baseline", "preset", "alpha"});
-  const auto it = req.query.find("dataset");
-  if (it == req.query.end()) throw ApiError(400, "bad_request", "dataset is required", "dataset");
-  const Loaded l = load_dataset(store, it->second);
+  check_query_params(req, diagnosis_fields());
+  const Loaded l = load_dataset(store, *param_string(req, dataset_param()));
   const std::string preset =
-      preset_or(req.query.count("preset") ? req.query.at("preset") : "paper");
-  const model::Baseline baseline =
-      baseline_of(ctx, req.query.count("baseline") ? req.query.at("baseline") : "refit", preset);
+      param_string(req, preset_param()).value_or(preset_param().fallback.get<std::string>());
+  const model::Baseline baseline = baseline_of(
+      ctx,
+      param_string(req, baseline_param()).value_or(baseline_param().fallback.get<std::string>()),
+      preset);
   model::DiagnosisOptions opt;
-  if (auto a = query_optional_double(req, "alpha", 1e-9, 0.5)) opt.alpha = *a;
+  if (auto a = param_optional_double(req, alpha_param())) opt.alpha = *a;
   json j = diagnosis_to_json(run_diagnosis(l.set, baseline, opt), opt);
   j["dataset"] = l.record.name;
   return json_response(200, j);
@@ -192,20 +278,21 @@ Response get_diagnosis(ServiceContext& ctx, storage::MeasurementStore& store, co
 
 Response post_extend(ServiceContext& ctx, storage::MeasurementStore& store, const Request& req) {
   const json body = parse_json_object(req.body);
-  check_keys(body, {"dataset", "baseline", "preset", "alpha"});
+  std::set<std::string> names;
+  for (const ParamDoc& f : diagnosis_fields()) names.insert(f.name);
+  check_keys(body, names);
   if (!body.contains("dataset") || !body.at("dataset").is_string())
     throw ApiError(400, "bad_request", "dataset must be a string", "dataset");
-  auto str = [&](const char* key, const char* fallback) {
-    if (!body.contains(key)) return std::string(fallback);
-    if (!body.at(key).is_string())
-      throw ApiError(400, "bad_request", std::string(key) + " must be a string", key);
-    return body.at(key).get<std::string>();
-  };
   const Loaded l = load_dataset(store, body.at("dataset").get<std::string>());
-  const std::string preset = preset_or(str("preset", "paper"));
-  const model::Baseline baseline = baseline_of(ctx, str("baseline", "refit"), preset);
+  const std::string preset = json_optional_string(body, preset_param())
+                                 .value_or(preset_param().fallback.get<std::string>());
+  const model::Baseline baseline =
+      baseline_of(ctx,
+                  json_optional_string(body, baseline_param())
+                      .value_or(baseline_param().fallback.get<std::string>()),
+                  preset);
   model::DiagnosisOptions opt;
-  if (auto a = json_optional_double(body, "alpha", 1e-9, 0.5)) opt.alpha = *a;
+  if (auto a = json_optional_double(body, alpha_param())) opt.alpha = *a;
   const model::DiagnosisReport rep = run_diagnosis(l.set, baseline, opt);
   const json diag = diagnosis_to_json(rep, opt);
   if (!rep.accepted)
@@ -249,42 +336,76 @@ Response post_extend(ServiceContext& ctx, storage::MeasurementStore& store, cons
                              {"model", doc}});
 }
 
+// --- request body schemas, from the fields above -----------------------------------------------
+
+json measurements_body_schema() {
+  using namespace schema;
+  const Json cell = {{"type", Json::array({"number", "string"})}};
+  Json rows = array(map_of(cell, "one measurement: numbers make numeric columns, strings labels"),
+                    "the measurements, every row with the same keys");
+  rows["minItems"] = 1;
+  Json s = fields_schema(
+      {name_field(), default_mu_s_field(), default_mu_r_field(), default_diameter_field()});
+  s["properties"]["rows"] = rows;
+  s["required"].push_back("rows");
+  return s;
+}
+
+std::string measurements_csv_format() {
+  std::ostringstream drum;
+  drum << model::MeasurementDefaults{}.drum_diameter_m;
+  return "A header row, then one row per measurement: aor_deg in (0, 90) and rpm or froude (>= "
+         "0; both must agree) required, mu_s and mu_r (>= 0) required, aor_sd_deg (> 0) and "
+         "drum_diameter_m (> 0, default " +
+         drum.str() +
+         ") optional. Every other numeric column is a covariate, every text column "
+         "a label.";
+}
+
 }  // namespace
 
 void add_diagnosis_routes(Router& router, ServiceContext& context) {
   ServiceContext* c = &context;
   auto store = std::make_shared<storage::MeasurementStore>(context.store.path());
+  auto json_content = [](json schema) { return Content{"application/json", std::move(schema)}; };
   router.add({"POST",
               "/v1/measurements",
               [store](const Request& r) { return post_measurements(*store, r); },
               {"Store a named measured dataset (text/csv with ?name=, or JSON {name, rows})",
-               {{"name", "string", false, "dataset name (CSV bodies)"}},
-               "application/json",
-               {201, 400, 409}},
+               {csv_name_param()},
+               "Nothing is stored unless every row is valid; a name is used once (409).",
+               {201, 409},
+               {json_content(schema::ref("Dataset"))},
+               {json_content(measurements_body_schema()),
+                {"text/csv", schema::string(measurements_csv_format())}}},
               true});
   router.add({"GET",
               "/v1/measurements",
               [store](const Request&) { return list_measurements(*store); },
-              {"List the stored measured datasets", {}, "", {200}},
+              {"List the stored measured datasets",
+               {},
+               "",
+               {200},
+               {json_content(schema::ref("DatasetList"))}},
               false});
   router.add({"GET",
               "/v1/diagnosis",
               [c, store](const Request& r) { return get_diagnosis(*c, *store, r); },
               {"Residual diagnosis of a stored dataset and the effect the model lacks",
-               {{"dataset", "string", true, "dataset name"},
-                {"baseline", "string", false, "refit (default), current, paper, paper-table4"},
-                {"preset", "string", false, "preset whose current model `current` means"},
-                {"alpha", "number", false, "family-wise false-discovery probability"}},
+               diagnosis_fields(),
                "",
-               {200, 404, 422}},
+               {200, 404, 422},
+               {json_content(schema::ref("Diagnosis"))}},
               false});
   router.add({"POST",
               "/v1/model/extend",
               [c, store](const Request& r) { return post_extend(*c, *store, r); },
-              {"Turn the accepted effect of a dataset into a new model version",
+              {"Turn the accepted effect of a dataset into a new model version of the preset",
                {},
-               "application/json",
-               {201, 404, 422}},
+               "422 no_effect when no effect is clearly supported (nothing is stored then).",
+               {201, 404, 422},
+               {json_content(schema::ref("Extension"))},
+               {json_content(fields_schema(diagnosis_fields()))}},
               true});
 }
 

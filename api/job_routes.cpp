@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "api/error.hpp"
 #include "api/job_json.hpp"
 #include "api/json_response.hpp"
+#include "api/json_schema.hpp"
+#include "api/prediction_limits.hpp"
 #include "api/query.hpp"
 #include "api/spec_json.hpp"
 #include "engine/drum_run.hpp"
@@ -15,6 +18,96 @@
 
 namespace repose::api {
 namespace {
+
+// --- the parameters and fields the handlers read, and the OpenAPI document lists -------------
+
+std::vector<std::string> status_names() {
+  std::vector<std::string> names;
+  for (const auto s : storage::all_job_statuses()) names.emplace_back(storage::to_string(s));
+  return names;
+}
+
+const ParamDoc& status_param() {
+  static const ParamDoc p{
+      .name = "status", .description = "only the jobs in this status", .values = status_names()};
+  return p;
+}
+const ParamDoc& limit_param() {
+  static const ParamDoc p{.name = "limit",
+                          .type = ParamType::kInteger,
+                          .description = "page size",
+                          .min = 1,
+                          .max = static_cast<double>(kMaxPageSize),
+                          .fallback = 100};
+  return p;
+}
+const ParamDoc& offset_param() {
+  static const ParamDoc p{.name = "offset",
+                          .type = ParamType::kInteger,
+                          .description = "jobs to skip (newest first)",
+                          .min = 0,
+                          .max = kMaxParamInteger,
+                          .fallback = 0};
+  return p;
+}
+const std::vector<ParamDoc>& list_query() {
+  static const std::vector<ParamDoc> q = {status_param(), limit_param(), offset_param()};
+  return q;
+}
+
+const ParamDoc& force_field() {
+  static const ParamDoc p{.name = "force",
+                          .type = ParamType::kBoolean,
+                          .description = "queue even when an identical spec was posted before",
+                          .fallback = false};
+  return p;
+}
+
+// The sweep designs, the design fields and the box a design samples (defaults: DesignBox's).
+const std::vector<std::string>& design_names() {
+  static const std::vector<std::string> names = {"paper-grid", "sobol", "lhs", "adaptive"};
+  return names;
+}
+const ParamDoc& n_field() {
+  static const ParamDoc p{.name = "n",
+                          .type = ParamType::kInteger,
+                          .description = "points to draw (not for paper-grid)",
+                          .min = 1,
+                          .max = static_cast<double>(kMaxSweepJobs)};
+  return p;
+}
+const ParamDoc& seed_field() {
+  static const ParamDoc p{.name = "seed",
+                          .type = ParamType::kInteger,
+                          .description = "seed of the design's sampler",
+                          .min = 0,
+                          .max = 1e18,
+                          .fallback = 1};
+  return p;
+}
+
+struct BoxField {
+  ParamDoc doc;
+  double model::DesignBox::*member;
+};
+
+const std::vector<BoxField>& box_fields() {
+  static const std::vector<BoxField> fields = [] {
+    const model::DesignBox d;
+    auto field = [&d](const char* name, double lo, double hi, double model::DesignBox::*m) {
+      return BoxField{
+          {.name = name, .type = ParamType::kNumber, .min = lo, .max = hi, .fallback = d.*m}, m};
+    };
+    using B = model::DesignBox;
+    return std::vector<BoxField>{field("rpm_lo", kPredictRpmMin, kPredictRpmMax, &B::rpm_lo),
+                                 field("rpm_hi", kPredictRpmMin, kPredictRpmMax, &B::rpm_hi),
+                                 field("mu_s_lo", 0, kPredictMuMax, &B::mu_s_lo),
+                                 field("mu_s_hi", 0, kPredictMuMax, &B::mu_s_hi),
+                                 field("mu_r_lo", 0, kPredictMuMax, &B::mu_r_lo),
+                                 field("mu_r_hi", 0, kPredictMuMax, &B::mu_r_hi)};
+  }();
+  return fields;
+}
 
 // A rejected spec as the API's error: `where` prefixes the field ("base.", "point 3: ").
 ApiError spec_error(const SpecError& e, const std::string& where) {
@@ -49,12 +142,12 @@ storage::NewJob new_job(const nlohmann::json& doc, double max_particle_steps,
 }
 
 bool read_force(nlohmann::json* body) {
-  bool force = false;
-  if (auto it = body->find("force"); it != body->end()) {
+  bool force = force_field().fallback.get<bool>();
+  if (auto it = body->find(force_field().name); it != body->end()) {
     if (!it->is_boolean())
       throw ApiError(400, "bad_request", "force must be true or false", "force");
     force = it->get<bool>();
-    body->erase("force");
+    body->erase(force_field().name);
   }
   return force;
 }
@@ -77,17 +170,13 @@ Response post_job(ServiceContext& ctx, const Request& request) {
 }
 
 Response list_jobs(ServiceContext& ctx, const Request& request) {
-  check_query_names(request, {"status", "limit", "offset"});
+  check_query_params(request, list_query());
   std::optional<storage::JobStatus> status;
-  if (auto it = request.query.find("status"); it != request.query.end()) {
-    status = storage::parse_job_status(it->second);
-    if (!status) {
-      throw ApiError(422, "out_of_range",
-                     "status must be one of queued, running, done, failed, cancelled", "status");
-    }
+  if (const auto name = param_string(request, status_param())) {
+    status = storage::parse_job_status(*name);
   }
-  const std::int64_t limit = query_int(request, "limit", 100, 1, kMaxPageSize);
-  const std::int64_t offset = query_int(request, "offset", 0, 0, INT64_MAX / 2);
+  const std::int64_t limit = param_int(request, limit_param());
+  const std::int64_t offset = param_int(request, offset_param());
   nlohmann::json jobs = nlohmann::json::array();
   for (const auto& job : ctx.store.list_jobs(status, limit, offset)) {
     std::optional<storage::ResultRecord> result;
@@ -170,13 +259,12 @@ std::vector<SweepPoint> design_points(ServiceContext& ctx, const nlohmann::json&
   box.drum_diameter_m = drum_diameter_m;
   if (auto it = body.find("box"); it != body.end()) {
     if (!it->is_object()) throw ApiError(400, "bad_request", "box must be an object", "box");
-    check_keys(*it, {"rpm_lo", "rpm_hi", "mu_s_lo", "mu_s_hi", "mu_r_lo", "mu_r_hi"}, "box.");
-    box.rpm_lo = json_optional_double(*it, "rpm_lo", 0.1, 200, "box.").value_or(box.rpm_lo);
-    box.rpm_hi = json_optional_double(*it, "rpm_hi", 0.1, 200, "box.").value_or(box.rpm_hi);
-    box.mu_s_lo = json_optional_double(*it, "mu_s_lo", 0, 2, "box.").value_or(box.mu_s_lo);
-    box.mu_s_hi = json_optional_double(*it, "mu_s_hi", 0, 2, "box.").value_or(box.mu_s_hi);
-    box.mu_r_lo = json_optional_double(*it, "mu_r_lo", 0, 2, "box.").value_or(box.mu_r_lo);
-    box.mu_r_hi = json_optional_double(*it, "mu_r_hi", 0, 2, "box.").value_or(box.mu_r_hi);
+    std::set<std::string> names;
+    for (const BoxField& f : box_fields()) names.insert(f.doc.name);
+    check_keys(*it, names, "box.");
+    for (const BoxField& f : box_fields()) {
+      box.*f.member = json_optional_double(*it, f.doc, "box.").value_or(box.*f.member);
+    }
     if (box.rpm_lo > box.rpm_hi || box.mu_s_lo > box.mu_s_hi || box.mu_r_lo > box.mu_r_hi) {
       throw ApiError(422, "out_of_range", "box: every _lo must not exceed its _hi", "box");
     }
@@ -185,10 +273,10 @@ std::vector<SweepPoint> design_points(ServiceContext& ctx, const nlohmann::json&
   if (kind == "paper-grid") {
     obs = model::paper_grid(drum_diameter_m);
   } else {
-    const auto n = json_optional_int(body, "n", 1, static_cast<std::int64_t>(kMaxSweepJobs));
+    const auto n = json_optional_int(body, n_field());
     if (!n) throw ApiError(400, "bad_request", "missing field n", "n");
     const auto seed = static_cast<std::uint64_t>(
-        json_optional_int(body, "seed", 0, 1'000'000'000'000'000).value_or(1));
+        json_optional_int(body, seed_field()).value_or(seed_field().fallback.get<int>()));
     const auto count = static_cast<std::size_t>(*n);
     if (kind == "sobol") {
       obs = model::sobol_design(count, box, seed);
@@ -199,7 +287,7 @@ std::vector<SweepPoint> design_points(ServiceContext& ctx, const nlohmann::json&
       const auto candidates = model::sobol_design(1024, box, seed);
       obs = model::adaptive_next(active->model, candidates, count, 0.34);
     } else {
-      throw ApiError(422, "out_of_range", "design must be one of paper-grid, sobol, lhs, adaptive",
+      throw ApiError(422, "out_of_range", "design must be " + one_of_text(design_names()),
                      "design");
     }
   }
@@ -303,35 +391,85 @@ Response get_sweep(ServiceContext& ctx, const Request& request) {
                         {"request", nlohmann::json::parse(sweep->request_json, nullptr, false)}});
 }
 
+// --- request body schemas, from the fields above and the spec's field table -----------------
+
+nlohmann::json job_body_schema() {
+  nlohmann::json s = spec_json_schema();
+  s["properties"][force_field().name] = param_schema(force_field());
+  return s;
+}
+
+nlohmann::json sweep_body_schema() {
+  using namespace schema;
+  const Json spec = spec_json_schema();
+  auto values = [&spec](const char* key) {
+    Json s = array(spec["properties"][key]);
+    s["minItems"] = 1;
+    return s;
+  };
+  Json grid = object({{"mu_s", values("mu_s")}, {"mu_r", values("mu_r")}, {"rpm", values("rpm")}});
+  grid["description"] =
+      "every combination becomes a job, at most " + std::to_string(kMaxSweepJobs) + " in all";
+  std::vector<ParamDoc> box;
+  for (const BoxField& f : box_fields()) box.push_back(f.doc);
+  const Json by_design = {{"if", {{"properties", {{"design", {{"const", design_names()[0]}}}}}}},
+                          {"else", {{"required", {n_field().name}}}}};
+  return {
+      {"type", "object"},
+      {"properties",
+       {{"preset", spec["properties"]["preset"]},
+        {"base", described(ref("Spec"), "spec fields every job of the sweep shares")},
+        {force_field().name, param_schema(force_field())},
+        {"grid", grid},
+        {"design", one_of_strings(design_names(), "a design drawn over `box`")},
+        {n_field().name, param_schema(n_field())},
+        {seed_field().name, param_schema(seed_field())},
+        {"box", described(fields_schema(box), "the sampled ranges (each _lo at most its _hi)")}}},
+      {"additionalProperties", false},
+      {"oneOf",
+       {{{"required", {"grid"}},
+         {"properties", {{"design", false}, {"n", false}, {"seed", false}, {"box", false}}}},
+        {{"required", {"design"}}, {"properties", {{"grid", false}}}, {"allOf", {by_design}}}}}};
+}
+
+Content json_body(nlohmann::json schema) {
+  return {"application/json", std::move(schema)};
+}
+
 }  // namespace
 
 void add_job_routes(Router& router, ServiceContext& ctx) {
   ServiceContext* c = &ctx;
+  const Content job = json_body(schema::ref("Job"));
   router.add({"POST",
               "/v1/jobs",
               [c](const Request& r) { return post_job(*c, r); },
-              {"Queue a drum run: preset (paper|quick|tiny) plus spec overrides; \"force\": true "
-               "queues even when an identical spec exists",
+              {"Queue a drum run: a preset plus spec overrides",
                {},
-               "application/json",
-               {200, 202, 400, 422}},
+               "202 with the new job; 200 with the existing job when an identical resolved spec "
+               "was posted before (\"force\": true queues it again). A run that may cost more "
+               "particle-steps than the server's --max-job-particle-steps is refused (422 "
+               "too_costly).",
+               {200, 202, 422},
+               {job},
+               {json_body(job_body_schema())}},
               true});
   router.add({"GET",
               "/v1/jobs",
               [c](const Request& r) { return list_jobs(*c, r); },
-              {"List jobs, newest first",
-               {{"status", "string", false, "queued|running|done|failed|cancelled"},
-                {"limit", "integer", false, "1..1000, default 100"},
-                {"offset", "integer", false, "default 0"}},
+              {"List jobs, newest first, with the total count",
+               list_query(),
                "",
-               {200, 422}}});
+               {200, 422},
+               {json_body(schema::ref("JobList"))}}});
   router.add({"GET",
               "/v1/jobs/{id}",
               [c](const Request& r) { return get_job(*c, r); },
               {"One job: status, progress, eta_s, result when done, error when failed",
                {},
                "",
-               {200, 404}}});
+               {200, 404},
+               {job}}});
   router.add({"GET",
               "/v1/jobs/{id}/series",
               [c](const Request& r) { return get_series(*c, r); },
@@ -339,11 +477,17 @@ void add_job_routes(Router& router, ServiceContext& ctx) {
                {},
                "",
                {200, 404},
-               {"application/json", "text/csv"}}});
+               {json_body(schema::ref("Series")),
+                {"text/csv", schema::string("header t_s,aor_deg, then one row per sample")}}}});
   router.add({"DELETE",
               "/v1/jobs/{id}",
               [c](const Request& r) { return delete_job(*c, r); },
-              {"Cancel a job (a running one stops within 1 s)", {}, "", {200, 202, 404, 409}},
+              {"Cancel a job",
+               {},
+               "A queued job is cancelled at once (200), a running one stops within 1 s (202); "
+               "a finished one is a 409.",
+               {200, 202, 404, 409},
+               {job}},
               true});
 }
 
@@ -352,17 +496,24 @@ void add_sweep_routes(Router& router, ServiceContext& ctx) {
   router.add({"POST",
               "/v1/sweeps",
               [c](const Request& r) { return post_sweep(*c, r); },
-              {"Queue a sweep: {\"grid\":{\"mu_s\":[..],\"mu_r\":[..],\"rpm\":[..]}} or "
-               "{\"design\":\"paper-grid|sobol|lhs|adaptive\",\"n\":N}, with \"preset\" and "
-               "\"base\" spec overrides",
+              {"Queue a sweep of jobs",
                {},
-               "application/json",
-               {202, 400, 422}},
+               "Either a grid (every combination of mu_s x mu_r x rpm) or a design (paper-grid, "
+               "sobol, lhs, adaptive) of n points over a box; each job is the preset and base "
+               "spec with that point. At most " +
+                   std::to_string(kMaxSweepJobs) + " jobs.",
+               {202, 422},
+               {json_body(schema::ref("SweepCreated"))},
+               {json_body(sweep_body_schema())}},
               true});
   router.add({"GET",
               "/v1/sweeps/{id}",
               [c](const Request& r) { return get_sweep(*c, r); },
-              {"A sweep, its jobs and their per-status counts", {}, "", {200, 404}}});
+              {"A sweep, its jobs, their per-status counts, overall progress and ETA",
+               {},
+               "",
+               {200, 404},
+               {json_body(schema::ref("Sweep"))}}});
 }
 
 }  // namespace repose::api

@@ -7,6 +7,7 @@
 
 #include "api/error.hpp"
 #include "api/json_response.hpp"
+#include "api/json_schema.hpp"
 #include "api/prediction_limits.hpp"
 #include "api/query.hpp"
 #include "engine/drum_spec.hpp"
@@ -24,11 +25,141 @@ constexpr double kDiameterMin = kPredictDiameterMinM, kDiameterMax = kPredictDia
 constexpr double kAorMax = kPredictAorMaxDeg;
 constexpr double kCovariateLimit = 1e12;  // covariates: any finite value of sane magnitude
 
-std::string preset_of(const std::string& value, const std::string& field) {
-  for (const auto& name : engine::preset_names()) {
-    if (name == value) return value;
-  }
-  throw ApiError(422, "out_of_range", field + " must be one of paper, quick, tiny", field);
+double preset_diameter(const std::string& preset) {
+  engine::DrumSpec spec;
+  engine::preset_spec(preset, &spec);
+  return spec.drum_diameter_m;
+}
+
+// --- the parameters and fields the handlers read, and the OpenAPI document lists -------------
+
+ParamDoc number(const char* name, double min, double max, const std::string& description,
+                bool required = true) {
+  return {.name = name,
+          .type = ParamType::kNumber,
+          .required = required,
+          .description = description,
+          .min = min,
+          .max = max};
+}
+
+const ParamDoc& mu_s_param() {
+  static const ParamDoc p = number("mu_s", 0.0, kMuMax, "sliding friction coefficient");
+  return p;
+}
+const ParamDoc& mu_r_param() {
+  static const ParamDoc p = number("mu_r", 0.0, kMuMax, "rolling friction coefficient");
+  return p;
+}
+const ParamDoc& rpm_param() {
+  static const ParamDoc p = number("rpm", kRpmMin, kRpmMax, "drum speed, rpm");
+  return p;
+}
+const ParamDoc& aor_param() {
+  static const ParamDoc p = number("aor_deg", 0.0, kAorMax, "dynamic angle of repose, deg");
+  return p;
+}
+const ParamDoc& diameter_param() {
+  static const ParamDoc p = [] {
+    std::string text = "drum diameter, m; default the preset's drum (";
+    for (const auto& name : engine::preset_names()) {
+      char v[32];
+      std::snprintf(v, sizeof v, "%g", preset_diameter(name));
+      text += (text.back() == '(' ? "" : ", ") + name + " " + v;
+    }
+    return number("diameter_m", kDiameterMin, kDiameterMax, text + ")", false);
+  }();
+  return p;
+}
+const ParamDoc& preset_param() {
+  static const ParamDoc p{.name = "preset",
+                          .description = "the fidelity whose current model answers",
+                          .values = engine::preset_names(),
+                          .fallback = "paper"};
+  return p;
+}
+const ParamDoc& version_param() {
+  static const ParamDoc p{.name = "model_version",
+                          .type = ParamType::kInteger,
+                          .description =
+                              "answer with this stored version (0: the paper model) "
+                              "instead of the preset's current one; 404 when unknown",
+                          .min = 0,
+                          .max = kMaxParamInteger};
+  return p;
+}
+const ParamDoc& extrapolate_param() {
+  static const ParamDoc p{.name = "extrapolate",
+                          .type = ParamType::kBoolean,
+                          .description =
+                              "search every speed below the critical one (0 < Fr < "
+                              "1), not only the model's fitted Froude domain",
+                          .fallback = false};
+  return p;
+}
+const ParamDoc& covariates_param() {
+  static const ParamDoc p{
+      .name = "covariates",
+      .type = ParamType::kNumberMap,
+      .description =
+          "the covariates a model's extra terms read (e.g. humidity_pct=55), one "
+          "number parameter each, named as in GET /v1/model form.terms[].x; "
+          "required by such a model, refused by others",
+      .min = -kCovariateLimit,
+      .max = kCovariateLimit};
+  return p;
+}
+
+const ParamDoc& versions_preset_param() {
+  static const ParamDoc p{.name = "preset",
+                          .description = "only the fits of this fidelity (default: all)",
+                          .values = engine::preset_names()};
+  return p;
+}
+
+const std::vector<ParamDoc>& model_query() {
+  static const std::vector<ParamDoc> q = {preset_param(), version_param()};
+  return q;
+}
+const std::vector<ParamDoc>& predict_query() {
+  static const std::vector<ParamDoc> q = {mu_s_param(),      mu_r_param(),   rpm_param(),
+                                          diameter_param(),  preset_param(), version_param(),
+                                          covariates_param()};
+  return q;
+}
+const std::vector<ParamDoc>& predict_rpm_query() {
+  static const std::vector<ParamDoc> q = {mu_s_param(),     mu_r_param(),        aor_param(),
+                                          diameter_param(), extrapolate_param(), preset_param(),
+                                          version_param(),  covariates_param()};
+  return q;
+}
+
+// Fields of the calibration body and of its measurements.
+const ParamDoc& calibrate_diameter_field() {
+  static const ParamDoc p = [] {
+    ParamDoc d = diameter_param();
+    d.name = "drum_diameter_m";
+    return d;
+  }();
+  return p;
+}
+const ParamDoc& prior_field() {
+  static const ParamDoc p{.name = "prior_mu_s",
+                          .type = ParamType::kNumber,
+                          .description = "the sliding friction to choose on the locus",
+                          .min = 0.05,
+                          .max = 1.0,
+                          .fallback = 0.8};
+  return p;
+}
+const ParamDoc& sd_field() {
+  static const ParamDoc p{.name = "aor_sd_deg",
+                          .type = ParamType::kNumber,
+                          .description = "standard deviation of the measured AoR, deg",
+                          .min = 1e-3,
+                          .max = 45,
+                          .fallback = 0.5};
+  return p;
 }
 
 // The model a request is answered with: a pinned version (model_version, 0 = the paper model),
@@ -40,8 +171,9 @@ struct Answering {
 
 Answering answering(ServiceContext& ctx, std::optional<std::string> preset,
                     std::optional<std::int64_t> version) {
+  const std::string fallback = preset_param().fallback.get<std::string>();
   if (!version) {
-    const std::string p = preset.value_or("paper");
+    const std::string p = preset.value_or(fallback);
     return {ctx.models.get(p), p};
   }
   auto active = ctx.models.version(*version, ctx.store);
@@ -50,7 +182,7 @@ Answering answering(ServiceContext& ctx, std::optional<std::string> preset,
                    "no model version " + std::to_string(*version) + " (see /v1/model/versions)",
                    "model_version");
   }
-  if (*version == 0) return {active, preset.value_or("paper")};
+  if (*version == 0) return {active, preset.value_or(fallback)};
   if (preset && *preset != active->preset) {
     throw ApiError(422, "out_of_range",
                    "model_version " + std::to_string(*version) + " is a fit of preset " +
@@ -61,30 +193,13 @@ Answering answering(ServiceContext& ctx, std::optional<std::string> preset,
 }
 
 Answering query_model(ServiceContext& ctx, const Request& request) {
-  std::optional<std::string> preset;
-  if (auto it = request.query.find("preset"); it != request.query.end()) {
-    preset = preset_of(it->second, "preset");
-  }
-  std::optional<std::int64_t> version;
-  if (request.query.count("model_version")) {
-    version = query_int(request, "model_version", 0, 0, INT64_MAX);
-  }
-  return answering(ctx, preset, version);
+  return answering(ctx, param_string(request, preset_param()),
+                   param_optional_int(request, version_param()));
 }
 
 Answering body_model(ServiceContext& ctx, const nlohmann::json& body) {
-  std::optional<std::string> preset;
-  if (auto it = body.find("preset"); it != body.end()) {
-    if (!it->is_string()) throw ApiError(400, "bad_request", "preset must be a string", "preset");
-    preset = preset_of(it->get<std::string>(), "preset");
-  }
-  return answering(ctx, preset, json_optional_int(body, "model_version", 0, INT64_MAX));
-}
-
-double preset_diameter(const std::string& preset) {
-  engine::DrumSpec spec;
-  engine::preset_spec(preset, &spec);
-  return spec.drum_diameter_m;
+  return answering(ctx, json_optional_string(body, preset_param()),
+                   json_optional_int(body, version_param()));
 }
 
 model::Observation query_point(double mu_s, double mu_r, double rpm, double diameter_m) {
@@ -106,16 +221,11 @@ std::vector<std::string> covariate_names(const model::Model& m) {
   return names;
 }
 
-std::set<std::string> with_covariates(std::set<std::string> base,
-                                      const std::vector<std::string>& covariates) {
-  base.insert(covariates.begin(), covariates.end());
-  return base;
-}
-
 void read_query_covariates(const Request& request, const std::vector<std::string>& names,
                            model::Observation* o) {
+  const ParamDoc& range = covariates_param();
   for (const auto& name : names) {
-    o->covariates[name] = query_double(request, name, -kCovariateLimit, kCovariateLimit);
+    o->covariates[name] = query_double(request, name, *range.min, *range.max);
   }
 }
 
@@ -137,14 +247,12 @@ std::string prediction_body(const model::Prediction& p, const model::Observation
 Response get_predict(ServiceContext& ctx, const Request& request) {
   const auto [active, preset] = query_model(ctx, request);
   const auto covariates = covariate_names(active->model);
-  check_query_names(
-      request, with_covariates({"mu_s", "mu_r", "rpm", "diameter_m", "preset", "model_version"},
-                               covariates));
-  const double mu_s = query_double(request, "mu_s", 0.0, kMuMax);
-  const double mu_r = query_double(request, "mu_r", 0.0, kMuMax);
-  const double rpm = query_double(request, "rpm", kRpmMin, kRpmMax);
-  const double d = query_optional_double(request, "diameter_m", kDiameterMin, kDiameterMax)
-                       .value_or(preset_diameter(preset));
+  check_query_params(request, predict_query(), covariates);
+  const double mu_s = param_double(request, mu_s_param());
+  const double mu_r = param_double(request, mu_r_param());
+  const double rpm = param_double(request, rpm_param());
+  const double d =
+      param_optional_double(request, diameter_param()).value_or(preset_diameter(preset));
   auto q = query_point(mu_s, mu_r, rpm, d);
   read_query_covariates(request, covariates, &q);
   model::Prediction p = model::predict(active->model, q);
@@ -158,7 +266,7 @@ Response get_predict(ServiceContext& ctx, const Request& request) {
 
 Response post_predict(ServiceContext& ctx, const Request& request) {
   const nlohmann::json body = parse_json_object(request.body);
-  check_keys(body, {"preset", "model_version", "points"});
+  check_keys(body, {preset_param().name, version_param().name, "points"});
   const auto [active, preset] = body_model(ctx, body);
   auto it = body.find("points");
   if (it == body.end() || !it->is_array()) {
@@ -171,21 +279,22 @@ Response post_predict(ServiceContext& ctx, const Request& request) {
   }
   const double default_d = preset_diameter(preset);
   const auto covariates = covariate_names(active->model);
-  const auto allowed = with_covariates({"mu_s", "mu_r", "rpm", "diameter_m"}, covariates);
+  std::set<std::string> allowed(covariates.begin(), covariates.end());
+  for (const ParamDoc* f : {&mu_s_param(), &mu_r_param(), &rpm_param(), &diameter_param()})
+    allowed.insert(f->name);
   std::vector<model::Observation> queries;
   for (std::size_t i = 0; i < it->size(); ++i) {
     const auto& p = (*it)[i];
     const std::string where = "points[" + std::to_string(i) + "].";
     if (!p.is_object()) throw ApiError(400, "bad_request", where + " must be an object", "points");
     check_keys(p, allowed, where);
-    queries.push_back(query_point(
-        json_double(p, "mu_s", 0, kMuMax, where), json_double(p, "mu_r", 0, kMuMax, where),
-        json_double(p, "rpm", kRpmMin, kRpmMax, where),
-        json_optional_double(p, "diameter_m", kDiameterMin, kDiameterMax, where)
-            .value_or(default_d)));
+    queries.push_back(
+        query_point(json_double(p, mu_s_param(), where), json_double(p, mu_r_param(), where),
+                    json_double(p, rpm_param(), where),
+                    json_optional_double(p, diameter_param(), where).value_or(default_d)));
+    const ParamDoc& range = covariates_param();
     for (const auto& name : covariates) {
-      queries.back().covariates[name] =
-          json_double(p, name, -kCovariateLimit, kCovariateLimit, where);
+      queries.back().covariates[name] = json_double(p, name, *range.min, *range.max, where);
     }
   }
   std::vector<model::Prediction> out(queries.size());
@@ -215,21 +324,13 @@ double rounded(double v) {
 Response get_predict_rpm(ServiceContext& ctx, const Request& request) {
   const auto [active, preset] = query_model(ctx, request);
   const auto covariates = covariate_names(active->model);
-  check_query_names(request, with_covariates({"mu_s", "mu_r", "aor_deg", "diameter_m", "preset",
-                                              "extrapolate", "model_version"},
-                                             covariates));
-  const double mu_s = query_double(request, "mu_s", 0.0, kMuMax);
-  const double mu_r = query_double(request, "mu_r", 0.0, kMuMax);
-  const double aor = query_double(request, "aor_deg", 0.0, kAorMax);
-  const double d = query_optional_double(request, "diameter_m", kDiameterMin, kDiameterMax)
-                       .value_or(preset_diameter(preset));
-  bool extrapolate = false;
-  if (auto it = request.query.find("extrapolate"); it != request.query.end()) {
-    if (it->second != "true" && it->second != "false") {
-      throw ApiError(400, "bad_request", "extrapolate must be true or false", "extrapolate");
-    }
-    extrapolate = it->second == "true";
-  }
+  check_query_params(request, predict_rpm_query(), covariates);
+  const double mu_s = param_double(request, mu_s_param());
+  const double mu_r = param_double(request, mu_r_param());
+  const double aor = param_double(request, aor_param());
+  const double d =
+      param_optional_double(request, diameter_param()).value_or(preset_diameter(preset));
+  const bool extrapolate = param_bool(request, extrapolate_param());
   auto at = query_point(mu_s, mu_r, 1.0, d);
   read_query_covariates(request, covariates, &at);
   const auto s = model::rpm_for_target(active->model, at, aor, extrapolate);
@@ -257,12 +358,14 @@ nlohmann::json locus_point_json(const model::LocusPoint& p) {
 
 Response post_calibrate(ServiceContext& ctx, const Request& request) {
   const nlohmann::json body = parse_json_object(request.body);
-  check_keys(body, {"preset", "model_version", "measurements", "drum_diameter_m", "prior_mu_s"});
+  check_keys(body, {preset_param().name, version_param().name, "measurements",
+                    calibrate_diameter_field().name, prior_field().name});
   const auto [active, preset] = body_model(ctx, body);
-  const double d = json_optional_double(body, "drum_diameter_m", kDiameterMin, kDiameterMax)
-                       .value_or(preset_diameter(preset));
+  const double d =
+      json_optional_double(body, calibrate_diameter_field()).value_or(preset_diameter(preset));
   model::CalibrateOptions options;
-  options.prior_mu_s = json_optional_double(body, "prior_mu_s", 0.05, 1.0).value_or(0.8);
+  options.prior_mu_s =
+      json_optional_double(body, prior_field()).value_or(prior_field().fallback.get<double>());
   auto it = body.find("measurements");
   if (it == body.end() || !it->is_array() || it->empty()) {
     throw ApiError(400, "bad_request",
@@ -270,7 +373,8 @@ Response post_calibrate(ServiceContext& ctx, const Request& request) {
                    "measurements");
   }
   if (it->size() > kMaxBatchPoints) {
-    throw ApiError(422, "out_of_range", "at most 10000 measurements", "measurements");
+    throw ApiError(422, "out_of_range",
+                   "at most " + std::to_string(kMaxBatchPoints) + " measurements", "measurements");
   }
   std::vector<model::Observation> measured;
   for (std::size_t i = 0; i < it->size(); ++i) {
@@ -279,10 +383,11 @@ Response post_calibrate(ServiceContext& ctx, const Request& request) {
     if (!m.is_object()) {
       throw ApiError(400, "bad_request", where + " must be an object", "measurements");
     }
-    check_keys(m, {"rpm", "aor_deg", "aor_sd_deg"}, where);
-    model::Observation o = query_point(0, 0, json_double(m, "rpm", kRpmMin, kRpmMax, where), d);
-    o.aor_deg = json_double(m, "aor_deg", 0, kAorMax, where);
-    o.sd_deg = json_optional_double(m, "aor_sd_deg", 1e-3, 45, where).value_or(0.5);
+    check_keys(m, {rpm_param().name, aor_param().name, sd_field().name}, where);
+    model::Observation o = query_point(0, 0, json_double(m, rpm_param(), where), d);
+    o.aor_deg = json_double(m, aor_param(), where);
+    o.sd_deg =
+        json_optional_double(m, sd_field(), where).value_or(sd_field().fallback.get<double>());
     measured.push_back(o);
   }
   const auto c = model::calibrate(active->model, measured, options);
@@ -313,7 +418,7 @@ nlohmann::json active_model_json(const ActiveModel& m) {
 }
 
 Response get_model(ServiceContext& ctx, const Request& request) {
-  check_query_names(request, {"preset", "model_version"});
+  check_query_params(request, model_query());
   const auto [active, preset] = query_model(ctx, request);
   nlohmann::json j = active_model_json(*active);
   j["requested_preset"] = preset;
@@ -321,11 +426,8 @@ Response get_model(ServiceContext& ctx, const Request& request) {
 }
 
 Response get_model_versions(ServiceContext& ctx, const Request& request) {
-  check_query_names(request, {"preset"});
-  std::string preset;
-  if (auto it = request.query.find("preset"); it != request.query.end()) {
-    preset = preset_of(it->second, "preset");
-  }
+  check_query_params(request, {versions_preset_param()});
+  const std::string preset = param_string(request, versions_preset_param()).value_or("");
   nlohmann::json versions = nlohmann::json::array();
   const auto reference = ctx.models.reference();
   versions.push_back({{"version", 0},
@@ -350,69 +452,99 @@ Response get_model_versions(ServiceContext& ctx, const Request& request) {
   return json_response(200, {{"versions", versions}});
 }
 
+// --- request body schemas, from the fields above -----------------------------------------------
+
+nlohmann::json predict_body_schema() {
+  using namespace schema;
+  Json point = fields_schema({mu_s_param(), mu_r_param(), rpm_param(), diameter_param()});
+  point["additionalProperties"] =
+      described(param_schema(covariates_param())["additionalProperties"],
+                "a covariate the model's extra terms read");
+  Json points = array(point, "the points to predict, answered in order");
+  points["maxItems"] = kMaxBatchPoints;
+  Json s = fields_schema({preset_param(), version_param()});
+  s["properties"]["points"] = points;
+  s["required"] = {"points"};
+  return s;
+}
+
+nlohmann::json calibrate_body_schema() {
+  using namespace schema;
+  Json measurements = array(fields_schema({rpm_param(), aor_param(), sd_field()}),
+                            "AoR measured at drum speeds, in the drum of drum_diameter_m");
+  measurements["minItems"] = 1;
+  measurements["maxItems"] = kMaxBatchPoints;
+  Json s =
+      fields_schema({preset_param(), version_param(), calibrate_diameter_field(), prior_field()});
+  s["properties"]["measurements"] = measurements;
+  s["required"] = {"measurements"};
+  return s;
+}
+
+Content json_content(nlohmann::json schema) {
+  return {"application/json", std::move(schema)};
+}
+
 }  // namespace
 
 void add_model_routes(Router& router, ServiceContext& ctx) {
   ServiceContext* c = &ctx;
-  const ParamDoc preset{"preset", "string", false,
-                        "fidelity whose fitted model answers: paper (default), quick, tiny"};
-  const ParamDoc version{"model_version", "integer", false,
-                         "answer with this stored version (0: the paper model) instead of the "
-                         "preset's current one; 404 when unknown"};
+  const std::string pinning =
+      "model_version pins the answer to one stored version (0: the paper model), so a search "
+      "sees one model while refits land; without it the preset's current model answers.";
   router.add({"GET",
               "/v1/model",
               [c](const Request& r) { return get_model(*c, r); },
               {"The model answering predictions: version, form, coefficients, stderr, chi2_dof, "
                "n, domain, fitted_at",
-               {preset, version},
+               model_query(),
                "",
-               {200, 422}}});
-  router.add(
-      {"GET",
-       "/v1/model/versions",
-       [c](const Request& r) { return get_model_versions(*c, r); },
-       {"Every stored model version (0 is the built-in paper model)", {preset}, "", {200, 422}}});
+               {200, 404, 422},
+               {json_content(schema::ref("Model"))}}});
+  router.add({"GET",
+              "/v1/model/versions",
+              [c](const Request& r) { return get_model_versions(*c, r); },
+              {"Every model version: 0 (the built-in paper model) and each stored fit",
+               {versions_preset_param()},
+               "",
+               {200, 422},
+               {json_content(schema::ref("ModelVersions"))}}});
   router.add({"GET",
               "/v1/predict",
               [c](const Request& r) { return get_predict(*c, r); },
-              {"Predicted dynamic AoR with its 95 % interval; a model with covariate terms (e.g. "
-               "humidity_pct) needs one more number parameter per covariate, named as in /v1/model",
-               {{"mu_s", "number", true, "sliding friction, 0..2"},
-                {"mu_r", "number", true, "rolling friction, 0..2"},
-                {"rpm", "number", true, "drum speed, 0.1..200"},
-                {"diameter_m", "number", false, "drum diameter, default the preset's"},
-                preset,
-                version},
-               "",
-               {200, 400, 422}}});
+              {"Predicted dynamic AoR with its 95 % intervals (mean and new observation)",
+               predict_query(),
+               pinning + " At or above the critical speed (Fr >= 1) the answer is 422 "
+                         "not_physical.",
+               {200, 404, 422},
+               {json_content(schema::ref("Prediction"))}}});
   router.add({"POST",
               "/v1/predict",
               [c](const Request& r) { return post_predict(*c, r); },
-              {"Batch prediction: {\"points\":[{\"mu_s\",\"mu_r\",\"rpm\"[,\"diameter_m\"]}]}",
+              {"Batch prediction, answered in order by one model version",
                {},
-               "application/json",
-               {200, 400, 422}}});
+               pinning + " At most " + std::to_string(kMaxBatchPoints) + " points.",
+               {200, 404, 422},
+               {json_content(schema::ref("BatchPrediction"))},
+               {json_content(predict_body_schema())}}});
   router.add({"GET",
               "/v1/predict/rpm",
               [c](const Request& r) { return get_predict_rpm(*c, r); },
               {"Drum speed giving a target AoR at given frictions",
-               {{"mu_s", "number", true, "0..2"},
-                {"mu_r", "number", true, "0..2"},
-                {"aor_deg", "number", true, "target AoR, 0..90"},
-                {"diameter_m", "number", false, "drum diameter"},
-                {"extrapolate", "string", false, "true|false (default false)"},
-                preset,
-                version},
-               "",
-               {200, 400, 422}}});
+               predict_rpm_query(),
+               pinning + " Searches the model's fitted Froude domain unless extrapolate=true; "
+                         "an unreachable target answers 200 with reachable false.",
+               {200, 404, 422},
+               {json_content(schema::ref("SpeedSolution"))}}});
   router.add({"POST",
               "/v1/calibrate",
               [c](const Request& r) { return post_calibrate(*c, r); },
-              {"Friction locus and chosen point from AoR measured at speeds: "
-               "{\"measurements\":[{\"rpm\",\"aor_deg\",\"aor_sd_deg\"}],\"prior_mu_s\"}",
+              {"Friction locus and chosen (mu_s, mu_r) from AoR measured at several speeds",
                {},
-               "application/json",
-               {200, 400, 422}}});
+               pinning,
+               {200, 404, 422},
+               {json_content(schema::ref("Calibration"))},
+               {json_content(calibrate_body_schema())}}});
 }
 
 }  // namespace repose::api

@@ -1,107 +1,224 @@
 #include "api/openapi.hpp"
 
+#include <cctype>
 #include <map>
+#include <set>
+#include <stdexcept>
+
+#include "api/job_routes.hpp"
+#include "api/model_routes.hpp"
+#include "api/openapi_schemas.hpp"
+#include "api/query.hpp"
 
 namespace repose::api {
 namespace {
 
+using nlohmann::json;
+
 const std::map<int, std::string>& status_texts() {
-  static const std::map<int, std::string> kTexts = {{200, "OK"},
-                                                    {202, "Accepted"},
-                                                    {400, "Malformed request"},
-                                                    {401, "Unauthorized"},
-                                                    {404, "Not found"},
-                                                    {405, "Method not allowed"},
-                                                    {409, "Conflict"},
-                                                    {413, "Body too large"},
-                                                    {422, "Value out of range"},
-                                                    {500, "Internal error"}};
+  static const std::map<int, std::string> kTexts = {
+      {200, "OK"},
+      {201, "Created"},
+      {202, "Accepted"},
+      {400, "Malformed request: bad JSON or CSV, a missing, unknown or mistyped field"},
+      {401, "Unauthorized: this server needs a bearer token on mutating requests"},
+      {404, "Not found"},
+      {405, "Method not allowed"},
+      {409, "Conflict"},
+      {413, "Body too large"},
+      {422, "A value out of range, too costly, or not physical"}};
   return kTexts;
 }
 
-nlohmann::json error_schema_ref() {
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool is_path_parameter(const std::string& segment) {
+  return segment.size() > 2 && segment.front() == '{' && segment.back() == '}';
+}
+
+bool is_version_segment(const std::string& segment) {
+  if (segment.size() < 2 || segment[0] != 'v') return false;
+  for (std::size_t i = 1; i < segment.size(); ++i)
+    if (!std::isdigit(static_cast<unsigned char>(segment[i]))) return false;
+  return true;
+}
+
+std::vector<std::string> segments_of(const std::string& pattern) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= pattern.size()) {
+    std::size_t slash = pattern.find('/', start);
+    if (slash == std::string::npos) slash = pattern.size();
+    if (slash > start) out.push_back(pattern.substr(start, slash - start));
+    start = slash + 1;
+  }
+  return out;
+}
+
+json error_content() {
   return {{"application/json", {{"schema", {{"$ref", "#/components/schemas/Error"}}}}}};
+}
+
+json error_response_doc(int status) {
+  const auto it = status_texts().find(status);
+  return {{"description", it == status_texts().end() ? "Error" : it->second},
+          {"content", error_content()}};
+}
+
+json parameters_of(const Route& route) {
+  json params = json::array();
+  for (const std::string& segment : segments_of(route.pattern)) {
+    if (!is_path_parameter(segment)) continue;
+    params.push_back({{"name", segment.substr(1, segment.size() - 2)},
+                      {"in", "path"},
+                      {"required", true},
+                      {"description", "the resource's id (a positive integer; else 404)"},
+                      {"schema", {{"type", "integer"}, {"minimum", 1}}}});
+  }
+  for (const ParamDoc& p : route.doc.query) {
+    ParamDoc undescribed = p;
+    undescribed.description.clear();
+    json param = {{"name", p.name},
+                  {"in", "query"},
+                  {"required", p.required},
+                  {"description", p.description},
+                  {"schema", param_schema(undescribed)}};
+    if (p.type == ParamType::kNumberMap) {
+      param["style"] = "form";
+      param["explode"] = true;
+    }
+    params.push_back(param);
+  }
+  return params;
+}
+
+json content_of(const std::vector<Content>& contents) {
+  json content = json::object();
+  for (const Content& c : contents) content[c.media_type] = {{"schema", c.schema}};
+  return content;
+}
+
+json responses_of(const Route& route) {
+  json responses = json::object();
+  for (int status : route.doc.responses) {
+    if (status >= 400) {
+      responses[std::to_string(status)] = error_response_doc(status);
+    } else {
+      responses[std::to_string(status)] = {{"description", status_texts().at(status)},
+                                           {"content", content_of(route.doc.produces)}};
+    }
+  }
+  std::set<int> implied;
+  if (!route.doc.query.empty() || !route.doc.body.empty()) implied.insert(400);
+  if (route.pattern.find('{') != std::string::npos) implied.insert(404);
+  if (route.mutating) implied.insert(401);
+  if (!route.doc.body.empty()) implied.insert(413);
+  for (int status : implied) {
+    if (!responses.contains(std::to_string(status)))
+      responses[std::to_string(status)] = error_response_doc(status);
+  }
+  responses["default"] = {
+      {"description",
+       "Any other error in the same format: 405 method_not_allowed, 500 internal (with a "
+       "reference to the server log), 503 busy and 507 storage_full (nothing stored; retry)"},
+      {"content", error_content()}};
+  return responses;
+}
+
+std::string limits_text() {
+  return "Limits: a request body of at most " + std::to_string(kDocumentedMaxBodyBytes) +
+         " bytes (413 beyond), headers of at most 16 KiB, JSON nesting of at most " +
+         std::to_string(kMaxJsonDepth) + " levels (400), at most " +
+         std::to_string(kMaxBatchPoints) + " points per batch prediction or calibration, " +
+         std::to_string(kMaxSweepJobs) + " jobs per sweep and " + std::to_string(kMaxPageSize) +
+         " jobs per page. Paths, query parameters and CSV bodies must be valid UTF-8.";
+}
+
+json info_of(const std::string& version) {
+  return {{"title", "Repose"},
+          {"version", version},
+          {"description",
+           "Rotating-drum DEM jobs, a fitted dynamic angle-of-repose model and its predictions. "
+           "Errors are always {\"error\":{\"code\",\"message\",\"field\"}}. " +
+               limits_text()},
+          {"x-limits",
+           {{"max_body_bytes", kDocumentedMaxBodyBytes},
+            {"max_json_depth", kMaxJsonDepth},
+            {"max_batch_points", kMaxBatchPoints},
+            {"max_sweep_jobs", kMaxSweepJobs},
+            {"max_page_size", kMaxPageSize}}}};
 }
 
 }  // namespace
 
-nlohmann::json openapi_document(const Router& router, const std::string& version) {
-  nlohmann::json paths = nlohmann::json::object();
-  for (const Route& route : router.routes()) {
-    nlohmann::json op = {{"summary", route.doc.summary},
-                         {"operationId", route.method + " " + route.pattern}};
-    nlohmann::json params = nlohmann::json::array();
-    for (std::size_t at = route.pattern.find('{'); at != std::string::npos;
-         at = route.pattern.find('{', at + 1)) {
-      const std::size_t end = route.pattern.find('}', at);
-      params.push_back({{"name", route.pattern.substr(at + 1, end - at - 1)},
-                        {"in", "path"},
-                        {"required", true},
-                        {"schema", {{"type", "integer"}, {"minimum", 1}}}});
-    }
-    for (const ParamDoc& p : route.doc.query) {
-      params.push_back({{"name", p.name},
-                        {"in", "query"},
-                        {"required", p.required},
-                        {"description", p.description},
-                        {"schema", {{"type", p.type}}}});
-    }
-    if (!params.empty()) op["parameters"] = params;
-    if (!route.doc.request_body.empty()) {
-      const bool json_body = route.doc.request_body == "application/json";
-      nlohmann::json schema = {{"type", json_body ? "object" : "string"}};
-      nlohmann::json content = nlohmann::json::object();
-      content[route.doc.request_body] = {{"schema", schema}};
-      op["requestBody"] = {{"required", true}, {"content", content}};
-    }
-    nlohmann::json responses = nlohmann::json::object();
-    for (int status : route.doc.responses) {
-      const std::string text = status_texts().count(status) ? status_texts().at(status) : "";
-      if (status >= 400) {
-        responses[std::to_string(status)] = {{"description", text},
-                                             {"content", error_schema_ref()}};
-      } else {
-        nlohmann::json content = nlohmann::json::object();
-        for (const auto& media : route.doc.produces) content[media] = nlohmann::json::object();
-        responses[std::to_string(status)] = {{"description", text}, {"content", content}};
+std::string operation_id(const std::string& method, const std::string& pattern) {
+  std::string id = lower(method);
+  const auto segments = segments_of(pattern);
+  bool any = false;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    std::string word = segments[i];
+    if (is_path_parameter(word) || (i == 0 && is_version_segment(word))) continue;
+    const bool before_parameter = i + 1 < segments.size() && is_path_parameter(segments[i + 1]);
+    if (before_parameter && word.size() > 1 && word.back() == 's') word.pop_back();
+    bool start = true;
+    for (char c : word) {
+      if (!std::isalnum(static_cast<unsigned char>(c))) {
+        start = true;
+        continue;
       }
+      id += start ? static_cast<char>(std::toupper(static_cast<unsigned char>(c)))
+                  : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      start = false;
     }
+    any = true;
+  }
+  return any ? id : id + "Root";
+}
+
+json openapi_document(const Router& router, const std::string& version) {
+  json paths = json::object();
+  std::set<std::string> ids;
+  for (const Route& route : router.routes()) {
+    const std::string id = operation_id(route.method, route.pattern);
+    if (!ids.insert(id).second) throw std::logic_error("duplicate operationId " + id);
+    json op = {{"summary", route.doc.summary}, {"operationId", id}};
+    if (!route.doc.description.empty()) op["description"] = route.doc.description;
+    if (json params = parameters_of(route); !params.empty()) op["parameters"] = params;
+    if (!route.doc.body.empty()) {
+      op["requestBody"] = {{"required", true},
+                           {"description", "At most " + std::to_string(kDocumentedMaxBodyBytes) +
+                                               " bytes; JSON nesting at most " +
+                                               std::to_string(kMaxJsonDepth) + " levels"},
+                           {"content", content_of(route.doc.body)}};
+    }
+    op["responses"] = responses_of(route);
     if (route.mutating) {
-      responses["401"] = {{"description", status_texts().at(401)}, {"content", error_schema_ref()}};
-      nlohmann::json requirement = nlohmann::json::object();
-      requirement["bearer"] = nlohmann::json::array();
-      op["security"] = nlohmann::json::array({requirement});
+      // A bearer token, or none when the server runs without --token-file.
+      json requirement = json::object();
+      requirement["bearer"] = json::array();
+      op["security"] = json::array({requirement, json::object()});
     }
-    if (!route.doc.request_body.empty()) {
-      responses["413"] = {{"description", status_texts().at(413)}, {"content", error_schema_ref()}};
-    }
-    op["responses"] = responses;
-    std::string method = route.method;
-    for (char& ch : method) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    paths[route.pattern][method] = op;
+    paths[route.pattern][lower(route.method)] = op;
   }
   return {
       {"openapi", "3.1.0"},
-      {"info",
-       {{"title", "Repose"},
-        {"version", version},
-        {"description",
-         "Rotating-drum DEM jobs, a fitted dynamic angle-of-repose model and its predictions."}}},
+      {"info", info_of(version)},
+      {"servers",
+       {{{"url", "http://127.0.0.1:8080"},
+         {"description",
+          "the default of `repose serve` (loopback, port 8080); --host and --port change "
+          "it, and a client may point at any address the server was started on"}}}},
       {"paths", paths},
       {"components",
-       {{"securitySchemes", {{"bearer", {{"type", "http"}, {"scheme", "bearer"}}}}},
-        {"schemas",
-         {{"Error",
-           {{"type", "object"},
-            {"required", {"error"}},
-            {"properties",
-             {{"error",
-               {{"type", "object"},
-                {"required", {"code", "message"}},
-                {"properties",
-                 {{"code", {{"type", "string"}}},
-                  {"message", {{"type", "string"}}},
-                  {"field", {{"type", {"string", "null"}}}}}}}}}}}}}}}}};
+       {{"securitySchemes",
+         {{"bearer",
+           {{"type", "http"},
+            {"scheme", "bearer"},
+            {"description", "needed on POST and DELETE when the server runs with --token-file"}}}}},
+        {"schemas", component_schemas()}}}};
 }
 
 }  // namespace repose::api

@@ -76,6 +76,71 @@ void check_query_names(const Request& request, const std::set<std::string>& allo
 
 namespace {
 
+std::int64_t int_bound(const std::optional<double>& v, double fallback) {
+  return static_cast<std::int64_t>(v.value_or(fallback));
+}
+
+bool allowed(const ParamDoc& p, const std::string& value) {
+  if (p.values.empty()) return true;
+  for (const auto& v : p.values)
+    if (v == value) return true;
+  return false;
+}
+
+ApiError not_allowed(const ParamDoc& p, const std::string& field) {
+  return ApiError(422, "out_of_range", field + " must be " + one_of_text(p.values), field);
+}
+
+}  // namespace
+
+std::optional<double> param_optional_double(const Request& request, const ParamDoc& p) {
+  return query_optional_double(request, p.name, p.min.value_or(-HUGE_VAL),
+                               p.max.value_or(HUGE_VAL));
+}
+
+double param_double(const Request& request, const ParamDoc& p) {
+  return query_double(request, p.name, p.min.value_or(-HUGE_VAL), p.max.value_or(HUGE_VAL));
+}
+
+std::optional<std::int64_t> param_optional_int(const Request& request, const ParamDoc& p) {
+  if (!request.query.count(p.name)) return std::nullopt;
+  return query_int(request, p.name, 0, int_bound(p.min, -kMaxParamInteger),
+                   int_bound(p.max, kMaxParamInteger));
+}
+
+std::int64_t param_int(const Request& request, const ParamDoc& p) {
+  return param_optional_int(request, p).value_or(p.fallback.get<std::int64_t>());
+}
+
+std::optional<std::string> param_string(const Request& request, const ParamDoc& p) {
+  auto it = request.query.find(p.name);
+  if (it == request.query.end()) {
+    if (p.required) throw ApiError(400, "bad_request", "missing query parameter " + p.name, p.name);
+    return std::nullopt;
+  }
+  if (!allowed(p, it->second)) throw not_allowed(p, p.name);
+  return it->second;
+}
+
+bool param_bool(const Request& request, const ParamDoc& p) {
+  auto it = request.query.find(p.name);
+  if (it == request.query.end()) return p.fallback.get<bool>();
+  if (it->second != "true" && it->second != "false") {
+    throw ApiError(400, "bad_request", p.name + " must be true or false", p.name);
+  }
+  return it->second == "true";
+}
+
+void check_query_params(const Request& request, const std::vector<ParamDoc>& params,
+                        const std::vector<std::string>& extra) {
+  std::set<std::string> names(extra.begin(), extra.end());
+  for (const ParamDoc& p : params)
+    if (p.type != ParamType::kNumberMap) names.insert(p.name);  // its keys come in `extra`
+  check_query_names(request, names);
+}
+
+namespace {
+
 // Deepest nesting of [ and { outside strings; stops counting once past `limit`.
 int json_depth(std::string_view text, int limit) {
   int depth = 0, deepest = 0;
@@ -168,6 +233,36 @@ std::optional<std::int64_t> json_optional_int(const nlohmann::json& object, cons
         where + name + " must be in [" + std::to_string(min) + ", " + std::to_string(max) + "]",
         where + name);
   }
+  return value;
+}
+
+double json_double(const nlohmann::json& object, const ParamDoc& p, const std::string& where) {
+  return json_double(object, p.name, p.min.value_or(-HUGE_VAL), p.max.value_or(HUGE_VAL), where);
+}
+
+std::optional<double> json_optional_double(const nlohmann::json& object, const ParamDoc& p,
+                                           const std::string& where) {
+  return json_optional_double(object, p.name, p.min.value_or(-HUGE_VAL), p.max.value_or(HUGE_VAL),
+                              where);
+}
+
+std::optional<std::int64_t> json_optional_int(const nlohmann::json& object, const ParamDoc& p,
+                                              const std::string& where) {
+  return json_optional_int(object, p.name, int_bound(p.min, -kMaxParamInteger),
+                           int_bound(p.max, kMaxParamInteger), where);
+}
+
+std::optional<std::string> json_optional_string(const nlohmann::json& object, const ParamDoc& p,
+                                                const std::string& where) {
+  const std::string field = where + p.name;
+  auto it = object.find(p.name);
+  if (it == object.end()) {
+    if (p.required) throw ApiError(400, "bad_request", "missing field " + field, field);
+    return std::nullopt;
+  }
+  if (!it->is_string()) throw ApiError(400, "bad_request", field + " must be a string", field);
+  const std::string value = it->get<std::string>();
+  if (!allowed(p, value)) throw not_allowed(p, field);
   return value;
 }
 

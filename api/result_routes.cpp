@@ -5,6 +5,7 @@
 #include "api/error.hpp"
 #include "api/job_json.hpp"
 #include "api/json_response.hpp"
+#include "api/json_schema.hpp"
 #include "api/query.hpp"
 #include "api/results_csv.hpp"
 #include "engine/drum_spec.hpp"
@@ -14,30 +15,76 @@ namespace {
 
 constexpr std::int64_t kMaxResultsPage = 100000;
 
-std::string preset_param(const Request& request, bool required) {
-  auto it = request.query.find("preset");
-  if (it == request.query.end()) {
-    if (required) throw ApiError(400, "bad_request", "missing query parameter preset", "preset");
-    return {};
-  }
-  for (const auto& name : engine::preset_names()) {
-    if (name == it->second) return it->second;
-  }
-  throw ApiError(422, "out_of_range", "preset must be one of paper, quick, tiny", "preset");
+// The columns of the results CSV, written by GET /v1/results and read by the import.
+constexpr const char* kResultsCsvHeader =
+    "source,preset,rpm,mu_s,mu_r,aor_deg,aor_sd_deg,drum_diameter_m";
+
+// --- the query parameters the handlers read, and the OpenAPI document lists -------------------
+
+const ParamDoc& list_preset_param() {
+  static const ParamDoc p{.name = "preset",
+                          .description = "only the results of this fidelity",
+                          .values = engine::preset_names()};
+  return p;
+}
+const ParamDoc& limit_param() {
+  static const ParamDoc p{.name = "limit",
+                          .type = ParamType::kInteger,
+                          .description = "page size",
+                          .min = 1,
+                          .max = static_cast<double>(kMaxResultsPage),
+                          .fallback = 1000};
+  return p;
+}
+const ParamDoc& offset_param() {
+  static const ParamDoc p{.name = "offset",
+                          .type = ParamType::kInteger,
+                          .description = "results to skip (oldest first)",
+                          .min = 0,
+                          .max = kMaxParamInteger,
+                          .fallback = 0};
+  return p;
+}
+const ParamDoc& format_param() {
+  static const ParamDoc p{.name = "format",
+                          .description =
+                              "the body's format (default: JSON, or CSV when Accept "
+                              "names text/csv)",
+                          .values = {"csv", "json"}};
+  return p;
+}
+const std::vector<ParamDoc>& list_query() {
+  static const std::vector<ParamDoc> q = {list_preset_param(), limit_param(), offset_param(),
+                                          format_param()};
+  return q;
+}
+
+const ParamDoc& import_preset_param() {
+  static const ParamDoc p{.name = "preset",
+                          .required = true,
+                          .description = "the fidelity the results belong to",
+                          .values = engine::preset_names()};
+  return p;
+}
+const ParamDoc& source_param() {
+  static const ParamDoc p{.name = "source",
+                          .description = "where they come from, stored as import:<source>",
+                          .fallback = "external",
+                          .pattern = kLabelPattern};
+  return p;
+}
+const std::vector<ParamDoc>& import_query() {
+  static const std::vector<ParamDoc> q = {import_preset_param(), source_param()};
+  return q;
 }
 
 Response get_results(ServiceContext& ctx, const Request& request) {
-  check_query_names(request, {"preset", "limit", "offset", "format"});
-  const std::string preset = preset_param(request, false);
-  const std::int64_t limit = query_int(request, "limit", 1000, 1, kMaxResultsPage);
-  const std::int64_t offset = query_int(request, "offset", 0, 0, INT64_MAX / 2);
+  check_query_params(request, list_query());
+  const std::string preset = param_string(request, list_preset_param()).value_or("");
+  const std::int64_t limit = param_int(request, limit_param());
+  const std::int64_t offset = param_int(request, offset_param());
   bool csv = wants_csv(request.accept);
-  if (auto it = request.query.find("format"); it != request.query.end()) {
-    if (it->second != "csv" && it->second != "json") {
-      throw ApiError(422, "out_of_range", "format must be csv or json", "format");
-    }
-    csv = it->second == "csv";
-  }
+  if (const auto format = param_string(request, format_param())) csv = *format == "csv";
   const auto results = ctx.store.list_results(preset, limit, offset);
   Response r;
   if (csv) {
@@ -54,11 +101,11 @@ Response get_results(ServiceContext& ctx, const Request& request) {
 }
 
 Response import_results(ServiceContext& ctx, const Request& request) {
-  check_query_names(request, {"preset", "source"});
-  const std::string preset = preset_param(request, true);
-  auto src = request.query.find("source");
+  check_query_params(request, import_query());
+  const std::string preset = *param_string(request, import_preset_param());
+  const auto src = param_string(request, source_param());
   const std::string source =
-      src == request.query.end() ? "external" : checked_label(src->second, "source");
+      src ? checked_label(*src, source_param().name) : source_param().fallback.get<std::string>();
   ResultsCsv csv;
   try {
     csv = parse_results_csv(request.body, ResultsKind::kResults);
@@ -91,7 +138,7 @@ Response import_results(ServiceContext& ctx, const Request& request) {
 }  // namespace
 
 std::string results_to_csv(const std::vector<storage::ResultRecord>& results) {
-  std::string out = "source,preset,rpm,mu_s,mu_r,aor_deg,aor_sd_deg,drum_diameter_m\n";
+  std::string out = std::string(kResultsCsvHeader) + "\n";
   char line[256];
   for (const auto& r : results) {
     std::snprintf(line, sizeof line, ",%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", r.rpm, r.mu_s,
@@ -104,25 +151,27 @@ std::string results_to_csv(const std::vector<storage::ResultRecord>& results) {
 
 void add_result_routes(Router& router, ServiceContext& ctx) {
   ServiceContext* c = &ctx;
+  const std::string columns = std::string(kResultsCsvHeader);
   router.add({"GET",
               "/v1/results",
               [c](const Request& r) { return get_results(*c, r); },
               {"Steady-state results, oldest first (CSV with Accept: text/csv or format=csv)",
-               {{"preset", "string", false, "paper|quick|tiny"},
-                {"limit", "integer", false, "1..100000, default 1000"},
-                {"offset", "integer", false, "default 0"},
-                {"format", "string", false, "json|csv"}},
+               list_query(),
                "",
                {200, 422},
-               {"application/json", "text/csv"}}});
+               {{"application/json", schema::ref("ResultList")},
+                {"text/csv", schema::string("header " + columns +
+                                            ", then one row per result; what `repose fit` and "
+                                            "POST /v1/results/import read")}}}});
   router.add({"POST",
               "/v1/results/import",
               [c](const Request& r) { return import_results(*c, r); },
               {"Import results computed elsewhere (CSV in the `repose fit` format)",
-               {{"preset", "string", true, "fidelity the results belong to: paper|quick|tiny"},
-                {"source", "string", false, "tag, e.g. mercurydpm (stored as import:<tag>)"}},
-               "text/csv",
-               {200, 400, 422}},
+               import_query(),
+               "Every row is checked before any is stored; a refit of the preset follows.",
+               {200, 422},
+               {{"application/json", schema::ref("ImportReport")}},
+               {{"text/csv", schema::string(results_csv_format())}}},
               true});
 }
 

@@ -109,4 +109,20 @@ ResultsCsv parse_results_csv(std::string_view text, ResultsKind kind) {
   return out;
 }
 
+std::string results_csv_format() {
+  const auto rule = [](const char* name) {
+    for (const Rule& r : kRules)
+      if (std::string_view(r.name) == name) return std::string(name) + " " + range_text(r);
+    return std::string(name);
+  };
+  std::ostringstream drum;
+  drum << model::kPaperDrumDiameterM;
+  return "A header row, then one row per observation. Columns: " + rule("rpm") + " or " +
+         rule("froude") + " (one is required; both must agree), " + rule("mu_s") + ", " +
+         rule("mu_r") + ", " + rule("aor_deg") + " (all required), " + rule("aor_sd_deg") +
+         " (optional), " + rule("drum_diameter_m") + " (optional, default " + drum.str() +
+         "). Every other numeric column is a covariate; text columns "
+         "(e.g. source, preset) are ignored.";
+}
+
 }  // namespace repose::api

@@ -31,4 +31,8 @@ struct ResultsCsv {
 // Throws CsvError (also for a file with a header but no data rows).
 ResultsCsv parse_results_csv(std::string_view text, ResultsKind kind = ResultsKind::kResults);
 
+// The columns parse_results_csv reads for results and their allowed ranges, in words (for the API
+// document).
+std::string results_csv_format();
+
 }  // namespace repose::api

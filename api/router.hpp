@@ -4,27 +4,33 @@
 // Add routes before serving; dispatch() is then const and safe from many threads.
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "api/http_types.hpp"
+#include "api/param_doc.hpp"
 
 namespace repose::api {
 
-struct ParamDoc {
-  std::string name;
-  std::string type;  // "number" | "integer" | "string"
-  bool required = false;
-  std::string description;
+// A body's media type and the JSON Schema of its content (text bodies: a string schema whose
+// description gives the format).
+struct Content {
+  std::string media_type;
+  nlohmann::json schema;
 };
 
+// What the OpenAPI document says about a route. `query` is also the list of query parameters
+// the handler accepts and reads (api/query.hpp's param_* readers), so both come from one table.
 struct RouteDoc {
-  std::string summary;
-  std::vector<ParamDoc> query;
-  std::string request_body;    // "" none, else the media type ("application/json", "text/csv")
-  std::vector<int> responses;  // status codes besides the errors common to all
-  std::vector<std::string> produces = {"application/json"};
+  std::string summary{};
+  std::vector<ParamDoc> query{};
+  std::string description{};        // more than the summary says, or ""
+  std::vector<int> responses{};     // the 2xx statuses and the errors particular to this route
+  std::vector<Content> produces{};  // the 2xx body per media type (Accept picks among several)
+  std::vector<Content> body{};      // the request body per accepted media type; empty: none
 };
 
 using Handler = std::function<Response(const Request&)>;

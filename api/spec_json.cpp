@@ -98,6 +98,28 @@ const std::vector<Field>& fields() {
 #undef NUM_OPEN
 #undef FRICTION
 
+// The strings of the enum fields, in the order of their engine enums.
+const std::vector<std::string>& mode_names() {
+  static const std::vector<std::string> names = {"fixed", "auto"};  // AorMode
+  return names;
+}
+const std::vector<std::string>& convention_names() {
+  static const std::vector<std::string> names = {"literal", "physical"};  // ModulusConvention
+  return names;
+}
+
+// Index of `value` in `names`, or -1.
+int index_of(const std::vector<std::string>& names, const std::string& value) {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == value) return static_cast<int>(i);
+  return -1;
+}
+
+// "\"a\" or \"b\"".
+std::string quoted_pair(const std::vector<std::string>& names) {
+  return "\"" + names[0] + "\" or \"" + names[1] + "\"";
+}
+
 SpecError type_error(const std::string& field, const std::string& what) {
   return {field, field + " must be " + what, false};
 }
@@ -135,7 +157,10 @@ std::optional<SpecError> apply_field(const Field& f, const json& v, DrumSpec* s)
           !(v.is_number() && std::floor(v.get<double>()) == v.get<double>()))
         return type_error(f.name, "an integer");
       const double x = v.get<double>();
-      if (!in_range(f, x)) return range_error(f, x);
+      // A double rounds 2^53 + 1 to 2^53: integers that large are compared exactly.
+      const bool above =
+          v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(f.hi);
+      if (above || !in_range(f, x)) return range_error(f, x);
       if (std::string(f.name) == "seed")
         s->seed = static_cast<std::uint64_t>(x);
       else
@@ -147,25 +172,22 @@ std::optional<SpecError> apply_field(const Field& f, const json& v, DrumSpec* s)
       s->periodic_axial = v.get<bool>();
       return std::nullopt;
     case Kind::kMode: {
-      if (!v.is_string()) return type_error(f.name, "\"fixed\" or \"auto\"");
+      if (!v.is_string()) return type_error(f.name, quoted_pair(mode_names()));
       const std::string m = v.get<std::string>();
-      if (m == "fixed")
-        s->mode = engine::AorMode::kFixed;
-      else if (m == "auto")
-        s->mode = engine::AorMode::kAuto;
-      else
-        return SpecError{f.name, "mode must be \"fixed\" or \"auto\", not \"" + m + "\"", true};
+      const int i = index_of(mode_names(), m);
+      if (i < 0)
+        return SpecError{f.name,
+                         "mode must be " + quoted_pair(mode_names()) + ", not \"" + m + "\"", true};
+      s->mode = static_cast<engine::AorMode>(i);
       return std::nullopt;
     }
     case Kind::kConvention: {
-      if (!v.is_string()) return type_error(f.name, "\"literal\" or \"physical\"");
-      const std::string m = v.get<std::string>();
-      if (m == "literal")
-        s->modulus_convention = engine::ModulusConvention::kLiteral;
-      else if (m == "physical")
-        s->modulus_convention = engine::ModulusConvention::kPhysical;
-      else
-        return SpecError{f.name, "modulus_convention must be \"literal\" or \"physical\"", true};
+      if (!v.is_string()) return type_error(f.name, quoted_pair(convention_names()));
+      const int i = index_of(convention_names(), v.get<std::string>());
+      if (i < 0)
+        return SpecError{f.name, "modulus_convention must be " + quoted_pair(convention_names()),
+                         true};
+      s->modulus_convention = static_cast<engine::ModulusConvention>(i);
       return std::nullopt;
     }
     case Kind::kPsd: {
@@ -270,9 +292,8 @@ json spec_to_json(const DrumSpec& s) {
   j["periodic_axial"] = s.periodic_axial;
   j["seed"] = s.seed;
   j["max_particles"] = s.max_particles;
-  j["mode"] = s.mode == engine::AorMode::kFixed ? "fixed" : "auto";
-  j["modulus_convention"] =
-      s.modulus_convention == engine::ModulusConvention::kLiteral ? "literal" : "physical";
+  j["mode"] = mode_names().at(static_cast<std::size_t>(s.mode));
+  j["modulus_convention"] = convention_names().at(static_cast<std::size_t>(s.modulus_convention));
   json psd = json::array();
   for (const auto& q : s.psd.empty() ? engine::table1_psd() : s.psd)
     psd.push_back({{"diameter_m", q.diameter_m}, {"cumulative_volume", q.cumulative_volume}});
@@ -286,6 +307,146 @@ json spec_to_json(const DrumSpec& s) {
       {"rolling", "spring-dashpot-slider, k_r = 8 G* sqrt(R* delta), lever arm R*, cap mu_r N"},
   };
   return j;
+}
+
+namespace {
+
+json bound(const Field& f, double v) {
+  if (f.kind == Kind::kInteger) return static_cast<std::int64_t>(v);
+  return v;
+}
+
+json number_schema(const Field& f) {
+  json s = {{"type", f.kind == Kind::kInteger ? "integer" : "number"}};
+  s[f.lo_open ? "exclusiveMinimum" : "minimum"] = bound(f, f.lo);
+  s["maximum"] = bound(f, f.hi);
+  return s;
+}
+
+// "paper 0.14, quick 0.14, tiny 0.08": what each preset sets a number field to.
+std::string preset_values(const Field& f) {
+  std::ostringstream o;
+  for (const auto& name : engine::preset_names()) {
+    DrumSpec spec;
+    engine::preset_spec(name, &spec);
+    const double v = f.number(spec);
+    o << (o.tellp() > 0 ? ", " : "") << name << " ";
+    if (std::isinf(v))
+      o << "inf";
+    else
+      o << v;
+  }
+  return o.str();
+}
+
+json field_schema(const Field& f) {
+  json s;
+  switch (f.kind) {
+    case Kind::kNumber:
+    case Kind::kInteger:
+      s = number_schema(f);
+      break;
+    case Kind::kFriction:
+      s = {{"anyOf", json::array({number_schema(f), {{"const", "inf"}}})}};
+      break;
+    case Kind::kBool:
+      s = {{"type", "boolean"}};
+      break;
+    case Kind::kMode:
+      s = {{"type", "string"},
+           {"enum", mode_names()},
+           {"description",
+            "fixed: statistics over [stats_from_s, duration_s]; auto: stop once "
+            "steady for steady_window_s (or at max_duration_s)"}};
+      break;
+    case Kind::kConvention:
+      s = {{"type", "string"}, {"enum", convention_names()}};
+      break;
+    case Kind::kPsd:
+      s = {{"type", "array"},
+           {"minItems", 2},
+           {"maxItems", 100},
+           {"description",
+            "particle size distribution: cumulative volume fraction (0-1) at each diameter, "
+            "both increasing"},
+           {"items",
+            {{"type", "object"},
+             {"required", {"diameter_m", "cumulative_volume"}},
+             {"additionalProperties", false},
+             {"properties",
+              {{"diameter_m", {{"type", "number"}}},
+               {"cumulative_volume", {{"type", "number"}}}}}}}};
+      break;
+  }
+  if (f.number) {
+    s["description"] =
+        std::string(f.kind == Kind::kFriction ? "a number, or \"inf\" (no slip). " : "") +
+        "Preset values: " + preset_values(f);
+  }
+  return s;
+}
+
+json contact_law_schema() {
+  json props = json::object();
+  for (const char* k : {"name", "version", "normal", "tangential", "rolling"})
+    props[k] = {{"type", "string"}};
+  return {{"type", "object"},
+          {"properties", props},
+          {"required", {"name", "version", "normal", "tangential", "rolling"}},
+          {"additionalProperties", false}};
+}
+
+}  // namespace
+
+json spec_json_schema() {
+  json props = json::object();
+  props["preset"] = {{"type", "string"},
+                     {"enum", engine::preset_names()},
+                     {"default", "quick"},
+                     {"description", "the fidelity whose values every field not given takes"}};
+  for (const Field& f : fields()) props[f.name] = field_schema(f);
+  props["engine_version"] = {{"type", "string"},
+                             {"description", "ignored (resolved specs carry it)"}};
+  props["contact_law"] = {{"description", "ignored (resolved specs carry it)"}};
+  return {{"type", "object"},
+          {"description",
+           "A preset plus overrides of its fields. Also checked: stats_from_s below duration_s "
+           "(fixed mode), steady_window_s below max_duration_s (auto mode), and the fill needing "
+           "at most max_particles (at most " +
+               std::to_string(static_cast<long>(kParticleLimit)) + ") particles"},
+          {"properties", props},
+          {"additionalProperties", false}};
+}
+
+json resolved_spec_json_schema() {
+  json props = json::object();
+  json required = json::array();
+  const std::set<std::string> stopping = {"duration_s", "stats_from_s", "steady_window_s",
+                                          "max_duration_s"};
+  for (const Field& f : fields()) {
+    props[f.name] = field_schema(f);
+    if (!stopping.count(f.name)) required.push_back(f.name);
+  }
+  props["engine_version"] = {{"type", "string"}};
+  props["contact_law"] = contact_law_schema();
+  required.push_back("engine_version");
+  required.push_back("contact_law");
+  const json fixed = {{"properties", {{"mode", {{"const", mode_names()[0]}}}}}};
+  return {{"type", "object"},
+          {"description",
+           "Every field of the spec that ran, including the contact law; only the stopping "
+           "fields of its mode (fixed: duration_s, stats_from_s; auto: steady_window_s, "
+           "max_duration_s)"},
+          {"properties", props},
+          {"required", required},
+          {"additionalProperties", false},
+          {"if", fixed},
+          {"then",
+           {{"required", {"duration_s", "stats_from_s"}},
+            {"properties", {{"steady_window_s", false}, {"max_duration_s", false}}}}},
+          {"else",
+           {{"required", {"steady_window_s", "max_duration_s"}},
+            {"properties", {{"duration_s", false}, {"stats_from_s", false}}}}}};
 }
 
 std::string spec_hash(const DrumSpec& s) {

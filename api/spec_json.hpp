@@ -36,6 +36,11 @@ std::optional<SpecError> validate_spec(const engine::DrumSpec& spec);
 // steady_window_s, max_duration_s).
 nlohmann::json spec_to_json(const engine::DrumSpec& spec);
 
+// JSON Schemas generated from the field table spec_from_json checks (types, ranges, open lower
+// bounds, "inf" walls, enums): the spec document a client posts, and what spec_to_json writes.
+nlohmann::json spec_json_schema();
+nlohmann::json resolved_spec_json_schema();
+
 // Canonical hash of a resolved spec (hex), for de-duplicating identical jobs.
 std::string spec_hash(const engine::DrumSpec& spec);
 

@@ -12,6 +12,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   curl
 )
+# Node.js and npm run the OpenAPI contract test (tests/openapi); any node and npm on PATH will do.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  packages+=(nodejs npm)
+fi
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(wrk nginx-light linux-perf valgrind hyperfine)
 fi

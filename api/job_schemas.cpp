@@ -1,0 +1,123 @@
+// The schemas of the job, sweep and result bodies (api/job_json.cpp, api/job_routes.cpp,
+// api/result_routes.cpp write them).
+#include "api/json_schema.hpp"
+#include "api/openapi_schemas.hpp"
+#include "engine/drum_spec.hpp"
+#include "storage/records.hpp"
+
+namespace repose::api {
+namespace {
+
+using namespace schema;
+
+std::vector<std::string> statuses() {
+  std::vector<std::string> names;
+  for (const auto s : storage::all_job_statuses()) names.emplace_back(storage::to_string(s));
+  return names;
+}
+
+Json fraction(const std::string& description) {
+  Json s = number(description);
+  s["minimum"] = 0;
+  s["maximum"] = 1;
+  return s;
+}
+
+Json ids(const std::string& description) {
+  return array(integer(), description);
+}
+
+Json job() {
+  const Json inputs = object({{"mu_s", number()},
+                              {"mu_r", number()},
+                              {"rpm", number()},
+                              {"drum_diameter_m", number()},
+                              {"seed", integer()}});
+  return object(
+      {{"id", integer()},
+       {"status", one_of_strings(statuses())},
+       {"preset", one_of_strings(engine::preset_names())},
+       {"spec_hash", string("hash of the resolved spec: identical specs share it")},
+       {"progress", fraction("share of the expected run done")},
+       {"eta_s", nullable(number("seconds to the expected end, while queued or running"))},
+       {"phase", nullable(one_of_strings({"fill", "settle", "rotate"}, "while running"))},
+       {"current_aor_deg", nullable(number("the latest instantaneous AoR while running"))},
+       {"steady", boolean("the AoR has become steady")},
+       {"attempts", integer("runs interrupted by a server crash")},
+       {"cancel_requested", boolean()},
+       {"error", nullable(string("why the job failed"))},
+       {"created_at", timestamp()},
+       {"started_at", nullable(timestamp())},
+       {"finished_at", nullable(timestamp())},
+       {"updated_at", timestamp()},
+       {"spec", ref("ResolvedSpec")},
+       {"inputs", described(inputs, "the spec values that tell the jobs of a sweep apart")},
+       {"result", described(ref("Result"), "when done")},
+       {"created", boolean("POST /v1/jobs only: false when an identical job existed")}},
+      {"result", "created"});
+}
+
+Json result() {
+  return object({{"id", integer()},
+                 {"job_id", nullable(integer("the job that computed it; null when imported"))},
+                 {"source", string("engine, or import:<source>")},
+                 {"preset", one_of_strings(engine::preset_names())},
+                 {"mu_s", number()},
+                 {"mu_r", number()},
+                 {"rpm", number()},
+                 {"drum_diameter_m", number()},
+                 {"aor_mean_deg", number("steady-state mean dynamic AoR")},
+                 {"aor_std_deg", number("its standard deviation over the steady window")},
+                 {"steady_from_s", nullable(number())},
+                 {"steady_to_s", nullable(number())},
+                 {"steady", boolean()},
+                 {"n_particles", nullable(integer())},
+                 {"wall_time_s", nullable(number())},
+                 {"particle_steps_per_s", nullable(number())},
+                 {"engine_version", string("the version that computed it, or the import tag")},
+                 {"contact_law", string()},
+                 {"created_at", timestamp()}});
+}
+
+Json page(const char* key, const char* item) {
+  return object({{key, array(ref(item))},
+                 {"total", integer("matching items in all")},
+                 {"limit", integer()},
+                 {"offset", integer()}});
+}
+
+}  // namespace
+
+nlohmann::json job_schemas() {
+  Json counts = map_of(integer(), "jobs per status (statuses with none are left out)");
+  counts["propertyNames"] = one_of_strings(statuses());
+  return {
+      {"Job", job()},
+      {"JobList", page("jobs", "Job")},
+      {"Series", object({{"t_s", array(number(), "rotation time of each sample, s")},
+                         {"aor_deg", array(number(), "instantaneous AoR of each sample")},
+                         {"job_id", integer()},
+                         {"status", one_of_strings(statuses())}})},
+      {"SweepCreated", object({{"id", integer()},
+                               {"kind", string("grid, or the design's name")},
+                               {"created_at", timestamp()},
+                               {"job_ids", ids("its jobs (existing identical jobs are reused)")}})},
+      {"Sweep",
+       object({{"id", integer()},
+               {"kind", string("grid, or the design's name")},
+               {"created_at", timestamp()},
+               {"total", integer("jobs in the sweep")},
+               {"counts", counts},
+               {"progress", fraction("finished jobs plus the running ones' progress, per job")},
+               {"eta_s", nullable(number("seconds until every job has finished"))},
+               {"job_ids", ids("its jobs")},
+               {"request", {{"type", "object"}, {"description", "the sweep as posted"}}}})},
+      {"Result", result()},
+      {"ResultList", page("results", "Result")},
+      {"ImportReport", object({{"imported", integer()},
+                               {"ids", ids("the stored results")},
+                               {"preset", one_of_strings(engine::preset_names())},
+                               {"source", string("import:<source>")}})}};
+}
+
+}  // namespace repose::api

@@ -1,0 +1,170 @@
+// The schemas of the model and prediction bodies (model/model_json.cpp's model_to_json and
+// form_to_json, api/model_routes.cpp's writers).
+#include "api/json_schema.hpp"
+#include "api/openapi_schemas.hpp"
+#include "engine/drum_spec.hpp"
+
+namespace repose::api {
+namespace {
+
+using namespace schema;
+
+Json preset() {
+  return one_of_strings(engine::preset_names());
+}
+
+Json range(const std::string& description = {}) {
+  return pair(number(), description.empty() ? "[lo, hi]" : description);
+}
+
+Json form() {
+  const Json term = object({{"coefficient", string("its coefficient's name")},
+                            {"kind", one_of_strings({"linear", "square", "product", "ratio"})},
+                            {"x", string("the variable it reads")},
+                            {"x0", number()},
+                            {"y", string()},
+                            {"y0", number()},
+                            {"offset", number()}},
+                           {"y", "y0", "offset"});
+  return object({{"name", string()},
+                 {"version", integer()},
+                 {"expression", string("the whole form in words")},
+                 {"parameters", array(string(), "coefficient names, in order")},
+                 {"terms", array(term, "terms beyond the base form (covariate effects)")}});
+}
+
+// model::model_to_json.
+Json fitted_model() {
+  const Json domain = object({{"froude", range()},
+                              {"mu_s", range()},
+                              {"mu_r", range()},
+                              {"drum_diameter_m", range()},
+                              {"covariates", map_of(range())}});
+  return object(
+      {{"model", string("its name")},
+       {"form", ref("Form")},
+       {"coefficients", map_of(number())},
+       {"stderr", map_of(nullable(number()))},
+       {"covariance", array(array(nullable(number())), "of the coefficients, in form order")},
+       {"fixed", array(string(), "coefficients held fixed")},
+       {"at_bound", array(string(), "coefficients that ended at a bound")},
+       {"n", integer("observations fitted")},
+       {"dof", integer()},
+       {"chi2", nullable(number())},
+       {"chi2_dof", nullable(number())},
+       {"rmse_deg", nullable(number())},
+       {"residual_sd_deg", nullable(number())},
+       {"stderr_scaled", boolean()},
+       {"weighted", boolean()},
+       {"regularised", boolean()},
+       {"prior", string()},
+       {"converged", boolean()},
+       {"iterations", integer()},
+       {"message", string()},
+       {"domain", described(domain, "the ranges it was fitted over")},
+       {"provenance", string()}});
+}
+
+// fitted_model() plus what GET /v1/model adds.
+Json active_model() {
+  Json s = fitted_model();
+  s["properties"]["version"] = integer("0: the built-in paper model");
+  s["properties"]["preset"] = preset();
+  s["properties"]["fitted_at"] = nullable(timestamp());
+  s["properties"]["requested_preset"] = preset();
+  for (const char* k : {"version", "preset", "fitted_at", "requested_preset"})
+    s["required"].push_back(k);
+  return s;
+}
+
+Json versions() {
+  Json zero = integer();
+  zero["const"] = 0;
+  const Json reference = object({{"version", zero},
+                                 {"preset", {{"type", "null"}}},
+                                 {"form", string()},
+                                 {"model", string()},
+                                 {"n", {{"type", "null"}}},
+                                 {"chi2_dof", {{"type", "null"}}},
+                                 {"fitted_at", {{"type", "null"}}}});
+  Json id = integer();
+  id["minimum"] = 1;
+  const Json fitted = object({{"version", id},
+                              {"preset", preset()},
+                              {"form", string()},
+                              {"coefficients", map_of(number())},
+                              {"n", integer()},
+                              {"chi2_dof", nullable(number())},
+                              {"result_ids", array(integer())},
+                              {"fitted_at", timestamp()}});
+  return object({{"versions", array({{"oneOf", {reference, fitted}}})}});
+}
+
+std::vector<std::pair<std::string, Json>> prediction_fields() {
+  return {{"aor_deg", number("predicted mean dynamic AoR, deg")},
+          {"ci95_deg", range("95 % interval of the mean")},
+          {"pi95_deg", range("95 % interval of one new observation")},
+          {"se_mean_deg", number("standard error of the mean")},
+          {"froude", number("Fr = sqrt(w^2 D / 2 g)")},
+          {"drum_diameter_m", number("the drum it is for")},
+          {"extrapolation", boolean("outside the model's fitted domain")}};
+}
+
+Json prediction() {
+  auto fields = prediction_fields();
+  fields.push_back({"model_version", integer()});
+  fields.push_back({"preset", preset()});
+  return object(fields);
+}
+
+Json speed_solution() {
+  return object({{"reachable", boolean("some speed in rpm_range gives the target")},
+                 {"rpm", nullable(number("the speed, when reachable"))},
+                 {"froude", nullable(number("its Froude number, when reachable"))},
+                 {"rpm_range", range("the speeds searched")},
+                 {"aor_range_deg", range("the AoR reachable over rpm_range")},
+                 {"extrapolation", boolean("the answer lies outside the model's fitted domain")},
+                 {"message", string()},
+                 {"drum_diameter_m", number()},
+                 {"model_version", integer()},
+                 {"preset", preset()}});
+}
+
+Json calibration() {
+  const Json point = object({{"mu_s", number()},
+                             {"mu_r", number()},
+                             {"mu_r_lo", number()},
+                             {"mu_r_hi", number()},
+                             {"chi2", nullable(number())}});
+  return object({{"model_version", integer()},
+                 {"preset", preset()},
+                 {"n", integer("measurements used")},
+                 {"chi2_min", nullable(number())},
+                 {"dof", integer()},
+                 {"separable", boolean("the form is a speed part times a friction part")},
+                 {"friction_factor", nullable(number())},
+                 {"friction_factor_se", nullable(number())},
+                 {"found", boolean("some (mu_s, mu_r) in the searched box is consistent")},
+                 {"prior_on_locus", boolean()},
+                 {"identifiability", string()},
+                 {"locus", array(point, "the (mu_s, mu_r) consistent with the measurements")},
+                 {"chosen", nullable(point)}});
+}
+
+}  // namespace
+
+nlohmann::json model_schemas() {
+  return {{"Form", form()},
+          {"FittedModel", fitted_model()},
+          {"Model", active_model()},
+          {"ModelVersions", versions()},
+          {"Prediction", prediction()},
+          {"BatchPrediction",
+           object({{"model_version", integer()},
+                   {"preset", preset()},
+                   {"predictions", array(object(prediction_fields()), "in the order posted")}})},
+          {"SpeedSolution", speed_solution()},
+          {"Calibration", calibration()}};
+}
+
+}  // namespace repose::api

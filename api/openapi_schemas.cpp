@@ -1,0 +1,35 @@
+#include "api/openapi_schemas.hpp"
+
+#include "api/json_schema.hpp"
+#include "api/spec_json.hpp"
+
+namespace repose::api {
+
+using namespace schema;
+
+nlohmann::json component_schemas() {
+  Json all = {
+      {"Error",
+       object({{"error", object({{"code", string("machine-readable, e.g. out_of_range")},
+                                 {"message", string("what was wrong, in words")},
+                                 {"field", nullable(string("the field or parameter at fault"))}},
+                                {"field"})}})},
+      {"Health", object({{"status", one_of_strings({"ok"})},
+                         {"version", string("the server's version")},
+                         {"schema_version", integer("the SQLite store's migration level")}})},
+      {"OpenApiDocument",
+       {{"type", "object"},
+        {"required", {"openapi", "info", "paths"}},
+        {"properties",
+         {{"openapi", {{"const", "3.1.0"}}},
+          {"info", {{"type", "object"}}},
+          {"paths", {{"type", "object"}}}}}}},
+      {"Spec", spec_json_schema()},
+      {"ResolvedSpec", resolved_spec_json_schema()}};
+  for (const Json& part : {job_schemas(), model_schemas(), diagnosis_schemas()}) {
+    for (const auto& [name, s] : part.items()) all[name] = s;
+  }
+  return all;
+}
+
+}  // namespace repose::api

@@ -1,0 +1,48 @@
+// ParamDoc: one query parameter or JSON body field with the facts that both validate it and
+// document it (JSON type, required, inclusive range, allowed strings, default). Handlers read
+// values through a ParamDoc (api/query.hpp's param_* and json_* readers) and the OpenAPI document
+// writes param_schema() of the same ParamDoc, so the contract cannot drift from what is checked.
+// Units are the field's own (named in its name: `_m`, `_deg`, `rpm`). Plain values; thread-safe.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace repose::api {
+
+// The largest integer bound a ParamDoc holds (2^53: exact as a double and in any JSON reader).
+inline constexpr double kMaxParamInteger = 9007199254740992.0;
+
+enum class ParamType {
+  kNumber,     // a finite number in [min, max]
+  kInteger,    // an integer in [min, max] (bounds within +-kMaxParamInteger)
+  kString,     // any string, or one of `values` when that is not empty
+  kBoolean,    // true or false
+  kNumberMap,  // query only: number parameters named at run time (a model's covariates), each
+               // in [min, max]; documented as one exploded object parameter
+};
+
+struct ParamDoc {
+  std::string name{};
+  ParamType type = ParamType::kString;
+  bool required = false;
+  std::string description{};
+  std::optional<double> min{}, max{};  // inclusive bounds of numbers, integers and map values
+  std::vector<std::string> values{};   // the allowed strings; empty: any
+  nlohmann::json fallback{};           // the value used when absent (null: none)
+  std::string pattern{};               // documented ECMA-262 pattern of a checked string, or ""
+};
+
+// The JSON Schema (2020-12, as OpenAPI 3.1 uses) of the parameter's value, with its description.
+nlohmann::json param_schema(const ParamDoc& p);
+
+// An object schema whose properties are `fields` (required ones listed), no other keys allowed.
+nlohmann::json fields_schema(const std::vector<ParamDoc>& fields);
+
+// How error messages list allowed strings: "a or b", "one of a, b, c".
+std::string one_of_text(const std::vector<std::string>& values);
+
+}  // namespace repose::api

@@ -1,0 +1,668 @@
+"""Client for the Repose HTTP API 0.1.0, generated from its OpenAPI document by
+examples/generate_client.py: do not edit. Regenerate against a running server with
+    python3 examples/generate_client.py --url http://127.0.0.1:8080 > examples/repose_client.py
+Each method returns the decoded JSON answer (text for CSV, HTML and metrics answers) and raises
+ApiError for an error answer. Standard library only; one Client may be shared by threads.
+"""
+import json
+import urllib.error
+import urllib.parse
+import urllib.request
+
+DEFAULT_URL = 'http://127.0.0.1:8080'
+
+
+class ApiError(Exception):
+    """An error answer of the service: HTTP status, code, message and the field at fault."""
+
+    def __init__(self, status, code, message, field=None):
+        super().__init__(f"{status} {code}: {message}")
+        self.status, self.code, self.message, self.field = status, code, message, field
+
+
+class Client:
+    """The service at `base_url`; `token` is sent as a bearer token on every request (a server
+    started with --token-file needs it on POST and DELETE)."""
+
+    def __init__(self, base_url=DEFAULT_URL, token=None, timeout=60.0):
+        self.base_url = base_url.rstrip("/")
+        self.token = token
+        self.timeout = timeout
+
+    def _call(self, method, path, query=None, body=None, content_type=None, accept=None):
+        pairs = []
+        for name, value in (query or {}).items():
+            if value is None:
+                continue
+            pairs.append((name, ("true" if value else "false") if isinstance(value, bool)
+                          else str(value)))
+        url = self.base_url + path + ("?" + urllib.parse.urlencode(pairs) if pairs else "")
+        data = None
+        headers = {"Accept": accept or "application/json"}
+        if body is not None:
+            content_type = content_type or "application/json"
+            data = (json.dumps(body) if content_type == "application/json" else body).encode()
+            headers["Content-Type"] = content_type
+        if self.token:
+            headers["Authorization"] = "Bearer " + self.token
+        request = urllib.request.Request(url, data=data, method=method, headers=headers)
+        try:
+            with urllib.request.urlopen(request, timeout=self.timeout) as answer:
+                text = answer.read().decode()
+                kind = answer.headers.get("Content-Type", "")
+        except urllib.error.HTTPError as e:
+            text = e.read().decode()
+            try:
+                error = json.loads(text)["error"]
+            except (ValueError, KeyError, TypeError):
+                raise ApiError(e.code, "http_error", text or e.reason) from None
+            raise ApiError(e.code, error.get("code"), error.get("message"),
+                           error.get("field")) from None
+        return json.loads(text) if kind.startswith("application/json") else text
+
+    def get_root(self):
+        """Dashboard page (web/index.html): health, model, jobs, a predict form.
+
+        GET /
+
+        Returns:
+            text/html text (str)
+
+        Raises:
+            ApiError: any error status
+        """
+        return self._call("GET", "/")
+
+    def get_metrics(self):
+        """Prometheus metrics: jobs by status, queue depth, request counts and latency, engine
+        particle-steps/s.
+
+        GET /metrics
+
+        Returns:
+            text/plain text (str)
+
+        Raises:
+            ApiError: any error status
+        """
+        return self._call("GET", "/metrics")
+
+    def get_openapi_json(self):
+        """This document (OpenAPI 3.1).
+
+        GET /openapi.json
+
+        Returns:
+            OpenApiDocument (dict): info, openapi, paths
+
+        Raises:
+            ApiError: any error status
+        """
+        return self._call("GET", "/openapi.json")
+
+    def post_calibrate(self, body):
+        """Friction locus and chosen (mu_s, mu_r) from AoR measured at several speeds.
+
+        model_version pins the answer to one stored version (0: the paper model), so a search sees
+        one model while refits land; without it the preset's current model answers.
+
+        POST /v1/calibrate
+
+        Args:
+            body: the request body, as
+                application/json (dict): a JSON object
+                    drum_diameter_m (float in [0.01, 10]): drum diameter, m; default the preset's
+                        drum (paper 0.14, quick 0.14, tiny 0.08)
+                    measurements (list[dict], at most 10000 items, required): AoR measured at drum
+                        speeds, in the drum of drum_diameter_m
+                    model_version (int in [0, 9007199254740992]): answer with this stored version
+                        (0: the paper model) instead of the preset's current one; 404 when unknown
+                    preset (str, one of "paper", "quick", "tiny", default "paper"): the fidelity
+                        whose current model answers
+                    prior_mu_s (float in [0.05, 1], default 0.8): the sliding friction to choose on
+                        the locus
+
+        Returns:
+            Calibration (dict): chi2_min, chosen, dof, found, friction_factor, friction_factor_se,
+                identifiability, locus, model_version, n, preset, prior_on_locus, separable
+
+        Raises:
+            ApiError: 400, 404, 413, 422, or any other error status
+        """
+        return self._call("POST", "/v1/calibrate", body=body, content_type='application/json')
+
+    def get_diagnosis(self, dataset, *, baseline=None, preset=None, alpha=None):
+        """Residual diagnosis of a stored dataset and the effect the model lacks.
+
+        GET /v1/diagnosis
+
+        Args:
+            dataset (str, required): a stored dataset's name
+            baseline (str, one of "refit", "current", "paper", "paper-table4", default "refit"):
+                the model the residuals are taken from: refit (the base form refit to the data),
+                current (the preset's answering model), or a reference model held fixed
+            preset (str, one of "paper", "quick", "tiny", default "paper"): the preset `current`
+                means, and the one an extension is stored for
+            alpha (float in [1e-09, 0.5], default 0.01): family-wise false-discovery probability
+
+        Returns:
+            Diagnosis (dict): after, baseline, baseline_free, before, candidates, criteria,
+                dataset, effect, model, n, skipped_constant, verdict
+
+        Raises:
+            ApiError: 400, 404, 422, or any other error status
+        """
+        query = {"dataset": dataset, "baseline": baseline, "preset": preset, "alpha": alpha}
+        return self._call("GET", "/v1/diagnosis", query=query)
+
+    def get_health(self):
+        """Liveness and versions.
+
+        GET /v1/health
+
+        Returns:
+            Health (dict): schema_version, status, version
+
+        Raises:
+            ApiError: any error status
+        """
+        return self._call("GET", "/v1/health")
+
+    def get_jobs(self, *, status=None, limit=None, offset=None):
+        """List jobs, newest first, with the total count.
+
+        GET /v1/jobs
+
+        Args:
+            status (str, one of "queued", "running", "done", "failed", "cancelled"): only the jobs
+                in this status
+            limit (int in [1, 1000], default 100): page size
+            offset (int in [0, 9007199254740992], default 0): jobs to skip (newest first)
+
+        Returns:
+            JobList (dict): jobs, limit, offset, total
+
+        Raises:
+            ApiError: 400, 422, or any other error status
+        """
+        query = {"status": status, "limit": limit, "offset": offset}
+        return self._call("GET", "/v1/jobs", query=query)
+
+    def post_jobs(self, body):
+        """Queue a drum run: a preset plus spec overrides.
+
+        202 with the new job; 200 with the existing job when an identical resolved spec was posted
+        before ("force": true queues it again). A run that may cost more particle-steps than the
+        server's --max-job-particle-steps is refused (422 too_costly).
+
+        POST /v1/jobs
+
+        Args:
+            body: the request body, as
+                application/json (dict): A preset plus overrides of its fields. Also checked:
+                    stats_from_s below duration_s (fixed mode), steady_window_s below
+                    max_duration_s (auto mode), and the fill needing at most max_particles (at most
+                    300000) particles
+                    bulk_density_kg_m3 (float in [10, 20000]): Preset values: paper 368, quick 368,
+                        tiny 368
+                    contact_law (any): ignored (resolved specs carry it)
+                    cylinder_mu_r (float in [0, 10] or "inf"): a number, or "inf" (no slip). Preset
+                        values: paper inf, quick inf, tiny inf
+                    cylinder_mu_s (float in [0, 10] or "inf"): a number, or "inf" (no slip). Preset
+                        values: paper inf, quick inf, tiny inf
+                    drum_diameter_m (float in (0.01, 2]): Preset values: paper 0.14, quick 0.14,
+                        tiny 0.08
+                    drum_length_m (float in (0.002, 2]): Preset values: paper 0.18, quick 0.027138,
+                        tiny 0.02
+                    dt_rayleigh_fraction (float in (0, 0.5]): Preset values: paper 0.2, quick 0.2,
+                        tiny 0.2
+                    dt_s (float in [0, 0.001]): Preset values: paper 0, quick 0, tiny 0
+                    duration_s (float in [0.2, 600]): Preset values: paper 30, quick 30, tiny 30
+                    end_wall_mu_r (float in [0, 10] or "inf"): a number, or "inf" (no slip). Preset
+                        values: paper 0, quick 0, tiny 0
+                    end_wall_mu_s (float in [0, 10] or "inf"): a number, or "inf" (no slip). Preset
+                        values: paper 0, quick 0, tiny 0
+                    engine_version (str): ignored (resolved specs carry it)
+                    fill_fraction (float in (0.02, 0.85]): Preset values: paper 0.4, quick 0.4,
+                        tiny 0.4
+                    force (bool, default false): queue even when an identical spec was posted
+                        before
+                    gravity_m_s2 (float in [0.1, 100]): Preset values: paper 9.81, quick 9.81, tiny
+                        9.81
+                    max_duration_s (float in [0.2, 600]): Preset values: paper 60, quick 30, tiny 5
+                    max_particles (int in [1, 300000])
+                    mode (str, one of "fixed", "auto"): fixed: statistics over [stats_from_s,
+                        duration_s]; auto: stop once steady for steady_window_s (or at
+                        max_duration_s)
+                    modulus_convention (str, one of "literal", "physical")
+                    mu_r (float in [0, 10]): Preset values: paper 0.35, quick 0.35, tiny 0.35
+                    mu_s (float in [0, 10]): Preset values: paper 0.8, quick 0.8, tiny 0.8
+                    packing_fraction (float in [0.3, 0.74]): Preset values: paper 0.58, quick 0.58,
+                        tiny 0.58
+                    periodic_axial (bool)
+                    poisson_ratio (float in [0, 0.499]): Preset values: paper 0.4, quick 0.4, tiny
+                        0.4
+                    preset (str, one of "paper", "quick", "tiny", default "quick"): the fidelity
+                        whose values every field not given takes
+                    psd (list[dict], at most 100 items): particle size distribution: cumulative
+                        volume fraction (0-1) at each diameter, both increasing
+                    psd_scale (float in (0, 100]): Preset values: paper 5, quick 5, tiny 8
+                    restitution (float in (0, 1]): Preset values: paper 0.5, quick 0.5, tiny 0.5
+                    rolling_damping_kg_s (float in [0, 1000]): Preset values: paper 0, quick 0,
+                        tiny 0
+                    rpm (float in [0.1, 200]): Preset values: paper 20, quick 20, tiny 20
+                    sample_interval_s (float in [0.01, 1]): Preset values: paper 0.1, quick 0.1,
+                        tiny 0.1
+                    seed (int in [0, 9007199254740992])
+                    settle_energy_ratio (float in (0, 1]): Preset values: paper 0.001, quick 0.001,
+                        tiny 0.001
+                    settle_max_s (float in [0.05, 60]): Preset values: paper 5, quick 5, tiny 1
+                    settle_mu_r (float in [0, 10]): Preset values: paper 0, quick 0, tiny 0
+                    settle_mu_s (float in [0, 10]): Preset values: paper 0.5, quick 0.5, tiny 0.5
+                    shear_modulus_pa (float in [1000, 1000000000000]): Preset values: paper 400000,
+                        quick 400000, tiny 400000
+                    stats_from_s (float in [0, 600]): Preset values: paper 15, quick 15, tiny 15
+                    steady_window_s (float in [0.2, 600]): Preset values: paper 10, quick 10, tiny
+                        2
+                    tangential_damping (float in [0, 10]): Preset values: paper 0, quick 0, tiny 0
+                    youngs_modulus_pa (float in [1000, 1000000000000]): Preset values: paper
+                        1.325e+06, quick 1.325e+06, tiny 1.325e+06
+
+        Returns:
+            Job (dict): attempts, cancel_requested, created, created_at, current_aor_deg, error,
+                eta_s, finished_at, id, inputs, phase, preset, progress, result, spec, spec_hash,
+                started_at, status, steady, updated_at
+
+        Raises:
+            ApiError: 400, 401, 413, 422, or any other error status
+        """
+        return self._call("POST", "/v1/jobs", body=body, content_type='application/json')
+
+    def delete_job(self, id):
+        """Cancel a job.
+
+        A queued job is cancelled at once (200), a running one stops within 1 s (202); a finished
+        one is a 409.
+
+        DELETE /v1/jobs/{id}
+
+        Args:
+            id (int >= 1, required): the resource's id (a positive integer; else 404)
+
+        Returns:
+            Job (dict): attempts, cancel_requested, created, created_at, current_aor_deg, error,
+                eta_s, finished_at, id, inputs, phase, preset, progress, result, spec, spec_hash,
+                started_at, status, steady, updated_at
+
+        Raises:
+            ApiError: 401, 404, 409, or any other error status
+        """
+        return self._call("DELETE", f"/v1/jobs/{int(id)}")
+
+    def get_job(self, id):
+        """One job: status, progress, eta_s, result when done, error when failed.
+
+        GET /v1/jobs/{id}
+
+        Args:
+            id (int >= 1, required): the resource's id (a positive integer; else 404)
+
+        Returns:
+            Job (dict): attempts, cancel_requested, created, created_at, current_aor_deg, error,
+                eta_s, finished_at, id, inputs, phase, preset, progress, result, spec, spec_hash,
+                started_at, status, steady, updated_at
+
+        Raises:
+            ApiError: 404, or any other error status
+        """
+        return self._call("GET", f"/v1/jobs/{int(id)}")
+
+    def get_job_series(self, id, *, accept='application/json'):
+        """AoR time series of a job (JSON, or CSV with Accept: text/csv).
+
+        GET /v1/jobs/{id}/series
+
+        Args:
+            id (int >= 1, required): the resource's id (a positive integer; else 404)
+            accept: the answer's media type, one of application/json, text/csv
+
+        Returns:
+            Series (dict): aor_deg, job_id, status, t_s; text/csv text (str)
+
+        Raises:
+            ApiError: 404, or any other error status
+        """
+        return self._call("GET", f"/v1/jobs/{int(id)}/series", accept=accept)
+
+    def get_measurements(self):
+        """List the stored measured datasets.
+
+        GET /v1/measurements
+
+        Returns:
+            DatasetList (dict): datasets
+
+        Raises:
+            ApiError: any error status
+        """
+        return self._call("GET", "/v1/measurements")
+
+    def post_measurements(self, body, *, name=None, content_type='application/json'):
+        """Store a named measured dataset (text/csv with ?name=, or JSON {name, rows}).
+
+        Nothing is stored unless every row is valid; a name is used once (409).
+
+        POST /v1/measurements
+
+        Args:
+            name (str matching ^[A-Za-z0-9._-]{1,64}$): the dataset's name (CSV bodies; a JSON body
+                names it in its own name field)
+            body: the request body, as
+                application/json (dict): a JSON object
+                    drum_diameter_m (float in [0.001, 10], default 0.14): drum diameter of every
+                        row without such a column, m
+                    mu_r (float in [0, 10]): rolling friction of every row without a mu_r column
+                    mu_s (float in [0, 10]): sliding friction of every row without a mu_s column
+                    name (str matching ^[A-Za-z0-9._-]{1,64}$, required): the dataset's name
+                    rows (list[dict], required): the measurements, every row with the same keys
+                text/csv (str): A header row, then one row per measurement: aor_deg in (0, 90) and
+                    rpm or froude (>= 0; both must agree) required, mu_s and mu_r (>= 0) required,
+                    aor_sd_deg (> 0) and drum_diameter_m (> 0, default 0.14) optional. Every other
+                    numeric column is a covariate, every text column a label.
+            content_type: the body's media type, one of application/json, text/csv
+
+        Returns:
+            Dataset (dict): covariates, created_at, id, labels, n, name
+
+        Raises:
+            ApiError: 400, 401, 409, 413, or any other error status
+        """
+        query = {"name": name}
+        return self._call("POST", "/v1/measurements", query=query, body=body,
+                          content_type=content_type)
+
+    def get_model(self, *, preset=None, model_version=None):
+        """The model answering predictions: version, form, coefficients, stderr, chi2_dof, n,
+        domain, fitted_at.
+
+        GET /v1/model
+
+        Args:
+            preset (str, one of "paper", "quick", "tiny", default "paper"): the fidelity whose
+                current model answers
+            model_version (int in [0, 9007199254740992]): answer with this stored version (0: the
+                paper model) instead of the preset's current one; 404 when unknown
+
+        Returns:
+            Model (dict): at_bound, chi2, chi2_dof, coefficients, converged, covariance, dof,
+                domain, fitted_at, fixed, form, iterations, message, model, n, preset, prior,
+                provenance, regularised, requested_preset, residual_sd_deg, rmse_deg, stderr,
+                stderr_scaled, version, weighted
+
+        Raises:
+            ApiError: 400, 404, 422, or any other error status
+        """
+        query = {"preset": preset, "model_version": model_version}
+        return self._call("GET", "/v1/model", query=query)
+
+    def post_model_extend(self, body):
+        """Turn the accepted effect of a dataset into a new model version of the preset.
+
+        422 no_effect when no effect is clearly supported (nothing is stored then).
+
+        POST /v1/model/extend
+
+        Args:
+            body: the request body, as
+                application/json (dict): a JSON object
+                    alpha (float in [1e-09, 0.5], default 0.01): family-wise false-discovery
+                        probability
+                    baseline (str, one of "refit", "current", "paper", "paper-table4", default
+                        "refit"): the model the residuals are taken from: refit (the base form
+                        refit to the data), current (the preset's answering model), or a reference
+                        model held fixed
+                    dataset (str, required): a stored dataset's name
+                    preset (str, one of "paper", "quick", "tiny", default "paper"): the preset
+                        `current` means, and the one an extension is stored for
+
+        Returns:
+            Extension (dict): after, baseline, before, dataset, effect, extension_id, model,
+                model_version, preset
+
+        Raises:
+            ApiError: 400, 401, 404, 413, 422, or any other error status
+        """
+        return self._call("POST", "/v1/model/extend", body=body, content_type='application/json')
+
+    def get_model_versions(self, *, preset=None):
+        """Every model version: 0 (the built-in paper model) and each stored fit.
+
+        GET /v1/model/versions
+
+        Args:
+            preset (str, one of "paper", "quick", "tiny"): only the fits of this fidelity (default:
+                all)
+
+        Returns:
+            ModelVersions (dict): versions
+
+        Raises:
+            ApiError: 400, 422, or any other error status
+        """
+        query = {"preset": preset}
+        return self._call("GET", "/v1/model/versions", query=query)
+
+    def get_predict(self, mu_s, mu_r, rpm, *, diameter_m=None, preset=None, model_version=None,
+                    covariates=None):
+        """Predicted dynamic AoR with its 95 % intervals (mean and new observation).
+
+        model_version pins the answer to one stored version (0: the paper model), so a search sees
+        one model while refits land; without it the preset's current model answers. At or above the
+        critical speed (Fr >= 1) the answer is 422 not_physical.
+
+        GET /v1/predict
+
+        Args:
+            mu_s (float in [0, 2], required): sliding friction coefficient
+            mu_r (float in [0, 2], required): rolling friction coefficient
+            rpm (float in [0.1, 200], required): drum speed, rpm
+            diameter_m (float in [0.01, 10]): drum diameter, m; default the preset's drum (paper
+                0.14, quick 0.14, tiny 0.08)
+            preset (str, one of "paper", "quick", "tiny", default "paper"): the fidelity whose
+                current model answers
+            model_version (int in [0, 9007199254740992]): answer with this stored version (0: the
+                paper model) instead of the preset's current one; 404 when unknown
+            covariates (dict[str, float in [-1000000000000, 1000000000000]]): the covariates a
+                model's extra terms read (e.g. humidity_pct=55), one number parameter each, named
+                as in GET /v1/model form.terms[].x; required by such a model, refused by others
+
+        Returns:
+            Prediction (dict): aor_deg, ci95_deg, drum_diameter_m, extrapolation, froude,
+                model_version, pi95_deg, preset, se_mean_deg
+
+        Raises:
+            ApiError: 400, 404, 422, or any other error status
+        """
+        query = {
+            "mu_s": mu_s,
+            "mu_r": mu_r,
+            "rpm": rpm,
+            "diameter_m": diameter_m,
+            "preset": preset,
+            "model_version": model_version,
+            **(covariates or {}),
+        }
+        return self._call("GET", "/v1/predict", query=query)
+
+    def post_predict(self, body):
+        """Batch prediction, answered in order by one model version.
+
+        model_version pins the answer to one stored version (0: the paper model), so a search sees
+        one model while refits land; without it the preset's current model answers. At most 10000
+        points.
+
+        POST /v1/predict
+
+        Args:
+            body: the request body, as
+                application/json (dict): a JSON object
+                    model_version (int in [0, 9007199254740992]): answer with this stored version
+                        (0: the paper model) instead of the preset's current one; 404 when unknown
+                    points (list[dict], at most 10000 items, required): the points to predict,
+                        answered in order
+                    preset (str, one of "paper", "quick", "tiny", default "paper"): the fidelity
+                        whose current model answers
+
+        Returns:
+            BatchPrediction (dict): model_version, predictions, preset
+
+        Raises:
+            ApiError: 400, 404, 413, 422, or any other error status
+        """
+        return self._call("POST", "/v1/predict", body=body, content_type='application/json')
+
+    def get_predict_rpm(self, mu_s, mu_r, aor_deg, *, diameter_m=None, extrapolate=None,
+                        preset=None, model_version=None, covariates=None):
+        """Drum speed giving a target AoR at given frictions.
+
+        model_version pins the answer to one stored version (0: the paper model), so a search sees
+        one model while refits land; without it the preset's current model answers. Searches the
+        model's fitted Froude domain unless extrapolate=true; an unreachable target answers 200
+        with reachable false.
+
+        GET /v1/predict/rpm
+
+        Args:
+            mu_s (float in [0, 2], required): sliding friction coefficient
+            mu_r (float in [0, 2], required): rolling friction coefficient
+            aor_deg (float in [0, 90], required): dynamic angle of repose, deg
+            diameter_m (float in [0.01, 10]): drum diameter, m; default the preset's drum (paper
+                0.14, quick 0.14, tiny 0.08)
+            extrapolate (bool, default false): search every speed below the critical one (0 < Fr <
+                1), not only the model's fitted Froude domain
+            preset (str, one of "paper", "quick", "tiny", default "paper"): the fidelity whose
+                current model answers
+            model_version (int in [0, 9007199254740992]): answer with this stored version (0: the
+                paper model) instead of the preset's current one; 404 when unknown
+            covariates (dict[str, float in [-1000000000000, 1000000000000]]): the covariates a
+                model's extra terms read (e.g. humidity_pct=55), one number parameter each, named
+                as in GET /v1/model form.terms[].x; required by such a model, refused by others
+
+        Returns:
+            SpeedSolution (dict): aor_range_deg, drum_diameter_m, extrapolation, froude, message,
+                model_version, preset, reachable, rpm, rpm_range
+
+        Raises:
+            ApiError: 400, 404, 422, or any other error status
+        """
+        query = {
+            "mu_s": mu_s,
+            "mu_r": mu_r,
+            "aor_deg": aor_deg,
+            "diameter_m": diameter_m,
+            "extrapolate": extrapolate,
+            "preset": preset,
+            "model_version": model_version,
+            **(covariates or {}),
+        }
+        return self._call("GET", "/v1/predict/rpm", query=query)
+
+    def get_results(self, *, preset=None, limit=None, offset=None, format=None,
+                    accept='application/json'):
+        """Steady-state results, oldest first (CSV with Accept: text/csv or format=csv).
+
+        GET /v1/results
+
+        Args:
+            preset (str, one of "paper", "quick", "tiny"): only the results of this fidelity
+            limit (int in [1, 100000], default 1000): page size
+            offset (int in [0, 9007199254740992], default 0): results to skip (oldest first)
+            format (str, one of "csv", "json"): the body's format (default: JSON, or CSV when
+                Accept names text/csv)
+            accept: the answer's media type, one of application/json, text/csv
+
+        Returns:
+            ResultList (dict): limit, offset, results, total; text/csv text (str)
+
+        Raises:
+            ApiError: 400, 422, or any other error status
+        """
+        query = {"preset": preset, "limit": limit, "offset": offset, "format": format}
+        return self._call("GET", "/v1/results", query=query, accept=accept)
+
+    def post_results_import(self, preset, body, *, source=None):
+        """Import results computed elsewhere (CSV in the `repose fit` format).
+
+        Every row is checked before any is stored; a refit of the preset follows.
+
+        POST /v1/results/import
+
+        Args:
+            preset (str, one of "paper", "quick", "tiny", required): the fidelity the results
+                belong to
+            source (str matching ^[A-Za-z0-9._-]{1,64}$, default "external"): where they come from,
+                stored as import:<source>
+            body: the request body, as
+                text/csv (str): A header row, then one row per observation. Columns: rpm [0.1, 200]
+                    or froude [0.0001, 1) (one is required; both must agree), mu_s [0, 10], mu_r
+                    [0, 10], aor_deg (0, 90) (all required), aor_sd_deg [0.01, 90] (optional),
+                    drum_diameter_m [0.01, 10] (optional, default 0.14). Every other numeric column
+                    is a covariate; text columns (e.g. source, preset) are ignored.
+
+        Returns:
+            ImportReport (dict): ids, imported, preset, source
+
+        Raises:
+            ApiError: 400, 401, 413, 422, or any other error status
+        """
+        query = {"preset": preset, "source": source}
+        return self._call("POST", "/v1/results/import", query=query, body=body,
+                          content_type='text/csv')
+
+    def post_sweeps(self, body):
+        """Queue a sweep of jobs.
+
+        Either a grid (every combination of mu_s x mu_r x rpm) or a design (paper-grid, sobol, lhs,
+        adaptive) of n points over a box; each job is the preset and base spec with that point. At
+        most 2000 jobs.
+
+        POST /v1/sweeps
+
+        Args:
+            body: the request body, as
+                application/json (dict): a JSON object
+                    base (dict): spec fields every job of the sweep shares
+                    box (dict): the sampled ranges (each _lo at most its _hi)
+                    design (str, one of "paper-grid", "sobol", "lhs", "adaptive"): a design drawn
+                        over `box`
+                    force (bool, default false): queue even when an identical spec was posted
+                        before
+                    grid (dict): every combination becomes a job, at most 2000 in all
+                    n (int in [1, 2000]): points to draw (not for paper-grid)
+                    preset (str, one of "paper", "quick", "tiny", default "quick"): the fidelity
+                        whose values every field not given takes
+                    seed (int in [0, 1000000000000000000], default 1): seed of the design's sampler
+
+        Returns:
+            SweepCreated (dict): created_at, id, job_ids, kind
+
+        Raises:
+            ApiError: 400, 401, 413, 422, or any other error status
+        """
+        return self._call("POST", "/v1/sweeps", body=body, content_type='application/json')
+
+    def get_sweep(self, id):
+        """A sweep, its jobs, their per-status counts, overall progress and ETA.
+
+        GET /v1/sweeps/{id}
+
+        Args:
+            id (int >= 1, required): the resource's id (a positive integer; else 404)
+
+        Returns:
+            Sweep (dict): counts, created_at, eta_s, id, job_ids, kind, progress, request, total
+
+        Raises:
+            ApiError: 404, or any other error status
+        """
+        return self._call("GET", f"/v1/sweeps/{int(id)}")
