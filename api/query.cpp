@@ -221,12 +221,12 @@ std::optional<std::int64_t> json_optional_int(const nlohmann::json& object, cons
   if (!it->is_number_integer()) {
     throw ApiError(400, "bad_request", where + name + " must be an integer", where + name);
   }
-  const bool negative =
-      it->is_number_integer() && !it->is_number_unsigned() && it->get<std::int64_t>() < 0;
+  // Unsigned values past INT64_MAX are clamped to it (and so refused by any smaller max).
   const std::int64_t value =
-      negative ? it->get<std::int64_t>()
-               : static_cast<std::int64_t>(std::min<std::uint64_t>(
-                     it->get<std::uint64_t>(), static_cast<std::uint64_t>(INT64_MAX)));
+      it->is_number_unsigned()
+          ? static_cast<std::int64_t>(std::min<std::uint64_t>(
+                it->get<std::uint64_t>(), static_cast<std::uint64_t>(INT64_MAX)))
+          : it->get<std::int64_t>();
   if (value < min || value > max) {
     throw ApiError(
         422, "out_of_range",

@@ -38,8 +38,8 @@ constexpr auto kListenerStopTimeout = std::chrono::seconds(5);
 
 class Session;
 
-// What the listener and every session share. The registry lets stop() reach open sessions: idle
-// ones are closed at once, busy ones finish the request they are answering and then close.
+// What the listener and every session share. The registry lets stop() reach open sessions (see
+// Session::stop for what each then does).
 struct Shared {
   Shared(const api::Router& r, api::Metrics& m, bool log)
       : router(r), metrics(m), log_requests(log) {}
