@@ -33,21 +33,11 @@ const ParamDoc& status_param() {
   return p;
 }
 const ParamDoc& limit_param() {
-  static const ParamDoc p{.name = "limit",
-                          .type = ParamType::kInteger,
-                          .description = "page size",
-                          .min = 1,
-                          .max = static_cast<double>(kMaxPageSize),
-                          .fallback = 100};
+  static const ParamDoc p = page_limit_param(kMaxPageSize, 100);
   return p;
 }
 const ParamDoc& offset_param() {
-  static const ParamDoc p{.name = "offset",
-                          .type = ParamType::kInteger,
-                          .description = "jobs to skip (newest first)",
-                          .min = 0,
-                          .max = kMaxParamInteger,
-                          .fallback = 0};
+  static const ParamDoc p = page_offset_param("jobs to skip (newest first)");
   return p;
 }
 const std::vector<ParamDoc>& list_query() {

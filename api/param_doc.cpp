@@ -68,4 +68,22 @@ std::string one_of_text(const std::vector<std::string>& values) {
   return out;
 }
 
+ParamDoc page_limit_param(std::int64_t max_page, std::int64_t default_page) {
+  return {.name = "limit",
+          .type = ParamType::kInteger,
+          .description = "page size",
+          .min = 1,
+          .max = static_cast<double>(max_page),
+          .fallback = default_page};
+}
+
+ParamDoc page_offset_param(const std::string& what) {
+  return {.name = "offset",
+          .type = ParamType::kInteger,
+          .description = what,
+          .min = 0,
+          .max = kMaxParamInteger,
+          .fallback = 0};
+}
+
 }  // namespace repose::api

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,11 @@ struct ParamDoc {
   nlohmann::json fallback{};           // the value used when absent (null: none)
   std::string pattern{};               // documented ECMA-262 pattern of a checked string, or ""
 };
+
+// The paging parameters of a list route: `limit` in [1, max_page] (default `default_page`) and
+// `offset` >= 0, the number of `what` to skip (e.g. "jobs to skip (newest first)").
+ParamDoc page_limit_param(std::int64_t max_page, std::int64_t default_page);
+ParamDoc page_offset_param(const std::string& what);
 
 // The JSON Schema (2020-12, as OpenAPI 3.1 uses) of the parameter's value, with its description.
 nlohmann::json param_schema(const ParamDoc& p);

@@ -28,21 +28,11 @@ const ParamDoc& list_preset_param() {
   return p;
 }
 const ParamDoc& limit_param() {
-  static const ParamDoc p{.name = "limit",
-                          .type = ParamType::kInteger,
-                          .description = "page size",
-                          .min = 1,
-                          .max = static_cast<double>(kMaxResultsPage),
-                          .fallback = 1000};
+  static const ParamDoc p = page_limit_param(kMaxResultsPage, 1000);
   return p;
 }
 const ParamDoc& offset_param() {
-  static const ParamDoc p{.name = "offset",
-                          .type = ParamType::kInteger,
-                          .description = "results to skip (oldest first)",
-                          .min = 0,
-                          .max = kMaxParamInteger,
-                          .fallback = 0};
+  static const ParamDoc p = page_offset_param("results to skip (oldest first)");
   return p;
 }
 const ParamDoc& format_param() {
