@@ -63,6 +63,7 @@ target_include_directories(repose_version INTERFACE ${PROJECT_BINARY_DIR}/genera
 add_subdirectory(engine)
 add_subdirectory(model)
 add_subdirectory(storage)
+add_subdirectory(service)
 add_subdirectory(api)
 add_subdirectory(server)
 

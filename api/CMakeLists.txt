@@ -4,7 +4,6 @@ add_library(repose_api STATIC
   utf8.cpp
   diagnosis_json.cpp
   diagnosis_routes.cpp
-  diagnosis_simulate.cpp
   measurements_csv.cpp
   results_csv.cpp
   run_result_json.cpp
@@ -13,11 +12,14 @@ add_library(repose_api STATIC
   error.cpp
   http_types.cpp
   job_json.cpp
+  job_intake.cpp
   job_routes.cpp
+  sweep_routes.cpp
   json_response.cpp
   metrics.cpp
-  model_registry.cpp
+  model_params.cpp
   model_routes.cpp
+  presets.cpp
   query.cpp
   param_doc.cpp
   result_routes.cpp
@@ -31,7 +33,7 @@ add_library(repose_api STATIC
   model_schemas.cpp
   diagnosis_schemas.cpp
 )
-target_link_libraries(repose_api PUBLIC repose_engine repose_model repose_storage repose_version nlohmann_json::nlohmann_json)
+target_link_libraries(repose_api PUBLIC repose_service repose_engine repose_model repose_storage repose_version nlohmann_json::nlohmann_json)
 target_include_directories(repose_api PUBLIC ${PROJECT_SOURCE_DIR})
 
 # The dashboard (web/index.html) compiled into the binary, served at GET /.

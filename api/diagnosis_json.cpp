@@ -60,7 +60,7 @@ json error_figures_to_json(const model::ErrorFigures& e) {
           {"residuals_deg", e.residuals_deg}};
 }
 
-json simulated_effect_to_json(const SimulatedEffect& s) {
+json simulated_effect_to_json(const service::SimulatedEffect& s) {
   json runs = json::array();
   for (const auto& r : s.runs)
     runs.push_back({{"value", r.value},

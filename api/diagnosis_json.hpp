@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/diagnosis_simulate.hpp"
+#include "service/closed_loop/trace.hpp"
 #include "model/diagnosis.hpp"
 
 namespace repose::api {
@@ -18,6 +18,6 @@ nlohmann::json diagnosis_to_json(const model::DiagnosisReport& report,
 // {"variable","preset","term","coefficient","stderr","plant_value","relative_effect",
 //  "relative_effect_stderr","runs":[..],"measured":{figures of the baseline with the simulated
 //  term, not refit to the measurements}}
-nlohmann::json simulated_effect_to_json(const SimulatedEffect& effect);
+nlohmann::json simulated_effect_to_json(const service::SimulatedEffect& effect);
 
 }  // namespace repose::api

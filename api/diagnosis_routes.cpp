@@ -10,12 +10,13 @@
 #include "api/json_response.hpp"
 #include "api/json_schema.hpp"
 #include "api/measurements_csv.hpp"
+#include "api/presets.hpp"
 #include "api/query.hpp"
 #include "engine/drum_spec.hpp"
 #include "model/diagnosis.hpp"
 #include "model/model_json.hpp"
 #include "model/reference_models.hpp"
-#include "storage/measurement_store.hpp"
+#include "service/refit/publish.hpp"
 
 namespace repose::api {
 namespace {
@@ -87,12 +88,8 @@ const ParamDoc& baseline_param() {
   return p;
 }
 const ParamDoc& preset_param() {
-  static const ParamDoc p{.name = "preset",
-                          .description =
-                              "the preset `current` means, and the one an extension "
-                              "is stored for",
-                          .values = engine::preset_names(),
-                          .fallback = "paper"};
+  static const ParamDoc p = preset_param_doc(
+      "the preset `current` means, and the one an extension is stored for", PresetUse::kModel);
   return p;
 }
 const ParamDoc& alpha_param() {
@@ -180,8 +177,8 @@ struct Loaded {
   model::MeasurementSet set;
 };
 
-Loaded load_dataset(storage::MeasurementStore& store, const std::string& name) {
-  auto rec = store.get_dataset(name);
+Loaded load_dataset(storage::MeasurementDatasets& store, const std::string& name) {
+  auto rec = store.get(name);
   if (!rec) throw ApiError(404, "not_found", "no dataset named '" + name + "'", "dataset");
   Loaded l{*rec, parse_dataset(rec->format, rec->body)};
   l.set.name = name;
@@ -212,7 +209,7 @@ model::DiagnosisReport run_diagnosis(const model::MeasurementSet& set,
   }
 }
 
-Response post_measurements(storage::MeasurementStore& store, const Request& req) {
+Response post_measurements(storage::MeasurementDatasets& store, const Request& req) {
   std::string name, format, body = req.body;
   if (is_csv(req)) {
     check_query_params(req, {csv_name_param()});
@@ -237,7 +234,7 @@ Response post_measurements(storage::MeasurementStore& store, const Request& req)
   const json columns = {{"covariates", set.covariates}, {"labels", labels}};
   storage::DatasetRecord rec{
       0, name, format, body, static_cast<std::int64_t>(set.size()), columns.dump(), ""};
-  const auto stored = store.insert_dataset(rec);
+  const auto stored = store.insert(rec);
   if (!stored)
     throw ApiError(409, "conflict", "a dataset named '" + name + "' exists already", "name");
   return json_response(201, {{"id", stored->id},
@@ -248,9 +245,9 @@ Response post_measurements(storage::MeasurementStore& store, const Request& req)
                              {"created_at", stored->created_at}});
 }
 
-Response list_measurements(storage::MeasurementStore& store) {
+Response list_measurements(storage::MeasurementDatasets& store) {
   json out = json::array();
-  for (const auto& d : store.list_datasets())
+  for (const auto& d : store.list())
     out.push_back({{"id", d.id},
                    {"name", d.name},
                    {"format", d.format},
@@ -260,9 +257,9 @@ Response list_measurements(storage::MeasurementStore& store) {
   return json_response(200, {{"datasets", out}});
 }
 
-Response get_diagnosis(ServiceContext& ctx, storage::MeasurementStore& store, const Request& req) {
+Response get_diagnosis(ServiceContext& ctx, const Request& req) {
   check_query_params(req, diagnosis_fields());
-  const Loaded l = load_dataset(store, *param_string(req, dataset_param()));
+  const Loaded l = load_dataset(ctx.store.datasets(), *param_string(req, dataset_param()));
   const std::string preset =
       param_string(req, preset_param()).value_or(preset_param().fallback.get<std::string>());
   const model::Baseline baseline = baseline_of(
@@ -276,14 +273,14 @@ Response get_diagnosis(ServiceContext& ctx, storage::MeasurementStore& store, co
   return json_response(200, j);
 }
 
-Response post_extend(ServiceContext& ctx, storage::MeasurementStore& store, const Request& req) {
+Response post_extend(ServiceContext& ctx, const Request& req) {
   const json body = parse_json_object(req.body);
   std::set<std::string> names;
   for (const ParamDoc& f : diagnosis_fields()) names.insert(f.name);
   check_keys(body, names);
   if (!body.contains("dataset") || !body.at("dataset").is_string())
     throw ApiError(400, "bad_request", "dataset must be a string", "dataset");
-  const Loaded l = load_dataset(store, body.at("dataset").get<std::string>());
+  const Loaded l = load_dataset(ctx.store.datasets(), body.at("dataset").get<std::string>());
   const std::string preset = json_optional_string(body, preset_param())
                                  .value_or(preset_param().fallback.get<std::string>());
   const model::Baseline baseline =
@@ -298,18 +295,6 @@ Response post_extend(ServiceContext& ctx, storage::MeasurementStore& store, cons
   if (!rep.accepted)
     throw ApiError(422, "no_effect", "no effect is clearly supported: " + rep.verdict, "dataset");
 
-  const model::Model& m = rep.after_model;
-  const json doc = model::model_to_json(m);
-  storage::ModelVersionRecord version;
-  version.preset = preset;
-  version.form = m.form.name;
-  version.coefficients_json = doc.at("coefficients").dump();
-  version.covariance_json = doc.at("covariance").dump();
-  version.stderr_json = doc.at("stderr").dump();
-  version.chi2_dof = m.stats.chi2_dof;
-  version.n = static_cast<std::int64_t>(rep.n);
-  version.domain_json = doc.at("domain").dump();
-  version.model_json = doc.dump();
   storage::ExtensionRecord ext;
   ext.dataset_id = l.record.id;
   ext.baseline = rep.baseline;
@@ -317,23 +302,18 @@ Response post_extend(ServiceContext& ctx, storage::MeasurementStore& store, cons
   ext.before_json = diag.at("before").dump();
   ext.after_json = diag.at("after").dump();
   ext.diagnosis_json = diag.dump();
-  ext = store.insert_extension(&version, ext);
-
-  auto active = std::make_shared<ActiveModel>();
-  active->version = version.id;
-  active->preset = preset;
-  active->model = m;
-  active->fitted_at = version.fitted_at;
-  ctx.models.install(active);
-  return json_response(201, {{"model_version", version.id},
-                             {"extension_id", ext.id},
+  const service::Published published = service::publish_model(
+      ctx.store, ctx.models, rep.after_model,
+      {preset, static_cast<std::int64_t>(rep.n), {}, &ext});
+  return json_response(201, {{"model_version", published.version.id},
+                             {"extension_id", published.extension.id},
                              {"preset", preset},
                              {"dataset", l.record.name},
                              {"baseline", rep.baseline},
                              {"effect", diag.at("effect")},
                              {"before", diag.at("before")},
                              {"after", diag.at("after")},
-                             {"model", doc}});
+                             {"model", model::model_to_json(rep.after_model)}});
 }
 
 // --- request body schemas, from the fields above -----------------------------------------------
@@ -366,11 +346,11 @@ std::string measurements_csv_format() {
 
 void add_diagnosis_routes(Router& router, ServiceContext& context) {
   ServiceContext* c = &context;
-  auto store = std::make_shared<storage::MeasurementStore>(context.store.path());
+  storage::MeasurementDatasets* datasets = &context.store.datasets();
   auto json_content = [](json schema) { return Content{"application/json", std::move(schema)}; };
   router.add({"POST",
               "/v1/measurements",
-              [store](const Request& r) { return post_measurements(*store, r); },
+              [datasets](const Request& r) { return post_measurements(*datasets, r); },
               {"Store a named measured dataset (text/csv with ?name=, or JSON {name, rows})",
                {csv_name_param()},
                "Nothing is stored unless every row is valid; a name is used once (409).",
@@ -381,7 +361,7 @@ void add_diagnosis_routes(Router& router, ServiceContext& context) {
               true});
   router.add({"GET",
               "/v1/measurements",
-              [store](const Request&) { return list_measurements(*store); },
+              [datasets](const Request&) { return list_measurements(*datasets); },
               {"List the stored measured datasets",
                {},
                "",
@@ -390,22 +370,24 @@ void add_diagnosis_routes(Router& router, ServiceContext& context) {
               false});
   router.add({"GET",
               "/v1/diagnosis",
-              [c, store](const Request& r) { return get_diagnosis(*c, *store, r); },
+              [c](const Request& r) { return get_diagnosis(*c, r); },
               {"Residual diagnosis of a stored dataset and the effect the model lacks",
                diagnosis_fields(),
                "",
                {200, 404, 422},
                {json_content(schema::ref("Diagnosis"))}},
-              false});
+              false,
+              true});
   router.add({"POST",
               "/v1/model/extend",
-              [c, store](const Request& r) { return post_extend(*c, *store, r); },
+              [c](const Request& r) { return post_extend(*c, r); },
               {"Turn the accepted effect of a dataset into a new model version of the preset",
                {},
                "422 no_effect when no effect is clearly supported (nothing is stored then).",
                {201, 404, 422},
                {json_content(schema::ref("Extension"))},
                {json_content(fields_schema(diagnosis_fields()))}},
+              true,
               true});
 }
 

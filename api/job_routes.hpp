@@ -1,5 +1,5 @@
-// Routes of the job queue: POST/GET /v1/jobs, GET/DELETE /v1/jobs/{id}, GET /v1/jobs/{id}/series,
-// and the sweeps that create many jobs at once: POST /v1/sweeps, GET /v1/sweeps/{id}.
+// Routes of the job queue: POST/GET /v1/jobs, GET/DELETE /v1/jobs/{id}, GET /v1/jobs/{id}/series
+// (sweeps, which queue many jobs at once, are in api/sweep_routes.hpp).
 #pragma once
 
 #include "api/router.hpp"
@@ -7,11 +7,9 @@
 
 namespace repose::api {
 
-// Most jobs one sweep may create, and most jobs one listing page returns.
-inline constexpr std::int64_t kMaxSweepJobs = 2000;
+// Most jobs one listing page returns.
 inline constexpr std::int64_t kMaxPageSize = 1000;
 
 void add_job_routes(Router& router, ServiceContext& context);
-void add_sweep_routes(Router& router, ServiceContext& context);
 
 }  // namespace repose::api

@@ -20,7 +20,7 @@ void Metrics::record(const std::string& method, const std::string& route, int st
 
 std::string Metrics::render(storage::Store& store, std::size_t running_workers) const {
   std::ostringstream out;
-  const auto counts = store.count_jobs_by_status();
+  const auto counts = store.jobs().count_by_status();
   out << "# HELP repose_jobs Jobs in the store by status.\n# TYPE repose_jobs gauge\n";
   for (const auto& [status, n] : counts) {
     out << "repose_jobs{status=\"" << storage::to_string(status) << "\"} " << n << "\n";

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "api/job_routes.hpp"
+#include "api/sweep_routes.hpp"
 #include "api/model_routes.hpp"
 #include "api/openapi_schemas.hpp"
 #include "api/query.hpp"

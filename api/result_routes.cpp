@@ -6,6 +6,7 @@
 #include "api/job_json.hpp"
 #include "api/json_response.hpp"
 #include "api/json_schema.hpp"
+#include "api/presets.hpp"
 #include "api/query.hpp"
 #include "api/results_csv.hpp"
 #include "engine/drum_spec.hpp"
@@ -22,9 +23,7 @@ constexpr const char* kResultsCsvHeader =
 // --- the query parameters the handlers read, and the OpenAPI document lists -------------------
 
 const ParamDoc& list_preset_param() {
-  static const ParamDoc p{.name = "preset",
-                          .description = "only the results of this fidelity",
-                          .values = engine::preset_names()};
+  static const ParamDoc p = preset_param_doc("only the results of this fidelity", std::nullopt);
   return p;
 }
 const ParamDoc& limit_param() {
@@ -50,10 +49,8 @@ const std::vector<ParamDoc>& list_query() {
 }
 
 const ParamDoc& import_preset_param() {
-  static const ParamDoc p{.name = "preset",
-                          .required = true,
-                          .description = "the fidelity the results belong to",
-                          .values = engine::preset_names()};
+  static const ParamDoc p =
+      preset_param_doc("the fidelity the results belong to", std::nullopt, true);
   return p;
 }
 const ParamDoc& source_param() {
@@ -75,7 +72,7 @@ Response get_results(ServiceContext& ctx, const Request& request) {
   const std::int64_t offset = param_int(request, offset_param());
   bool csv = wants_csv(request.accept);
   if (const auto format = param_string(request, format_param())) csv = *format == "csv";
-  const auto results = ctx.store.list_results(preset, limit, offset);
+  const auto results = ctx.store.results().list(preset, limit, offset);
   Response r;
   if (csv) {
     r.content_type = "text/csv";
@@ -85,7 +82,7 @@ Response get_results(ServiceContext& ctx, const Request& request) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& result : results) list.push_back(result_to_json(result));
   return json_response(200, {{"results", list},
-                             {"total", ctx.store.count_results(preset)},
+                             {"total", ctx.store.results().count(preset)},
                              {"limit", limit},
                              {"offset", offset}});
 }
@@ -118,7 +115,7 @@ Response import_results(ServiceContext& ctx, const Request& request) {
     r.contact_law = "external";
     records.push_back(r);
   }
-  const auto ids = ctx.store.insert_results(records);
+  const auto ids = ctx.store.results().insert_all(records);
   if (ctx.hooks.results_landed) ctx.hooks.results_landed(preset);
   return json_response(
       200,

@@ -52,6 +52,17 @@ void Router::add(Route route) {
   routes_.push_back(std::move(route));
 }
 
+bool Router::runs_long(const Request& request) const noexcept try {
+  std::map<std::string, std::string> params;
+  for (const Route& route : routes_) {
+    if (route.method == request.method && match(route.pattern, request.path, &params))
+      return route.long_running;
+  }
+  return false;
+} catch (...) {
+  return false;  // dispatch() then answers on the io thread, with its own error handling
+}
+
 Response Router::internal_error(const std::string& route, const std::string& detail) const {
   static std::atomic<std::uint64_t> next_reference{1};
   const std::uint64_t ref = next_reference.fetch_add(1);

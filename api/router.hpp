@@ -41,6 +41,9 @@ struct Route {
   Handler handler;
   RouteDoc doc;
   bool mutating = false;  // needs the bearer token when the server has one
+  // Takes seconds of CPU (a leave-one-out diagnosis): the server answers it on a compute thread,
+  // never on an io thread.
+  bool long_running = false;
 };
 
 class Router {
@@ -59,6 +62,9 @@ class Router {
   // file names) go to the error log, never to the client. Never throws. *pattern receives the
   // matched pattern (for metrics), or "unmatched".
   Response dispatch(Request& request, std::string* pattern = nullptr) const noexcept;
+
+  // Whether the route this request names is long_running (false when none matches).
+  bool runs_long(const Request& request) const noexcept;
 
   const std::vector<Route>& routes() const { return routes_; }
 

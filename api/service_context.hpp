@@ -8,7 +8,7 @@
 #include <string>
 
 #include "api/metrics.hpp"
-#include "api/model_registry.hpp"
+#include "service/model_registry.hpp"
 #include "storage/store.hpp"
 
 namespace repose::api {
@@ -25,7 +25,7 @@ struct ServiceHooks {
 
 struct ServiceContext {
   storage::Store& store;
-  ModelRegistry& models;
+  service::ModelRegistry& models;
   Metrics& metrics;
   ServiceHooks hooks;
   std::string engine_version;  // stamped on every engine result

@@ -20,7 +20,7 @@ if [[ "${REPOSE_SKIP_ASAN:-0}" != "1" ]]; then
 fi
 if [[ "${REPOSE_SKIP_TSAN:-0}" != "1" ]]; then
   start=$(date +%s)
-  ./deploy/build.sh tsan --target server_unit_tests storage_tests api_service_tests
+  ./deploy/build.sh tsan --target server_unit_tests refit_loop_tests storage_tests api_service_tests
   echo "test: thread-sanitizer build took $(( $(date +%s) - start )) s"
   ctest --preset tsan -j "$(nproc)"
 fi

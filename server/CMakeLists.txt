@@ -1,15 +1,13 @@
 # repose_server: the daemon behind `repose serve` (Beast listener and sessions, worker pool,
-# refit loop, signals).
+# signals).
 add_library(repose_server STATIC
   engine_runner.cpp
   http_server.cpp
-  log.cpp
-  refit_loop.cpp
   service.cpp
   worker_pool.cpp
 )
 target_include_directories(repose_server PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(repose_server PUBLIC repose_api repose_storage repose_model repose_engine
+target_link_libraries(repose_server PUBLIC repose_api repose_service repose_storage repose_model repose_engine
   repose_version Boost::boost Threads::Threads)
 
 # The `repose` executable: main plus one file per subcommand in cli/.

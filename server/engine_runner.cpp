@@ -5,7 +5,7 @@
 
 #include "api/spec_json.hpp"
 #include "engine/drum_run.hpp"
-#include "server/log.hpp"
+#include "service/log.hpp"
 #include "storage/bed_cache.hpp"
 
 namespace repose::server {
@@ -71,7 +71,7 @@ JobRunner make_engine_runner(int threads, std::string engine_version, std::strin
       return out;
     }
     if (!bed && !beds->store(result.bed)) {
-      log_line("bed cache: could not store the settled bed " + result.bed.fill_key +
+      service::log_line("bed cache: could not store the settled bed " + result.bed.fill_key +
                " (disk full or not writable); the next job of this fill settles again");
     }
     const nlohmann::json resolved = nlohmann::json::parse(job.spec_json, nullptr, false);

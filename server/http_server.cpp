@@ -1,10 +1,12 @@
 #include "server/http_server.hpp"
 
 #include <boost/asio/dispatch.hpp>
+#include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <boost/asio/strand.hpp>
+#include <boost/asio/thread_pool.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 
@@ -19,7 +21,7 @@
 #include <vector>
 
 #include "api/error.hpp"
-#include "server/log.hpp"
+#include "service/log.hpp"
 
 namespace repose::server {
 namespace {
@@ -46,6 +48,8 @@ struct Shared {
   const api::Router& router;
   api::Metrics& metrics;
   bool log_requests;
+  // Runs the routes that take seconds of CPU (Route::long_running), so no io thread is held.
+  std::optional<net::thread_pool> compute;
   std::atomic<bool> stopping{false};
   std::mutex mutex;
   std::unordered_map<const Session*, std::weak_ptr<Session>> sessions;
@@ -143,9 +147,28 @@ class Session : public std::enable_shared_from_this<Session> {
       request.content_type = std::string(req[http::field::content_type]);
       request.accept = std::string(req[http::field::accept]);
       request.authorization = std::string(req[http::field::authorization]);
+      if (shared_.router.runs_long(request)) return compute(std::move(request), req);
       response = shared_.router.dispatch(request, &pattern);
     }
     send(std::move(response), req.version(), req.keep_alive(), pattern);
+  }
+
+  // Answers on a compute thread, then writes the answer from the session's strand. The session
+  // stays busy meanwhile, so stop() waits for the answer; the work guard keeps the io threads
+  // running until it is written (no socket operation is pending while the answer is computed).
+  void compute(api::Request&& request, const http::request<http::string_body>& req) {
+    net::post(*shared_.compute,
+              [self = shared_from_this(), work = net::make_work_guard(stream_.get_executor()),
+               request = std::move(request), version = req.version(),
+               keep_alive = req.keep_alive()]() mutable {
+                auto pattern = std::make_shared<std::string>();
+                auto response = std::make_shared<api::Response>(
+                    self->shared_.router.dispatch(request, pattern.get()));
+                net::post(self->stream_.get_executor(),
+                          [self, work = std::move(work), response, pattern, version, keep_alive] {
+                            self->send(std::move(*response), version, keep_alive, *pattern);
+                          });
+              });
   }
 
   void send(api::Response&& response, unsigned version, bool keep_alive,
@@ -167,7 +190,7 @@ class Session : public std::enable_shared_from_this<Session> {
       char tail[96];
       std::snprintf(tail, sizeof tail, " %d %zuB %.3fms", response.status, res_.body().size(),
                     seconds * 1e3);
-      log_line("http " + method_ + " " + target_ + tail);
+      service::log_line("http " + method_ + " " + target_ + tail);
     }
     http::async_write(
         stream_, res_,
@@ -304,6 +327,7 @@ HttpServer::~HttpServer() {
 void HttpServer::start(const std::string& host, std::uint16_t port, int threads) {
   threads = std::max(1, threads);
   impl_->ioc.emplace(threads);
+  impl_->shared.compute.emplace(threads);
   const tcp::endpoint endpoint(net::ip::make_address(host), port);
   impl_->listener = std::make_shared<Listener>(*impl_->ioc, endpoint, impl_->shared);
   impl_->listener->run();
@@ -342,6 +366,8 @@ void HttpServer::stop() {
   impl_->ioc->stop();
   for (auto& t : impl_->threads) t.join();
   impl_->threads.clear();
+  impl_->shared.compute->join();
+  impl_->shared.compute.reset();
   impl_->listener.reset();
   impl_->ioc.reset();
 }

@@ -1,8 +1,9 @@
 // HttpServer: the Beast/Asio HTTP/1.1 listener and its per-connection sessions. Each session
 // reads one request at a time (keep-alive), hands it to the Router as a plain api::Request, writes
 // the response, logs one line and records metrics. Bodies over kMaxBodyBytes get 413, malformed
-// HTTP 400 (then the connection closes).
-// Runs its own io threads; start() and stop() from one controlling thread.
+// HTTP 400 (then the connection closes). Routes marked long_running (a diagnosis: seconds of
+// CPU) are answered on a pool of compute threads, so io threads only parse, route and write.
+// Runs its own io and compute threads; start() and stop() from one controlling thread.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +24,8 @@ class HttpServer {
   HttpServer(const HttpServer&) = delete;
   HttpServer& operator=(const HttpServer&) = delete;
 
-  // Binds host:port (port 0: any free port) and starts `threads` io threads. Throws on failure.
+  // Binds host:port (port 0: any free port) and starts `threads` io threads and as many compute
+  // threads. Throws on failure.
   void start(const std::string& host, std::uint16_t port, int threads);
   std::uint16_t port() const;
   // Stops accepting, closes idle connections, waits (up to 10 s) until every request being

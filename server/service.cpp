@@ -12,14 +12,15 @@
 
 #include "api/diagnosis_routes.hpp"
 #include "api/job_routes.hpp"
+#include "api/sweep_routes.hpp"
 #include "api/model_routes.hpp"
 #include "api/result_routes.hpp"
 #include "api/system_routes.hpp"
 #include "repose/version.hpp"
 #include "server/engine_runner.hpp"
 #include "server/http_server.hpp"
-#include "server/log.hpp"
-#include "server/refit_loop.hpp"
+#include "service/log.hpp"
+#include "service/refit/refit_loop.hpp"
 #include "server/worker_pool.hpp"
 
 namespace repose::server {
@@ -86,14 +87,14 @@ int run_serve(ServeOptions o) {
     storage::Store store(o.db_path);
     const std::filesystem::path bed_dir =
         (db.has_parent_path() ? db.parent_path() : std::filesystem::path(".")) / "beds";
-    const auto recovery = store.recover_interrupted(3);
-    log_line("store " + o.db_path + ": schema " + std::to_string(store.schema_version()) + ", " +
+    const auto recovery = store.jobs().recover_interrupted(3);
+    service::log_line("store " + o.db_path + ": schema " + std::to_string(store.schema_version()) + ", " +
              std::to_string(recovery.requeued) + " interrupted jobs queued again, " +
              std::to_string(recovery.failed) + " failed after 3 interruptions");
 
-    api::ModelRegistry models;
+    service::ModelRegistry models;
     api::Metrics metrics;
-    RefitLoop refits(store, models, metrics, o.min_fit_results);
+    service::RefitLoop refits(store, models, o.min_fit_results, [&metrics] { metrics.add_refit(); });
     WorkerPool pool(
         store, make_engine_runner(o.threads_per_job, kVersion, bed_dir.string()), o.workers,
         [&refits](const storage::ResultRecord& r) { refits.schedule(r.preset); },
@@ -109,25 +110,25 @@ int run_serve(ServeOptions o) {
     api::Router router;
     build_router(router, context);
     router.set_token(token);
-    router.set_error_log([](const std::string& line) { log_line(line); });
+    router.set_error_log([](const std::string& line) { service::log_line(line); });
 
     HttpServer http(router, metrics, o.log_requests);
     http.start(o.host, o.port, o.io_threads);
     refits.start();
     pool.start();
-    log_line("listening on http://" + o.host + ":" + std::to_string(http.port()) + " (" +
+    service::log_line("listening on http://" + o.host + ":" + std::to_string(http.port()) + " (" +
              std::to_string(o.workers) + " workers x " + std::to_string(o.threads_per_job) +
              " threads, " + std::to_string(o.io_threads) + " io threads" +
              (token.empty() ? "" : ", bearer token required") + ")");
 
     int received = 0;
     sigwait(&signals, &received);
-    log_line(std::string("signal ") + (received == SIGTERM ? "SIGTERM" : "SIGINT") +
+    service::log_line(std::string("signal ") + (received == SIGTERM ? "SIGTERM" : "SIGINT") +
              ": stopping; running jobs go back to the queue");
     http.stop();
     pool.stop();
     refits.stop();
-    log_line("stopped");
+    service::log_line("stopped");
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "serve: " << e.what() << "\n";

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "server/log.hpp"
+#include "service/log.hpp"
 
 namespace repose::server {
 namespace {
@@ -66,9 +66,9 @@ void WorkerPool::run_worker(int index) {
     }
     std::optional<storage::JobRecord> job;
     try {
-      job = store_.claim_next_job();
+      job = store_.jobs().claim_next();
     } catch (const std::exception& e) {
-      log_line(std::string("worker ") + std::to_string(index) + ": claim failed: " + e.what());
+      service::log_line(std::string("worker ") + std::to_string(index) + ": claim failed: " + e.what());
     }
     if (job) {
       run_one(*job, index);
@@ -85,30 +85,30 @@ void WorkerPool::run_worker(int index) {
 void WorkerPool::store_outcome(const storage::JobRecord& job, JobOutcome& outcome, bool stopping) {
   switch (outcome.kind) {
     case JobOutcome::Kind::kDone: {
-      const std::int64_t result_id = store_.complete_job(job.id, outcome.result, outcome.series);
+      const std::int64_t result_id = store_.jobs().complete(job.id, outcome.result, outcome.series);
       outcome.result.id = result_id;
       outcome.result.job_id = job.id;
       char tail[96];
       std::snprintf(tail, sizeof tail, " running -> done (aor %.2f deg, result %lld)",
                     outcome.result.aor_mean_deg, static_cast<long long>(result_id));
-      log_line(job_label(job) + tail);
+      service::log_line(job_label(job) + tail);
       if (on_result_) on_result_(outcome.result);
       return;
     }
     case JobOutcome::Kind::kFailed:
-      store_.fail_job(job.id, outcome.error, outcome.series);
-      log_line(job_label(job) + " running -> failed: " + outcome.error);
+      store_.jobs().fail(job.id, outcome.error, outcome.series);
+      service::log_line(job_label(job) + " running -> failed: " + outcome.error);
       return;
     case JobOutcome::Kind::kCancelled:
-      if (store_.cancel_requested(job.id)) {
-        store_.mark_cancelled(job.id, outcome.series);
-        log_line(job_label(job) + " running -> cancelled");
+      if (store_.jobs().cancel_requested(job.id)) {
+        store_.jobs().mark_cancelled(job.id, outcome.series);
+        service::log_line(job_label(job) + " running -> cancelled");
       } else if (stopping) {
-        store_.requeue_job(job.id);
-        log_line(job_label(job) + " running -> queued (server stopping)");
+        store_.jobs().requeue(job.id);
+        service::log_line(job_label(job) + " running -> queued (server stopping)");
       } else {
-        store_.fail_job(job.id, "the run stopped without a cancel request", outcome.series);
-        log_line(job_label(job) + " running -> failed: stopped without a cancel request");
+        store_.jobs().fail(job.id, "the run stopped without a cancel request", outcome.series);
+        service::log_line(job_label(job) + " running -> failed: stopped without a cancel request");
       }
       return;
   }
@@ -125,7 +125,7 @@ void WorkerPool::record_outcome(const storage::JobRecord& job, JobOutcome& outco
       store_outcome(job, outcome, stopping);
       return;
     } catch (const std::exception& e) {
-      log_line(job_label(job) + ": recording the outcome failed (attempt " +
+      service::log_line(job_label(job) + ": recording the outcome failed (attempt " +
                std::to_string(attempt) + "): " + e.what());
     }
     {
@@ -142,7 +142,7 @@ void WorkerPool::record_outcome(const storage::JobRecord& job, JobOutcome& outco
                            "the result could not be stored after " + std::to_string(attempt) +
                                " attempts (see the server log)"};
     } else if (attempt >= 2 * kRecordAttempts) {
-      log_line(job_label(job) + ": giving up; left running for the next start to requeue");
+      service::log_line(job_label(job) + ": giving up; left running for the next start to requeue");
       return;
     }
   }
@@ -156,12 +156,12 @@ void WorkerPool::run_one(const storage::JobRecord& job, int index) {
     if (stopping_) cancel->store(true);
   }
   busy_.fetch_add(1);
-  log_line("worker " + std::to_string(index) + ": " + job_label(job) + " queued -> running");
+  service::log_line("worker " + std::to_string(index) + ": " + job_label(job) + " queued -> running");
   const auto report = [&](const RunReport& r) {
     try {
-      store_.update_progress(job.id, r.progress);
+      store_.jobs().update_progress(job.id, r.progress);
     } catch (const std::exception& e) {
-      log_line(job_label(job) + ": progress update failed: " + e.what());
+      service::log_line(job_label(job) + ": progress update failed: " + e.what());
     }
     if (on_throughput_ && r.particle_steps_per_s > 0) on_throughput_(r.particle_steps_per_s);
   };

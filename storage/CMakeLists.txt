@@ -1,11 +1,15 @@
-# repose_storage: the service's SQLite store (jobs, series, results, model versions, measurements).
+# repose_storage: the service's SQLite store (job queue, series, results, model versions, sweeps, measured datasets).
 add_library(repose_storage STATIC
   bed_cache.cpp
-  sqlite.cpp
-  schema.cpp
-  measurement_store.cpp
+  database.cpp
+  job_queue.cpp
+  measurement_datasets.cpp
+  model_versions.cpp
   records.cpp
-  store.cpp
+  results.cpp
+  schema.cpp
+  sqlite.cpp
+  sweeps.cpp
 )
 target_include_directories(repose_storage PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(repose_storage PUBLIC repose_engine SQLite::SQLite3)

@@ -1,5 +1,5 @@
 // The records kept in the store: jobs and their queue states, AoR series, steady-state results,
-// model versions, sweeps and measurements. Plain value types; units in the field names.
+// model versions and sweeps. Plain value types; units in the field names.
 #pragma once
 
 #include <cstdint>
@@ -102,17 +102,6 @@ struct SweepRecord {
   std::string request_json;
   std::string created_at;
   std::vector<std::int64_t> job_ids;
-};
-
-struct MeasurementRecord {
-  std::int64_t id = 0;
-  std::string material;
-  double rpm = 0.0;
-  double aor_deg = 0.0;
-  std::optional<double> aor_std_deg;
-  std::optional<double> drum_diameter_m;
-  std::string source;
-  std::string created_at;
 };
 
 }  // namespace repose::storage

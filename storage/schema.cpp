@@ -122,6 +122,11 @@ CREATE TABLE model_extensions (
   created_at       TEXT NOT NULL
 );
 )sql",
+      // 3: the measurements table of migration 1 was never used; measured data lives in
+      // measurement_datasets.
+      R"sql(
+DROP TABLE measurements;
+)sql",
   };
   return kMigrations;
 }

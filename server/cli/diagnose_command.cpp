@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/diagnosis_json.hpp"
-#include "api/diagnosis_simulate.hpp"
+#include "service/closed_loop/trace.hpp"
 #include "api/measurements_csv.hpp"
 #include "model/diagnosis.hpp"
 #include "model/model_json.hpp"
@@ -29,7 +29,7 @@ struct DiagnoseArgs {
   bool no_compounds = false;
   std::string out;
   bool simulate = false;
-  api::SimulationPlan plan;
+  service::SimulationPlan plan;
   int sim_threads = 0;
 };
 
@@ -90,13 +90,13 @@ std::string simulation_variable(const DiagnoseArgs& a, const model::DiagnosisRep
   if (!a.plan.variable.empty()) return a.plan.variable;
   if (r.accepted)
     for (const auto& v : r.candidates[*r.accepted].candidate.variables)
-      if (api::is_simulable(v)) return v;
+      if (service::is_simulable(v)) return v;
   throw std::invalid_argument(
       "--simulate: no accepted effect the engine can vary; name one with --sim-variable "
       "(end_wall_mu_s, fill_fraction, drum_length_m, drum_diameter_m, psd_scale)");
 }
 
-void print_simulation(std::ostream& o, const api::SimulatedEffect& s) {
+void print_simulation(std::ostream& o, const service::SimulatedEffect& s) {
   o << "  engine tracing of " << s.variable << " (" << s.runs.size() << " runs, preset " << s.preset
     << "):\n";
   for (const auto& r : s.runs)
@@ -126,14 +126,14 @@ void run_diagnose(const DiagnoseArgs& a) {
     throw CLI::RuntimeError(2);
   }
   nlohmann::json j = api::diagnosis_to_json(report, options);
-  std::optional<api::SimulatedEffect> simulated;
+  std::optional<service::SimulatedEffect> simulated;
   if (a.simulate) {
     try {
-      api::SimulationPlan plan = a.plan;
+      service::SimulationPlan plan = a.plan;
       plan.variable = simulation_variable(a, report);
       engine::RunControl control;
       control.threads = a.sim_threads > 0 ? a.sim_threads : 1;
-      simulated = api::simulate_effect(set, baseline, plan, control, options);
+      simulated = service::simulate_effect(set, baseline, plan, control, options);
     } catch (const std::exception& e) {
       std::cerr << "repose diagnose --simulate: " << e.what() << "\n";
       throw CLI::RuntimeError(2);

@@ -11,7 +11,6 @@
 
 #include "api/diagnosis_routes.hpp"
 #include "model/observation.hpp"
-#include "storage/measurement_store.hpp"
 #include "tests/api/service_fixture.hpp"
 
 namespace repose::api {
@@ -88,9 +87,9 @@ TEST_F(DiagnosisRoutes, DiagnosisAndExtension) {
   EXPECT_EQ(active->version, ej.at("model_version").get<std::int64_t>());
   ASSERT_EQ(active->model.form.terms.size(), 1u);
   EXPECT_EQ(active->model.form.terms[0].x, "humidity_pct");
-  ASSERT_EQ(store_->list_model_versions("quick").size(), 1u);
-  storage::MeasurementStore ms(store_->path());
-  const auto ext = ms.list_extensions(ms.get_dataset("plant")->id);
+  ASSERT_EQ(store_->model_versions().list("quick").size(), 1u);
+  auto& datasets = store_->datasets();
+  const auto ext = datasets.list_extensions(datasets.get("plant")->id);
   ASSERT_EQ(ext.size(), 1u);
   EXPECT_EQ(ext[0].term, "linear(humidity_pct)");
   EXPECT_EQ(json::parse(ext[0].before_json).at("loo_rmse_deg"), dj["before"]["loo_rmse_deg"]);
@@ -104,7 +103,7 @@ TEST_F(DiagnosisRoutes, NoEffectStoresNoVersion) {
             201);
   const Response e = call("POST", "/v1/model/extend", R"({"dataset":"t4"})");
   EXPECT_EQ(e.status, 422) << e.body;
-  EXPECT_TRUE(store_->list_model_versions("").empty());
+  EXPECT_TRUE(store_->model_versions().list("").empty());
   EXPECT_EQ(models_.get("paper")->version, 0);
 }
 

@@ -11,6 +11,7 @@
 #include "api/diagnosis_routes.hpp"
 #include "api/error.hpp"
 #include "api/job_routes.hpp"
+#include "api/sweep_routes.hpp"
 #include "api/model_routes.hpp"
 #include "api/query.hpp"
 #include "api/result_routes.hpp"

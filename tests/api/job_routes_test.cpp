@@ -1,5 +1,6 @@
 // Job and sweep routes without sockets: what a dashboard or an integrator polls.
 #include "api/job_routes.hpp"
+#include "api/sweep_routes.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -20,7 +21,7 @@ class JobRoutes : public ServiceFixture {
   }
   // Runs the oldest queued job to done with this AoR and wall time, as a worker would.
   void finish_next(double aor_deg, double wall_s) {
-    const auto job = store_->claim_next_job();
+    const auto job = store_->jobs().claim_next();
     ASSERT_TRUE(job);
     storage::ResultRecord r;
     r.preset = job->preset;
@@ -28,7 +29,7 @@ class JobRoutes : public ServiceFixture {
     r.wall_time_s = wall_s;
     r.engine_version = "test";
     r.contact_law = "test";
-    store_->complete_job(job->id, r, {});
+    store_->jobs().complete(job->id, r, {});
   }
 };
 
@@ -61,9 +62,9 @@ TEST_F(JobRoutes, ASweepReportsOverallProgressAndEta) {
   EXPECT_DOUBLE_EQ(s.at("progress").get<double>(), 0.0);
   EXPECT_TRUE(s.at("eta_s").is_null());  // nothing has run: no rate to go by
   finish_next(40.0, 20.0);
-  const auto running = store_->claim_next_job();
+  const auto running = store_->jobs().claim_next();
   ASSERT_TRUE(running);
-  store_->update_progress(running->id, {"rotate", 0.5, 10.0, 41.0, false});
+  store_->jobs().update_progress(running->id, {"rotate", 0.5, 10.0, 41.0, false});
   s = json::parse(call("GET", path).body);
   // (1 done + 0.5 of one running) of 4; 10 s for the running job, then 2 queued x 20 s on one
   // worker.

@@ -45,7 +45,7 @@ TEST_F(ModelRoutes, PredictUsesReferenceModelVersionZero) {
 }
 
 TEST_F(ModelRoutes, PredictSwitchesAtomicallyToAnInstalledModel) {
-  auto active = std::make_shared<ActiveModel>(*models_.reference());
+  auto active = std::make_shared<service::ActiveModel>(*models_.reference());
   active->version = 7;
   active->preset = "tiny";
   active->model.params[0] = 25.0;  // a
@@ -61,7 +61,7 @@ TEST_F(ModelRoutes, PredictSwitchesAtomicallyToAnInstalledModel) {
 }
 
 TEST_F(ModelRoutes, ACovariateTermNeedsItsQueryParameter) {
-  auto active = std::make_shared<ActiveModel>(*models_.reference());
+  auto active = std::make_shared<service::ActiveModel>(*models_.reference());
   active->version = 3;
   active->preset = "quick";
   model::Term humidity;
@@ -146,13 +146,13 @@ std::int64_t store_version(storage::Store& store, const std::string& preset, dou
   v.n = 10;
   v.domain_json = doc.at("domain").dump();
   v.model_json = doc.dump();
-  return store.insert_model_version(v);
+  return store.model_versions().insert(v).id;
 }
 
 TEST_F(ModelRoutes, PredictionsCanBePinnedToAModelVersion) {
   const auto v1 = store_version(*store_, "quick", 21.0);
   const auto v2 = store_version(*store_, "quick", 23.0);
-  auto newest = std::make_shared<ActiveModel>(*active_from_record(*store_->get_model_version(v2)));
+  auto newest = std::make_shared<service::ActiveModel>(*service::active_from_record(*store_->model_versions().get(v2)));
   models_.install(newest);  // quick now answers with v2
   auto aor = [&](const std::string& target) {
     const Response r = call("GET", target);

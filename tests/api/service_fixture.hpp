@@ -42,7 +42,7 @@ class ServiceFixture : public ::testing::Test {
 
   std::filesystem::path dir_;
   std::unique_ptr<storage::Store> store_;
-  ModelRegistry models_;
+  service::ModelRegistry models_;
   Metrics metrics_;
   std::unique_ptr<ServiceContext> context_;
   Router router_;

@@ -37,7 +37,7 @@
 
 #include "api/http_types.hpp"
 #include "api/metrics.hpp"
-#include "api/model_registry.hpp"
+#include "service/model_registry.hpp"
 #include "api/router.hpp"
 #include "api/service_context.hpp"
 #include "server/service.hpp"
@@ -63,7 +63,7 @@ struct Service {
     router.set_error_log([this](const std::string& line) { last_error = line; });
   }
   storage::Store store;
-  api::ModelRegistry models;
+  service::ModelRegistry models;
   api::Metrics metrics;
   api::ServiceContext context;
   api::Router router;

@@ -39,6 +39,18 @@ class HttpServerTest : public ::testing::Test {
                    return out;
                  },
                  {"slow", {}, "", {200}}});
+    router_.add({"GET",
+                 "/long",
+                 [this](const api::Request&) {
+                   ++long_started_;
+                   std::this_thread::sleep_for(600ms);
+                   api::Response out;
+                   out.body = "{\"long\":true}";
+                   return out;
+                 },
+                 {"long", {}, "", {200}},
+                 false,
+                 true});
     server_ = std::make_unique<HttpServer>(router_, metrics_, false);
     server_->start("127.0.0.1", 0, 4);
   }
@@ -48,6 +60,7 @@ class HttpServerTest : public ::testing::Test {
   api::Metrics metrics_;
   std::unique_ptr<HttpServer> server_;
   std::atomic<int> slow_started_{0};
+  std::atomic<int> long_started_{0};
 };
 
 TEST_F(HttpServerTest, ConcurrentKeepAliveClientsEachGetTheirOwnAnswers) {
@@ -138,6 +151,31 @@ TEST_F(HttpServerTest, StopAnswersARequestWaitingForABusyIoThread) {
   EXPECT_EQ(reply.status, 200);
   EXPECT_EQ(reply.body, "{\"id\":\"second\"}");
   slow.join();
+}
+
+// A long-running route is answered on a compute thread: with a single io thread, quick requests
+// are answered while it runs, and stop() right after still writes its answer (the io thread must
+// not run out of work while no socket operation is pending).
+TEST_F(HttpServerTest, ALongRunningRouteLeavesTheIoThreadFree) {
+  HttpServer one(router_, metrics_, false);
+  one.start("127.0.0.1", 0, 1);
+  std::thread long_client([&] {
+    testing::HttpConnection c(one.port());
+    const auto reply = c.request("GET", "/long");
+    EXPECT_EQ(reply.status, 200);
+    EXPECT_EQ(reply.body, "{\"long\":true}");
+  });
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (long_started_.load() < 1 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(2ms);
+  }
+  ASSERT_EQ(long_started_.load(), 1);
+  const auto asked = std::chrono::steady_clock::now();
+  testing::HttpConnection quick(one.port());
+  EXPECT_EQ(quick.request("GET", "/echo/during").status, 200);
+  EXPECT_LT(std::chrono::steady_clock::now() - asked, 400ms);  // not behind the 600 ms handler
+  one.stop();
+  long_client.join();
 }
 
 }  // namespace

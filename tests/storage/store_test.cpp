@@ -45,20 +45,21 @@ TEST_F(StoreTest, CreatesSchemaInWalMode) {
   EXPECT_EQ(q.column_text(0), "wal");
   Statement t(raw.handle(),
               "SELECT COUNT(*) FROM sqlite_master WHERE type='table' AND name IN ('jobs','series',"
-              "'results','model_versions','measurements','sweeps','sweep_jobs')");
+              "'results','model_versions','sweeps','sweep_jobs','measurement_datasets',"
+              "'model_extensions')");
   ASSERT_TRUE(t.step());
-  EXPECT_EQ(t.column_int(0), 7);
+  EXPECT_EQ(t.column_int(0), 8);
 }
 
 TEST_F(StoreTest, ReopeningKeepsDataAndVersion) {
   std::int64_t id = 0;
   {
     Store store(path_);
-    id = store.insert_job(job("h1"), false).job.id;
+    id = store.jobs().insert(job("h1"), false).job.id;
   }
   Store again(path_);
   EXPECT_EQ(again.schema_version(), static_cast<int>(migrations().size()));
-  auto j = again.get_job(id);
+  auto j = again.jobs().get(id);
   ASSERT_TRUE(j);
   EXPECT_EQ(j->status, JobStatus::kQueued);
   EXPECT_EQ(j->spec_hash, "h1");
@@ -74,9 +75,9 @@ TEST_F(StoreTest, RefusesAFileFromANewerSchema) {
 
 TEST_F(StoreTest, DeduplicatesByHashUnlessForced) {
   Store store(path_);
-  auto a = store.insert_job(job("same"), false);
-  auto b = store.insert_job(job("same"), false);
-  auto c = store.insert_job(job("same"), true);
+  auto a = store.jobs().insert(job("same"), false);
+  auto b = store.jobs().insert(job("same"), false);
+  auto c = store.jobs().insert(job("same"), true);
   EXPECT_TRUE(a.created);
   EXPECT_FALSE(b.created);
   EXPECT_EQ(a.job.id, b.job.id);
@@ -86,36 +87,36 @@ TEST_F(StoreTest, DeduplicatesByHashUnlessForced) {
 
 TEST_F(StoreTest, FailedJobIsNotReusedForSameHash) {
   Store store(path_);
-  auto a = store.insert_job(job("x"), false);
-  ASSERT_TRUE(store.claim_next_job());
-  store.fail_job(a.job.id, "unstable", {});
-  auto b = store.insert_job(job("x"), false);
+  auto a = store.jobs().insert(job("x"), false);
+  ASSERT_TRUE(store.jobs().claim_next());
+  store.jobs().fail(a.job.id, "unstable", {});
+  auto b = store.jobs().insert(job("x"), false);
   EXPECT_TRUE(b.created);
 }
 
 TEST_F(StoreTest, ClaimsOldestFirstAndOnlyOnce) {
   Store store(path_);
-  auto a = store.insert_job(job("a"), false).job.id;
-  auto b = store.insert_job(job("b"), false).job.id;
-  auto first = store.claim_next_job();
+  auto a = store.jobs().insert(job("a"), false).job.id;
+  auto b = store.jobs().insert(job("b"), false).job.id;
+  auto first = store.jobs().claim_next();
   ASSERT_TRUE(first);
   EXPECT_EQ(first->id, a);
   EXPECT_EQ(first->status, JobStatus::kRunning);
   EXPECT_FALSE(first->started_at.empty());
-  EXPECT_EQ(store.claim_next_job()->id, b);
-  EXPECT_FALSE(store.claim_next_job());
+  EXPECT_EQ(store.jobs().claim_next()->id, b);
+  EXPECT_FALSE(store.jobs().claim_next());
 }
 
 TEST_F(StoreTest, ConcurrentClaimsNeverShareAJob) {
   Store store(path_);
   constexpr int kJobs = 40;
-  for (int i = 0; i < kJobs; ++i) store.insert_job(job(std::to_string(i) + "-h"), false);
+  for (int i = 0; i < kJobs; ++i) store.jobs().insert(job(std::to_string(i) + "-h"), false);
   std::mutex m;
   std::multiset<std::int64_t> claimed;
   std::vector<std::thread> threads;
   for (int t = 0; t < 4; ++t) {
     threads.emplace_back([&] {
-      while (auto j = store.claim_next_job()) {
+      while (auto j = store.jobs().claim_next()) {
         std::lock_guard lock(m);
         claimed.insert(j->id);
       }
@@ -129,10 +130,10 @@ TEST_F(StoreTest, ConcurrentClaimsNeverShareAJob) {
 
 TEST_F(StoreTest, CompleteWritesResultAndSeriesTogether) {
   Store store(path_);
-  auto id = store.insert_job(job("a"), false).job.id;
-  store.claim_next_job();
-  store.update_progress(id, {"rotate", 0.5, 3.0, 31.5, true});
-  auto mid = store.get_job(id);
+  auto id = store.jobs().insert(job("a"), false).job.id;
+  store.jobs().claim_next();
+  store.jobs().update_progress(id, {"rotate", 0.5, 3.0, 31.5, true});
+  auto mid = store.jobs().get(id);
   EXPECT_DOUBLE_EQ(mid->progress, 0.5);
   EXPECT_DOUBLE_EQ(*mid->current_aor_deg, 31.5);
   EXPECT_EQ(mid->phase, "rotate");
@@ -147,53 +148,53 @@ TEST_F(StoreTest, CompleteWritesResultAndSeriesTogether) {
   r.steady = true;
   r.engine_version = "0.1.0";
   r.contact_law = "hertz-mindlin/1";
-  const std::int64_t rid = store.complete_job(id, r, {{0.1, 0.2, 0.3}, {29, 30, 31}});
-  auto done = store.get_job(id);
+  const std::int64_t rid = store.jobs().complete(id, r, {{0.1, 0.2, 0.3}, {29, 30, 31}});
+  auto done = store.jobs().get(id);
   EXPECT_EQ(done->status, JobStatus::kDone);
   EXPECT_DOUBLE_EQ(done->progress, 1.0);
-  auto s = store.get_series(id);
+  auto s = store.jobs().series(id);
   ASSERT_EQ(s.t_s.size(), 3u);
   EXPECT_DOUBLE_EQ(s.aor_deg[2], 31);
-  auto res = store.result_for_job(id);
+  auto res = store.results().for_job(id);
   ASSERT_TRUE(res);
   EXPECT_EQ(res->id, rid);
   EXPECT_DOUBLE_EQ(res->aor_mean_deg, 30.25);
   EXPECT_EQ(res->contact_law, "hertz-mindlin/1");
-  EXPECT_EQ(store.count_results("tiny"), 1);
-  EXPECT_EQ(store.count_results("paper"), 0);
+  EXPECT_EQ(store.results().count("tiny"), 1);
+  EXPECT_EQ(store.results().count("paper"), 0);
 }
 
 TEST_F(StoreTest, CancelQueuedAtOnceRunningOnRequest) {
   Store store(path_);
-  auto a = store.insert_job(job("a"), false).job.id;
-  auto b = store.insert_job(job("b"), false).job.id;
-  store.claim_next_job();  // a runs
-  EXPECT_EQ(store.request_cancel(b), Store::CancelOutcome::kCancelled);
-  EXPECT_EQ(store.get_job(b)->status, JobStatus::kCancelled);
-  EXPECT_EQ(store.request_cancel(a), Store::CancelOutcome::kRequested);
-  EXPECT_TRUE(store.cancel_requested(a));
-  store.mark_cancelled(a, {});
-  EXPECT_EQ(store.get_job(a)->status, JobStatus::kCancelled);
-  EXPECT_EQ(store.request_cancel(a), Store::CancelOutcome::kAlreadyFinished);
-  EXPECT_EQ(store.request_cancel(999), Store::CancelOutcome::kNotFound);
+  auto a = store.jobs().insert(job("a"), false).job.id;
+  auto b = store.jobs().insert(job("b"), false).job.id;
+  store.jobs().claim_next();  // a runs
+  EXPECT_EQ(store.jobs().request_cancel(b), JobQueue::CancelOutcome::kCancelled);
+  EXPECT_EQ(store.jobs().get(b)->status, JobStatus::kCancelled);
+  EXPECT_EQ(store.jobs().request_cancel(a), JobQueue::CancelOutcome::kRequested);
+  EXPECT_TRUE(store.jobs().cancel_requested(a));
+  store.jobs().mark_cancelled(a, {});
+  EXPECT_EQ(store.jobs().get(a)->status, JobStatus::kCancelled);
+  EXPECT_EQ(store.jobs().request_cancel(a), JobQueue::CancelOutcome::kAlreadyFinished);
+  EXPECT_EQ(store.jobs().request_cancel(999), JobQueue::CancelOutcome::kNotFound);
 }
 
 TEST_F(StoreTest, RecoveryRequeuesThenFailsAfterThreeInterruptions) {
   Store store(path_);
-  auto id = store.insert_job(job("a"), false).job.id;
+  auto id = store.jobs().insert(job("a"), false).job.id;
   for (int attempt = 1; attempt <= 2; ++attempt) {
-    ASSERT_TRUE(store.claim_next_job());
-    auto rec = store.recover_interrupted(3);
+    ASSERT_TRUE(store.jobs().claim_next());
+    auto rec = store.jobs().recover_interrupted(3);
     EXPECT_EQ(rec.requeued, 1);
     EXPECT_EQ(rec.failed, 0);
-    auto j = store.get_job(id);
+    auto j = store.jobs().get(id);
     EXPECT_EQ(j->status, JobStatus::kQueued);
     EXPECT_EQ(j->attempts, attempt);
   }
-  ASSERT_TRUE(store.claim_next_job());
-  auto rec = store.recover_interrupted(3);
+  ASSERT_TRUE(store.jobs().claim_next());
+  auto rec = store.jobs().recover_interrupted(3);
   EXPECT_EQ(rec.failed, 1);
-  auto j = store.get_job(id);
+  auto j = store.jobs().get(id);
   EXPECT_EQ(j->status, JobStatus::kFailed);
   EXPECT_EQ(j->attempts, 3);
   EXPECT_NE(j->error.find("3 times"), std::string::npos);
@@ -201,38 +202,38 @@ TEST_F(StoreTest, RecoveryRequeuesThenFailsAfterThreeInterruptions) {
 
 TEST_F(StoreTest, GracefulRequeueDoesNotCountAnAttempt) {
   Store store(path_);
-  auto id = store.insert_job(job("a"), false).job.id;
-  store.claim_next_job();
-  store.requeue_job(id);
-  auto j = store.get_job(id);
+  auto id = store.jobs().insert(job("a"), false).job.id;
+  store.jobs().claim_next();
+  store.jobs().requeue(id);
+  auto j = store.jobs().get(id);
   EXPECT_EQ(j->status, JobStatus::kQueued);
   EXPECT_EQ(j->attempts, 0);
 }
 
 TEST_F(StoreTest, ListsAndCountsByStatus) {
   Store store(path_);
-  for (int i = 0; i < 5; ++i) store.insert_job(job(std::to_string(i) + "-h"), false);
-  store.claim_next_job();
-  auto counts = store.count_jobs_by_status();
+  for (int i = 0; i < 5; ++i) store.jobs().insert(job(std::to_string(i) + "-h"), false);
+  store.jobs().claim_next();
+  auto counts = store.jobs().count_by_status();
   EXPECT_EQ(counts[JobStatus::kQueued], 4);
   EXPECT_EQ(counts[JobStatus::kRunning], 1);
-  auto page = store.list_jobs(JobStatus::kQueued, 2, 0);
+  auto page = store.jobs().list(JobStatus::kQueued, 2, 0);
   ASSERT_EQ(page.size(), 2u);
   EXPECT_GT(page[0].id, page[1].id);
-  EXPECT_EQ(store.list_jobs(std::nullopt, 10, 4).size(), 1u);
+  EXPECT_EQ(store.jobs().list(std::nullopt, 10, 4).size(), 1u);
 }
 
 TEST_F(StoreTest, SweepLinksDeduplicatedJobs) {
   Store store(path_);
-  auto existing = store.insert_job(job("a"), false).job.id;
-  auto sweep = store.create_sweep("grid", "{}", {job("a"), job("b"), job("c")}, false);
+  auto existing = store.jobs().insert(job("a"), false).job.id;
+  auto sweep = store.sweeps().create("grid", "{}", {job("a"), job("b"), job("c")}, false);
   ASSERT_EQ(sweep.job_ids.size(), 3u);
   EXPECT_EQ(sweep.job_ids[0], existing);
-  auto again = store.get_sweep(sweep.id);
+  auto again = store.sweeps().get(sweep.id);
   ASSERT_TRUE(again);
   EXPECT_EQ(again->job_ids.size(), 3u);
-  EXPECT_EQ(store.count_sweep_jobs_by_status(sweep.id)[JobStatus::kQueued], 3);
-  EXPECT_FALSE(store.get_sweep(sweep.id + 1));
+  EXPECT_EQ(store.sweeps().count_jobs_by_status(sweep.id)[JobStatus::kQueued], 3);
+  EXPECT_FALSE(store.sweeps().get(sweep.id + 1));
 }
 
 TEST_F(StoreTest, ModelVersionsAreKeptPerPreset) {
@@ -247,29 +248,47 @@ TEST_F(StoreTest, ModelVersionsAreKeptPerPreset) {
   m.result_ids = {3, 5, 8};
   m.model_json = "{}";
   m.n = 3;
-  const auto v1 = store.insert_model_version(m);
+  const auto v1 = store.model_versions().insert(m).id;
   m.preset = "paper";
-  store.insert_model_version(m);
-  auto latest = store.latest_model_version("tiny");
+  store.model_versions().insert(m);
+  auto latest = store.model_versions().latest("tiny");
   ASSERT_TRUE(latest);
   EXPECT_EQ(latest->id, v1);
   EXPECT_EQ(latest->result_ids, (std::vector<std::int64_t>{3, 5, 8}));
-  EXPECT_EQ(store.list_model_versions("").size(), 2u);
-  EXPECT_FALSE(store.latest_model_version("quick"));
+  EXPECT_EQ(store.model_versions().list("").size(), 2u);
+  EXPECT_FALSE(store.model_versions().latest("quick"));
 }
 
-TEST_F(StoreTest, MeasurementsRoundTrip) {
+TEST_F(StoreTest, DatasetNamesAreUsedOnceAndExtensionsStoreTheirModelVersion) {
   Store store(path_);
-  MeasurementRecord m;
-  m.material = "lactose";
-  m.rpm = 10;
-  m.aor_deg = 38.5;
-  m.source = "lab";
-  store.insert_measurement(m);
-  auto all = store.list_measurements("lactose");
-  ASSERT_EQ(all.size(), 1u);
-  EXPECT_DOUBLE_EQ(all[0].aor_deg, 38.5);
-  EXPECT_FALSE(all[0].aor_std_deg);
+  DatasetRecord d{0, "plant", "csv", "aor_deg,rpm\n38,10\n", 1, "{}", ""};
+  const auto stored = store.datasets().insert(d);
+  ASSERT_TRUE(stored);
+  EXPECT_FALSE(store.datasets().insert(d));  // the name is taken: nothing stored
+  ASSERT_EQ(store.datasets().list().size(), 1u);
+  EXPECT_TRUE(store.datasets().list()[0].body.empty());  // listings carry no bodies
+  EXPECT_EQ(store.datasets().get("plant")->body, d.body);
+
+  ModelVersionRecord m;
+  m.preset = "quick";
+  m.form = "eq3+linear(humidity_pct)";
+  ExtensionRecord e;
+  e.dataset_id = stored->id;
+  e.term = "linear(humidity_pct)";
+  const ExtensionRecord ext = store.datasets().insert_extension(&m, e);
+  ASSERT_GT(m.id, 0);
+  EXPECT_FALSE(m.fitted_at.empty());
+  EXPECT_EQ(ext.model_version_id, m.id);
+  EXPECT_EQ(store.model_versions().latest("quick")->form, m.form);
+  EXPECT_EQ(store.datasets().list_extensions(stored->id).size(), 1u);
+}
+
+TEST_F(StoreTest, TheUnusedMeasurementsTableIsDropped) {
+  Store store(path_);
+  Connection c(path_);
+  Statement q(c.handle(), "SELECT COUNT(*) FROM sqlite_master WHERE name = 'measurements'");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.column_int(0), 0);
 }
 
 }  // namespace

@@ -1,28 +1,31 @@
 // RefitLoop: one background thread that refits the model of a preset after new results of that
 // preset land. Requests arriving while a fit is pending or running are coalesced into one more
-// fit. Each fit uses only the preset's own results (fidelities never mix), is stored as a new
-// model version and then installed in the registry, which predictions read atomically. A preset
+// fit. Each fit uses only the preset's own results (fidelities never mix) and is published
+// (service/refit/publish.hpp): stored as a new model version, then installed in the registry. A preset
 // with fewer than min_results results keeps the reference model (version 0); a preset whose model
 // was extended with covariate terms (closed loop) keeps that model.
-// Thread-safe: schedule() may be called from any thread.
+// Thread-safe: schedule() may be called from any thread; start() and stop() from the owning
+// thread; refit() runs on the loop's thread (or on the caller's, in tests). mutex_ guards dirty_
+// and stopping_; the fit itself runs without it.
 #pragma once
 
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <set>
 #include <string>
 #include <thread>
 
-#include "api/metrics.hpp"
-#include "api/model_registry.hpp"
+#include "service/model_registry.hpp"
 #include "storage/store.hpp"
 
-namespace repose::server {
+namespace repose::service {
 
 class RefitLoop {
  public:
-  RefitLoop(storage::Store& store, api::ModelRegistry& models, api::Metrics& metrics,
-            int min_results);
+  // on_published is called (on the loop's thread) after each new version is installed.
+  RefitLoop(storage::Store& store, ModelRegistry& models, int min_results,
+            std::function<void()> on_published = {});
   ~RefitLoop();
 
   // Installs the newest stored version of every preset (server start), then starts the thread.
@@ -37,9 +40,9 @@ class RefitLoop {
   void run();
 
   storage::Store& store_;
-  api::ModelRegistry& models_;
-  api::Metrics& metrics_;
+  ModelRegistry& models_;
   int min_results_;
+  std::function<void()> on_published_;
   std::mutex mutex_;
   std::condition_variable wake_;
   std::set<std::string> dirty_;
@@ -47,4 +50,4 @@ class RefitLoop {
   std::thread thread_;
 };
 
-}  // namespace repose::server
+}  // namespace repose::service

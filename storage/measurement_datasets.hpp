@@ -1,18 +1,15 @@
-// MeasurementStore: named measured datasets (arbitrary columns, kept as posted) and the model
-// extensions the closed loop found on them, in the service's SQLite file (tables of migration 2,
-// storage/schema.cpp). It opens its own connection to a file the Store has already migrated.
-// Every write is one transaction. Thread-safe: calls are serialised on the connection.
+// MeasurementDatasets: named measured datasets (arbitrary columns, kept as posted) and the model
+// extensions the closed loop found on them (tables of migration 2, storage/schema.cpp).
+// Every write is one transaction. Thread-safe: every call takes the Database lock.
 #pragma once
 
 #include <cstdint>
-#include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "storage/records.hpp"
-#include "storage/sqlite.hpp"
+#include "storage/database.hpp"
 
 namespace repose::storage {
 
@@ -36,14 +33,14 @@ struct ExtensionRecord {
   std::string created_at;
 };
 
-class MeasurementStore {
+class MeasurementDatasets {
  public:
-  explicit MeasurementStore(const std::string& path);
+  explicit MeasurementDatasets(Database& db) : db_(db) {}
 
   // Inserts a dataset; returns nullopt (and stores nothing) when the name is taken.
-  std::optional<DatasetRecord> insert_dataset(DatasetRecord record);
-  std::optional<DatasetRecord> get_dataset(const std::string& name);
-  std::vector<DatasetRecord> list_datasets();  // without bodies, oldest first
+  std::optional<DatasetRecord> insert(DatasetRecord record);
+  std::optional<DatasetRecord> get(const std::string& name);
+  std::vector<DatasetRecord> list();  // without bodies, oldest first
 
   // The extended model as a new model version and the extension that records its before/after
   // figures, in one transaction; fills in both ids and returns the extension.
@@ -51,8 +48,7 @@ class MeasurementStore {
   std::vector<ExtensionRecord> list_extensions(std::int64_t dataset_id);
 
  private:
-  std::mutex mutex_;
-  std::unique_ptr<Connection> db_;
+  Database& db_;
 };
 
 }  // namespace repose::storage

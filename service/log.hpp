@@ -4,8 +4,8 @@
 
 #include <string_view>
 
-namespace repose::server {
+namespace repose::service {
 
 void log_line(std::string_view message);
 
-}  // namespace repose::server
+}  // namespace repose::service

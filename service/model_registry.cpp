@@ -1,11 +1,11 @@
-#include "api/model_registry.hpp"
+#include "service/model_registry.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include "model/model_json.hpp"
 #include "model/reference_models.hpp"
 
-namespace repose::api {
+namespace repose::service {
 
 std::shared_ptr<const ActiveModel> active_from_record(const storage::ModelVersionRecord& v) {
   auto active = std::make_shared<ActiveModel>();
@@ -37,7 +37,7 @@ std::shared_ptr<const ActiveModel> ModelRegistry::version(std::int64_t id,
     std::lock_guard lock(mutex_);
     if (auto it = by_version_.find(id); it != by_version_.end()) return it->second;
   }
-  const auto record = store.get_model_version(id);
+  const auto record = store.model_versions().get(id);
   if (!record) return nullptr;
   auto active = active_from_record(*record);
   std::lock_guard lock(mutex_);
@@ -49,4 +49,4 @@ void ModelRegistry::install(std::shared_ptr<const ActiveModel> model) {
   by_preset_[model->preset] = std::move(model);
 }
 
-}  // namespace repose::api
+}  // namespace repose::service

@@ -1,4 +1,4 @@
-#include "server/log.hpp"
+#include "service/log.hpp"
 
 #include <unistd.h>
 
@@ -7,7 +7,7 @@
 #include <mutex>
 #include <string>
 
-namespace repose::server {
+namespace repose::service {
 
 void log_line(std::string_view message) {
   static std::mutex mutex;
@@ -38,4 +38,4 @@ void log_line(std::string_view message) {
   }
 }
 
-}  // namespace repose::server
+}  // namespace repose::service

@@ -1,4 +1,4 @@
-#include "api/diagnosis_simulate.hpp"
+#include "service/closed_loop/trace.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "engine/drum_spec.hpp"
 #include "model/fit.hpp"
 
-namespace repose::api {
+namespace repose::service {
 namespace {
 
 double mean(const std::vector<double>& v) {
@@ -200,4 +200,4 @@ SimulatedEffect simulate_effect(const model::MeasurementSet& set, const model::B
   return out;
 }
 
-}  // namespace repose::api
+}  // namespace repose::service

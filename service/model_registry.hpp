@@ -13,7 +13,7 @@
 #include "model/fitted_model.hpp"
 #include "storage/store.hpp"
 
-namespace repose::api {
+namespace repose::service {
 
 struct ActiveModel {
   std::int64_t version = 0;  // model_versions.id, 0 for the reference model
@@ -43,4 +43,4 @@ class ModelRegistry {
   mutable std::map<std::int64_t, std::shared_ptr<const ActiveModel>> by_version_;
 };
 
-}  // namespace repose::api
+}  // namespace repose::service

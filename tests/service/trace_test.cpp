@@ -5,11 +5,11 @@
 
 #include <cmath>
 
-#include "api/diagnosis_simulate.hpp"
+#include "service/closed_loop/trace.hpp"
 #include "engine/drum_spec.hpp"
 #include "model/reference_models.hpp"
 
-namespace repose::api {
+namespace repose::service {
 namespace {
 
 model::MeasurementSet table4() {
@@ -65,4 +65,4 @@ TEST(DiagnosisSimulate, RejectsWhatTheEngineCannotVary) {
 }
 
 }  // namespace
-}  // namespace repose::api
+}  // namespace repose::service

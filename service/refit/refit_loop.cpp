@@ -1,4 +1,4 @@
-#include "server/refit_loop.hpp"
+#include "service/refit/refit_loop.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -8,10 +8,10 @@
 #include "engine/drum_spec.hpp"
 #include "model/extension.hpp"
 #include "model/fit.hpp"
-#include "model/model_json.hpp"
-#include "server/log.hpp"
+#include "service/log.hpp"
+#include "service/refit/publish.hpp"
 
-namespace repose::server {
+namespace repose::service {
 namespace {
 
 // Results arriving within this window after the first are fitted together.
@@ -30,9 +30,12 @@ std::string unusable(const model::Model& m) {
 
 }  // namespace
 
-RefitLoop::RefitLoop(storage::Store& store, api::ModelRegistry& models, api::Metrics& metrics,
-                     int min_results)
-    : store_(store), models_(models), metrics_(metrics), min_results_(std::max(1, min_results)) {}
+RefitLoop::RefitLoop(storage::Store& store, ModelRegistry& models, int min_results,
+                     std::function<void()> on_published)
+    : store_(store),
+      models_(models),
+      min_results_(std::max(1, min_results)),
+      on_published_(std::move(on_published)) {}
 
 RefitLoop::~RefitLoop() {
   stop();
@@ -41,8 +44,8 @@ RefitLoop::~RefitLoop() {
 void RefitLoop::start() {
   for (const auto& preset : engine::preset_names()) {
     try {
-      if (auto v = store_.latest_model_version(preset)) {
-        models_.install(api::active_from_record(*v));
+      if (auto v = store_.model_versions().latest(preset)) {
+        models_.install(active_from_record(*v));
         log_line("model: " + preset + " answers with stored version " + std::to_string(v->id));
       }
     } catch (const std::exception& e) {
@@ -96,7 +99,7 @@ bool RefitLoop::refit(const std::string& preset) {
   // the base form is refitted to the results and the extension's terms are carried onto it.
   const auto current = models_.get(preset);
   const bool extended = current->version != 0 && !current->model.form.terms.empty();
-  const auto results = store_.list_results(preset, 1'000'000, 0);
+  const auto results = store_.results().list(preset, 1'000'000, 0);
   if (static_cast<int>(results.size()) < min_results_) {
     log_line("refit " + preset + ": " + std::to_string(results.size()) + " results, need " +
              std::to_string(min_results_) + "; the reference model keeps answering");
@@ -127,30 +130,18 @@ bool RefitLoop::refit(const std::string& preset) {
     return false;
   }
 
-  const nlohmann::json doc = model::model_to_json(fitted);
-  storage::ModelVersionRecord record;
-  record.preset = preset;
-  record.form = fitted.form.name;
-  record.coefficients_json = doc.at("coefficients").dump();
-  record.covariance_json = doc.at("covariance").dump();
-  record.stderr_json = doc.at("stderr").dump();
-  record.chi2_dof = fitted.stats.chi2_dof;
-  record.n = static_cast<std::int64_t>(fitted.stats.n);
-  record.domain_json = doc.at("domain").dump();
-  record.result_ids = ids;
-  record.model_json = doc.dump();
-  record.id = store_.insert_model_version(record);
-  const auto stored = store_.latest_model_version(preset);
-  models_.install(api::active_from_record(stored ? *stored : record));
-  metrics_.add_refit();
+  const Published published = publish_model(store_, models_, fitted,
+                                             {preset, static_cast<std::int64_t>(fitted.stats.n),
+                                              ids, nullptr});
+  if (on_published_) on_published_();
   char tail[128];
   std::snprintf(
       tail, sizeof tail, ": version %lld from %zu results, chi2/dof %.3g, %.0f ms",
-      static_cast<long long>(record.id), data.size(), fitted.stats.chi2_dof,
+      static_cast<long long>(published.version.id), data.size(), fitted.stats.chi2_dof,
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
           .count());
   log_line("refit " + preset + tail);
   return true;
 }
 
-}  // namespace repose::server
+}  // namespace repose::service

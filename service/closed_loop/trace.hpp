@@ -16,7 +16,7 @@
 #include "engine/drum_run.hpp"
 #include "model/diagnosis.hpp"
 
-namespace repose::api {
+namespace repose::service {
 
 // The variables the engine can vary, as measurement column names.
 const std::vector<std::string>& simulable_variables();
@@ -65,4 +65,4 @@ SimulatedEffect simulate_effect(const model::MeasurementSet& set, const model::B
                                 const SimulationPlan& plan, const engine::RunControl& control,
                                 const model::DiagnosisOptions& options = {});
 
-}  // namespace repose::api
+}  // namespace repose::service

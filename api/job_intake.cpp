@@ -1,0 +1,60 @@
+#include "api/job_intake.hpp"
+
+#include <cstdio>
+
+#include "api/presets.hpp"
+#include "api/query.hpp"
+#include "engine/drum_run.hpp"
+
+namespace repose::api {
+
+const ParamDoc& force_field() {
+  static const ParamDoc p{.name = "force",
+                          .type = ParamType::kBoolean,
+                          .description = "queue even when an identical spec was posted before",
+                          .fallback = false};
+  return p;
+}
+
+ApiError spec_error(const SpecError& e, const std::string& where) {
+  if (e.unknown_field) return ApiError(400, "unknown_field", where + e.message, where + e.field);
+  if (e.out_of_range) return ApiError(422, "out_of_range", where + e.message, where + e.field);
+  return ApiError(400, "invalid_spec", where + e.message, where + e.field);
+}
+
+storage::NewJob new_job(const nlohmann::json& doc, double max_particle_steps,
+                        const std::string& where) {
+  engine::DrumSpec spec;
+  if (auto error = spec_from_json(doc, &spec)) throw spec_error(*error, where);
+  if (const double cost = engine::max_particle_steps(spec); cost > max_particle_steps) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "this run may cost up to %.3g particle-steps (%lld particles), more than this "
+                  "server's limit of %.3g per job: shorten duration_s/max_duration_s or use fewer "
+                  "particles",
+                  cost, static_cast<long long>(engine::estimated_particles(spec)),
+                  max_particle_steps);
+    throw ApiError(422, "too_costly", where + text, where + "duration_s");
+  }
+  storage::NewJob job;
+  job.request_json = doc.dump();
+  job.spec_json = spec_to_json(spec).dump();
+  job.spec_hash = spec_hash(spec);
+  job.preset = doc.contains("preset") && doc["preset"].is_string()
+                   ? doc["preset"].get<std::string>()
+                   : std::string(default_preset(PresetUse::kJob));
+  return job;
+}
+
+bool read_force(nlohmann::json* body) {
+  bool force = force_field().fallback.get<bool>();
+  if (auto it = body->find(force_field().name); it != body->end()) {
+    if (!it->is_boolean())
+      throw ApiError(400, "bad_request", "force must be true or false", "force");
+    force = it->get<bool>();
+    body->erase(force_field().name);
+  }
+  return force;
+}
+
+}  // namespace repose::api

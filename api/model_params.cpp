@@ -1,0 +1,215 @@
+#include "api/model_params.hpp"
+
+#include <cstdio>
+
+#include "api/error.hpp"
+#include "api/prediction_limits.hpp"
+#include "api/presets.hpp"
+#include "api/query.hpp"
+#include "engine/drum_spec.hpp"
+#include "model/predict.hpp"
+
+namespace repose::api {
+namespace {
+
+// Query and field ranges at the API edge (shared with `repose predict`).
+constexpr double kMuMax = kPredictMuMax;
+constexpr double kRpmMin = kPredictRpmMin, kRpmMax = kPredictRpmMax;
+constexpr double kDiameterMin = kPredictDiameterMinM, kDiameterMax = kPredictDiameterMaxM;
+constexpr double kAorMax = kPredictAorMaxDeg;
+constexpr double kCovariateLimit = 1e12;  // covariates: any finite value of sane magnitude
+
+}  // namespace
+
+double preset_diameter(const std::string& preset) {
+  engine::DrumSpec spec;
+  engine::preset_spec(preset, &spec);
+  return spec.drum_diameter_m;
+}
+
+// --- the parameters and fields the handlers read, and the OpenAPI document lists -------------
+
+ParamDoc number(const char* name, double min, double max, const std::string& description,
+                bool required) {
+  return {.name = name,
+          .type = ParamType::kNumber,
+          .required = required,
+          .description = description,
+          .min = min,
+          .max = max};
+}
+
+const ParamDoc& mu_s_param() {
+  static const ParamDoc p = number("mu_s", 0.0, kMuMax, "sliding friction coefficient");
+  return p;
+}
+const ParamDoc& mu_r_param() {
+  static const ParamDoc p = number("mu_r", 0.0, kMuMax, "rolling friction coefficient");
+  return p;
+}
+const ParamDoc& rpm_param() {
+  static const ParamDoc p = number("rpm", kRpmMin, kRpmMax, "drum speed, rpm");
+  return p;
+}
+const ParamDoc& aor_param() {
+  static const ParamDoc p = number("aor_deg", 0.0, kAorMax, "dynamic angle of repose, deg");
+  return p;
+}
+const ParamDoc& diameter_param() {
+  static const ParamDoc p = [] {
+    std::string text = "drum diameter, m; default the preset's drum (";
+    for (const auto& name : engine::preset_names()) {
+      char v[32];
+      std::snprintf(v, sizeof v, "%g", preset_diameter(name));
+      text += (text.back() == '(' ? "" : ", ") + name + " " + v;
+    }
+    return number("diameter_m", kDiameterMin, kDiameterMax, text + ")", false);
+  }();
+  return p;
+}
+const ParamDoc& preset_param() {
+  static const ParamDoc p =
+      preset_param_doc("the fidelity whose current model answers", PresetUse::kModel);
+  return p;
+}
+const ParamDoc& version_param() {
+  static const ParamDoc p{.name = "model_version",
+                          .type = ParamType::kInteger,
+                          .description =
+                              "answer with this stored version (0: the paper model) "
+                              "instead of the preset's current one; 404 when unknown",
+                          .min = 0,
+                          .max = kMaxParamInteger};
+  return p;
+}
+const ParamDoc& extrapolate_param() {
+  static const ParamDoc p{.name = "extrapolate",
+                          .type = ParamType::kBoolean,
+                          .description =
+                              "search every speed below the critical one (0 < Fr < "
+                              "1), not only the model's fitted Froude domain",
+                          .fallback = false};
+  return p;
+}
+const ParamDoc& covariates_param() {
+  static const ParamDoc p{
+      .name = "covariates",
+      .type = ParamType::kNumberMap,
+      .description =
+          "the covariates a model's extra terms read (e.g. humidity_pct=55), one "
+          "number parameter each, named as in GET /v1/model form.terms[].x; "
+          "required by such a model, refused by others",
+      .min = -kCovariateLimit,
+      .max = kCovariateLimit};
+  return p;
+}
+
+const ParamDoc& versions_preset_param() {
+  static const ParamDoc p =
+      preset_param_doc("only the fits of this fidelity (default: all)", std::nullopt);
+  return p;
+}
+
+const std::vector<ParamDoc>& model_query() {
+  static const std::vector<ParamDoc> q = {preset_param(), version_param()};
+  return q;
+}
+const std::vector<ParamDoc>& predict_query() {
+  static const std::vector<ParamDoc> q = {mu_s_param(),      mu_r_param(),   rpm_param(),
+                                          diameter_param(),  preset_param(), version_param(),
+                                          covariates_param()};
+  return q;
+}
+const std::vector<ParamDoc>& predict_rpm_query() {
+  static const std::vector<ParamDoc> q = {mu_s_param(),     mu_r_param(),        aor_param(),
+                                          diameter_param(), extrapolate_param(), preset_param(),
+                                          version_param(),  covariates_param()};
+  return q;
+}
+
+const ParamDoc& calibrate_diameter_field() {
+  static const ParamDoc p = [] {
+    ParamDoc d = diameter_param();
+    d.name = "drum_diameter_m";
+    return d;
+  }();
+  return p;
+}
+const ParamDoc& prior_field() {
+  static const ParamDoc p{.name = "prior_mu_s",
+                          .type = ParamType::kNumber,
+                          .description = "the sliding friction to choose on the locus",
+                          .min = 0.05,
+                          .max = 1.0,
+                          .fallback = 0.8};
+  return p;
+}
+const ParamDoc& sd_field() {
+  static const ParamDoc p{.name = "aor_sd_deg",
+                          .type = ParamType::kNumber,
+                          .description = "standard deviation of the measured AoR, deg",
+                          .min = 1e-3,
+                          .max = 45,
+                          .fallback = 0.5};
+  return p;
+}
+
+Answering answering(ServiceContext& ctx, std::optional<std::string> preset,
+                    std::optional<std::int64_t> version) {
+  const std::string fallback = preset_param().fallback.get<std::string>();
+  if (!version) {
+    const std::string p = preset.value_or(fallback);
+    return {ctx.models.get(p), p};
+  }
+  auto active = ctx.models.version(*version, ctx.store);
+  if (!active) {
+    throw ApiError(404, "not_found",
+                   "no model version " + std::to_string(*version) + " (see /v1/model/versions)",
+                   "model_version");
+  }
+  if (*version == 0) return {active, preset.value_or(fallback)};
+  if (preset && *preset != active->preset) {
+    throw ApiError(422, "out_of_range",
+                   "model_version " + std::to_string(*version) + " is a fit of preset " +
+                       active->preset + ", not " + *preset,
+                   "model_version");
+  }
+  return {active, active->preset};
+}
+
+Answering query_model(ServiceContext& ctx, const Request& request) {
+  return answering(ctx, param_string(request, preset_param()),
+                   param_optional_int(request, version_param()));
+}
+
+Answering body_model(ServiceContext& ctx, const nlohmann::json& body) {
+  return answering(ctx, json_optional_string(body, preset_param()),
+                   json_optional_int(body, version_param()));
+}
+
+model::Observation query_point(double mu_s, double mu_r, double rpm, double diameter_m) {
+  model::Observation o;
+  o.mu_s = mu_s;
+  o.mu_r = mu_r;
+  o.drum_diameter_m = diameter_m;
+  o.froude = model::froude_from_rpm(rpm, diameter_m);
+  return o;
+}
+
+std::vector<std::string> covariate_names(const model::Model& m) {
+  std::vector<std::string> names;
+  for (const auto& v : model::extra_variables(m.form)) {
+    if (!model::is_builtin_variable(v)) names.push_back(v);
+  }
+  return names;
+}
+
+void read_query_covariates(const Request& request, const std::vector<std::string>& names,
+                           model::Observation* o) {
+  const ParamDoc& range = covariates_param();
+  for (const auto& name : names) {
+    o->covariates[name] = query_double(request, name, *range.min, *range.max);
+  }
+}
+
+}  // namespace repose::api

@@ -1,0 +1,64 @@
+// The query parameters and body fields of the model routes (GET /v1/model, /v1/predict,
+// /v1/predict/rpm, POST /v1/calibrate) with their documented ranges, and which stored model a
+// request is answered with. Shared by api/model_routes.cpp; the ranges are those of
+// api/prediction_limits.hpp, which `repose predict` also uses.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "api/http_types.hpp"
+#include "api/param_doc.hpp"
+#include "api/service_context.hpp"
+#include "model/observation.hpp"
+
+namespace repose::api {
+
+double preset_diameter(const std::string& preset);  // the preset's drum, m
+
+// A required (or optional) number parameter in [min, max].
+ParamDoc number(const char* name, double min, double max, const std::string& description,
+                bool required = true);
+
+const ParamDoc& mu_s_param();
+const ParamDoc& mu_r_param();
+const ParamDoc& rpm_param();
+const ParamDoc& aor_param();
+const ParamDoc& diameter_param();
+const ParamDoc& preset_param();
+const ParamDoc& version_param();
+const ParamDoc& extrapolate_param();
+const ParamDoc& covariates_param();
+const ParamDoc& versions_preset_param();
+const std::vector<ParamDoc>& model_query();
+const std::vector<ParamDoc>& predict_query();
+const std::vector<ParamDoc>& predict_rpm_query();
+// Fields of the calibration body and of its measurements.
+const ParamDoc& calibrate_diameter_field();
+const ParamDoc& prior_field();
+const ParamDoc& sd_field();
+
+// The model a request is answered with: a pinned version (model_version, 0 = the paper model),
+// else the preset's current one. A pinned fit belongs to one preset; naming another is a 422.
+struct Answering {
+  std::shared_ptr<const service::ActiveModel> active;
+  std::string preset;
+};
+Answering answering(ServiceContext& ctx, std::optional<std::string> preset,
+                    std::optional<std::int64_t> version);
+Answering query_model(ServiceContext& ctx, const Request& request);
+Answering body_model(ServiceContext& ctx, const nlohmann::json& body);
+
+model::Observation query_point(double mu_s, double mu_r, double rpm, double diameter_m);
+// The covariates the model's extra terms read (e.g. humidity_pct), beyond the built-in variables:
+// each is a further query parameter (or point field) of that name.
+std::vector<std::string> covariate_names(const model::Model& m);
+void read_query_covariates(const Request& request, const std::vector<std::string>& names,
+                           model::Observation* o);
+
+}  // namespace repose::api

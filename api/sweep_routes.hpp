@@ -1,0 +1,15 @@
+// Routes of sweeps, which queue many jobs at once: POST /v1/sweeps (a grid, or a design of n
+// points over a box) and GET /v1/sweeps/{id} (its jobs, per-status counts, progress and ETA).
+#pragma once
+
+#include "api/router.hpp"
+#include "api/service_context.hpp"
+
+namespace repose::api {
+
+// Most jobs one sweep may create.
+inline constexpr std::int64_t kMaxSweepJobs = 2000;
+
+void add_sweep_routes(Router& router, ServiceContext& context);
+
+}  // namespace repose::api

@@ -1,0 +1,298 @@
+#include "storage/job_queue.hpp"
+
+#include "storage/results.hpp"
+
+namespace repose::storage {
+namespace {
+
+// One edge of the job status machine: the statuses it leaves, the one it enters, and what else
+// it resets (besides status and updated_at). Keyed by the status entered: every edge into a
+// status resets the same columns.
+struct Transition {
+  JobStatus to;
+  std::vector<JobStatus> from;
+  std::string_view sets;
+};
+
+const std::vector<Transition>& transitions() {
+  using S = JobStatus;
+  static const std::vector<Transition> kTable = {
+      {S::kRunning, {S::kQueued}, "progress = 0, eta_s = NULL, phase = 'fill', started_at = $NOW"},
+      {S::kDone, {S::kRunning}, "progress = 1, eta_s = 0, phase = NULL, finished_at = $NOW"},
+      {S::kFailed, {S::kRunning}, "eta_s = NULL, phase = NULL, finished_at = $NOW"},
+      {S::kCancelled, {S::kQueued, S::kRunning}, "eta_s = NULL, phase = NULL, finished_at = $NOW"},
+      {S::kQueued,
+       {S::kRunning},
+       "progress = 0, eta_s = NULL, phase = NULL, current_aor_deg = NULL, steady = 0, "
+       "started_at = NULL"},
+  };
+  return kTable;
+}
+
+// The UPDATE that moves the jobs matching `where` into `to` along its table edge, also setting
+// `extra` (", col = value, ..." or empty). Parameters in `where` and `extra` are the caller's.
+std::string move_sql(JobStatus to, std::string_view extra, std::string_view where) {
+  for (const Transition& t : transitions()) {
+    if (t.to != to) continue;
+    std::string from;
+    for (JobStatus s : t.from) from += (from.empty() ? "" : ",") + sql_status(s);
+    return sql_now("UPDATE jobs SET status = " + sql_status(to) + ", " + std::string(t.sets) +
+                   std::string(extra) + ", updated_at = $NOW WHERE status IN (" + from +
+                   ") AND " + std::string(where));
+  }
+  return {};  // every status has an edge into it but the first: unreachable
+}
+
+void move_job(Connection& db, std::int64_t id, JobStatus to, std::string_view extra = {},
+              const std::string* text = nullptr) {
+  Statement q(db.handle(), move_sql(to, extra, "id = ?1"));
+  q.bind(1, id);
+  if (text) q.bind(2, *text);
+  q.run();
+}
+
+constexpr const char* kJobColumns =
+    "id, request_json, spec_json, spec_hash, preset, status, progress, eta_s, phase, "
+    "current_aor_deg, steady, "
+    "attempts, error, cancel_requested, created_at, started_at, finished_at, updated_at";
+
+JobRecord read_job(const Statement& q) {
+  JobRecord j;
+  j.id = q.column_int(0);
+  j.request_json = q.column_text(1);
+  j.spec_json = q.column_text(2);
+  j.spec_hash = q.column_text(3);
+  j.preset = q.column_text(4);
+  j.status = parse_job_status(q.column_text(5)).value_or(JobStatus::kFailed);
+  j.progress = q.column_double(6);
+  j.eta_s = q.column_optional_double(7);
+  j.phase = q.column_text(8);
+  j.current_aor_deg = q.column_optional_double(9);
+  j.steady = q.column_int(10) != 0;
+  j.attempts = static_cast<int>(q.column_int(11));
+  j.error = q.column_text(12);
+  j.cancel_requested = q.column_int(13) != 0;
+  j.created_at = q.column_text(14);
+  j.started_at = q.column_text(15);
+  j.finished_at = q.column_text(16);
+  j.updated_at = q.column_text(17);
+  return j;
+}
+
+std::optional<JobRecord> get_job_row(Connection& db, std::int64_t id) {
+  Statement q(db.handle(), std::string("SELECT ") + kJobColumns + " FROM jobs WHERE id = ?1");
+  q.bind(1, id);
+  if (!q.step()) return std::nullopt;
+  return read_job(q);
+}
+
+void write_series_rows(Connection& db, std::int64_t job_id, const Series& series) {
+  Statement del(db.handle(), "DELETE FROM series WHERE job_id = ?1");
+  del.bind(1, job_id);
+  del.run();
+  Statement ins(db.handle(), "INSERT INTO series (job_id, idx, t_s, aor_deg) VALUES (?1,?2,?3,?4)");
+  const std::size_t n = std::min(series.t_s.size(), series.aor_deg.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    ins.reset();
+    ins.bind(1, job_id).bind(2, static_cast<std::int64_t>(i));
+    ins.bind(3, series.t_s[i]).bind(4, series.aor_deg[i]);
+    ins.run();
+  }
+}
+
+// Ends a running job with its series in one transaction.
+void finish_with_series(Database& database, std::int64_t id, JobStatus to, const Series& series,
+                        std::string_view extra = {}, const std::string* text = nullptr) {
+  database.with([&](Connection& db) {
+    Transaction tx(db);
+    write_series_rows(db, id, series);
+    move_job(db, id, to, extra, text);
+    tx.commit();
+  });
+}
+
+}  // namespace
+
+std::string sql_status(JobStatus status) {
+  return "'" + std::string(to_string(status)) + "'";
+}
+
+JobQueue::Inserted insert_job_row(Connection& db, const NewJob& job, bool force) {
+  if (!force) {
+    Statement q(db.handle(), std::string("SELECT ") + kJobColumns +
+                                 " FROM jobs WHERE spec_hash = ?1 AND status NOT IN (" +
+                                 sql_status(JobStatus::kFailed) + "," +
+                                 sql_status(JobStatus::kCancelled) + ") ORDER BY id LIMIT 1");
+    q.bind(1, job.spec_hash);
+    if (q.step()) return {read_job(q), false};
+  }
+  Statement ins(db.handle(),
+                sql_now("INSERT INTO jobs (request_json, spec_json, spec_hash, preset, status, "
+                        "created_at, updated_at) VALUES (?1, ?2, ?3, ?4, " +
+                        sql_status(JobStatus::kQueued) + ", $NOW, $NOW)"));
+  ins.bind(1, job.request_json).bind(2, job.spec_json).bind(3, job.spec_hash).bind(4, job.preset);
+  ins.run();
+  return {*get_job_row(db, db.last_insert_rowid()), true};
+}
+
+JobQueue::Inserted JobQueue::insert(const NewJob& job, bool force) {
+  return db_.with([&](Connection& db) {
+    Transaction tx(db);
+    Inserted out = insert_job_row(db, job, force);
+    tx.commit();
+    return out;
+  });
+}
+
+std::optional<JobRecord> JobQueue::get(std::int64_t id) {
+  return db_.with([&](Connection& db) { return get_job_row(db, id); });
+}
+
+std::vector<JobRecord> JobQueue::list(std::optional<JobStatus> status, std::int64_t limit,
+                                      std::int64_t offset) {
+  return db_.with([&](Connection& db) {
+    std::string sql = std::string("SELECT ") + kJobColumns + " FROM jobs";
+    if (status) sql += " WHERE status = ?3";
+    sql += " ORDER BY id DESC LIMIT ?1 OFFSET ?2";
+    Statement q(db.handle(), sql);
+    q.bind(1, limit).bind(2, offset);
+    if (status) q.bind(3, to_string(*status));
+    std::vector<JobRecord> out;
+    while (q.step()) out.push_back(read_job(q));
+    return out;
+  });
+}
+
+std::map<JobStatus, std::int64_t> JobQueue::count_by_status() {
+  return db_.with([&](Connection& db) {
+    std::map<JobStatus, std::int64_t> out;
+    for (JobStatus s : all_job_statuses()) out[s] = 0;
+    Statement q(db.handle(), "SELECT status, COUNT(*) FROM jobs GROUP BY status");
+    while (q.step()) {
+      if (auto s = parse_job_status(q.column_text(0))) out[*s] = q.column_int(1);
+    }
+    return out;
+  });
+}
+
+std::optional<JobRecord> JobQueue::claim_next() {
+  return db_.with([&](Connection& db) -> std::optional<JobRecord> {
+    Transaction tx(db);
+    std::optional<std::int64_t> id;
+    {
+      Statement q(db.handle(), "SELECT id FROM jobs WHERE status = " +
+                                   sql_status(JobStatus::kQueued) + " ORDER BY id LIMIT 1");
+      if (q.step()) id = q.column_int(0);
+    }
+    if (!id) return std::nullopt;
+    move_job(db, *id, JobStatus::kRunning);
+    auto job = get_job_row(db, *id);
+    tx.commit();
+    return job;
+  });
+}
+
+void JobQueue::update_progress(std::int64_t id, const JobProgress& p) {
+  db_.with([&](Connection& db) {
+    Statement q(db.handle(),
+                sql_now("UPDATE jobs SET progress = ?2, eta_s = ?3, phase = ?4, current_aor_deg = "
+                        "?5, steady = ?6, updated_at = $NOW WHERE id = ?1 AND status = " +
+                        sql_status(JobStatus::kRunning)));
+    q.bind(1, id).bind(2, p.fraction).bind(3, p.eta_s).bind(4, p.phase);
+    q.bind(5, p.current_aor_deg).bind(6, p.steady ? 1 : 0);
+    q.run();
+  });
+}
+
+bool JobQueue::cancel_requested(std::int64_t id) {
+  return db_.with([&](Connection& db) {
+    Statement q(db.handle(), "SELECT cancel_requested FROM jobs WHERE id = ?1");
+    q.bind(1, id);
+    return q.step() && q.column_int(0) != 0;
+  });
+}
+
+std::int64_t JobQueue::complete(std::int64_t id, ResultRecord result, const Series& series) {
+  return db_.with([&](Connection& db) {
+    Transaction tx(db);
+    result.job_id = id;
+    write_series_rows(db, id, series);
+    const std::int64_t result_id = insert_result_row(db, result);
+    move_job(db, id, JobStatus::kDone);
+    tx.commit();
+    return result_id;
+  });
+}
+
+void JobQueue::fail(std::int64_t id, const std::string& reason, const Series& series) {
+  finish_with_series(db_, id, JobStatus::kFailed, series, ", error = ?2", &reason);
+}
+
+void JobQueue::mark_cancelled(std::int64_t id, const Series& series) {
+  finish_with_series(db_, id, JobStatus::kCancelled, series);
+}
+
+void JobQueue::requeue(std::int64_t id) {
+  db_.with([&](Connection& db) { move_job(db, id, JobStatus::kQueued); });
+}
+
+JobQueue::CancelOutcome JobQueue::request_cancel(std::int64_t id) {
+  return db_.with([&](Connection& db) {
+    Transaction tx(db);
+    auto job = get_job_row(db, id);
+    if (!job) return CancelOutcome::kNotFound;
+    CancelOutcome outcome = CancelOutcome::kAlreadyFinished;
+    if (job->status == JobStatus::kQueued) {
+      move_job(db, id, JobStatus::kCancelled, ", cancel_requested = 1");
+      outcome = CancelOutcome::kCancelled;
+    } else if (job->status == JobStatus::kRunning) {
+      Statement q(db.handle(),
+                  sql_now("UPDATE jobs SET cancel_requested = 1, updated_at = $NOW WHERE id = ?1"));
+      q.bind(1, id);
+      q.run();
+      outcome = CancelOutcome::kRequested;
+    }
+    tx.commit();
+    return outcome;
+  });
+}
+
+JobQueue::Recovery JobQueue::recover_interrupted(int max_attempts) {
+  return db_.with([&](Connection& db) {
+    Transaction tx(db);
+    Recovery out;
+    // A cancel requested before the crash is honoured.
+    Statement cancel(db.handle(), move_sql(JobStatus::kCancelled, "",
+                                           "status = " + sql_status(JobStatus::kRunning) +
+                                               " AND cancel_requested = 1"));
+    cancel.run();
+    Statement fail(db.handle(),
+                   move_sql(JobStatus::kFailed,
+                            ", attempts = attempts + 1, error = 'interrupted by a server exit ' "
+                            "|| (attempts + 1) || ' times'",
+                            "attempts + 1 >= ?1"));
+    fail.bind(1, max_attempts);
+    fail.run();
+    out.failed = db.changes();
+    Statement requeue(db.handle(), move_sql(JobStatus::kQueued, ", attempts = attempts + 1", "1"));
+    requeue.run();
+    out.requeued = db.changes();
+    tx.commit();
+    return out;
+  });
+}
+
+Series JobQueue::series(std::int64_t job_id) {
+  return db_.with([&](Connection& db) {
+    Statement q(db.handle(), "SELECT t_s, aor_deg FROM series WHERE job_id = ?1 ORDER BY idx");
+    q.bind(1, job_id);
+    Series s;
+    while (q.step()) {
+      s.t_s.push_back(q.column_double(0));
+      s.aor_deg.push_back(q.column_double(1));
+    }
+    return s;
+  });
+}
+
+}  // namespace repose::storage

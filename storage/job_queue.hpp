@@ -1,0 +1,75 @@
+// JobQueue: the simulation jobs, their status machine and their AoR series. A job is queued,
+// claimed by one executor (running), and ends done (with its result, in the same transaction),
+// failed or cancelled; a running job can also go back to queued (graceful stop, crash recovery).
+// Every status change is one row of the transition table in job_queue.cpp; a change a job's
+// current status does not allow leaves the row untouched.
+// Thread-safe: every call takes the Database lock for its statements; claim_next() hands each
+// queued job to exactly one caller.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "storage/database.hpp"
+#include "storage/records.hpp"
+
+namespace repose::storage {
+
+class JobQueue {
+ public:
+  explicit JobQueue(Database& db) : db_(db) {}
+
+  struct Inserted {
+    JobRecord job;
+    bool created = false;  // false: an identical spec (same hash) already had this job
+  };
+  // Queues a job, unless force is false and a job with the same spec hash exists (any status
+  // but failed/cancelled), which is returned instead.
+  Inserted insert(const NewJob& job, bool force);
+  std::optional<JobRecord> get(std::int64_t id);
+  // Newest first; status filter optional.
+  std::vector<JobRecord> list(std::optional<JobStatus> status, std::int64_t limit,
+                              std::int64_t offset);
+  std::map<JobStatus, std::int64_t> count_by_status();
+
+  // Atomically moves the oldest queued job to running and returns it.
+  std::optional<JobRecord> claim_next();
+  void update_progress(std::int64_t id, const JobProgress& progress);  // running jobs only
+  bool cancel_requested(std::int64_t id);
+  // running -> done, with its result and series, in one transaction; returns the result id.
+  std::int64_t complete(std::int64_t id, ResultRecord result, const Series& series);
+  // running -> failed (with the reason) or cancelled; a partial series is kept when given.
+  void fail(std::int64_t id, const std::string& reason, const Series& series);
+  void mark_cancelled(std::int64_t id, const Series& series);
+  // running -> queued without counting an attempt (graceful shutdown).
+  void requeue(std::int64_t id);
+
+  enum class CancelOutcome { kNotFound, kCancelled, kRequested, kAlreadyFinished };
+  // queued -> cancelled at once; running -> cancel_requested (its executor stops it).
+  CancelOutcome request_cancel(std::int64_t id);
+
+  struct Recovery {
+    std::int64_t requeued = 0;
+    std::int64_t failed = 0;
+  };
+  // On start: jobs left running by a crash are queued again with attempts + 1; a job reaching
+  // max_attempts is failed with the reason; one whose cancel was requested is cancelled.
+  Recovery recover_interrupted(int max_attempts = 3);
+
+  Series series(std::int64_t job_id);
+
+ private:
+  Database& db_;
+};
+
+// Queues one job (see JobQueue::insert) on a connection whose lock and transaction the caller
+// holds: for a sweep, which creates all its jobs in one transaction.
+JobQueue::Inserted insert_job_row(Connection& db, const NewJob& job, bool force);
+
+// `status` as the SQL text literal the jobs table stores ('queued', ...).
+std::string sql_status(JobStatus status);
+
+}  // namespace repose::storage
