@@ -42,7 +42,10 @@ struct FitOptions {
   PriorMode prior_mode = PriorMode::kAuto;
   std::optional<Prior> prior;  // default: default_prior(form)
   bool scale_stderr = true;    // multiply covariance by chi2/dof when that exceeds 1
-  bool sd_known = true;        // false: unit weights and covariance always scaled by chi2/dof
+  // Every residual is divided by its observation's sd_deg (weight 1/sd^2). false: those sd are
+  // relative weights only (all 1 when none was measured), so the covariance is always scaled by
+  // chi2/dof.
+  bool sd_known = true;
   int max_iterations = 200;
   std::string model_name = "fit";
 };
