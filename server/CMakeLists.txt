@@ -1,10 +1,11 @@
-# repose_server: the daemon behind `repose serve` (Beast listener and sessions, worker pool,
-# signals).
+# repose_server: the daemon behind `repose serve` (Beast listener and sessions, job dispatcher
+# and local executor, signals).
 add_library(repose_server STATIC
   engine_runner.cpp
+  executor/dispatcher.cpp
+  executor/local_executor.cpp
   http_server.cpp
   service.cpp
-  worker_pool.cpp
 )
 target_include_directories(repose_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(repose_server PUBLIC repose_api repose_service repose_storage repose_model repose_engine

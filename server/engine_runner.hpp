@@ -1,13 +1,13 @@
-// The JobRunner that runs a stored job through the DEM engine in-process: parses the job's spec
-// with the one spec parser, runs run_drum with `threads` OpenMP threads, forwards progress and
-// turns the DrumResult into a result record (done), a reason (failed/unstable) or cancelled.
-// Settled beds are cached on disk by fill key (storage::BedCache in bed_dir), so a sweep fills
-// each bed once, also across restarts.
+// The LocalExecutor's JobRunner: runs a stored job through the DEM engine in-process. Parses the
+// job's spec with the one spec parser, runs run_drum with `threads` OpenMP threads, forwards
+// progress and turns the DrumResult into a result record (done), a reason (failed/unstable) or
+// cancelled. Settled beds are cached on disk by fill key (storage::BedCache in bed_dir), so a
+// sweep fills each bed once, also across restarts.
 #pragma once
 
 #include <string>
 
-#include "server/worker_pool.hpp"
+#include "server/executor/local_executor.hpp"
 
 namespace repose::server {
 

@@ -18,10 +18,11 @@
 #include "api/system_routes.hpp"
 #include "repose/version.hpp"
 #include "server/engine_runner.hpp"
+#include "server/executor/dispatcher.hpp"
+#include "server/executor/local_executor.hpp"
 #include "server/http_server.hpp"
 #include "service/log.hpp"
 #include "service/refit/refit_loop.hpp"
-#include "server/worker_pool.hpp"
 
 namespace repose::server {
 namespace {
@@ -95,18 +96,20 @@ int run_serve(ServeOptions o) {
     service::ModelRegistry models;
     api::Metrics metrics;
     service::RefitLoop refits(store, models, o.min_fit_results, [&metrics] { metrics.add_refit(); });
-    WorkerPool pool(
-        store, make_engine_runner(o.threads_per_job, kVersion, bed_dir.string()), o.workers,
+    Dispatcher jobs(
+        store.jobs(),
+        std::make_unique<LocalExecutor>(
+            make_engine_runner(o.threads_per_job, kVersion, bed_dir.string()), o.workers),
         [&refits](const storage::ResultRecord& r) { refits.schedule(r.preset); },
         [&metrics](double pss) { metrics.set_particle_steps_per_s(pss); });
 
     api::ServiceContext context{store, models, metrics, {}, kVersion};
     context.max_job_particle_steps = o.max_job_particle_steps;
     context.workers = o.workers;
-    context.hooks.job_queued = [&pool] { pool.notify(); };
-    context.hooks.cancel_running = [&pool](std::int64_t id) { pool.cancel(id); };
+    context.hooks.job_queued = [&jobs] { jobs.notify(); };
+    context.hooks.cancel_running = [&jobs](std::int64_t id) { jobs.cancel(id); };
     context.hooks.results_landed = [&refits](const std::string& p) { refits.schedule(p); };
-    context.hooks.busy_workers = [&pool] { return pool.busy(); };
+    context.hooks.busy_workers = [&jobs] { return jobs.busy(); };
     api::Router router;
     build_router(router, context);
     router.set_token(token);
@@ -115,7 +118,7 @@ int run_serve(ServeOptions o) {
     HttpServer http(router, metrics, o.log_requests);
     http.start(o.host, o.port, o.io_threads);
     refits.start();
-    pool.start();
+    jobs.start();
     service::log_line("listening on http://" + o.host + ":" + std::to_string(http.port()) + " (" +
              std::to_string(o.workers) + " workers x " + std::to_string(o.threads_per_job) +
              " threads, " + std::to_string(o.io_threads) + " io threads" +
@@ -126,7 +129,7 @@ int run_serve(ServeOptions o) {
     service::log_line(std::string("signal ") + (received == SIGTERM ? "SIGTERM" : "SIGINT") +
              ": stopping; running jobs go back to the queue");
     http.stop();
-    pool.stop();
+    jobs.stop();
     refits.stop();
     service::log_line("stopped");
     return 0;

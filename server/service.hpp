@@ -1,7 +1,8 @@
 // The daemon behind `repose serve`: opens the store (recovering jobs a crash left running), builds
-// the router, starts the HTTP server, the worker pool and the refit loop, and runs until SIGTERM
-// or SIGINT. Then it stops accepting, lets running jobs stop at a clean point (back to queued)
-// and returns 0. Call from the main thread before any other thread is started.
+// the router, starts the HTTP server, the job dispatcher (with the local executor) and the refit
+// loop, and runs until SIGTERM or SIGINT. Then it stops accepting, lets running jobs stop at a
+// clean point (back to queued) and returns 0. Call from the main thread before any other thread
+// is started.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
-repose_test(server_unit_tests LABEL unit SOURCES worker_pool_test.cpp http_server_test.cpp
-  LIBS repose_server)
+repose_test(server_unit_tests LABEL unit SOURCES dispatcher_test.cpp
+  http_server_test.cpp LIBS repose_server)
 
 # Tests that start the real `repose serve` binary and talk HTTP to it.
 repose_test(server_process_tests LABEL slow SOURCES serve_test.cpp LIBS SQLite::SQLite3

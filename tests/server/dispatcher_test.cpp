@@ -1,38 +1,25 @@
-#include "server/worker_pool.hpp"
+// The dispatcher with the local executor: every queued job runs once and lands with its result,
+// cancel and stop reach a running job, a failing run is failed with its reason, and outcomes the
+// store refuses (full disk) are retried or, on stop, requeued. Also run under ThreadSanitizer.
+#include "server/executor/dispatcher.hpp"
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
-#include <cmath>
-#include <filesystem>
 #include <thread>
+#include <vector>
 
+#include "server/executor/local_executor.hpp"
+#include "tests/server/store_fixture.hpp"
 
 namespace repose::server {
 namespace {
 
 using namespace std::chrono_literals;
 
-class WorkerPoolTest : public ::testing::Test {
+class DispatcherTest : public StoreFixture {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           (std::string("repose_pool_") +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
-            std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-    store_ = std::make_unique<storage::Store>((dir_ / "t.db").string());
-  }
-  void TearDown() override {
-    store_.reset();
-    std::filesystem::remove_all(dir_);
-  }
-
-  std::int64_t queue(const std::string& hash) {
-    return store_->jobs().insert({"{}", "{}", hash, "tiny"}, false).job.id;
-  }
-
   // A real short run: `steps` steps of 10 ms, progress each step, stops when cancelled.
   static JobRunner stepping_runner(int steps) {
     return [steps](const storage::JobRecord& job, const std::atomic<bool>& cancel,
@@ -51,34 +38,38 @@ class WorkerPoolTest : public ::testing::Test {
         report(r);
       }
       out.kind = JobOutcome::Kind::kDone;
-      out.result.preset = job.preset;
-      out.result.aor_mean_deg = 30.0 + static_cast<double>(job.id);
-      out.result.engine_version = "test";
-      out.result.contact_law = "test";
+      out.result = test_result(job);
       return out;
     };
   }
 
-  template <class Pred>
-  bool wait_for(Pred pred, std::chrono::milliseconds timeout = 5000ms) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < deadline) {
-      if (pred()) return true;
-      std::this_thread::sleep_for(5ms);
-    }
-    return pred();
+  // A short stepping run whose end fills the store (SQLITE_FULL, as on a full disk) with a series
+  // of more pages than the full file can take.
+  JobRunner filling_runner() {
+    return [this, inner = stepping_runner(3)](const storage::JobRecord& job,
+                                              const std::atomic<bool>& cancel,
+                                              const std::function<void(const RunReport&)>& report) {
+      JobOutcome out = inner(job, cancel, report);
+      out.series.t_s.assign(20000, 1.0);
+      out.series.aor_deg.assign(20000, 31.0);
+      store_->set_size_limit(1);
+      return out;
+    };
   }
 
-  std::filesystem::path dir_;
-  std::unique_ptr<storage::Store> store_;
+  // The dispatcher over a local executor of `workers` threads running `runner`.
+  Dispatcher local(JobRunner runner, int workers,
+                   std::function<void(const storage::ResultRecord&)> on_result = nullptr) {
+    return Dispatcher(store_->jobs(), std::make_unique<LocalExecutor>(std::move(runner), workers),
+                      std::move(on_result), nullptr);
+  }
 };
 
-TEST_F(WorkerPoolTest, RunsEveryQueuedJobOnceAndStoresItsResult) {
+TEST_F(DispatcherTest, RunsEveryQueuedJobOnceAndStoresItsResult) {
   std::vector<std::int64_t> ids;
-  for (int i = 0; i < 6; ++i) ids.push_back(queue("h" + std::to_string(i)));
+  for (int i = 0; i < 6; ++i) ids.push_back(queue(std::string("h") + std::to_string(i)));
   std::atomic<int> results{0};
-  WorkerPool pool(
-      *store_, stepping_runner(3), 2, [&](const storage::ResultRecord&) { ++results; }, nullptr);
+  Dispatcher pool = local(stepping_runner(3), 2, [&](const storage::ResultRecord&) { ++results; });
   pool.start();
   pool.notify();
   ASSERT_TRUE(wait_for([&] { return results.load() == 6; }));
@@ -94,9 +85,9 @@ TEST_F(WorkerPoolTest, RunsEveryQueuedJobOnceAndStoresItsResult) {
   EXPECT_EQ(store_->results().count(""), 6);
 }
 
-TEST_F(WorkerPoolTest, CancelStopsARunningJobWithinOneSecond) {
+TEST_F(DispatcherTest, CancelStopsARunningJobWithinOneSecond) {
   const auto id = queue("long");
-  WorkerPool pool(*store_, stepping_runner(100000), 1, nullptr, nullptr);
+  Dispatcher pool = local(stepping_runner(100000), 1);
   pool.start();
   ASSERT_TRUE(
       wait_for([&] { return store_->jobs().get(id)->status == storage::JobStatus::kRunning; }));
@@ -109,9 +100,9 @@ TEST_F(WorkerPoolTest, CancelStopsARunningJobWithinOneSecond) {
   pool.stop();
 }
 
-TEST_F(WorkerPoolTest, StopPutsRunningJobsBackInTheQueue) {
+TEST_F(DispatcherTest, StopPutsRunningJobsBackInTheQueue) {
   const auto id = queue("long");
-  WorkerPool pool(*store_, stepping_runner(100000), 1, nullptr, nullptr);
+  Dispatcher pool = local(stepping_runner(100000), 1);
   pool.start();
   ASSERT_TRUE(wait_for([&] { return store_->jobs().get(id)->progress > 0; }));
   pool.stop();
@@ -123,27 +114,16 @@ TEST_F(WorkerPoolTest, StopPutsRunningJobsBackInTheQueue) {
 
 // The store fills up (SQLITE_FULL, as on a full disk) just as a run ends: its result is kept and
 // written once space returns, and the job is never seen done without its result.
-TEST_F(WorkerPoolTest, AResultRefusedByAFullStoreIsWrittenOnceSpaceReturns) {
+TEST_F(DispatcherTest, AResultRefusedByAFullStoreIsWrittenOnceSpaceReturns) {
   const auto id = queue("full");
   std::atomic<int> results{0};
-  const JobRunner inner = stepping_runner(3);
-  WorkerPool pool(
-      *store_,
-      [&](const storage::JobRecord& job, const std::atomic<bool>& cancel,
-          const std::function<void(const RunReport&)>& report) {
-        JobOutcome out = inner(job, cancel, report);
-        out.series.t_s.assign(20000, 1.0);  // more pages than the full file can take
-        out.series.aor_deg.assign(20000, 31.0);
-        store_->set_size_limit(1);
-        return out;
-      },
-      1, [&](const storage::ResultRecord&) { ++results; }, nullptr);
+  Dispatcher pool = local(filling_runner(), 1, [&](const storage::ResultRecord&) { ++results; });
   pool.start();
-  std::this_thread::sleep_for(WorkerPool::kRecordRetry + 1s);
+  std::this_thread::sleep_for(Dispatcher::kRecordRetry + 1s);
   EXPECT_EQ(store_->jobs().get(id)->status, storage::JobStatus::kRunning);
   EXPECT_EQ(store_->results().count(""), 0);
   store_->set_size_limit(0);
-  ASSERT_TRUE(wait_for([&] { return results.load() == 1; }, WorkerPool::kRecordRetry * 2 + 1s));
+  ASSERT_TRUE(wait_for([&] { return results.load() == 1; }, Dispatcher::kRecordRetry * 2 + 1s));
   pool.stop();
   EXPECT_EQ(store_->jobs().get(id)->status, storage::JobStatus::kDone);
   EXPECT_EQ(store_->jobs().series(id).t_s.size(), 20000u);
@@ -151,20 +131,9 @@ TEST_F(WorkerPoolTest, AResultRefusedByAFullStoreIsWrittenOnceSpaceReturns) {
 }
 
 // Stopping while the store is full: the job goes back to the queue rather than staying running.
-TEST_F(WorkerPoolTest, StoppingWhileTheStoreIsFullRequeuesTheJob) {
+TEST_F(DispatcherTest, StoppingWhileTheStoreIsFullRequeuesTheJob) {
   const auto id = queue("full-stop");
-  const JobRunner inner = stepping_runner(3);
-  WorkerPool pool(
-      *store_,
-      [&](const storage::JobRecord& job, const std::atomic<bool>& cancel,
-          const std::function<void(const RunReport&)>& report) {
-        JobOutcome out = inner(job, cancel, report);
-        out.series.t_s.assign(20000, 1.0);
-        out.series.aor_deg.assign(20000, 31.0);
-        store_->set_size_limit(1);
-        return out;
-      },
-      1, nullptr, nullptr);
+  Dispatcher pool = local(filling_runner(), 1);
   pool.start();
   std::this_thread::sleep_for(500ms);
   pool.stop();
@@ -172,10 +141,9 @@ TEST_F(WorkerPoolTest, StoppingWhileTheStoreIsFullRequeuesTheJob) {
   EXPECT_EQ(store_->results().count(""), 0);
 }
 
-TEST_F(WorkerPoolTest, AFailingRunIsFailedWithItsReasonAndGivesNoResult) {
+TEST_F(DispatcherTest, AFailingRunIsFailedWithItsReasonAndGivesNoResult) {
   const auto id = queue("bad");
-  WorkerPool pool(
-      *store_,
+  Dispatcher pool = local(
       [](const storage::JobRecord&, const std::atomic<bool>&,
          const std::function<void(const RunReport&)>&) {
         JobOutcome out;
@@ -183,9 +151,10 @@ TEST_F(WorkerPoolTest, AFailingRunIsFailedWithItsReasonAndGivesNoResult) {
         out.error = "unstable run: particles escaped";
         return out;
       },
-      1, nullptr, nullptr);
+      1);
   pool.start();
-  ASSERT_TRUE(wait_for([&] { return store_->jobs().get(id)->status == storage::JobStatus::kFailed; }));
+  ASSERT_TRUE(
+      wait_for([&] { return store_->jobs().get(id)->status == storage::JobStatus::kFailed; }));
   pool.stop();
   EXPECT_EQ(store_->jobs().get(id)->error, "unstable run: particles escaped");
   EXPECT_EQ(store_->results().count(""), 0);

@@ -1,0 +1,71 @@
+// Dispatcher: the job queue's side of running jobs, the same for every Executor. One thread
+// claims queued jobs (transactionally) while the executor has a free slot and submits them; what
+// the executor reports is written back: progress, and the outcome - done (result + series in one
+// transaction), failed (with the reason), cancelled, or, when the dispatcher is stopping, back to
+// queued. A write the store refuses (disk full) is retried; a job is never left `running` while
+// the store accepts any write.
+//
+// Thread-safety: notify(), cancel() and busy() may be called from any thread; start() and stop()
+// from the owning thread. mutex_ guards stopping_, generation_ and in_flight_; wake_ signals a
+// change of any of them. The executor's callbacks run on its threads (or on the claim thread) and
+// call on_result/on_throughput there.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "server/executor/executor.hpp"
+#include "storage/job_queue.hpp"
+#include "storage/records.hpp"
+
+namespace repose::server {
+
+class Dispatcher {
+ public:
+  // A refused write of an outcome is retried this often, this many times (then smaller writes).
+  static constexpr std::chrono::seconds kRecordRetry{2};
+  static constexpr int kRecordAttempts = 15;
+
+  // on_result is called after a result was committed; on_throughput with each progress report
+  // that measured one (particle steps per second). Either may be empty.
+  Dispatcher(storage::JobQueue& jobs, std::unique_ptr<Executor> executor,
+             std::function<void(const storage::ResultRecord&)> on_result,
+             std::function<void(double)> on_throughput);
+  ~Dispatcher();
+
+  void start();
+  void notify();                 // a job was queued
+  void cancel(std::int64_t id);  // stop this job if the executor runs it
+  std::size_t busy() const;      // jobs claimed and not yet recorded
+  // Stops claiming, asks running jobs to stop at a clean point, puts them back to queued and
+  // waits until every outcome is recorded.
+  void stop();
+
+ private:
+  void run();
+  std::optional<storage::JobRecord> claim();
+  JobCallbacks callbacks_for(const storage::JobRecord& job);
+  void finish(const storage::JobRecord& job, JobOutcome outcome);
+  void store_outcome(const storage::JobRecord& job, JobOutcome& outcome, bool stopping);
+  void record_outcome(const storage::JobRecord& job, JobOutcome& outcome, bool stopping);
+
+  storage::JobQueue& jobs_;
+  const std::unique_ptr<Executor> executor_;
+  std::function<void(const storage::ResultRecord&)> on_result_;
+  std::function<void(double)> on_throughput_;
+
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stopping_ = false;
+  std::uint64_t generation_ = 0;  // bumped by notify()
+  std::size_t in_flight_ = 0;     // claimed and not yet recorded
+  std::thread thread_;            // the claim thread
+};
+
+}  // namespace repose::server
