@@ -3,46 +3,19 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <filesystem>
 #include <thread>
 
 #include "model/predict.hpp"
 #include "service/model_registry.hpp"
+#include "tests/server/store_fixture.hpp"
 
 namespace repose::service {
 namespace {
 
 using namespace std::chrono_literals;
 
-class RefitLoopTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           (std::string("repose_refit_") +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
-            std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-    store_ = std::make_unique<storage::Store>((dir_ / "t.db").string());
-  }
-  void TearDown() override {
-    store_.reset();
-    std::filesystem::remove_all(dir_);
-  }
-
-  template <class Pred>
-  bool wait_for(Pred pred, std::chrono::milliseconds timeout = 5000ms) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < deadline) {
-      if (pred()) return true;
-      std::this_thread::sleep_for(5ms);
-    }
-    return pred();
-  }
-
-  std::filesystem::path dir_;
-  std::unique_ptr<storage::Store> store_;
-};
+// A temporary store (store_) and wait_for, as the dispatcher tests use.
+class RefitLoopTest : public server::StoreFixture {};
 
 // Results of eq. 3 with a = 25 instead of 19.07 (the other coefficients as printed).
 storage::ResultRecord synthetic(double mu_s, double mu_r, double rpm) {
