@@ -1,0 +1,63 @@
+"""The requests issue 12 names (D1, D2, D3, D5, D6), for the hostile-request test
+(hostile_requests.py)."""
+from judging import Case
+from raw_http import http_request
+
+RESULTS_CSV = b"rpm,mu_s,mu_r,aor_deg,aor_sd_deg\n10,0.5,0.2,30.5,0.4\n20,0.8,0.35,36.0,0.3\n"
+MEASUREMENTS_CSV = (b"rpm,mu_s,mu_r,aor_deg,aor_sd_deg\n5,0.8,0.35,37.25,0.33\n"
+                    b"10,0.8,0.35,37.94,1.4\n20,0.8,0.35,40.28,0.67\n")
+
+
+def issue_cases():
+    """Every request issue 12 names, as a Case each."""
+    deep = "[" * 200000 + "]" * 200000
+    grid = '"grid":{"mu_s":[0.5],"mu_r":[0.1],"rpm":[10]}'
+    poisoned = b"rpm,mu_s,mu_r,aor_deg,aor_sd_deg\n" + b"".join(
+        b"1e-300,%s,0.1,30,1e-300\n" % mu for mu in (b"0.2", b"0.4", b"0.6", b"0.8"))
+
+    def get(group, target, **kw):
+        return Case(group, f"GET {target}", http_request("GET", target), **kw)
+
+    def post(group, target, body, what, ctype="application/json", **kw):
+        return Case(group, f"POST {target}, {what}", http_request("POST", target, body, ctype),
+                    **kw)
+
+    return [
+        get("D1", "/%FF"),
+        get("D1", "/v1/jobs/%FF"),
+        Case("D1", "DELETE /v1/jobs/%FF", http_request("DELETE", "/v1/jobs/%FF")),
+        get("D1", "/v1/sweeps/%FF"),
+        get("D1", "/%c0%ae%c0%ae/etc/passwd"),
+        get("D1", "/v1/predict?mu_s=0.5&mu_r=0.1&rpm=20&%C3=1"),
+        get("D1", "/v1/diagnosis?dataset=%FF"),
+        post("D1", "/v1/results/import?preset=quick", b"\xff" + RESULTS_CSV,
+             "a CSV whose first byte is 0xFF", "text/csv"),
+        post("D1", "/v1/measurements?name=d1", b"\xff" + MEASUREMENTS_CSV,
+             "a CSV whose first byte is 0xFF", "text/csv"),
+        post("D2", "/v1/sweeps", '{"preset":"tiny","base":{"x":' + deep + "}," + grid + "}",
+             "base.x nested 200,000 deep (400 KB)"),
+        post("D2", "/v1/jobs", '{"preset":"tiny","x":' + deep + "}", "x nested 200,000 deep"),
+        post("D2", "/v1/predict", '{"points":' + deep + "}", "points nested 200,000 deep"),
+        post("D2", "/v1/calibrate", '{"measurements":' + deep + "}",
+             "measurements nested 200,000 deep"),
+        post("D2", "/v1/measurements", '{"name":"d2","rows":' + deep + "}",
+             "rows nested 200,000 deep"),
+        post("D3", "/v1/results/import?preset=quick&source=%FF", RESULTS_CSV, "a valid CSV",
+             "text/csv"),
+        post("D3", "/v1/measurements?name=%FF", MEASUREMENTS_CSV, "a valid CSV", "text/csv"),
+        get("D5", "/v1/predict?mu_s=0&mu_r=0&rpm=200&diameter_m=10", expect="predict"),
+        post("D6", "/v1/sweeps",
+             '{"preset":"tiny","grid":{"mu_s":[0.5],"mu_r":[0.1],"rpm":[1e-400]}}',
+             "grid rpm [1e-400]"),
+        post("D6", "/v1/jobs", '{"preset":"tiny","mu_s":0.5,"mu_r":0.1,"rpm":1e-400}',
+             "rpm 1e-400"),
+        post("D6", "/v1/sweeps", '{"preset":"tiny","design":"sobol","n":1.5,"seed":1}',
+             "sobol n 1.5"),
+        post("D6", "/v1/sweeps", '{"preset":"tiny","design":"sobol","n":2,"seed":1.5}',
+             "sobol seed 1.5"),
+        post("D6", "/v1/jobs",
+             '{"preset":"paper","duration_s":600,"mode":"fixed","sample_interval_s":0.01}',
+             "a paper job of 600 s sampled every 0.01 s", status=422),
+        post("D6", "/v1/results/import?preset=quick", poisoned,
+             "four rows of rpm 1e-300 and aor_sd_deg 1e-300", "text/csv"),
+    ]
