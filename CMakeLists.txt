@@ -26,7 +26,7 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -fno-math-errno -DNDEBUG")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -fno-math-errno -g -DNDEBUG")
 # An AVX-512 build of the contact batches, chosen at run time where the CPU has it
-# (engine/contact_batch.cpp). Only in optimised builds, where the contact laws are inlined into
+# (engine/contact/batch.cpp). Only in optimised builds, where the contact laws are inlined into
 # it; a test checks that its object exports nothing else.
 set(REPOSE_AVX512_KERNEL OFF)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT REPOSE_SANITIZE AND NOT REPOSE_TSAN

@@ -2,7 +2,7 @@
 // steps of a settled tiny drum. Reports particle-steps per second as a counter.
 #include <benchmark/benchmark.h>
 
-#include "engine/contact_laws.hpp"
+#include "engine/contact/laws.hpp"
 #include "engine/drum_run.hpp"
 #include "engine/drum_setup.hpp"
 
@@ -11,7 +11,7 @@ namespace {
 using namespace repose::engine;
 
 void BM_MindlinAndRolling(benchmark::State& state) {
-  PairParams p;
+  ContactParams p;
   p.e_star = 1.325e6;
   p.g_star = 4e5;
   p.gamma_n = damping_ratio_from_restitution(0.5);
@@ -23,7 +23,7 @@ void BM_MindlinAndRolling(benchmark::State& state) {
   for (auto _ : state) {
     const double s = std::sqrt(1e-3 * 1e-5);
     const double fn = hertz_normal_force(p, s, 1e-5, 1e-6, u);
-    const double kt0 = 8.0 * p.g_star * s;
+    const double kt0 = mindlin_stiffness(p, s);
     Vec3 ft = mindlin_tangential_force(p, kt0, std::fabs(fn), 1e-6, n, Vec3{u, 0, 0}, 2.4e-5, h.xi);
     Vec3 tr = rolling_torque(p, kt0, std::fabs(fn), 1e-3, n, Vec3{0, 0, u}, 2.4e-5, h.xi_r);
     benchmark::DoNotOptimize(ft);

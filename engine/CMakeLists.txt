@@ -2,7 +2,9 @@
 add_library(repose_engine STATIC
   aor.cpp
   bed_metrics.cpp
-  contact_batch.cpp
+  contact/batch.cpp
+  contact/model.cpp
+  dem_forces.cpp
   dem_system.cpp
   drum_bench.cpp
   drum_run.cpp
@@ -12,6 +14,7 @@ add_library(repose_engine STATIC
   neighbor_list.cpp
   particles.cpp
   psd.cpp
+  spatial_sort.cpp
 )
 target_include_directories(repose_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(repose_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
@@ -19,8 +22,8 @@ target_link_libraries(repose_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 # if-converts them only when floating-point operations may not trap (no effect on results).
 target_compile_options(repose_engine PRIVATE -fno-trapping-math)
 if(REPOSE_AVX512_KERNEL)
-  target_sources(repose_engine PRIVATE contact_batch_avx512.cpp)
-  set_source_files_properties(contact_batch_avx512.cpp PROPERTIES
+  target_sources(repose_engine PRIVATE contact/batch_avx512.cpp)
+  set_source_files_properties(contact/batch_avx512.cpp PROPERTIES
     COMPILE_OPTIONS "-march=x86-64-v4;-mprefer-vector-width=512")
   target_compile_definitions(repose_engine PUBLIC REPOSE_AVX512_KERNEL)
 endif()

@@ -1,25 +1,20 @@
-// DemSystem: spheres in a drum (walls.hpp), Hertz-Mindlin + rolling contacts from an explicit
-// per-pair table, advanced by velocity Verlet (kick-drift-kick) with rotation. SI units.
+// DemSystem: spheres in a drum (walls.hpp), contacts of the contact model (engine/contact/) with
+// an explicit per-kind parameter table, advanced by velocity Verlet (kick-drift-kick) with
+// rotation. SI units.
 // Forces are computed in parallel with OpenMP; every sum runs in a fixed order, so results are
 // bit-identical for any thread count. One instance per run; not thread-safe to share.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
-#include "engine/contact_laws.hpp"
+#include "engine/contact/params.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/particles.hpp"
 #include "engine/walls.hpp"
 
 namespace repose::engine {
-
-// Explicit parameters per pair kind; no mixing rule.
-struct ContactTable {
-  PairParams particle;  // particle-particle
-  PairParams cylinder;  // particle-cylinder
-  PairParams end_wall;  // particle-end plate
-};
 
 // Force [N] and torque [N m] of a particle-particle contact on its pair's second member, kept
 // per transposed list entry (zero unless the pair touches); one 48-byte record, so a contact's
@@ -40,7 +35,7 @@ class DemSystem {
   // Advances one step of dt.
   void step();
 
-  void set_table(const ContactTable& table) { table_ = table; }
+  void set_table(const ContactTable& table);
   void set_omega(double omega_rad_s) { walls_.omega_rad_s = omega_rad_s; }
   void set_gravity(Vec3 g) { gravity_ = g; }
   void set_threads(int threads) { threads_ = threads < 1 ? 1 : threads; }
@@ -81,6 +76,11 @@ class DemSystem {
   void second_member_pass(double kick_h);
   // Adds the cylinder's and plates' force and torque on particle i (and keeps their histories).
   void wall_forces(std::size_t i, Vec3& fi, Vec3& ti);
+  // The walls a particle can touch, as indices into its WallHistory and bits of wall_touch_.
+  enum Wall { kCylinder = 0, kTopPlate = 1, kBottomPlate = 2 };
+  // A particle's springs with each wall. (A pair's springs live in its neighbour-list slot, which
+  // carries them over at every rebuild.)
+  using WallHistory = std::array<ContactHistory, 3>;
   CellGridBox grid_box() const;
 
   DrumWalls walls_;
@@ -98,11 +98,10 @@ class DemSystem {
   Particles p_;
   NeighborList list_;
   std::vector<Vec3> x_at_build_;
-  std::vector<std::uint8_t> touching_;            // per slot: in contact at the last evaluation
-  std::vector<PairShare> second_share_;           // per transposed entry
-  std::vector<ContactHistory> cylinder_history_;  // per particle
-  std::vector<ContactHistory> plate_history_;     // per particle, 2 plates
-  std::vector<std::uint8_t> wall_touch_;          // per particle: bits cylinder, top, bottom
+  std::vector<std::uint8_t> touching_;     // per slot: in contact at the last evaluation
+  std::vector<PairShare> second_share_;    // per transposed entry
+  std::vector<WallHistory> wall_history_;  // per particle
+  std::vector<std::uint8_t> wall_touch_;   // per particle: bit 1 << Wall when touching it
 };
 
 }  // namespace repose::engine

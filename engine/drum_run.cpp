@@ -8,6 +8,7 @@
 
 #include "engine/aor.hpp"
 #include "engine/bed_metrics.hpp"
+#include "engine/contact/laws.hpp"
 #include "engine/dem_system.hpp"
 #include "engine/drum_setup.hpp"
 #include "engine/fill.hpp"
@@ -67,7 +68,7 @@ SettleOutcome settle(const DrumSpec& spec, const RunControl& control, const Size
   }
   const double rho = particle_density(spec);
   ContactTable table = contact_table(spec, spec.settle_mu_s, spec.settle_mu_r);
-  for (PairParams* p : {&table.particle, &table.cylinder, &table.end_wall})
+  for (ContactParams* p : {&table.particle, &table.cylinder, &table.end_wall})
     p->gamma_t = std::max(p->gamma_t, p->gamma_n);
   DemSystem sys(walls_of(spec, 0.0), table, Vec3{0, 0, -spec.gravity_m_s2}, dt, skin_of(psd),
                 control.threads);

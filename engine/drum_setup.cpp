@@ -3,23 +3,6 @@
 #include <cmath>
 
 namespace repose::engine {
-namespace {
-
-PairParams pair(const DrumSpec& s, double e_star, double g_star, double mu_s, double mu_r) {
-  PairParams p;
-  p.e_star = e_star;
-  p.g_star = g_star;
-  p.gamma_n = damping_ratio_from_restitution(s.restitution);
-  p.gamma_t = s.tangential_damping;
-  p.eta_r = s.rolling_damping_kg_s;
-  p.sliding_no_slip = std::isinf(mu_s);
-  p.mu_s = p.sliding_no_slip ? 0.0 : mu_s;
-  p.rolling_no_slip = std::isinf(mu_r);
-  p.mu_r = p.rolling_no_slip ? 0.0 : mu_r;
-  return p;
-}
-
-}  // namespace
 
 double omega_of(const DrumSpec& s) {
   return s.rpm * 2.0 * M_PI / 60.0;
@@ -40,9 +23,13 @@ ContactTable contact_table(const DrumSpec& s, double mu_s, double mu_r) {
     g_pw = 2.0 * g_pp;
   }
   ContactTable t;
-  t.particle = pair(s, e_pp, g_pp, mu_s, mu_r);
-  t.cylinder = pair(s, e_pw, g_pw, s.cylinder_mu_s, s.cylinder_mu_r);
-  t.end_wall = pair(s, e_pw, g_pw, s.end_wall_mu_s, s.end_wall_mu_r);
+  auto kind = [&s](double e_star, double g_star, double mu_s, double mu_r) {
+    return contact_params(e_star, g_star, s.restitution, s.tangential_damping,
+                          s.rolling_damping_kg_s, mu_s, mu_r);
+  };
+  t.particle = kind(e_pp, g_pp, mu_s, mu_r);
+  t.cylinder = kind(e_pw, g_pw, s.cylinder_mu_s, s.cylinder_mu_r);
+  t.end_wall = kind(e_pw, g_pw, s.end_wall_mu_s, s.end_wall_mu_r);
   return t;
 }
 

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/contact_laws.hpp"
+#include "engine/contact/params.hpp"
 #include "engine/vec3.hpp"
 
 namespace repose::engine {

@@ -3,7 +3,7 @@
 # out-of-line contact law compiled there could be picked by the linker for the portable code and
 # crash CPUs without AVX-512. Usage: avx512_exports_check.sh path/to/librepose_engine.a
 set -euo pipefail
-symbols=$(nm -g --defined-only -A -C "$1" | grep 'contact_batch_avx512' || true)
+symbols=$(nm -g --defined-only -A -C "$1" | grep 'batch_avx512\.cpp\.o' || true)
 grep -q 'resolve_batch_avx512' <<<"$symbols" || { echo "no AVX-512 loop in $1"; exit 1; }
 extra=$(grep -v 'resolve_batch_avx512' <<<"$symbols" || true)
 if [[ -n "$extra" ]]; then

@@ -1,6 +1,6 @@
 // The batched contact loop against the single-contact laws, and its instruction-set variants
 // against each other (they must agree bit for bit, or results would depend on the CPU).
-#include "engine/contact_batch.hpp"
+#include "engine/contact/batch.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,13 +8,14 @@
 #include <cstring>
 #include <random>
 
-#include "engine/contact_batch_kernels.hpp"
+#include "engine/contact/batch_kernels.hpp"
+#include "engine/contact/model.hpp"
 
 namespace repose::engine {
 namespace {
 
-PairParams paper_like_params() {
-  PairParams p;
+ContactParams paper_like_params() {
+  ContactParams p;
   p.e_star = 1.12e6;
   p.g_star = 2.0e5;
   p.gamma_n = damping_ratio_from_restitution(0.5);
@@ -49,7 +50,7 @@ ContactBatch random_batch(int size, unsigned seed) {
 }
 
 TEST(ContactBatch, MatchesTheSingleContactLaws) {
-  const PairParams p = paper_like_params();
+  const ContactParams p = paper_like_params();
   const double dt = 2.4e-5;
   ContactBatch b = random_batch(ContactBatch::kCapacity, 7);
   const ContactBatch in = b;
@@ -83,7 +84,7 @@ TEST(ContactBatch, MatchesTheSingleContactLaws) {
 TEST(ContactBatch, Avx512LoopAgreesBitForBitWithThePortableOne) {
 #ifdef REPOSE_AVX512_KERNEL
   if (!avx512_kernel_available()) GTEST_SKIP() << "this CPU has no x86-64-v4";
-  const PairParams p = paper_like_params();
+  const ContactParams p = paper_like_params();
   for (int size : {ContactBatch::kCapacity, 61, 3}) {
     ContactBatch a = random_batch(size, 11 + static_cast<unsigned>(size));
     ContactBatch b = a;

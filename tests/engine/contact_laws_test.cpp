@@ -1,5 +1,5 @@
 // Contact laws against closed-form numbers (contact-model.md §2-§4, §8, §13.4).
-#include "engine/contact_laws.hpp"
+#include "engine/contact/laws.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@ TEST(ContactLaws, RayleighTimeOfSmallestPaperParticle) {
 }
 
 TEST(ContactLaws, HertzForceIsNotClippedWhenDampingDominates) {
-  PairParams p;
+  ContactParams p;
   p.e_star = 1e6;
   p.gamma_n = damping_ratio_from_restitution(0.5);
   const double delta = 1e-7, r_eff = 1e-3, s = std::sqrt(r_eff * delta);
@@ -41,7 +41,7 @@ TEST(ContactLaws, ProjectionKeepsLengthAndRemovesNormalPart) {
 }
 
 TEST(ContactLaws, MindlinSticksBelowAndSlipsAboveCoulomb) {
-  PairParams p;
+  ContactParams p;
   p.g_star = 4e5;
   p.mu_s = 0.5;
   const double kt0 = 8.0 * p.g_star * 1e-5;
@@ -69,7 +69,7 @@ TEST(ContactLaws, MindlinSticksBelowAndSlipsAboveCoulomb) {
 }
 
 TEST(ContactLaws, RollingTorqueCapIsMuRTimesRStarTimesN) {
-  PairParams p;
+  ContactParams p;
   p.mu_r = 0.35;
   const double kr = 1000.0, r_eff = 2e-3, normal = 0.1;
   const Vec3 n{0, 0, 1};

@@ -2,14 +2,14 @@
 // (a long periodic box) or one flat plate, so single contacts can be studied in isolation.
 #pragma once
 
-#include "engine/contact_laws.hpp"
+#include "engine/contact/laws.hpp"
 #include "engine/dem_system.hpp"
 
 namespace repose::engine::testing {
 
 // Softened polypropylene as in the paper drum (contact-model.md §10, literal E*, G*).
-inline PairParams pp_params(double restitution, double mu_s, double mu_r) {
-  PairParams p;
+inline ContactParams pp_params(double restitution, double mu_s, double mu_r) {
+  ContactParams p;
   p.e_star = 1.325e6;
   p.g_star = 4.0e5;
   p.gamma_n = damping_ratio_from_restitution(restitution);

@@ -1,11 +1,11 @@
-#include "engine/contact_batch.hpp"
+#include "engine/contact/batch.hpp"
 
-#include "engine/contact_batch_kernels.hpp"
-#include "engine/contact_batch_lanes.hpp"
+#include "engine/contact/batch_kernels.hpp"
+#include "engine/contact/batch_lanes.hpp"
 
 namespace repose::engine {
 
-void resolve_batch_portable(const PairParams& p, double dt, ContactBatch& b) {
+void resolve_batch_portable(const ContactParams& p, double dt, ContactBatch& b) {
   resolve_batch_lanes(p, dt, b);
 }
 
@@ -18,7 +18,7 @@ bool avx512_kernel_available() {
 #endif
 }
 
-void resolve_batch(const PairParams& p, double dt, ContactBatch& b) {
+void resolve_batch(const ContactParams& p, double dt, ContactBatch& b) {
 #ifdef REPOSE_AVX512_KERNEL
   if (avx512_kernel_available()) {
     resolve_batch_avx512(p, dt, b);

@@ -1,33 +1,16 @@
-// Contact laws of the Hertz-Mindlin + rolling-friction model (contact-model.md §2-§4), each a
-// small pure function over plain parameter and state structs, in the spirit of LAMMPS's
-// GRANULAR sub-models: normal, damping, tangential and rolling are separate. SI units.
-// Stateless apart from the per-contact history passed in by reference; thread-safe.
+// The sub-laws of the contact model (docs/contact-model.md §2-§4, §8), each a small pure
+// function over plain parameter and state structs, in the spirit of LAMMPS's GRANULAR
+// sub-models: normal, damping, tangential and rolling are separate. engine/contact/model.hpp
+// combines them into one contact. SI units. Stateless apart from the springs passed in by
+// reference; thread-safe.
 #pragma once
 
 #include <cmath>
 
+#include "engine/contact/params.hpp"
 #include "engine/vec3.hpp"
 
 namespace repose::engine {
-
-// One row of the per-pair parameter table. No mixing rule: every pair kind has its own row.
-struct PairParams {
-  double e_star = 0.0;           // effective Young's modulus E* [Pa]
-  double g_star = 0.0;           // effective shear modulus G* [Pa]
-  double gamma_n = 0.0;          // normal damping ratio (dimensionless, from restitution)
-  double gamma_t = 0.0;          // tangential damping ratio (dimensionless)
-  double mu_s = 0.0;             // sliding friction; ignored when sliding_no_slip
-  bool sliding_no_slip = false;  // "infinite" sliding friction: the spring never slips
-  double mu_r = 0.0;             // rolling friction (lever arm R*); ignored when rolling_no_slip
-  bool rolling_no_slip = false;  // "infinite" rolling friction
-  double eta_r = 0.0;            // rolling damping [kg/s], absolute
-};
-
-// Per-contact history: tangential spring xi and rolling spring xi_r [m]. Zero at creation.
-struct ContactHistory {
-  Vec3 xi;
-  Vec3 xi_r;
-};
 
 // gamma_n from the coefficient of restitution e in (0, 1]: sqrt(5 L / (L + pi^2)), L = ln(e)^2.
 inline double damping_ratio_from_restitution(double e) {
@@ -39,7 +22,7 @@ inline double damping_ratio_from_restitution(double e) {
 // Hertz normal force [N] with restitution-derived damping, never clipped at zero.
 //   s = sqrt(R* delta) [m]; k_n = 4/3 E* s; F_n = k_n delta - gamma_n sqrt(m* k_n) u_n.
 // u_n > 0 means the pair separates.
-inline double hertz_normal_force(const PairParams& p, double s, double delta, double m_eff,
+inline double hertz_normal_force(const ContactParams& p, double s, double delta, double m_eff,
                                  double u_n) {
   const double kn = (4.0 / 3.0) * p.e_star * s;
   return kn * delta - p.gamma_n * std::sqrt(m_eff * kn) * u_n;
@@ -50,8 +33,17 @@ inline double hertz_energy(double e_star, double s, double delta) {
   return (8.0 / 15.0) * e_star * s * delta * delta;
 }
 
+// The Mindlin reference stiffness kt0 = 8 G* sqrt(R* delta) [N/m], s = sqrt(R* delta) [m]. The
+// rolling spring uses it as is; the sliding spring uses (2/3) kt0 (mindlin_spring_stiffness).
+inline double mindlin_stiffness(const ContactParams& p, double s) {
+  return 8.0 * p.g_star * s;
+}
+inline double mindlin_spring_stiffness(double kt0) {
+  return (2.0 / 3.0) * kt0;
+}
+
 // The laws below compute every branch and choose at the end, so that a loop over many contacts
-// (contact_batch.hpp) vectorises; the results are those of the plain if/else reading.
+// (engine/contact/batch.hpp) vectorises; the results are those of the plain if/else reading.
 
 // The Coulomb coefficient of a law: mu, or +infinity with the no-slip flag. Arithmetic rather than
 // a branch (ns / (1 - ns) is 0 or +inf), so a loop over contacts stays vectorisable.
@@ -74,12 +66,12 @@ inline Vec3 project_to_tangent_plane(Vec3 spring, Vec3 n) {
 //   kt0 = 8 G* sqrt(R* delta); F_e = -(2/3) kt0 xi; Coulomb test on the elastic part, strict.
 // xi is projected and advanced by u_t dt here. N = |F_n|. Inactive (zero force, xi untouched)
 // when N = 0, or mu_s = 0 without no-slip.
-inline Vec3 mindlin_tangential_force(const PairParams& p, double kt0, double normal_abs,
+inline Vec3 mindlin_tangential_force(const ContactParams& p, double kt0, double normal_abs,
                                      double m_eff, Vec3 n, Vec3 u_t, double dt, Vec3& xi) {
   const double limit = coulomb_cap(p.mu_s, p.sliding_no_slip) * normal_abs;  // +inf: no slip
   const bool active = limit > 0.0;
   const Vec3 advanced = project_to_tangent_plane(xi, n) + dt * u_t;
-  const double kt = (2.0 / 3.0) * kt0;
+  const double kt = mindlin_spring_stiffness(kt0);
   const Vec3 fe = -kt * advanced;
   const double fe2 = norm2(fe);
   const bool stick = fe2 < limit * limit;
@@ -94,8 +86,8 @@ inline Vec3 mindlin_tangential_force(const PairParams& p, double kt0, double nor
 //   v_r = -R* n x (w_P - w_I); F_r = -k_r xi_r - eta_r v_r, capped at mu_r N (test on the total);
 //   T_P = R* n x F_r (the torque on I is -T_P). k_r = kt0 (the Mindlin stiffness, no 2/3).
 // Inactive (zero torque, xi_r untouched) when N = 0, or mu_r = 0 without no-slip.
-inline Vec3 rolling_torque(const PairParams& p, double kr, double normal_abs, double r_eff, Vec3 n,
-                           Vec3 dw, double dt, Vec3& xi_r) {
+inline Vec3 rolling_torque(const ContactParams& p, double kr, double normal_abs, double r_eff,
+                           Vec3 n, Vec3 dw, double dt, Vec3& xi_r) {
   const double limit = coulomb_cap(p.mu_r, p.rolling_no_slip) * normal_abs;  // +inf: no slip
   const bool active = limit > 0.0;
   const Vec3 v_r = -r_eff * cross(n, dw);

@@ -1,0 +1,12 @@
+// resolve_batch's loop for x86-64-v4 (AVX-512, eight lanes); built only on x86-64 and called only
+// where the CPU has it (see batch.cpp).
+#include "engine/contact/batch_kernels.hpp"
+#include "engine/contact/batch_lanes.hpp"
+
+namespace repose::engine {
+
+void resolve_batch_avx512(const ContactParams& p, double dt, ContactBatch& b) {
+  resolve_batch_lanes(p, dt, b);
+}
+
+}  // namespace repose::engine

@@ -1,0 +1,250 @@
+// DemSystem's force evaluation: the pair pass (particle-particle contacts gathered into batches
+// for engine/contact/batch.hpp), then per particle the second-member shares, the walls, gravity
+// and the closing half-kick.
+#include <algorithm>
+
+#include "engine/contact/batch.hpp"
+#include "engine/contact/geometry.hpp"
+#include "engine/dem_system.hpp"
+
+namespace repose::engine {
+
+void DemSystem::compute_forces(double kick_h) {
+  pair_pass();
+  second_member_pass(kick_h);
+}
+
+namespace {
+
+// Everything the pair pass reads and writes, as raw pointers copied into locals by pair_block,
+// so that the compiler keeps them in registers (stores through the byte-sized touching flags
+// may alias anything reached through memory).
+struct PairPassArrays {
+  const Vec3* x;
+  const Vec3* v;
+  const Vec3* w;
+  const double* r;
+  const double* m;
+  Vec3* f;
+  Vec3* t;
+  ContactHistory* hist;
+  PairShare* share;
+  std::uint8_t* touching;
+  const std::uint32_t* begin;
+  const std::uint32_t* partner;
+  const std::uint32_t* entry;
+  ContactParams params;
+  double dt;
+  double period;      // axial period [m] when kPeriodic
+  double inv_period;  // its inverse [1/m]
+};
+
+// The pairs whose first member is in [i0, i1): each touching one goes to a batch, which is
+// resolved several contacts at a time when full. The first member's share is summed into f, t
+// in slot order (only this block owns those particles); the second member's share goes to the
+// slot's transposed entry. Slots not in contact write only a batch row, which the next one
+// overwrites, unless the contact has just broken.
+template <bool kPeriodic>
+void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
+  const Vec3* const x = a.x;
+  const Vec3* const v = a.v;
+  const Vec3* const w = a.w;
+  const double* const r = a.r;
+  const double* const m = a.m;
+  Vec3* const f = a.f;
+  Vec3* const t = a.t;
+  ContactHistory* const hist = a.hist;
+  PairShare* const share = a.share;
+  std::uint8_t* const touching = a.touching;
+  const std::uint32_t* const begin = a.begin;
+  const std::uint32_t* const partner = a.partner;
+  const std::uint32_t* const entry = a.entry;
+  const ContactParams pp = a.params;
+  const double dt = a.dt, period = a.period, inv_period = a.inv_period;
+
+  ContactBatch batch;
+  int size = 0;
+  auto flush = [&] {
+    for (int c = 0; c < size; ++c) {
+      const std::uint32_t i = batch.particle[c], j = batch.partner[c], k = batch.slot[c];
+      batch.rp[c] = r[i], batch.ri[c] = r[j];
+      batch.mp[c] = m[i], batch.mi[c] = m[j];
+      const Vec3 dv = v[i] - v[j];
+      batch.vx[c] = dv.x, batch.vy[c] = dv.y, batch.vz[c] = dv.z;
+      batch.wpx[c] = w[i].x, batch.wpy[c] = w[i].y, batch.wpz[c] = w[i].z;
+      batch.wix[c] = w[j].x, batch.wiy[c] = w[j].y, batch.wiz[c] = w[j].z;
+      const ContactHistory& h = hist[k];
+      batch.sx[c] = h.xi.x, batch.sy[c] = h.xi.y, batch.sz[c] = h.xi.z;
+      batch.rx[c] = h.xi_r.x, batch.ry[c] = h.xi_r.y, batch.rz[c] = h.xi_r.z;
+    }
+    batch.size = size;
+    resolve_batch(pp, dt, batch);
+    for (int c = 0; c < size; ++c) {
+      const std::uint32_t i = batch.particle[c], k = batch.slot[c];
+      f[i] += Vec3{batch.fx[c], batch.fy[c], batch.fz[c]};
+      t[i] += Vec3{batch.tpx[c], batch.tpy[c], batch.tpz[c]};
+      PairShare& s = share[entry[k]];
+      s.force = -Vec3{batch.fx[c], batch.fy[c], batch.fz[c]};
+      s.torque = Vec3{batch.tix[c], batch.tiy[c], batch.tiz[c]};
+      hist[k].xi = Vec3{batch.sx[c], batch.sy[c], batch.sz[c]};
+      hist[k].xi_r = Vec3{batch.rx[c], batch.ry[c], batch.rz[c]};
+    }
+    size = 0;
+  };
+  for (std::size_t i = i0; i < i1; ++i) {
+    f[i] = Vec3{};
+    t[i] = Vec3{};
+    const Vec3 xi = x[i];
+    const double ri = r[i];
+    const std::uint32_t k_end = begin[i + 1];
+    for (std::uint32_t k = begin[i]; k < k_end; ++k) {
+      const std::uint32_t j = partner[k];
+      Vec3 d = xi - x[j];
+      if constexpr (kPeriodic) d.y = nearest_image(d.y, period, inv_period);
+      int in = spheres_touch(d, ri, r[j]) ? 1 : 0;
+      // Opaque to the optimiser: without this it turns the test into a jump on the comparison,
+      // which mispredicts on about a third of the slots.
+      asm("" : "+r"(in));
+      if (in != touching[k]) [[unlikely]] {  // contact made or broken
+        touching[k] = static_cast<std::uint8_t>(in);
+        if (in == 0) {
+          hist[k] = ContactHistory{};
+          share[entry[k]] = PairShare{};
+        }
+      }
+      // Every slot is written to the next batch row; only a touching one advances the row, so
+      // the contact test does not branch.
+      batch.particle[size] = static_cast<std::uint32_t>(i);
+      batch.partner[size] = j;
+      batch.slot[size] = k;
+      batch.dx[size] = d.x, batch.dy[size] = d.y, batch.dz[size] = d.z;
+      // The flush reads a touching slot's springs and writes its share, which lies far from the
+      // slots around it (transposed order): start both now, for every slot.
+      __builtin_prefetch(&hist[k]), __builtin_prefetch(&share[entry[k]], 1);
+      size += in;
+      if (size == ContactBatch::kCapacity) flush();
+    }
+  }
+  flush();
+}
+
+}  // namespace
+
+void DemSystem::pair_pass() {
+  const std::size_t n = p_.size();
+  PairPassArrays a;
+  a.x = p_.x.data(), a.v = p_.v.data(), a.w = p_.w.data();
+  a.r = p_.r.data(), a.m = p_.m.data();
+  a.f = p_.f.data(), a.t = p_.t.data();
+  a.hist = list_.history().data();
+  a.share = second_share_.data();
+  a.touching = touching_.data();
+  a.begin = list_.begins(), a.partner = list_.partners(), a.entry = list_.transposed_entries();
+  a.params = table_.particle;
+  a.dt = dt_;
+  a.period = walls_.length_m, a.inv_period = inv_length_;
+  const bool periodic = walls_.periodic_axial;
+  // Blocks of kBlock first members. A batch depends only on its block, never on the thread that
+  // runs it, so results are bit-identical for any thread count.
+  constexpr std::size_t kBlock = 16;
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::size_t blk = 0; blk < blocks; ++blk) {
+    const std::size_t i0 = blk * kBlock, i1 = std::min(n, i0 + kBlock);
+    if (periodic) {
+      pair_block<true>(a, i0, i1);
+    } else {
+      pair_block<false>(a, i0, i1);
+    }
+  }
+}
+
+void DemSystem::second_member_pass(double kick_h) {
+  // Gathers second-member shares (stored in transposed order, so each particle reads a
+  // contiguous run) in slot order, then walls (only for the few particles near one, or leaving
+  // one) and gravity, then the closing half-kick.
+  const std::size_t n = p_.size();
+  const Vec3* const x = p_.x.data();
+  const double* const r = p_.r.data();
+  const double* const m = p_.m.data();
+  const double* const inv_m = p_.inv_m.data();
+  const double* const inv_i = p_.inv_i.data();
+  Vec3* const v = p_.v.data();
+  Vec3* const w = p_.w.data();
+  Vec3* const f = p_.f.data();
+  Vec3* const t = p_.t.data();
+  const PairShare* const share = second_share_.data();
+  const std::uint32_t* const second_begin = list_.second_begins();
+  const std::uint8_t* const wall_touch = wall_touch_.data();
+  const double radius = walls_.radius_m;
+  const double half = 0.5 * walls_.length_m;
+  const bool cylinder = walls_.cylinder;
+  const bool plates = !walls_.periodic_axial;
+  const Vec3 g = gravity_;
+  const bool kick = kick_h > 0.0;
+  const double h = kick_h;
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 fi = f[i], ti = t[i];
+    const std::uint32_t q_end = second_begin[i + 1];
+    for (std::uint32_t q = second_begin[i]; q < q_end; ++q) {
+      fi += share[q].force;
+      ti += share[q].torque;
+    }
+    const Vec3 xi = x[i];
+    const double ri = r[i];
+    const bool near_cylinder = cylinder && may_touch_cylinder(xi, ri, radius);
+    const bool near_plate = plates && (end_wall_geometry(xi, ri, half, 1.0).delta > 0.0 ||
+                                       end_wall_geometry(xi, ri, half, -1.0).delta > 0.0);
+    if (near_cylinder || near_plate || wall_touch[i] != 0) wall_forces(i, fi, ti);
+    fi += m[i] * g;
+    f[i] = fi;
+    t[i] = ti;
+    if (kick) {
+      v[i] += (h * inv_m[i]) * fi;
+      w[i] += (h * inv_i[i]) * ti;
+    }
+  }
+}
+
+void DemSystem::wall_forces(std::size_t i, Vec3& fi, Vec3& ti) {
+  const Vec3 xi = p_.x[i];
+  const Vec3 vi = p_.v[i];
+  const Vec3 wi = p_.w[i];
+  const double ri = p_.r[i];
+  const double mi = p_.m[i];
+  const double omega = walls_.omega_rad_s;
+  std::uint8_t& touch = wall_touch_[i];
+  WallHistory& hist = wall_history_[i];
+  // A wall history is cleared when its contact ends, not rewritten at every step without one.
+  auto wall = [&](Wall kind, bool in_contact, const ContactParams& p, const WallGeometry& g) {
+    const int bit = 1 << kind;
+    ContactHistory& h = hist[kind];
+    if (in_contact) {
+      Vec3 arm;
+      const ContactInput c = wall_contact(g, xi, vi, wi, ri, mi, omega, arm);
+      const ContactOutput o = resolve_contact(p, c, dt_, h.xi, h.xi_r);
+      fi += o.force;
+      ti += wall_torque(arm, o);
+      touch |= bit;
+    } else if (touch & bit) {
+      h = ContactHistory{};
+      touch &= ~bit;
+    }
+  };
+  if (walls_.cylinder) {
+    // Within reach, rho > 0: the normal is defined.
+    const bool near = may_touch_cylinder(xi, ri, walls_.radius_m);
+    const WallGeometry g = near ? cylinder_geometry(xi, ri, walls_.radius_m) : WallGeometry{};
+    wall(kCylinder, near && g.delta > 0.0, table_.cylinder, g);
+  }
+  if (!walls_.periodic_axial) {
+    const double half = 0.5 * walls_.length_m;
+    const WallGeometry top = end_wall_geometry(xi, ri, half, 1.0);
+    wall(kTopPlate, top.delta > 0.0, table_.end_wall, top);
+    const WallGeometry bottom = end_wall_geometry(xi, ri, half, -1.0);
+    wall(kBottomPlate, bottom.delta > 0.0, table_.end_wall, bottom);
+  }
+}
+
+}  // namespace repose::engine
