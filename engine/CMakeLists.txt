@@ -1,4 +1,4 @@
-# repose_engine: the DEM library. Links only the standard library, Eigen and OpenMP; no I/O.
+# repose_engine: the DEM library. Links only the standard library and OpenMP; no I/O.
 add_library(repose_engine STATIC
   aor.cpp
   bed_metrics.cpp
@@ -17,7 +17,7 @@ add_library(repose_engine STATIC
   spatial_sort.cpp
 )
 target_include_directories(repose_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(repose_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(repose_engine PUBLIC OpenMP::OpenMP_CXX)
 # The contact laws choose values instead of branching so that contact batches vectorise; GCC
 # if-converts them only when floating-point operations may not trap (no effect on results).
 target_compile_options(repose_engine PRIVATE -fno-trapping-math)
