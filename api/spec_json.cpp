@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "engine/contact/model.hpp"
 #include "engine/drum_run.hpp"
 #include "engine/fnv1a.hpp"
 #include "repose/version.hpp"
@@ -299,12 +300,11 @@ json spec_to_json(const DrumSpec& s) {
     psd.push_back({{"diameter_m", q.diameter_m}, {"cumulative_volume", q.cumulative_volume}});
   j["psd"] = psd;
   j["engine_version"] = kVersion;
+  const engine::ContactLawId& law = engine::kContactLaw;
   j["contact_law"] = {
-      {"name", "hertz-mindlin-rolling"},
-      {"version", "mercurydpm-2023.04"},
-      {"normal", "Hertz, k_n = 4/3 E* sqrt(R* delta), restitution damping, not clipped"},
-      {"tangential", "Mindlin no-slip, F = -(2/3) 8 G* sqrt(R* delta) xi, history projected"},
-      {"rolling", "spring-dashpot-slider, k_r = 8 G* sqrt(R* delta), lever arm R*, cap mu_r N"},
+      {"name", law.name},       {"version", law.version},
+      {"normal", law.normal},   {"tangential", law.tangential},
+      {"rolling", law.rolling},
   };
   return j;
 }

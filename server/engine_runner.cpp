@@ -4,25 +4,12 @@
 #include <memory>
 
 #include "api/spec_json.hpp"
+#include "engine/contact/model.hpp"
 #include "engine/drum_run.hpp"
 #include "server/log.hpp"
 #include "storage/bed_cache.hpp"
 
 namespace repose::server {
-namespace {
-
-std::string contact_law_of(const nlohmann::json& spec) {
-  auto it = spec.find("contact_law");
-  if (it == spec.end()) return "unknown";
-  if (it->is_string()) return it->get<std::string>();
-  if (it->is_object() && it->contains("name") && it->contains("version")) {
-    return (*it)["name"].get<std::string>() + "/" + (*it)["version"].get<std::string>();
-  }
-  return it->dump();
-}
-
-}  // namespace
-
 JobRunner make_engine_runner(int threads, std::string engine_version, std::string bed_dir) {
   auto beds = std::make_shared<storage::BedCache>(std::move(bed_dir));
   return [threads, engine_version, beds](const storage::JobRecord& job,
@@ -74,7 +61,6 @@ JobRunner make_engine_runner(int threads, std::string engine_version, std::strin
       log_line("bed cache: could not store the settled bed " + result.bed.fill_key +
                " (disk full or not writable); the next job of this fill settles again");
     }
-    const nlohmann::json resolved = nlohmann::json::parse(job.spec_json, nullptr, false);
     storage::ResultRecord& r = out.result;
     r.source = "engine";
     r.preset = job.preset;
@@ -91,7 +77,7 @@ JobRunner make_engine_runner(int threads, std::string engine_version, std::strin
     r.wall_time_s = result.wall_time_s + result.settle_wall_time_s;
     r.particle_steps_per_s = result.particle_steps_per_s;
     r.engine_version = engine_version;
-    r.contact_law = resolved.is_discarded() ? "unknown" : contact_law_of(resolved);
+    r.contact_law = engine::contact_law_label();  // the law that ran, whatever the stored spec says
     r.spec_json = job.spec_json;
     out.kind = JobOutcome::Kind::kDone;
     return out;
