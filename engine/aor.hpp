@@ -1,4 +1,4 @@
-// Dynamic angle of repose and its steady state (paper §3; contact-model.md §9).
+// Dynamic angle of repose and its steady state (paper §3; docs/contact-model.md §9).
 // aor_from_centre_of_mass: the angle between gravity and the line from the drum axis to the
 // bed's centre of mass, in the plane normal to the axis (y); unsigned, so it does not depend on
 // the direction of rotation. find_steady: the paper's moving-window rule. Pure functions.

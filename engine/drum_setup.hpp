@@ -17,7 +17,7 @@ double omega_of(const DrumSpec& spec);
 // The spec's PSD table, or Table 1 when it has none.
 std::vector<PsdPoint> psd_of(const DrumSpec& spec);
 
-// Per-pair parameters for particle friction (mu_s, mu_r) (contact-model.md §6, §10).
+// Per-pair parameters for particle friction (mu_s, mu_r) (docs/contact-model.md §6, §10).
 ContactTable contact_table(const DrumSpec& spec, double mu_s, double mu_r);
 
 DrumWalls walls_of(const DrumSpec& spec, double omega);

@@ -26,7 +26,7 @@ enum class AorMode {
 
 // Effective-modulus convention: the paper does not say which one MercuryDPM was fed.
 enum class ModulusConvention {
-  kLiteral,   // E* = E_reduced and G* = G_reduced for every pair (contact-model.md §10 default)
+  kLiteral,   // E* = E_reduced and G* = G_reduced for every pair (docs/contact-model.md §10 default)
   kPhysical,  // E* = E/(2(1-nu^2)), G* = G/(2(2-nu)) for pairs; rigid-wall values for walls
 };
 
@@ -47,7 +47,7 @@ struct DrumSpec {
   std::uint64_t seed = 1;               // insertion and size sampling
   std::int64_t max_particles = 200000;  // refuse specs that would need more
 
-  // Material (reduced moduli, see contact-model.md §10).
+  // Material (reduced moduli, see docs/contact-model.md §10).
   double youngs_modulus_pa = 1.325e6;  // E, already softened x1e-3
   double shear_modulus_pa = 4.0e5;     // G, already softened x1e-3
   double poisson_ratio = 0.4;

@@ -1,5 +1,5 @@
 // Particle size distributions: a volume-cumulative table completed to 0 and 100 % by
-// extrapolating the end bins' slopes (contact-model.md §11 option A), converted to a number
+// extrapolating the end bins' slopes (docs/contact-model.md §11 option A), converted to a number
 // distribution per bin (weight = volume fraction / <r^3>_bin) and sampled with radius uniform
 // in the bin, as MercuryDPM's PSD class does. Diameters in m. Plain values; thread-compatible.
 #pragma once

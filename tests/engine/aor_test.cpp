@@ -1,4 +1,4 @@
-// AoR geometry (contact-model.md §13.6) and the paper's steady-state rule on synthetic series.
+// AoR geometry (docs/contact-model.md §13.6) and the paper's steady-state rule on synthetic series.
 #include "engine/aor.hpp"
 
 #include <gtest/gtest.h>

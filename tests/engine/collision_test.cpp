@@ -1,4 +1,4 @@
-// Head-on collisions of equal spheres (contact-model.md §13.1-2): restitution independent of
+// Head-on collisions of equal spheres (docs/contact-model.md §13.1-2): restitution independent of
 // the impact speed, and the undamped Hertz contact time against theory.
 #include <gtest/gtest.h>
 
@@ -67,7 +67,7 @@ TEST(Collision, UndampedHertzContactTimeMatchesTheory) {
 }
 
 TEST(Collision, DampedContactLastsAboutNinePercentLonger) {
-  // contact-model.md §2: with gamma_n = 0.4818 the duration is 3.5185 / 3.218 = 1.093x.
+  // docs/contact-model.md §2: with gamma_n = 0.4818 the duration is 3.5185 / 3.218 = 1.093x.
   const double ratio = collide(0.5, 0.5).contact_time_s / collide(1.0, 0.5).contact_time_s;
   EXPECT_NEAR(ratio, 3.5185 / 3.218, 0.02);
 }

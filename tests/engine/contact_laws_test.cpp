@@ -1,4 +1,4 @@
-// Contact laws against closed-form numbers (contact-model.md §2-§4, §8, §13.4).
+// Contact laws against closed-form numbers (docs/contact-model.md §2-§4, §8, §13.4).
 #include "engine/contact/laws.hpp"
 
 #include <gtest/gtest.h>

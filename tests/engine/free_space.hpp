@@ -7,7 +7,7 @@
 
 namespace repose::engine::testing {
 
-// Softened polypropylene as in the paper drum (contact-model.md §10, literal E*, G*).
+// Softened polypropylene as in the paper drum (docs/contact-model.md §10, literal E*, G*).
 inline ContactParams pp_params(double restitution, double mu_s, double mu_r) {
   ContactParams p;
   p.e_star = 1.325e6;

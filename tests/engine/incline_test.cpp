@@ -1,4 +1,4 @@
-// A sphere on a tilted flat wall with infinite sliding friction (contact-model.md §13.3): it
+// A sphere on a tilted flat wall with infinite sliding friction (docs/contact-model.md §13.3): it
 // stays at rest while tan(theta) <= mu_r (wall lever arm R* = R) and rolls away above.
 #include <gtest/gtest.h>
 

@@ -43,7 +43,7 @@ TEST(ObliqueImpact, GrossSlidingFollowsImpulseTheory) {
   for (double vn : {0.2, 1.0}) {
     const Rebound b = impact(vn, 4.0 * vn, mu, e, r);
     EXPECT_NEAR((4.0 * vn - b.v_t) / (mu * (1 + e) * vn), 1.0, 0.01) << "vn = " << vn;
-    // The lever arm is R - delta/2 (contact-model.md §1), a few percent short of R at impact.
+    // The lever arm is R - delta/2 (docs/contact-model.md §1), a few percent short of R at impact.
     EXPECT_NEAR(-b.omega * r / (2.5 * mu * (1 + e) * vn), 1.0, 0.04) << "vn = " << vn;
     EXPECT_LT(-b.omega * r, 2.5 * mu * (1 + e) * vn);
   }

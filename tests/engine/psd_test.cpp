@@ -1,4 +1,5 @@
-// Size distribution against contact-model.md §11 (option A numbers) and the Table 1 percentiles.
+// Size distribution against docs/contact-model.md §11 (option A numbers) and the Table 1
+// percentiles.
 #include "engine/psd.hpp"
 
 #include <gtest/gtest.h>

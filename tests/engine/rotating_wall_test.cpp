@@ -1,6 +1,6 @@
 // A particle resting on the rotating cylinder with infinite sliding and rolling friction
-// (contact-model.md §13.5) is carried along and co-rotates with the drum: v_r = 0, so the rolling
-// model must use the wall's own angular velocity (the peers' wall models do not).
+// (docs/contact-model.md §13.5) is carried along and co-rotates with the drum: v_r = 0, so the
+// rolling model must use the wall's own angular velocity (the peers' wall models do not).
 #include <gtest/gtest.h>
 
 #include <cmath>
