@@ -12,7 +12,7 @@
 #include "api/measurements_csv.hpp"
 #include "api/presets.hpp"
 #include "api/query.hpp"
-#include "engine/drum_spec.hpp"
+#include "engine/drum/spec.hpp"
 #include "model/diagnosis.hpp"
 #include "model/model_json.hpp"
 #include "model/reference_models.hpp"

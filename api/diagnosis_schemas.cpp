@@ -2,7 +2,7 @@
 // write them). Statistics are null where they cannot be computed (e.g. a failed fit).
 #include "api/json_schema.hpp"
 #include "api/openapi_schemas.hpp"
-#include "engine/drum_spec.hpp"
+#include "engine/drum/spec.hpp"
 
 namespace repose::api {
 namespace {

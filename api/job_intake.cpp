@@ -4,7 +4,8 @@
 
 #include "api/presets.hpp"
 #include "api/query.hpp"
-#include "engine/drum_run.hpp"
+#include "engine/drum/fill.hpp"
+#include "engine/drum/time_step.hpp"
 
 namespace repose::api {
 

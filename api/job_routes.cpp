@@ -14,7 +14,6 @@
 #include "api/presets.hpp"
 #include "api/query.hpp"
 #include "api/spec_json.hpp"
-#include "engine/drum_run.hpp"
 #include "model/design.hpp"
 #include "model/observation.hpp"
 

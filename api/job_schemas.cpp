@@ -2,7 +2,7 @@
 // api/result_routes.cpp write them).
 #include "api/json_schema.hpp"
 #include "api/openapi_schemas.hpp"
-#include "engine/drum_spec.hpp"
+#include "engine/drum/spec.hpp"
 #include "storage/records.hpp"
 
 namespace repose::api {

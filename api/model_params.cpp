@@ -6,7 +6,7 @@
 #include "api/prediction_limits.hpp"
 #include "api/presets.hpp"
 #include "api/query.hpp"
-#include "engine/drum_spec.hpp"
+#include "engine/drum/spec.hpp"
 #include "model/predict.hpp"
 
 namespace repose::api {

@@ -12,7 +12,7 @@
 #include "api/prediction_limits.hpp"
 #include "api/presets.hpp"
 #include "api/query.hpp"
-#include "engine/drum_spec.hpp"
+#include "engine/drum/spec.hpp"
 #include "model/invert.hpp"
 #include "model/model_json.hpp"
 #include "model/predict.hpp"

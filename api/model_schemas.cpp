@@ -2,7 +2,7 @@
 // form_to_json, api/model_routes.cpp's writers).
 #include "api/json_schema.hpp"
 #include "api/openapi_schemas.hpp"
-#include "engine/drum_spec.hpp"
+#include "engine/drum/spec.hpp"
 
 namespace repose::api {
 namespace {

@@ -1,6 +1,6 @@
 #include "api/presets.hpp"
 
-#include "engine/drum_spec.hpp"
+#include "engine/drum/spec.hpp"
 
 namespace repose::api {
 

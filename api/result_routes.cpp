@@ -9,7 +9,7 @@
 #include "api/presets.hpp"
 #include "api/query.hpp"
 #include "api/results_csv.hpp"
-#include "engine/drum_spec.hpp"
+#include "engine/drum/spec.hpp"
 
 namespace repose::api {
 namespace {

@@ -1,8 +1,7 @@
 #include "api/run_result_json.hpp"
 
 #include "api/spec_json.hpp"
-#include "engine/fill.hpp"
-#include "engine/psd.hpp"
+#include "engine/drum/fill.hpp"
 #include "repose/version.hpp"
 
 namespace repose::api {
@@ -23,14 +22,11 @@ const char* run_status_name(engine::RunStatus status) {
 
 nlohmann::json run_result_to_json(const engine::DrumSpec& spec, const engine::DrumResult& r) {
   // The requested PSD percentiles, from the completed volume CDF (linear in d between points).
-  engine::SizeDistribution psd;
   nlohmann::json requested_psd = nullptr;
-  if (engine::SizeDistribution::build(spec.psd.empty() ? engine::table1_psd() : spec.psd,
-                                      spec.psd_scale, &psd)
-          .empty()) {
+  if (const std::optional<engine::SizeDistribution> psd = engine::spec_psd(spec)) {
     auto at = [&psd](double p) {
-      const auto& d = psd.diameters();
-      const auto& c = psd.cumulative();
+      const auto& d = psd->diameters();
+      const auto& c = psd->cumulative();
       for (std::size_t i = 1; i < d.size(); ++i)
         if (c[i] >= p) return d[i - 1] + (p - c[i - 1]) / (c[i] - c[i - 1]) * (d[i] - d[i - 1]);
       return d.back();

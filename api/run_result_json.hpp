@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/drum_run.hpp"
-#include "engine/drum_spec.hpp"
+#include "engine/drum/run.hpp"
+#include "engine/drum/spec.hpp"
 
 namespace repose::api {
 

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "engine/contact/model.hpp"
-#include "engine/drum_run.hpp"
+#include "engine/drum/fill.hpp"
 #include "engine/fnv1a.hpp"
 #include "repose/version.hpp"
 
@@ -296,7 +296,7 @@ json spec_to_json(const DrumSpec& s) {
   j["mode"] = mode_names().at(static_cast<std::size_t>(s.mode));
   j["modulus_convention"] = convention_names().at(static_cast<std::size_t>(s.modulus_convention));
   json psd = json::array();
-  for (const auto& q : s.psd.empty() ? engine::table1_psd() : s.psd)
+  for (const auto& q : s.psd_points())
     psd.push_back({{"diameter_m", q.diameter_m}, {"cumulative_volume", q.cumulative_volume}});
   j["psd"] = psd;
   j["engine_version"] = kVersion;

@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "engine/drum_spec.hpp"
+#include "engine/drum/spec.hpp"
 
 namespace repose::api {
 

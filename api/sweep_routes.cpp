@@ -14,7 +14,7 @@
 #include "api/presets.hpp"
 #include "api/query.hpp"
 #include "api/spec_json.hpp"
-#include "engine/drum_run.hpp"
+#include "engine/drum/spec.hpp"
 #include "model/design.hpp"
 #include "model/observation.hpp"
 

@@ -3,8 +3,10 @@
 #include <benchmark/benchmark.h>
 
 #include "engine/contact/laws.hpp"
-#include "engine/drum_run.hpp"
-#include "engine/drum_setup.hpp"
+#include "engine/drum/fill.hpp"
+#include "engine/drum/settle.hpp"
+#include "engine/drum/setup.hpp"
+#include "engine/drum/time_step.hpp"
 
 namespace {
 
@@ -41,10 +43,9 @@ void BM_TinyDrumStep(benchmark::State& state) {
   }();
   DrumSpec spec;
   preset_spec("tiny", &spec);
-  SizeDistribution psd;
-  SizeDistribution::build(table1_psd(), spec.psd_scale, &psd);
+  const SizeDistribution psd = *spec_psd(spec);
   DemSystem sys =
-      rotating_system(spec, bed, psd, run_time_step(spec), static_cast<int>(state.range(0)));
+      rotating_system(spec, bed, psd, run_time_step(spec, psd), static_cast<int>(state.range(0)));
   for (auto _ : state) sys.step();
   state.counters["particle_steps_per_s"] = benchmark::Counter(
       static_cast<double>(bed.radius_m.size()) * state.iterations(), benchmark::Counter::kIsRate);

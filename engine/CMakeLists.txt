@@ -1,16 +1,24 @@
 # repose_engine: the DEM library. Links only the standard library and OpenMP; no I/O.
+#   engine/          particles, walls, neighbour list, the integrator (DemSystem), PSD sampling
+#   engine/contact/  the contact model: parameters, laws, geometry per kind, batch loop drivers
+#   engine/drum/     the drum scenario: spec, fill, settle, rotate, AoR statistics, benchmark
 add_library(repose_engine STATIC
-  aor.cpp
-  bed_metrics.cpp
   contact/batch.cpp
   contact/model.cpp
   dem_forces.cpp
   dem_system.cpp
-  drum_bench.cpp
-  drum_run.cpp
-  drum_setup.cpp
-  drum_spec.cpp
-  fill.cpp
+  drum/bed_metrics.cpp
+  drum/bench.cpp
+  drum/fill.cpp
+  drum/fill_key.cpp
+  drum/progress.cpp
+  drum/rotate.cpp
+  drum/run.cpp
+  drum/settle.cpp
+  drum/setup.cpp
+  drum/spec.cpp
+  drum/statistics.cpp
+  drum/time_step.cpp
   neighbor_list.cpp
   particles.cpp
   psd.cpp

@@ -7,10 +7,15 @@
 #include <string>
 #include <vector>
 
-#include "engine/drum_spec.hpp"
 #include "engine/random.hpp"
 
 namespace repose::engine {
+
+// One point of a volume-cumulative particle size distribution.
+struct PsdPoint {
+  double diameter_m;         // unscaled diameter (the spec's psd_scale multiplies it)
+  double cumulative_volume;  // fraction in [0, 1] of solid volume below diameter_m
+};
 
 class SizeDistribution {
  public:

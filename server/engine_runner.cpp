@@ -5,7 +5,8 @@
 
 #include "api/spec_json.hpp"
 #include "engine/contact/model.hpp"
-#include "engine/drum_run.hpp"
+#include "engine/drum/fill_key.hpp"
+#include "engine/drum/run.hpp"
 #include "service/log.hpp"
 #include "storage/bed_cache.hpp"
 

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "engine/drum_run.hpp"
+#include "engine/drum/settled_bed.hpp"
 
 namespace repose::storage {
 

@@ -7,7 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/drum_bench.hpp"
+#include "engine/drum/bench.hpp"
+#include "engine/drum/time_step.hpp"
 #include "repose/version.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/spec_args.hpp"

@@ -8,6 +8,8 @@
 
 #include "api/run_result_json.hpp"
 #include "api/spec_json.hpp"
+#include "engine/drum/fill_key.hpp"
+#include "engine/drum/settle.hpp"
 #include "storage/bed_cache.hpp"
 
 namespace repose::cli {

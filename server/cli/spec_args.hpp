@@ -8,8 +8,8 @@
 #include <optional>
 #include <string>
 
-#include "engine/drum_run.hpp"
-#include "engine/drum_spec.hpp"
+#include "engine/drum/settled_bed.hpp"
+#include "engine/drum/spec.hpp"
 
 namespace repose::cli {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/drum_run.hpp"
+#include "engine/drum/control.hpp"
 
 namespace repose::cli {
 

@@ -6,7 +6,9 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "engine/drum_spec.hpp"
+#include "engine/drum/fill_key.hpp"
+#include "engine/drum/run.hpp"
+#include "engine/drum/spec.hpp"
 #include "model/fit.hpp"
 
 namespace repose::service {

@@ -13,7 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/drum_run.hpp"
+#include "engine/drum/control.hpp"
+#include "engine/drum/spec.hpp"
 #include "model/diagnosis.hpp"
 
 namespace repose::service {

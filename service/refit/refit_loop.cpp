@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "engine/drum_spec.hpp"
+#include "engine/drum/spec.hpp"
 #include "model/extension.hpp"
 #include "model/fit.hpp"
 #include "service/log.hpp"

@@ -19,7 +19,7 @@
 #include "api/result_routes.hpp"
 #include "api/spec_json.hpp"
 #include "api/system_routes.hpp"
-#include "engine/drum_spec.hpp"
+#include "engine/drum/spec.hpp"
 #include "service_fixture.hpp"
 
 namespace repose::api {

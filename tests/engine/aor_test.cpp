@@ -1,11 +1,11 @@
 // AoR geometry (docs/contact-model.md §13.6) and the paper's steady-state rule on synthetic series.
-#include "engine/aor.hpp"
+#include "engine/drum/statistics.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "engine/bed_metrics.hpp"
+#include "engine/drum/bed_metrics.hpp"
 #include "engine/random.hpp"
 
 namespace repose::engine {

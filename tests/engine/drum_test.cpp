@@ -6,8 +6,9 @@
 #include <cmath>
 #include <vector>
 
-#include "engine/aor.hpp"
-#include "engine/drum_run.hpp"
+#include "engine/drum/statistics.hpp"
+#include "engine/drum/run.hpp"
+#include "engine/drum/settle.hpp"
 
 namespace repose::engine {
 namespace {

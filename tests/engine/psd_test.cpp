@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/drum_run.hpp"
-#include "engine/drum_spec.hpp"
-#include "engine/fill.hpp"
+#include "engine/drum/fill.hpp"
+#include "engine/drum/spec.hpp"
+#include "engine/drum/time_step.hpp"
 
 namespace repose::engine {
 namespace {
@@ -62,10 +62,10 @@ TEST(PaperPreset, ParticleCountTimeStepAndMass) {
 TEST(Fill, InsertionIsNonOverlappingAndInsideTheDrum) {
   DrumSpec spec;
   ASSERT_TRUE(preset_spec("tiny", &spec));
-  SizeDistribution psd;
-  ASSERT_EQ(SizeDistribution::build(table1_psd(), spec.psd_scale, &psd), "");
+  const std::optional<SizeDistribution> psd = spec_psd(spec);
+  ASSERT_TRUE(psd);
   Random rng(3);
-  const auto radii = sample_radii(psd, target_solid_volume(spec), rng);
+  const auto radii = sample_radii(*psd, target_solid_volume(spec), rng);
   std::vector<Vec3> x;
   ASSERT_EQ(insert_particles(radii, 0.5 * spec.drum_diameter_m, spec.drum_length_m, true, rng, &x),
             "");

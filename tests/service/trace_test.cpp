@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "service/closed_loop/trace.hpp"
-#include "engine/drum_spec.hpp"
+#include "engine/drum/spec.hpp"
 #include "model/reference_models.hpp"
 
 namespace repose::service {

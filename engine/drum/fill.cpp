@@ -1,4 +1,4 @@
-#include "engine/fill.hpp"
+#include "engine/drum/fill.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,6 +7,14 @@
 
 namespace repose::engine {
 
+std::optional<SizeDistribution> spec_psd(const DrumSpec& spec, std::string* error) {
+  SizeDistribution psd;
+  const std::string why = SizeDistribution::build(spec.psd_points(), spec.psd_scale, &psd);
+  if (why.empty()) return psd;
+  if (error != nullptr) *error = "psd: " + why;
+  return std::nullopt;
+}
+
 double target_solid_volume(const DrumSpec& spec) {
   const double r = 0.5 * spec.drum_diameter_m;
   return spec.fill_fraction * M_PI * r * r * spec.drum_length_m * spec.packing_fraction;
@@ -14,6 +22,12 @@ double target_solid_volume(const DrumSpec& spec) {
 
 double particle_density(const DrumSpec& spec) {
   return spec.bulk_density_kg_m3 / spec.packing_fraction;
+}
+
+std::int64_t estimated_particles(const DrumSpec& spec) {
+  const std::optional<SizeDistribution> psd = spec_psd(spec);
+  if (!psd) return 0;
+  return static_cast<std::int64_t>(std::llround(target_solid_volume(spec) / psd->mean_volume()));
 }
 
 std::vector<double> sample_radii(const SizeDistribution& psd, double solid_volume, Random& rng) {
@@ -91,6 +105,18 @@ std::string insert_particles(const std::vector<double>& radii, double drum_radiu
     if (!placed) return "no free place for a particle: the fill is too dense for random insertion";
   }
   return {};
+}
+
+std::string fill_drum(const DrumSpec& spec, const SizeDistribution& psd, std::vector<double>* radii,
+                      std::vector<Vec3>* positions) {
+  Random rng(spec.seed);
+  *radii = sample_radii(psd, target_solid_volume(spec), rng);
+  if (static_cast<std::int64_t>(radii->size()) > spec.max_particles) {
+    return "the fill needs " + std::to_string(radii->size()) +
+           " particles, more than max_particles = " + std::to_string(spec.max_particles);
+  }
+  return insert_particles(*radii, 0.5 * spec.drum_diameter_m, spec.drum_length_m,
+                          spec.periodic_axial, rng, positions);
 }
 
 }  // namespace repose::engine

@@ -1,4 +1,4 @@
-#include "engine/bed_metrics.hpp"
+#include "engine/drum/bed_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "engine/drum_spec.hpp"
+#include "engine/drum/spec.hpp"
 
 namespace repose::engine {
 
@@ -6,6 +6,10 @@ std::vector<PsdPoint> table1_psd() {
   // Paper, Table 1 (laser diffraction, volume based), unscaled.
   return {
       {506.0e-6, 0.10}, {712.7e-6, 0.25}, {904.6e-6, 0.50}, {1123.0e-6, 0.75}, {1345.0e-6, 0.90}};
+}
+
+std::vector<PsdPoint> DrumSpec::psd_points() const {
+  return psd.empty() ? table1_psd() : psd;
 }
 
 std::vector<std::string> preset_names() {

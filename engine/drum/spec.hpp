@@ -9,13 +9,9 @@
 #include <string_view>
 #include <vector>
 
-namespace repose::engine {
+#include "engine/psd.hpp"
 
-// One point of a volume-cumulative particle size distribution.
-struct PsdPoint {
-  double diameter_m;         // unscaled diameter (the spec's psd_scale multiplies it)
-  double cumulative_volume;  // fraction in [0, 1] of solid volume below diameter_m
-};
+namespace repose::engine {
 
 // How the AoR statistics window is chosen.
 enum class AorMode {
@@ -26,7 +22,7 @@ enum class AorMode {
 
 // Effective-modulus convention: the paper does not say which one MercuryDPM was fed.
 enum class ModulusConvention {
-  kLiteral,   // E* = E_reduced and G* = G_reduced for every pair (docs/contact-model.md §10 default)
+  kLiteral,   // E* = E_reduced, G* = G_reduced for every pair (docs/contact-model.md §10 default)
   kPhysical,  // E* = E/(2(1-nu^2)), G* = G/(2(2-nu)) for pairs; rigid-wall values for walls
 };
 
@@ -85,6 +81,9 @@ struct DrumSpec {
   double steady_window_s = 10.0;  // auto mode
   double max_duration_s = 60.0;   // auto mode
   double sample_interval_s = 0.1;
+
+  // The PSD table the run uses: psd, or Table 1 when it is empty (unscaled).
+  std::vector<PsdPoint> psd_points() const;
 };
 
 // The named presets: "paper" (full-depth drum as in the study), "quick" (periodic slice of the

@@ -4,8 +4,8 @@
 
 #include <cstdint>
 
-#include "engine/drum_run.hpp"
-#include "engine/drum_spec.hpp"
+#include "engine/drum/settled_bed.hpp"
+#include "engine/drum/spec.hpp"
 
 namespace repose::engine {
 

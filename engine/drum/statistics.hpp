@@ -1,11 +1,13 @@
-// Dynamic angle of repose and its steady state (paper §3; docs/contact-model.md §9).
+// Statistics of a drum run's angle of repose (paper §3; docs/contact-model.md §9).
 // aor_from_centre_of_mass: the angle between gravity and the line from the drum axis to the
 // bed's centre of mass, in the plane normal to the axis (y); unsigned, so it does not depend on
-// the direction of rotation. find_steady: the paper's moving-window rule. Pure functions.
+// the direction of rotation. find_steady: the paper's moving-window rule. aor_statistics: the
+// window a run reports. Angles in rad or deg as named, times in s. Pure functions; thread-safe.
 #pragma once
 
 #include <vector>
 
+#include "engine/drum/spec.hpp"
 #include "engine/vec3.hpp"
 
 namespace repose::engine {
@@ -34,5 +36,23 @@ SteadyState find_steady(const std::vector<double>& t, const std::vector<double>&
 // Mean and sample standard deviation of y over samples with from <= t <= to.
 void window_stats(const std::vector<double>& t, const std::vector<double>& y, double from,
                   double to, double* mean, double* std);
+
+// The AoR a run reports, over its statistics window [deg].
+struct AorStats {
+  double mean_deg = 0.0;
+  double std_deg = 0.0;
+  double from_s = 0.0;  // statistics window used
+  double to_s = 0.0;
+  bool steady = false;  // the steady-state rule held over the window
+};
+
+// True when an auto-mode run may stop: the series has been steady for steady_window_s.
+bool steady_window_complete(const DrumSpec& spec, const SteadyState& steady);
+
+// The statistics of a finished rotation's series (t_s, aor_deg), whose steady state at the end
+// was `steady`: fixed mode over [stats_from_s, duration_s]; auto mode over the steady window
+// when it was complete, else over the last steady_window_s, flagged as not steady.
+AorStats aor_statistics(const DrumSpec& spec, const std::vector<double>& t_s,
+                        const std::vector<double>& aor_deg, const SteadyState& steady);
 
 }  // namespace repose::engine

@@ -1,4 +1,4 @@
-#include "engine/aor.hpp"
+#include "engine/drum/statistics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -54,6 +54,31 @@ SteadyState find_steady(const std::vector<double>& t, const std::vector<double>&
   out.to_s = t[n - 1];
   window_stats(t, y, out.from_s, out.to_s, &out.mean, &out.std);
   return out;
+}
+
+bool steady_window_complete(const DrumSpec& spec, const SteadyState& steady) {
+  return spec.mode == AorMode::kAuto && steady.steady &&
+         steady.to_s - steady.from_s >= spec.steady_window_s - 1e-9;
+}
+
+AorStats aor_statistics(const DrumSpec& spec, const std::vector<double>& t_s,
+                        const std::vector<double>& aor_deg, const SteadyState& steady) {
+  AorStats a;
+  if (spec.mode == AorMode::kFixed) {
+    a.from_s = spec.stats_from_s;
+    a.to_s = spec.duration_s;
+    window_stats(t_s, aor_deg, a.from_s, a.to_s, &a.mean_deg, &a.std_deg);
+    a.steady = steady.steady && steady.from_s <= spec.stats_from_s + 1e-9;
+  } else if (steady_window_complete(spec, steady)) {
+    a = {steady.mean, steady.std, steady.from_s, steady.to_s, true};
+  } else {
+    // Never steady for a whole window: report the last window, flagged as not steady.
+    a.to_s = t_s.empty() ? 0.0 : t_s.back();
+    a.from_s = std::max(0.0, a.to_s - spec.steady_window_s);
+    window_stats(t_s, aor_deg, a.from_s, a.to_s, &a.mean_deg, &a.std_deg);
+    a.steady = false;
+  }
+  return a;
 }
 
 }  // namespace repose::engine

@@ -1,15 +1,12 @@
-#include "engine/drum_setup.hpp"
+#include "engine/drum/setup.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace repose::engine {
 
 double omega_of(const DrumSpec& s) {
   return s.rpm * 2.0 * M_PI / 60.0;
-}
-
-std::vector<PsdPoint> psd_of(const DrumSpec& s) {
-  return s.psd.empty() ? table1_psd() : s.psd;
 }
 
 ContactTable contact_table(const DrumSpec& s, double mu_s, double mu_r) {
@@ -46,15 +43,28 @@ double skin_of(const SizeDistribution& psd) {
   return psd.min_radius();
 }
 
-DemSystem rotating_system(const DrumSpec& spec, const SettledBed& bed, const SizeDistribution& psd,
-                          double dt, int threads) {
-  DemSystem sys(walls_of(spec, omega_of(spec)), contact_table(spec, spec.mu_s, spec.mu_r),
-                Vec3{0, 0, -spec.gravity_m_s2}, dt, skin_of(psd), threads);
-  for (std::size_t i = 0; i < bed.radius_m.size(); ++i)
-    sys.add_particle(bed.position_m[i], bed.radius_m[i], bed.particle_density_kg_m3);
+ContactTable settling_contact_table(const DrumSpec& s) {
+  ContactTable table = contact_table(s, s.settle_mu_s, s.settle_mu_r);
+  for (ContactParams* p : {&table.particle, &table.cylinder, &table.end_wall})
+    p->gamma_t = std::max(p->gamma_t, p->gamma_n);
+  return table;
+}
+
+DemSystem drum_system(const DrumSpec& spec, double omega, const ContactTable& table,
+                      const std::vector<Vec3>& x, const std::vector<double>& r, double density,
+                      const SizeDistribution& psd, double dt, int threads) {
+  DemSystem sys(walls_of(spec, omega), table, Vec3{0, 0, -spec.gravity_m_s2}, dt, skin_of(psd),
+                threads);
+  for (std::size_t i = 0; i < r.size(); ++i) sys.add_particle(x[i], r[i], density);
   sys.set_sort_interval(kSortInterval);
   sys.initialise();
   return sys;
+}
+
+DemSystem rotating_system(const DrumSpec& spec, const SettledBed& bed, const SizeDistribution& psd,
+                          double dt, int threads) {
+  return drum_system(spec, omega_of(spec), contact_table(spec, spec.mu_s, spec.mu_r),
+                     bed.position_m, bed.radius_m, bed.particle_density_kg_m3, psd, dt, threads);
 }
 
 }  // namespace repose::engine

@@ -1,0 +1,47 @@
+// How a DrumSpec becomes a DemSystem: the contact table of each phase, the walls, the Verlet skin
+// and the system holding a set of particles. Shared by settling, rotation and the benchmark. SI
+// units. Pure functions; thread-safe.
+#pragma once
+
+#include <vector>
+
+#include "engine/contact/params.hpp"
+#include "engine/dem_system.hpp"
+#include "engine/drum/settled_bed.hpp"
+#include "engine/drum/spec.hpp"
+#include "engine/psd.hpp"
+
+namespace repose::engine {
+
+// Drum angular velocity [rad/s] from rpm.
+double omega_of(const DrumSpec& spec);
+
+// The rotation's parameters per kind of contact, for particle friction (mu_s, mu_r): the spec's
+// moduli under its convention and its damping (docs/contact-model.md §6, §10).
+ContactTable contact_table(const DrumSpec& spec, double mu_s, double mu_r);
+
+// The settling parameters: the settle frictions, and tangential springs damped like the normal
+// ones (gamma_t = max(gamma_t, gamma_n)) so that elastic oscillations die out.
+ContactTable settling_contact_table(const DrumSpec& spec);
+
+DrumWalls walls_of(const DrumSpec& spec, double omega);
+
+// Verlet skin [m]: the smallest radius. Measured on the quick drum, 0.5 R_min rebuilt every ~20
+// steps and ran ~20 % slower; 1 to 2 R_min are within noise of each other.
+double skin_of(const SizeDistribution& psd);
+
+// Neighbour-list rebuilds between spatial re-sorts of a drum's particles (DemSystem): a flowing
+// bed mixes in a few drum turns, and a partner far away in memory costs a cache miss.
+inline constexpr int kSortInterval = 10;
+
+// A drum turning at omega [rad/s] with contact parameters `table`, holding spheres at rest at
+// positions x with radii r [m] and density [kg/m^3], forces initialised.
+DemSystem drum_system(const DrumSpec& spec, double omega, const ContactTable& table,
+                      const std::vector<Vec3>& x, const std::vector<double>& r, double density,
+                      const SizeDistribution& psd, double dt, int threads);
+
+// The rotating drum of spec holding the particles of `bed`.
+DemSystem rotating_system(const DrumSpec& spec, const SettledBed& bed, const SizeDistribution& psd,
+                          double dt, int threads);
+
+}  // namespace repose::engine
