@@ -2,13 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <limits>
 #include <set>
 #include <sstream>
 
 #include "engine/contact/model.hpp"
-#include "engine/drum/fill.hpp"
+#include "engine/drum/spec.hpp"
 #include "engine/fnv1a.hpp"
 #include "repose/version.hpp"
 
@@ -17,87 +16,23 @@ namespace {
 
 using engine::DrumSpec;
 using nlohmann::json;
+using Field = engine::SpecField;
+using Kind = engine::SpecField::Kind;
 
-// Hard limits that no spec may exceed, whatever it sets max_particles to.
-constexpr double kParticleLimit = 300000;
-constexpr double kDurationLimit = 600;  // simulated seconds
-
-enum class Kind { kNumber, kInteger, kFriction, kBool, kMode, kConvention, kPsd };
-
-struct Field {
-  const char* name;
-  Kind kind;
-  double lo, hi;                             // allowed closed range for numbers
-  bool lo_open;                              // true: lo itself is not allowed
-  std::function<double&(DrumSpec&)> number;  // for kNumber and kFriction
-};
-
-std::string range_text(const Field& f) {
-  std::ostringstream o;
-  o << (f.lo_open ? "(" : "[") << f.lo << ", " << f.hi << "]";
-  if (f.kind == Kind::kFriction) o << " or \"inf\"";
-  return o.str();
-}
-
-#define NUM(member, lo, hi)                                                                 \
-  Field {                                                                                   \
-#member, Kind::kNumber, lo, hi, false, [](DrumSpec & s) -> double& { return s.member; } \
-  }
-#define NUM_OPEN(member, lo, hi)                                                           \
-  Field {                                                                                  \
-#member, Kind::kNumber, lo, hi, true, [](DrumSpec & s) -> double& { return s.member; } \
-  }
-#define FRICTION(member, hi)                                                                   \
-  Field {                                                                                      \
-#member, Kind::kFriction, 0.0, hi, false, [](DrumSpec & s) -> double& { return s.member; } \
-  }
-
+// The spec's fields, their kinds and ranges: the engine's table (engine/drum/spec.hpp).
 const std::vector<Field>& fields() {
-  static const std::vector<Field> table = {
-      NUM_OPEN(drum_diameter_m, 0.01, 2.0),
-      NUM_OPEN(drum_length_m, 0.002, 2.0),
-      Field{"periodic_axial", Kind::kBool, 0, 1, false, nullptr},
-      NUM_OPEN(fill_fraction, 0.02, 0.85),
-      NUM(bulk_density_kg_m3, 10.0, 20000.0),
-      NUM(packing_fraction, 0.3, 0.74),
-      Field{"psd", Kind::kPsd, 0, 0, false, nullptr},
-      NUM_OPEN(psd_scale, 0.0, 100.0),
-      Field{"seed", Kind::kInteger, 0, 9007199254740992.0, false, nullptr},
-      Field{"max_particles", Kind::kInteger, 1, kParticleLimit, false, nullptr},
-      NUM(youngs_modulus_pa, 1e3, 1e12),
-      NUM(shear_modulus_pa, 1e3, 1e12),
-      NUM(poisson_ratio, 0.0, 0.499),
-      Field{"modulus_convention", Kind::kConvention, 0, 0, false, nullptr},
-      NUM_OPEN(restitution, 0.0, 1.0),
-      NUM(tangential_damping, 0.0, 10.0),
-      NUM(rolling_damping_kg_s, 0.0, 1e3),
-      NUM(mu_s, 0.0, 10.0),
-      NUM(mu_r, 0.0, 10.0),
-      FRICTION(cylinder_mu_s, 10.0),
-      FRICTION(cylinder_mu_r, 10.0),
-      FRICTION(end_wall_mu_s, 10.0),
-      FRICTION(end_wall_mu_r, 10.0),
-      NUM(settle_mu_s, 0.0, 10.0),
-      NUM(settle_mu_r, 0.0, 10.0),
-      NUM_OPEN(settle_energy_ratio, 0.0, 1.0),
-      NUM(settle_max_s, 0.05, 60.0),
-      NUM(rpm, 0.1, 200.0),
-      NUM(gravity_m_s2, 0.1, 100.0),
-      NUM(dt_s, 0.0, 1e-3),
-      NUM_OPEN(dt_rayleigh_fraction, 0.0, 0.5),
-      Field{"mode", Kind::kMode, 0, 0, false, nullptr},
-      NUM(duration_s, 0.2, kDurationLimit),
-      NUM(stats_from_s, 0.0, kDurationLimit),
-      NUM(steady_window_s, 0.2, kDurationLimit),
-      NUM(max_duration_s, 0.2, kDurationLimit),
-      NUM(sample_interval_s, 0.01, 1.0),
-  };
-  return table;
+  return engine::spec_fields();
 }
 
-#undef NUM
-#undef NUM_OPEN
-#undef FRICTION
+// A real-valued field (a number or a friction), written and described as such.
+bool is_real(const Field& f) {
+  return f.kind == Kind::kNumber || f.kind == Kind::kFriction;
+}
+
+// The engine's account of a broken invariant, in the API's terms (a value outside its range).
+SpecError spec_error_of(const engine::DrumSpecError& e) {
+  return {e.field, e.message, true};
+}
 
 // The strings of the enum fields, in the order of their engine enums.
 const std::vector<std::string>& mode_names() {
@@ -125,18 +60,6 @@ SpecError type_error(const std::string& field, const std::string& what) {
   return {field, field + " must be " + what, false};
 }
 
-SpecError range_error(const Field& f, double v) {
-  std::ostringstream o;
-  o << f.name << " = " << v << " is outside the allowed range " << range_text(f);
-  return {f.name, o.str(), true};
-}
-
-bool in_range(const Field& f, double v) {
-  if (std::isnan(v)) return false;
-  if (f.kind == Kind::kFriction && std::isinf(v) && v > 0) return true;
-  return (f.lo_open ? v > f.lo : v >= f.lo) && v <= f.hi;
-}
-
 std::optional<SpecError> apply_field(const Field& f, const json& v, DrumSpec* s) {
   switch (f.kind) {
     case Kind::kNumber:
@@ -149,8 +72,8 @@ std::optional<SpecError> apply_field(const Field& f, const json& v, DrumSpec* s)
       } else {
         return type_error(f.name, f.kind == Kind::kFriction ? "a number or \"inf\"" : "a number");
       }
-      if (!in_range(f, x)) return range_error(f, x);
-      f.number(*s) = x;
+      if (!f.contains(x)) return spec_error_of(f.out_of_range(x));
+      f.set(*s, x);
       return std::nullopt;
     }
     case Kind::kInteger: {
@@ -161,18 +84,15 @@ std::optional<SpecError> apply_field(const Field& f, const json& v, DrumSpec* s)
       // A double rounds 2^53 + 1 to 2^53: integers that large are compared exactly.
       const bool above =
           v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(f.hi);
-      if (above || !in_range(f, x)) return range_error(f, x);
-      if (std::string(f.name) == "seed")
-        s->seed = static_cast<std::uint64_t>(x);
-      else
-        s->max_particles = static_cast<std::int64_t>(x);
+      if (above || !f.contains(x)) return spec_error_of(f.out_of_range(x));
+      f.set(*s, x);
       return std::nullopt;
     }
     case Kind::kBool:
       if (!v.is_boolean()) return type_error(f.name, "true or false");
       s->periodic_axial = v.get<bool>();
       return std::nullopt;
-    case Kind::kMode: {
+    case Kind::kAorMode: {
       if (!v.is_string()) return type_error(f.name, quoted_pair(mode_names()));
       const std::string m = v.get<std::string>();
       const int i = index_of(mode_names(), m);
@@ -182,7 +102,7 @@ std::optional<SpecError> apply_field(const Field& f, const json& v, DrumSpec* s)
       s->mode = static_cast<engine::AorMode>(i);
       return std::nullopt;
     }
-    case Kind::kConvention: {
+    case Kind::kModulusConvention: {
       if (!v.is_string()) return type_error(f.name, quoted_pair(convention_names()));
       const int i = index_of(convention_names(), v.get<std::string>());
       if (i < 0)
@@ -211,39 +131,10 @@ std::optional<SpecError> apply_field(const Field& f, const json& v, DrumSpec* s)
   return std::nullopt;
 }
 
-std::string json_number_text(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 }  // namespace
 
 std::optional<SpecError> validate_spec(const DrumSpec& s) {
-  DrumSpec copy = s;
-  for (const Field& f : fields()) {
-    if (f.number && !in_range(f, f.number(copy))) return range_error(f, f.number(copy));
-  }
-  if (s.mode == engine::AorMode::kFixed && s.stats_from_s >= s.duration_s)
-    return SpecError{
-        "stats_from_s",
-        "stats_from_s must be below duration_s (" + json_number_text(s.duration_s) + ")", true};
-  if (s.mode == engine::AorMode::kAuto && s.steady_window_s >= s.max_duration_s)
-    return SpecError{
-        "steady_window_s",
-        "steady_window_s must be below max_duration_s (" + json_number_text(s.max_duration_s) + ")",
-        true};
-  if (s.max_particles > kParticleLimit)
-    return SpecError{"max_particles", "max_particles must be at most 300000", true};
-  const std::int64_t n = engine::estimated_particles(s);
-  if (n <= 0)
-    return SpecError{
-        "psd", "psd must be increasing in diameter and cumulative volume, within [0, 1]", true};
-  if (n > s.max_particles)
-    return SpecError{"fill_fraction",
-                     "this fill needs about " + std::to_string(n) +
-                         " particles, more than max_particles = " + std::to_string(s.max_particles),
-                     true};
+  if (const auto error = s.validate()) return spec_error_of(*error);
   return std::nullopt;
 }
 
@@ -277,7 +168,6 @@ std::optional<SpecError> spec_from_json(const json& body, DrumSpec* out,
 }
 
 json spec_to_json(const DrumSpec& s) {
-  DrumSpec copy = s;
   json j;
   // Each mode's own stopping fields only: an auto-mode run never reads duration_s/stats_from_s.
   const bool fixed = s.mode == engine::AorMode::kFixed;
@@ -285,8 +175,8 @@ json spec_to_json(const DrumSpec& s) {
       fixed ? std::set<std::string>{"steady_window_s", "max_duration_s"}
             : std::set<std::string>{"duration_s", "stats_from_s"};
   for (const Field& f : fields()) {
-    if (f.number && !unused.count(f.name)) {
-      const double v = f.number(copy);
+    if (is_real(f) && !unused.count(f.name)) {
+      const double v = f.get(s);
       j[f.name] = std::isinf(v) ? json("inf") : json(v);
     }
   }
@@ -329,7 +219,7 @@ std::string preset_values(const Field& f) {
   for (const auto& name : engine::preset_names()) {
     DrumSpec spec;
     engine::preset_spec(name, &spec);
-    const double v = f.number(spec);
+    const double v = f.get(spec);
     o << (o.tellp() > 0 ? ", " : "") << name << " ";
     if (std::isinf(v))
       o << "inf";
@@ -352,14 +242,14 @@ json field_schema(const Field& f) {
     case Kind::kBool:
       s = {{"type", "boolean"}};
       break;
-    case Kind::kMode:
+    case Kind::kAorMode:
       s = {{"type", "string"},
            {"enum", mode_names()},
            {"description",
             "fixed: statistics over [stats_from_s, duration_s]; auto: stop once "
             "steady for steady_window_s (or at max_duration_s)"}};
       break;
-    case Kind::kConvention:
+    case Kind::kModulusConvention:
       s = {{"type", "string"}, {"enum", convention_names()}};
       break;
     case Kind::kPsd:
@@ -378,7 +268,7 @@ json field_schema(const Field& f) {
                {"cumulative_volume", {{"type", "number"}}}}}}}};
       break;
   }
-  if (f.number) {
+  if (is_real(f)) {
     s["description"] =
         std::string(f.kind == Kind::kFriction ? "a number, or \"inf\" (no slip). " : "") +
         "Preset values: " + preset_values(f);
@@ -413,7 +303,7 @@ json spec_json_schema() {
            "A preset plus overrides of its fields. Also checked: stats_from_s below duration_s "
            "(fixed mode), steady_window_s below max_duration_s (auto mode), and the fill needing "
            "at most max_particles (at most " +
-               std::to_string(static_cast<long>(kParticleLimit)) + ") particles"},
+               std::to_string(engine::kMaxParticlesLimit) + ") particles"},
           {"properties", props},
           {"additionalProperties", false}};
 }

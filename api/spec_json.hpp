@@ -1,6 +1,7 @@
 // JSON <-> DrumSpec: the one parser of simulation specs, shared by `repose run SPEC.json` and
 // POST /v1/jobs, so both accept and reject exactly the same documents. Field names carry their
-// unit (`drum_diameter_m`, `rpm`); every numeric field has an explicit allowed range.
+// unit (`drum_diameter_m`, `rpm`); every numeric field has an explicit allowed range, from the
+// engine's field table (engine::spec_fields()).
 // Stateless functions; safe to call from any thread.
 #pragma once
 
@@ -27,7 +28,8 @@ struct SpecError {
 std::optional<SpecError> spec_from_json(const nlohmann::json& body, engine::DrumSpec* out,
                                         std::initializer_list<const char*> ignored = {});
 
-// Checks every range of an already built spec (what the CLI flags produce, too).
+// DrumSpec::validate() (every range and invariant of an already built spec, what the CLI flags
+// produce too) as a SpecError: a broken invariant is out_of_range (HTTP 422).
 std::optional<SpecError> validate_spec(const engine::DrumSpec& spec);
 
 // The full resolved spec, every field, including the contact law's name and version, so a

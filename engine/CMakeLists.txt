@@ -17,6 +17,7 @@ add_library(repose_engine STATIC
   drum/settle.cpp
   drum/setup.cpp
   drum/spec.cpp
+  drum/spec_fields.cpp
   drum/statistics.cpp
   drum/time_step.cpp
   neighbor_list.cpp

@@ -1,10 +1,12 @@
 // DrumSpec: every input of one rotating-drum DEM run, in SI units (angles in rad, speeds in
-// rad/s except `rpm`, which is kept because it is the user's own quantity). A plain value type:
-// copy it freely; it is not shared between threads by the engine.
+// rad/s except `rpm`, which is kept because it is the user's own quantity), with the table of its
+// fields and their allowed values, and validate(), which owns the spec's invariants. A plain
+// value type: copy it freely; it is not shared between threads by the engine.
 #pragma once
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,6 +29,17 @@ enum class ModulusConvention {
 };
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Hard limits no spec may exceed, whatever its own max_particles says.
+inline constexpr std::int64_t kMaxParticlesLimit = 300000;
+inline constexpr double kMaxSimulatedSeconds = 600;  // any one duration field [s]
+
+// A spec that breaks an invariant: which field, what it may be, and a sentence saying both.
+struct DrumSpecError {
+  std::string field;    // the DrumSpec member at fault (also its JSON key)
+  std::string allowed;  // its allowed values, e.g. "[0.1, 200]" or "below duration_s (30)"
+  std::string message;  // for people: names the field, its value and what is allowed
+};
 
 struct DrumSpec {
   // Geometry: drum axis along y through the origin, gravity along -z.
@@ -84,7 +97,41 @@ struct DrumSpec {
 
   // The PSD table the run uses: psd, or Table 1 when it is empty (unscaled).
   std::vector<PsdPoint> psd_points() const;
+
+  // The first broken invariant, or nothing: every number in its range (spec_fields()), the
+  // statistics window inside the run, a valid PSD, and a fill of at most max_particles.
+  std::optional<DrumSpecError> validate() const;
 };
+
+// One field of DrumSpec as parsers and schemas see it (api/spec_json.cpp builds both from this
+// table), with the allowed range validate() checks for the numeric ones.
+struct SpecField {
+  enum class Kind {
+    kNumber,             // double in [lo, hi] (or (lo, hi] when lo_open)
+    kInteger,            // seed, max_particles: an integer in [lo, hi]
+    kFriction,           // double in [lo, hi], or +infinity (no slip)
+    kBool,               // periodic_axial
+    kAorMode,            // mode
+    kModulusConvention,  // modulus_convention
+    kPsd,                // psd: the table of PsdPoint
+  };
+  const char* name;  // the DrumSpec member, also its JSON key
+  Kind kind;
+  double lo = 0.0, hi = 0.0;
+  bool lo_open = false;                        // lo itself is not allowed
+  double (*get)(const DrumSpec&) = nullptr;    // numeric kinds: the value, as a double
+  void (*set)(DrumSpec&, double v) = nullptr;  // numeric kinds: stores v (already in range)
+
+  // False for NaN; a friction also takes +infinity.
+  bool contains(double v) const;
+  // "[lo, hi]" or "(lo, hi]", plus " or \"inf\"" for a friction.
+  std::string range_text() const;
+  // The error of value v, which contains() refuses.
+  DrumSpecError out_of_range(double v) const;
+};
+
+// Every field, in a fixed order (validate() reports the first fault in it).
+const std::vector<SpecField>& spec_fields();
 
 // The named presets: "paper" (full-depth drum as in the study), "quick" (periodic slice of the
 // same cross-section and particles, auto mode) and "tiny" (a few hundred particles, for tests).

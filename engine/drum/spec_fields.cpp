@@ -1,0 +1,144 @@
+// DrumSpec's field table and validate(): the one place the spec's invariants are written.
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "engine/drum/fill.hpp"
+#include "engine/drum/spec.hpp"
+
+namespace repose::engine {
+namespace {
+
+using Kind = SpecField::Kind;
+
+// clang-format off
+// A double member: its name, kind, range and accessors.
+#define REPOSE_REAL(member, kind, lo, hi, lo_open)                            \
+  SpecField{#member, kind, lo, hi, lo_open,                                   \
+            [](const DrumSpec& s) { return s.member; },                       \
+            [](DrumSpec& s, double v) { s.member = v; }}
+#define NUM(member, lo, hi) REPOSE_REAL(member, Kind::kNumber, lo, hi, false)
+#define NUM_OPEN(member, lo, hi) REPOSE_REAL(member, Kind::kNumber, lo, hi, true)
+#define FRICTION(member, hi) REPOSE_REAL(member, Kind::kFriction, 0.0, hi, false)
+// An integer member, stored from a double already known to be integral and in range.
+#define INTEGER(member, type, lo, hi)                                         \
+  SpecField{#member, Kind::kInteger, lo, hi, false,                           \
+            [](const DrumSpec& s) { return static_cast<double>(s.member); },  \
+            [](DrumSpec& s, double v) { s.member = static_cast<type>(v); }}
+#define OTHER(member, kind) SpecField{#member, kind}
+// clang-format on
+
+const double kMaxParticles = static_cast<double>(kMaxParticlesLimit);
+
+std::string number_text(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+const std::vector<SpecField>& spec_fields() {
+  static const std::vector<SpecField> table = {
+      // Geometry.
+      NUM_OPEN(drum_diameter_m, 0.01, 2.0),
+      NUM_OPEN(drum_length_m, 0.002, 2.0),
+      OTHER(periodic_axial, Kind::kBool),
+      // Fill and particles.
+      NUM_OPEN(fill_fraction, 0.02, 0.85),
+      NUM(bulk_density_kg_m3, 10.0, 20000.0),
+      NUM(packing_fraction, 0.3, 0.74),
+      OTHER(psd, Kind::kPsd),
+      NUM_OPEN(psd_scale, 0.0, 100.0),
+      INTEGER(seed, std::uint64_t, 0, 9007199254740992.0),
+      INTEGER(max_particles, std::int64_t, 1, kMaxParticles),
+      // Material.
+      NUM(youngs_modulus_pa, 1e3, 1e12),
+      NUM(shear_modulus_pa, 1e3, 1e12),
+      NUM(poisson_ratio, 0.0, 0.499),
+      OTHER(modulus_convention, Kind::kModulusConvention),
+      NUM_OPEN(restitution, 0.0, 1.0),
+      NUM(tangential_damping, 0.0, 10.0),
+      NUM(rolling_damping_kg_s, 0.0, 1e3),
+      // Friction per kind of contact.
+      NUM(mu_s, 0.0, 10.0),
+      NUM(mu_r, 0.0, 10.0),
+      FRICTION(cylinder_mu_s, 10.0),
+      FRICTION(cylinder_mu_r, 10.0),
+      FRICTION(end_wall_mu_s, 10.0),
+      FRICTION(end_wall_mu_r, 10.0),
+      // Settling.
+      NUM(settle_mu_s, 0.0, 10.0),
+      NUM(settle_mu_r, 0.0, 10.0),
+      NUM_OPEN(settle_energy_ratio, 0.0, 1.0),
+      NUM(settle_max_s, 0.05, 60.0),
+      // Process.
+      NUM(rpm, 0.1, 200.0),
+      NUM(gravity_m_s2, 0.1, 100.0),
+      // Time stepping and AoR sampling.
+      NUM(dt_s, 0.0, 1e-3),
+      NUM_OPEN(dt_rayleigh_fraction, 0.0, 0.5),
+      OTHER(mode, Kind::kAorMode),
+      NUM(duration_s, 0.2, kMaxSimulatedSeconds),
+      NUM(stats_from_s, 0.0, kMaxSimulatedSeconds),
+      NUM(steady_window_s, 0.2, kMaxSimulatedSeconds),
+      NUM(max_duration_s, 0.2, kMaxSimulatedSeconds),
+      NUM(sample_interval_s, 0.01, 1.0),
+  };
+  return table;
+}
+
+#undef REPOSE_REAL
+#undef NUM
+#undef NUM_OPEN
+#undef FRICTION
+#undef INTEGER
+#undef OTHER
+
+bool SpecField::contains(double v) const {
+  if (std::isnan(v)) return false;
+  if (kind == Kind::kFriction && std::isinf(v) && v > 0) return true;
+  return (lo_open ? v > lo : v >= lo) && v <= hi;
+}
+
+std::string SpecField::range_text() const {
+  std::ostringstream o;
+  o << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
+  if (kind == Kind::kFriction) o << " or \"inf\"";
+  return o.str();
+}
+
+DrumSpecError SpecField::out_of_range(double v) const {
+  std::ostringstream o;
+  o << name << " = " << v << " is outside the allowed range " << range_text();
+  return {name, range_text(), o.str()};
+}
+
+std::optional<DrumSpecError> DrumSpec::validate() const {
+  for (const SpecField& f : spec_fields()) {
+    if (f.get && !f.contains(f.get(*this))) return f.out_of_range(f.get(*this));
+  }
+  if (mode == AorMode::kFixed && stats_from_s >= duration_s) {
+    const std::string allowed = "below duration_s (" + number_text(duration_s) + ")";
+    return DrumSpecError{"stats_from_s", allowed, "stats_from_s must be " + allowed};
+  }
+  if (mode == AorMode::kAuto && steady_window_s >= max_duration_s) {
+    const std::string allowed = "below max_duration_s (" + number_text(max_duration_s) + ")";
+    return DrumSpecError{"steady_window_s", allowed, "steady_window_s must be " + allowed};
+  }
+  const std::int64_t n = estimated_particles(*this);
+  if (n <= 0) {
+    const std::string allowed = "increasing in diameter and cumulative volume, within [0, 1]";
+    return DrumSpecError{"psd", allowed, "psd must be " + allowed};
+  }
+  if (n > max_particles) {
+    return DrumSpecError{
+        "fill_fraction",
+        "a fill of at most max_particles = " + std::to_string(max_particles) + " particles",
+        "this fill needs about " + std::to_string(n) +
+            " particles, more than max_particles = " + std::to_string(max_particles)};
+  }
+  return std::nullopt;
+}
+
+}  // namespace repose::engine
