@@ -21,11 +21,6 @@ DemSystem::DemSystem(const DrumWalls& walls, const ContactTable& table, Vec3 gra
   assert(table.validate().empty());
 }
 
-void DemSystem::set_table(const ContactTable& table) {
-  assert(table.validate().empty());
-  table_ = table;
-}
-
 void DemSystem::add_particle(Vec3 x, double radius, double density, Vec3 v, Vec3 w) {
   p_.add(x, radius, density, v, w);
   wall_history_.push_back({});

@@ -35,10 +35,6 @@ class DemSystem {
   // Advances one step of dt.
   void step();
 
-  void set_table(const ContactTable& table);
-  void set_omega(double omega_rad_s) { walls_.omega_rad_s = omega_rad_s; }
-  void set_gravity(Vec3 g) { gravity_ = g; }
-  void set_threads(int threads) { threads_ = threads < 1 ? 1 : threads; }
   // Every `rebuilds` neighbour-list rebuilds (0: never, the default) the particles are renumbered
   // in cell order, so that neighbours stay near in memory as a bed mixes; contact histories
   // follow, and Particles::id keeps each particle's identity.
