@@ -74,6 +74,7 @@ void Dispatcher::run() {
     ++in_flight_;
     lock.unlock();
     executor_->submit(*job, callbacks_for(*job));
+    cancel_if_requested(*job);
     lock.lock();
   }
 }
@@ -84,6 +85,16 @@ std::optional<storage::JobRecord> Dispatcher::claim() {
   } catch (const std::exception& e) {
     service::log_line(std::string("dispatcher: claim failed: ") + e.what());
     return std::nullopt;
+  }
+}
+
+// A cancel requested after the claim but before submit() found no job to stop in the executor;
+// the queue still has the request. (One asked after this check reaches the submitted job.)
+void Dispatcher::cancel_if_requested(const storage::JobRecord& job) {
+  try {
+    if (jobs_.cancel_requested(job.id)) executor_->cancel(job.id);
+  } catch (const std::exception& e) {
+    service::log_line(job_label(job) + ": reading its cancel request failed: " + e.what());
   }
 }
 

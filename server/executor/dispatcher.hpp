@@ -40,9 +40,11 @@ class Dispatcher {
   ~Dispatcher();
 
   void start();
-  void notify();                 // a job was queued
-  void cancel(std::int64_t id);  // stop this job if the executor runs it
-  std::size_t busy() const;      // jobs claimed and not yet recorded
+  void notify();  // a job was queued
+  // Stops this job if the executor runs it. (A cancel requested in the queue while the job is
+  // being submitted is forwarded once submit() returns.)
+  void cancel(std::int64_t id);
+  std::size_t busy() const;  // jobs claimed and not yet recorded
   // Stops claiming, asks running jobs to stop at a clean point, puts them back to queued and
   // waits until every outcome is recorded.
   void stop();
@@ -50,6 +52,7 @@ class Dispatcher {
  private:
   void run();
   std::optional<storage::JobRecord> claim();
+  void cancel_if_requested(const storage::JobRecord& job);
   JobCallbacks callbacks_for(const storage::JobRecord& job);
   void finish(const storage::JobRecord& job, JobOutcome outcome);
   void store_outcome(const storage::JobRecord& job, JobOutcome& outcome, bool stopping);

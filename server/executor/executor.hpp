@@ -51,7 +51,8 @@ class Executor {
   // cannot be started is finished (kFailed) rather than thrown.
   virtual void submit(const storage::JobRecord& job, JobCallbacks callbacks) = 0;
   // Asks job `id` to stop at a clean point (its outcome then is kCancelled, within ~1 s). An id
-  // that is not running here is ignored.
+  // not submitted here, or finished, is ignored (the dispatcher repeats a cancel that came while
+  // the job was being submitted).
   virtual void cancel(std::int64_t id) = 0;
   // Asks every unfinished job to stop as cancel() does and returns once each one's finished() has
   // returned; no callback runs afterwards. Idempotent.

@@ -1,12 +1,16 @@
 // The dispatcher with the local executor: every queued job runs once and lands with its result,
-// cancel and stop reach a running job, a failing run is failed with its reason, and outcomes the
-// store refuses (full disk) are retried or, on stop, requeued. Also run under ThreadSanitizer.
+// cancel (also one that comes while the job is being submitted) and stop reach a running job, a
+// failing run is failed with its reason, and outcomes the store refuses (full disk) are retried
+// or, on stop, requeued. Also run under ThreadSanitizer.
 #include "server/executor/dispatcher.hpp"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -97,6 +101,54 @@ TEST_F(DispatcherTest, CancelStopsARunningJobWithinOneSecond) {
   ASSERT_TRUE(
       wait_for([&] { return store_->jobs().get(id)->status == storage::JobStatus::kCancelled; }));
   EXPECT_LT(std::chrono::steady_clock::now() - t0, 1s);
+  pool.stop();
+}
+
+// Holds every submit() until release(): the window between a claim and its submit, held open.
+class HeldSubmitExecutor final : public Executor {
+ public:
+  explicit HeldSubmitExecutor(std::unique_ptr<Executor> inner) : inner_(std::move(inner)) {}
+  int capacity() const override { return inner_->capacity(); }
+  void submit(const storage::JobRecord& job, JobCallbacks callbacks) override {
+    {
+      std::unique_lock lock(mutex_);
+      released_changed_.wait(lock, [&] { return released_; });
+    }
+    inner_->submit(job, std::move(callbacks));
+  }
+  void cancel(std::int64_t id) override { inner_->cancel(id); }
+  void stop() override { inner_->stop(); }
+  void release() {
+    {
+      std::lock_guard lock(mutex_);
+      released_ = true;
+    }
+    released_changed_.notify_all();
+  }
+
+ private:
+  const std::unique_ptr<Executor> inner_;
+  std::mutex mutex_;
+  std::condition_variable released_changed_;
+  bool released_ = false;
+};
+
+// A cancel that comes while the claimed job is still being submitted (the executor does not know
+// it yet) is not lost: the dispatcher forwards the queue's request once submit() returns.
+TEST_F(DispatcherTest, ACancelWhileTheJobIsBeingSubmittedIsNotLost) {
+  const auto id = queue("long");
+  auto held = std::make_unique<HeldSubmitExecutor>(
+      std::make_unique<LocalExecutor>(stepping_runner(100000), 1));
+  HeldSubmitExecutor& executor = *held;
+  Dispatcher pool(store_->jobs(), std::move(held), nullptr, nullptr);
+  pool.start();
+  ASSERT_TRUE(
+      wait_for([&] { return store_->jobs().get(id)->status == storage::JobStatus::kRunning; }));
+  ASSERT_EQ(store_->jobs().request_cancel(id), storage::JobQueue::CancelOutcome::kRequested);
+  pool.cancel(id);
+  executor.release();
+  ASSERT_TRUE(
+      wait_for([&] { return store_->jobs().get(id)->status == storage::JobStatus::kCancelled; }));
   pool.stop();
 }
 
