@@ -1,5 +1,5 @@
-// What the dispatcher and executor tests share: a temporary store (that of the route tests'
-// fixture) with helpers, and the result a test run ends with.
+// What the dispatcher, executor and refit loop tests share: a temporary store (that of the route
+// tests' fixture) with helpers, and the result a test run ends with.
 #pragma once
 
 #include <chrono>
