@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include "api/param_doc.hpp"
+#include "api/presets.hpp"
 #include "engine/contact/model.hpp"
 #include "engine/drum/spec.hpp"
 #include "engine/fnv1a.hpp"
@@ -141,14 +143,17 @@ std::optional<SpecError> validate_spec(const DrumSpec& s) {
 std::optional<SpecError> spec_from_json(const json& body, DrumSpec* out,
                                         std::initializer_list<const char*> ignored) {
   if (!body.is_object()) return SpecError{"", "the spec must be a JSON object", false};
-  std::string preset = "quick";
+  std::string preset = default_preset(PresetUse::kJob);
   if (body.contains("preset")) {
-    if (!body["preset"].is_string()) return type_error("preset", "a string: paper, quick or tiny");
+    if (!body["preset"].is_string())
+      return type_error("preset", "a string, " + one_of_text(engine::preset_names()));
     preset = body["preset"].get<std::string>();
   }
   DrumSpec spec;
   if (!engine::preset_spec(preset, &spec))
-    return SpecError{"preset", "preset must be one of paper, quick, tiny (got \"" + preset + "\")",
+    return SpecError{"preset",
+                     "preset must be " + one_of_text(engine::preset_names()) + " (got \"" +
+                         preset + "\")",
                      true};
   for (auto it = body.begin(); it != body.end(); ++it) {
     const std::string& key = it.key();
@@ -292,7 +297,7 @@ json spec_json_schema() {
   json props = json::object();
   props["preset"] = {{"type", "string"},
                      {"enum", engine::preset_names()},
-                     {"default", "quick"},
+                     {"default", default_preset(PresetUse::kJob)},
                      {"description", "the fidelity whose values every field not given takes"}};
   for (const Field& f : fields()) props[f.name] = field_schema(f);
   props["engine_version"] = {{"type", "string"},

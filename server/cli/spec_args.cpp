@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "api/presets.hpp"
 #include "api/run_result_json.hpp"
 #include "api/spec_json.hpp"
 #include "engine/drum/fill_key.hpp"
@@ -34,7 +35,7 @@ void SpecArgs::add_to(CLI::App* cmd, bool positional_spec) {
   cmd->add_option("--preset", preset,
                   "Base preset: paper, quick or tiny (default: the spec's, else quick)");
   engine::DrumSpec d;  // every preset shares these defaults
-  engine::preset_spec("quick", &d);
+  engine::preset_spec(api::default_preset(api::PresetUse::kJob), &d);
   auto text = [](double v) {
     std::ostringstream o;
     o << v;
