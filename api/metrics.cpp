@@ -18,7 +18,8 @@ void Metrics::record(const std::string& method, const std::string& route, int st
   latency_sum_s_ += seconds;
 }
 
-std::string Metrics::render(storage::Store& store, std::size_t running_workers) const {
+std::string Metrics::render(storage::Store& store, std::size_t running_workers,
+                            const service::ExecutorStatus* executor) const {
   std::ostringstream out;
   const auto counts = store.jobs().count_by_status();
   out << "# HELP repose_jobs Jobs in the store by status.\n# TYPE repose_jobs gauge\n";
@@ -30,6 +31,18 @@ std::string Metrics::render(storage::Store& store, std::size_t running_workers) 
   out << "# HELP repose_workers_busy Workers running a job now.\n"
          "# TYPE repose_workers_busy gauge\n";
   out << "repose_workers_busy " << running_workers << "\n";
+  if (executor) {
+    const std::string kind = "{executor=\"" + executor->kind + "\"}";
+    out << "# HELP repose_executor_jobs_submitted_total Jobs handed to the executor since start "
+           "(slurm: sbatch submissions).\n# TYPE repose_executor_jobs_submitted_total counter\n"
+        << "repose_executor_jobs_submitted_total" << kind << " " << executor->submitted << "\n"
+        << "# HELP repose_executor_jobs_running The executor's jobs running now.\n"
+           "# TYPE repose_executor_jobs_running gauge\n"
+        << "repose_executor_jobs_running" << kind << " " << executor->running << "\n"
+        << "# HELP repose_executor_jobs_pending The executor's jobs waiting for resources "
+           "(slurm: PENDING).\n# TYPE repose_executor_jobs_pending gauge\n"
+        << "repose_executor_jobs_pending" << kind << " " << executor->pending << "\n";
+  }
   out << "# HELP repose_engine_particle_steps_per_second Latest engine throughput reported by a "
          "running job.\n# TYPE repose_engine_particle_steps_per_second gauge\n";
   out << "repose_engine_particle_steps_per_second " << particle_steps_per_s_.load() << "\n";

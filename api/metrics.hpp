@@ -10,6 +10,7 @@
 #include <string>
 #include <tuple>
 
+#include "service/executor_status.hpp"
 #include "storage/store.hpp"
 
 namespace repose::api {
@@ -24,7 +25,8 @@ class Metrics {
   void add_refit() { refits_.fetch_add(1); }
 
   // Prometheus text exposition format 0.0.4.
-  std::string render(storage::Store& store, std::size_t running_workers) const;
+  std::string render(storage::Store& store, std::size_t running_workers,
+                     const service::ExecutorStatus* executor = nullptr) const;
 
  private:
   mutable std::mutex mutex_;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "api/metrics.hpp"
+#include "service/executor_status.hpp"
 #include "service/model_registry.hpp"
 #include "storage/store.hpp"
 
@@ -21,6 +22,7 @@ struct ServiceHooks {
   std::function<void(std::int64_t)> cancel_running;        // stop this running job now
   std::function<void(const std::string&)> results_landed;  // new results of a preset: refit
   std::function<std::size_t()> busy_workers;               // for /metrics
+  std::function<service::ExecutorStatus()> executor_status;  // GET /v1/executor, /metrics
 };
 
 struct ServiceContext {

@@ -155,13 +155,26 @@ class Client:
         query = {"dataset": dataset, "baseline": baseline, "preset": preset, "alpha": alpha}
         return self._call("GET", "/v1/diagnosis", query=query)
 
+    def get_executor(self):
+        """Where jobs run: the executor (local or slurm), its settings and its job counts.
+
+        GET /v1/executor
+
+        Returns:
+            Executor (dict): config, kind, pending, running, submitted
+
+        Raises:
+            ApiError: any error status
+        """
+        return self._call("GET", "/v1/executor")
+
     def get_health(self):
         """Liveness and versions.
 
         GET /v1/health
 
         Returns:
-            Health (dict): schema_version, status, version
+            Health (dict): executor, schema_version, status, version
 
         Raises:
             ApiError: any error status
@@ -270,8 +283,8 @@ class Client:
 
         Returns:
             Job (dict): attempts, cancel_requested, created, created_at, current_aor_deg, error,
-                eta_s, finished_at, id, inputs, phase, preset, progress, result, spec, spec_hash,
-                started_at, status, steady, updated_at
+                eta_s, executor_ref, finished_at, id, inputs, phase, preset, progress, result,
+                spec, spec_hash, started_at, status, steady, updated_at
 
         Raises:
             ApiError: 400, 401, 413, 422, or any other error status
@@ -291,8 +304,8 @@ class Client:
 
         Returns:
             Job (dict): attempts, cancel_requested, created, created_at, current_aor_deg, error,
-                eta_s, finished_at, id, inputs, phase, preset, progress, result, spec, spec_hash,
-                started_at, status, steady, updated_at
+                eta_s, executor_ref, finished_at, id, inputs, phase, preset, progress, result,
+                spec, spec_hash, started_at, status, steady, updated_at
 
         Raises:
             ApiError: 401, 404, 409, or any other error status
@@ -309,8 +322,8 @@ class Client:
 
         Returns:
             Job (dict): attempts, cancel_requested, created, created_at, current_aor_deg, error,
-                eta_s, finished_at, id, inputs, phase, preset, progress, result, spec, spec_hash,
-                started_at, status, steady, updated_at
+                eta_s, executor_ref, finished_at, id, inputs, phase, preset, progress, result,
+                spec, spec_hash, started_at, status, steady, updated_at
 
         Raises:
             ApiError: 404, or any other error status

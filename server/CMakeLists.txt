@@ -4,6 +4,11 @@ add_library(repose_server STATIC
   engine_runner.cpp
   executor/dispatcher.cpp
   executor/local_executor.cpp
+  executor/run_dir.cpp
+  executor/slurm_client.cpp
+  executor/slurm_executor.cpp
+  executor/subprocess.cpp
+  job_result.cpp
   http_server.cpp
   service.cpp
 )

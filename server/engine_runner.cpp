@@ -3,10 +3,9 @@
 #include <cmath>
 #include <memory>
 
-#include "api/spec_json.hpp"
-#include "engine/contact/model.hpp"
 #include "engine/drum/fill_key.hpp"
 #include "engine/drum/run.hpp"
+#include "server/job_result.hpp"
 #include "service/log.hpp"
 #include "storage/bed_cache.hpp"
 
@@ -18,13 +17,8 @@ JobRunner make_engine_runner(int threads, std::string engine_version, std::strin
                                          const std::function<void(const RunReport&)>& report) {
     JobOutcome out;
     engine::DrumSpec spec;
-    const auto doc = nlohmann::json::parse(job.request_json, nullptr, false);
-    if (doc.is_discarded()) {
-      out.error = "stored spec is not valid JSON";
-      return out;
-    }
-    if (auto error = api::spec_from_json(doc, &spec)) {
-      out.error = "invalid spec: " + error->field + ": " + error->message;
+    if (auto error = parse_job_spec(job, &spec)) {
+      out.error = *error;
       return out;
     }
     engine::RunControl control;
@@ -39,6 +33,7 @@ JobRunner make_engine_runner(int threads, std::string engine_version, std::strin
       r.progress.current_aor_deg = p.current_aor_deg;
       r.progress.steady = p.steady;
       r.particle_steps_per_s = p.particle_steps_per_s;
+      if (p.t_s && p.aor_deg) r.series_so_far = storage::Series{*p.t_s, *p.aor_deg};
       report(r);
     };
     const std::optional<engine::SettledBed> bed = beds->load(engine::fill_key(spec));
@@ -60,26 +55,18 @@ JobRunner make_engine_runner(int threads, std::string engine_version, std::strin
     }
     if (!bed && !beds->store(result.bed)) {
       service::log_line("bed cache: could not store the settled bed " + result.bed.fill_key +
-               " (disk full or not writable); the next job of this fill settles again");
+                        " (disk full or not writable); the next job of this fill settles again");
     }
-    storage::ResultRecord& r = out.result;
-    r.source = "engine";
-    r.preset = job.preset;
-    r.mu_s = spec.mu_s;
-    r.mu_r = spec.mu_r;
-    r.rpm = spec.rpm;
-    r.drum_diameter_m = spec.drum_diameter_m;
-    r.aor_mean_deg = result.aor.mean_deg;
-    r.aor_std_deg = result.aor.std_deg;
-    r.steady_from_s = result.aor.from_s;
-    r.steady_to_s = result.aor.to_s;
-    r.steady = result.aor.steady;
-    r.n_particles = result.n_particles;
-    r.wall_time_s = result.wall_time_s + result.settle_wall_time_s;
-    r.particle_steps_per_s = result.particle_steps_per_s;
-    r.engine_version = engine_version;
-    r.contact_law = engine::contact_law_label();  // the law that ran, whatever the stored spec says
-    r.spec_json = job.spec_json;
+    RunNumbers numbers;
+    numbers.aor_mean_deg = result.aor.mean_deg;
+    numbers.aor_std_deg = result.aor.std_deg;
+    numbers.steady_from_s = result.aor.from_s;
+    numbers.steady_to_s = result.aor.to_s;
+    numbers.steady = result.aor.steady;
+    numbers.n_particles = static_cast<std::int64_t>(result.n_particles);
+    numbers.wall_time_s = result.wall_time_s + result.settle_wall_time_s;
+    numbers.particle_steps_per_s = result.particle_steps_per_s;
+    out.result = job_result(job, spec, numbers, engine_version);
     out.kind = JobOutcome::Kind::kDone;
     return out;
   };

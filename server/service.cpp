@@ -8,18 +8,22 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
+#include <sstream>
 #include <thread>
+#include <vector>
 
 #include "api/diagnosis_routes.hpp"
 #include "api/job_routes.hpp"
-#include "api/sweep_routes.hpp"
 #include "api/model_routes.hpp"
 #include "api/result_routes.hpp"
+#include "api/sweep_routes.hpp"
 #include "api/system_routes.hpp"
 #include "repose/version.hpp"
 #include "server/engine_runner.hpp"
 #include "server/executor/dispatcher.hpp"
 #include "server/executor/local_executor.hpp"
+#include "server/executor/slurm_executor.hpp"
 #include "server/http_server.hpp"
 #include "service/log.hpp"
 #include "service/refit/refit_loop.hpp"
@@ -39,6 +43,46 @@ bool read_token(const std::string& path, std::string* token) {
   const auto last = text.find_last_not_of(" \t\r\n");
   *token = first == std::string::npos ? "" : text.substr(first, last - first + 1);
   return true;
+}
+
+std::vector<std::string> split_words(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+// The executor the options name, or nullptr after printing why it cannot be made.
+std::unique_ptr<Executor> make_executor(const ServeOptions& o,
+                                        const std::filesystem::path& state_dir) {
+  if (o.executor == "local") {
+    return std::make_unique<LocalExecutor>(
+        make_engine_runner(o.threads_per_job, kVersion, (state_dir / "beds").string()), o.workers);
+  }
+  SlurmConfig c;
+  std::error_code ec;
+  c.workdir =
+      std::filesystem::absolute(
+          o.slurm_workdir.empty() ? state_dir / "slurm" : std::filesystem::path(o.slurm_workdir),
+          ec)
+          .lexically_normal()
+          .string();
+  c.repose_path = o.slurm_repose_path.empty()
+                      ? std::filesystem::read_symlink("/proc/self/exe", ec).string()
+                      : o.slurm_repose_path;
+  c.partition = o.slurm_partition;
+  c.account = o.slurm_account;
+  std::string error;
+  if (!parse_time_limits(o.slurm_time_limit, &c.time_limits, &error)) {
+    std::cerr << "serve: --slurm-time-limit: " << error << "\n";
+    return nullptr;
+  }
+  c.extra_args = split_words(o.slurm_extra_args);
+  c.threads_per_job = o.threads_per_job;
+  c.max_jobs = o.slurm_max_jobs;
+  c.poll_s = o.slurm_poll_s;
+  c.engine_version = kVersion;
+  return std::make_unique<SlurmExecutor>(std::move(c));
 }
 
 }  // namespace
@@ -85,21 +129,29 @@ int run_serve(ServeOptions o) {
   try {
     const std::filesystem::path db(o.db_path);
     if (db.has_parent_path()) std::filesystem::create_directories(db.parent_path());
+    const std::filesystem::path state_dir =
+        db.has_parent_path() ? db.parent_path() : std::filesystem::path(".");
+    // The executor first: a configuration it refuses exits before the store is touched.
+    std::unique_ptr<Executor> executor = make_executor(o, state_dir);
+    if (!executor) return 2;
     storage::Store store(o.db_path);
-    const std::filesystem::path bed_dir =
-        (db.has_parent_path() ? db.parent_path() : std::filesystem::path(".")) / "beds";
-    const auto recovery = store.jobs().recover_interrupted(3);
-    service::log_line("store " + o.db_path + ": schema " + std::to_string(store.schema_version()) + ", " +
-             std::to_string(recovery.requeued) + " interrupted jobs queued again, " +
-             std::to_string(recovery.failed) + " failed after 3 interruptions");
+    const bool placed_jobs_go_on = o.executor == "slurm";
+    const auto recovery =
+        store.jobs().recover_interrupted(Dispatcher::kMaxAttempts, placed_jobs_go_on);
+    service::log_line(
+        "store " + o.db_path + ": schema " + std::to_string(store.schema_version()) + ", " +
+        std::to_string(recovery.requeued) + " interrupted jobs queued again, " +
+        std::to_string(recovery.failed) + " failed after " +
+        std::to_string(Dispatcher::kMaxAttempts) + " interruptions" +
+        (placed_jobs_go_on ? ", " + std::to_string(recovery.kept) + " still running in Slurm"
+                           : ""));
 
     service::ModelRegistry models;
     api::Metrics metrics;
-    service::RefitLoop refits(store, models, o.min_fit_results, [&metrics] { metrics.add_refit(); });
+    service::RefitLoop refits(store, models, o.min_fit_results,
+                              [&metrics] { metrics.add_refit(); });
     Dispatcher jobs(
-        store.jobs(),
-        std::make_unique<LocalExecutor>(
-            make_engine_runner(o.threads_per_job, kVersion, bed_dir.string()), o.workers),
+        store.jobs(), std::move(executor),
         [&refits](const storage::ResultRecord& r) { refits.schedule(r.preset); },
         [&metrics](double pss) { metrics.set_particle_steps_per_s(pss); });
 
@@ -110,6 +162,7 @@ int run_serve(ServeOptions o) {
     context.hooks.cancel_running = [&jobs](std::int64_t id) { jobs.cancel(id); };
     context.hooks.results_landed = [&refits](const std::string& p) { refits.schedule(p); };
     context.hooks.busy_workers = [&jobs] { return jobs.busy(); };
+    context.hooks.executor_status = [&jobs] { return jobs.executor_status(); };
     api::Router router;
     build_router(router, context);
     router.set_token(token);
@@ -119,15 +172,21 @@ int run_serve(ServeOptions o) {
     http.start(o.host, o.port, o.io_threads);
     refits.start();
     jobs.start();
+    const std::string runs = o.executor == "slurm"
+                                 ? "slurm executor: up to " + std::to_string(o.slurm_max_jobs) +
+                                       " jobs x " + std::to_string(o.threads_per_job) + " cpus"
+                                 : std::to_string(o.workers) + " workers x " +
+                                       std::to_string(o.threads_per_job) + " threads";
     service::log_line("listening on http://" + o.host + ":" + std::to_string(http.port()) + " (" +
-             std::to_string(o.workers) + " workers x " + std::to_string(o.threads_per_job) +
-             " threads, " + std::to_string(o.io_threads) + " io threads" +
-             (token.empty() ? "" : ", bearer token required") + ")");
+                      runs + ", " + std::to_string(o.io_threads) + " io threads" +
+                      (token.empty() ? "" : ", bearer token required") + ")");
 
     int received = 0;
     sigwait(&signals, &received);
     service::log_line(std::string("signal ") + (received == SIGTERM ? "SIGTERM" : "SIGINT") +
-             ": stopping; running jobs go back to the queue");
+                      (o.executor == "slurm"
+                           ? ": stopping; Slurm jobs go on and are re-attached on the next start"
+                           : ": stopping; running jobs go back to the queue"));
     http.stop();
     jobs.stop();
     refits.stop();

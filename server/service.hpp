@@ -1,8 +1,8 @@
 // The daemon behind `repose serve`: opens the store (recovering jobs a crash left running), builds
-// the router, starts the HTTP server, the job dispatcher (with the local executor) and the refit
-// loop, and runs until SIGTERM or SIGINT. Then it stops accepting, lets running jobs stop at a
-// clean point (back to queued) and returns 0. Call from the main thread before any other thread
-// is started.
+// the router, starts the HTTP server, the job dispatcher (with the local or the Slurm executor)
+// and the refit loop, and runs until SIGTERM or SIGINT. Then it stops accepting, lets local jobs
+// stop at a clean point (back to queued; Slurm jobs go on, and the next start re-attaches to
+// them) and returns 0. Call from the main thread before any other thread is started.
 #pragma once
 
 #include <cstdint>
@@ -24,6 +24,17 @@ struct ServeOptions {
   int min_fit_results = 8;    // results of a preset needed before its first refit
   bool log_requests = true;
   double max_job_particle_steps = api::kDefaultMaxJobParticleSteps;
+  std::string executor = "local";  // local | slurm
+  // --executor slurm (server/executor/slurm_executor.hpp): empty workdir is <db folder>/slurm,
+  // empty repose path is this binary's own path.
+  std::string slurm_workdir;
+  std::string slurm_repose_path;
+  std::string slurm_partition;
+  std::string slurm_account;
+  std::string slurm_time_limit = "tiny=00:30:00,quick=04:00:00,paper=3-00:00:00";
+  std::string slurm_extra_args;  // split on whitespace
+  int slurm_max_jobs = 64;
+  double slurm_poll_s = 2.0;
 };
 
 // Every route of the service (jobs, sweeps, results, model, predict, system).

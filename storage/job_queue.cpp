@@ -17,14 +17,18 @@ struct Transition {
 const std::vector<Transition>& transitions() {
   using S = JobStatus;
   static const std::vector<Transition> kTable = {
-      {S::kRunning, {S::kQueued}, "progress = 0, eta_s = NULL, phase = 'fill', started_at = $NOW"},
-      {S::kDone, {S::kRunning}, "progress = 1, eta_s = 0, phase = NULL, finished_at = $NOW"},
+      {S::kRunning,
+       {S::kQueued},
+       "progress = 0, eta_s = NULL, phase = 'fill', started_at = $NOW, executor_ref = NULL"},
+      {S::kDone,
+       {S::kRunning},
+       "progress = 1, eta_s = 0, phase = NULL, error = NULL, finished_at = $NOW"},
       {S::kFailed, {S::kRunning}, "eta_s = NULL, phase = NULL, finished_at = $NOW"},
       {S::kCancelled, {S::kQueued, S::kRunning}, "eta_s = NULL, phase = NULL, finished_at = $NOW"},
       {S::kQueued,
        {S::kRunning},
        "progress = 0, eta_s = NULL, phase = NULL, current_aor_deg = NULL, steady = 0, "
-       "started_at = NULL"},
+       "started_at = NULL, executor_ref = NULL"},
   };
   return kTable;
 }
@@ -35,10 +39,13 @@ std::string move_sql(JobStatus to, std::string_view extra, std::string_view wher
   for (const Transition& t : transitions()) {
     if (t.to != to) continue;
     std::string from;
-    for (JobStatus s : t.from) from += (from.empty() ? "" : ",") + sql_status(s);
+    for (JobStatus s : t.from) {
+      if (!from.empty()) from += ',';
+      from += sql_status(s);
+    }
     return sql_now("UPDATE jobs SET status = " + sql_status(to) + ", " + std::string(t.sets) +
-                   std::string(extra) + ", updated_at = $NOW WHERE status IN (" + from +
-                   ") AND " + std::string(where));
+                   std::string(extra) + ", updated_at = $NOW WHERE status IN (" + from + ") AND " +
+                   std::string(where));
   }
   return {};  // every status has an edge into it but the first: unreachable
 }
@@ -54,7 +61,8 @@ void move_job(Connection& db, std::int64_t id, JobStatus to, std::string_view ex
 constexpr const char* kJobColumns =
     "id, request_json, spec_json, spec_hash, preset, status, progress, eta_s, phase, "
     "current_aor_deg, steady, "
-    "attempts, error, cancel_requested, created_at, started_at, finished_at, updated_at";
+    "attempts, error, cancel_requested, created_at, started_at, finished_at, updated_at, "
+    "executor_ref";
 
 JobRecord read_job(const Statement& q) {
   JobRecord j;
@@ -76,6 +84,7 @@ JobRecord read_job(const Statement& q) {
   j.started_at = q.column_text(15);
   j.finished_at = q.column_text(16);
   j.updated_at = q.column_text(17);
+  j.executor_ref = q.column_text(18);
   return j;
 }
 
@@ -114,7 +123,10 @@ void finish_with_series(Database& database, std::int64_t id, JobStatus to, const
 }  // namespace
 
 std::string sql_status(JobStatus status) {
-  return "'" + std::string(to_string(status)) + "'";
+  std::string text(1, '\'');
+  text += to_string(status);
+  text += '\'';
+  return text;
 }
 
 JobQueue::Inserted insert_job_row(Connection& db, const NewJob& job, bool force) {
@@ -192,8 +204,12 @@ std::optional<JobRecord> JobQueue::claim_next() {
   });
 }
 
-void JobQueue::update_progress(std::int64_t id, const JobProgress& p) {
+void JobQueue::update_progress(std::int64_t id, const JobProgress& p, const Series* so_far) {
   db_.with([&](Connection& db) {
+    Transaction tx(db);
+    if (so_far && get_job_row(db, id).value_or(JobRecord{}).status == JobStatus::kRunning) {
+      write_series_rows(db, id, *so_far);
+    }
     Statement q(db.handle(),
                 sql_now("UPDATE jobs SET progress = ?2, eta_s = ?3, phase = ?4, current_aor_deg = "
                         "?5, steady = ?6, updated_at = $NOW WHERE id = ?1 AND status = " +
@@ -201,6 +217,37 @@ void JobQueue::update_progress(std::int64_t id, const JobProgress& p) {
     q.bind(1, id).bind(2, p.fraction).bind(3, p.eta_s).bind(4, p.phase);
     q.bind(5, p.current_aor_deg).bind(6, p.steady ? 1 : 0);
     q.run();
+    tx.commit();
+  });
+}
+
+void JobQueue::set_executor_ref(std::int64_t id, const std::string& ref) {
+  db_.with([&](Connection& db) {
+    Statement q(db.handle(), sql_now("UPDATE jobs SET executor_ref = ?2, updated_at = $NOW WHERE "
+                                     "id = ?1 AND status = " +
+                                     sql_status(JobStatus::kRunning)));
+    q.bind(1, id).bind(2, ref);
+    q.run();
+  });
+}
+
+bool JobQueue::retry_or_fail(std::int64_t id, const std::string& reason, int max_attempts,
+                             const Series& series) {
+  return db_.with([&](Connection& db) {
+    Transaction tx(db);
+    auto job = get_job_row(db, id);
+    if (!job || job->status != JobStatus::kRunning) return false;
+    const int attempts = job->attempts + 1;
+    const bool retry = attempts < max_attempts;
+    if (retry) {
+      move_job(db, id, JobStatus::kQueued, ", attempts = attempts + 1, error = ?2", &reason);
+    } else {
+      const std::string error = reason + " (" + std::to_string(attempts) + " attempts)";
+      write_series_rows(db, id, series);
+      move_job(db, id, JobStatus::kFailed, ", attempts = attempts + 1, error = ?2", &error);
+    }
+    tx.commit();
+    return retry;
   });
 }
 
@@ -257,27 +304,44 @@ JobQueue::CancelOutcome JobQueue::request_cancel(std::int64_t id) {
   });
 }
 
-JobQueue::Recovery JobQueue::recover_interrupted(int max_attempts) {
+JobQueue::Recovery JobQueue::recover_interrupted(int max_attempts, bool keep_placed) {
   return db_.with([&](Connection& db) {
     Transaction tx(db);
     Recovery out;
+    // Placed jobs still run elsewhere; the executor re-attaches to them (see running_placed()).
+    const std::string which = keep_placed ? "executor_ref IS NULL" : "1";
     // A cancel requested before the crash is honoured.
     Statement cancel(db.handle(), move_sql(JobStatus::kCancelled, "",
                                            "status = " + sql_status(JobStatus::kRunning) +
-                                               " AND cancel_requested = 1"));
+                                               " AND cancel_requested = 1 AND " + which));
     cancel.run();
     Statement fail(db.handle(),
                    move_sql(JobStatus::kFailed,
                             ", attempts = attempts + 1, error = 'interrupted by a server exit ' "
                             "|| (attempts + 1) || ' times'",
-                            "attempts + 1 >= ?1"));
+                            "attempts + 1 >= ?1 AND " + which));
     fail.bind(1, max_attempts);
     fail.run();
     out.failed = db.changes();
-    Statement requeue(db.handle(), move_sql(JobStatus::kQueued, ", attempts = attempts + 1", "1"));
+    Statement requeue(db.handle(),
+                      move_sql(JobStatus::kQueued, ", attempts = attempts + 1", which));
     requeue.run();
     out.requeued = db.changes();
+    Statement kept(db.handle(),
+                   "SELECT COUNT(*) FROM jobs WHERE status = " + sql_status(JobStatus::kRunning));
+    if (kept.step()) out.kept = kept.column_int(0);
     tx.commit();
+    return out;
+  });
+}
+
+std::vector<JobRecord> JobQueue::running_placed() {
+  return db_.with([&](Connection& db) {
+    Statement q(db.handle(), std::string("SELECT ") + kJobColumns +
+                                 " FROM jobs WHERE status = " + sql_status(JobStatus::kRunning) +
+                                 " AND executor_ref IS NOT NULL ORDER BY id");
+    std::vector<JobRecord> out;
+    while (q.step()) out.push_back(read_job(q));
     return out;
   });
 }

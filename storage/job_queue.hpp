@@ -37,7 +37,12 @@ class JobQueue {
 
   // Atomically moves the oldest queued job to running and returns it.
   std::optional<JobRecord> claim_next();
-  void update_progress(std::int64_t id, const JobProgress& progress);  // running jobs only
+  // Running jobs only. With so_far, the job's series is replaced by it (in the same transaction),
+  // so that it can be read while the job runs.
+  void update_progress(std::int64_t id, const JobProgress& progress,
+                       const Series* so_far = nullptr);
+  // Records where a running job runs outside this process (its Slurm job id).
+  void set_executor_ref(std::int64_t id, const std::string& ref);
   bool cancel_requested(std::int64_t id);
   // running -> done, with its result and series, in one transaction; returns the result id.
   std::int64_t complete(std::int64_t id, ResultRecord result, const Series& series);
@@ -46,6 +51,11 @@ class JobQueue {
   void mark_cancelled(std::int64_t id, const Series& series);
   // running -> queued without counting an attempt (graceful shutdown).
   void requeue(std::int64_t id);
+  // A run lost by its executor (a batch job that failed, timed out, ran out of memory, lost its
+  // node or was cancelled outside Repose): running -> queued with attempts + 1 and the reason in
+  // `error`, or -> failed with the reason when that makes max_attempts. True when queued again.
+  bool retry_or_fail(std::int64_t id, const std::string& reason, int max_attempts,
+                     const Series& series);
 
   enum class CancelOutcome { kNotFound, kCancelled, kRequested, kAlreadyFinished };
   // queued -> cancelled at once; running -> cancel_requested (its executor stops it).
@@ -54,10 +64,14 @@ class JobQueue {
   struct Recovery {
     std::int64_t requeued = 0;
     std::int64_t failed = 0;
+    std::int64_t kept = 0;  // placed jobs left running for their executor to re-attach
   };
   // On start: jobs left running by a crash are queued again with attempts + 1; a job reaching
-  // max_attempts is failed with the reason; one whose cancel was requested is cancelled.
-  Recovery recover_interrupted(int max_attempts = 3);
+  // max_attempts is failed with the reason; one whose cancel was requested is cancelled. With
+  // keep_placed, jobs with an executor_ref (still running in a batch system) are left running.
+  Recovery recover_interrupted(int max_attempts = 3, bool keep_placed = false);
+  // Running jobs with an executor_ref, oldest first.
+  std::vector<JobRecord> running_placed();
 
   Series series(std::int64_t job_id);
 

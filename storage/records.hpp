@@ -28,10 +28,11 @@ struct JobRecord {
   std::string phase;
   std::optional<double> current_aor_deg;
   bool steady = false;
-  int attempts = 0;  // runs interrupted by a server crash
+  int attempts = 0;  // runs interrupted by a server crash or lost by a batch system
   std::string error;
   bool cancel_requested = false;
   std::string created_at, started_at, finished_at, updated_at;
+  std::string executor_ref;  // where it runs outside this process (a Slurm job id), else empty
 };
 
 // What a new job needs; the store fills in the rest.

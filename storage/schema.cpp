@@ -127,6 +127,11 @@ CREATE TABLE model_extensions (
       R"sql(
 DROP TABLE measurements;
 )sql",
+      // 4 (issue 15): where a running job runs when that is outside this process (a Slurm job
+      // id), so that a restarted daemon re-attaches to it instead of running it again.
+      R"sql(
+ALTER TABLE jobs ADD COLUMN executor_ref TEXT;
+)sql",
   };
   return kMigrations;
 }

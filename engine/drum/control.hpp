@@ -23,6 +23,9 @@ struct RunProgress {
   bool steady = false;         // the steady-state test holds now
   double steady_from_s = 0.0;  // onset of the current steady stretch, when steady
   double particle_steps_per_s = 0.0;
+  // Rotate phase: the AoR series sampled so far (valid during the callback only), else null.
+  const std::vector<double>* t_s = nullptr;
+  const std::vector<double>* aor_deg = nullptr;
 };
 
 // One particle snapshot for visualisation (called at RunControl::snapshot_interval_s).

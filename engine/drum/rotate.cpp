@@ -71,6 +71,8 @@ RotationResult rotate_bed(const DrumSpec& spec, const SettledBed& bed, const Siz
         p.current_aor_deg = res.aor_deg.empty() ? 0.0 : res.aor_deg.back();
         p.steady = res.steady.steady && res.steady.to_s - res.steady.from_s >= 1.0;
         p.steady_from_s = res.steady.from_s;
+        p.t_s = &res.t_s;
+        p.aor_deg = &res.aor_deg;
         progress.send(p, sys.time(), t_expected - sys.time(), sys.steps());
       }
     }

@@ -1,6 +1,5 @@
 // `repose run`: one drum simulation from a preset or SPEC.json, printed as one JSON object.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -9,6 +8,7 @@
 #include "server/cli/commands.hpp"
 #include "server/cli/spec_args.hpp"
 #include "server/cli/vtk_writer.hpp"
+#include "server/executor/run_dir.hpp"
 
 namespace repose::cli {
 namespace {
@@ -47,6 +47,12 @@ int run(const RunArgs& a) {
       return 2;
     }
   }
+  const bool files = !a.out_dir.empty();
+  if (files) {
+    engine::RunProgress settling;
+    settling.phase = "settle";
+    server::run_dir::write_progress(a.out_dir, settling);
+  }
   double settle_wall = 0.0;
   bool cached = false;
   auto bed = obtain_bed(*spec, a.spec, a.threads, !a.json, &settle_wall, &cached);
@@ -55,14 +61,20 @@ int run(const RunArgs& a) {
   engine::RunControl control;
   control.threads = a.threads;
   control.settled_bed = &*bed;
-  if (!a.json) {
-    control.on_progress = [](const engine::RunProgress& p) {
-      std::cerr << "rotate: t = " << p.sim_time_s << " of ~"
-                << (p.fraction > 0 ? p.sim_time_s / p.fraction : 0.0) << " s, AoR "
-                << p.current_aor_deg << " deg" << (p.steady ? " (steady)" : "") << ", eta "
-                << p.eta_s << " s\n";
-    };
-  }
+  bool files_ok = true;
+  control.on_progress = [&](const engine::RunProgress& p) {
+    if (files) {
+      // The series first: a reader that sees this progress finds at least its samples.
+      if (p.t_s && p.aor_deg)
+        files_ok = server::run_dir::write_series(a.out_dir, *p.t_s, *p.aor_deg) && files_ok;
+      files_ok = server::run_dir::write_progress(a.out_dir, p) && files_ok;
+    }
+    if (a.json) return;
+    std::cerr << "rotate: t = " << p.sim_time_s << " of ~"
+              << (p.fraction > 0 ? p.sim_time_s / p.fraction : 0.0) << " s, AoR "
+              << p.current_aor_deg << " deg" << (p.steady ? " (steady)" : "") << ", eta " << p.eta_s
+              << " s\n";
+  };
   std::unique_ptr<VtkWriter> vtk;
   bool vtk_ok = true;
   if (a.vtk_every_s > 0.0) {
@@ -77,14 +89,12 @@ int run(const RunArgs& a) {
   if (!cached) result.settle_steps = bed->settle_steps;
   nlohmann::json j = api::run_result_to_json(*spec, result);
   j["bed_from_cache"] = cached;
-  if (!a.out_dir.empty()) {
-    std::ofstream series(a.out_dir + "/series.csv");
-    series << "t_s,aor_deg\n";
-    series.precision(10);
-    for (std::size_t i = 0; i < result.t_s.size(); ++i)
-      series << result.t_s[i] << ',' << result.aor_deg[i] << '\n';
-    std::ofstream(a.out_dir + "/result.json") << j.dump(2) << '\n';
-    if (!series || (vtk && !(vtk->finish() && vtk_ok))) {
+  if (files) {
+    // result.json last: its presence says the run is over and every other file is final.
+    files_ok = server::run_dir::write_series(a.out_dir, result.t_s, result.aor_deg) && files_ok;
+    if (vtk) files_ok = vtk->finish() && vtk_ok && files_ok;
+    files_ok = server::run_dir::write_result(a.out_dir, j) && files_ok;
+    if (!files_ok) {
       std::cerr << "error: writing output to " << a.out_dir << " failed\n";
       return 1;
     }
@@ -109,7 +119,9 @@ void add_run_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("run", "Simulate one rotating drum and measure its AoR");
   args->spec.add_to(cmd, true);
   cmd->add_option("--threads", args->threads, "OpenMP threads")->check(CLI::Range(1, 1024));
-  cmd->add_option("--out", args->out_dir, "Write series.csv, result.json (and VTK files) here");
+  cmd->add_option("--out", args->out_dir,
+                  "Write progress.json and series.csv (rewritten atomically while it runs), then "
+                  "result.json (and VTK files) here");
   cmd->add_option("--vtk-every", args->vtk_every_s, "Write a ParaView snapshot every SECONDS")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--json", args->json, "Print the result as one JSON object");

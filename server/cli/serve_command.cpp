@@ -37,6 +37,33 @@ void add_serve_command(CLI::App& app) {
                   "(a paper-preset run is about 3.7e10)")
       ->capture_default_str()
       ->check(CLI::Range(1e3, 1e16));
+  cmd->add_option("--executor", options->executor,
+                  "where jobs run: local (worker threads of this process) or slurm (one sbatch "
+                  "job each; the daemon stays the only writer of its database)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"local", "slurm"}));
+  cmd->add_option("--slurm-workdir", options->slurm_workdir,
+                  "slurm: directory shared with the compute nodes for run directories and "
+                  "settled beds (default: <db folder>/slurm)");
+  cmd->add_option("--slurm-repose-path", options->slurm_repose_path,
+                  "slurm: the repose binary as the compute nodes see it (default: this binary)");
+  cmd->add_option("--slurm-partition", options->slurm_partition,
+                  "slurm: sbatch --partition (default: the cluster's default)");
+  cmd->add_option("--slurm-account", options->slurm_account, "slurm: sbatch --account");
+  cmd->add_option("--slurm-time-limit", options->slurm_time_limit,
+                  "slurm: sbatch --time per preset, PRESET=TIME,...")
+      ->capture_default_str();
+  cmd->add_option("--slurm-extra-args", options->slurm_extra_args,
+                  "slurm: more sbatch arguments, split on whitespace (e.g. \"--qos=long "
+                  "--mem=2G\")");
+  cmd->add_option("--slurm-max-jobs", options->slurm_max_jobs,
+                  "slurm: jobs submitted and unfinished at once")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--slurm-poll-s", options->slurm_poll_s,
+                  "slurm: seconds between squeue polls (progress files are read as often)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 600.0));
   cmd->callback([options] {
     const int code = server::run_serve(*options);
     if (code != 0) throw CLI::RuntimeError(code);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "service/log.hpp"
 
@@ -20,7 +21,41 @@ Dispatcher::~Dispatcher() {
 }
 
 void Dispatcher::start() {
+  reattach();
   thread_ = std::thread([this] { run(); });
+}
+
+// Jobs an earlier process placed outside itself (Slurm) and that are still running: followed
+// again rather than run twice. Those the executor cannot follow are queued again.
+void Dispatcher::reattach() {
+  std::vector<storage::JobRecord> placed;
+  try {
+    placed = jobs_.running_placed();
+  } catch (const std::exception& e) {
+    service::log_line(std::string("dispatcher: listing placed jobs failed: ") + e.what());
+  }
+  for (const storage::JobRecord& job : placed) {
+    {
+      std::lock_guard lock(mutex_);
+      ++in_flight_;
+    }
+    if (executor_->attach(job, callbacks_for(job))) {
+      service::log_line(job_label(job) + ": re-attached to " + job.executor_ref);
+      cancel_if_requested(job);
+      continue;
+    }
+    {
+      std::lock_guard lock(mutex_);
+      --in_flight_;
+    }
+    try {
+      jobs_.requeue(job.id);
+      service::log_line(job_label(job) + " running -> queued (placed as " + job.executor_ref +
+                        ", which this executor cannot follow)");
+    } catch (const std::exception& e) {
+      service::log_line(job_label(job) + ": requeue failed: " + e.what());
+    }
+  }
 }
 
 void Dispatcher::notify() {
@@ -100,9 +135,16 @@ void Dispatcher::cancel_if_requested(const storage::JobRecord& job) {
 
 JobCallbacks Dispatcher::callbacks_for(const storage::JobRecord& job) {
   JobCallbacks callbacks;
+  callbacks.placed = [this, id = job.id, label = job_label(job)](const std::string& ref) {
+    try {
+      jobs_.set_executor_ref(id, ref);
+    } catch (const std::exception& e) {
+      service::log_line(label + ": recording where it runs (" + ref + ") failed: " + e.what());
+    }
+  };
   callbacks.progress = [this, id = job.id, label = job_label(job)](const RunReport& r) {
     try {
-      jobs_.update_progress(id, r.progress);
+      jobs_.update_progress(id, r.progress, r.series_so_far ? &*r.series_so_far : nullptr);
     } catch (const std::exception& e) {
       service::log_line(label + ": progress update failed: " + e.what());
     }
@@ -156,6 +198,20 @@ void Dispatcher::store_outcome(const storage::JobRecord& job, JobOutcome& outcom
         service::log_line(job_label(job) + " running -> failed: stopped without a cancel request");
       }
       return;
+    case JobOutcome::Kind::kLost:
+      if (jobs_.cancel_requested(job.id)) {
+        jobs_.mark_cancelled(job.id, outcome.series);
+        service::log_line(job_label(job) + " running -> cancelled (" + outcome.error + ")");
+      } else if (jobs_.retry_or_fail(job.id, outcome.error, kMaxAttempts, outcome.series)) {
+        service::log_line(job_label(job) + " running -> queued again: " + outcome.error);
+        notify();
+      } else {
+        service::log_line(job_label(job) + " running -> failed: " + outcome.error);
+      }
+      return;
+    case JobOutcome::Kind::kDetached:
+      service::log_line(job_label(job) + ": left running (" + outcome.error + ")");
+      return;
   }
 }
 
@@ -178,7 +234,8 @@ void Dispatcher::record_outcome(const storage::JobRecord& job, JobOutcome& outco
       if (!stopping_) wake_.wait_for(lock, kRecordRetry, [&] { return stopping_; });
       stopping = stopping || stopping_;
     }
-    if (stopping && outcome.kind != JobOutcome::Kind::kCancelled) {
+    if (stopping && outcome.kind != JobOutcome::Kind::kCancelled &&
+        outcome.kind != JobOutcome::Kind::kDetached) {
       outcome = JobOutcome{JobOutcome::Kind::kCancelled, {}, std::move(outcome.series), {}};
     } else if (attempt >= kRecordAttempts && outcome.kind == JobOutcome::Kind::kDone) {
       outcome = JobOutcome{JobOutcome::Kind::kFailed,

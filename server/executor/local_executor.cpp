@@ -20,6 +20,7 @@ void LocalExecutor::submit(const storage::JobRecord& job, JobCallbacks callbacks
   {
     std::lock_guard lock(mutex_);
     cancels_[job.id] = cancel;
+    ++submitted_;
     pending_.push_back({job, std::move(callbacks), std::move(cancel)});
   }
   ready_.notify_one();
@@ -39,6 +40,17 @@ void LocalExecutor::stop() {
   ready_.notify_all();
   for (auto& t : threads_) t.join();
   threads_.clear();
+}
+
+ExecutorStatus LocalExecutor::status() const {
+  std::lock_guard lock(mutex_);
+  ExecutorStatus s;
+  s.kind = "local";
+  s.config = {{"workers", std::to_string(workers_)}};
+  s.submitted = submitted_;
+  s.pending = static_cast<std::int64_t>(pending_.size());
+  s.running = static_cast<std::int64_t>(cancels_.size()) - s.pending;
+  return s;
 }
 
 void LocalExecutor::run_worker(int index) {

@@ -38,6 +38,7 @@ class LocalExecutor final : public Executor {
   void cancel(std::int64_t id) override;
   // Jobs still waiting for a thread are run too, with their cancel flag already set.
   void stop() override;
+  ExecutorStatus status() const override;
 
  private:
   struct Task {
@@ -51,9 +52,10 @@ class LocalExecutor final : public Executor {
   JobRunner runner_;
   const int workers_;
 
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable ready_;
   bool stopping_ = false;
+  std::int64_t submitted_ = 0;
   std::deque<Task> pending_;                                            // submitted, not yet taken
   std::map<std::int64_t, std::shared_ptr<std::atomic<bool>>> cancels_;  // unfinished job -> flag
   std::vector<std::thread> threads_;

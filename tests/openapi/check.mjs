@@ -362,6 +362,8 @@ if (extension) {
 
 await call("GET", "/v1/health", 200);
 await call("POST", "/v1/health", 405);
+await call("GET", "/v1/executor", 200);
+await call("PATCH", "/v1/executor", 405);
 await call("GET", "/metrics", 200);
 await call("PUT", "/metrics", 405);
 await call("GET", "/openapi.json", 200);

@@ -117,6 +117,7 @@ class HeldSubmitExecutor final : public Executor {
     inner_->submit(job, std::move(callbacks));
   }
   void cancel(std::int64_t id) override { inner_->cancel(id); }
+  ExecutorStatus status() const override { return {"test", {}, 0, 0, 0}; }
   void stop() override { inner_->stop(); }
   void release() {
     {

@@ -42,6 +42,7 @@ class PollingTestExecutor final : public Executor {
     std::lock_guard lock(mutex_);
     if (auto it = remote_.find(id); it != remote_.end()) it->second.cancel = true;
   }
+  ExecutorStatus status() const override { return {"test", {}, 0, 0, 0}; }
   void stop() override {
     {
       std::lock_guard lock(mutex_);

@@ -1,0 +1,42 @@
+#include "server/job_result.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "api/spec_json.hpp"
+#include "engine/contact/model.hpp"
+
+namespace repose::server {
+
+std::optional<std::string> parse_job_spec(const storage::JobRecord& job, engine::DrumSpec* spec) {
+  const auto doc = nlohmann::json::parse(job.request_json, nullptr, false);
+  if (doc.is_discarded()) return std::string("stored spec is not valid JSON");
+  if (auto error = api::spec_from_json(doc, spec)) {
+    return "invalid spec: " + error->field + ": " + error->message;
+  }
+  return std::nullopt;
+}
+
+storage::ResultRecord job_result(const storage::JobRecord& job, const engine::DrumSpec& spec,
+                                 const RunNumbers& run, const std::string& engine_version) {
+  storage::ResultRecord r;
+  r.source = "engine";
+  r.preset = job.preset;
+  r.mu_s = spec.mu_s;
+  r.mu_r = spec.mu_r;
+  r.rpm = spec.rpm;
+  r.drum_diameter_m = spec.drum_diameter_m;
+  r.aor_mean_deg = run.aor_mean_deg;
+  r.aor_std_deg = run.aor_std_deg;
+  r.steady_from_s = run.steady_from_s;
+  r.steady_to_s = run.steady_to_s;
+  r.steady = run.steady;
+  r.n_particles = run.n_particles;
+  r.wall_time_s = run.wall_time_s;
+  r.particle_steps_per_s = run.particle_steps_per_s;
+  r.engine_version = engine_version;
+  r.contact_law = engine::contact_law_label();
+  r.spec_json = job.spec_json;
+  return r;
+}
+
+}  // namespace repose::server

@@ -1,0 +1,265 @@
+#!/usr/bin/env python3
+"""The Slurm executor against a real Slurm (issue 15): a single-node cluster on loopback
+(cluster.py), a real `repose serve --executor slurm`, and these drills:
+
+  1. a sweep of 8 tiny jobs runs to done through Slurm, with results, series and a refit, and
+     each AoR equals the same spec run by `repose serve --executor local` (bit for bit);
+  2. a job scancel'ed behind the daemon's back is noticed and run again (attempts 1, done);
+  3. a job cancelled through the API leaves squeue within 5 s and ends cancelled;
+  4. the daemon is killed with SIGKILL while jobs run in Slurm and started again: no job is
+     submitted twice (sbatch calls counted by a wrapper on PATH), each ends done exactly once;
+  5. the cluster is torn down (its own processes, by pid).
+
+Prints the measured overheads (Slurm against local, same sweep) and writes them as JSON to
+OUT_DIR/slurm_drills.json. Needs root (it starts slurmctld/slurmd); installs slurm-wlm and munge
+when missing. Standard library only.
+
+Usage: slurm_executor_test.py PATH/TO/repose OUT_DIR"""
+import json
+import os
+import sqlite3
+import subprocess
+import sys
+import tempfile
+import time
+from datetime import datetime
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from cluster import SlurmCluster  # noqa: E402
+from daemon import Daemon  # noqa: E402
+
+# 8 tiny jobs: enough for eq. 3's six coefficients to leave degrees of freedom in the refit.
+SWEEP = {"preset": "tiny", "grid": {"mu_s": [0.3, 0.7], "mu_r": [0.05, 0.4], "rpm": [10, 30]}}
+FINAL = ("done", "failed", "cancelled")
+
+
+def check(condition, message):
+    if not condition:
+        raise AssertionError(message)
+
+
+def when(stamp):
+    return datetime.fromisoformat(stamp.replace("Z", "+00:00")).timestamp()
+
+
+def wait_for(what, predicate, timeout, step=0.25):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(step)
+    raise AssertionError(f"timed out after {timeout} s waiting for {what}")
+
+
+def wait_final(daemon, ids, timeout):
+    def all_final():
+        jobs = [daemon.get(f"/v1/jobs/{i}") for i in ids]
+        return jobs if all(j["status"] in FINAL for j in jobs) else None
+    return wait_for(f"jobs {ids} to finish", all_final, timeout)
+
+
+def squeue_ids(env):
+    r = subprocess.run(["squeue", "-h", "--me", "-o", "%i|%T"], env=env, capture_output=True,
+                       text=True, check=True)
+    return dict(line.split("|") for line in r.stdout.split())
+
+
+def slurm_id(job):
+    ref = job.get("executor_ref") or ""
+    return ref.split(":", 1)[1] if ref.startswith("slurm:") else None
+
+
+def wait_running_in_slurm(daemon, env, job_id, timeout=120):
+    def running():
+        job = daemon.get(f"/v1/jobs/{job_id}")
+        sid = slurm_id(job)
+        return sid if sid and squeue_ids(env).get(sid) == "RUNNING" else None
+    return wait_for(f"job {job_id} to run in Slurm", running, timeout)
+
+
+def post_job(daemon, spec):
+    status, body = daemon.request("POST", "/v1/jobs", spec)
+    check(status in (200, 202), f"POST /v1/jobs {spec}: {status} {body}")
+    return body["id"]
+
+
+def sweep_aor(daemon, jobs):
+    out = {}
+    for j in jobs:
+        check(j["status"] == "done", f"job {j['id']} ended {j['status']}: {j['error']}")
+        key = (j["inputs"]["mu_s"], j["inputs"]["mu_r"], j["inputs"]["rpm"])
+        out[key] = j["result"]["aor_mean_deg"]
+    return out
+
+
+def run_sweep(daemon, timeout):
+    t0 = time.monotonic()
+    status, sweep = daemon.request("POST", "/v1/sweeps", SWEEP)
+    check(status in (200, 202), f"POST /v1/sweeps: {status} {sweep}")
+    jobs = wait_final(daemon, sweep["job_ids"], timeout)
+    return jobs, time.monotonic() - t0
+
+
+def overheads(jobs):
+    """Per job: the daemon's running span (claim to ingest) minus the run's own wall time."""
+    spans = [when(j["finished_at"]) - when(j["started_at"]) for j in jobs]
+    runs = [j["result"]["wall_time_s"] for j in jobs]
+    return {"mean_span_s": sum(spans) / len(spans), "mean_run_wall_s": sum(runs) / len(runs),
+            "mean_overhead_s": sum(s - r for s, r in zip(spans, runs)) / len(spans)}
+
+
+def slurm_times(env, jobs):
+    """Submission to start and end to ingest, per job, from Slurm's own times (whole seconds,
+    local time) against the daemon's started_at (the sbatch call) and finished_at (the ingest)."""
+    start, ingest = [], []
+    for j in jobs:
+        r = subprocess.run(["scontrol", "show", "job", "-o", slurm_id(j)], env=env,
+                           capture_output=True, text=True, check=True)
+        fields = dict(f.split("=", 1) for f in r.stdout.split() if "=" in f)
+        start.append(datetime.fromisoformat(fields["StartTime"]).timestamp() - when(j["started_at"]))
+        ingest.append(when(j["finished_at"]) - datetime.fromisoformat(fields["EndTime"]).timestamp())
+    return {"submit_to_start_s": start, "end_to_ingest_s": ingest}
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    binary, out_dir = os.path.abspath(sys.argv[1]), Path(sys.argv[2])
+    out_dir.mkdir(parents=True, exist_ok=True)
+    if os.geteuid() != 0:
+        print("slurm test: skipped, needs root (it starts slurmctld and slurmd)")
+        sys.exit(77)
+    figures = {}
+    t_start = time.monotonic()
+    tmp = Path(tempfile.mkdtemp(prefix="repose-slurm-"))
+    tmp.chmod(0o755)
+    cpus = os.cpu_count() or 1
+
+    # The same sweep through the local executor first: the reference AoR and timings.
+    local = Daemon(binary, str(tmp / "local"), ["--executor", "local", "--workers", str(cpus),
+                                                "--threads-per-job", "1"])
+    os.makedirs(local.folder)
+    local.start()
+    try:
+        local_jobs, local_wall = run_sweep(local, 900)
+        local_aor = sweep_aor(local, local_jobs)
+        figures["local"] = {"sweep_wall_s": local_wall, **overheads(local_jobs)}
+    finally:
+        local.stop()
+
+    t_cluster = time.monotonic()
+    with SlurmCluster(tmp / "cluster") as cluster:
+        figures["cluster_start_s"] = time.monotonic() - t_cluster
+        env = dict(cluster.env)
+        wrappers = tmp / "bin"
+        wrappers.mkdir()
+        sbatch_log = tmp / "sbatch.log"
+        real_sbatch = subprocess.run(["sh", "-c", "command -v sbatch"], capture_output=True,
+                                     text=True, check=True).stdout.strip()
+        (wrappers / "sbatch").write_text(
+            f'#!/bin/sh\necho "$@" >> {sbatch_log}\nexec {real_sbatch} "$@"\n')
+        (wrappers / "sbatch").chmod(0o755)
+        env["PATH"] = f"{wrappers}:{env['PATH']}"
+
+        def submissions(job_id):
+            if not sbatch_log.exists():
+                return 0
+            name = f"--job-name=repose-job-{job_id} "
+            return sum(name in line + " " for line in sbatch_log.read_text().splitlines())
+
+        slurm = Daemon(binary, str(tmp / "slurm"),
+                       ["--executor", "slurm", "--threads-per-job", "1", "--slurm-poll-s", "0.5",
+                        "--min-fit-results", "8"], env)
+        os.makedirs(slurm.folder)
+        slurm.start()
+        try:
+            # 1. The sweep through Slurm.
+            executor = slurm.get("/v1/executor")
+            check(executor["kind"] == "slurm", f"GET /v1/executor: {executor}")
+            check(slurm.get("/v1/health")["executor"] == "slurm", "health does not say slurm")
+            jobs, wall = run_sweep(slurm, 900)
+            aor = sweep_aor(slurm, jobs)
+            for key, value in local_aor.items():
+                check(aor.get(key) == value,
+                      f"AoR at {key}: slurm {aor.get(key)!r} != local {value!r} (deterministic)")
+            for j in jobs:
+                series = slurm.get(f"/v1/jobs/{j['id']}/series")
+                check(len(series["t_s"]) > 10, f"job {j['id']}: series of {len(series['t_s'])}")
+                check(submissions(j["id"]) == 1, f"job {j['id']}: {submissions(j['id'])} sbatch")
+            model = wait_for("the tiny refit",
+                             lambda: (m := slurm.get("/v1/model?preset=tiny"))["version"] > 0
+                             and m, 60)
+            figures["slurm"] = {"sweep_wall_s": wall, **overheads(jobs), **slurm_times(env, jobs)}
+            figures["refit_version"] = model["version"]
+            print(f"slurm test: sweep of {len(jobs)} tiny jobs done through Slurm in {wall:.1f} s "
+                  f"(local {local_wall:.1f} s), AoR identical; refit to version "
+                  f"{model['version']}")
+
+            # 2. scancel behind the daemon's back: noticed, run again.
+            victim = post_job(slurm, {"preset": "tiny", "mu_s": 0.45, "mu_r": 0.1, "rpm": 20})
+            sid = wait_running_in_slurm(slurm, env, victim)
+            subprocess.run(["scancel", sid], env=env, check=True)
+            t0 = time.monotonic()
+            wait_for("the daemon to notice the scancel",
+                     lambda: slurm.get(f"/v1/jobs/{victim}")["attempts"] == 1, 30)
+            figures["scancel_noticed_s"] = time.monotonic() - t0
+            job = wait_final(slurm, [victim], 300)[0]
+            check(job["status"] == "done", f"scancelled job ended {job['status']}: {job['error']}")
+            check(submissions(victim) == 2, f"scancelled job: {submissions(victim)} sbatch calls")
+            print(f"slurm test: scancel {sid} behind the daemon's back noticed in "
+                  f"{figures['scancel_noticed_s']:.1f} s, job {victim} run again and done")
+
+            # 3. Cancel through the API.
+            doomed = post_job(slurm, {"preset": "tiny", "mu_s": 0.5, "mu_r": 0.3, "rpm": 20})
+            sid = wait_running_in_slurm(slurm, env, doomed)
+            t0 = time.monotonic()
+            status, _ = slurm.request("DELETE", f"/v1/jobs/{doomed}")
+            check(status in (200, 202), f"DELETE /v1/jobs/{doomed}: {status}")
+            wait_for("the job to leave squeue", lambda: sid not in squeue_ids(env), 5, 0.1)
+            figures["api_cancel_gone_from_squeue_s"] = time.monotonic() - t0
+            job = wait_final(slurm, [doomed], 30)[0]
+            check(job["status"] == "cancelled", f"cancelled job ended {job['status']}")
+            print(f"slurm test: DELETE /v1/jobs/{doomed}: gone from squeue in "
+                  f"{figures['api_cancel_gone_from_squeue_s']:.1f} s, status cancelled")
+
+            # 4. SIGKILL the daemon while jobs run in Slurm, start it again.
+            batch = [post_job(slurm, {"preset": "tiny", "mu_s": 0.7, "mu_r": r, "rpm": 20})
+                     for r in (0.05, 0.15, 0.25, 0.35)]
+            wait_for("all four placed in Slurm",
+                     lambda: all(slurm_id(slurm.get(f"/v1/jobs/{i}")) for i in batch), 60)
+            placed = {i: slurm_id(slurm.get(f"/v1/jobs/{i}")) for i in batch}
+            wait_running_in_slurm(slurm, env, batch[0])
+            slurm.kill9()
+            # Let at least one finish while the daemon is down.
+            wait_for("a job to finish while the daemon is down",
+                     lambda: any(s not in squeue_ids(env) for s in placed.values()), 300, 0.5)
+            slurm.start()
+            jobs = wait_final(slurm, batch, 600)
+            db = sqlite3.connect(f"file:{slurm.db}?mode=ro", uri=True)
+            for j in jobs:
+                check(j["status"] == "done", f"job {j['id']} after restart: {j['status']}")
+                check(submissions(j["id"]) == 1,
+                      f"job {j['id']} was submitted {submissions(j['id'])} times")
+                n = db.execute("SELECT COUNT(*) FROM results WHERE job_id = ?", (j["id"],)).fetchone()[0]
+                check(n == 1, f"job {j['id']} has {n} results")
+            db.close()
+            check("re-attached" in slurm.log(), "the restart log does not say re-attached")
+            print(f"slurm test: kill -9 with {len(batch)} jobs in Slurm, restart: each submitted "
+                  f"once, each done once")
+            status = slurm.stop()
+            check(status == 0, f"repose serve exited {status} on SIGTERM")
+        finally:
+            slurm.stop()
+            (out_dir / "serve.log").write_text(slurm.log())
+    pids = cluster.pids
+    check(not pids, f"cluster processes left: {pids}")
+    figures["total_s"] = time.monotonic() - t_start
+    (out_dir / "slurm_drills.json").write_text(json.dumps(figures, indent=2) + "\n")
+    print("slurm test: figures " + json.dumps(figures))
+    print(f"slurm test: passed in {figures['total_s']:.0f} s")
+
+
+if __name__ == "__main__":
+    main()
