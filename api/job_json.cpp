@@ -25,6 +25,7 @@ nlohmann::json result_to_json(const storage::ResultRecord& r) {
                       {"drum_diameter_m", r.drum_diameter_m},
                       {"aor_mean_deg", r.aor_mean_deg},
                       {"aor_std_deg", r.aor_std_deg},
+                      {"aor_sd_deg", optional_number(r.aor_sd_deg)},
                       {"steady_from_s", optional_number(r.steady_from_s)},
                       {"steady_to_s", optional_number(r.steady_to_s)},
                       {"steady", r.steady},

@@ -69,7 +69,12 @@ Json result() {
                  {"rpm", number()},
                  {"drum_diameter_m", number()},
                  {"aor_mean_deg", number("steady-state mean dynamic AoR")},
-                 {"aor_std_deg", number("its standard deviation over the steady window")},
+                 {"aor_std_deg", number("the series' standard deviation over the steady window")},
+                 {"aor_sd_deg",
+                  nullable(number("the error of aor_mean_deg, which the refit weights by: for an "
+                                  "engine run the standard error from the steady window's "
+                                  "autocorrelation (about the seed-to-seed scatter of the "
+                                  "mean), for an import the stated aor_sd_deg"))},
                  {"steady_from_s", nullable(number())},
                  {"steady_to_s", nullable(number())},
                  {"steady", boolean()},

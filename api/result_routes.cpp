@@ -110,6 +110,7 @@ Response import_results(ServiceContext& ctx, const Request& request) {
     r.rpm = model::rpm_from_froude(o.froude, o.drum_diameter_m);
     r.aor_mean_deg = o.aor_deg;
     r.aor_std_deg = csv.has_sd ? o.sd_deg : 0.0;
+    if (csv.has_sd) r.aor_sd_deg = o.sd_deg;  // the stated error of the mean: the fit's weight
     r.steady = true;
     r.engine_version = "import:" + source;
     r.contact_law = "external";
@@ -129,8 +130,7 @@ std::string results_to_csv(const std::vector<storage::ResultRecord>& results) {
   char line[256];
   for (const auto& r : results) {
     std::snprintf(line, sizeof line, ",%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", r.rpm, r.mu_s,
-                  r.mu_r, r.aor_mean_deg, r.aor_std_deg > 0 ? r.aor_std_deg : 0.1,
-                  r.drum_diameter_m);
+                  r.mu_r, r.aor_mean_deg, storage::fit_sd_deg(r), r.drum_diameter_m);
     out += r.source + "," + r.preset + line;
   }
   return out;

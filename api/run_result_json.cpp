@@ -37,6 +37,8 @@ nlohmann::json run_result_to_json(const engine::DrumSpec& spec, const engine::Dr
       {"status", run_status_name(r.status)},
       {"aor_mean_deg", r.aor.mean_deg},
       {"aor_std_deg", r.aor.std_deg},
+      {"aor_sd_deg", r.aor.sem_deg},
+      {"aor_tau_s", r.aor.tau_s},
       {"steady_from_s", r.aor.from_s},
       {"steady_to_s", r.aor.to_s},
       {"steady", r.aor.steady},

@@ -151,10 +151,10 @@ std::optional<SpecError> spec_from_json(const json& body, DrumSpec* out,
   }
   DrumSpec spec;
   if (!engine::preset_spec(preset, &spec))
-    return SpecError{"preset",
-                     "preset must be " + one_of_text(engine::preset_names()) + " (got \"" +
-                         preset + "\")",
-                     true};
+    return SpecError{
+        "preset",
+        "preset must be " + one_of_text(engine::preset_names()) + " (got \"" + preset + "\")",
+        true};
   for (auto it = body.begin(); it != body.end(); ++it) {
     const std::string& key = it.key();
     if (key == "preset" || key == "engine_version" || key == "contact_law") continue;
@@ -177,7 +177,7 @@ json spec_to_json(const DrumSpec& s) {
   // Each mode's own stopping fields only: an auto-mode run never reads duration_s/stats_from_s.
   const bool fixed = s.mode == engine::AorMode::kFixed;
   const std::set<std::string> unused =
-      fixed ? std::set<std::string>{"steady_window_s", "max_duration_s"}
+      fixed ? std::set<std::string>{"steady_window_s", "max_duration_s", "steady_sem_deg"}
             : std::set<std::string>{"duration_s", "stats_from_s"};
   for (const Field& f : fields()) {
     if (is_real(f) && !unused.count(f.name)) {
@@ -317,7 +317,7 @@ json resolved_spec_json_schema() {
   json props = json::object();
   json required = json::array();
   const std::set<std::string> stopping = {"duration_s", "stats_from_s", "steady_window_s",
-                                          "max_duration_s"};
+                                          "max_duration_s", "steady_sem_deg"};
   for (const Field& f : fields()) {
     props[f.name] = field_schema(f);
     if (!stopping.count(f.name)) required.push_back(f.name);
@@ -331,16 +331,17 @@ json resolved_spec_json_schema() {
           {"description",
            "Every field of the spec that ran, including the contact law; only the stopping "
            "fields of its mode (fixed: duration_s, stats_from_s; auto: steady_window_s, "
-           "max_duration_s)"},
+           "max_duration_s, steady_sem_deg)"},
           {"properties", props},
           {"required", required},
           {"additionalProperties", false},
           {"if", fixed},
           {"then",
            {{"required", {"duration_s", "stats_from_s"}},
-            {"properties", {{"steady_window_s", false}, {"max_duration_s", false}}}}},
+            {"properties",
+             {{"steady_window_s", false}, {"max_duration_s", false}, {"steady_sem_deg", false}}}}},
           {"else",
-           {{"required", {"steady_window_s", "max_duration_s"}},
+           {{"required", {"steady_window_s", "max_duration_s", "steady_sem_deg"}},
             {"properties", {{"duration_s", false}, {"stats_from_s", false}}}}}};
 }
 

@@ -60,6 +60,7 @@ JobRunner make_engine_runner(int threads, std::string engine_version, std::strin
     RunNumbers numbers;
     numbers.aor_mean_deg = result.aor.mean_deg;
     numbers.aor_std_deg = result.aor.std_deg;
+    numbers.aor_sd_deg = result.aor.sem_deg;
     numbers.steady_from_s = result.aor.from_s;
     numbers.steady_to_s = result.aor.to_s;
     numbers.steady = result.aor.steady;

@@ -27,6 +27,7 @@ storage::ResultRecord job_result(const storage::JobRecord& job, const engine::Dr
   r.drum_diameter_m = spec.drum_diameter_m;
   r.aor_mean_deg = run.aor_mean_deg;
   r.aor_std_deg = run.aor_std_deg;
+  r.aor_sd_deg = run.aor_sd_deg;
   r.steady_from_s = run.steady_from_s;
   r.steady_to_s = run.steady_to_s;
   r.steady = run.steady;

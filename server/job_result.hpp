@@ -18,6 +18,7 @@ std::optional<std::string> parse_job_spec(const storage::JobRecord& job, engine:
 struct RunNumbers {
   double aor_mean_deg = 0.0;
   double aor_std_deg = 0.0;
+  double aor_sd_deg = 0.0;  // standard error of the mean (engine::AorStats::sem_deg)
   double steady_from_s = 0.0;
   double steady_to_s = 0.0;
   bool steady = false;

@@ -1,6 +1,12 @@
 #include "storage/records.hpp"
 
+#include <algorithm>
+
 namespace repose::storage {
+
+double fit_sd_deg(const ResultRecord& r) {
+  return std::max(r.aor_sd_deg.value_or(r.aor_std_deg), kMinFitSdDeg);
+}
 
 std::string_view to_string(JobStatus status) {
   switch (status) {

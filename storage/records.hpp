@@ -68,7 +68,8 @@ struct ResultRecord {
   double rpm = 0.0;
   double drum_diameter_m = 0.0;
   double aor_mean_deg = 0.0;
-  double aor_std_deg = 0.0;
+  double aor_std_deg = 0.0;          // std of the series over the steady window
+  std::optional<double> aor_sd_deg;  // the error of aor_mean_deg, which the fit weights by
   std::optional<double> steady_from_s;
   std::optional<double> steady_to_s;
   bool steady = false;
@@ -80,6 +81,12 @@ struct ResultRecord {
   std::string spec_json;
   std::string created_at;
 };
+
+// The error a fit weights result r by [deg]: its aor_sd_deg (the error of its mean), or for rows
+// stored before that existed its series std, floored at kMinFitSdDeg so that a flat series does
+// not get infinite weight.
+inline constexpr double kMinFitSdDeg = 0.1;
+double fit_sd_deg(const ResultRecord& r);
 
 // One fitted model; the JSON fields hold arrays/objects as text.
 struct ModelVersionRecord {

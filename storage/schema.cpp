@@ -132,6 +132,12 @@ DROP TABLE measurements;
       R"sql(
 ALTER TABLE jobs ADD COLUMN executor_ref TEXT;
 )sql",
+      // 5 (issue 16): the error of a result's mean AoR, which the fit weights by: for an engine
+      // run the standard error from the steady window's autocorrelation, for an import the
+      // stated aor_sd_deg. NULL for rows made before (the fit then uses aor_std_deg).
+      R"sql(
+ALTER TABLE results ADD COLUMN aor_sd_deg REAL;
+)sql",
   };
   return kMigrations;
 }

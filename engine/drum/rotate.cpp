@@ -85,7 +85,7 @@ RotationResult rotate_bed(const DrumSpec& spec, const SettledBed& bed, const Siz
     res.aor_deg.push_back(current_aor_deg(sys, spec));
     snapshots.offer(sys);
     res.steady = find_steady(res.t_s, res.aor_deg, window);
-    if (steady_window_complete(spec, res.steady)) break;
+    if (steady_target_met(spec, res.steady)) break;
   }
   return finish(RunStatus::kDone);
 }

@@ -27,7 +27,11 @@ bool preset_spec(std::string_view name, DrumSpec* out) {
     s.drum_length_m = 6.0 * 4.523e-3;
     s.mode = AorMode::kAuto;
     s.steady_window_s = 10.0;
-    s.max_duration_s = 30.0;
+    // Steady for 10 s and the mean known to 0.2 deg (its standard error from the series'
+    // autocorrelation), so that slow drums, whose slumping series are noisier and slower, run
+    // longer instead of ending with a less certain mean; at most 60 s of rotation.
+    s.steady_sem_deg = 0.2;
+    s.max_duration_s = 60.0;
   } else if (name == "tiny") {
     // A few hundred particles: 8 cm drum, 2 cm periodic slice, particles x8 instead of x5.
     s.drum_diameter_m = 0.08;

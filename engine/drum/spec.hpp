@@ -93,6 +93,9 @@ struct DrumSpec {
   double stats_from_s = 15.0;     // fixed mode
   double steady_window_s = 10.0;  // auto mode
   double max_duration_s = 60.0;   // auto mode
+  // Auto mode: keep rotating past steady_window_s until the steady mean's standard error (from
+  // the series' autocorrelation) is at most this [deg]; 0: no target.
+  double steady_sem_deg = 0.0;
   double sample_interval_s = 0.1;
 
   // The PSD table the run uses: psd, or Table 1 when it is empty (unscaled).

@@ -83,6 +83,7 @@ const std::vector<SpecField>& spec_fields() {
       NUM(stats_from_s, 0.0, kMaxSimulatedSeconds),
       NUM(steady_window_s, 0.2, kMaxSimulatedSeconds),
       NUM(max_duration_s, 0.2, kMaxSimulatedSeconds),
+      NUM(steady_sem_deg, 0.0, 10.0),
       NUM(sample_interval_s, 0.01, 1.0),
   };
   return table;

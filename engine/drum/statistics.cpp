@@ -31,6 +31,31 @@ void window_stats(const std::vector<double>& t, const std::vector<double>& y, do
   *std = n > 1 ? std::sqrt(s2 / (n - 1)) : 0.0;
 }
 
+double mean_standard_error(const std::vector<double>& y, double* tau_samples) {
+  const int n = static_cast<int>(y.size());
+  if (tau_samples) *tau_samples = 1.0;
+  if (n < 3) return 0.0;
+  double mean = 0.0;
+  for (double v : y) mean += v;
+  mean /= n;
+  auto autocovariance = [&](int lag) {
+    double c = 0.0;
+    for (int i = 0; i + lag < n; ++i) c += (y[i] - mean) * (y[i + lag] - mean);
+    return c / n;  // the biased estimator: positive definite, smaller noise at long lags
+  };
+  const double c0 = autocovariance(0);
+  if (c0 <= 0.0) return 0.0;
+  double tau = 1.0;
+  for (int lag = 1; lag < n / 2; ++lag) {
+    tau += 2.0 * autocovariance(lag) / c0;
+    if (lag >= 5.0 * tau) break;
+  }
+  tau = std::max(1.0, tau);
+  if (tau_samples) *tau_samples = tau;
+  const double sample_var = c0 * n / (n - 1);
+  return std::sqrt(sample_var * tau / n);
+}
+
 SteadyState find_steady(const std::vector<double>& t, const std::vector<double>& y, int window,
                         double band_sigmas) {
   SteadyState out;
@@ -53,12 +78,18 @@ SteadyState find_steady(const std::vector<double>& t, const std::vector<double>&
   out.from_s = t[onset];
   out.to_s = t[n - 1];
   window_stats(t, y, out.from_s, out.to_s, &out.mean, &out.std);
+  out.sem = mean_standard_error(std::vector<double>(y.begin() + onset, y.end()), &out.tau_samples);
   return out;
 }
 
 bool steady_window_complete(const DrumSpec& spec, const SteadyState& steady) {
   return spec.mode == AorMode::kAuto && steady.steady &&
          steady.to_s - steady.from_s >= spec.steady_window_s - 1e-9;
+}
+
+bool steady_target_met(const DrumSpec& spec, const SteadyState& steady) {
+  return steady_window_complete(spec, steady) &&
+         (spec.steady_sem_deg <= 0.0 || steady.sem <= spec.steady_sem_deg);
 }
 
 AorStats aor_statistics(const DrumSpec& spec, const std::vector<double>& t_s,
@@ -70,7 +101,11 @@ AorStats aor_statistics(const DrumSpec& spec, const std::vector<double>& t_s,
     window_stats(t_s, aor_deg, a.from_s, a.to_s, &a.mean_deg, &a.std_deg);
     a.steady = steady.steady && steady.from_s <= spec.stats_from_s + 1e-9;
   } else if (steady_window_complete(spec, steady)) {
-    a = {steady.mean, steady.std, steady.from_s, steady.to_s, true};
+    a.mean_deg = steady.mean;
+    a.std_deg = steady.std;
+    a.from_s = steady.from_s;
+    a.to_s = steady.to_s;
+    a.steady = true;
   } else {
     // Never steady for a whole window: report the last window, flagged as not steady.
     a.to_s = t_s.empty() ? 0.0 : t_s.back();
@@ -78,6 +113,13 @@ AorStats aor_statistics(const DrumSpec& spec, const std::vector<double>& t_s,
     window_stats(t_s, aor_deg, a.from_s, a.to_s, &a.mean_deg, &a.std_deg);
     a.steady = false;
   }
+  std::vector<double> window;
+  for (std::size_t i = 0; i < t_s.size(); ++i) {
+    if (t_s[i] >= a.from_s - 1e-9 && t_s[i] <= a.to_s + 1e-9) window.push_back(aor_deg[i]);
+  }
+  double tau_samples = 1.0;
+  a.sem_deg = mean_standard_error(window, &tau_samples);
+  a.tau_s = tau_samples * spec.sample_interval_s;
   return a;
 }
 

@@ -22,6 +22,8 @@ struct SteadyState {
   double to_s = 0.0;    // the last sample's time
   double mean = 0.0;    // mean and sample standard deviation of the series over [from, to]
   double std = 0.0;
+  double sem = 0.0;          // standard error of that mean (mean_standard_error)
+  double tau_samples = 1.0;  // the stretch's integrated autocorrelation time [samples]
 };
 
 // Moving mean and standard deviation over windows of `window` samples (the paper: 1 s). The
@@ -37,17 +39,30 @@ SteadyState find_steady(const std::vector<double>& t, const std::vector<double>&
 void window_stats(const std::vector<double>& t, const std::vector<double>& y, double from,
                   double to, double* mean, double* std);
 
+// The standard error of the mean of y, a stationary but autocorrelated series: s sqrt(tau / n),
+// with tau the integrated autocorrelation time in samples, 1 + 2 sum_k rho(k), summed up to the
+// first lag M >= 5 tau(M) (Sokal's automatic window). tau is clamped to at least 1 (an
+// anti-correlated series is not credited with more than n independent samples); *tau_samples
+// receives it when given. 0 for fewer than 3 samples or a constant series.
+double mean_standard_error(const std::vector<double>& y, double* tau_samples = nullptr);
+
 // The AoR a run reports, over its statistics window [deg].
 struct AorStats {
   double mean_deg = 0.0;
   double std_deg = 0.0;
-  double from_s = 0.0;  // statistics window used
+  double sem_deg = 0.0;  // standard error of mean_deg (mean_standard_error over the window)
+  double tau_s = 0.0;    // the window's integrated autocorrelation time [s]
+  double from_s = 0.0;   // statistics window used
   double to_s = 0.0;
   bool steady = false;  // the steady-state rule held over the window
 };
 
-// True when an auto-mode run may stop: the series has been steady for steady_window_s.
+// True when the series has been steady for steady_window_s (auto mode).
 bool steady_window_complete(const DrumSpec& spec, const SteadyState& steady);
+// True when an auto-mode run may stop: the steady window is complete and, when the spec sets
+// steady_sem_deg, its mean's standard error is within it (so that a run's mean is equally
+// certain at every speed; max_duration_s still bounds the run).
+bool steady_target_met(const DrumSpec& spec, const SteadyState& steady);
 
 // The statistics of a finished rotation's series (t_s, aor_deg), whose steady state at the end
 // was `steady`: fixed mode over [stats_from_s, duration_s]; auto mode over the steady window

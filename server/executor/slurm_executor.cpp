@@ -347,6 +347,7 @@ JobOutcome SlurmExecutor::conclude(Tracked& t, const std::optional<SlurmJobState
       RunNumbers n;
       n.aor_mean_deg = result->value("aor_mean_deg", 0.0);
       n.aor_std_deg = result->value("aor_std_deg", 0.0);
+      n.aor_sd_deg = result->value("aor_sd_deg", 0.0);
       n.steady_from_s = result->value("steady_from_s", 0.0);
       n.steady_to_s = result->value("steady_to_s", 0.0);
       n.steady = result->value("steady", false);

@@ -16,8 +16,6 @@ namespace {
 
 // Results arriving within this window after the first are fitted together.
 constexpr auto kCoalesceWindow = std::chrono::milliseconds(250);
-// Floor on a result's sd (deg): a run with a perfectly flat series must not get infinite weight.
-constexpr double kMinSdDeg = 0.1;
 
 // Why a fit must not answer predictions (empty when it may): a model with non-finite numbers
 // would answer NaN, and a fit with no degrees of freedom left has no error estimate.
@@ -113,7 +111,7 @@ bool RefitLoop::refit(const std::string& preset) {
     o.mu_s = r.mu_s;
     o.mu_r = r.mu_r;
     o.aor_deg = r.aor_mean_deg;
-    o.sd_deg = std::max(r.aor_std_deg, kMinSdDeg);
+    o.sd_deg = storage::fit_sd_deg(r);
     o.drum_diameter_m = r.drum_diameter_m;
     data.push_back(o);
     ids.push_back(r.id);
@@ -130,9 +128,8 @@ bool RefitLoop::refit(const std::string& preset) {
     return false;
   }
 
-  const Published published = publish_model(store_, models_, fitted,
-                                             {preset, static_cast<std::int64_t>(fitted.stats.n),
-                                              ids, nullptr});
+  const Published published = publish_model(
+      store_, models_, fitted, {preset, static_cast<std::int64_t>(fitted.stats.n), ids, nullptr});
   if (on_published_) on_published_();
   char tail[128];
   std::snprintf(

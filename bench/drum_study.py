@@ -1,0 +1,101 @@
+#!/usr/bin/env python3
+"""The drum study through the service (issue 16): starts `repose serve` on STATE/repose.db (or
+reuses the running one there), posts the adaptive sweep once, and follows it to the end. Each time
+results land it writes STATE/results.csv (GET /v1/results, CSV) and STATE/model.json (GET
+/v1/model) so a partial study is never lost; STATE/progress.txt says where it stands. Resumable:
+started again on the same STATE it finds the sweep already posted, and the daemon runs again the
+jobs an earlier stop interrupted. Standard library only.
+
+Usage: drum_study.py REPOSE STATE [--n 48] [--seed 16] [--workers N] [--preset quick]"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+BOX = {"mu_s_lo": 0.05, "mu_s_hi": 1.0, "mu_r_lo": 0.05, "mu_r_hi": 1.0,
+       "rpm_lo": 5.0, "rpm_hi": 30.0}
+
+
+def get(port, path):
+    with urllib.request.urlopen(f"http://127.0.0.1:{port}{path}", timeout=60) as r:
+        return json.loads(r.read())
+
+
+def post(port, path, body):
+    req = urllib.request.Request(f"http://127.0.0.1:{port}{path}", json.dumps(body).encode(),
+                                 method="POST")
+    with urllib.request.urlopen(req, timeout=60) as r:
+        return json.loads(r.read())
+
+
+def start(args, state):
+    log = open(state / "serve.log", "a")
+    proc = subprocess.Popen([args.repose, "serve", "--db", str(state / "repose.db"), "--port", "0",
+                             "--workers", str(args.workers), "--threads-per-job", "1",
+                             "--min-fit-results", "12"], stdout=log, stderr=subprocess.STDOUT)
+    deadline = time.time() + 60
+    while time.time() < deadline:
+        found = re.findall(r"listening on http://127\.0\.0\.1:(\d+)",
+                           (state / "serve.log").read_text())
+        if found and proc.poll() is None:
+            return proc, int(found[-1])
+        time.sleep(0.2)
+    sys.exit("drum study: the server did not start; see " + str(state / "serve.log"))
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("repose")
+    p.add_argument("state")
+    p.add_argument("--n", type=int, default=48)
+    p.add_argument("--seed", type=int, default=16)
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    p.add_argument("--preset", default="quick")
+    args = p.parse_args()
+    state = Path(args.state)
+    state.mkdir(parents=True, exist_ok=True)
+    proc, port = start(args, state)
+    sweep_file = state / "sweep.json"
+    if sweep_file.exists():
+        sweep = json.loads(sweep_file.read_text())
+    else:
+        sweep = post(port, "/v1/sweeps", {"preset": args.preset, "design": "adaptive",
+                                          "n": args.n, "seed": args.seed, "box": BOX})
+        sweep_file.write_text(json.dumps(sweep, indent=2) + "\n")
+    t0, landed = time.time(), -1
+    try:
+        while True:
+            s = get(port, f"/v1/sweeps/{sweep['id']}")
+            done = s["counts"].get("done", 0) + s["counts"].get("failed", 0)
+            if done != landed:
+                landed = done
+                (state / "results.csv").write_text(results_csv(port, args.preset))
+                (state / "model.json").write_text(
+                    json.dumps(get(port, f"/v1/model?preset={args.preset}"), indent=2) + "\n")
+            line = (f"{time.strftime('%H:%M:%S')} sweep {s['id']}: {s['counts']} "
+                    f"progress {s['progress']:.3f} eta_s {s['eta_s']} "
+                    f"({time.time() - t0:.0f} s this start)")
+            (state / "progress.txt").write_text(line + "\n")
+            if s["counts"].get("queued", 0) == 0 and s["counts"].get("running", 0) == 0:
+                print("drum study: " + line)
+                break
+            time.sleep(10)
+    finally:
+        proc.terminate()
+        proc.wait(60)
+
+
+def results_csv(port, preset):
+    req = urllib.request.Request(f"http://127.0.0.1:{port}/v1/results?preset={preset}&limit=1000",
+                                 headers={"Accept": "text/csv"})
+    with urllib.request.urlopen(req, timeout=60) as r:
+        return r.read().decode()
+
+
+if __name__ == "__main__":
+    main()
