@@ -1,5 +1,6 @@
 #include "api/diagnosis_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "model/model_json.hpp"
@@ -17,32 +18,88 @@ json finite_or_null(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
-json evidence_json(const model::CandidateResult& c, std::size_t tried) {
+json evidence_json(const model::CandidateResult& c) {
   return {{"f_statistic", finite_or_null(c.vs_baseline.f_statistic)},
           {"p_value", c.vs_baseline.f_p_value},
           {"p_value_bonferroni", c.p_bonferroni},
           {"lr_p_value", c.vs_baseline.lr_p_value},
           {"delta_bic", c.vs_baseline.delta_bic},
           {"delta_bic_penalised", c.delta_bic_penalised},
-          {"cv_gain", c.cv_gain},
-          {"candidates_tried", tried},
+          {"cv_gain", finite_or_null(c.cv_gain)},
+          {"tests_total", c.tests_total},
           {"clear", c.clear},
+          {"fragile", c.fragile},
+          {"influential_row", c.influential_row > 0 ? json(c.influential_row) : json(nullptr)},
           {"failed", c.failed}};
 }
 
-json candidate_json(const model::CandidateResult& c, std::size_t tried) {
+// A single-variable term's centre or knee; null for compounds and freed base parameters.
+json x0_json(const model::EffectCandidate& c) {
+  if (!c.adds_term || !c.form_term.y.empty()) return nullptr;
+  return c.form_term.x0;
+}
+
+json candidate_json(const model::CandidateResult& c) {
   json j = {{"term", c.candidate.term},
             {"variables", c.candidate.variables},
             {"fitted", c.fitted},
+            {"cross_validated", c.cross_validated},
             {"loo_rmse_deg", finite_or_null(c.figures.cv_rmse_deg)},
             {"rmse_deg", c.figures.rmse_deg},
             {"chi2_dof", opt_number(c.figures.chi2_dof)},
             {"coefficient", c.coefficient},
             {"value", c.value},
             {"stderr", c.stderr_value},
-            {"evidence", evidence_json(c, tried)}};
+            {"x0", x0_json(c.candidate)},
+            {"evidence", evidence_json(c)}};
   j["expression"] = model::expression(c.candidate);
   return j;
+}
+
+// An accepted effect: its coefficient as refit in the final model (with every later effect),
+// its evidence as judged at its step.
+json effect_json(const model::CandidateResult& c, std::size_t step, const model::Model& final) {
+  json coeffs = json::object(), errs = json::object();
+  const int idx = model::parameter_index(final.form, c.coefficient);
+  coeffs[c.coefficient] = idx >= 0 ? final.params[idx] : c.value;
+  errs[c.coefficient] = idx >= 0 ? final.std_errors()[idx] : c.stderr_value;
+  return {{"step", step},
+          {"term", c.candidate.term},
+          {"variables", c.candidate.variables},
+          {"expression", model::expression(c.candidate)},
+          {"x0", x0_json(c.candidate)},
+          {"coefficients", coeffs},
+          {"stderr", errs},
+          {"loo_rmse_deg", finite_or_null(c.figures.cv_rmse_deg)},
+          {"evidence", evidence_json(c)}};
+}
+
+json remaining_json(const model::Remaining& r) {
+  return {{"chi2_dof", opt_number(r.chi2_dof)},
+          {"p_value", opt_number(r.p_value)},
+          {"noise", r.noise},
+          {"best_rejected", r.best_rejected.empty() ? json(nullptr) : json(r.best_rejected)},
+          {"reason", r.reason},
+          {"verdict", r.verdict}};
+}
+
+// Each step's summary and its ten best candidates.
+json steps_json(const model::DiagnosisReport& r) {
+  json out = json::array();
+  for (std::size_t i = 0; i < r.steps.size(); ++i) {
+    const model::DiagnosisStep& s = r.steps[i];
+    json best = json::array();
+    for (std::size_t k = 0; k < std::min<std::size_t>(s.candidates.size(), 10); ++k)
+      best.push_back(candidate_json(s.candidates[k]));
+    out.push_back(
+        {{"step", i + 1},
+         {"tests", s.tests},
+         {"tests_total", s.tests_total},
+         {"start_loo_rmse_deg", s.start.cv_rmse_deg},
+         {"accepted", s.accepted ? json(s.candidates[*s.accepted].candidate.term) : json(nullptr)},
+         {"candidates", best}});
+  }
+  return out;
 }
 
 }  // namespace
@@ -87,38 +144,44 @@ json simulated_effect_to_json(const service::SimulatedEffect& s) {
 }
 
 json diagnosis_to_json(const model::DiagnosisReport& r, const model::DiagnosisOptions& options) {
-  const std::size_t tried = r.candidates.size();
   json j;
   j["n"] = r.n;
   j["baseline"] = r.baseline;
   j["baseline_free"] = r.baseline_free;
   j["before"] = error_figures_to_json(r.before);
-  if (r.accepted) {
-    const model::CandidateResult& c = r.candidates[*r.accepted];
-    json coeffs = json::object(), errs = json::object();
-    coeffs[c.coefficient] = c.value;
-    errs[c.coefficient] = c.stderr_value;
-    j["effect"] = {{"term", c.candidate.term},
-                   {"variables", c.candidate.variables},
-                   {"coefficients", coeffs},
-                   {"stderr", errs},
-                   {"evidence", evidence_json(c, tried)}};
-  } else {
-    j["effect"] = nullptr;
-  }
+  json effects = json::array();
+  // Step i accepted effects[i]: the selection stops at the first step accepting nothing.
+  for (std::size_t i = 0; i < r.effects.size(); ++i)
+    effects.push_back(effect_json(r.effects[i], i + 1, r.after_model));
+  j["effect"] = effects.empty() ? json(nullptr) : effects[0];
+  j["effects"] = effects;
   j["after"] = error_figures_to_json(r.after);
+  j["remaining"] = remaining_json(r.remaining);
+  json outliers = json::array();
+  for (const auto& o : r.outliers)
+    outliers.push_back({{"row", o.row}, {"residual_deg", o.residual_deg}, {"z", o.z}});
+  j["outliers"] = outliers;
+  j["excluded_rows"] = r.excluded_rows;
   json cands = json::array();
-  for (const auto& c : r.candidates) cands.push_back(candidate_json(c, tried));
+  if (!r.steps.empty())
+    for (const auto& c : r.steps.front().candidates) cands.push_back(candidate_json(c));
   j["candidates"] = cands;
+  j["steps"] = steps_json(r);
   j["skipped_constant"] = r.skipped_constant;
-  j["criteria"] = {{"alpha", options.alpha},
-                   {"min_cv_gain", options.min_cv_gain},
-                   {"simpler_tolerance", options.simpler_tolerance},
-                   {"rule",
-                    "accept the best candidate by cross-validated RMSE (or a simpler one within "
-                    "simpler_tolerance of it) only if its F-test p-value times the number of "
-                    "candidates tried is below alpha, its BIC change plus 2 ln(candidates) is "
-                    "negative and its cross-validated RMSE falls by at least min_cv_gain"}};
+  j["criteria"] = {
+      {"alpha", options.alpha},
+      {"min_cv_gain", options.min_cv_gain},
+      {"simpler_tolerance", options.simpler_tolerance},
+      {"max_effects", options.max_effects},
+      {"outlier_z", options.outlier_z},
+      {"exclude_outliers", options.exclude_outliers},
+      {"rule",
+       "effects are accepted one at a time: at each step the best candidate by cross-validated "
+       "RMSE (or a simpler one within simpler_tolerance of it) is accepted only if its F-test "
+       "p-value against the model so far times the tests spent in the whole sequence (a hinge "
+       "counts each knee) is below alpha, its BIC change plus 2 ln(tests) is negative, its "
+       "cross-validated RMSE falls by at least min_cv_gain, and without its most influential row "
+       "its F-test p-value stays below alpha and its cross-validated RMSE still falls"}};
   j["verdict"] = r.verdict;
   j["model"] = model::model_to_json(r.after_model);
   return j;

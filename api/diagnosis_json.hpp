@@ -1,14 +1,15 @@
 // JSON of a closed-loop diagnosis (model::DiagnosisReport), the one document `repose diagnose
-// --json` prints and GET /v1/diagnosis answers. Keys tools rely on: n, baseline, before, effect
-// (null when none is accepted), after, candidates; before/after carry rmse_deg, loo_rmse_deg
-// (the cross-validated RMSE; cv_method says leave-one-out or k-fold), chi2_dof, bias_deg.
-// Stateless; thread-safe.
+// --json` prints and GET /v1/diagnosis answers. Keys tools rely on: n, baseline, before, effects
+// (in the order accepted), effect (the first, null when none is accepted), after (with every
+// effect), remaining {chi2_dof, p_value, verdict}, outliers [{row, residual_deg, z}],
+// candidates (the first step's); before/after carry rmse_deg, loo_rmse_deg (the cross-validated
+// RMSE; cv_method says leave-one-out or k-fold), chi2_dof, bias_deg. Stateless; thread-safe.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
-#include "service/closed_loop/trace.hpp"
 #include "model/diagnosis.hpp"
+#include "service/closed_loop/trace.hpp"
 
 namespace repose::api {
 

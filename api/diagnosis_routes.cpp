@@ -101,9 +101,19 @@ const ParamDoc& alpha_param() {
                           .fallback = model::DiagnosisOptions{}.alpha};
   return p;
 }
+const ParamDoc& exclude_outliers_param() {
+  static const ParamDoc p{.name = "exclude_outliers",
+                          .type = ParamType::kBoolean,
+                          .description =
+                              "diagnose again without the rows whose residual from the final "
+                              "model lies beyond 4 robust standard deviations (listed in "
+                              "outliers, their rows in excluded_rows)",
+                          .fallback = model::DiagnosisOptions{}.exclude_outliers};
+  return p;
+}
 const std::vector<ParamDoc>& diagnosis_fields() {
   static const std::vector<ParamDoc> q = {dataset_param(), baseline_param(), preset_param(),
-                                          alpha_param()};
+                                          alpha_param(), exclude_outliers_param()};
   return q;
 }
 
@@ -268,6 +278,7 @@ Response get_diagnosis(ServiceContext& ctx, const Request& req) {
       preset);
   model::DiagnosisOptions opt;
   if (auto a = param_optional_double(req, alpha_param())) opt.alpha = *a;
+  opt.exclude_outliers = param_bool(req, exclude_outliers_param());
   json j = diagnosis_to_json(run_diagnosis(l.set, baseline, opt), opt);
   j["dataset"] = l.record.name;
   return json_response(200, j);
@@ -290,29 +301,33 @@ Response post_extend(ServiceContext& ctx, const Request& req) {
                   preset);
   model::DiagnosisOptions opt;
   if (auto a = json_optional_double(body, alpha_param())) opt.alpha = *a;
+  opt.exclude_outliers = json_bool(body, exclude_outliers_param());
   const model::DiagnosisReport rep = run_diagnosis(l.set, baseline, opt);
   const json diag = diagnosis_to_json(rep, opt);
-  if (!rep.accepted)
+  if (rep.effects.empty())
     throw ApiError(422, "no_effect", "no effect is clearly supported: " + rep.verdict, "dataset");
 
   storage::ExtensionRecord ext;
   ext.dataset_id = l.record.id;
   ext.baseline = rep.baseline;
-  ext.term = rep.candidates[*rep.accepted].candidate.term;
+  for (const auto& e : rep.effects) ext.term += (ext.term.empty() ? "" : "+") + e.candidate.term;
   ext.before_json = diag.at("before").dump();
   ext.after_json = diag.at("after").dump();
   ext.diagnosis_json = diag.dump();
   const service::Published published = service::publish_model(
-      ctx.store, ctx.models, rep.after_model,
-      {preset, static_cast<std::int64_t>(rep.n), {}, &ext});
+      ctx.store, ctx.models, rep.after_model, {preset, static_cast<std::int64_t>(rep.n), {}, &ext});
   return json_response(201, {{"model_version", published.version.id},
                              {"extension_id", published.extension.id},
                              {"preset", preset},
                              {"dataset", l.record.name},
                              {"baseline", rep.baseline},
                              {"effect", diag.at("effect")},
+                             {"effects", diag.at("effects")},
                              {"before", diag.at("before")},
                              {"after", diag.at("after")},
+                             {"remaining", diag.at("remaining")},
+                             {"outliers", diag.at("outliers")},
+                             {"excluded_rows", diag.at("excluded_rows")},
                              {"model", model::model_to_json(rep.after_model)}});
 }
 
@@ -371,7 +386,8 @@ void add_diagnosis_routes(Router& router, ServiceContext& context) {
   router.add({"GET",
               "/v1/diagnosis",
               [c](const Request& r) { return get_diagnosis(*c, r); },
-              {"Residual diagnosis of a stored dataset and the effect the model lacks",
+              {"Residual diagnosis of a stored dataset: the effects the model lacks, accepted one "
+               "at a time, what remains, and outlying rows",
                diagnosis_fields(),
                "",
                {200, 404, 422},
@@ -381,7 +397,7 @@ void add_diagnosis_routes(Router& router, ServiceContext& context) {
   router.add({"POST",
               "/v1/model/extend",
               [c](const Request& r) { return post_extend(*c, r); },
-              {"Turn the accepted effect of a dataset into a new model version of the preset",
+              {"Turn the accepted effects of a dataset into a new model version of the preset",
                {},
                "422 no_effect when no effect is clearly supported (nothing is stored then).",
                {201, 404, 422},

@@ -1,7 +1,8 @@
 // The closed-loop routes: POST /v1/measurements (store a named measured dataset, CSV or JSON),
-// GET /v1/measurements (list them), GET /v1/diagnosis?dataset=... (residuals, the traced effect,
-// error before and after) and POST /v1/model/extend (the accepted effect becomes a new model
-// version of a preset, installed for predictions, with its before/after figures stored).
+// GET /v1/measurements (list them), GET /v1/diagnosis?dataset=... (residuals, the effects traced
+// one at a time, what remains, outliers, error before and after) and POST /v1/model/extend (the
+// accepted effects become one new model version of a preset, installed for predictions, with its
+// before/after figures stored).
 // Handlers are plain functions of the request; safe from many threads.
 #pragma once
 

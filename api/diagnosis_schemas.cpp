@@ -31,36 +31,76 @@ Json error_figures() {
 }
 
 Json evidence() {
-  return object({{"f_statistic", stat()},
-                 {"p_value", stat()},
-                 {"p_value_bonferroni", stat()},
-                 {"lr_p_value", stat()},
-                 {"delta_bic", stat()},
-                 {"delta_bic_penalised", stat()},
-                 {"cv_gain", stat("relative drop of the cross-validated RMSE")},
-                 {"candidates_tried", integer()},
-                 {"clear", boolean("meets every acceptance criterion")},
-                 {"failed", string("the criteria it misses, in words")}});
+  return object(
+      {{"f_statistic", stat()},
+       {"p_value", stat()},
+       {"p_value_bonferroni", stat()},
+       {"lr_p_value", stat()},
+       {"delta_bic", stat()},
+       {"delta_bic_penalised", stat()},
+       {"cv_gain", stat("relative drop of the cross-validated RMSE")},
+       {"tests_total", integer("the Bonferroni count: tests of its step and every earlier one (a "
+                               "hinge counts each knee)")},
+       {"clear", boolean("meets every acceptance criterion")},
+       {"fragile", boolean("passed on all rows but not without influential_row")},
+       {"influential_row", nullable(integer("1-based row the fragility check dropped"))},
+       {"failed", string("the criteria it misses, in words")}});
+}
+
+Json x0() {
+  return stat("a single-variable term's centre, or a hinge's knee; null for compounds");
 }
 
 Json effect() {
-  return object({{"term", string()},
-                 {"variables", names()},
-                 {"coefficients", map_of(stat())},
-                 {"stderr", map_of(stat())},
-                 {"evidence", ref("Evidence")}});
+  return object(
+      {{"step", integer("the step that accepted it, from 1")},
+       {"term", string()},
+       {"variables", names()},
+       {"expression", string()},
+       {"x0", x0()},
+       {"coefficients", map_of(stat(), "as refit in the final model, with every later effect")},
+       {"stderr", map_of(stat())},
+       {"loo_rmse_deg", stat("cross-validated RMSE once it was added")},
+       {"evidence", ref("Evidence")}});
+}
+
+Json remaining() {
+  return object(
+      {{"chi2_dof", stat("of the final model with the stated aor_sd_deg; null without")},
+       {"p_value", stat("P(chi2 > observed) likewise")},
+       {"noise", boolean("chi-square not significant and no candidate left passes the F test")},
+       {"best_rejected", nullable(string("the last step's best rejected candidate"))},
+       {"reason", string("why misfit remains, or why the best was rejected")},
+       {"verdict", string("consistent with noise, or misfit remains: <best rejected candidate>")}});
+}
+
+Json outlier() {
+  return object({{"row", integer("1-based row of the dataset")},
+                 {"residual_deg", number("measured - final model")},
+                 {"z", number("(residual - median) / (1.4826 MAD)")}});
+}
+
+Json step() {
+  return object({{"step", integer()},
+                 {"tests", integer("tests spent at this step")},
+                 {"tests_total", integer("the Bonferroni count so far")},
+                 {"start_loo_rmse_deg", stat("the model the step starts from")},
+                 {"accepted", nullable(string("the term accepted, or null"))},
+                 {"candidates", array(ref("Candidate"), "the ten best")}});
 }
 
 Json candidate() {
   return object({{"term", string()},
                  {"variables", names()},
                  {"fitted", boolean()},
+                 {"cross_validated", boolean("false: F-test p >= alpha, not cross-validated")},
                  {"loo_rmse_deg", stat()},
                  {"rmse_deg", stat()},
                  {"chi2_dof", stat()},
                  {"coefficient", string()},
                  {"value", stat()},
                  {"stderr", stat()},
+                 {"x0", x0()},
                  {"evidence", ref("Evidence")},
                  {"expression", string()}});
 }
@@ -69,6 +109,9 @@ Json diagnosis() {
   const Json criteria = object({{"alpha", number()},
                                 {"min_cv_gain", number()},
                                 {"simpler_tolerance", number()},
+                                {"max_effects", integer()},
+                                {"outlier_z", number()},
+                                {"exclude_outliers", boolean()},
                                 {"rule", string()}});
   return object({{"dataset", string()},
                  {"n", integer()},
@@ -76,8 +119,13 @@ Json diagnosis() {
                  {"baseline_free", names("parameters refit to the data")},
                  {"before", ref("ErrorFigures")},
                  {"effect", nullable(ref("Effect"))},
+                 {"effects", array(ref("Effect"), "in the order accepted")},
                  {"after", ref("ErrorFigures")},
-                 {"candidates", array(ref("Candidate"), "ranked, best first")},
+                 {"remaining", ref("Remaining")},
+                 {"outliers", array(ref("Outlier"), "of the pass over every row")},
+                 {"excluded_rows", array(integer(), "rows left out (exclude_outliers)")},
+                 {"candidates", array(ref("Candidate"), "the first step's, best first")},
+                 {"steps", array(ref("DiagnosisStep"), "the forward selection")},
                  {"skipped_constant", names("variables constant over the dataset")},
                  {"criteria", criteria},
                  {"verdict", string("the decision in words")},
@@ -95,6 +143,9 @@ nlohmann::json diagnosis_schemas() {
   return {{"ErrorFigures", error_figures()},
           {"Evidence", evidence()},
           {"Effect", effect()},
+          {"Remaining", remaining()},
+          {"Outlier", outlier()},
+          {"DiagnosisStep", step()},
           {"Candidate", candidate()},
           {"Diagnosis", diagnosis()},
           {"Extension", object({{"model_version", integer("the new version")},
@@ -103,8 +154,12 @@ nlohmann::json diagnosis_schemas() {
                                 {"dataset", string()},
                                 {"baseline", string()},
                                 {"effect", ref("Effect")},
+                                {"effects", array(ref("Effect"), "in the order accepted")},
                                 {"before", ref("ErrorFigures")},
                                 {"after", ref("ErrorFigures")},
+                                {"remaining", ref("Remaining")},
+                                {"outliers", array(ref("Outlier"))},
+                                {"excluded_rows", array(integer())},
                                 {"model", ref("FittedModel")}})},
           {"Dataset", object({{"id", integer()},
                               {"name", string()},

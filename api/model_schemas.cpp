@@ -18,14 +18,15 @@ Json range(const std::string& description = {}) {
 }
 
 Json form() {
-  const Json term = object({{"coefficient", string("its coefficient's name")},
-                            {"kind", one_of_strings({"linear", "square", "product", "ratio"})},
-                            {"x", string("the variable it reads")},
-                            {"x0", number()},
-                            {"y", string()},
-                            {"y0", number()},
-                            {"offset", number()}},
-                           {"y", "y0", "offset"});
+  const Json term = object(
+      {{"coefficient", string("its coefficient's name")},
+       {"kind", one_of_strings({"linear", "square", "product", "ratio", "hinge", "hinge_below"})},
+       {"x", string("the variable it reads")},
+       {"x0", number("the centre, or a hinge's knee")},
+       {"y", string()},
+       {"y0", number()},
+       {"offset", number()}},
+      {"y", "y0", "offset"});
   return object({{"name", string()},
                  {"version", integer()},
                  {"expression", string("the whole form in words")},

@@ -266,6 +266,15 @@ std::optional<std::string> json_optional_string(const nlohmann::json& object, co
   return value;
 }
 
+bool json_bool(const nlohmann::json& object, const ParamDoc& p, const std::string& where) {
+  const std::string field = where + p.name;
+  auto it = object.find(p.name);
+  if (it == object.end()) return p.fallback.get<bool>();
+  if (!it->is_boolean())
+    throw ApiError(400, "bad_request", field + " must be true or false", field);
+  return it->get<bool>();
+}
+
 std::string checked_label(const std::string& value, const std::string& field) {
   const bool ok =
       !value.empty() && value.size() <= 64 && std::all_of(value.begin(), value.end(), [](char c) {

@@ -65,6 +65,8 @@ std::optional<std::int64_t> json_optional_int(const nlohmann::json& object, cons
                                               const std::string& where = {});
 std::optional<std::string> json_optional_string(const nlohmann::json& object, const ParamDoc& p,
                                                 const std::string& where = {});
+// A boolean field (400 when present but not true or false); missing: p.fallback.
+bool json_bool(const nlohmann::json& object, const ParamDoc& p, const std::string& where = {});
 
 // A name the service stores and echoes (dataset name, import source tag): 1 to 64 characters
 // from [A-Za-z0-9._-]; 422 naming `field` otherwise. kLabelPattern is the same rule, documented.

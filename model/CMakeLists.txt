@@ -3,7 +3,9 @@
 add_library(repose_model STATIC
   design.cpp
   diagnosis.cpp
+  diagnosis_fit.cpp
   diagnosis_stats.cpp
+  diagnosis_step.cpp
   effects.cpp
   extension.cpp
   fit.cpp
@@ -13,6 +15,7 @@ add_library(repose_model STATIC
   measurements.cpp
   model_json.cpp
   observation.cpp
+  outliers.cpp
   predict.cpp
   reference_models.cpp
 )

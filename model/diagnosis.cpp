@@ -1,174 +1,154 @@
 #include "model/diagnosis.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
-#include <random>
-#include <set>
 #include <sstream>
 
-#include "model/fit.hpp"
+#include "model/diagnosis_fit.hpp"
+#include "model/diagnosis_step.hpp"
 #include "model/reference_models.hpp"
 
 namespace repose::model {
+
+using namespace diagnosis_detail;
+
 namespace {
 
-std::size_t distinct_count(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return static_cast<std::size_t>(std::unique(v.begin(), v.end()) - v.begin());
+// True when the candidate is already part of the setup (its term or its freed parameter).
+bool already_in(const FitSetup& s, const EffectCandidate& c) {
+  const std::string& name = c.adds_term ? c.form_term.coefficient : c.free_parameter;
+  if (c.adds_term) return parameter_index(s.form, name) >= 0;
+  return std::find(s.free.begin(), s.free.end(), name) != s.free.end();
 }
 
-// The parameters of the base form the dataset can determine when the baseline is refit.
-std::vector<std::string> refit_free_parameters(const MeasurementSet& set) {
-  std::vector<std::string> free = {"a"};
-  if (distinct_count(set.values("froude")) >= 2) free.push_back("b");
-  if (distinct_count(set.values("mu_s")) >= 3 && distinct_count(set.values("mu_r")) >= 3) {
-    for (const char* p : {"c", "d", "e", "f"}) free.push_back(p);
+std::string rows_text(const std::vector<std::size_t>& rows) {
+  std::string out;
+  for (std::size_t i = 0; i < rows.size(); ++i) out += (i ? ", " : "") + std::to_string(rows[i]);
+  return out;
+}
+
+Remaining remaining_of(const DiagnosisReport& rep, const DiagnosisOptions& opt) {
+  Remaining out;
+  out.chi2_dof = rep.after.chi2_dof;
+  out.p_value = rep.after.chi2_p_value;
+  const DiagnosisStep& last = rep.steps.back();
+  // The last step's candidates were all rejected; one that passed the Bonferroni F test is
+  // evidence of structure left even though another guard turned it down.
+  const CandidateResult* best = nullptr;
+  const CandidateResult* signal = nullptr;
+  for (const CandidateResult& c : last.candidates) {
+    if (!c.fitted) continue;
+    if (!best) best = &c;
+    if (!signal && c.p_bonferroni < opt.alpha) signal = &c;
   }
-  return free;
-}
-
-// One model to fit: form, starting values, the parameters left free.
-struct FitSetup {
-  Form form;
-  Eigen::VectorXd start;
-  std::vector<std::string> free;
-  bool sd_known = true;
-};
-
-std::vector<std::string> fixed_names(const FitSetup& s) {
-  std::vector<std::string> fixed;
-  for (const auto& name : parameter_names(s.form))
-    if (std::find(s.free.begin(), s.free.end(), name) == s.free.end()) fixed.push_back(name);
-  return fixed;
-}
-
-Model fit_setup(const FitSetup& s, std::span<const Observation> rows, const Model& template_model,
-                const Eigen::VectorXd& start) {
-  if (s.free.empty()) {
-    // Nothing to fit: the template's numbers, with zero covariance for any added term.
-    Model m = template_model;
-    m.form = s.form;
-    m.params = start;
-    const Eigen::Index p = start.size(), old = m.covariance.rows();
-    Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(p, p);
-    const Eigen::Index keep = std::min(p, old);
-    cov.topLeftCorner(keep, keep) = m.covariance.topLeftCorner(keep, keep);
-    m.covariance = cov;
-    m.fixed.resize(p, true);
-    m.at_bound.resize(p, false);
-    return m;
+  const bool chi2_high = out.p_value && *out.p_value < opt.alpha;
+  out.noise = !signal && !chi2_high;
+  if (const CandidateResult* named = signal ? signal : best) {
+    out.best_rejected = named->candidate.term;
+    out.reason = named->failed;
   }
-  FitOptions opt;
-  opt.start = start;
-  opt.fixed = fixed_names(s);
-  opt.sd_known = s.sd_known;
-  // Only the well-determined speed and scale parameters: no prior needed. With c..f free the
-  // fitter may regularise toward the paper when the data cannot pin them down.
-  opt.prior_mode = s.free.size() > 3 ? PriorMode::kAuto : PriorMode::kNever;
-  opt.model_name = template_model.name;
-  Model m = fit(s.form, rows, opt);
-  if (!m.params.allFinite()) throw std::runtime_error("fit gave non-finite parameters");
-  return m;
+  if (out.noise) {
+    out.verdict = "consistent with noise";
+    return out;
+  }
+  if (chi2_high)
+    out.reason = "chi-square " + fmt(rep.after.chi2) + " on " + std::to_string(rep.after.dof) +
+                 " dof (p " + fmt(*out.p_value) + ") with the stated errors" +
+                 (out.reason.empty() ? "" : "; best rejected: " + out.reason);
+  out.verdict =
+      "misfit remains: " +
+      (out.best_rejected.empty() ? std::string("no candidate describes it") : out.best_rejected);
+  return out;
 }
 
-double model_value(const Model& m, const Observation& o) {
-  return evaluate(m.form, std::span<const double>(m.params.data(), m.params.size()), o);
-}
-
-// Rows of each fold: training copies and held-out indices.
-struct Folds {
-  std::string method;
-  std::vector<std::vector<Observation>> train;
-  std::vector<std::vector<std::size_t>> test;
-};
-
-Folds make_folds(const std::vector<Observation>& rows, const DiagnosisOptions& opt) {
-  Folds f;
-  const std::size_t n = rows.size();
-  std::vector<std::size_t> order(n);
-  for (std::size_t i = 0; i < n; ++i) order[i] = i;
-  std::size_t k = n;
-  if (n > opt.loo_max_n) {
-    k = static_cast<std::size_t>(std::max(2, opt.k_folds));
-    std::mt19937_64 rng(opt.fold_seed);
-    for (std::size_t i = n - 1; i > 0; --i) std::swap(order[i], order[rng() % (i + 1)]);
-    f.method = "k-fold(" + std::to_string(k) + ")";
+std::string verdict_of(const DiagnosisReport& rep) {
+  std::ostringstream v;
+  if (rep.effects.empty()) {
+    const DiagnosisStep& first = rep.steps.front();
+    v << "no effect accepted among " << first.candidates.size() << " candidates (" << first.tests
+      << " tests)";
+    if (!first.candidates.empty() && first.candidates.front().fitted)
+      v << "; best " << first.candidates.front().candidate.term << ": "
+        << first.candidates.front().failed;
+    if (first.candidates.empty()) v << " (no varying covariate or speed)";
   } else {
-    f.method = "loo";
-  }
-  f.test.resize(k);
-  for (std::size_t i = 0; i < n; ++i) f.test[i % k].push_back(order[i]);
-  f.train.resize(k);
-  for (std::size_t j = 0; j < k; ++j) {
-    std::vector<bool> held(n, false);
-    for (std::size_t i : f.test[j]) held[i] = true;
-    for (std::size_t i = 0; i < n; ++i)
-      if (!held[i]) f.train[j].push_back(rows[i]);
-  }
-  return f;
-}
-
-ErrorFigures figures_of(const Model& m, const FitSetup& s, const MeasurementSet& set,
-                        const Folds& folds) {
-  ErrorFigures e;
-  const auto& rows = set.rows;
-  const std::size_t n = rows.size();
-  e.n_free = static_cast<int>(s.free.size());
-  e.dof = static_cast<int>(n) - e.n_free;
-  double sum2 = 0.0, sum = 0.0;
-  for (const Observation& o : rows) {
-    const double r = o.aor_deg - model_value(m, o);
-    e.residuals_deg.push_back(r);
-    sum += r;
-    sum2 += r * r;
-    e.chi2 += (r / o.sd_deg) * (r / o.sd_deg);
-  }
-  e.rmse_deg = std::sqrt(sum2 / n);
-  e.bias_deg = sum / n;
-  if (set.sd_given && e.dof > 0) {
-    e.chi2_dof = e.chi2 / e.dof;
-    e.chi2_p_value = chi2_sf(e.chi2, e.dof);
-  }
-  // Cross-validation: refit the free parameters without each fold, predict the fold.
-  e.cv_method = folds.method;
-  if (s.free.empty()) {
-    e.cv_rmse_deg = e.rmse_deg;
-    return e;
-  }
-  double cv2 = 0.0;
-  for (std::size_t j = 0; j < folds.test.size(); ++j) {
-    const Model mj = fit_setup(s, folds.train[j], m, m.params);
-    for (std::size_t i : folds.test[j]) {
-      const double r = rows[i].aor_deg - model_value(mj, rows[i]);
-      cv2 += r * r;
+    v << "accepted";
+    for (std::size_t i = 0; i < rep.effects.size(); ++i) {
+      const CandidateResult& e = rep.effects[i];
+      v << (i ? ", then " : " ") << e.candidate.term << " (F-test p "
+        << fmt(e.vs_baseline.f_p_value) << " x " << e.tests_total
+        << " tests = " << fmt(e.p_bonferroni) << ")";
     }
+    v << ": cross-validated RMSE " << fmt(rep.before.cv_rmse_deg) << " -> "
+      << fmt(rep.after.cv_rmse_deg) << " deg";
   }
-  e.cv_rmse_deg = std::sqrt(cv2 / n);
-  return e;
+  v << "; remaining: " << rep.remaining.verdict;
+  if (!rep.outliers.empty() && rep.excluded_rows.empty()) {
+    std::vector<std::size_t> rows;
+    for (const Outlier& o : rep.outliers) rows.push_back(o.row);
+    v << "; outlier rows " << rows_text(rows) << " (kept; exclude_outliers refits without them)";
+  }
+  return v.str();
 }
 
-FitSetup extend(const FitSetup& base, const EffectCandidate& c, const Eigen::VectorXd& start,
-                Eigen::VectorXd* new_start) {
-  FitSetup s = base;
-  if (c.adds_term) {
-    s.form.terms.push_back(c.form_term);
-    s.form.name = base.form.name + "+" + c.term;
-    s.free.push_back(c.form_term.coefficient);
-    *new_start = Eigen::VectorXd::Zero(start.size() + 1);
-    new_start->head(start.size()) = start;
-  } else {
-    s.free.push_back(c.free_parameter);
-    *new_start = start;
+// The whole forward selection on every row of the set.
+DiagnosisReport select_effects(const MeasurementSet& set, const Baseline& baseline,
+                               const DiagnosisOptions& options) {
+  DiagnosisReport rep;
+  rep.n = set.size();
+  rep.baseline = baseline.name;
+
+  FitSetup cur;
+  cur.form = baseline.model.form;
+  cur.sd_known = set.sd_given;
+  if (baseline.refit) cur.free = refit_free_parameters(set);
+  rep.baseline_free = cur.free;
+  const Folds folds = make_folds(set.rows, options);
+
+  rep.baseline_model = fit_setup(cur, set.rows, baseline.model, baseline.model.params);
+  rep.baseline_model.name = baseline.name;
+  rep.before = figures_of(rep.baseline_model, cur, set.rows, set.sd_given, folds);
+
+  CandidateOptions copt = options.candidates;
+  copt.baseline_fixed = cur.free.empty();
+  const std::vector<EffectCandidate> all = generate_candidates(set, copt, &rep.skipped_constant);
+
+  Model model = rep.baseline_model;
+  ErrorFigures figures = rep.before;
+  std::size_t tests = 0;
+  std::string name = baseline.name;
+  for (int s = 0; s < std::max(1, options.max_effects); ++s) {
+    std::vector<EffectCandidate> left;
+    for (const EffectCandidate& c : all)
+      if (!already_in(cur, c)) left.push_back(c);
+    const StepStart start{set.rows, set.sd_given, cur, model, figures, folds, tests};
+    rep.steps.push_back(run_step(start, left, options));
+    const DiagnosisStep& step = rep.steps.back();
+    tests = step.tests_total;
+    if (!step.accepted) break;
+    const CandidateResult& r = step.candidates[*step.accepted];
+    rep.effects.push_back(r);
+    Eigen::VectorXd unused;
+    cur = extend(cur, r.candidate, model.params, &unused);
+    model = r.model;
+    figures = r.figures;
+    name += "+" + r.candidate.term;
   }
-  return s;
+  rep.after = figures;
+  rep.after_model = model;
+  rep.after_model.name = name;
+  rep.remaining = remaining_of(rep, options);
+  rep.outliers = find_outliers(rep.after.residuals_deg, options.outlier_z);
+  return rep;
 }
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
+void check_rows(const MeasurementSet& set, const Baseline& baseline, const std::string& what) {
+  const std::size_t need = minimum_rows(set, baseline);
+  if (set.size() < need) {
+    throw MeasurementError("too few rows: " + std::to_string(set.size()) + " measurements" + what +
+                           "; the diagnosis against this baseline needs at least " +
+                           std::to_string(need) +
+                           " (its free parameters, one effect coefficient and one to spare)");
+  }
 }
 
 }  // namespace
@@ -211,7 +191,7 @@ FixedExtension extend_with_fixed_term(const MeasurementSet& set, const Baseline&
   FixedExtension out;
   out.model = fit_setup(s, set.rows, baseline.model, start);
   out.model.name = baseline.name + "+" + term.coefficient;
-  out.figures = figures_of(out.model, s, set, make_folds(set.rows, options));
+  out.figures = figures_of(out.model, s, set.rows, set.sd_given, make_folds(set.rows, options));
   return out;
 }
 
@@ -222,120 +202,27 @@ std::size_t minimum_rows(const MeasurementSet& set, const Baseline& baseline) {
 
 DiagnosisReport diagnose(const MeasurementSet& set, const Baseline& baseline,
                          const DiagnosisOptions& options) {
-  const std::size_t n = set.size();
-  const std::size_t need = minimum_rows(set, baseline);
-  if (n < need) {
-    throw MeasurementError("too few rows: " + std::to_string(n) +
-                           " measurements; the diagnosis against this baseline needs at least " +
-                           std::to_string(need) +
-                           " (its free parameters, one effect coefficient and one to spare)");
-  }
+  check_rows(set, baseline, "");
   for (const auto& v : extra_variables(baseline.model.form))
     for (const Observation& o : set.rows)
       if (!variable(o, v))
         throw MeasurementError("the baseline model needs column '" + v +
                                "', which the dataset does not have");
-
-  DiagnosisReport rep;
-  rep.n = n;
-  rep.baseline = baseline.name;
-
-  FitSetup base;
-  base.form = baseline.model.form;
-  base.sd_known = set.sd_given;
-  if (baseline.refit) base.free = refit_free_parameters(set);
-  rep.baseline_free = base.free;
-  const Folds folds = make_folds(set.rows, options);
-
-  rep.baseline_model = fit_setup(base, set.rows, baseline.model, baseline.model.params);
-  rep.baseline_model.name = baseline.name;
-  rep.before = figures_of(rep.baseline_model, base, set, folds);
-
-  CandidateOptions copt = options.candidates;
-  copt.baseline_fixed = base.free.empty();
-  std::vector<EffectCandidate> cands = generate_candidates(set, copt, &rep.skipped_constant);
-  // A term the baseline already has is no candidate.
-  std::erase_if(cands, [&](const EffectCandidate& c) {
-    return c.adds_term && parameter_index(base.form, c.form_term.coefficient) >= 0;
-  });
-  const double m = static_cast<double>(std::max<std::size_t>(cands.size(), 1));
-  const int p0 = static_cast<int>(base.free.size());
-
-  for (const EffectCandidate& c : cands) {
-    CandidateResult r;
-    r.candidate = c;
-    Eigen::VectorXd start;
-    const FitSetup s = extend(base, c, rep.baseline_model.params, &start);
-    r.coefficient = s.free.back();
-    try {
-      r.model = fit_setup(s, set.rows, rep.baseline_model, start);
-      r.figures = figures_of(r.model, s, set, folds);
-      const int idx = parameter_index(s.form, r.coefficient);
-      r.value = r.model.params[idx];
-      r.stderr_value = r.model.std_errors()[idx];
-      r.fitted = true;
-    } catch (const std::exception& ex) {
-      r.failed = std::string("fit failed: ") + ex.what();
-      r.figures.cv_rmse_deg = std::numeric_limits<double>::infinity();
-      rep.candidates.push_back(std::move(r));
-      continue;
-    }
-    r.vs_baseline =
-        compare_nested(rep.before.chi2, p0, r.figures.chi2, p0 + 1, static_cast<int>(n));
-    r.p_bonferroni = std::min(1.0, r.vs_baseline.f_p_value * m);
-    r.delta_bic_penalised = r.vs_baseline.delta_bic + 2.0 * std::log(m);
-    r.cv_gain =
-        rep.before.cv_rmse_deg > 0.0 ? 1.0 - r.figures.cv_rmse_deg / rep.before.cv_rmse_deg : 0.0;
-    std::vector<std::string> miss;
-    if (!(r.p_bonferroni < options.alpha))
-      miss.push_back("Bonferroni p " + fmt(r.p_bonferroni) + " >= alpha " + fmt(options.alpha));
-    if (!(r.delta_bic_penalised < 0.0))
-      miss.push_back("penalised BIC change " + fmt(r.delta_bic_penalised) + " >= 0");
-    if (!(r.cv_gain >= options.min_cv_gain))
-      miss.push_back("CV RMSE gain " + fmt(100.0 * r.cv_gain) + " % < " +
-                     fmt(100.0 * options.min_cv_gain) + " %");
-    if (!r.model.stats.converged && !s.free.empty()) miss.push_back("fit did not converge");
-    r.clear = miss.empty();
-    for (std::size_t i = 0; i < miss.size(); ++i) r.failed += (i ? "; " : "") + miss[i];
-    rep.candidates.push_back(std::move(r));
+  DiagnosisReport rep = select_effects(set, baseline, options);
+  if (!options.exclude_outliers || rep.outliers.empty()) {
+    rep.verdict = verdict_of(rep);
+    return rep;
   }
-  std::stable_sort(rep.candidates.begin(), rep.candidates.end(),
-                   [](const CandidateResult& x, const CandidateResult& y) {
-                     return x.figures.cv_rmse_deg < y.figures.cv_rmse_deg;
-                   });
-
-  // The best by CV, or a simpler one within the tolerance of it, and only with clear evidence.
-  if (!rep.candidates.empty() && rep.candidates.front().fitted) {
-    const double best_cv = rep.candidates.front().figures.cv_rmse_deg;
-    std::optional<std::size_t> pick;
-    for (std::size_t i = 0; i < rep.candidates.size(); ++i) {
-      const CandidateResult& r = rep.candidates[i];
-      if (!r.clear || r.figures.cv_rmse_deg > best_cv * (1.0 + options.simpler_tolerance)) continue;
-      if (!pick || r.candidate.complexity < rep.candidates[*pick].candidate.complexity) pick = i;
-    }
-    rep.accepted = pick;
-  }
-
-  std::ostringstream v;
-  if (rep.accepted) {
-    const CandidateResult& r = rep.candidates[*rep.accepted];
-    rep.after = r.figures;
-    rep.after_model = r.model;
-    rep.after_model.name = baseline.name + "+" + r.candidate.term;
-    v << "accepted " << r.candidate.term << ": cross-validated RMSE " << fmt(rep.before.cv_rmse_deg)
-      << " -> " << fmt(r.figures.cv_rmse_deg) << " deg, F-test p " << fmt(r.vs_baseline.f_p_value)
-      << " (x " << cands.size() << " candidates = " << fmt(r.p_bonferroni) << ")";
-  } else {
-    rep.after = rep.before;
-    rep.after_model = rep.baseline_model;
-    v << "no effect accepted among " << cands.size() << " candidates";
-    if (!rep.candidates.empty() && rep.candidates.front().fitted)
-      v << "; best " << rep.candidates.front().candidate.term << ": "
-        << rep.candidates.front().failed;
-    if (cands.empty()) v << " (no varying covariate or speed)";
-  }
-  rep.verdict = v.str();
-  return rep;
+  // Once: the outliers of the pass over every row are left out and the selection rerun.
+  std::vector<std::size_t> rows;
+  for (const Outlier& o : rep.outliers) rows.push_back(o.row);
+  const MeasurementSet kept = without_rows(set, rows);
+  check_rows(kept, baseline, " once the " + std::to_string(rows.size()) + " outliers are excluded");
+  DiagnosisReport again = select_effects(kept, baseline, options);
+  again.outliers = std::move(rep.outliers);
+  again.excluded_rows = rows;  // before verdict_of, which then lists no kept outliers
+  again.verdict = "refit without outlier rows " + rows_text(rows) + ": " + verdict_of(again);
+  return again;
 }
 
 }  // namespace repose::model

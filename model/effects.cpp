@@ -26,11 +26,58 @@ bool safe_divisor(const std::vector<double>& v) {
   return (*lo > 0.0 || *hi < 0.0) && std::min(std::abs(*lo), std::abs(*hi)) > 1e-9;
 }
 
+std::size_t distinct_count(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return static_cast<std::size_t>(std::unique(v.begin(), v.end()) - v.begin());
+}
+
 EffectCandidate single(const std::string& x, double x0) {
   EffectCandidate c;
   c.term = "linear(" + x + ")";
   c.variables = {x};
   c.form_term = Term{"k_" + x, TermKind::kLinear, x, x0, "", 0.0, 0.0};
+  return c;
+}
+
+EffectCandidate square(const std::string& x, double x0) {
+  EffectCandidate c;
+  c.term = "square(" + x + ")";
+  c.variables = {x};
+  c.form_term = Term{"k_" + x + "_sq", TermKind::kSquare, x, x0, "", 0.0, 0.0};
+  return c;
+}
+
+// The p-quantile of sorted values, interpolated linearly between order statistics.
+double quantile(const std::vector<double>& sorted, double p) {
+  const double h = p * static_cast<double>(sorted.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+}
+
+// A hinge (above = true) or its mirror in x, its knee profiled over the 10th, 20th, ..., 90th
+// percentiles that leave at least two rows on the active side. Empty knees: no hinge fits.
+EffectCandidate hinge(const std::string& x, std::vector<double> values, bool above) {
+  std::sort(values.begin(), values.end());
+  EffectCandidate c;
+  c.term = std::string(above ? "hinge(" : "hinge_below(") + x + ")";
+  c.variables = {x};
+  c.complexity = 2;
+  c.form_term = Term{"k_" + x + (above ? "_hinge" : "_hinge_below"),
+                     above ? TermKind::kHinge : TermKind::kHingeBelow,
+                     x,
+                     0.0,
+                     "",
+                     0.0,
+                     0.0};
+  for (int decile = 1; decile <= 9; ++decile) {
+    const double x0 = quantile(values, 0.1 * decile);
+    const auto active = above ? values.end() - std::upper_bound(values.begin(), values.end(), x0)
+                              : std::lower_bound(values.begin(), values.end(), x0) - values.begin();
+    if (active < 2) continue;
+    if (c.knees.empty() || x0 > c.knees.back()) c.knees.push_back(x0);
+  }
+  if (!c.knees.empty()) c.form_term.x0 = c.knees[c.knees.size() / 2];
   return c;
 }
 
@@ -94,23 +141,16 @@ std::vector<EffectCandidate> generate_candidates(const MeasurementSet& set,
       out.push_back(slope);
     }
     // A square needs three distinct speeds to differ from the linear speed factor.
-    std::vector<double> distinct = fr;
-    std::sort(distinct.begin(), distinct.end());
-    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-    if (distinct.size() >= 3) {
-      EffectCandidate sq;
-      sq.term = "square(froude)";
-      sq.variables = {"froude"};
-      sq.form_term = Term{"k_froude_sq", TermKind::kSquare, "froude", mean(fr), "", 0.0, 0.0};
-      out.push_back(sq);
-    }
+    if (distinct_count(fr) >= 3) out.push_back(square("froude", mean(fr)));
   }
+  for (const auto& x : vars)
+    if (distinct_count(set.values(x)) >= 3) out.push_back(square(x, mean(set.values(x))));
 
-  if (!options.compounds) return out;
   // Compounds of two covariates; the model's own friction variables are not covariates.
   std::vector<std::string> cov;
-  for (const auto& x : vars)
-    if (x != "mu_s" && x != "mu_r") cov.push_back(x);
+  if (options.compounds)
+    for (const auto& x : vars)
+      if (x != "mu_s" && x != "mu_r") cov.push_back(x);
   for (std::size_t i = 0; i < cov.size(); ++i) {
     for (std::size_t j = i + 1; j < cov.size(); ++j) {
       const std::string& x = cov[i];
@@ -143,6 +183,18 @@ std::vector<EffectCandidate> generate_candidates(const MeasurementSet& set,
                            0.0,
                            mean_of(set.values(num), set.values(den), std::divides<>{})};
         out.push_back(r);
+      }
+    }
+  }
+  if (options.hinges) {
+    std::vector<std::string> hinge_vars = vars;
+    if (!is_constant(fr)) hinge_vars.insert(hinge_vars.begin(), "froude");
+    for (const auto& x : hinge_vars) {
+      const std::vector<double> values = set.values(x);
+      if (distinct_count(values) < 3) continue;
+      for (bool above : {true, false}) {
+        EffectCandidate h = hinge(x, values, above);
+        if (!h.knees.empty()) out.push_back(std::move(h));
       }
     }
   }

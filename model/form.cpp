@@ -32,15 +32,23 @@ double term_phi(const Term& t, const Observation& obs) {
       return x * (lookup(obs, t.y) - t.y0) - t.offset;
     case TermKind::kRatio:
       return x / lookup(obs, t.y) - t.offset;
+    case TermKind::kHinge:
+      return std::max(0.0, x);
+    case TermKind::kHingeBelow:
+      return std::max(0.0, -x);
   }
   return 0.0;
 }
 
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 std::string offset_text(const std::string& v, double v0) {
   if (v0 == 0.0) return v;
-  std::ostringstream s;
-  s << "(" << v << " - " << v0 << ")";
-  return s.str();
+  return "(" + v + " - " + number_text(v0) + ")";
 }
 
 }  // namespace
@@ -84,6 +92,12 @@ std::string describe(const Form& form) {
         break;
       case TermKind::kRatio:
         phi = offset_text(x + "/" + t.y, t.offset);
+        break;
+      case TermKind::kHinge:
+        phi = "max(0, " + t.x + " - " + number_text(t.x0) + ")";
+        break;
+      case TermKind::kHingeBelow:
+        phi = "max(0, " + number_text(t.x0) + " - " + t.x + ")";
         break;
     }
     s += "*(1 + " + t.coefficient + "*" + phi + ")";

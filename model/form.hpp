@@ -19,10 +19,12 @@ inline constexpr std::size_t kBaseParams = 6;  // a, b, c, d, e, f
 inline constexpr std::size_t kMaxParams = 32;  // base plus at most 26 terms
 
 enum class TermKind {
-  kLinear,   // phi = x - x0
-  kSquare,   // phi = (x - x0)^2
-  kProduct,  // phi = (x - x0) * (y - y0)
-  kRatio,    // phi = (x - x0) / y
+  kLinear,      // phi = x - x0
+  kSquare,      // phi = (x - x0)^2
+  kProduct,     // phi = (x - x0) * (y - y0)
+  kRatio,       // phi = (x - x0) / y
+  kHinge,       // phi = max(0, x - x0): no effect below the knee x0, linear above it
+  kHingeBelow,  // phi = max(0, x0 - x): the mirror, linear below the knee
 };
 
 struct Term {

@@ -147,4 +147,24 @@ MeasurementSet measurements_from_columns(const MeasurementColumns& c,
   return set;
 }
 
+MeasurementSet without_rows(const MeasurementSet& set, const std::vector<std::size_t>& rows) {
+  std::vector<bool> drop(set.size(), false);
+  for (std::size_t r : rows)
+    if (r >= 1 && r <= set.size()) drop[r - 1] = true;
+  MeasurementSet out = set;
+  out.rows.clear();
+  out.source_line.clear();
+  for (auto& [name, values] : out.labels) values.clear();
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (drop[i]) continue;
+    out.rows.push_back(set.rows[i]);
+    if (i < set.source_line.size()) out.source_line.push_back(set.source_line[i]);
+    for (auto& [name, values] : out.labels) {
+      const auto& all = set.labels.find(name)->second;
+      if (i < all.size()) values.push_back(all[i]);
+    }
+  }
+  return out;
+}
+
 }  // namespace repose::model

@@ -64,6 +64,10 @@ bool is_model_column(const std::string& name);
 MeasurementSet measurements_from_columns(const MeasurementColumns& columns,
                                          const MeasurementDefaults& defaults = {});
 
+// The set without the given rows (1-based, in any order; rows beyond the set are ignored):
+// observations, labels and source lines alike.
+MeasurementSet without_rows(const MeasurementSet& set, const std::vector<std::size_t>& rows);
+
 // True when every row has the same value of the variable (relative spread below 1e-12).
 bool is_constant(const std::vector<double>& values);
 

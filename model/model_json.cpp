@@ -19,6 +19,10 @@ const char* kind_name(TermKind k) {
       return "product";
     case TermKind::kRatio:
       return "ratio";
+    case TermKind::kHinge:
+      return "hinge";
+    case TermKind::kHingeBelow:
+      return "hinge_below";
   }
   return "linear";
 }
@@ -28,8 +32,11 @@ TermKind kind_from(const std::string& s) {
   if (s == "square") return TermKind::kSquare;
   if (s == "product") return TermKind::kProduct;
   if (s == "ratio") return TermKind::kRatio;
+  if (s == "hinge") return TermKind::kHinge;
+  if (s == "hinge_below") return TermKind::kHingeBelow;
   throw std::invalid_argument("form.terms[].kind: '" + s +
-                              "' is not one of linear, square, product, ratio");
+                              "' is not one of linear, square, product, ratio, hinge, "
+                              "hinge_below");
 }
 
 json number_or_null(double v) {

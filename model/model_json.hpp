@@ -13,7 +13,8 @@
 namespace repose::model {
 
 // {"name","version","expression","parameters":[..],"terms":[{"coefficient","kind",
-//  "x","x0","y","y0"}]}; kind is "linear" | "square" | "product" | "ratio".
+//  "x","x0","y","y0"}]}; kind is "linear" | "square" | "product" | "ratio" | "hinge" |
+//  "hinge_below" (x0 is a hinge's knee).
 nlohmann::json form_to_json(const Form& form);
 Form form_from_json(const nlohmann::json& j);
 

@@ -8,12 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include "api/diagnosis_json.hpp"
-#include "service/closed_loop/trace.hpp"
 #include "api/measurements_csv.hpp"
 #include "model/diagnosis.hpp"
 #include "model/model_json.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/model_source.hpp"
+#include "service/closed_loop/trace.hpp"
 
 namespace repose::cli {
 namespace {
@@ -27,6 +27,7 @@ struct DiagnoseArgs {
   model::DiagnosisOptions options;
   std::vector<std::string> covariates;
   bool no_compounds = false;
+  bool no_hinges = false;
   std::string out;
   bool simulate = false;
   service::SimulationPlan plan;
@@ -64,22 +65,39 @@ void print_text(std::ostream& o, const model::DiagnosisReport& r) {
     for (const auto& s : r.skipped_constant) o << " " << s;
     o << "\n";
   }
-  o << "  candidates (best first):\n";
-  const std::size_t show = std::min<std::size_t>(r.candidates.size(), 10);
-  for (std::size_t i = 0; i < show; ++i) {
-    const auto& c = r.candidates[i];
-    o << "    " << c.candidate.term << ": cv rmse " << c.figures.cv_rmse_deg << " deg, p "
-      << c.vs_baseline.f_p_value << ", Bonferroni p " << c.p_bonferroni << ", dBIC+pen "
-      << c.delta_bic_penalised << (c.clear ? "  [clear]" : "") << "\n";
+  for (std::size_t k = 0; k < r.steps.size(); ++k) {
+    const auto& step = r.steps[k];
+    o << "  step " << k + 1 << " (" << step.tests << " tests, Bonferroni count " << step.tests_total
+      << "), candidates (best first):\n";
+    const std::size_t show = std::min<std::size_t>(step.candidates.size(), k == 0 ? 10 : 5);
+    for (std::size_t i = 0; i < show; ++i) {
+      const auto& c = step.candidates[i];
+      o << "    " << c.candidate.term << ": cv rmse " << c.figures.cv_rmse_deg << " deg, p "
+        << c.vs_baseline.f_p_value << ", Bonferroni p " << c.p_bonferroni << ", dBIC+pen "
+        << c.delta_bic_penalised << (step.accepted == i ? "  [accepted]" : "")
+        << (c.fragile ? "  [fragile without row " + std::to_string(c.influential_row) + "]" : "")
+        << "\n";
+    }
+    if (step.candidates.size() > show)
+      o << "    ... " << step.candidates.size() - show << " more\n";
   }
-  if (r.candidates.size() > show) o << "    ... " << r.candidates.size() - show << " more\n";
-  if (r.accepted) {
-    const auto& c = r.candidates[*r.accepted];
-    o << "  effect: " << model::expression(c.candidate) << ", " << c.coefficient << " = " << c.value
-      << " +- " << c.stderr_value << "\n";
-    print_figures(o, "after", r.after);
-  } else {
-    o << "  effect: none\n";
+  if (r.effects.empty()) o << "  effects: none\n";
+  for (std::size_t i = 0; i < r.effects.size(); ++i) {
+    const auto& c = r.effects[i];
+    const int idx = model::parameter_index(r.after_model.form, c.coefficient);
+    o << "  effect " << i + 1 << ": " << model::expression(c.candidate) << ", " << c.coefficient
+      << " = " << r.after_model.params[idx] << " +- " << r.after_model.std_errors()[idx] << "\n";
+  }
+  if (!r.effects.empty()) print_figures(o, "after", r.after);
+  o << "  remaining: " << r.remaining.verdict;
+  if (r.remaining.chi2_dof) o << " (chi2/dof " << *r.remaining.chi2_dof << ")";
+  if (!r.remaining.noise && !r.remaining.reason.empty()) o << "; " << r.remaining.reason;
+  o << "\n";
+  if (!r.outliers.empty()) {
+    o << "  outliers (beyond the robust sd limit)" << (r.excluded_rows.empty() ? "" : ", excluded")
+      << ":\n";
+    for (const auto& x : r.outliers)
+      o << "    row " << x.row << ": residual " << x.residual_deg << " deg, z " << x.z << "\n";
   }
   o << "  verdict: " << r.verdict << "\n";
 }
@@ -88,8 +106,8 @@ void print_text(std::ostream& o, const model::DiagnosisReport& r) {
 // simulable variable.
 std::string simulation_variable(const DiagnoseArgs& a, const model::DiagnosisReport& r) {
   if (!a.plan.variable.empty()) return a.plan.variable;
-  if (r.accepted)
-    for (const auto& v : r.candidates[*r.accepted].candidate.variables)
+  for (const auto& e : r.effects)
+    for (const auto& v : e.candidate.variables)
       if (service::is_simulable(v)) return v;
   throw std::invalid_argument(
       "--simulate: no accepted effect the engine can vary; name one with --sim-variable "
@@ -115,6 +133,7 @@ void run_diagnose(const DiagnoseArgs& a) {
   model::DiagnosisOptions options = a.options;
   options.candidates.only_covariates = a.covariates;
   options.candidates.compounds = !a.no_compounds;
+  options.candidates.hinges = !a.no_hinges;
   try {
     baseline = load_baseline(a.baseline);
     set = api::parse_measurements_csv(
@@ -162,9 +181,9 @@ void add_diagnose_command(CLI::App& app) {
   auto args = std::make_shared<DiagnoseArgs>();
   CLI::App* cmd = app.add_subcommand(
       "diagnose",
-      "Residuals of measured AoR against a baseline model, the effect the model lacks (traced "
-      "among every numeric column, a nonlinearity in Fr and products/ratios of two columns), "
-      "the extended model and the error before and after");
+      "Residuals of measured AoR against a baseline model, the effects the model lacks, accepted "
+      "one at a time (traced among every numeric column, squares, hinges, products and ratios of "
+      "two columns), outlying rows, the extended model and the error before and after");
   cmd->add_option("MEASURED.csv", args->file,
                   "measurements: rpm (or froude), aor_deg, mu_s, mu_r, optional aor_sd_deg, "
                   "drum_diameter_m; any other numeric column is a candidate covariate")
@@ -179,7 +198,8 @@ void add_diagnose_command(CLI::App& app) {
                   "drum diameter when the file has no drum_diameter_m column")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--alpha", args->options.alpha,
-                  "family-wise false-discovery probability (Bonferroni over all candidates)")
+                  "family-wise false-discovery probability (Bonferroni over every test of "
+                  "every step)")
       ->check(CLI::Range(1e-9, 0.5));
   cmd->add_option("--min-cv-gain", args->options.min_cv_gain,
                   "relative drop of the cross-validated RMSE an effect must bring")
@@ -189,6 +209,18 @@ void add_diagnose_command(CLI::App& app) {
       ->delimiter(',');
   cmd->add_flag("--no-compounds", args->no_compounds,
                 "do not try products and ratios of two columns");
+  cmd->add_flag("--no-hinges", args->no_hinges,
+                "do not try hinges (a knee profiled over the data's 10th..90th percentiles)");
+  cmd->add_option("--max-effects", args->options.max_effects,
+                  "effects accepted one at a time, at most this many")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 20));
+  cmd->add_flag("--exclude-outliers", args->options.exclude_outliers,
+                "diagnose again without the rows beyond --outlier-z robust sd of the final model");
+  cmd->add_option("--outlier-z", args->options.outlier_z,
+                  "outlier limit in robust standard deviations (1.4826 MAD)")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 100.0));
   cmd->add_option("--out", args->out, "write the extended model (JSON) to this file");
   cmd->add_flag("--simulate", args->simulate,
                 "trace the effect with engine runs that vary it around the measured conditions");

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 #include <sstream>
 
 #include "api/diagnosis_routes.hpp"
@@ -48,6 +49,79 @@ std::string humid_csv() {
     s << rpm << ",0.8,0.35," << aor << ",0.3," << h << "," << t << ",lot" << i % 3 << "\n";
   }
   return s.str();
+}
+
+// 60 measurements with two effects at once, 4 % over the humidity range and 4 % over the
+// temperature range, and (when `outliers`) rows 10, 20 and 30 shifted by +-8 deg.
+std::string two_effect_csv(bool outliers) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, 0.3);
+  std::ostringstream s;
+  s << "rpm,mu_s,mu_r,aor_deg,aor_sd_deg,humidity_pct,temperature_c\n";
+  for (int i = 1; i <= 60; ++i) {
+    const double rpm = 2 + 43 * u(rng), h = 20 + 60 * u(rng), t = 15 + 20 * u(rng);
+    const double fr = model::froude_from_rpm(rpm, 0.14);
+    double aor = 35.88 * (1 + 0.616 * fr) * (1 + 0.04 * (h - 50) / 30) *
+                     (1 + (outliers ? 0.0 : 0.04) * (t - 25) / 10) +
+                 noise(rng);
+    if (outliers && i % 10 == 0 && i <= 30) aor += i == 20 ? -8.0 : 8.0;
+    s << rpm << ",0.8,0.35," << aor << ",0.3," << h << "," << t << "\n";
+  }
+  return s.str();
+}
+
+TEST_F(DiagnosisRoutes, SeveralEffectsAreDiagnosedAndExtended) {
+  ASSERT_EQ(post_csv("two", two_effect_csv(false)).status, 201);
+  const Response d = call("GET", "/v1/diagnosis?dataset=two");
+  ASSERT_EQ(d.status, 200) << d.body;
+  const json dj = json::parse(d.body);
+  ASSERT_EQ(dj.at("effects").size(), 2u) << dj.at("verdict");
+  EXPECT_EQ(dj["effect"], dj["effects"][0]);
+  // Both columns named, one effect each (the shape may be a line or a hinge near one end).
+  std::set<std::string> named;
+  for (const auto& e : dj["effects"]) {
+    ASSERT_EQ(e.at("variables").size(), 1u) << e;
+    named.insert(e["variables"][0].get<std::string>());
+  }
+  EXPECT_EQ(named, (std::set<std::string>{"humidity_pct", "temperature_c"}));
+  EXPECT_EQ(dj["effects"][1]["step"], 2);
+  EXPECT_EQ(dj["remaining"]["verdict"], "consistent with noise");
+  EXPECT_TRUE(dj["outliers"].empty());
+  EXPECT_EQ(dj["model"]["form"]["terms"].size(), 2u);
+
+  const Response e = call("POST", "/v1/model/extend", R"({"dataset":"two","preset":"quick"})");
+  ASSERT_EQ(e.status, 201) << e.body;
+  EXPECT_EQ(json::parse(e.body).at("effects").size(), 2u);
+  EXPECT_EQ(models_.get("quick")->model.form.terms.size(), 2u);
+  auto& datasets = store_->datasets();
+  const auto ext = datasets.list_extensions(datasets.get("two")->id);
+  ASSERT_EQ(ext.size(), 1u);
+  EXPECT_EQ(ext[0].term, dj["effects"][0]["term"].get<std::string>() + "+" +
+                             dj["effects"][1]["term"].get<std::string>());
+}
+
+TEST_F(DiagnosisRoutes, OutliersAreListedAndExcludedOnRequest) {
+  ASSERT_EQ(post_csv("gross", two_effect_csv(true)).status, 201);
+  const json all = json::parse(call("GET", "/v1/diagnosis?dataset=gross").body);
+  std::vector<int> rows;
+  for (const auto& o : all.at("outliers")) rows.push_back(o.at("row").get<int>());
+  EXPECT_EQ(rows, (std::vector<int>{10, 20, 30})) << all.at("verdict");
+  EXPECT_TRUE(all.at("excluded_rows").empty());
+  const Response ex = call("GET", "/v1/diagnosis?dataset=gross&exclude_outliers=true");
+  ASSERT_EQ(ex.status, 200) << ex.body;
+  const json clean = json::parse(ex.body);
+  EXPECT_EQ(clean.at("excluded_rows"), json::array({10, 20, 30}));
+  EXPECT_EQ(clean.at("n"), 57);
+  EXPECT_EQ(clean.at("effects").size(), 1u) << clean.at("verdict");  // humidity only
+  EXPECT_EQ(call("GET", "/v1/diagnosis?dataset=gross&exclude_outliers=yes").status, 400);
+  EXPECT_EQ(
+      call("POST", "/v1/model/extend", R"({"dataset":"gross","exclude_outliers":"yes"})").status,
+      400);
+  const Response e =
+      call("POST", "/v1/model/extend", R"({"dataset":"gross","exclude_outliers":true})");
+  ASSERT_EQ(e.status, 201) << e.body;
+  EXPECT_EQ(json::parse(e.body).at("excluded_rows"), json::array({10, 20, 30}));
 }
 
 TEST_F(DiagnosisRoutes, StoresOnlyValidDatasets) {

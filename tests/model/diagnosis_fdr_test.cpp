@@ -1,6 +1,8 @@
 // The false-discovery rate of the diagnosis on null sets (noise and unrelated columns only),
-// counted over many seeds and sizes, and its power on small effects: the rule must hold the
-// family-wise rate alpha = 0.01 without missing effects of a size the data can show.
+// counted over many seeds and sizes, the rate of a false second effect after a true first one,
+// and the power on small effects: the whole sequence (every candidate, hinge knees counted, every
+// step) must hold the family-wise rate alpha = 0.01 without missing effects of a size the data
+// can show.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -14,14 +16,18 @@ namespace {
 using testing::make_synthetic;
 using testing::SyntheticEffect;
 
+DiagnosisReport run(const testing::SyntheticSpec& spec) {
+  return diagnose(measurements_from_columns(make_synthetic(spec).columns), refit_baseline());
+}
+
 bool discovers(const testing::SyntheticSpec& spec) {
-  return diagnose(measurements_from_columns(make_synthetic(spec).columns), refit_baseline())
-      .accepted.has_value();
+  return !run(spec).effects.empty();
 }
 
 TEST(DiagnosisFdr, NullSetsStayBelowAlpha) {
-  // 240 null sets with 6 unrelated columns (52 candidates each). With a true rate of 1 % the
-  // count exceeds 6 with probability about 0.01; Bonferroni keeps the real rate under it.
+  // 240 null sets with 6 unrelated columns (72 candidates, about 190 tests with the hinges'
+  // knees). With a true rate of 1 % the count exceeds 6 with probability about 0.01; Bonferroni
+  // keeps the real rate under it.
   int discoveries = 0;
   const int sets = 240;
   for (int s = 0; s < sets; ++s) {
@@ -30,6 +36,24 @@ TEST(DiagnosisFdr, NullSetsStayBelowAlpha) {
   }
   std::cout << "false discoveries: " << discoveries << " of " << sets << " null sets\n";
   EXPECT_LE(discoveries, 6) << discoveries << " false discoveries in " << sets << " null sets";
+}
+
+TEST(DiagnosisFdr, NoFalseSecondEffectAfterATrueOne) {
+  // 120 sets with one 4 % covariate effect: any effect accepted after it is false. At a 1 % rate
+  // the count exceeds 4 with probability below 0.01.
+  int extra = 0, found = 0;
+  const int sets = 120;
+  for (int s = 0; s < sets; ++s) {
+    const std::size_t n = s % 3 == 0 ? 30 : (s % 3 == 1 ? 60 : 120);
+    const DiagnosisReport r =
+        run({.n = n, .seed = 300000u + s, .effect = SyntheticEffect::kCovariate});
+    found += !r.effects.empty();
+    extra += r.effects.size() > 1;
+  }
+  std::cout << "false second effects: " << extra << " of " << sets << " sets with one effect ("
+            << found << " found)\n";
+  EXPECT_LE(extra, 4) << extra << " false second effects in " << sets << " sets";
+  EXPECT_GE(found, sets - 2);
 }
 
 TEST(DiagnosisFdr, SmallCovariateEffectsAreStillFound) {

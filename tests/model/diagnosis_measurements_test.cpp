@@ -45,7 +45,42 @@ TEST(Measurements, DerivesFroudeAndFindsCovariates) {
   EXPECT_EQ(skipped, (std::vector<std::string>{"mu_s", "mu_r", "drum_diameter_m", "flow_gap_mm"}));
   std::vector<std::string> terms;
   for (const auto& c : cands) terms.push_back(c.term);
-  EXPECT_EQ(terms, (std::vector<std::string>{"linear(humidity)", "square(froude)"}));
+  EXPECT_EQ(terms, (std::vector<std::string>{
+                       "linear(humidity)", "square(froude)", "square(humidity)", "hinge(froude)",
+                       "hinge_below(froude)", "hinge(humidity)", "hinge_below(humidity)"}));
+}
+
+TEST(Measurements, HingeKneesAreTheDecilesWithTwoRowsActive) {
+  // humidity 30, 40, 50, 60: its p-quantile is 30 + 30 p, so the deciles are 33, 36, ..., 57. A
+  // hinge above x0 needs two rows above it (x0 < 50), its mirror two below (x0 > 40).
+  const MeasurementSet s = measurements_from_columns(small());
+  const auto cands = generate_candidates(s, {}, nullptr);
+  auto find = [&](const std::string& term) {
+    for (const auto& c : cands)
+      if (c.term == term) return c;
+    ADD_FAILURE() << "no candidate " << term;
+    return EffectCandidate{};
+  };
+  const EffectCandidate above = find("hinge(humidity)");
+  const EffectCandidate below = find("hinge_below(humidity)");
+  const std::vector<double> want_above = {33, 36, 39, 42, 45, 48};
+  const std::vector<double> want_below = {42, 45, 48, 51, 54, 57};
+  ASSERT_EQ(above.knees.size(), want_above.size());
+  ASSERT_EQ(below.knees.size(), want_below.size());
+  for (std::size_t i = 0; i < want_above.size(); ++i) {
+    EXPECT_NEAR(above.knees[i], want_above[i], 1e-9);
+    EXPECT_NEAR(below.knees[i], want_below[i], 1e-9);
+  }
+  EXPECT_EQ(above.tests(), 6u);  // each knee is a test in the family-wise bound
+  EXPECT_EQ(find("linear(humidity)").tests(), 1u);
+  EXPECT_EQ(above.form_term.kind, TermKind::kHinge);
+  EXPECT_EQ(below.form_term.kind, TermKind::kHingeBelow);
+  // A square reads the variable about its mean, 45.
+  EXPECT_DOUBLE_EQ(find("square(humidity)").form_term.x0, 45.0);
+  CandidateOptions no_hinges;
+  no_hinges.hinges = false;
+  for (const auto& c : generate_candidates(s, no_hinges, nullptr))
+    EXPECT_TRUE(c.knees.empty()) << c.term;
 }
 
 TEST(Measurements, CompoundCandidatesForEveryPair) {
@@ -60,22 +95,35 @@ TEST(Measurements, CompoundCandidatesForEveryPair) {
                                          "linear(flow_gap_mm)",
                                          "linear(offset_mm)",
                                          "square(froude)",
+                                         "square(humidity)",
+                                         "square(flow_gap_mm)",
+                                         "square(offset_mm)",
                                          "product(humidity,flow_gap_mm)",
                                          "ratio(humidity,flow_gap_mm)",
                                          "ratio(flow_gap_mm,humidity)",
                                          "product(humidity,offset_mm)",
                                          "ratio(offset_mm,humidity)",
                                          "product(flow_gap_mm,offset_mm)",
-                                         "ratio(offset_mm,flow_gap_mm)"};
+                                         "ratio(offset_mm,flow_gap_mm)",
+                                         "hinge(froude)",
+                                         "hinge_below(froude)",
+                                         "hinge(humidity)",
+                                         "hinge_below(humidity)",
+                                         "hinge(flow_gap_mm)",
+                                         "hinge_below(flow_gap_mm)",
+                                         "hinge(offset_mm)",
+                                         "hinge_below(offset_mm)"};
   EXPECT_EQ(terms, want);
   CandidateOptions fixed;
   fixed.baseline_fixed = true;
   fixed.compounds = false;
+  fixed.hinges = false;
   terms.clear();
   for (const auto& e : generate_candidates(s, fixed, nullptr)) terms.push_back(e.term);
-  EXPECT_EQ(terms,
-            (std::vector<std::string>{"scale", "linear(humidity)", "linear(flow_gap_mm)",
-                                      "linear(offset_mm)", "slope(froude)", "square(froude)"}));
+  EXPECT_EQ(terms, (std::vector<std::string>{"scale", "linear(humidity)", "linear(flow_gap_mm)",
+                                             "linear(offset_mm)", "slope(froude)", "square(froude)",
+                                             "square(humidity)", "square(flow_gap_mm)",
+                                             "square(offset_mm)"}));
 }
 
 TEST(Measurements, FroudeColumnAndDefaults) {

@@ -1,9 +1,11 @@
 // Synthetic measured datasets for the diagnosis tests: the truth is the Table 4 fit column
 // 35.88 (1 + 0.616 Fr) at mu_s = 0.8, mu_r = 0.35 (optionally with a friction part), times an
-// effect no column announces, plus Gaussian noise, among unrelated covariate columns and a label
-// column. Deterministic per seed.
+// effect no column announces (one covariate, two at once, a hinge, a curvature in speed, a
+// compound), plus Gaussian noise and optionally gross outliers, among unrelated covariate columns
+// and a label column. Deterministic per seed.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -15,7 +17,15 @@
 
 namespace repose::model::testing {
 
-enum class SyntheticEffect { kNone, kCovariate, kSpeedSquare, kProduct, kRatio };
+enum class SyntheticEffect {
+  kNone,
+  kCovariate,
+  kTwoCovariates,  // (1 + size rel(x1)) (1 + size rel(x2))
+  kHinge,          // 1 + size max(0, x1 - knee) / (hi - knee): size reached at the top
+  kSpeedSquare,
+  kProduct,
+  kRatio
+};
 
 struct SyntheticSpec {
   std::size_t n = 30;
@@ -25,6 +35,8 @@ struct SyntheticSpec {
   double noise_sd_deg = 0.35;     // true scatter
   double stated_sd_factor = 1.0;  // aor_sd_deg column = factor x true scatter
   bool with_sd_column = true;
+  std::size_t gross_outliers = 0;  // rows shifted by +-gross_deg (alternating sign)
+  double gross_deg = 8.0;
 };
 
 // The unrelated covariates every set carries, with their ranges.
@@ -43,6 +55,9 @@ inline const std::vector<CovariateRange>& synthetic_covariates() {
 struct SyntheticSet {
   MeasurementColumns columns;
   std::vector<std::string> truth_variables;  // empty for kNone
+  double knee = 0.0;                         // kHinge: the true knee
+  double knee_range = 0.0;                   // kHinge: the covariate's range, hi - lo
+  std::vector<std::size_t> outlier_rows;     // 1-based, ascending
 };
 
 inline SyntheticSet make_synthetic(const SyntheticSpec& spec) {
@@ -55,6 +70,19 @@ inline SyntheticSet make_synthetic(const SyntheticSpec& spec) {
   const std::size_t i2 = (i1 + 1 + spec.seed / cov.size() % (cov.size() - 1)) % cov.size();
 
   SyntheticSet out;
+  // The knee sits at 35, 45, 55 or 65 % of the covariate's range, by seed.
+  const double knee =
+      cov[i1].lo + (0.35 + 0.1 * static_cast<double>(spec.seed % 4)) * (cov[i1].hi - cov[i1].lo);
+  // Gross outliers: distinct rows drawn with their own generator, so the rest of the set is the
+  // same with and without them.
+  std::mt19937_64 orng(spec.seed * 104729 + 3);
+  std::vector<bool> gross(spec.n, false);
+  for (std::size_t k = 0; k < std::min(spec.gross_outliers, spec.n);) {
+    const std::size_t row = orng() % spec.n;
+    if (gross[row]) continue;
+    gross[row] = true;
+    ++k;
+  }
   MeasurementColumns& c = out.columns;
   c.numeric_names = {"rpm", "mu_s", "mu_r", "aor_deg"};
   if (spec.with_sd_column) c.numeric_names.push_back("aor_sd_deg");
@@ -77,6 +105,12 @@ inline SyntheticSet make_synthetic(const SyntheticSpec& spec) {
       case SyntheticEffect::kCovariate:
         factor = 1.0 + spec.size * rel(i1);
         break;
+      case SyntheticEffect::kTwoCovariates:
+        factor = (1.0 + spec.size * rel(i1)) * (1.0 + spec.size * rel(i2));
+        break;
+      case SyntheticEffect::kHinge:
+        factor = 1.0 + spec.size * std::max(0.0, x[i1] - knee) / (cov[i1].hi - knee);
+        break;
       case SyntheticEffect::kSpeedSquare:
         factor = 1.0 + spec.size * fr * fr / (0.4 * 0.4);  // size at Fr = 0.4
         break;
@@ -91,7 +125,11 @@ inline SyntheticSet make_synthetic(const SyntheticSpec& spec) {
         break;
       }
     }
-    const double aor = 35.88 * (1.0 + 0.616 * fr) * factor + noise(rng);
+    double aor = 35.88 * (1.0 + 0.616 * fr) * factor + noise(rng);
+    if (gross[i]) {
+      aor += out.outlier_rows.size() % 2 ? -spec.gross_deg : spec.gross_deg;
+      out.outlier_rows.push_back(i + 1);
+    }
     std::size_t k = 0;
     c.numeric[k++].push_back(rpm);
     c.numeric[k++].push_back(0.8);
@@ -107,9 +145,15 @@ inline SyntheticSet make_synthetic(const SyntheticSpec& spec) {
     case SyntheticEffect::kCovariate:
       out.truth_variables = {cov[i1].name};
       break;
+    case SyntheticEffect::kHinge:
+      out.truth_variables = {cov[i1].name};
+      out.knee = knee;
+      out.knee_range = cov[i1].hi - cov[i1].lo;
+      break;
     case SyntheticEffect::kSpeedSquare:
       out.truth_variables = {"froude"};
       break;
+    case SyntheticEffect::kTwoCovariates:
     case SyntheticEffect::kProduct:
     case SyntheticEffect::kRatio:
       out.truth_variables = {cov[i1].name, cov[i2].name};

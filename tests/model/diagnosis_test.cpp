@@ -27,27 +27,33 @@ DiagnosisReport run(const SyntheticSpec& spec, std::vector<std::string>* truth =
 }
 
 std::set<std::string> accepted_variables(const DiagnosisReport& r) {
-  if (!r.accepted) return {};
-  const auto& v = r.candidates[*r.accepted].candidate.variables;
+  if (r.effects.empty()) return {};
+  const auto& v = r.effects[0].candidate.variables;
   return {v.begin(), v.end()};
 }
 
 TEST(Diagnosis, FindsACovariateEffectAmongUnrelatedColumns) {
+  int linear = 0, sets = 0;
   for (std::size_t n : {16, 30, 90}) {
     for (std::uint64_t seed : {1, 2, 3, 4, 5, 6}) {
       SyntheticSpec spec{.n = n, .seed = seed, .effect = SyntheticEffect::kCovariate};
       std::vector<std::string> truth;
       const DiagnosisReport r = run(spec, &truth);
-      ASSERT_TRUE(r.accepted) << "n " << n << " seed " << seed << ": " << r.verdict;
+      ++sets;
+      ASSERT_EQ(r.effects.size(), 1u) << "n " << n << " seed " << seed << ": " << r.verdict;
       EXPECT_EQ(accepted_variables(r), std::set<std::string>(truth.begin(), truth.end()))
           << "n " << n << " seed " << seed << ": " << r.verdict;
       EXPECT_LT(r.after.cv_rmse_deg, 0.75 * r.before.cv_rmse_deg) << r.verdict;
-      // The effect's coefficient is the generated one: size / half-range of the column.
-      const auto& c = r.candidates[*r.accepted];
+      // A small set may happen to be flat at one end, so a hinge can describe it better; else
+      // the effect's coefficient is the generated one: size / half-range of the column.
+      const auto& c = r.effects[0];
+      if (c.candidate.term != "linear(" + truth[0] + ")") continue;
+      ++linear;
       const auto& cov = testing::synthetic_covariates()[seed % 6];
       EXPECT_NEAR(c.value, 0.04 / (0.5 * (cov.hi - cov.lo)), 4.0 * c.stderr_value) << r.verdict;
     }
   }
+  EXPECT_GE(linear, sets - 2) << linear << " of " << sets << " found as linear";
 }
 
 TEST(Diagnosis, FindsANonlinearityInSpeed) {
@@ -56,8 +62,8 @@ TEST(Diagnosis, FindsANonlinearityInSpeed) {
       SyntheticSpec spec{
           .n = n, .seed = seed, .effect = SyntheticEffect::kSpeedSquare, .size = 0.20};
       const DiagnosisReport r = run(spec);
-      ASSERT_TRUE(r.accepted) << "n " << n << " seed " << seed << ": " << r.verdict;
-      EXPECT_EQ(r.candidates[*r.accepted].candidate.term, "square(froude)") << r.verdict;
+      ASSERT_EQ(r.effects.size(), 1u) << "n " << n << " seed " << seed << ": " << r.verdict;
+      EXPECT_EQ(r.effects[0].candidate.term, "square(froude)") << r.verdict;
       EXPECT_EQ(accepted_variables(r), std::set<std::string>{"froude"});
       EXPECT_LT(r.after.cv_rmse_deg, 0.9 * r.before.cv_rmse_deg) << r.verdict;
     }
@@ -70,10 +76,10 @@ TEST(Diagnosis, FindsACompoundProductOfTwoCovariates) {
       SyntheticSpec spec{.n = n, .seed = seed, .effect = SyntheticEffect::kProduct, .size = 0.04};
       std::vector<std::string> truth;
       const DiagnosisReport r = run(spec, &truth);
-      ASSERT_TRUE(r.accepted) << "n " << n << " seed " << seed << ": " << r.verdict;
+      ASSERT_EQ(r.effects.size(), 1u) << "n " << n << " seed " << seed << ": " << r.verdict;
       EXPECT_EQ(accepted_variables(r), std::set<std::string>(truth.begin(), truth.end()))
           << "n " << n << " seed " << seed << ": " << r.verdict;
-      EXPECT_EQ(r.candidates[*r.accepted].candidate.term.rfind("product(", 0), 0u) << r.verdict;
+      EXPECT_EQ(r.effects[0].candidate.term.rfind("product(", 0), 0u) << r.verdict;
       EXPECT_LT(r.after.cv_rmse_deg, 0.75 * r.before.cv_rmse_deg) << r.verdict;
     }
   }
@@ -84,9 +90,8 @@ TEST(Diagnosis, FindsACompoundRatioOfTwoCovariates) {
     SyntheticSpec spec{.n = 60, .seed = seed, .effect = SyntheticEffect::kRatio, .size = 0.03};
     std::vector<std::string> truth;
     const DiagnosisReport r = run(spec, &truth);
-    ASSERT_TRUE(r.accepted) << "seed " << seed << ": " << r.verdict;
-    EXPECT_EQ(r.candidates[*r.accepted].candidate.term, "ratio(" + truth[0] + "," + truth[1] + ")")
-        << r.verdict;
+    ASSERT_EQ(r.effects.size(), 1u) << "seed " << seed << ": " << r.verdict;
+    EXPECT_EQ(r.effects[0].candidate.term, "ratio(" + truth[0] + "," + truth[1] + ")") << r.verdict;
     EXPECT_LT(r.after.cv_rmse_deg, 0.8 * r.before.cv_rmse_deg) << r.verdict;
   }
 }
@@ -95,9 +100,10 @@ TEST(Diagnosis, NullSetsYieldNoEffect) {
   for (std::size_t n : {6, 12, 30, 80}) {
     for (std::uint64_t seed : {41, 42, 43, 44, 45}) {
       const DiagnosisReport r = run({.n = n, .seed = seed});
-      EXPECT_FALSE(r.accepted) << "n " << n << " seed " << seed << ": " << r.verdict;
+      EXPECT_TRUE(r.effects.empty()) << "n " << n << " seed " << seed << ": " << r.verdict;
       EXPECT_EQ(r.after.cv_rmse_deg, r.before.cv_rmse_deg);
-      EXPECT_FALSE(r.candidates.empty());
+      EXPECT_FALSE(r.steps.at(0).candidates.empty());
+      EXPECT_EQ(r.remaining.verdict, "consistent with noise") << r.verdict;
     }
   }
 }
@@ -105,8 +111,8 @@ TEST(Diagnosis, NullSetsYieldNoEffect) {
 TEST(Diagnosis, NullSetsWithMisstatedErrorsYieldNoEffect) {
   // The stated aor_sd_deg is half the true scatter, or absent: the F test does not rely on it.
   for (std::uint64_t seed : {51, 52, 53, 54, 55, 56}) {
-    EXPECT_FALSE(run({.n = 35, .seed = seed, .stated_sd_factor = 0.5}).accepted) << seed;
-    EXPECT_FALSE(run({.n = 35, .seed = seed, .with_sd_column = false}).accepted) << seed;
+    EXPECT_TRUE(run({.n = 35, .seed = seed, .stated_sd_factor = 0.5}).effects.empty()) << seed;
+    EXPECT_TRUE(run({.n = 35, .seed = seed, .with_sd_column = false}).effects.empty()) << seed;
   }
 }
 
@@ -116,14 +122,16 @@ TEST(Diagnosis, FixedBaselineFindsCovariateAndNothingOnNull) {
     auto syn = make_synthetic({.n = 30, .seed = seed, .effect = SyntheticEffect::kCovariate});
     const DiagnosisReport hit =
         diagnose(measurements_from_columns(syn.columns), fixed_baseline(table4));
-    ASSERT_TRUE(hit.accepted) << hit.verdict;
+    // The generated factor is centred on the column's range, not on the data's mean, which a
+    // fixed baseline has no free level to absorb: a later step may take that level up.
+    ASSERT_FALSE(hit.effects.empty()) << hit.verdict;
     EXPECT_EQ(accepted_variables(hit),
               std::set<std::string>(syn.truth_variables.begin(), syn.truth_variables.end()));
     EXPECT_TRUE(hit.baseline_free.empty());
     syn = make_synthetic({.n = 30, .seed = seed});
     const DiagnosisReport null =
         diagnose(measurements_from_columns(syn.columns), fixed_baseline(table4));
-    EXPECT_FALSE(null.accepted) << null.verdict;
+    EXPECT_TRUE(null.effects.empty()) << null.verdict;
   }
 }
 
@@ -136,11 +144,12 @@ TEST(Diagnosis, FixedBaselineFindsACompoundThatAveragesOut) {
         make_synthetic({.n = 60, .seed = seed, .effect = SyntheticEffect::kProduct, .size = 0.04});
     const DiagnosisReport r =
         diagnose(measurements_from_columns(syn.columns), fixed_baseline(table4));
-    ASSERT_TRUE(r.accepted) << "seed " << seed << ": " << r.verdict;
+    // As above, a later step may take up the level the generated factor leaves.
+    ASSERT_FALSE(r.effects.empty()) << "seed " << seed << ": " << r.verdict;
     EXPECT_EQ(accepted_variables(r),
               std::set<std::string>(syn.truth_variables.begin(), syn.truth_variables.end()))
         << "seed " << seed << ": " << r.verdict;
-    EXPECT_LT(r.after.cv_rmse_deg, 0.75 * r.before.cv_rmse_deg) << r.verdict;
+    EXPECT_LT(r.effects[0].figures.cv_rmse_deg, 0.75 * r.before.cv_rmse_deg) << r.verdict;
   }
 }
 
@@ -150,8 +159,8 @@ TEST(Diagnosis, FixedPaperBaselineOnTable4DataNeedsAFlatterSpeedSlope) {
   auto syn = make_synthetic({.n = 40, .seed = 71, .noise_sd_deg = 0.1});
   const DiagnosisReport r =
       diagnose(measurements_from_columns(syn.columns), fixed_baseline(*reference_model("paper")));
-  ASSERT_TRUE(r.accepted) << r.verdict;
-  const auto& c = r.candidates[*r.accepted];
+  ASSERT_EQ(r.effects.size(), 1u) << r.verdict;
+  const auto& c = r.effects[0];
   EXPECT_EQ(c.candidate.term, "slope(froude)") << r.verdict;
   EXPECT_NEAR(c.value, 0.616, 0.05);
 }
@@ -184,11 +193,11 @@ TEST(Diagnosis, Table4AgainstTheFitColumnHasChiSquareAboutThree) {
   ASSERT_TRUE(r.before.chi2_dof);
   EXPECT_NEAR(*r.before.chi2_dof, chi2 / 4.0, 0.02);
   EXPECT_GT(*r.before.chi2_p_value, 0.5);  // no sign of a missing effect at all
-  EXPECT_FALSE(r.accepted) << r.verdict;
+  EXPECT_TRUE(r.effects.empty()) << r.verdict;
   // The constant plant columns cannot carry an effect and are said to be skipped.
   EXPECT_NE(std::find(r.skipped_constant.begin(), r.skipped_constant.end(), "drum_length_m"),
             r.skipped_constant.end());
-  EXPECT_FALSE(diagnose(set, refit_baseline()).accepted);
+  EXPECT_TRUE(diagnose(set, refit_baseline()).effects.empty());
 }
 
 TEST(Diagnosis, TooFewRowsIsAClearError) {

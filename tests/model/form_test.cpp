@@ -74,6 +74,28 @@ TEST(Form, TermsMultiplyTheBase) {
   EXPECT_NEAR(evaluate(f, p, o), base * (1 + 2.0 * (0.25 - 0.18)), 1e-12);
 }
 
+TEST(Form, HingesActOnOneSideOfTheKneeOnly) {
+  // drum_length_m = 0.25: above a knee at 0.20 the hinge is 1 + k (0.25 - 0.20), below a knee
+  // at 0.30 it is 1; the mirror the other way round.
+  Form f = base_form();
+  f.terms.push_back({"k_up", TermKind::kHinge, "drum_length_m", 0.20, "", 0.0});
+  f.terms.push_back({"k_dn", TermKind::kHingeBelow, "drum_length_m", 0.30, "", 0.0});
+  std::vector<double> p = {19.07, 0.82, 0.11, 0.35, 0.02, 1.37, 2.0, 3.0};
+  const Observation o = sample();
+  const double base = evaluate(base_form(), std::span<const double>(p.data(), 6), o);
+  EXPECT_NEAR(evaluate(f, p, o), base * (1 + 2.0 * 0.05) * (1 + 3.0 * 0.05), 1e-12);
+  f.terms[0].x0 = 0.30;  // now below the hinge's knee: flat
+  f.terms[1].x0 = 0.20;  // above the mirror's knee: flat
+  EXPECT_NEAR(evaluate(f, p, o), base, 1e-12);
+  // The JSON round trip keeps the kinds and knees.
+  const Form back = form_from_json(form_to_json(f));
+  ASSERT_EQ(back.terms.size(), 2u);
+  EXPECT_EQ(back.terms[0].kind, TermKind::kHinge);
+  EXPECT_EQ(back.terms[1].kind, TermKind::kHingeBelow);
+  EXPECT_DOUBLE_EQ(back.terms[1].x0, 0.20);
+  EXPECT_NE(describe(f).find("max(0, drum_length_m - 0.3)"), std::string::npos) << describe(f);
+}
+
 TEST(Form, MissingVariableThrowsNamingIt) {
   Form f = base_form();
   f.terms.push_back({"k_h", TermKind::kLinear, "humidity", 0.0, "", 0.0});

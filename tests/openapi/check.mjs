@@ -346,6 +346,15 @@ await call("GET", "/v1/diagnosis?dataset=plant", 200);
 await call("GET", "/v1/diagnosis?dataset=flat&baseline=paper&preset=paper&alpha=0.05", 200);
 await call("GET", "/v1/diagnosis?dataset=nope", 404);
 await call("GET", "/v1/diagnosis?dataset=plant&baseline=magic", 422);
+// Two effects at once and two gross outliers: effects, remaining, outliers and excluded_rows.
+const rows2 = rows.map((r, i) => ({
+  ...r,
+  aor_deg: r.aor_deg * (1 + (0.04 * (r.temperature_c - 25)) / 10) + (i === 7 ? 8 : i === 19 ? -8 : 0),
+}));
+await call("POST", "/v1/measurements", 201, json({ name: "plant2", mu_s: 0.8, mu_r: 0.35, rows: rows2 }));
+await call("GET", "/v1/diagnosis?dataset=plant2", 200);
+await call("GET", "/v1/diagnosis?dataset=plant2&exclude_outliers=true", 200);
+await call("GET", "/v1/diagnosis?dataset=plant2&exclude_outliers=maybe", 400);
 const extend = json({ dataset: "plant", preset: "tiny" });
 const extension = (await call("POST", "/v1/model/extend", 201, extend)).json;
 await call("POST", "/v1/model/extend", 422, json({ dataset: "flat" }));
