@@ -9,3 +9,8 @@ target_link_libraries(design_study PRIVATE repose_model)
 # DEM inner loop: one contact, and whole steps of the tiny drum.
 add_executable(engine_bench engine_bench.cpp)
 target_link_libraries(engine_bench PRIVATE repose_engine benchmark::benchmark)
+
+# The closed-loop cases and false-discovery rates of docs/closed-loop.md (a plain program:
+# `diagnosis_study [NULL_SETS]`).
+add_executable(diagnosis_study diagnosis_study.cpp)
+target_link_libraries(diagnosis_study PRIVATE repose_model)

@@ -131,8 +131,10 @@ class Client:
         """
         return self._call("POST", "/v1/calibrate", body=body, content_type='application/json')
 
-    def get_diagnosis(self, dataset, *, baseline=None, preset=None, alpha=None):
-        """Residual diagnosis of a stored dataset and the effect the model lacks.
+    def get_diagnosis(self, dataset, *, baseline=None, preset=None, alpha=None,
+                      exclude_outliers=None):
+        """Residual diagnosis of a stored dataset: the effects the model lacks, accepted one at a
+        time, what remains, and outlying rows.
 
         GET /v1/diagnosis
 
@@ -144,15 +146,25 @@ class Client:
             preset (str, one of "paper", "quick", "tiny", default "paper"): the preset `current`
                 means, and the one an extension is stored for
             alpha (float in [1e-09, 0.5], default 0.01): family-wise false-discovery probability
+            exclude_outliers (bool, default false): diagnose again without the rows whose residual
+                from the final model lies beyond 4 robust standard deviations (listed in outliers,
+                their rows in excluded_rows)
 
         Returns:
             Diagnosis (dict): after, baseline, baseline_free, before, candidates, criteria,
-                dataset, effect, model, n, skipped_constant, verdict
+                dataset, effect, effects, excluded_rows, model, n, outliers, remaining,
+                skipped_constant, steps, verdict
 
         Raises:
             ApiError: 400, 404, 422, or any other error status
         """
-        query = {"dataset": dataset, "baseline": baseline, "preset": preset, "alpha": alpha}
+        query = {
+            "dataset": dataset,
+            "baseline": baseline,
+            "preset": preset,
+            "alpha": alpha,
+            "exclude_outliers": exclude_outliers,
+        }
         return self._call("GET", "/v1/diagnosis", query=query)
 
     def get_executor(self):
@@ -419,7 +431,7 @@ class Client:
         return self._call("GET", "/v1/model", query=query)
 
     def post_model_extend(self, body):
-        """Turn the accepted effect of a dataset into a new model version of the preset.
+        """Turn the accepted effects of a dataset into a new model version of the preset.
 
         422 no_effect when no effect is clearly supported (nothing is stored then).
 
@@ -435,12 +447,15 @@ class Client:
                         refit to the data), current (the preset's answering model), or a reference
                         model held fixed
                     dataset (str, required): a stored dataset's name
+                    exclude_outliers (bool, default false): diagnose again without the rows whose
+                        residual from the final model lies beyond 4 robust standard deviations
+                        (listed in outliers, their rows in excluded_rows)
                     preset (str, one of "paper", "quick", "tiny", default "paper"): the preset
                         `current` means, and the one an extension is stored for
 
         Returns:
-            Extension (dict): after, baseline, before, dataset, effect, extension_id, model,
-                model_version, preset
+            Extension (dict): after, baseline, before, dataset, effect, effects, excluded_rows,
+                extension_id, model, model_version, outliers, preset, remaining
 
         Raises:
             ApiError: 400, 401, 404, 413, 422, or any other error status

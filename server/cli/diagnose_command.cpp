@@ -72,8 +72,12 @@ void print_text(std::ostream& o, const model::DiagnosisReport& r) {
     const std::size_t show = std::min<std::size_t>(step.candidates.size(), k == 0 ? 10 : 5);
     for (std::size_t i = 0; i < show; ++i) {
       const auto& c = step.candidates[i];
-      o << "    " << c.candidate.term << ": cv rmse " << c.figures.cv_rmse_deg << " deg, p "
-        << c.vs_baseline.f_p_value << ", Bonferroni p " << c.p_bonferroni << ", dBIC+pen "
+      o << "    " << c.candidate.term << ": ";
+      if (c.cross_validated)
+        o << "cv rmse " << c.figures.cv_rmse_deg << " deg";
+      else
+        o << "not cross-validated";
+      o << ", p " << c.vs_baseline.f_p_value << ", Bonferroni p " << c.p_bonferroni << ", dBIC+pen "
         << c.delta_bic_penalised << (step.accepted == i ? "  [accepted]" : "")
         << (c.fragile ? "  [fragile without row " + std::to_string(c.influential_row) + "]" : "")
         << "\n";
