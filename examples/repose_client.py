@@ -254,7 +254,7 @@ class Client:
                         before
                     gravity_m_s2 (float in [0.1, 100]): Preset values: paper 9.81, quick 9.81, tiny
                         9.81
-                    max_duration_s (float in [0.2, 600]): Preset values: paper 60, quick 30, tiny 5
+                    max_duration_s (float in [0.2, 600]): Preset values: paper 60, quick 60, tiny 5
                     max_particles (int in [1, 300000])
                     mode (str, one of "fixed", "auto"): fixed: statistics over [stats_from_s,
                         duration_s]; auto: stop once steady for steady_window_s (or at
@@ -287,6 +287,7 @@ class Client:
                     shear_modulus_pa (float in [1000, 1000000000000]): Preset values: paper 400000,
                         quick 400000, tiny 400000
                     stats_from_s (float in [0, 600]): Preset values: paper 15, quick 15, tiny 15
+                    steady_sem_deg (float in [0, 10]): Preset values: paper 0, quick 0.2, tiny 0
                     steady_window_s (float in [0.2, 600]): Preset values: paper 10, quick 10, tiny
                         2
                     tangential_damping (float in [0, 10]): Preset values: paper 0, quick 0, tiny 0
