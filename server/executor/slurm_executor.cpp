@@ -250,16 +250,12 @@ void SlurmExecutor::poll_loop() {
   const auto interval = std::chrono::duration<double>(std::max(0.05, config_.poll_s));
   std::unique_lock lock(mutex_);
   while (!stopping_) {
-    const bool cancel_waiting = std::any_of(tracked_.begin(), tracked_.end(), [](const auto& e) {
-      return e.second->cancel_requested && !e.second->cancel_sent;
+    // A cancel waiting to be sent is acted on at once (wait_for checks the predicate first).
+    wake_.wait_for(lock, std::chrono::duration_cast<std::chrono::milliseconds>(interval), [&] {
+      return stopping_ || std::any_of(tracked_.begin(), tracked_.end(), [](const auto& e) {
+               return e.second->cancel_requested && !e.second->cancel_sent;
+             });
     });
-    if (!cancel_waiting) {
-      wake_.wait_for(lock, std::chrono::duration_cast<std::chrono::milliseconds>(interval), [&] {
-        return stopping_ || std::any_of(tracked_.begin(), tracked_.end(), [](const auto& e) {
-                 return e.second->cancel_requested && !e.second->cancel_sent;
-               });
-      });
-    }
     if (stopping_) break;
     lock.unlock();
     poll_once();
