@@ -6,7 +6,13 @@ results land it writes STATE/results.csv (GET /v1/results, CSV) and STATE/model.
 started again on the same STATE it finds the sweep already posted, and the daemon runs again the
 jobs an earlier stop interrupted. Standard library only.
 
-Usage: drum_study.py REPOSE STATE [--n 48] [--seed 16] [--workers N] [--preset quick]"""
+Replicates (--replicate MU_S,MU_R,RPM[,RPM...] --replicate-seeds K) are posted before the sweep
+as single jobs, one per seed 1..K at each speed: the seed-to-seed scatter of a run's mean at that
+point; --replicate-after posts more the same way after the sweep. --base is a JSON object of spec fields given to every job (e.g. a stop-rule bound).
+
+Usage: drum_study.py REPOSE STATE [--n 48] [--seed 16] [--workers N] [--preset quick]
+                     [--base JSON] [--replicate 0.8,0.35,5 --replicate-after 0.8,0.35,20]
+                     [--replicate-seeds 5]"""
 import argparse
 import json
 import os
@@ -34,14 +40,16 @@ def post(port, path, body):
 
 
 def start(args, state):
-    log = open(state / "serve.log", "a")
+    log_file = state / "serve.log"
+    skip = log_file.stat().st_size if log_file.exists() else 0  # earlier starts' lines
+    log = open(log_file, "a")
     proc = subprocess.Popen([args.repose, "serve", "--db", str(state / "repose.db"), "--port", "0",
                              "--workers", str(args.workers), "--threads-per-job", "1",
                              "--min-fit-results", "12"], stdout=log, stderr=subprocess.STDOUT)
     deadline = time.time() + 60
     while time.time() < deadline:
         found = re.findall(r"listening on http://127\.0\.0\.1:(\d+)",
-                           (state / "serve.log").read_text())
+                           log_file.read_text()[skip:])
         if found and proc.poll() is None:
             return proc, int(found[-1])
         time.sleep(0.2)
@@ -56,21 +64,33 @@ def main():
     p.add_argument("--seed", type=int, default=16)
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     p.add_argument("--preset", default="quick")
+    p.add_argument("--base", default="{}", help="JSON object of spec fields for every job")
+    p.add_argument("--replicate", default="", help="MU_S,MU_R,RPM[,RPM...]")
+    p.add_argument("--replicate-after", default="", help="MU_S,MU_R,RPM[,RPM...]")
+    p.add_argument("--replicate-seeds", type=int, default=5)
     args = p.parse_args()
+    base = json.loads(args.base)
     state = Path(args.state)
     state.mkdir(parents=True, exist_ok=True)
     proc, port = start(args, state)
+    replicates = post_replicates(port, args.replicate, args, base, state / "replicates.json")
     sweep_file = state / "sweep.json"
     if sweep_file.exists():
         sweep = json.loads(sweep_file.read_text())
     else:
-        sweep = post(port, "/v1/sweeps", {"preset": args.preset, "design": "adaptive",
-                                          "n": args.n, "seed": args.seed, "box": BOX})
+        sweep = post(port, "/v1/sweeps", {"preset": args.preset, "base": base,
+                                          "design": "adaptive", "n": args.n, "seed": args.seed,
+                                          "box": BOX})
         sweep_file.write_text(json.dumps(sweep, indent=2) + "\n")
+    replicates += post_replicates(port, args.replicate_after, args, base,
+                                  state / "replicates-after.json")
     t0, landed = time.time(), -1
     try:
         while True:
             s = get(port, f"/v1/sweeps/{sweep['id']}")
+            states = [get(port, f"/v1/jobs/{i}")["status"] for i in replicates]
+            for k in ("queued", "running", "done", "failed"):
+                s["counts"][k] = s["counts"].get(k, 0) + states.count(k)
             done = s["counts"].get("done", 0) + s["counts"].get("failed", 0)
             if done != landed:
                 landed = done
@@ -88,6 +108,21 @@ def main():
     finally:
         proc.terminate()
         proc.wait(60)
+
+
+def post_replicates(port, point, args, base, record):
+    """Posts the replicate jobs once (their ids kept in `record`) and returns their ids."""
+    if record.exists():
+        return json.loads(record.read_text())
+    ids = []
+    if point:
+        mu_s, mu_r, *speeds = (float(x) for x in point.split(","))
+        for rpm in speeds:
+            for seed in range(1, args.replicate_seeds + 1):
+                spec = dict(base, preset=args.preset, mu_s=mu_s, mu_r=mu_r, rpm=rpm, seed=seed)
+                ids.append(post(port, "/v1/jobs", spec)["id"])
+    record.write_text(json.dumps(ids) + "\n")
+    return ids
 
 
 def results_csv(port, preset):
