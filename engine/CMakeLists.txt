@@ -6,6 +6,7 @@ add_library(repose_engine STATIC
   contact/batch.cpp
   contact/model.cpp
   dem_forces.cpp
+  dem_state.cpp
   dem_system.cpp
   drum/bed_metrics.cpp
   drum/bench.cpp

@@ -58,6 +58,35 @@ void DemSystem::initialise() {
   compute_forces(0.0);
 }
 
+DemState DemSystem::state() const {
+  DemState s;
+  s.position_m = p_.x;
+  s.velocity_m_s = p_.v;
+  s.angular_velocity_rad_s = p_.w;
+  s.force_n = p_.f;
+  s.torque_n_m = p_.t;
+  s.radius_m = p_.r;
+  s.id = p_.id;
+  s.pair_springs = list_.springs();
+  s.wall_springs = wall_history_;
+  s.wall_touch = wall_touch_;
+  return s;
+}
+
+void DemSystem::restore(const DemState& s, double density) {
+  assert(state_error(s).empty() && p_.size() == 0);
+  for (std::size_t i = 0; i < s.position_m.size(); ++i)
+    add_particle(s.position_m[i], s.radius_m[i], density, s.velocity_m_s[i],
+                 s.angular_velocity_rad_s[i]);
+  p_.id = s.id;
+  p_.f = s.force_n;
+  p_.t = s.torque_n_m;
+  wall_history_ = s.wall_springs;
+  wall_touch_ = s.wall_touch;
+  list_.set_springs(s.position_m.size(), s.pair_springs);
+  rebuild();  // carries the springs (and the forces, with the particles) into the new list
+}
+
 void DemSystem::sort_spatially() {
   const std::size_t n = p_.size();
   if (n == 0) return;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/contact/params.hpp"
+#include "engine/dem_state.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/particles.hpp"
 #include "engine/walls.hpp"
@@ -34,6 +35,14 @@ class DemSystem {
   void initialise();
   // Advances one step of dt.
   void step();
+
+  // The dynamic state now (particles in their current order, and every spring).
+  DemState state() const;
+  // Instead of add_particle() + initialise(): the particles, springs and last forces of `s`
+  // (state_error(s) empty; every particle of density kg/m^3). The springs carry over as they
+  // are, also when this system's contact parameters or wall speed differ from the one that
+  // left the state; the first step() uses the stored forces, as the next step there would have.
+  void restore(const DemState& s, double density);
 
   // Every `rebuilds` neighbour-list rebuilds (0: never, the default) the particles are renumbered
   // in cell order, so that neighbours stay near in memory as a bed mixes; contact histories
@@ -76,7 +85,7 @@ class DemSystem {
   enum Wall { kCylinder = 0, kTopPlate = 1, kBottomPlate = 2 };
   // A particle's springs with each wall. (A pair's springs live in its neighbour-list slot, which
   // carries them over at every rebuild.)
-  using WallHistory = std::array<ContactHistory, 3>;
+  using WallHistory = WallSprings;
   CellGridBox grid_box() const;
 
   DrumWalls walls_;

@@ -218,4 +218,29 @@ void NeighborList::renumber(const std::vector<std::uint32_t>& new_of_old) {
   }
 }
 
+std::vector<PairSpring> NeighborList::springs() const {
+  std::vector<PairSpring> out;
+  const std::size_t n = begin_.empty() ? 0 : begin_.size() - 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k) {
+      const ContactHistory& h = history_[k];
+      if (norm2(h.xi) + norm2(h.xi_r) > 0.0)
+        out.push_back({static_cast<std::uint32_t>(i), j_[k], h});
+    }
+  }
+  return out;
+}
+
+void NeighborList::set_springs(std::size_t n, const std::vector<PairSpring>& springs) {
+  begin_.assign(n + 1, 0);
+  j_.resize(springs.size());
+  history_.resize(springs.size());
+  for (const PairSpring& s : springs) ++begin_[s.i + 1];
+  for (std::size_t i = 0; i < n; ++i) begin_[i + 1] += begin_[i];
+  for (std::size_t k = 0; k < springs.size(); ++k) {
+    j_[k] = springs[k].j;
+    history_[k] = springs[k].spring;
+  }
+}
+
 }  // namespace repose::engine

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/contact/params.hpp"
+#include "engine/dem_state.hpp"
 #include "engine/vec3.hpp"
 
 namespace repose::engine {
@@ -32,6 +33,11 @@ class NeighborList {
   // rolling spring stays (the normal and w_P - w_I both change sign). Until build() only the
   // pairs and histories are valid.
   void renumber(const std::vector<std::uint32_t>& new_of_old);
+
+  // The pairs whose springs are not zero, sorted by (i, j); and the inverse: stores `springs`
+  // (sorted, i < j < n) as if a build had found them, so that the next build() carries them over.
+  std::vector<PairSpring> springs() const;
+  void set_springs(std::size_t n, const std::vector<PairSpring>& springs);
 
   std::size_t pairs() const { return j_.size(); }
   // Slots of particle i as the first member: [begin(i), begin(i+1)).

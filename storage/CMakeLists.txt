@@ -1,7 +1,9 @@
 # repose_storage: the service's SQLite store (job queue, series, results, model versions, sweeps, measured datasets).
 add_library(repose_storage STATIC
   bed_cache.cpp
+  binary_file.cpp
   database.cpp
+  flow_file.cpp
   job_queue.cpp
   measurement_datasets.cpp
   model_versions.cpp

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/drum/flow_state.hpp"
 #include "engine/drum/settled_bed.hpp"
 #include "engine/vec3.hpp"
 
@@ -45,6 +46,9 @@ struct RunControl {
   std::function<void(const ParticleSnapshot&)> on_snapshot;
   double snapshot_interval_s = 0.0;         // 0: no snapshots
   const SettledBed* settled_bed = nullptr;  // reuse this bed (its fill_key must match)
+  // Warm start: rotate on from this flowing state instead of a bed at rest (its fill_key must
+  // match; settled_bed is then not used).
+  const FlowState* flow_start = nullptr;
 
   bool cancelled() const { return cancel != nullptr && cancel->load(); }
 };

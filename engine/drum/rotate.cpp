@@ -42,12 +42,14 @@ double current_aor_deg(const DemSystem& sys, const DrumSpec& spec) {
 RotationResult rotate_bed(const DrumSpec& spec, const SettledBed& bed, const SizeDistribution& psd,
                           double dt, const RunControl& control) {
   RotationResult res;
-  DemSystem sys = rotating_system(spec, bed, psd, dt, control.threads);
+  DemSystem sys = control.flow_start != nullptr
+                      ? rotating_system(spec, *control.flow_start, psd, dt, control.threads)
+                      : rotating_system(spec, bed, psd, dt, control.threads);
   const int steps_per_sample = static_cast<int>(std::llround(spec.sample_interval_s / dt));
   const double t_end = spec.mode == AorMode::kFixed ? spec.duration_s : spec.max_duration_s;
   const int samples_max = static_cast<int>(std::llround(t_end / spec.sample_interval_s));
   const int window = std::max(2, static_cast<int>(std::llround(1.0 / spec.sample_interval_s)));
-  ProgressReporter progress(control, "rotate", bed.radius_m.size());
+  ProgressReporter progress(control, "rotate", sys.particles().size());
   Snapshots snapshots(control, dt);
   double fraction = 0.0;  // reported progress; never goes back
   auto finish = [&](RunStatus status) {
@@ -87,6 +89,7 @@ RotationResult rotate_bed(const DrumSpec& spec, const SettledBed& bed, const Siz
     res.steady = find_steady(res.t_s, res.aor_deg, window);
     if (steady_target_met(spec, res.steady)) break;
   }
+  res.final_state = sys.state();
   return finish(RunStatus::kDone);
 }
 

@@ -22,7 +22,8 @@ struct RotationResult {
   std::string error;                    // why, when kUnstable
   std::vector<double> t_s;              // AoR series, rotation time
   std::vector<double> aor_deg;
-  SteadyState steady;  // of the series as it ended
+  SteadyState steady;    // of the series as it ended
+  DemState final_state;  // where the rotation ended (kDone only), for a warm start
   std::int64_t steps = 0;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
@@ -31,7 +32,8 @@ struct RotationResult {
 // The AoR of the system's particles now [deg], gravity along -z.
 double current_aor_deg(const DemSystem& sys, const DrumSpec& spec);
 
-// Rotates `bed` in the drum of spec (psd: spec_psd(spec); dt: run_time_step).
+// Rotates `bed` in the drum of spec (psd: spec_psd(spec); dt: run_time_step), or, when
+// control.flow_start is set, carries on from that flowing state instead (bed unused).
 RotationResult rotate_bed(const DrumSpec& spec, const SettledBed& bed, const SizeDistribution& psd,
                           double dt, const RunControl& control);
 

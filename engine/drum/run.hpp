@@ -33,10 +33,13 @@ struct DrumResult {
   double fill_fraction = 0.0;               // realised bulk fill of the settled bed
   double psd_d10_d50_d90_m[3] = {0, 0, 0};  // realised, volume based
   double particle_density_kg_m3 = 0.0;
-  SettledBed bed;  // the bed this run started from (for caching)
+  SettledBed bed;           // the bed this run started from (for caching; empty after a warm start)
+  bool warm_start = false;  // began from control.flow_start; the bed numbers describe that state
+  FlowState flow_end;       // the flowing state the rotation ended in (kDone), for warm starts
 };
 
-// The whole run: settle (or reuse control.settled_bed), rotate, measure.
+// The whole run: settle (or reuse control.settled_bed), rotate, measure. With
+// control.flow_start: no settling; rotate on from that flowing state, measure.
 DrumResult run_drum(const DrumSpec& spec, const RunControl& control);
 
 }  // namespace repose::engine

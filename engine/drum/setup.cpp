@@ -67,4 +67,13 @@ DemSystem rotating_system(const DrumSpec& spec, const SettledBed& bed, const Siz
                      bed.position_m, bed.radius_m, bed.particle_density_kg_m3, psd, dt, threads);
 }
 
+DemSystem rotating_system(const DrumSpec& spec, const FlowState& flow, const SizeDistribution& psd,
+                          double dt, int threads) {
+  DemSystem sys(walls_of(spec, omega_of(spec)), contact_table(spec, spec.mu_s, spec.mu_r),
+                Vec3{0, 0, -spec.gravity_m_s2}, dt, skin_of(psd), threads);
+  sys.set_sort_interval(kSortInterval);
+  sys.restore(flow.dem, flow.particle_density_kg_m3);
+  return sys;
+}
+
 }  // namespace repose::engine

@@ -7,6 +7,7 @@
 
 #include "engine/contact/params.hpp"
 #include "engine/dem_system.hpp"
+#include "engine/drum/flow_state.hpp"
 #include "engine/drum/settled_bed.hpp"
 #include "engine/drum/spec.hpp"
 #include "engine/psd.hpp"
@@ -42,6 +43,11 @@ DemSystem drum_system(const DrumSpec& spec, double omega, const ContactTable& ta
 
 // The rotating drum of spec holding the particles of `bed`.
 DemSystem rotating_system(const DrumSpec& spec, const SettledBed& bed, const SizeDistribution& psd,
+                          double dt, int threads);
+
+// The rotating drum of spec carrying on from `flow` (state_error(flow.dem) empty): its particles
+// moving and its springs loaded as they were.
+DemSystem rotating_system(const DrumSpec& spec, const FlowState& flow, const SizeDistribution& psd,
                           double dt, int threads);
 
 }  // namespace repose::engine

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "api/run_result_json.hpp"
@@ -9,6 +10,7 @@
 #include "server/cli/spec_args.hpp"
 #include "server/cli/vtk_writer.hpp"
 #include "server/executor/run_dir.hpp"
+#include "storage/flow_file.hpp"
 
 namespace repose::cli {
 namespace {
@@ -19,6 +21,8 @@ struct RunArgs {
   std::string out_dir;
   double vtk_every_s = 0.0;
   bool json = false;
+  std::string warm_start;  // flow-state file to rotate on from
+  std::string flow_out;    // where to write the flowing state the run ends in
 };
 
 void print_summary(const nlohmann::json& j) {
@@ -55,12 +59,23 @@ int run(const RunArgs& a) {
   }
   double settle_wall = 0.0;
   bool cached = false;
-  auto bed = obtain_bed(*spec, a.spec, a.threads, !a.json, &settle_wall, &cached);
-  if (!bed) return 1;
-
   engine::RunControl control;
   control.threads = a.threads;
-  control.settled_bed = &*bed;
+  std::optional<engine::SettledBed> bed;
+  std::optional<engine::FlowState> flow;
+  if (!a.warm_start.empty()) {
+    std::string error;
+    flow = storage::read_flow_state(a.warm_start, &error);
+    if (!flow) {
+      std::cerr << "error: --warm-start: " << error << "\n";
+      return 2;
+    }
+    control.flow_start = &*flow;
+  } else {
+    bed = obtain_bed(*spec, a.spec, a.threads, !a.json, &settle_wall, &cached);
+    if (!bed) return 1;
+    control.settled_bed = &*bed;
+  }
   bool files_ok = true;
   control.on_progress = [&](const engine::RunProgress& p) {
     if (files) {
@@ -86,9 +101,21 @@ int run(const RunArgs& a) {
   }
   engine::DrumResult result = engine::run_drum(*spec, control);
   result.settle_wall_time_s = settle_wall;
-  if (!cached) result.settle_steps = bed->settle_steps;
+  if (bed && !cached) result.settle_steps = bed->settle_steps;
   nlohmann::json j = api::run_result_to_json(*spec, result);
   j["bed_from_cache"] = cached;
+  if (flow) {
+    j["warm_start"] = {{"file", a.warm_start},
+                       {"mu_s", flow->mu_s},
+                       {"mu_r", flow->mu_r},
+                       {"rpm", flow->rpm},
+                       {"rotated_before_s", flow->rotation_time_s}};
+  }
+  if (!a.flow_out.empty() && result.status == engine::RunStatus::kDone &&
+      !storage::write_flow_state(a.flow_out, result.flow_end)) {
+    std::cerr << "error: could not write --flow-out " << a.flow_out << "\n";
+    return 1;
+  }
   if (files) {
     // result.json last: its presence says the run is over and every other file is final.
     files_ok = server::run_dir::write_series(a.out_dir, result.t_s, result.aor_deg) && files_ok;
@@ -125,6 +152,11 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--vtk-every", args->vtk_every_s, "Write a ParaView snapshot every SECONDS")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--json", args->json, "Print the result as one JSON object");
+  cmd->add_option("--warm-start", args->warm_start,
+                  "Rotate on from the flowing state in FILE (written by --flow-out of a run with "
+                  "the same fill) instead of the settled bed at rest");
+  cmd->add_option("--flow-out", args->flow_out,
+                  "Write the flowing state the run ends in to FILE, for --warm-start");
   cmd->callback([args]() {
     const int rc = run(*args);
     if (rc != 0) throw CLI::RuntimeError(rc);
