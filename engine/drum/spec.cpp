@@ -13,7 +13,7 @@ std::vector<PsdPoint> DrumSpec::psd_points() const {
 }
 
 std::vector<std::string> preset_names() {
-  return {"paper", "quick", "tiny"};
+  return {"paper", "quick", "coarse", "tiny"};
 }
 
 bool preset_spec(std::string_view name, DrumSpec* out) {
@@ -32,6 +32,18 @@ bool preset_spec(std::string_view name, DrumSpec* out) {
     // longer instead of ending with a less certain mean; at most 60 s of rotation.
     s.steady_sem_deg = 0.2;
     s.max_duration_s = 60.0;
+  } else if (name == "coarse") {
+    // The study preset: the paper's drum and PSD with particles x8 instead of x5 (d50 = 7.24 mm,
+    // D / d50 = 19), in a periodic slice 4 d50 thick: about 1000 particles and a 1.6x longer time
+    // step, so a point costs about a tenth of quick. Its offset against paper and quick is
+    // measured in docs/study.md. Steady for 6 s and the mean known to 0.3 deg, at most 20 s.
+    s.psd_scale = 8.0;
+    s.periodic_axial = true;
+    s.drum_length_m = 4.0 * 8.0 * 0.9046e-3;
+    s.mode = AorMode::kAuto;
+    s.steady_window_s = 6.0;
+    s.steady_sem_deg = 0.3;
+    s.max_duration_s = 20.0;
   } else if (name == "tiny") {
     // A few hundred particles: 8 cm drum, 2 cm periodic slice, particles x8 instead of x5.
     s.drum_diameter_m = 0.08;
