@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The drum study through the service (issue 16): starts `repose serve` on STATE/repose.db (or
 reuses the running one there), posts the adaptive sweep once, and follows it to the end. Each time
-results land it writes STATE/results.csv (GET /v1/results, CSV) and STATE/model.json (GET
+results land it writes STATE/results.csv (GET /v1/results, CSV; the `repose fit` format),
+results.json and jobs.json (the same as JSON, with cost and seeds) and STATE/model.json (GET
 /v1/model) so a partial study is never lost; STATE/progress.txt says where it stands. Resumable:
 started again on the same STATE it finds the sweep already posted, and the daemon runs again the
 jobs an earlier stop interrupted. Standard library only.
@@ -95,6 +96,9 @@ def main():
             if done != landed:
                 landed = done
                 (state / "results.csv").write_text(results_csv(port, args.preset))
+                for name, path in (("results", f"/v1/results?preset={args.preset}&limit=1000"),
+                                   ("jobs", "/v1/jobs?limit=1000")):
+                    (state / f"{name}.json").write_text(json.dumps(get(port, path)) + "\n")
                 (state / "model.json").write_text(
                     json.dumps(get(port, f"/v1/model?preset={args.preset}"), indent=2) + "\n")
             line = (f"{time.strftime('%H:%M:%S')} sweep {s['id']}: {s['counts']} "
