@@ -10,6 +10,7 @@ add_library(repose_api STATIC
   spec_json.cpp
   # HTTP API handlers (service):
   error.cpp
+  etag.cpp
   http_types.cpp
   job_json.cpp
   job_intake.cpp
@@ -25,6 +26,8 @@ add_library(repose_api STATIC
   result_routes.cpp
   router.cpp
   system_routes.cpp
+  web_assets.cpp
+  ${PROJECT_BINARY_DIR}/generated/repose/web_assets_data.cpp
   # The OpenAPI document and the schemas of its bodies:
   openapi.cpp
   json_schema.cpp
@@ -36,7 +39,28 @@ add_library(repose_api STATIC
 target_link_libraries(repose_api PUBLIC repose_service repose_engine repose_model repose_storage repose_version nlohmann_json::nlohmann_json)
 target_include_directories(repose_api PUBLIC ${PROJECT_SOURCE_DIR})
 
-# The dashboard (web/index.html) compiled into the binary, served at GET /.
-file(READ ${PROJECT_SOURCE_DIR}/web/index.html REPOSE_DASHBOARD_HTML)
-configure_file(dashboard_html.hpp.in ${PROJECT_BINARY_DIR}/generated/repose/dashboard_html.hpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/web/index.html)
+# The dashboard (web/): its files embedded in the binary as byte arrays at build time, served at
+# GET / and GET /assets/{name} (api/web_assets.hpp). web/vendor/ holds the plotting library as
+# committed files, so the build never runs node (web/package.json says how they are rebuilt).
+set(REPOSE_WEB_FILES
+  index.html
+  style.css
+  api.js
+  plots.js
+  jobs_view.js
+  job_view.js
+  model_view.js
+  diagnosis_view.js
+  app.js
+  vendor/d3.min.js
+  vendor/plot.umd.min.js
+)
+list(TRANSFORM REPOSE_WEB_FILES PREPEND ${PROJECT_SOURCE_DIR}/web/ OUTPUT_VARIABLE REPOSE_WEB_PATHS)
+add_custom_command(
+  OUTPUT ${PROJECT_BINARY_DIR}/generated/repose/web_assets_data.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUT=${PROJECT_BINARY_DIR}/generated/repose/web_assets_data.cpp
+          -DROOT=${PROJECT_SOURCE_DIR}/web "-DFILES=${REPOSE_WEB_FILES}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_web_assets.cmake
+  DEPENDS ${REPOSE_WEB_PATHS} ${PROJECT_SOURCE_DIR}/cmake/embed_web_assets.cmake
+  COMMENT "Embedding the dashboard (web/)"
+  VERBATIM)

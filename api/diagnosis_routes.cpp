@@ -267,6 +267,36 @@ Response list_measurements(storage::MeasurementDatasets& store) {
   return json_response(200, {{"datasets", out}});
 }
 
+// One dataset's rows as the model reads them, column by column: aor_deg, froude, rpm, mu_s, mu_r,
+// drum_diameter_m, aor_sd_deg (when given), every covariate, and the label columns.
+Response get_measurement(storage::MeasurementDatasets& store, const std::string& name) {
+  const Loaded l = load_dataset(store, name);
+  std::vector<std::string> variables = {"aor_deg", "froude", "rpm",
+                                        "mu_s",    "mu_r",   "drum_diameter_m"};
+  if (l.set.sd_given) variables.push_back("aor_sd_deg");
+  variables.insert(variables.end(), l.set.covariates.begin(), l.set.covariates.end());
+  json columns = json::object();
+  for (const std::string& v : variables) {
+    json values = json::array();
+    for (const model::Observation& o : l.set.rows) {
+      if (v == "aor_deg")
+        values.push_back(o.aor_deg);
+      else if (v == "aor_sd_deg")
+        values.push_back(o.sd_deg);
+      else
+        values.push_back(*model::variable(o, v));
+    }
+    columns[v] = values;
+  }
+  json labels = json::object();
+  for (const auto& [label, values] : l.set.labels) labels[label] = values;
+  return json_response(200, {{"name", l.record.name},
+                             {"n", l.set.size()},
+                             {"covariates", l.set.covariates},
+                             {"columns", columns},
+                             {"labels", labels}});
+}
+
 Response get_diagnosis(ServiceContext& ctx, const Request& req) {
   check_query_params(req, diagnosis_fields());
   const Loaded l = load_dataset(ctx.store.datasets(), *param_string(req, dataset_param()));
@@ -382,6 +412,17 @@ void add_diagnosis_routes(Router& router, ServiceContext& context) {
                "",
                {200},
                {json_content(schema::ref("DatasetList"))}},
+              false});
+  router.add({"GET",
+              "/v1/measurements/{name}",
+              [datasets](const Request& r) {
+                return get_measurement(*datasets, r.path_params.at("name"));
+              },
+              {"One stored dataset's rows, column by column, as the model reads them",
+               {},
+               "Speeds as both froude and rpm, every covariate, and the label columns.",
+               {200, 404},
+               {json_content(schema::ref("DatasetRows"))}},
               false});
   router.add({"GET",
               "/v1/diagnosis",

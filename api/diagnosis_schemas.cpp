@@ -167,6 +167,15 @@ nlohmann::json diagnosis_schemas() {
                               {"covariates", names()},
                               {"labels", names()},
                               {"created_at", timestamp()}})},
+          {"DatasetRows",
+           object({{"name", string()},
+                   {"n", integer("rows")},
+                   {"covariates", names()},
+                   {"columns", map_of(array(number()),
+                                      "aor_deg, froude, rpm, mu_s, mu_r, drum_diameter_m, "
+                                      "aor_sd_deg when given, then every covariate; one value "
+                                      "per row")},
+                   {"labels", map_of(array(string()), "each text column, one value per row")}})},
           {"DatasetList",
            object({{"datasets", array(object({{"id", integer()},
                                               {"name", string()},

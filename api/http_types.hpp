@@ -16,6 +16,7 @@ struct Request {
   std::string content_type;
   std::string accept;
   std::string authorization;
+  std::string if_none_match;  // the If-None-Match header, for conditional GETs (api/etag.hpp)
   std::map<std::string, std::string> path_params;  // filled by the router: {id} -> "3"
 };
 
@@ -23,6 +24,8 @@ struct Response {
   int status = 200;
   std::string content_type = "application/json";
   std::string body;
+  std::string etag;           // the ETag header (quotes included), or "" for none
+  std::string cache_control;  // the Cache-Control header, or "" for none
 };
 
 // Splits "path?a=1&b=x%20y" into the request's path and decoded query map. Returns false when

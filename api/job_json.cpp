@@ -1,9 +1,22 @@
 #include "api/job_json.hpp"
 
+#include <charconv>
 #include <cstdio>
+#include <cstdlib>
 
 namespace repose::api {
 namespace {
+
+// The float as the shortest decimal that reads back to it (0.1f is 0.1, not 0.100000001).
+nlohmann::json short_floats(const std::vector<float>& values) {
+  nlohmann::json out = nlohmann::json::array();
+  char text[32];
+  for (const float v : values) {
+    const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+    out.push_back(std::strtod(std::string(text, end).c_str(), nullptr));
+  }
+  return out;
+}
 
 nlohmann::json optional_number(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
@@ -73,6 +86,22 @@ nlohmann::json job_to_json(const storage::JobRecord& job,
 
 nlohmann::json series_to_json(const storage::Series& series) {
   return {{"t_s", series.t_s}, {"aor_deg", series.aor_deg}};
+}
+
+nlohmann::json snapshot_to_json(const std::optional<storage::JobSnapshot>& snapshot) {
+  const storage::JobSnapshot none;
+  const storage::JobSnapshot& s = snapshot ? *snapshot : none;
+  const auto known = [&](double v) {
+    return optional_number(snapshot ? std::optional(v) : std::nullopt);
+  };
+  return {{"t_s", known(s.t_s)},
+          {"drum_diameter_m", known(s.drum_diameter_m)},
+          {"n_particles", s.size()},
+          {"particles",
+           {{"x_m", short_floats(s.x_m)},
+            {"z_m", short_floats(s.z_m)},
+            {"radius_m", short_floats(s.radius_m)},
+            {"speed_m_s", short_floats(s.speed_m_s)}}}};
 }
 
 std::string series_to_csv(const storage::Series& series) {

@@ -108,6 +108,14 @@ Response get_series(ServiceContext& ctx, const Request& request) {
   return json_response(200, out);
 }
 
+Response get_snapshot(ServiceContext& ctx, const Request& request) {
+  const auto job = existing_job(ctx, request);
+  nlohmann::json out = snapshot_to_json(ctx.store.snapshots().latest(job.id));
+  out["job_id"] = job.id;
+  out["status"] = std::string(storage::to_string(job.status));
+  return json_response(200, out);
+}
+
 Response delete_job(ServiceContext& ctx, const Request& request) {
   const std::int64_t id = path_id(request);
   switch (ctx.store.jobs().request_cancel(id)) {
@@ -180,6 +188,17 @@ void add_job_routes(Router& router, ServiceContext& ctx) {
                {200, 404},
                {json_body(schema::ref("Series")),
                 {"text/csv", schema::string("header t_s,aor_deg, then one row per sample")}}}});
+  router.add({"GET",
+              "/v1/jobs/{id}/snapshot",
+              [c](const Request& r) { return get_snapshot(*c, r); },
+              {"The latest particle state of a job, for a picture of the bed",
+               {},
+               "Stored about every simulated second while the job rotates, and at its end (jobs "
+               "run by the local executor; Slurm runs have none). Positions are in the drum's "
+               "cross-section (x horizontal, z up, from the axis). Before the first one, t_s is "
+               "null and the arrays are empty.",
+               {200, 404},
+               {json_body(schema::ref("Snapshot"))}}});
   router.add({"DELETE",
               "/v1/jobs/{id}",
               [c](const Request& r) { return delete_job(*c, r); },

@@ -73,11 +73,20 @@ json parameters_of(const Route& route) {
   json params = json::array();
   for (const std::string& segment : segments_of(route.pattern)) {
     if (!is_path_parameter(segment)) continue;
-    params.push_back({{"name", segment.substr(1, segment.size() - 2)},
-                      {"in", "path"},
-                      {"required", true},
-                      {"description", "the resource's id (a positive integer; else 404)"},
-                      {"schema", {{"type", "integer"}, {"minimum", 1}}}});
+    const std::string name = segment.substr(1, segment.size() - 2);
+    if (name == "id") {
+      params.push_back({{"name", name},
+                        {"in", "path"},
+                        {"required", true},
+                        {"description", "the resource's id (a positive integer; else 404)"},
+                        {"schema", {{"type", "integer"}, {"minimum", 1}}}});
+    } else {
+      params.push_back({{"name", name},
+                        {"in", "path"},
+                        {"required", true},
+                        {"description", "the resource's name (an unknown one is a 404)"},
+                        {"schema", {{"type", "string"}, {"minLength", 1}}}});
+    }
   }
   for (const ParamDoc& p : route.doc.query) {
     ParamDoc undescribed = p;
@@ -111,6 +120,12 @@ json responses_of(const Route& route) {
       responses[std::to_string(status)] = {{"description", status_texts().at(status)},
                                            {"content", content_of(route.doc.produces)}};
     }
+  }
+  if (route.method == "GET" && responses.contains("200")) {
+    responses["304"] = {
+        {"description",
+         "Not modified (no body): the request's If-None-Match names the ETag this answer "
+         "would carry. Every 200 answer to a GET has an ETag and Cache-Control: no-cache."}};
   }
   std::set<int> implied;
   if (!route.doc.query.empty() || !route.doc.body.empty()) implied.insert(400);

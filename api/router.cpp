@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "api/error.hpp"
+#include "api/etag.hpp"
 #include "storage/sqlite.hpp"
 
 namespace repose::api {
@@ -44,6 +45,17 @@ bool equal_constant_time(std::string_view a, std::string_view b) {
   unsigned char diff = 0;
   for (std::size_t i = 0; i < a.size(); ++i) diff |= static_cast<unsigned char>(a[i] ^ b[i]);
   return diff == 0;
+}
+
+// Tags a GET's 200 answer, asks caches to check back before reusing it, and turns it into a 304
+// without a body when the client already holds that tag.
+void revalidate(const Request& request, Response& response) {
+  if (response.etag.empty()) response.etag = body_etag(response.content_type, response.body);
+  if (response.cache_control.empty()) response.cache_control = "no-cache";
+  if (!request.if_none_match.empty() && etag_matches(request.if_none_match, response.etag)) {
+    response.status = 304;
+    response.body.clear();
+  }
 }
 
 }  // namespace
@@ -105,7 +117,9 @@ Response Router::dispatch(Request& request, std::string* pattern) const noexcept
   }
   const std::string route = found->method + " " + found->pattern;
   try {
-    return found->handler(request);
+    Response response = found->handler(request);
+    if (request.method == "GET" && response.status == 200) revalidate(request, response);
+    return response;
   } catch (const ApiError& e) {
     return error_response(e);
   } catch (const storage::SqliteError& e) {

@@ -2,9 +2,10 @@
 
 #include <optional>
 
+#include "api/error.hpp"
 #include "api/json_schema.hpp"
 #include "api/openapi.hpp"
-#include "repose/dashboard_html.hpp"
+#include "api/web_assets.hpp"
 
 namespace repose::api {
 namespace {
@@ -31,23 +32,57 @@ nlohmann::json executor_json(ServiceContext& ctx) {
           {"pending", s.pending}};
 }
 
+// An embedded file of the dashboard, revalidated by its ETag on every use (Cache-Control:
+// no-cache; the router answers 304 when the browser's copy is current).
+Response asset_response(const WebAsset& asset) {
+  Response r;
+  r.content_type = std::string(media_type_of(asset.name));
+  r.body = std::string(asset.body);
+  r.etag = std::string(asset.etag);
+  r.cache_control = "no-cache";
+  return r;
+}
+
+std::string asset_names() {
+  std::string names;
+  for (const WebAsset& a : web_assets())
+    if (a.name != "index.html") names += (names.empty() ? "" : ", ") + std::string(a.name);
+  return names;
+}
+
 }  // namespace
 
 void add_system_routes(Router& router, ServiceContext& ctx) {
   ServiceContext* c = &ctx;
   router.add({"GET",
               "/",
-              [](const Request&) {
-                Response r;
-                r.content_type = "text/html; charset=utf-8";
-                r.body = kDashboardHtml;
-                return r;
-              },
-              {"Dashboard page (web/index.html): health, model, jobs, a predict form",
+              [](const Request&) { return asset_response(*find_web_asset("index.html")); },
+              {"The dashboard (web/index.html): jobs and sweeps, one job's AoR trace and bed, "
+               "the model's surface and intervals, measurements and diagnosis",
                {},
-               "",
+               "Fed by the public routes only; its scripts and the plotting library are "
+               "/assets/{name}.",
                {200},
                {{"text/html", schema::string("the dashboard page")}}}});
+  router.add({"GET",
+              "/assets/{name}",
+              [](const Request& request) {
+                const std::string& name = request.path_params.at("name");
+                const WebAsset* asset = name == "index.html" ? nullptr : find_web_asset(name);
+                if (!asset) {
+                  throw ApiError(404, "not_found",
+                                 "no dashboard file '" + name + "' (files: " + asset_names() + ")",
+                                 "name");
+                }
+                return asset_response(*asset);
+              },
+              {"A file of the dashboard: its scripts, style sheet and the vendored plotting "
+               "library (Observable Plot, d3)",
+               {},
+               "Served from the binary with an ETag and Cache-Control: no-cache.",
+               {200, 404},
+               {{"text/javascript", schema::string("an ES module or the vendored library")},
+                {"text/css", schema::string("the style sheet")}}}});
   router.add(
       {"GET",
        "/v1/health",

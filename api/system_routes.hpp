@@ -1,5 +1,6 @@
-// Service-level routes: GET / (the dashboard in web/), GET /v1/health, GET /metrics (Prometheus
-// text), GET /openapi.json. Add them last so the OpenAPI document sees every other route.
+// Service-level routes: GET / and GET /assets/{name} (the dashboard in web/), GET /v1/health, GET
+// /metrics (Prometheus text), GET /openapi.json. Add them last so the OpenAPI document sees every
+// other route.
 #pragma once
 
 #include "api/router.hpp"

@@ -11,6 +11,7 @@ add_library(repose_server STATIC
   job_result.cpp
   http_server.cpp
   service.cpp
+  snapshot_keeper.cpp
 )
 target_include_directories(repose_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(repose_server PUBLIC repose_api repose_service repose_storage repose_model repose_engine

@@ -6,10 +6,15 @@
 #include "engine/drum/fill_key.hpp"
 #include "engine/drum/run.hpp"
 #include "server/job_result.hpp"
+#include "server/snapshot_keeper.hpp"
 #include "service/log.hpp"
 #include "storage/bed_cache.hpp"
 
 namespace repose::server {
+
+// Simulated seconds between the particle snapshots a running job stores.
+constexpr double kSnapshotInterval_s = 1.0;
+
 JobRunner make_engine_runner(int threads, std::string engine_version, std::string bed_dir) {
   auto beds = std::make_shared<storage::BedCache>(std::move(bed_dir));
   return [threads, engine_version, beds](const storage::JobRecord& job,
@@ -25,7 +30,12 @@ JobRunner make_engine_runner(int threads, std::string engine_version, std::strin
     control.threads = std::max(1, threads);
     control.cancel = &cancel;
     control.progress_interval_wall_s = 1.0;
-    control.on_progress = [&report](const engine::RunProgress& p) {
+    // The particles after every AoR sample; the store gets one per simulated second (with the
+    // progress report that follows it) and the last one at the end.
+    SnapshotKeeper snapshots(spec.drum_diameter_m, kSnapshotInterval_s);
+    control.snapshot_interval_s = spec.sample_interval_s;
+    control.on_snapshot = [&snapshots](const engine::ParticleSnapshot& s) { snapshots.offer(s); };
+    control.on_progress = [&report, &snapshots](const engine::RunProgress& p) {
       RunReport r;
       r.progress.phase = p.phase;
       r.progress.fraction = p.fraction;
@@ -34,6 +44,7 @@ JobRunner make_engine_runner(int threads, std::string engine_version, std::strin
       r.progress.steady = p.steady;
       r.particle_steps_per_s = p.particle_steps_per_s;
       if (p.t_s && p.aor_deg) r.series_so_far = storage::Series{*p.t_s, *p.aor_deg};
+      r.snapshot = snapshots.take_due();
       report(r);
     };
     const std::optional<engine::SettledBed> bed = beds->load(engine::fill_key(spec));
@@ -41,6 +52,7 @@ JobRunner make_engine_runner(int threads, std::string engine_version, std::strin
     engine::DrumResult result = engine::run_drum(spec, control);
     out.series.t_s = std::move(result.t_s);
     out.series.aor_deg = std::move(result.aor_deg);
+    out.snapshot = snapshots.last();
     if (result.status == engine::RunStatus::kCancelled) {
       out.kind = JobOutcome::Kind::kCancelled;
       return out;

@@ -1,6 +1,7 @@
 // The LocalExecutor's JobRunner: runs a stored job through the DEM engine in-process. Parses the
 // job's spec with the one spec parser, runs run_drum with `threads` OpenMP threads, forwards
-// progress and turns the DrumResult into a result record (done), a reason (failed/unstable) or
+// progress and a particle snapshot about every simulated second (and the last one with the
+// outcome), and turns the DrumResult into a result record (done), a reason (failed/unstable) or
 // cancelled. Settled beds are cached on disk by fill key (storage::BedCache in bed_dir), so a
 // sweep fills each bed once, also across restarts.
 #pragma once

@@ -147,6 +147,7 @@ class Session : public std::enable_shared_from_this<Session> {
       request.content_type = std::string(req[http::field::content_type]);
       request.accept = std::string(req[http::field::accept]);
       request.authorization = std::string(req[http::field::authorization]);
+      request.if_none_match = std::string(req[http::field::if_none_match]);
       if (shared_.router.runs_long(request)) return compute(std::move(request), req);
       response = shared_.router.dispatch(request, &pattern);
     }
@@ -178,6 +179,9 @@ class Session : public std::enable_shared_from_this<Session> {
     res_.result(static_cast<unsigned>(response.status));
     res_.set(http::field::server, "repose");
     res_.set(http::field::content_type, response.content_type);
+    if (!response.etag.empty()) res_.set(http::field::etag, response.etag);
+    if (!response.cache_control.empty())
+      res_.set(http::field::cache_control, response.cache_control);
     // Once stopping, every answer closes its connection (and says so).
     keep_alive = keep_alive && !shared_.stopping;
     res_.keep_alive(keep_alive);

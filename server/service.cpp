@@ -151,7 +151,7 @@ int run_serve(ServeOptions o) {
     service::RefitLoop refits(store, models, o.min_fit_results,
                               [&metrics] { metrics.add_refit(); });
     Dispatcher jobs(
-        store.jobs(), std::move(executor),
+        store.jobs(), store.snapshots(), std::move(executor),
         [&refits](const storage::ResultRecord& r) { refits.schedule(r.preset); },
         [&metrics](double pss) { metrics.set_particle_steps_per_s(pss); });
 

@@ -2,6 +2,7 @@
 add_library(repose_storage STATIC
   bed_cache.cpp
   database.cpp
+  job_snapshots.cpp
   job_queue.cpp
   measurement_datasets.cpp
   model_versions.cpp

@@ -1,5 +1,5 @@
 // The records kept in the store: jobs and their queue states, AoR series, steady-state results,
-// model versions and sweeps. Plain value types; units in the field names.
+// model versions, sweeps and particle snapshots. Plain value types; units in the field names.
 #pragma once
 
 #include <cstdint>
@@ -55,6 +55,18 @@ struct JobProgress {
 struct Series {
   std::vector<double> t_s;
   std::vector<double> aor_deg;
+};
+
+// A job's particles at one moment, for a picture of the bed. Positions are in the drum's
+// cross-section, in m from the axis: the axis runs along y, so x is horizontal and z vertical
+// (up). Float precision is plenty for a picture.
+struct JobSnapshot {
+  double t_s = 0.0;  // rotation time of the state [s]
+  double drum_diameter_m = 0.0;
+  // One entry per particle, all four the same length.
+  std::vector<float> x_m, z_m, radius_m, speed_m_s;
+
+  std::size_t size() const { return radius_m.size(); }
 };
 
 // One steady-state AoR result, from a finished job or imported.

@@ -138,6 +138,20 @@ ALTER TABLE jobs ADD COLUMN executor_ref TEXT;
       R"sql(
 ALTER TABLE results ADD COLUMN aor_sd_deg REAL;
 )sql",
+      // 6 (issue 18): the latest particle state of each job, for the dashboard's picture of the
+      // bed: the drum's cross-section (x, z), radius and speed of every particle as four arrays
+      // of float32 (the host's byte order) in one BLOB, 16 bytes a particle. One row per job,
+      // replaced by each newer state.
+      R"sql(
+CREATE TABLE job_snapshots (
+  job_id          INTEGER PRIMARY KEY REFERENCES jobs(id) ON DELETE CASCADE,
+  t_s             REAL NOT NULL,           -- rotation time of the state
+  drum_diameter_m REAL NOT NULL,
+  n_particles     INTEGER NOT NULL,
+  particles       BLOB NOT NULL,           -- x_m[n], z_m[n], radius_m[n], speed_m_s[n] (float32)
+  updated_at      TEXT NOT NULL
+);
+)sql",
   };
   return kMigrations;
 }

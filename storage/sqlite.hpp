@@ -40,6 +40,7 @@ class Statement {
     return bind(index, std::string_view(value));
   }
   Statement& bind_null(int index);
+  Statement& bind_blob(int index, std::string_view bytes);
   Statement& bind(int index, const std::optional<double>& value);
   Statement& bind(int index, const std::optional<std::int64_t>& value);
 
@@ -51,6 +52,7 @@ class Statement {
   double column_double(int column) const;
   std::int64_t column_int(int column) const;
   std::string column_text(int column) const;
+  std::string column_blob(int column) const;  // the bytes of a BLOB column
   std::optional<double> column_optional_double(int column) const;
   std::optional<std::int64_t> column_optional_int(int column) const;
 

@@ -1,8 +1,9 @@
 // Store: the service's durable state in one SQLite file, as one object per table group that all
 // share the file's Database (one connection, one lock): the job queue, results, model versions,
-// sweeps and measurement datasets. Every write is one transaction; a call returns after its
-// commit. Thread-safe: every member may be used from any thread (statements are serialised on
-// the Database's mutex; each call is a few statements, well under a millisecond).
+// sweeps, measurement datasets and the jobs' latest particle snapshots. Every write is one
+// transaction; a call returns after its commit. Thread-safe: every member may be used from any
+// thread (statements are serialised on the Database's mutex; each call is a few statements, well
+// under a millisecond).
 #pragma once
 
 #include <cstdint>
@@ -10,6 +11,7 @@
 
 #include "storage/database.hpp"
 #include "storage/job_queue.hpp"
+#include "storage/job_snapshots.hpp"
 #include "storage/measurement_datasets.hpp"
 #include "storage/model_versions.hpp"
 #include "storage/results.hpp"
@@ -21,7 +23,13 @@ class Store {
  public:
   // Opens or creates the file (its folder must exist) and applies missing migrations.
   explicit Store(const std::string& path)
-      : db_(path), jobs_(db_), results_(db_), models_(db_), sweeps_(db_), datasets_(db_) {}
+      : db_(path),
+        jobs_(db_),
+        results_(db_),
+        models_(db_),
+        sweeps_(db_),
+        datasets_(db_),
+        snapshots_(db_) {}
   Store(const Store&) = delete;
   Store& operator=(const Store&) = delete;
 
@@ -34,6 +42,7 @@ class Store {
   ModelVersions& model_versions() { return models_; }
   Sweeps& sweeps() { return sweeps_; }
   MeasurementDatasets& datasets() { return datasets_; }
+  JobSnapshots& snapshots() { return snapshots_; }
 
  private:
   Database db_;
@@ -42,6 +51,7 @@ class Store {
   ModelVersions models_;
   Sweeps sweeps_;
   MeasurementDatasets datasets_;
+  JobSnapshots snapshots_;
 };
 
 }  // namespace repose::storage

@@ -8,10 +8,12 @@
 
 namespace repose::server {
 
-Dispatcher::Dispatcher(storage::JobQueue& jobs, std::unique_ptr<Executor> executor,
+Dispatcher::Dispatcher(storage::JobQueue& jobs, storage::JobSnapshots& snapshots,
+                       std::unique_ptr<Executor> executor,
                        std::function<void(const storage::ResultRecord&)> on_result,
                        std::function<void(double)> on_throughput)
     : jobs_(jobs),
+      snapshots_(snapshots),
       executor_(std::move(executor)),
       on_result_(std::move(on_result)),
       on_throughput_(std::move(on_throughput)) {}
@@ -148,13 +150,25 @@ JobCallbacks Dispatcher::callbacks_for(const storage::JobRecord& job) {
     } catch (const std::exception& e) {
       service::log_line(label + ": progress update failed: " + e.what());
     }
+    if (r.snapshot) keep_snapshot(id, *r.snapshot, label);
     if (on_throughput_ && r.particle_steps_per_s > 0) on_throughput_(r.particle_steps_per_s);
   };
   callbacks.finished = [this, job](JobOutcome outcome) { finish(job, std::move(outcome)); };
   return callbacks;
 }
 
+// A snapshot is a picture, not part of the outcome: one the store refuses is logged and dropped.
+void Dispatcher::keep_snapshot(std::int64_t id, const storage::JobSnapshot& snapshot,
+                               const std::string& label) {
+  try {
+    snapshots_.put(id, snapshot);
+  } catch (const std::exception& e) {
+    service::log_line(label + ": storing its particle snapshot failed: " + e.what());
+  }
+}
+
 void Dispatcher::finish(const storage::JobRecord& job, JobOutcome outcome) {
+  if (outcome.snapshot) keep_snapshot(job.id, *outcome.snapshot, job_label(job));
   bool stopping = false;
   {
     std::lock_guard lock(mutex_);
@@ -236,13 +250,14 @@ void Dispatcher::record_outcome(const storage::JobRecord& job, JobOutcome& outco
     }
     if (stopping && outcome.kind != JobOutcome::Kind::kCancelled &&
         outcome.kind != JobOutcome::Kind::kDetached) {
-      outcome = JobOutcome{JobOutcome::Kind::kCancelled, {}, std::move(outcome.series), {}};
+      outcome = JobOutcome{JobOutcome::Kind::kCancelled, {}, std::move(outcome.series), {}, {}};
     } else if (attempt >= kRecordAttempts && outcome.kind == JobOutcome::Kind::kDone) {
       outcome = JobOutcome{JobOutcome::Kind::kFailed,
                            {},
                            {},
                            "the result could not be stored after " + std::to_string(attempt) +
-                               " attempts (see the server log)"};
+                               " attempts (see the server log)",
+                           {}};
     } else if (attempt >= 2 * kRecordAttempts) {
       service::log_line(job_label(job) + ": giving up; left running for the next start to requeue");
       return;

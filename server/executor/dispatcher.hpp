@@ -1,11 +1,11 @@
 // Dispatcher: the job queue's side of running jobs, the same for every Executor. One thread
 // claims queued jobs (transactionally) while the executor has a free slot and submits them; what
-// the executor reports is written back: progress, and the outcome - done (result + series in one
-// transaction), failed (with the reason), cancelled, lost (run again up to kMaxAttempts, then
-// failed), detached (left running where it runs), or, when the dispatcher is stopping, back to
-// queued. A write the store refuses (disk full) is retried; a job is never left `running` while
-// the store accepts any write, unless it runs elsewhere (placed, with an executor_ref). start()
-// first re-attaches the executor to the jobs an earlier process placed.
+// the executor reports is written back: progress, particle snapshots, and the outcome - done
+// (result + series in one transaction), failed (with the reason), cancelled, lost (run again up
+// to kMaxAttempts, then failed), detached (left running where it runs), or, when the dispatcher
+// is stopping, back to queued. A write the store refuses (disk full) is retried; a job is never
+// left `running` while the store accepts any write, unless it runs elsewhere (placed, with an
+// executor_ref). start() first re-attaches the executor to the jobs an earlier process placed.
 //
 // Thread-safety: notify(), cancel() and busy() may be called from any thread; start() and stop()
 // from the owning thread. mutex_ guards stopping_, generation_ and in_flight_; wake_ signals a
@@ -24,6 +24,7 @@
 
 #include "server/executor/executor.hpp"
 #include "storage/job_queue.hpp"
+#include "storage/job_snapshots.hpp"
 #include "storage/records.hpp"
 
 namespace repose::server {
@@ -38,7 +39,9 @@ class Dispatcher {
 
   // on_result is called after a result was committed; on_throughput with each progress report
   // that measured one (particle steps per second). Either may be empty.
-  Dispatcher(storage::JobQueue& jobs, std::unique_ptr<Executor> executor,
+  // Snapshots the runs report (and the final one of each) are kept in `snapshots`.
+  Dispatcher(storage::JobQueue& jobs, storage::JobSnapshots& snapshots,
+             std::unique_ptr<Executor> executor,
              std::function<void(const storage::ResultRecord&)> on_result,
              std::function<void(double)> on_throughput);
   ~Dispatcher();
@@ -60,11 +63,14 @@ class Dispatcher {
   std::optional<storage::JobRecord> claim();
   void cancel_if_requested(const storage::JobRecord& job);
   JobCallbacks callbacks_for(const storage::JobRecord& job);
+  void keep_snapshot(std::int64_t id, const storage::JobSnapshot& snapshot,
+                     const std::string& label);
   void finish(const storage::JobRecord& job, JobOutcome outcome);
   void store_outcome(const storage::JobRecord& job, JobOutcome& outcome, bool stopping);
   void record_outcome(const storage::JobRecord& job, JobOutcome& outcome, bool stopping);
 
   storage::JobQueue& jobs_;
+  storage::JobSnapshots& snapshots_;
   const std::unique_ptr<Executor> executor_;
   std::function<void(const storage::ResultRecord&)> on_result_;
   std::function<void(double)> on_throughput_;

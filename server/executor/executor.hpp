@@ -28,6 +28,8 @@ struct RunReport {
   storage::JobProgress progress;
   double particle_steps_per_s = 0.0;
   std::optional<storage::Series> series_so_far;  // the AoR series sampled so far, when known
+  // The particles, about once a second of simulated time (local runs only).
+  std::optional<storage::JobSnapshot> snapshot;
 };
 
 // How a run ended.
@@ -43,6 +45,7 @@ struct JobOutcome {
   storage::ResultRecord result;  // kDone
   storage::Series series;        // whatever was sampled
   std::string error;             // kFailed, kLost
+  std::optional<storage::JobSnapshot> snapshot;  // the particles at the end, when known
 };
 
 // The dispatcher's side of one submitted job.

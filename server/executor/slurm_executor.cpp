@@ -153,7 +153,7 @@ void SlurmExecutor::submit(const storage::JobRecord& job, JobCallbacks callbacks
     slurm_id = client_.submit(sbatch_args(job, dir), (fs::path(dir) / "job.sh").string(), &error);
   }
   if (!slurm_id) {
-    callbacks.finished(JobOutcome{JobOutcome::Kind::kLost, {}, {}, error});
+    callbacks.finished(JobOutcome{JobOutcome::Kind::kLost, {}, {}, error, {}});
     return;
   }
   {
@@ -214,7 +214,8 @@ void SlurmExecutor::stop() {
         JobOutcome{JobOutcome::Kind::kDetached,
                    {},
                    {},
-                   "Slurm job " + t->slurm_id + " goes on; the next start re-attaches to it"});
+                   "Slurm job " + t->slurm_id + " goes on; the next start re-attaches to it",
+                   {}});
   }
 }
 

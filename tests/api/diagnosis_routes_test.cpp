@@ -142,6 +142,25 @@ TEST_F(DiagnosisRoutes, StoresOnlyValidDatasets) {
             json::array({"humidity_pct", "temperature_c"}));
 }
 
+TEST_F(DiagnosisRoutes, OneDatasetsRowsComeColumnByColumn) {
+  ASSERT_EQ(post_csv("humid", humid_csv()).status, 201);
+  const Response r = call("GET", "/v1/measurements/humid");
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json d = json::parse(r.body);
+  EXPECT_EQ(d["n"], 30);
+  EXPECT_EQ(d["covariates"], json::array({"humidity_pct", "temperature_c"}));
+  for (const char* column : {"aor_deg", "froude", "rpm", "mu_s", "mu_r", "drum_diameter_m",
+                             "aor_sd_deg", "humidity_pct", "temperature_c"})
+    EXPECT_EQ(d["columns"][column].size(), 30u) << column;
+  EXPECT_EQ(d["labels"]["lot"][1], "lot1");
+  const double rpm = d["columns"]["rpm"][0];
+  EXPECT_NEAR(d["columns"]["froude"][0].get<double>(), model::froude_from_rpm(rpm, 0.14), 1e-12);
+  EXPECT_DOUBLE_EQ(d["columns"]["mu_s"][0].get<double>(), 0.8);
+  const Response missing = call("GET", "/v1/measurements/nope");
+  EXPECT_EQ(missing.status, 404);
+  EXPECT_EQ(json::parse(missing.body)["error"]["field"], "dataset");
+}
+
 TEST_F(DiagnosisRoutes, DiagnosisAndExtension) {
   ASSERT_EQ(post_csv("plant", humid_csv()).status, 201);
   const Response d = call("GET", "/v1/diagnosis?dataset=plant");

@@ -74,5 +74,32 @@ TEST_F(JobRoutes, ASweepReportsOverallProgressAndEta) {
   EXPECT_DOUBLE_EQ(json::parse(call("GET", path).body).at("eta_s").get<double>(), 10.0 + 20.0);
 }
 
+TEST_F(JobRoutes, TheSnapshotIsTheJobsLatestParticleState) {
+  ASSERT_EQ(call("POST", "/v1/jobs", R"({"preset":"tiny"})").status, 202);
+  const json none = json::parse(call("GET", "/v1/jobs/1/snapshot").body);
+  EXPECT_TRUE(none["t_s"].is_null());
+  EXPECT_EQ(none["n_particles"], 0);
+  EXPECT_TRUE(none["particles"]["x_m"].empty());
+  storage::JobSnapshot s;
+  s.t_s = 2.5;
+  s.drum_diameter_m = 0.08;
+  s.x_m = {0.01f, -0.02f};
+  s.z_m = {-0.03f, -0.035f};
+  s.radius_m = {0.0015f, 0.002f};
+  s.speed_m_s = {0.1f, 0.0f};
+  store_->snapshots().put(1, s);
+  const Response r = call("GET", "/v1/jobs/1/snapshot");
+  ASSERT_EQ(r.status, 200);
+  const json got = json::parse(r.body);
+  EXPECT_EQ(got["job_id"], 1);
+  EXPECT_EQ(got["status"], "queued");
+  EXPECT_EQ(got["t_s"], 2.5);
+  EXPECT_EQ(got["n_particles"], 2);
+  // Floats with the fewest digits that read back to them: 0.01, not 0.009999999776.
+  EXPECT_NE(r.body.find("\"x_m\":[0.01,-0.02]"), std::string::npos) << r.body;
+  EXPECT_EQ(got["particles"]["speed_m_s"], json::array({0.1, 0.0}));
+  EXPECT_EQ(call("GET", "/v1/jobs/9/snapshot").status, 404);
+}
+
 }  // namespace
 }  // namespace repose::api

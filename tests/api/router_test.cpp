@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/error.hpp"
+#include "api/etag.hpp"
 #include "api/http_types.hpp"
 #include "api/openapi.hpp"
 #include "api/query.hpp"
@@ -77,6 +78,47 @@ TEST(Router, MatchesPathParameters) {
   EXPECT_EQ(out.status, 200);
   EXPECT_EQ(nlohmann::json::parse(out.body).at("id"), 42);
   EXPECT_EQ(pattern, "/v1/things/{id}");
+}
+
+TEST(Router, GetAnswersCarryAnETagAndRevalidateTo304) {
+  Router router = sample_router();
+  Request first = make("GET", "/v1/things/7");
+  const Response a = router.dispatch(first);
+  ASSERT_EQ(a.status, 200);
+  ASSERT_FALSE(a.etag.empty());
+  EXPECT_EQ(a.etag.front(), '"');
+  EXPECT_EQ(a.cache_control, "no-cache");
+  Request again = make("GET", "/v1/things/7");
+  again.if_none_match = "\"other\", W/" + a.etag;
+  const Response b = router.dispatch(again);
+  EXPECT_EQ(b.status, 304);
+  EXPECT_TRUE(b.body.empty());
+  EXPECT_EQ(b.etag, a.etag);
+  // Another body has another tag, so the held one no longer matches.
+  Request other = make("GET", "/v1/things/8");
+  other.if_none_match = a.etag;
+  const Response c = router.dispatch(other);
+  EXPECT_EQ(c.status, 200);
+  EXPECT_NE(c.etag, a.etag);
+  // Only a GET's 200 is tagged: not a POST, not an error.
+  Request post = make("POST", "/v1/things", R"({"size":1})");
+  EXPECT_TRUE(router.dispatch(post).etag.empty());
+  Request missing = make("GET", "/v1/things/abc");
+  missing.if_none_match = "*";
+  const Response d = router.dispatch(missing);
+  EXPECT_EQ(d.status, 404);
+  EXPECT_TRUE(d.etag.empty());
+}
+
+TEST(ETag, MatchesListsWeakTagsAndTheWildcard) {
+  EXPECT_TRUE(etag_matches("\"a\"", "\"a\""));
+  EXPECT_TRUE(etag_matches(" \"x\" ,\"a\"", "\"a\""));
+  EXPECT_TRUE(etag_matches("W/\"a\"", "\"a\""));
+  EXPECT_TRUE(etag_matches("*", "\"a\""));
+  EXPECT_FALSE(etag_matches("\"ab\"", "\"a\""));
+  EXPECT_FALSE(etag_matches(",", "\"a\""));
+  EXPECT_NE(body_etag("application/json", "{}"), body_etag("text/csv", "{}"));
+  EXPECT_EQ(body_etag("application/json", "{}"), body_etag("application/json", "{}"));
 }
 
 TEST(Router, UnknownPathIs404AndWrongMethodIs405) {

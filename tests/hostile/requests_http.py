@@ -75,6 +75,7 @@ class HttpRequests:
         """A job or sweep path whose id names nothing."""
         pid = self.pick(BAD_IDS + [str(self.rng.randrange(10**12, 2**63))])
         method, pattern = self.pick([("GET", "/v1/jobs/{id}"), ("GET", "/v1/jobs/{id}/series"),
+                                     ("GET", "/v1/jobs/{id}/snapshot"),
                                      ("DELETE", "/v1/jobs/{id}"), ("GET", "/v1/sweeps/{id}")])
         target = pattern.replace("{id}", pid)
         accept = self.pick([(), (), ("Accept: text/csv",)])

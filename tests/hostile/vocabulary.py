@@ -6,7 +6,8 @@ JSON fields and literals, CSV cells."""
 ROUTES = {
     "/": {"GET"}, "/openapi.json": {"GET"}, "/metrics": {"GET"}, "/v1/health": {"GET"},
     "/v1/jobs": {"GET", "POST"}, "/v1/jobs/{id}": {"GET", "DELETE"},
-    "/v1/jobs/{id}/series": {"GET"}, "/v1/sweeps": {"POST"}, "/v1/sweeps/{id}": {"GET"},
+    "/v1/jobs/{id}/series": {"GET"}, "/v1/jobs/{id}/snapshot": {"GET"}, "/v1/sweeps": {"POST"},
+    "/v1/sweeps/{id}": {"GET"},
     "/v1/results": {"GET"}, "/v1/results/import": {"POST"}, "/v1/model": {"GET"},
     "/v1/model/versions": {"GET"}, "/v1/predict": {"GET", "POST"}, "/v1/predict/rpm": {"GET"},
     "/v1/calibrate": {"POST"}, "/v1/measurements": {"GET", "POST"}, "/v1/diagnosis": {"GET"},

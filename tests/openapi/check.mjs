@@ -49,7 +49,7 @@ const port = await new Promise((resolve, reject) => {
   server.on("exit", (code) => reject(new Error(`repose exited (${code}):\n${log}`)));
 });
 
-function request(method, target, { body, type, accept } = {}) {
+function request(method, target, { body, type, accept, ifNoneMatch } = {}) {
   return new Promise((resolve, reject) => {
     const headers = {};
     if (body !== undefined) {
@@ -57,12 +57,14 @@ function request(method, target, { body, type, accept } = {}) {
       headers["Content-Length"] = Buffer.byteLength(body);
     }
     if (accept) headers.Accept = accept;
+    if (ifNoneMatch) headers["If-None-Match"] = ifNoneMatch;
     const req = http.request({ host: "127.0.0.1", port, method, path: target, headers }, (res) => {
       let data = "";
       res.setEncoding("utf8");
       res.on("data", (c) => (data += c));
       res.on("end", () =>
-        resolve({ status: res.statusCode, type: res.headers["content-type"] ?? "", body: data }));
+        resolve({ status: res.statusCode, type: res.headers["content-type"] ?? "", body: data,
+                  etag: res.headers.etag, cacheControl: res.headers["cache-control"] }));
     });
     // The server may answer (413) and close before the whole body is sent.
     req.on("error", (e) => (req.answered ? undefined : reject(e)));
@@ -159,6 +161,10 @@ async function call(method, target, expected, options = {}) {
     ([405, 500, 503, 507].includes(answer.status) ? responses.default : undefined);
   if (!documented) {
     fail(`${what}: status not documented (has ${Object.keys(responses).join(", ")})`);
+    return answer;
+  }
+  if (answer.status === 304) {
+    if (answer.body !== "") fail(`${what}: a 304 with a body`);
     return answer;
   }
   const media = answer.type.split(";")[0].trim();
@@ -379,6 +385,20 @@ await call("GET", "/openapi.json", 200);
 await call("DELETE", "/openapi.json", 405);
 await call("GET", "/", 200);
 await call("POST", "/", 405);
+await call("GET", "/assets/app.js", 200);
+await call("GET", "/assets/style.css", 200);
+await call("GET", "/assets/nope.js", 404);
+await call("GET", "/v1/measurements/plant", 200);
+await call("GET", "/v1/measurements/nope", 404);
+await call("GET", `/v1/jobs/${jobId}/snapshot`, 200);
+await call("GET", "/v1/jobs/999999/snapshot", 404);
+// Conditional GETs: a 200 carries an ETag, and sending it back is a 304 with no body.
+for (const target of ["/", "/assets/plot.umd.min.js", "/v1/jobs", `/v1/jobs/${jobId}/series`, "/v1/results"]) {
+  const first = await call("GET", target, 200);
+  if (!first.etag || first.cacheControl !== "no-cache")
+    fail(`GET ${target}: ETag ${first.etag}, Cache-Control ${first.cacheControl}`);
+  else await call("GET", target, 304, { ifNoneMatch: first.etag });
+}
 
 // The first job, once it has finished: its result, its series, and a cancel that is too late.
 const elapsed = () => `${((Date.now() - started) / 1000).toFixed(1)} s`;
@@ -394,6 +414,9 @@ else console.log(`job ${jobId} done after ${elapsed()}`);
 await call("GET", `/v1/jobs/${jobId}`, 200);
 await call("GET", `/v1/jobs/${jobId}/series`, 200);
 await call("GET", `/v1/jobs/${jobId}/series`, 200, { accept: "text/csv" });
+const snapshot = (await call("GET", `/v1/jobs/${jobId}/snapshot`, 200)).json;
+if (!(snapshot?.t_s > 0 && snapshot.n_particles === done?.result?.n_particles))
+  fail(`the finished job's snapshot holds no particles: ${JSON.stringify(snapshot).slice(0, 200)}`);
 await call("GET", "/v1/jobs?status=done", 200);
 await call("GET", "/v1/results?preset=tiny", 200);
 await call("GET", `/v1/sweeps/${sweep?.id ?? 1}`, 200);

@@ -1,5 +1,5 @@
 repose_test(server_unit_tests LABEL unit SOURCES dispatcher_test.cpp executor_seam_test.cpp
-  placed_dispatch_test.cpp slurm_client_test.cpp
+  placed_dispatch_test.cpp slurm_client_test.cpp snapshot_keeper_test.cpp
   http_server_test.cpp LIBS repose_server)
 
 # Tests that start the real `repose serve` binary and talk HTTP to it.

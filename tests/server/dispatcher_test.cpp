@@ -64,7 +64,8 @@ class DispatcherTest : public StoreFixture {
   // The dispatcher over a local executor of `workers` threads running `runner`.
   Dispatcher local(JobRunner runner, int workers,
                    std::function<void(const storage::ResultRecord&)> on_result = nullptr) {
-    return Dispatcher(store_->jobs(), std::make_unique<LocalExecutor>(std::move(runner), workers),
+    return Dispatcher(store_->jobs(), store_->snapshots(),
+                      std::make_unique<LocalExecutor>(std::move(runner), workers),
                       std::move(on_result), nullptr);
   }
 };
@@ -141,7 +142,7 @@ TEST_F(DispatcherTest, ACancelWhileTheJobIsBeingSubmittedIsNotLost) {
   auto held = std::make_unique<HeldSubmitExecutor>(
       std::make_unique<LocalExecutor>(stepping_runner(100000), 1));
   HeldSubmitExecutor& executor = *held;
-  Dispatcher pool(store_->jobs(), std::move(held), nullptr, nullptr);
+  Dispatcher pool(store_->jobs(), store_->snapshots(), std::move(held), nullptr, nullptr);
   pool.start();
   ASSERT_TRUE(
       wait_for([&] { return store_->jobs().get(id)->status == storage::JobStatus::kRunning; }));

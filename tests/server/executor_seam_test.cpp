@@ -126,8 +126,8 @@ TEST_F(ExecutorSeamTest, ASecondExecutorGetsEveryJobDoneWithinItsCapacity) {
   std::atomic<int> results{0};
   std::atomic<double> throughput{0.0};
   Dispatcher dispatcher(
-      store_->jobs(), std::move(executor), [&](const storage::ResultRecord&) { ++results; },
-      [&](double pss) { throughput = pss; });
+      store_->jobs(), store_->snapshots(), std::move(executor),
+      [&](const storage::ResultRecord&) { ++results; }, [&](double pss) { throughput = pss; });
   dispatcher.start();
   dispatcher.notify();
   ASSERT_TRUE(wait_for([&] { return results.load() == 7; }));
@@ -146,8 +146,8 @@ TEST_F(ExecutorSeamTest, ASecondExecutorGetsEveryJobDoneWithinItsCapacity) {
 
 TEST_F(ExecutorSeamTest, CancelReachesTheSecondExecutor) {
   const auto id = queue("long");
-  Dispatcher dispatcher(store_->jobs(), std::make_unique<PollingTestExecutor>(1, 100000), nullptr,
-                        nullptr);
+  Dispatcher dispatcher(store_->jobs(), store_->snapshots(),
+                        std::make_unique<PollingTestExecutor>(1, 100000), nullptr, nullptr);
   dispatcher.start();
   ASSERT_TRUE(wait_for([&] { return store_->jobs().get(id)->progress > 0; }));
   ASSERT_EQ(store_->jobs().request_cancel(id), storage::JobQueue::CancelOutcome::kRequested);
@@ -161,8 +161,8 @@ TEST_F(ExecutorSeamTest, CancelReachesTheSecondExecutor) {
 
 TEST_F(ExecutorSeamTest, StopPutsWhatTheSecondExecutorRunsBackInTheQueue) {
   const std::vector<std::int64_t> ids = {queue("a"), queue("b"), queue("c")};
-  Dispatcher dispatcher(store_->jobs(), std::make_unique<PollingTestExecutor>(2, 100000), nullptr,
-                        nullptr);
+  Dispatcher dispatcher(store_->jobs(), store_->snapshots(),
+                        std::make_unique<PollingTestExecutor>(2, 100000), nullptr, nullptr);
   dispatcher.start();
   ASSERT_TRUE(wait_for([&] {
     return store_->jobs().get(ids[0])->progress > 0 && store_->jobs().get(ids[1])->progress > 0;

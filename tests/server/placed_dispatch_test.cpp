@@ -99,7 +99,7 @@ TEST_F(PlacedDispatchTest, ALostRunIsRunAgainUpToTheLimitThenFailedWithTheReason
   auto executor = std::make_unique<RemoteTestExecutor>(/*lose=*/true);
   RemoteTestExecutor* remote = executor.get();
   const auto id = queue("a");
-  Dispatcher dispatcher(store_->jobs(), std::move(executor), nullptr, nullptr);
+  Dispatcher dispatcher(store_->jobs(), store_->snapshots(), std::move(executor), nullptr, nullptr);
   dispatcher.start();
   ASSERT_TRUE(
       wait_for([&] { return store_->jobs().get(id)->status == storage::JobStatus::kFailed; }));
@@ -115,7 +115,8 @@ TEST_F(PlacedDispatchTest, ADetachedJobStaysRunningAndTheNextStartReattaches) {
   {
     auto executor = std::make_unique<RemoteTestExecutor>(false);
     RemoteTestExecutor* remote = executor.get();
-    Dispatcher dispatcher(store_->jobs(), std::move(executor), nullptr, nullptr);
+    Dispatcher dispatcher(store_->jobs(), store_->snapshots(), std::move(executor), nullptr,
+                          nullptr);
     dispatcher.start();
     ASSERT_TRUE(wait_for([&] { return remote->holds(id); }));
     dispatcher.stop();  // detaches: the job goes on "remotely"
@@ -127,7 +128,7 @@ TEST_F(PlacedDispatchTest, ADetachedJobStaysRunningAndTheNextStartReattaches) {
   EXPECT_EQ(store_->jobs().recover_interrupted(Dispatcher::kMaxAttempts, true).kept, 1);
   auto executor = std::make_unique<RemoteTestExecutor>(false);
   RemoteTestExecutor* remote = executor.get();
-  Dispatcher dispatcher(store_->jobs(), std::move(executor), nullptr, nullptr);
+  Dispatcher dispatcher(store_->jobs(), store_->snapshots(), std::move(executor), nullptr, nullptr);
   dispatcher.start();
   ASSERT_EQ(remote->attached(), std::vector<std::string>{"test:" + std::to_string(id)});
   ASSERT_TRUE(remote->finish_done(id));

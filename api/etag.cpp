@@ -1,0 +1,42 @@
+#include "api/etag.hpp"
+
+#include <cstdio>
+#include <functional>
+
+namespace repose::api {
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+std::string_view opaque(std::string_view tag) {
+  if (tag.substr(0, 2) == "W/") tag.remove_prefix(2);
+  return tag;
+}
+
+}  // namespace
+
+std::string body_etag(std::string_view content_type, std::string_view body) {
+  const std::size_t h = std::hash<std::string_view>{}(body) ^
+                        (std::hash<std::string_view>{}(content_type)*0x9e3779b97f4a7c15ull);
+  char tag[24];
+  std::snprintf(tag, sizeof tag, "\"%016llx\"", static_cast<unsigned long long>(h));
+  return tag;
+}
+
+bool etag_matches(std::string_view if_none_match, std::string_view etag) {
+  std::size_t start = 0;
+  while (start <= if_none_match.size()) {
+    std::size_t comma = if_none_match.find(',', start);
+    if (comma == std::string_view::npos) comma = if_none_match.size();
+    const std::string_view tag = trim(if_none_match.substr(start, comma - start));
+    if (tag == "*" || (!tag.empty() && opaque(tag) == opaque(etag))) return true;
+    start = comma + 1;
+  }
+  return false;
+}
+
+}  // namespace repose::api

@@ -1,0 +1,126 @@
+// Jobs and sweeps: every job's status, a progress bar with its ETA and the current AoR, a cancel
+// button; a form that posts a job or a sweep (the API's validation error shows beside the field
+// it names); the sweeps posted from this page with their overall progress.
+import { get, getData, post, del } from "./api.js";
+import { el, fmt, showFormError } from "./plots.js";
+
+const kPage = 100;
+const sweepIds = () => JSON.parse(sessionStorage.getItem("repose.sweeps") || "[]");
+
+function progressCell(job) {
+  const pct = Math.round(100 * (job.progress || 0));
+  const eta = job.status === "running" && job.eta_s !== null ? ` · ETA ${fmt(job.eta_s, 2)} s` : "";
+  return el("td", {},
+    el("div", { class: "bar", title: `${pct} %` }, el("div", { class: "fill", style: `width:${pct}%` })),
+    el("span", { class: "bar-text" }, `${pct} %${eta}`));
+}
+
+function aorCell(job) {
+  if (job.result) return el("td", {}, `${fmt(job.result.aor_mean_deg, 4)} ± ${fmt(job.result.aor_std_deg, 2)}`);
+  if (job.status === "running" && job.current_aor_deg !== null) return el("td", {}, `${fmt(job.current_aor_deg, 4)} (now)`);
+  return el("td", {}, "");
+}
+
+function row(job, refresh) {
+  const inputs = job.inputs || {};
+  const live = job.status === "queued" || job.status === "running";
+  const cancel = live
+    ? el("button", { class: "cancel", "data-job": job.id, onclick: async (ev) => {
+        ev.target.disabled = true;
+        try { await del(`/v1/jobs/${job.id}`); } catch (e) { ev.target.title = e.message; }
+        refresh();
+      } }, "cancel")
+    : null;
+  return el("tr", { class: `job ${job.status}`, "data-job": job.id },
+    el("td", {}, el("a", { href: `#job/${job.id}` }, String(job.id))),
+    el("td", {}, job.preset), el("td", {}, fmt(inputs.mu_s)), el("td", {}, fmt(inputs.mu_r)),
+    el("td", {}, fmt(inputs.rpm)), el("td", { class: "status" }, job.status + (job.phase && job.status === "running" ? ` (${job.phase})` : "")),
+    progressCell(job), aorCell(job), el("td", {}, cancel));
+}
+
+const list = (text) => text.split(/[\s,;]+/).filter((s) => s !== "").map(Number);
+
+async function submit(form, refresh) {
+  const f = new FormData(form);
+  const kind = f.get("kind");
+  showFormError(form, null);
+  try {
+    if (kind === "job") {
+      const body = { preset: f.get("preset"), mu_s: Number(f.get("mu_s")), mu_r: Number(f.get("mu_r")),
+                     rpm: Number(f.get("rpm")) };
+      if (f.get("force")) body.force = true;
+      const job = await post("/v1/jobs", body);
+      form.querySelector(".form-note").textContent = `job ${job.id} ${job.created ? "queued" : "exists already"}`;
+    } else {
+      const body = { preset: f.get("preset"),
+                     grid: { mu_s: list(f.get("mu_s")), mu_r: list(f.get("mu_r")), rpm: list(f.get("rpm")) } };
+      const sweep = await post("/v1/sweeps", body);
+      sessionStorage.setItem("repose.sweeps", JSON.stringify([sweep.id, ...sweepIds()].slice(0, 10)));
+      form.querySelector(".form-note").textContent = `sweep ${sweep.id}: ${sweep.job_ids.length} jobs`;
+    }
+    refresh();
+  } catch (e) {
+    form.querySelector(".form-note").textContent = "";
+    showFormError(form, e);
+  }
+}
+
+function field(name, label, value) {
+  return el("label", {}, label, " ", el("input", { name, value, size: 14 }),
+    el("span", { class: "field-error", "data-field": name }));
+}
+
+function buildForm(refresh) {
+  const form = el("form", { id: "post-form", class: "post-form" },
+    el("label", {}, "post ", el("select", { name: "kind" },
+      el("option", { value: "job" }, "one job"), el("option", { value: "sweep" }, "a sweep (grid)"))),
+    el("label", {}, "preset ", el("select", { name: "preset" },
+      ...["tiny", "quick", "paper"].map((p) => el("option", { value: p }, p))),
+      el("span", { class: "field-error", "data-field": "preset" })),
+    field("mu_s", "mu_s [-]", "0.5"), field("mu_r", "mu_r [-]", "0.1"), field("rpm", "speed [rpm]", "20"),
+    el("label", {}, el("input", { type: "checkbox", name: "force" }), " again if identical"),
+    el("button", { type: "submit" }, "post"),
+    el("span", { class: "field-error", "data-field": "_form" }), el("span", { class: "form-note" }));
+  form.querySelector('select[name="kind"]').addEventListener("change", (ev) => {
+    const sweep = ev.target.value === "sweep";
+    for (const [name, one, many] of [["mu_s", "0.5", "0.2, 0.5, 0.8"], ["mu_r", "0.1", "0.05, 0.3"], ["rpm", "20", "10, 30"]])
+      form.querySelector(`input[name="${name}"]`).value = sweep ? many : one;
+  });
+  form.addEventListener("submit", (ev) => { ev.preventDefault(); submit(form, refresh); });
+  return form;
+}
+
+export function jobsView(root, timing) {
+  const table = el("table", { id: "jobs-table" }, el("thead", {}, el("tr", {},
+    ...["id", "preset", "mu_s [-]", "mu_r [-]", "speed [rpm]", "status", "progress, ETA", "AoR [deg]", ""]
+      .map((h) => el("th", {}, h)))), el("tbody", {}));
+  const summary = el("p", { id: "jobs-summary" });
+  const sweeps = el("ul", { id: "sweeps" });
+  let refresh;
+  const form = buildForm(() => refresh());
+  root.replaceChildren(el("h2", {}, "Post"), form, el("h2", {}, "Jobs"), summary, table,
+    el("h2", {}, "Sweeps posted from this page"), sweeps);
+
+  refresh = async () => {
+    const { data, changed } = await get(`/v1/jobs?limit=${kPage}`);
+    if (changed) {
+      const started = performance.now();
+      const counts = {};
+      for (const j of data.jobs) counts[j.status] = (counts[j.status] || 0) + 1;
+      summary.textContent = `${data.total} jobs; the newest ${data.jobs.length}: ` +
+        Object.entries(counts).map(([s, n]) => `${n} ${s}`).join(", ");
+      table.tBodies[0].replaceChildren(...data.jobs.map((j) => row(j, refresh)));
+      timing.rendered(performance.now() - started);
+    }
+    const items = [];
+    for (const id of sweepIds()) {
+      const s = await getData(`/v1/sweeps/${id}`);
+      const c = s.counts || {};
+      items.push(el("li", { "data-sweep": id }, `sweep ${id} (${s.kind}): ${s.total} jobs, ` +
+        `${Math.round(100 * s.progress)} % done` + (s.eta_s !== null ? `, ETA ${fmt(s.eta_s, 2)} s` : "") +
+        ` — ${Object.entries(c).filter(([, n]) => n).map(([k, n]) => `${n} ${k}`).join(", ")}`));
+    }
+    sweeps.replaceChildren(...items);
+  };
+  return refresh;
+}
