@@ -12,10 +12,13 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   curl
 )
-# Node.js and npm run the OpenAPI contract test (tests/openapi); any node and npm on PATH will do.
+# Node.js and npm run the OpenAPI contract test (tests/openapi) and the dashboard's browser test
+# (tests/web); any node and npm on PATH will do. The browser test drives Debian's chromium
+# (/usr/bin/chromium) with playwright-core, which CTest installs by `npm ci` into the build folder.
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   packages+=(nodejs npm)
 fi
+packages+=(chromium)
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(wrk nginx-light linux-perf valgrind hyperfine)
 fi

@@ -1,0 +1,297 @@
+// The dashboard in a real browser: starts `repose serve` on a fresh store in a temporary folder,
+// imports 2000 results of the paper preset, runs three tiny jobs and stores a measured dataset,
+// then drives Debian's chromium (playwright-core) through every view: each plot must hold the
+// data (marks counted in the DOM against the API's own numbers), its axes must name their units,
+// a bad form value must show the API's error beside its field, the job view must grow while the
+// job runs, and no console error may occur (except the refusals the test provokes). Then 50
+// quick jobs are posted and kept running to time the jobs and model views under load. Saves a
+// screenshot of every view and prints the first-paint and update times.
+//
+// Usage (from a folder holding node_modules, see CMakeLists.txt):
+//   node dashboard_test.mjs PATH/TO/repose OUT_DIR
+// Exits 77 (CTest's skip) when /usr/bin/chromium is missing: deploy/setup.sh installs it.
+import { spawn } from "node:child_process";
+import fs from "node:fs";
+import os from "node:os";
+import path from "node:path";
+
+const [binary, outDir] = process.argv.slice(2);
+if (!binary || !outDir) {
+  console.error("usage: node dashboard_test.mjs PATH/TO/repose OUT_DIR");
+  process.exit(2);
+}
+const kChromium = "/usr/bin/chromium";
+if (!fs.existsSync(kChromium)) {
+  console.log(`SKIP: ${kChromium} is missing (deploy/setup.sh installs Debian's chromium)`);
+  process.exit(77);
+}
+const { chromium } = await import("playwright-core");
+
+const t0 = Date.now();
+const elapsed = () => `${((Date.now() - t0) / 1000).toFixed(1)} s`;
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const failures = [];
+function check(ok, what) {
+  if (!ok) {
+    failures.push(what);
+    console.error("FAIL " + what);
+  }
+  return ok;
+}
+fs.mkdirSync(outDir, { recursive: true });
+
+// --- the server: niced, so that 50 running jobs leave the browser its share of the cores ------
+
+const state = fs.mkdtempSync(path.join(os.tmpdir(), "repose-web-"));
+const server = spawn("nice", ["-n", "10", binary, "serve", "--db", path.join(state, "repose.db"),
+  "--port", "0", "--workers", "56", "--threads-per-job", "1"],
+  { stdio: ["ignore", "pipe", "pipe"] });
+let log = "";
+const port = await new Promise((resolve, reject) => {
+  const timer = setTimeout(() => reject(new Error("no listening line in 30 s:\n" + log)), 30000);
+  const scan = (chunk) => {
+    log = (log + chunk).slice(-20000);
+    const found = /listening on http:\/\/127\.0\.0\.1:(\d+)/.exec(log);
+    if (found) {
+      clearTimeout(timer);
+      resolve(Number(found[1]));
+    }
+  };
+  server.stdout.on("data", scan);
+  server.stderr.on("data", scan);
+  server.on("exit", (code) => reject(new Error(`repose exited (${code}):\n${log}`)));
+});
+const base = `http://127.0.0.1:${port}`;
+
+async function api(method, target, body, type = "application/json") {
+  const init = { method, headers: {} };
+  if (body !== undefined) {
+    init.body = typeof body === "string" ? body : JSON.stringify(body);
+    init.headers["Content-Type"] = type;
+  }
+  const r = await fetch(base + target, init);
+  const text = await r.text();
+  if (!r.ok) throw new Error(`${method} ${target} -> ${r.status}: ${text.slice(0, 300)}`);
+  return JSON.parse(text);
+}
+async function until(what, probe, timeoutMs) {
+  const end = Date.now() + timeoutMs;
+  for (;;) {
+    const got = await probe();
+    if (got) return got;
+    if (Date.now() > end) throw new Error(`${what}: not within ${timeoutMs / 1000} s`);
+    await sleep(500);
+  }
+}
+
+// Paper eq. 3 with its coefficients, the truth the imported results scatter around.
+function eq3(mu_s, mu_r, rpm, d = 0.14) {
+  const w = (rpm * Math.PI) / 30, fr = Math.sqrt((w * w * d) / (2 * 9.81));
+  const friction = (1.37 * mu_s * mu_s * (mu_r + 0.11)) / ((mu_s * mu_s + 0.02) * (mu_r + 0.35));
+  return 19.07 * (1 + 0.82 * fr) * (1 + friction);
+}
+let seed = 7;
+const random = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+
+const kSpeeds = [5, 10, 20, 30];
+let csv = "rpm,mu_s,mu_r,aor_deg,aor_sd_deg\n";
+for (const rpm of kSpeeds)
+  for (let i = 0; i < 25; ++i)
+    for (let j = 0; j < 20; ++j) {
+      const mu_s = 0.1 + 0.0375 * i, mu_r = 0.02 + 0.025 * j;
+      csv += `${rpm},${mu_s.toFixed(4)},${mu_r.toFixed(4)},${(eq3(mu_s, mu_r, rpm) + 0.6 * (random() - 0.5)).toFixed(4)},0.3\n`;
+    }
+const imported = await api("POST", "/v1/results/import?preset=paper&source=synthetic", csv, "text/csv");
+check(imported.imported === 2000, `imported 2000 results (got ${imported.imported})`);
+const tinyJobs = [];
+for (const [mu_s, mu_r, rpm] of [[0.5, 0.1, 20], [0.8, 0.35, 20], [0.3, 0.2, 30]])
+  tinyJobs.push((await api("POST", "/v1/jobs", { preset: "tiny", mu_s, mu_r, rpm })).id);
+// A plant dataset whose AoR rises 4 % over the humidity range (the closed loop's test case).
+const rows = [];
+for (let i = 0; i < 30; ++i) {
+  const rpm = 2 + 43 * random(), h = 20 + 60 * random(), t = 15 + 20 * random();
+  const fr = Math.sqrt(((rpm * Math.PI) / 30) ** 2 * 0.14 / 19.62);
+  const aor = 35.88 * (1 + 0.616 * fr) * (1 + (0.04 * (h - 50)) / 30) + 0.3 * (random() - 0.5);
+  rows.push({ rpm, aor_deg: aor, aor_sd_deg: 0.3, humidity_pct: h, temperature_c: t });
+}
+await api("POST", "/v1/measurements", { name: "plant", mu_s: 0.8, mu_r: 0.35, rows });
+console.log(`server on ${base}: 2000 results imported, tiny jobs ${tinyJobs.join(", ")} posted (${elapsed()})`);
+
+// --- the browser ---------------------------------------------------------------------------
+
+const browser = await chromium.launch({ executablePath: kChromium, args: ["--no-sandbox"] });
+const page = await browser.newPage({ viewport: { width: 1500, height: 1100 } });
+const consoleErrors = [];
+let expectedRefusals = 0; // failed loads the test provokes on purpose (a 422 per bad form value)
+page.on("console", (m) => {
+  if (m.type() !== "error") return;
+  if (expectedRefusals > 0 && /status of (400|422)/.test(m.text())) {
+    expectedRefusals--;
+    return;
+  }
+  consoleErrors.push(`${m.text()} (${m.location().url})`);
+});
+page.on("pageerror", (e) => consoleErrors.push(`page error: ${e.message}`));
+
+const timings = {};
+async function open(hash, view) {
+  const started = Date.now();
+  await page.goto(`${base}/${hash}`);
+  if (hash) await page.evaluate((h) => { if (location.hash !== h) location.hash = h; }, hash);
+  await page.waitForFunction((v) => document.body.dataset.painted === v, view, { timeout: 60000 });
+  const t = await page.evaluate(() => window.reposeTimings.firstPaint_ms);
+  console.log(`view ${hash || "/"}: first paint ${t.toFixed(0)} ms after navigation (${Date.now() - started} ms wall)`);
+  return t;
+}
+const count = (selector) => page.locator(selector).count();
+async function axisText(container) {
+  return page.evaluate((c) => [...document.querySelectorAll(`${c} svg text, ${c} figure div`)]
+    .map((t) => t.textContent).join(" | "), container);
+}
+function checkLabels(text, labels, where) {
+  for (const label of labels) check(text.includes(label), `${where}: axis label "${label}" (has: ${text.slice(0, 400)})`);
+}
+async function shot(name) {
+  const file = path.join(outDir, `${name}.png`);
+  await page.screenshot({ path: file, fullPage: true });
+  console.log(`screenshot ${file}`);
+}
+// Points of a Plot line (one path: M, then an L per further point).
+async function linePoints(selector) {
+  return page.evaluate((s) => {
+    const p = document.querySelector(s);
+    return p ? (p.getAttribute("d").match(/[ML]/g) || []).length : 0;
+  }, selector);
+}
+
+try {
+  // Jobs and sweeps: the table, progress bars, a refused value beside its field, a sweep posted.
+  await open("#jobs", "jobs");
+  check(await count("#jobs-table tbody tr") === 3, "jobs view lists the 3 jobs");
+  check(await count("#jobs-table .bar .fill") === 3, "jobs view: a progress bar per job");
+  await page.fill('#post-form input[name="mu_s"]', "-1");
+  expectedRefusals++;
+  await page.click('#post-form button[type="submit"]');
+  const fieldError = page.locator('#post-form .field-error[data-field="mu_s"]');
+  await fieldError.filter({ hasText: /mu_s/ }).waitFor({ timeout: 10000 });
+  console.log(`bad mu_s shows beside the field: "${await fieldError.textContent()}"`);
+  await shot("jobs-form-error");
+  await page.selectOption('#post-form select[name="kind"]', "sweep");
+  await page.fill('#post-form input[name="mu_s"]', "0.5");
+  await page.fill('#post-form input[name="mu_r"]', "0.1");
+  await page.fill('#post-form input[name="rpm"]', "20");
+  await page.click('#post-form button[type="submit"]');
+  await page.locator("#sweeps li").first().waitFor({ timeout: 10000 });
+  check(/1 jobs/.test(await page.textContent("#sweeps li")), "the posted sweep is listed with its job");
+  check((await fieldError.textContent()) === "", "a good value clears the field's error");
+  await shot("jobs");
+
+  // One job while it runs: the series grows in the page.
+  const watched = tinyJobs[2];
+  await open(`#job/${watched}`, "job");
+  const seen = [];
+  await until(`job ${watched} rotating and then done`, async () => {
+    const job = await api("GET", `/v1/jobs/${watched}`);
+    const n = await linePoints("#series-chart .aor-line path");
+    if (job.status === "running" && n > 0 && n !== seen[seen.length - 1]) seen.push(n);
+    return job.status !== "running" && job.status !== "queued";
+  }, 240000);
+  check(seen.length >= 2 && seen[seen.length - 1] > seen[0],
+    `job view: the AoR series grows while job ${watched} runs (points seen: ${seen.join(", ")})`);
+
+  // Finished jobs: Fig. 5 and the bed.
+  for (const id of tinyJobs)
+    await until(`tiny job ${id} done`, async () => (await api("GET", `/v1/jobs/${id}`)).status === "done", 240000);
+  const jobId = tinyJobs[0];
+  await open(`#job/${jobId}`, "job");
+  const job = await api("GET", `/v1/jobs/${jobId}`);
+  const series = await api("GET", `/v1/jobs/${jobId}/series`);
+  const snap = await api("GET", `/v1/jobs/${jobId}/snapshot`);
+  await page.waitForFunction((n) => document.querySelectorAll("#bed-chart .particles circle").length === n,
+    snap.n_particles, { timeout: 10000 }).catch(() => {});
+  check(await linePoints("#series-chart .aor-line path") === series.t_s.length, `job view: ${series.t_s.length} AoR samples drawn`);
+  check(await linePoints("#series-chart .moving-mean path") === series.t_s.length, "job view: the moving mean drawn");
+  check(await linePoints("#std-chart .moving-std path") === series.t_s.length, "job view: the moving std drawn");
+  check(await count("#series-chart .steady-window rect") === 1, "job view: the steady window shaded");
+  check(snap.n_particles === job.result.n_particles && snap.t_s > 0, `the snapshot holds the result's ${job.result.n_particles} particles`);
+  check(await count("#bed-chart .particles circle") === snap.n_particles, `job view: ${snap.n_particles} particles drawn`);
+  checkLabels(await axisText("#view"), ["t [s]", "AoR [deg]", "moving std [deg]", "x [m]", "z [m]", "speed [m/s]"], "job view");
+  check((await page.textContent("#result-table")).includes(job.result.aor_mean_deg.toPrecision(5)), "job view: the result's mean AoR");
+  await shot("job");
+
+  // The model: its fit of the 2000 results, Fig. 6 and Fig. 7, the predict form.
+  await until("a fitted paper model", async () =>
+    (await api("GET", "/v1/model/versions?preset=paper")).versions.some((v) => v.version > 0), 60000);
+  timings.model = await open("#model", "model");
+  const atSpeed = 500; // imported results at 20 rpm
+  check(await count("#surface-chart .result-markers circle") === atSpeed, `model view: ${atSpeed} result markers at 20 rpm`);
+  check(await count("#surface-chart .surface image") === 1, "model view: the predicted surface");
+  check(await count("#surface-chart .contours path") >= 5, "model view: contour lines");
+  check(await count("#section-chart .section-points circle") === 25, "model view: the 25 results of the cross-section");
+  check(await count("#section-chart .band-pi95 path") === 1 && await count("#section-chart .band-ci95 path") === 1, "model view: both 95 % bands");
+  check(await linePoints("#section-chart .prediction-line path") === 41, "model view: the prediction along mu_s");
+  check(await count("#coefficients tr") === 7, "model view: six coefficients with standard errors");
+  check(await count("#versions tr.version") >= 2, "model view: the version history");
+  checkLabels(await axisText("#view"), ["mu_s [-]", "mu_r [-]", "AoR [deg]", "predicted AoR [deg]"], "model view");
+  await page.fill('#predict-form input[name="rpm"]', "0");
+  expectedRefusals++;
+  await page.click('#predict-form button[type="submit"]');
+  await page.locator('#predict-form .field-error[data-field="rpm"]').filter({ hasText: /rpm/ }).waitFor({ timeout: 10000 });
+  await page.fill('#predict-form input[name="rpm"]', "20");
+  await page.fill('#predict-form input[name="mu_s"]', "1.5");
+  await page.click('#predict-form button[type="submit"]');
+  await page.locator("#prediction").filter({ hasText: "EXTRAPOLATION" }).waitFor({ timeout: 10000 });
+  check(/interval of the mean \[.*of a new run \[/.test(await page.textContent("#prediction")), "predict form: both intervals");
+  await shot("model");
+
+  // Measurements and diagnosis.
+  await open("#diagnosis", "diagnosis");
+  check(await count("#parity-chart .parity-points circle") === 60, "diagnosis view: 30 rows before and after");
+  for (const v of ["rpm", "humidity_pct", "temperature_c"])
+    check(await count(`#residuals-${v} .residual-points circle`) === 60, `diagnosis view: residuals against ${v}`);
+  checkLabels(await axisText("#view"), ["predicted AoR [deg]", "measured AoR [deg]", "residual [deg]", "speed [rpm]", "humidity_pct [pct]"], "diagnosis view");
+  check(/accepting/.test(await page.textContent("#diagnosis-summary")), "diagnosis view: the accepted effect named");
+  await shot("diagnosis");
+
+  // Load: 50 running jobs and 2000 results.
+  const quick = [];
+  for (let k = 0; k < 50; ++k) quick.push((await api("POST", "/v1/jobs", { preset: "quick", rpm: 10 + 0.5 * k })).id);
+  await until("50 jobs running", async () => (await api("GET", "/v1/jobs?status=running&limit=1")).total >= 50, 60000);
+  timings.jobs = await open("#jobs", "jobs");
+  await sleep(10000);
+  const updates = await page.evaluate(() => window.reposeTimings.updates);
+  check(await count("#jobs-table tr.running") >= 50, "jobs view under load: 50 running jobs listed");
+  check(updates.length >= 2, `jobs view under load: redrawn as the jobs change (${updates.length} updates in 10 s)`);
+  await shot("jobs-load");
+  timings.modelLoaded = await open("#model", "model");
+  const sorted = (a) => [...a].sort((x, y) => x - y);
+  const cycles = sorted(updates.map((u) => u.cycle_ms)), draws = sorted(updates.map((u) => u.draw_ms));
+  const median = (a) => a[Math.floor(a.length / 2)] ?? NaN;
+  console.log(`TIMING with 2000 results and 50 running jobs (chromium ${browser.version()}):`);
+  console.log(`  jobs view: first paint ${timings.jobs.toFixed(0)} ms; update (poll + redraw of 100 rows) ` +
+    `median ${median(cycles).toFixed(0)} ms, max ${cycles[cycles.length - 1].toFixed(0)} ms (redraw alone median ${median(draws).toFixed(1)} ms) over ${updates.length} updates`);
+  console.log(`  model view: first paint ${timings.modelLoaded.toFixed(0)} ms (${timings.model.toFixed(0)} ms with 3 tiny jobs running)`);
+  const traffic = await page.evaluate(() => window.reposeTimings.traffic);
+  console.log(`  conditional GETs: ${traffic.notModified} of ${traffic.requests} requests answered 304 on the model view`);
+  // The page's own work stays small; the rest of a cycle is the server answering while 50 DEM
+  // jobs share this machine's cores with it.
+  check(median(draws) < 250 && timings.jobs < 15000,
+    "the jobs view stays responsive under load (redraw of 100 rows < 250 ms, first paint < 15 s)");
+  for (const id of quick) await api("DELETE", `/v1/jobs/${id}`);
+  check(consoleErrors.length === 0, `no console error (got: ${consoleErrors.join("; ")})`);
+} catch (e) {
+  failures.push(String(e.stack || e));
+  console.error("FAIL " + (e.stack || e));
+  await shot("failure").catch(() => {});
+} finally {
+  await browser.close();
+  server.kill("SIGTERM");
+  await new Promise((r) => server.on("exit", r));
+  fs.rmSync(state, { recursive: true, force: true });
+}
+console.log(`browser test took ${elapsed()}`);
+if (failures.length) {
+  console.log(`${failures.length} failed`);
+  process.exit(1);
+}
+console.log("every view holds its data");
