@@ -61,7 +61,10 @@ class Client:
         return json.loads(text) if kind.startswith("application/json") else text
 
     def get_root(self):
-        """Dashboard page (web/index.html): health, model, jobs, a predict form.
+        """The dashboard (web/index.html): jobs and sweeps, one job's AoR trace and bed, the
+        model's surface and intervals, measurements and diagnosis.
+
+        Fed by the public routes only; its scripts and the plotting library are /assets/{name}.
 
         GET /
 
@@ -72,6 +75,26 @@ class Client:
             ApiError: any error status
         """
         return self._call("GET", "/")
+
+    def get_asset(self, name, *, accept='text/css'):
+        """A file of the dashboard: its scripts, style sheet and the vendored plotting library
+        (Observable Plot, d3).
+
+        Served from the binary with an ETag and Cache-Control: no-cache.
+
+        GET /assets/{name}
+
+        Args:
+            name (str, required): the resource's name (an unknown one is a 404)
+            accept: the answer's media type, one of text/css, text/javascript
+
+        Returns:
+            text/css text (str); text/javascript text (str)
+
+        Raises:
+            ApiError: 404, or any other error status
+        """
+        return self._call("GET", f"/assets/{int(name)}", accept=accept)
 
     def get_metrics(self):
         """Prometheus metrics: jobs by status, queue depth, request counts and latency, engine
@@ -360,6 +383,27 @@ class Client:
         """
         return self._call("GET", f"/v1/jobs/{int(id)}/series", accept=accept)
 
+    def get_job_snapshot(self, id):
+        """The latest particle state of a job, for a picture of the bed.
+
+        Stored about every simulated second while the job rotates, and at its end (jobs run by the
+        local executor; Slurm runs have none). Positions are in the drum's cross-section (x
+        horizontal, z up, from the axis). Before the first one, t_s is null and the arrays are
+        empty.
+
+        GET /v1/jobs/{id}/snapshot
+
+        Args:
+            id (int >= 1, required): the resource's id (a positive integer; else 404)
+
+        Returns:
+            Snapshot (dict): drum_diameter_m, job_id, n_particles, particles, status, t_s
+
+        Raises:
+            ApiError: 404, or any other error status
+        """
+        return self._call("GET", f"/v1/jobs/{int(id)}/snapshot")
+
     def get_measurements(self):
         """List the stored measured datasets.
 
@@ -406,6 +450,24 @@ class Client:
         query = {"name": name}
         return self._call("POST", "/v1/measurements", query=query, body=body,
                           content_type=content_type)
+
+    def get_measurement(self, name):
+        """One stored dataset's rows, column by column, as the model reads them.
+
+        Speeds as both froude and rpm, every covariate, and the label columns.
+
+        GET /v1/measurements/{name}
+
+        Args:
+            name (str, required): the resource's name (an unknown one is a 404)
+
+        Returns:
+            DatasetRows (dict): columns, covariates, labels, n, name
+
+        Raises:
+            ApiError: 404, or any other error status
+        """
+        return self._call("GET", f"/v1/measurements/{int(name)}")
 
     def get_model(self, *, preset=None, model_version=None):
         """The model answering predictions: version, form, coefficients, stderr, chi2_dof, n,

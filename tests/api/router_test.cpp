@@ -104,7 +104,7 @@ TEST(Router, GetAnswersCarryAnETagAndRevalidateTo304) {
   Request post = make("POST", "/v1/things", R"({"size":1})");
   EXPECT_TRUE(router.dispatch(post).etag.empty());
   Request missing = make("GET", "/v1/things/abc");
-  missing.if_none_match = "*";
+  missing.if_none_match = std::string(1, '*');  // (a literal trips GCC 12's -Wrestrict)
   const Response d = router.dispatch(missing);
   EXPECT_EQ(d.status, 404);
   EXPECT_TRUE(d.etag.empty());

@@ -28,7 +28,7 @@ class RemoteTestExecutor final : public Executor {
     }
     callbacks.placed("test:" + std::to_string(job.id));
     if (lose_) {
-      callbacks.finished({JobOutcome::Kind::kLost, {}, {}, "node lost"});
+      callbacks.finished({JobOutcome::Kind::kLost, {}, {}, "node lost", {}});
       return;
     }
     std::lock_guard lock(mutex_);
@@ -48,7 +48,7 @@ class RemoteTestExecutor final : public Executor {
       held.swap(held_);
     }
     for (auto& [id, h] : held)
-      h.callbacks.finished({JobOutcome::Kind::kDetached, {}, {}, "goes on"});
+      h.callbacks.finished({JobOutcome::Kind::kDetached, {}, {}, "goes on", {}});
   }
   ExecutorStatus status() const override { return {"test", {}, 0, 0, 0}; }
 
