@@ -17,7 +17,9 @@ function progressCell(job) {
 
 function aorCell(job) {
   if (job.result) return el("td", {}, `${fmt(job.result.aor_mean_deg, 4)} ± ${fmt(job.result.aor_std_deg, 2)}`);
-  if (job.status === "running" && job.current_aor_deg !== null) return el("td", {}, `${fmt(job.current_aor_deg, 4)} (now)`);
+  // The current AoR means something once the drum turns (the API reports 0 while filling).
+  if (job.status === "running" && job.phase === "rotate" && job.current_aor_deg !== null)
+    return el("td", {}, `${fmt(job.current_aor_deg, 4)} (now)`);
   return el("td", {}, "");
 }
 

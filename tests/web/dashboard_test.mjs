@@ -3,8 +3,9 @@
 // then drives Debian's chromium (playwright-core) through every view: each plot must hold the
 // data (marks counted in the DOM against the API's own numbers), its axes must name their units,
 // a bad form value must show the API's error beside its field, the job view must grow while the
-// job runs, and no console error may occur (except the refusals the test provokes). Then 50
-// quick jobs are posted and kept running to time the jobs and model views under load. Saves a
+// job runs, and no console error may occur (except the refusals the test provokes). Then a
+// second server, whose executor is a stand-in Slurm, holds 2000 results and 50 running jobs to
+// time the jobs and model views under that load. Saves a
 // screenshot of every view and prints the first-paint and update times.
 //
 // Usage (from a folder holding node_modules, see CMakeLists.txt):
@@ -40,28 +41,33 @@ function check(ok, what) {
 }
 fs.mkdirSync(outDir, { recursive: true });
 
-// --- the server: niced, so that 50 running jobs leave the browser its share of the cores ------
+// --- the server ------------------------------------------------------------------------------
 
 const state = fs.mkdtempSync(path.join(os.tmpdir(), "repose-web-"));
-const server = spawn("nice", ["-n", "10", binary, "serve", "--db", path.join(state, "repose.db"),
-  "--port", "0", "--workers", "56", "--threads-per-job", "1"],
-  { stdio: ["ignore", "pipe", "pipe"] });
-let log = "";
-const port = await new Promise((resolve, reject) => {
-  const timer = setTimeout(() => reject(new Error("no listening line in 30 s:\n" + log)), 30000);
-  const scan = (chunk) => {
-    log = (log + chunk).slice(-20000);
-    const found = /listening on http:\/\/127\.0\.0\.1:(\d+)/.exec(log);
-    if (found) {
-      clearTimeout(timer);
-      resolve(Number(found[1]));
-    }
-  };
-  server.stdout.on("data", scan);
-  server.stderr.on("data", scan);
-  server.on("exit", (code) => reject(new Error(`repose exited (${code}):\n${log}`)));
-});
-const base = `http://127.0.0.1:${port}`;
+const servers = [];
+// Starts `repose serve ARGS` on a store of its own in `state` and resolves to its base URL.
+async function serve(name, args, env = process.env) {
+  const server = spawn(binary, ["serve", "--db", path.join(state, `${name}.db`), "--port", "0", ...args],
+    { stdio: ["ignore", "pipe", "pipe"], env });
+  servers.push(server);
+  let log = "";
+  const port = await new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error("no listening line in 30 s:\n" + log)), 30000);
+    const scan = (chunk) => {
+      log = (log + chunk).slice(-20000);
+      const found = /listening on http:\/\/127\.0\.0\.1:(\d+)/.exec(log);
+      if (found) {
+        clearTimeout(timer);
+        resolve(Number(found[1]));
+      }
+    };
+    server.stdout.on("data", scan);
+    server.stderr.on("data", scan);
+    server.on("exit", (code) => reject(new Error(`repose exited (${code}):\n${log}`)));
+  });
+  return `http://127.0.0.1:${port}`;
+}
+let base = await serve("repose", ["--workers", "3", "--threads-per-job", "1"]);
 
 async function api(method, target, body, type = "application/json") {
   const init = { method, headers: {} };
@@ -103,6 +109,18 @@ for (const rpm of kSpeeds)
     }
 const imported = await api("POST", "/v1/results/import?preset=paper&source=synthetic", csv, "text/csv");
 check(imported.imported === 2000, `imported 2000 results (got ${imported.imported})`);
+
+// A stand-in for Slurm's commands (the executor's only contact with a cluster): every submitted
+// job is RUNNING until scancel, and costs no CPU, so that 50 running jobs load the dashboard and
+// the API, not this machine's two cores (50 local DEM runs would make every answer wait).
+const fakeSlurm = path.join(state, "fake-slurm");
+fs.mkdirSync(fakeSlurm);
+const script = (name, body) => fs.writeFileSync(path.join(fakeSlurm, name), `#!/bin/sh\nd=${fakeSlurm}\n${body}\n`, { mode: 0o755 });
+script("sbatch", 'n=$(cat $d/next 2>/dev/null || echo 1001); echo $((n + 1)) > $d/next; echo $n >> $d/jobs; echo $n');
+script("squeue", 'touch $d/jobs; for id in $(cat $d/jobs); do echo "$id|RUNNING|None|/tmp"; done');
+script("scancel", 'grep -vx "$1" $d/jobs > $d/jobs.new; mv $d/jobs.new $d/jobs');
+script("scontrol", 'echo "JobId=$4 JobState=CANCELLED Reason=None ExitCode=0:0 WorkDir=/tmp"');
+script("sacct", 'echo "CANCELLED|0:0|None|/tmp"');
 const tinyJobs = [];
 for (const [mu_s, mu_r, rpm] of [[0.5, 0.1, 20], [0.8, 0.35, 20], [0.3, 0.2, 30]])
   tinyJobs.push((await api("POST", "/v1/jobs", { preset: "tiny", mu_s, mu_r, rpm })).id);
@@ -134,10 +152,11 @@ page.on("console", (m) => {
 page.on("pageerror", (e) => consoleErrors.push(`page error: ${e.message}`));
 
 const timings = {};
+let loads = 0;
 async function open(hash, view) {
   const started = Date.now();
-  await page.goto(`${base}/${hash}`);
-  if (hash) await page.evaluate((h) => { if (location.hash !== h) location.hash = h; }, hash);
+  // A fresh load each time (the query makes it another document, where only the hash differs).
+  await page.goto(`${base}/?load=${++loads}${hash}`);
   await page.waitForFunction((v) => document.body.dataset.painted === v, view, { timeout: 60000 });
   const t = await page.evaluate(() => window.reposeTimings.firstPaint_ms);
   console.log(`view ${hash || "/"}: first paint ${t.toFixed(0)} ms after navigation (${Date.now() - started} ms wall)`);
@@ -254,12 +273,27 @@ try {
   await shot("diagnosis");
 
   // Load: 50 running jobs and 2000 results.
+  base = await serve("load", ["--executor", "slurm", "--slurm-workdir", path.join(state, "slurm"),
+    "--slurm-max-jobs", "60", "--slurm-poll-s", "1"], { ...process.env, PATH: `${fakeSlurm}:${process.env.PATH}` });
+  await api("POST", "/v1/results/import?preset=paper&source=synthetic", csv, "text/csv");
   const quick = [];
   for (let k = 0; k < 50; ++k) quick.push((await api("POST", "/v1/jobs", { preset: "quick", rpm: 10 + 0.5 * k })).id);
   await until("50 jobs running", async () => (await api("GET", "/v1/jobs?status=running&limit=1")).total >= 50, 60000);
+  await until("a fitted paper model", async () =>
+    (await api("GET", "/v1/model/versions?preset=paper")).versions.some((v) => v.version > 0), 60000);
   timings.jobs = await open("#jobs", "jobs");
-  await sleep(10000);
+  // The jobs change while they run: a progress file in each run directory, as `repose run` writes.
+  // The executor's run directories: slurm/job-ID/attempt-N.
+  const subdirs = (dir) => fs.readdirSync(dir, { withFileTypes: true })
+    .filter((e) => e.isDirectory()).map((e) => path.join(dir, e.name));
+  const runDirs = () => subdirs(path.join(state, "slurm")).flatMap(subdirs);
+  for (let step = 1; step <= 8; ++step) {
+    const progress = { phase: "rotate", fraction: step / 10, eta_s: 100 - 10 * step, current_aor_deg: 30 + step, steady: false };
+    for (const dir of runDirs()) fs.writeFileSync(path.join(dir, "progress.json"), JSON.stringify(progress));
+    await sleep(1250);
+  }
   const updates = await page.evaluate(() => window.reposeTimings.updates);
+  const traffic = await page.evaluate(() => window.reposeTimings.traffic);
   check(await count("#jobs-table tr.running") >= 50, "jobs view under load: 50 running jobs listed");
   check(updates.length >= 2, `jobs view under load: redrawn as the jobs change (${updates.length} updates in 10 s)`);
   await shot("jobs-load");
@@ -267,16 +301,16 @@ try {
   const sorted = (a) => [...a].sort((x, y) => x - y);
   const cycles = sorted(updates.map((u) => u.cycle_ms)), draws = sorted(updates.map((u) => u.draw_ms));
   const median = (a) => a[Math.floor(a.length / 2)] ?? NaN;
+  const ms = (v) => (v === undefined || Number.isNaN(v) ? "n/a" : v.toFixed(0));
   console.log(`TIMING with 2000 results and 50 running jobs (chromium ${browser.version()}):`);
-  console.log(`  jobs view: first paint ${timings.jobs.toFixed(0)} ms; update (poll + redraw of 100 rows) ` +
-    `median ${median(cycles).toFixed(0)} ms, max ${cycles[cycles.length - 1].toFixed(0)} ms (redraw alone median ${median(draws).toFixed(1)} ms) over ${updates.length} updates`);
+  console.log(`  jobs view: first paint ${timings.jobs.toFixed(0)} ms; update (poll + redraw of the table) ` +
+    `median ${ms(median(cycles))} ms, max ${ms(cycles[cycles.length - 1])} ms (redraw alone median ${ms(median(draws))} ms) over ${updates.length} updates`);
   console.log(`  model view: first paint ${timings.modelLoaded.toFixed(0)} ms (${timings.model.toFixed(0)} ms with 3 tiny jobs running)`);
-  const traffic = await page.evaluate(() => window.reposeTimings.traffic);
-  console.log(`  conditional GETs: ${traffic.notModified} of ${traffic.requests} requests answered 304 on the model view`);
+  console.log(`  conditional GETs on the jobs view: ${traffic.notModified} of ${traffic.requests} answered 304 (unchanged)`);
   // The page's own work stays small; the rest of a cycle is the server answering while 50 DEM
   // jobs share this machine's cores with it.
-  check(median(draws) < 250 && timings.jobs < 15000,
-    "the jobs view stays responsive under load (redraw of 100 rows < 250 ms, first paint < 15 s)");
+  check(timings.jobs < 3000 && median(cycles) < 1000 && median(draws) < 250,
+    "the jobs view stays responsive under load (first paint < 3 s, update < 1 s, redraw < 250 ms)");
   for (const id of quick) await api("DELETE", `/v1/jobs/${id}`);
   check(consoleErrors.length === 0, `no console error (got: ${consoleErrors.join("; ")})`);
 } catch (e) {
@@ -285,8 +319,10 @@ try {
   await shot("failure").catch(() => {});
 } finally {
   await browser.close();
-  server.kill("SIGTERM");
-  await new Promise((r) => server.on("exit", r));
+  for (const server of servers) {
+    server.kill("SIGTERM");
+    await new Promise((r) => (server.exitCode !== null ? r() : server.on("exit", r)));
+  }
   fs.rmSync(state, { recursive: true, force: true });
 }
 console.log(`browser test took ${elapsed()}`);
