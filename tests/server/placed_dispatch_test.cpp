@@ -28,7 +28,7 @@ class RemoteTestExecutor final : public Executor {
     }
     callbacks.placed("test:" + std::to_string(job.id));
     if (lose_) {
-      callbacks.finished({JobOutcome::Kind::kLost, {}, {}, "node lost"});
+      callbacks.finished({JobOutcome::Kind::kLost, {}, {}, "node lost", {}});
       return;
     }
     std::lock_guard lock(mutex_);
@@ -48,7 +48,7 @@ class RemoteTestExecutor final : public Executor {
       held.swap(held_);
     }
     for (auto& [id, h] : held)
-      h.callbacks.finished({JobOutcome::Kind::kDetached, {}, {}, "goes on"});
+      h.callbacks.finished({JobOutcome::Kind::kDetached, {}, {}, "goes on", {}});
   }
   ExecutorStatus status() const override { return {"test", {}, 0, 0, 0}; }
 
@@ -99,7 +99,7 @@ TEST_F(PlacedDispatchTest, ALostRunIsRunAgainUpToTheLimitThenFailedWithTheReason
   auto executor = std::make_unique<RemoteTestExecutor>(/*lose=*/true);
   RemoteTestExecutor* remote = executor.get();
   const auto id = queue("a");
-  Dispatcher dispatcher(store_->jobs(), std::move(executor), nullptr, nullptr);
+  Dispatcher dispatcher(store_->jobs(), store_->snapshots(), std::move(executor), nullptr, nullptr);
   dispatcher.start();
   ASSERT_TRUE(
       wait_for([&] { return store_->jobs().get(id)->status == storage::JobStatus::kFailed; }));
@@ -115,7 +115,8 @@ TEST_F(PlacedDispatchTest, ADetachedJobStaysRunningAndTheNextStartReattaches) {
   {
     auto executor = std::make_unique<RemoteTestExecutor>(false);
     RemoteTestExecutor* remote = executor.get();
-    Dispatcher dispatcher(store_->jobs(), std::move(executor), nullptr, nullptr);
+    Dispatcher dispatcher(store_->jobs(), store_->snapshots(), std::move(executor), nullptr,
+                          nullptr);
     dispatcher.start();
     ASSERT_TRUE(wait_for([&] { return remote->holds(id); }));
     dispatcher.stop();  // detaches: the job goes on "remotely"
@@ -127,7 +128,7 @@ TEST_F(PlacedDispatchTest, ADetachedJobStaysRunningAndTheNextStartReattaches) {
   EXPECT_EQ(store_->jobs().recover_interrupted(Dispatcher::kMaxAttempts, true).kept, 1);
   auto executor = std::make_unique<RemoteTestExecutor>(false);
   RemoteTestExecutor* remote = executor.get();
-  Dispatcher dispatcher(store_->jobs(), std::move(executor), nullptr, nullptr);
+  Dispatcher dispatcher(store_->jobs(), store_->snapshots(), std::move(executor), nullptr, nullptr);
   dispatcher.start();
   ASSERT_EQ(remote->attached(), std::vector<std::string>{"test:" + std::to_string(id)});
   ASSERT_TRUE(remote->finish_done(id));
