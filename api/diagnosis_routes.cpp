@@ -187,9 +187,11 @@ struct Loaded {
   model::MeasurementSet set;
 };
 
-Loaded load_dataset(storage::MeasurementDatasets& store, const std::string& name) {
+// `field` is what names the dataset in the request: the `dataset` parameter, or a path's {name}.
+Loaded load_dataset(storage::MeasurementDatasets& store, const std::string& name,
+                    const char* field = "dataset") {
   auto rec = store.get(name);
-  if (!rec) throw ApiError(404, "not_found", "no dataset named '" + name + "'", "dataset");
+  if (!rec) throw ApiError(404, "not_found", "no dataset named '" + name + "'", field);
   Loaded l{*rec, parse_dataset(rec->format, rec->body)};
   l.set.name = name;
   return l;
@@ -270,7 +272,7 @@ Response list_measurements(storage::MeasurementDatasets& store) {
 // One dataset's rows as the model reads them, column by column: aor_deg, froude, rpm, mu_s, mu_r,
 // drum_diameter_m, aor_sd_deg (when given), every covariate, and the label columns.
 Response get_measurement(storage::MeasurementDatasets& store, const std::string& name) {
-  const Loaded l = load_dataset(store, name);
+  const Loaded l = load_dataset(store, name, "name");
   std::vector<std::string> variables = {"aor_deg", "froude", "rpm",
                                         "mu_s",    "mu_r",   "drum_diameter_m"};
   if (l.set.sd_given) variables.push_back("aor_sd_deg");

@@ -135,13 +135,13 @@ class Client:
             body: the request body, as
                 application/json (dict): a JSON object
                     drum_diameter_m (float in [0.01, 10]): drum diameter, m; default the preset's
-                        drum (paper 0.14, quick 0.14, tiny 0.08)
+                        drum (paper 0.14, quick 0.14, coarse 0.14, tiny 0.08)
                     measurements (list[dict], at most 10000 items, required): AoR measured at drum
                         speeds, in the drum of drum_diameter_m
                     model_version (int in [0, 9007199254740992]): answer with this stored version
                         (0: the paper model) instead of the preset's current one; 404 when unknown
-                    preset (str, one of "paper", "quick", "tiny", default "paper"): the fidelity
-                        whose current model answers
+                    preset (str, one of "paper", "quick", "coarse", "tiny", default "paper"): the
+                        fidelity whose current model answers
                     prior_mu_s (float in [0.05, 1], default 0.8): the sliding friction to choose on
                         the locus
 
@@ -166,8 +166,8 @@ class Client:
             baseline (str, one of "refit", "current", "paper", "paper-table4", default "refit"):
                 the model the residuals are taken from: refit (the base form refit to the data),
                 current (the preset's answering model), or a reference model held fixed
-            preset (str, one of "paper", "quick", "tiny", default "paper"): the preset `current`
-                means, and the one an extension is stored for
+            preset (str, one of "paper", "quick", "coarse", "tiny", default "paper"): the preset
+                `current` means, and the one an extension is stored for
             alpha (float in [1e-09, 0.5], default 0.01): family-wise false-discovery probability
             exclude_outliers (bool, default false): diagnose again without the rows whose residual
                 from the final model lies beyond 4 robust standard deviations (listed in outliers,
@@ -252,70 +252,83 @@ class Client:
                     max_duration_s (auto mode), and the fill needing at most max_particles (at most
                     300000) particles
                     bulk_density_kg_m3 (float in [10, 20000]): Preset values: paper 368, quick 368,
-                        tiny 368
+                        coarse 368, tiny 368
                     contact_law (any): ignored (resolved specs carry it)
                     cylinder_mu_r (float in [0, 10] or "inf"): a number, or "inf" (no slip). Preset
-                        values: paper inf, quick inf, tiny inf
+                        values: paper inf, quick inf, coarse inf, tiny inf
                     cylinder_mu_s (float in [0, 10] or "inf"): a number, or "inf" (no slip). Preset
-                        values: paper inf, quick inf, tiny inf
+                        values: paper inf, quick inf, coarse inf, tiny inf
                     drum_diameter_m (float in (0.01, 2]): Preset values: paper 0.14, quick 0.14,
-                        tiny 0.08
+                        coarse 0.14, tiny 0.08
                     drum_length_m (float in (0.002, 2]): Preset values: paper 0.18, quick 0.027138,
-                        tiny 0.02
+                        coarse 0.0289472, tiny 0.02
                     dt_rayleigh_fraction (float in (0, 0.5]): Preset values: paper 0.2, quick 0.2,
-                        tiny 0.2
-                    dt_s (float in [0, 0.001]): Preset values: paper 0, quick 0, tiny 0
-                    duration_s (float in [0.2, 600]): Preset values: paper 30, quick 30, tiny 30
+                        coarse 0.2, tiny 0.2
+                    dt_s (float in [0, 0.001]): Preset values: paper 0, quick 0, coarse 0, tiny 0
+                    duration_s (float in [0.2, 600]): Preset values: paper 30, quick 30, coarse 30,
+                        tiny 30
                     end_wall_mu_r (float in [0, 10] or "inf"): a number, or "inf" (no slip). Preset
-                        values: paper 0, quick 0, tiny 0
+                        values: paper 0, quick 0, coarse 0, tiny 0
                     end_wall_mu_s (float in [0, 10] or "inf"): a number, or "inf" (no slip). Preset
-                        values: paper 0, quick 0, tiny 0
+                        values: paper 0, quick 0, coarse 0, tiny 0
                     engine_version (str): ignored (resolved specs carry it)
                     fill_fraction (float in (0.02, 0.85]): Preset values: paper 0.4, quick 0.4,
-                        tiny 0.4
+                        coarse 0.4, tiny 0.4
                     force (bool, default false): queue even when an identical spec was posted
                         before
-                    gravity_m_s2 (float in [0.1, 100]): Preset values: paper 9.81, quick 9.81, tiny
-                        9.81
-                    max_duration_s (float in [0.2, 600]): Preset values: paper 60, quick 60, tiny 5
+                    gravity_m_s2 (float in [0.1, 100]): Preset values: paper 9.81, quick 9.81,
+                        coarse 9.81, tiny 9.81
+                    max_duration_s (float in [0.2, 600]): Preset values: paper 60, quick 60, coarse
+                        20, tiny 5
                     max_particles (int in [1, 300000])
                     mode (str, one of "fixed", "auto"): fixed: statistics over [stats_from_s,
                         duration_s]; auto: stop once steady for steady_window_s (or at
                         max_duration_s)
                     modulus_convention (str, one of "literal", "physical")
-                    mu_r (float in [0, 10]): Preset values: paper 0.35, quick 0.35, tiny 0.35
-                    mu_s (float in [0, 10]): Preset values: paper 0.8, quick 0.8, tiny 0.8
+                    mu_r (float in [0, 10]): Preset values: paper 0.35, quick 0.35, coarse 0.35,
+                        tiny 0.35
+                    mu_s (float in [0, 10]): Preset values: paper 0.8, quick 0.8, coarse 0.8, tiny
+                        0.8
                     packing_fraction (float in [0.3, 0.74]): Preset values: paper 0.58, quick 0.58,
-                        tiny 0.58
+                        coarse 0.58, tiny 0.58
                     periodic_axial (bool)
-                    poisson_ratio (float in [0, 0.499]): Preset values: paper 0.4, quick 0.4, tiny
-                        0.4
-                    preset (str, one of "paper", "quick", "tiny", default "quick"): the fidelity
-                        whose values every field not given takes
+                    poisson_ratio (float in [0, 0.499]): Preset values: paper 0.4, quick 0.4,
+                        coarse 0.4, tiny 0.4
+                    preset (str, one of "paper", "quick", "coarse", "tiny", default "quick"): the
+                        fidelity whose values every field not given takes
                     psd (list[dict], at most 100 items): particle size distribution: cumulative
                         volume fraction (0-1) at each diameter, both increasing
-                    psd_scale (float in (0, 100]): Preset values: paper 5, quick 5, tiny 8
-                    restitution (float in (0, 1]): Preset values: paper 0.5, quick 0.5, tiny 0.5
+                    psd_scale (float in (0, 100]): Preset values: paper 5, quick 5, coarse 8, tiny
+                        8
+                    restitution (float in (0, 1]): Preset values: paper 0.5, quick 0.5, coarse 0.5,
+                        tiny 0.5
                     rolling_damping_kg_s (float in [0, 1000]): Preset values: paper 0, quick 0,
-                        tiny 0
-                    rpm (float in [0.1, 200]): Preset values: paper 20, quick 20, tiny 20
+                        coarse 0, tiny 0
+                    rpm (float in [0.1, 200]): Preset values: paper 20, quick 20, coarse 20, tiny
+                        20
                     sample_interval_s (float in [0.01, 1]): Preset values: paper 0.1, quick 0.1,
-                        tiny 0.1
+                        coarse 0.1, tiny 0.1
                     seed (int in [0, 9007199254740992])
                     settle_energy_ratio (float in (0, 1]): Preset values: paper 0.001, quick 0.001,
-                        tiny 0.001
-                    settle_max_s (float in [0.05, 60]): Preset values: paper 5, quick 5, tiny 1
-                    settle_mu_r (float in [0, 10]): Preset values: paper 0, quick 0, tiny 0
-                    settle_mu_s (float in [0, 10]): Preset values: paper 0.5, quick 0.5, tiny 0.5
+                        coarse 0.001, tiny 0.001
+                    settle_max_s (float in [0.05, 60]): Preset values: paper 5, quick 5, coarse 5,
+                        tiny 1
+                    settle_mu_r (float in [0, 10]): Preset values: paper 0, quick 0, coarse 0, tiny
+                        0
+                    settle_mu_s (float in [0, 10]): Preset values: paper 0.5, quick 0.5, coarse
+                        0.5, tiny 0.5
                     shear_modulus_pa (float in [1000, 1000000000000]): Preset values: paper 400000,
-                        quick 400000, tiny 400000
-                    stats_from_s (float in [0, 600]): Preset values: paper 15, quick 15, tiny 15
-                    steady_sem_deg (float in [0, 10]): Preset values: paper 0, quick 0.2, tiny 0
-                    steady_window_s (float in [0.2, 600]): Preset values: paper 10, quick 10, tiny
-                        2
-                    tangential_damping (float in [0, 10]): Preset values: paper 0, quick 0, tiny 0
+                        quick 400000, coarse 400000, tiny 400000
+                    stats_from_s (float in [0, 600]): Preset values: paper 15, quick 15, coarse 15,
+                        tiny 15
+                    steady_sem_deg (float in [0, 10]): Preset values: paper 0, quick 0.2, coarse
+                        0.3, tiny 0
+                    steady_window_s (float in [0.2, 600]): Preset values: paper 10, quick 10,
+                        coarse 6, tiny 2
+                    tangential_damping (float in [0, 10]): Preset values: paper 0, quick 0, coarse
+                        0, tiny 0
                     youngs_modulus_pa (float in [1000, 1000000000000]): Preset values: paper
-                        1.325e+06, quick 1.325e+06, tiny 1.325e+06
+                        1.325e+06, quick 1.325e+06, coarse 1.325e+06, tiny 1.325e+06
 
         Returns:
             Job (dict): attempts, cancel_requested, created, created_at, current_aor_deg, error,
@@ -476,8 +489,8 @@ class Client:
         GET /v1/model
 
         Args:
-            preset (str, one of "paper", "quick", "tiny", default "paper"): the fidelity whose
-                current model answers
+            preset (str, one of "paper", "quick", "coarse", "tiny", default "paper"): the fidelity
+                whose current model answers
             model_version (int in [0, 9007199254740992]): answer with this stored version (0: the
                 paper model) instead of the preset's current one; 404 when unknown
 
@@ -513,8 +526,8 @@ class Client:
                     exclude_outliers (bool, default false): diagnose again without the rows whose
                         residual from the final model lies beyond 4 robust standard deviations
                         (listed in outliers, their rows in excluded_rows)
-                    preset (str, one of "paper", "quick", "tiny", default "paper"): the preset
-                        `current` means, and the one an extension is stored for
+                    preset (str, one of "paper", "quick", "coarse", "tiny", default "paper"): the
+                        preset `current` means, and the one an extension is stored for
 
         Returns:
             Extension (dict): after, baseline, before, dataset, effect, effects, excluded_rows,
@@ -531,8 +544,8 @@ class Client:
         GET /v1/model/versions
 
         Args:
-            preset (str, one of "paper", "quick", "tiny"): only the fits of this fidelity (default:
-                all)
+            preset (str, one of "paper", "quick", "coarse", "tiny"): only the fits of this fidelity
+                (default: all)
 
         Returns:
             ModelVersions (dict): versions
@@ -558,9 +571,9 @@ class Client:
             mu_r (float in [0, 2], required): rolling friction coefficient
             rpm (float in [0.1, 200], required): drum speed, rpm
             diameter_m (float in [0.01, 10]): drum diameter, m; default the preset's drum (paper
-                0.14, quick 0.14, tiny 0.08)
-            preset (str, one of "paper", "quick", "tiny", default "paper"): the fidelity whose
-                current model answers
+                0.14, quick 0.14, coarse 0.14, tiny 0.08)
+            preset (str, one of "paper", "quick", "coarse", "tiny", default "paper"): the fidelity
+                whose current model answers
             model_version (int in [0, 9007199254740992]): answer with this stored version (0: the
                 paper model) instead of the preset's current one; 404 when unknown
             covariates (dict[str, float in [-1000000000000, 1000000000000]]): the covariates a
@@ -601,8 +614,8 @@ class Client:
                         (0: the paper model) instead of the preset's current one; 404 when unknown
                     points (list[dict], at most 10000 items, required): the points to predict,
                         answered in order
-                    preset (str, one of "paper", "quick", "tiny", default "paper"): the fidelity
-                        whose current model answers
+                    preset (str, one of "paper", "quick", "coarse", "tiny", default "paper"): the
+                        fidelity whose current model answers
 
         Returns:
             BatchPrediction (dict): model_version, predictions, preset
@@ -628,11 +641,11 @@ class Client:
             mu_r (float in [0, 2], required): rolling friction coefficient
             aor_deg (float in [0, 90], required): dynamic angle of repose, deg
             diameter_m (float in [0.01, 10]): drum diameter, m; default the preset's drum (paper
-                0.14, quick 0.14, tiny 0.08)
+                0.14, quick 0.14, coarse 0.14, tiny 0.08)
             extrapolate (bool, default false): search every speed below the critical one (0 < Fr <
                 1), not only the model's fitted Froude domain
-            preset (str, one of "paper", "quick", "tiny", default "paper"): the fidelity whose
-                current model answers
+            preset (str, one of "paper", "quick", "coarse", "tiny", default "paper"): the fidelity
+                whose current model answers
             model_version (int in [0, 9007199254740992]): answer with this stored version (0: the
                 paper model) instead of the preset's current one; 404 when unknown
             covariates (dict[str, float in [-1000000000000, 1000000000000]]): the covariates a
@@ -665,7 +678,8 @@ class Client:
         GET /v1/results
 
         Args:
-            preset (str, one of "paper", "quick", "tiny"): only the results of this fidelity
+            preset (str, one of "paper", "quick", "coarse", "tiny"): only the results of this
+                fidelity
             limit (int in [1, 100000], default 1000): page size
             offset (int in [0, 9007199254740992], default 0): results to skip (oldest first)
             format (str, one of "csv", "json"): the body's format (default: JSON, or CSV when
@@ -689,8 +703,8 @@ class Client:
         POST /v1/results/import
 
         Args:
-            preset (str, one of "paper", "quick", "tiny", required): the fidelity the results
-                belong to
+            preset (str, one of "paper", "quick", "coarse", "tiny", required): the fidelity the
+                results belong to
             source (str matching ^[A-Za-z0-9._-]{1,64}$, default "external"): where they come from,
                 stored as import:<source>
             body: the request body, as
@@ -730,8 +744,8 @@ class Client:
                         before
                     grid (dict): every combination becomes a job, at most 2000 in all
                     n (int in [1, 2000]): points to draw (not for paper-grid)
-                    preset (str, one of "paper", "quick", "tiny", default "quick"): the fidelity
-                        whose values every field not given takes
+                    preset (str, one of "paper", "quick", "coarse", "tiny", default "quick"): the
+                        fidelity whose values every field not given takes
                     seed (int in [0, 1000000000000000000], default 1): seed of the design's sampler
 
         Returns:

@@ -31,7 +31,7 @@ struct ServeOptions {
   std::string slurm_repose_path;
   std::string slurm_partition;
   std::string slurm_account;
-  std::string slurm_time_limit = "tiny=00:30:00,quick=04:00:00,paper=3-00:00:00";
+  std::string slurm_time_limit = "tiny=00:30:00,coarse=01:00:00,quick=04:00:00,paper=3-00:00:00";
   std::string slurm_extra_args;  // split on whitespace
   int slurm_max_jobs = 64;
   double slurm_poll_s = 2.0;

@@ -158,7 +158,7 @@ TEST_F(DiagnosisRoutes, OneDatasetsRowsComeColumnByColumn) {
   EXPECT_DOUBLE_EQ(d["columns"]["mu_s"][0].get<double>(), 0.8);
   const Response missing = call("GET", "/v1/measurements/nope");
   EXPECT_EQ(missing.status, 404);
-  EXPECT_EQ(json::parse(missing.body)["error"]["field"], "dataset");
+  EXPECT_EQ(json::parse(missing.body)["error"]["field"], "name");
 }
 
 TEST_F(DiagnosisRoutes, DiagnosisAndExtension) {

@@ -331,14 +331,19 @@ TEST_F(ServeTest, OpenApiListsEveryRoute) {
     ASSERT_TRUE(doc.at("paths").contains(path)) << path;
     EXPECT_TRUE(doc["paths"][path].contains(method)) << method << " " << path;
   }
-  // And every documented GET path is routed (a 404 may only say the resource is missing).
+  // And every documented GET path is routed (a 404 may only say that the resource its path
+  // parameter names is missing, naming that parameter).
   for (const auto& [path, ops] : doc.at("paths").items()) {
     if (!ops.contains("get")) continue;
-    std::string target = path;
-    if (auto at = target.find("{id}"); at != std::string::npos) target.replace(at, 4, "1");
+    std::string target = path, param;
+    if (auto at = target.find('{'); at != std::string::npos) {
+      const auto end = target.find('}', at);
+      param = target.substr(at + 1, end - at - 1);
+      target.replace(at, end - at + 1, "1");
+    }
     const auto r = call("GET", target);
     if (r.status == 404) {
-      EXPECT_EQ(json::parse(r.body)["error"]["field"], "id") << path;
+      EXPECT_EQ(json::parse(r.body)["error"]["field"], param) << path;
     }
   }
   const auto metrics = call("GET", "/metrics");
