@@ -187,14 +187,19 @@ def cost(results, jobs, paper_rate, cores):
           f"{sim:.0f} s of drum rotation simulated (mean {sim / len(results):.1f} s a run)")
     if paper_rate:
         paper_n, dt = 25860, 0.1 / 4089
-        ours = sim * paper_n / dt
-        theirs = 1600 * 30.0 * paper_n / dt
-        for label, ps in (("these runs at paper fidelity (same simulated time)", ours),
-                          ("the paper's 1600 runs of 30 s", theirs)):
+        per_run = 30.0 * paper_n / dt
+        print(f"- one paper-fidelity run (25,860 particles, 30 s at dt = {dt:.4g} s): "
+              f"{per_run:.3g} particle-steps = {per_run / paper_rate / 3600:.1f} h of one thread "
+              f"at {paper_rate:.3g} particle-steps/s")
+        for label, runs, ps in (
+                ("these runs at paper fidelity (the same simulated seconds)", len(results),
+                 sim * paper_n / dt),
+                ("the paper's 1600 runs of 30 s", 1600, 1600 * per_run)):
             h = ps / paper_rate / 3600
-            print(f"- {label}: {ps:.3g} particle-steps = {h:.0f} h of one thread at "
-                  f"{paper_rate:.3g} particle-steps/s; {h / 2:.0f} h on this 2-core machine; "
-                  f"{h / cores:.1f} h on {cores} cores (one run per core)")
+            waves = math.ceil(runs / cores)
+            print(f"- {label}: {ps:.3g} particle-steps = {h:.0f} h of one thread; {h / 2:.0f} h on "
+                  f"this 2-core machine; about {waves * h / runs:.1f} h on {cores} cores "
+                  f"({waves} wave(s) of one run per core)")
 
 
 def band_curve(repose, model_file, xs, point):
