@@ -150,29 +150,35 @@ def replicate_table(groups):
               f"{statistics.stdev(means):.2f} | {own:.2f} | {std} |")
 
 
-def table4(repose, model_file, table4_csv):
+def table4(repose, model_file, table4_csv, study_rows):
     with open(table4_csv) as f:
         rows = list(csv.DictReader(f))
-    print("| rpm | Fr | this study's fit [deg] (95 % CI) | Table 4 simulation | Table 4 fit model | "
-          "paper's printed coefficients | measured |")
-    print("|---|---|---|---|---|---|---|")
+    print("| rpm | Fr | this study's fit [deg] (95 % CI) | this study's runs at the point [deg] | "
+          "Table 4 simulation | Table 4 fit model | paper's printed coefficients | measured |")
+    print("|---|---|---|---|---|---|---|---|")
     err = defaultdict(list)
     for r in rows:
         rpm = float(r["rpm"])
         p = predict(repose, model_file, 0.8, 0.35, rpm)
         printed = eq3(PAPER, froude(rpm), 0.8, 0.35)
         meas = float(r["experiment_aor_deg"])
+        runs = [x["aor_deg"] for x in study_rows
+                if (x["mu_s"], x["mu_r"], x["rpm"]) == (0.8, 0.35, rpm)]
+        own = (f"{statistics.mean(runs):.2f} ({len(runs)} seeds)" if runs else "-")
+        if runs:
+            err["this study's runs"].append(statistics.mean(runs) - meas)
         print(f"| {rpm:g} | {p['froude']:.4f} | {p['aor_deg']:.2f} ({p['ci95_deg'][0]:.2f}-"
-              f"{p['ci95_deg'][1]:.2f}) | {float(r['simulation_aor_deg']):.2f} +- "
+              f"{p['ci95_deg'][1]:.2f}) | {own} | {float(r['simulation_aor_deg']):.2f} +- "
               f"{float(r['simulation_sd_deg']):.2f} | {float(r['fit_model_aor_deg']):.2f} | "
               f"{printed:.2f} | {meas:.2f} +- {float(r['experiment_sd_deg']):.2f} |")
-        err["this study"].append(p["aor_deg"] - meas)
+        err["this study's fit"].append(p["aor_deg"] - meas)
         err["Table 4 simulation"].append(float(r["simulation_aor_deg"]) - meas)
         err["Table 4 fit model"].append(float(r["fit_model_aor_deg"]) - meas)
         err["printed coefficients"].append(printed - meas)
     print()
-    print("RMSE against the four measured points: " + "; ".join(
-        f"{k} {math.sqrt(statistics.mean(e * e for e in v)):.2f} deg" for k, v in err.items()))
+    print("RMSE against the measured points: " + "; ".join(
+        f"{k} {math.sqrt(statistics.mean(e * e for e in v)):.2f} deg ({len(v)} points)"
+        for k, v in err.items()))
 
 
 def cost(results, jobs, paper_rate, cores):
@@ -283,7 +289,7 @@ def main():
         print("\n## Replicates\n")
         replicate_table(groups)
         print("\n## Table 4\n")
-        table4(args.repose, model_file, args.table4)
+        table4(args.repose, model_file, args.table4, rows)
         if args.results_json and args.jobs_json:
             print("\n## Cost\n")
             results = json.loads(Path(args.results_json).read_text())["results"]
