@@ -49,13 +49,8 @@ class Figure:
         self.items.append(f'<polygon class="band" points="{" ".join(upper + lower)}" '
                           f'fill="{color}" fill-opacity="0.18" stroke="none"/>')
 
-    def points(self, xs, ys, color, label=None, hollow=False, errors=None):
-        for i, (x, y) in enumerate(zip(xs, ys)):
-            if errors:
-                e = errors[i]
-                self.items.append(f'<line x1="{self._x(x):.1f}" x2="{self._x(x):.1f}" '
-                                  f'y1="{self._y(y - e):.1f}" y2="{self._y(y + e):.1f}" '
-                                  f'stroke="{color}"/>')
+    def points(self, xs, ys, color, label=None, hollow=False):
+        for x, y in zip(xs, ys):
             fill = "white" if hollow else color
             self.items.append(f'<circle class="point" cx="{self._x(x):.1f}" cy="{self._y(y):.1f}" '
                               f'r="4" fill="{fill}" stroke="{color}" stroke-width="1.5"/>')
