@@ -11,3 +11,4 @@ add_library(repose_service STATIC
 target_include_directories(repose_service PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(repose_service PUBLIC repose_engine repose_model repose_storage
   nlohmann_json::nlohmann_json Threads::Threads)
+repose_precompile(repose_service nlohmann/json.hpp)
