@@ -16,6 +16,7 @@ add_library(repose_api STATIC
   job_intake.cpp
   job_routes.cpp
   sweep_routes.cpp
+  sweep_order.cpp
   json_response.cpp
   metrics.cpp
   model_params.cpp

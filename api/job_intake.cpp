@@ -17,6 +17,18 @@ const ParamDoc& force_field() {
   return p;
 }
 
+const ParamDoc& warm_start_field() {
+  static const ParamDoc p{
+      .name = "warm_start",
+      .type = ParamType::kBoolean,
+      .description = "rotate on from the flowing state of the nearest finished warm-start job of "
+                     "the same branch (the same spec but mu_s, mu_r, rpm and the stopping "
+                     "fields) instead of from the bed at rest, skipping the spin-up; the result's "
+                     "warm_start_job_id names that job. Without one the job starts cold",
+      .fallback = false};
+  return p;
+}
+
 ApiError spec_error(const SpecError& e, const std::string& where) {
   if (e.unknown_field) return ApiError(400, "unknown_field", where + e.message, where + e.field);
   if (e.out_of_range) return ApiError(422, "out_of_range", where + e.message, where + e.field);
@@ -47,15 +59,15 @@ storage::NewJob new_job(const nlohmann::json& doc, double max_particle_steps,
   return job;
 }
 
-bool read_force(nlohmann::json* body) {
-  bool force = force_field().fallback.get<bool>();
-  if (auto it = body->find(force_field().name); it != body->end()) {
+bool take_flag(nlohmann::json* body, const ParamDoc& flag) {
+  bool value = flag.fallback.get<bool>();
+  if (auto it = body->find(flag.name); it != body->end()) {
     if (!it->is_boolean())
-      throw ApiError(400, "bad_request", "force must be true or false", "force");
-    force = it->get<bool>();
-    body->erase(force_field().name);
+      throw ApiError(400, "bad_request", flag.name + " must be true or false", flag.name);
+    value = it->get<bool>();
+    body->erase(flag.name);
   }
-  return force;
+  return value;
 }
 
 }  // namespace repose::api

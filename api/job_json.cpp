@@ -49,6 +49,8 @@ nlohmann::json result_to_json(const storage::ResultRecord& r) {
   j["n_particles"] = r.n_particles ? nlohmann::json(*r.n_particles) : nlohmann::json(nullptr);
   j["wall_time_s"] = optional_number(r.wall_time_s);
   j["particle_steps_per_s"] = optional_number(r.particle_steps_per_s);
+  j["warm_start_job_id"] =
+      r.warm_start_job_id ? nlohmann::json(*r.warm_start_job_id) : nlohmann::json(nullptr);
   return j;
 }
 
@@ -65,6 +67,7 @@ nlohmann::json job_to_json(const storage::JobRecord& job,
                       {"steady", job.steady},
                       {"attempts", job.attempts},
                       {"executor_ref", text_or_null(job.executor_ref)},
+                      {"warm_start", job.warm_start},
                       {"cancel_requested", job.cancel_requested},
                       {"error", text_or_null(job.error)},
                       {"created_at", job.created_at},

@@ -54,8 +54,10 @@ storage::JobRecord existing_job(ServiceContext& ctx, const Request& request) {
 
 Response post_job(ServiceContext& ctx, const Request& request) {
   nlohmann::json body = parse_json_object(request.body);
-  const bool force = read_force(&body);
-  const storage::NewJob job = new_job(body, ctx.max_job_particle_steps);
+  const bool force = take_flag(&body, force_field());
+  const bool warm_start = take_flag(&body, warm_start_field());
+  storage::NewJob job = new_job(body, ctx.max_job_particle_steps);
+  job.warm_start = warm_start;
   const auto inserted = ctx.store.jobs().insert(job, force);
   if (inserted.created && ctx.hooks.job_queued) ctx.hooks.job_queued();
   nlohmann::json out = job_to_json(inserted.job, std::nullopt);
@@ -137,6 +139,7 @@ Response delete_job(ServiceContext& ctx, const Request& request) {
 nlohmann::json job_body_schema() {
   nlohmann::json s = spec_json_schema();
   s["properties"][force_field().name] = param_schema(force_field());
+  s["properties"][warm_start_field().name] = param_schema(warm_start_field());
   return s;
 }
 

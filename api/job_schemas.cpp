@@ -46,6 +46,9 @@ Json job() {
        {"attempts", integer("runs interrupted by a server exit or lost by the executor")},
        {"executor_ref",
         nullable(string("where it runs outside the daemon while running: slurm:<Slurm job id>"))},
+       {"warm_start",
+        boolean("rotates on from the flowing state of the nearest finished warm-start job of "
+                "its branch (result.warm_start_job_id), when there is one")},
        {"cancel_requested", boolean()},
        {"error", nullable(string("why the job failed"))},
        {"created_at", timestamp()},
@@ -81,6 +84,9 @@ Json result() {
                  {"n_particles", nullable(integer())},
                  {"wall_time_s", nullable(number())},
                  {"particle_steps_per_s", nullable(number())},
+                 {"warm_start_job_id",
+                  nullable(integer("the job whose flowing state this run rotated on from; null "
+                                   "when it started from the bed at rest"))},
                  {"engine_version", string("the version that computed it, or the import tag")},
                  {"contact_law", string()},
                  {"created_at", timestamp()}});

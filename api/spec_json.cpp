@@ -349,4 +349,20 @@ std::string spec_hash(const DrumSpec& s) {
   return engine::fnv1a_hex(spec_to_json(s).dump());
 }
 
+std::string branch_key(const DrumSpec& s) {
+  const DrumSpec d;
+  DrumSpec b = s;
+  b.mu_s = d.mu_s;
+  b.mu_r = d.mu_r;
+  b.rpm = d.rpm;
+  b.mode = d.mode;
+  b.duration_s = d.duration_s;
+  b.stats_from_s = d.stats_from_s;
+  b.steady_window_s = d.steady_window_s;
+  b.max_duration_s = d.max_duration_s;
+  b.steady_sem_deg = d.steady_sem_deg;
+  b.sample_interval_s = d.sample_interval_s;
+  return "branch-" + spec_hash(b);
+}
+
 }  // namespace repose::api

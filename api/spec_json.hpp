@@ -46,4 +46,9 @@ nlohmann::json resolved_spec_json_schema();
 // Canonical hash of a resolved spec (hex), for de-duplicating identical jobs.
 std::string spec_hash(const engine::DrumSpec& spec);
 
+// The warm-start branch of a spec: the hash of the spec with its friction, speed and stopping
+// fields at their defaults. A flow left by a run of one spec can be rotated on under any other
+// spec of its branch.
+std::string branch_key(const engine::DrumSpec& spec);
+
 }  // namespace repose::api

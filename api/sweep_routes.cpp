@@ -14,6 +14,7 @@
 #include "api/presets.hpp"
 #include "api/query.hpp"
 #include "api/spec_json.hpp"
+#include "api/sweep_order.hpp"
 #include "engine/drum/spec.hpp"
 #include "model/design.hpp"
 #include "model/observation.hpp"
@@ -82,11 +83,7 @@ std::vector<double> number_list(const nlohmann::json& grid, const std::string& k
   return out;
 }
 
-struct SweepPoint {
-  double mu_s, mu_r, rpm;
-};
-
-std::vector<SweepPoint> design_points(ServiceContext& ctx, const nlohmann::json& body,
+std::vector<engine::FlowPoint> design_points(ServiceContext& ctx, const nlohmann::json& body,
                                       const std::string& preset, double drum_diameter_m) {
   check_keys(body, {"preset", "base", "design", "n", "seed", "box", "force"});
   const std::string kind = body["design"].is_string() ? body["design"].get<std::string>() : "";
@@ -126,7 +123,7 @@ std::vector<SweepPoint> design_points(ServiceContext& ctx, const nlohmann::json&
                      "design");
     }
   }
-  std::vector<SweepPoint> points;
+  std::vector<engine::FlowPoint> points;
   for (const auto& o : obs) {
     points.push_back({o.mu_s, o.mu_r, model::rpm_from_froude(o.froude, drum_diameter_m)});
   }
@@ -135,7 +132,8 @@ std::vector<SweepPoint> design_points(ServiceContext& ctx, const nlohmann::json&
 
 Response post_sweep(ServiceContext& ctx, const Request& request) {
   nlohmann::json body = parse_json_object(request.body);
-  const bool force = read_force(&body);
+  const bool force = take_flag(&body, force_field());
+  const bool warm_start = take_flag(&body, warm_start_field());
   nlohmann::json base = nlohmann::json::object();
   if (auto it = body.find("base"); it != body.end()) {
     if (!it->is_object()) throw ApiError(400, "bad_request", "base must be an object", "base");
@@ -148,7 +146,7 @@ Response post_sweep(ServiceContext& ctx, const Request& request) {
   // Validate the base alone first, so its errors name base fields.
   engine::DrumSpec base_spec;
   if (auto error = spec_from_json(base, &base_spec)) throw spec_error(*error, "base.");
-  std::vector<SweepPoint> points;
+  std::vector<engine::FlowPoint> points;
   std::string kind;
   if (body.contains("grid")) {
     check_keys(body, {"preset", "base", "grid"});
@@ -173,16 +171,22 @@ Response post_sweep(ServiceContext& ctx, const Request& request) {
   } else {
     throw ApiError(400, "bad_request", "a sweep needs either grid or design", "grid");
   }
+  // Warm: queue the points as a nearest-neighbour chain, so each can branch from one before it.
+  std::vector<std::size_t> order(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  if (warm_start) order = branch_order(points);
   std::vector<storage::NewJob> jobs;
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  for (std::size_t i : order) {
     nlohmann::json doc = base;
     doc["mu_s"] = points[i].mu_s;
     doc["mu_r"] = points[i].mu_r;
     doc["rpm"] = points[i].rpm;
     jobs.push_back(new_job(doc, ctx.max_job_particle_steps, "point " + std::to_string(i) + ": "));
+    jobs.back().warm_start = warm_start;
   }
   nlohmann::json request_doc = body;
   request_doc["force"] = force;
+  request_doc["warm_start"] = warm_start;
   const auto sweep = ctx.store.sweeps().create(kind, request_doc.dump(), jobs, force);
   if (ctx.hooks.job_queued) ctx.hooks.job_queued();
   return json_response(202, {{"id", sweep.id},
@@ -249,6 +253,10 @@ nlohmann::json sweep_body_schema() {
        {{"preset", spec["properties"]["preset"]},
         {"base", described(ref("Spec"), "spec fields every job of the sweep shares")},
         {force_field().name, param_schema(force_field())},
+        {warm_start_field().name,
+         described(param_schema(warm_start_field()),
+                   "every job warm-starts (see Job.warm_start), and the points are queued as a "
+                   "nearest-neighbour chain so that each can branch from one before it")},
         {"grid", grid},
         {"design", one_of_strings(design_names(), "a design drawn over `box`")},
         {n_field().name, param_schema(n_field())},
@@ -276,7 +284,9 @@ void add_sweep_routes(Router& router, ServiceContext& ctx) {
                {},
                "Either a grid (every combination of mu_s x mu_r x rpm) or a design (paper-grid, "
                "sobol, lhs, adaptive) of n points over a box; each job is the preset and base "
-               "spec with that point. At most " +
+               "spec with that point. With warm_start, each job rotates on from the nearest "
+               "finished warm-start flow of its branch and the points are queued as a chain. At "
+               "most " +
                    std::to_string(kMaxSweepJobs) + " jobs.",
                {202, 422},
                {json_body(schema::ref("SweepCreated"))},

@@ -327,13 +327,18 @@ class Client:
                         coarse 6, tiny 2
                     tangential_damping (float in [0, 10]): Preset values: paper 0, quick 0, coarse
                         0, tiny 0
+                    warm_start (bool, default false): rotate on from the flowing state of the
+                        nearest finished warm-start job of the same branch (the same spec but mu_s,
+                        mu_r, rpm and the stopping fields) instead of from the bed at rest,
+                        skipping the spin-up; the result's warm_start_job_id names that job.
+                        Without one the job starts cold
                     youngs_modulus_pa (float in [1000, 1000000000000]): Preset values: paper
                         1.325e+06, quick 1.325e+06, coarse 1.325e+06, tiny 1.325e+06
 
         Returns:
             Job (dict): attempts, cancel_requested, created, created_at, current_aor_deg, error,
                 eta_s, executor_ref, finished_at, id, inputs, phase, preset, progress, result,
-                spec, spec_hash, started_at, status, steady, updated_at
+                spec, spec_hash, started_at, status, steady, updated_at, warm_start
 
         Raises:
             ApiError: 400, 401, 413, 422, or any other error status
@@ -354,7 +359,7 @@ class Client:
         Returns:
             Job (dict): attempts, cancel_requested, created, created_at, current_aor_deg, error,
                 eta_s, executor_ref, finished_at, id, inputs, phase, preset, progress, result,
-                spec, spec_hash, started_at, status, steady, updated_at
+                spec, spec_hash, started_at, status, steady, updated_at, warm_start
 
         Raises:
             ApiError: 401, 404, 409, or any other error status
@@ -372,7 +377,7 @@ class Client:
         Returns:
             Job (dict): attempts, cancel_requested, created, created_at, current_aor_deg, error,
                 eta_s, executor_ref, finished_at, id, inputs, phase, preset, progress, result,
-                spec, spec_hash, started_at, status, steady, updated_at
+                spec, spec_hash, started_at, status, steady, updated_at, warm_start
 
         Raises:
             ApiError: 404, or any other error status
@@ -728,8 +733,9 @@ class Client:
         """Queue a sweep of jobs.
 
         Either a grid (every combination of mu_s x mu_r x rpm) or a design (paper-grid, sobol, lhs,
-        adaptive) of n points over a box; each job is the preset and base spec with that point. At
-        most 2000 jobs.
+        adaptive) of n points over a box; each job is the preset and base spec with that point.
+        With warm_start, each job rotates on from the nearest finished warm-start flow of its
+        branch and the points are queued as a chain. At most 2000 jobs.
 
         POST /v1/sweeps
 
@@ -747,6 +753,9 @@ class Client:
                     preset (str, one of "paper", "quick", "coarse", "tiny", default "quick"): the
                         fidelity whose values every field not given takes
                     seed (int in [0, 1000000000000000000], default 1): seed of the design's sampler
+                    warm_start (bool, default false): every job warm-starts (see Job.warm_start),
+                        and the points are queued as a nearest-neighbour chain so that each can
+                        branch from one before it
 
         Returns:
             SweepCreated (dict): created_at, id, job_ids, kind

@@ -3,21 +3,25 @@
 #include <cmath>
 #include <memory>
 
+#include "api/spec_json.hpp"
 #include "engine/drum/fill_key.hpp"
 #include "engine/drum/run.hpp"
 #include "server/job_result.hpp"
 #include "server/snapshot_keeper.hpp"
 #include "service/log.hpp"
 #include "storage/bed_cache.hpp"
+#include "storage/flow_store.hpp"
 
 namespace repose::server {
 
 // Simulated seconds between the particle snapshots a running job stores.
 constexpr double kSnapshotInterval_s = 1.0;
 
-JobRunner make_engine_runner(int threads, std::string engine_version, std::string bed_dir) {
+JobRunner make_engine_runner(int threads, std::string engine_version, std::string bed_dir,
+                             std::string flow_dir) {
   auto beds = std::make_shared<storage::BedCache>(std::move(bed_dir));
-  return [threads, engine_version, beds](const storage::JobRecord& job,
+  auto flows = std::make_shared<storage::FlowStore>(std::move(flow_dir));
+  return [threads, engine_version, beds, flows](const storage::JobRecord& job,
                                          const std::atomic<bool>& cancel,
                                          const std::function<void(const RunReport&)>& report) {
     JobOutcome out;
@@ -47,8 +51,16 @@ JobRunner make_engine_runner(int threads, std::string engine_version, std::strin
       r.snapshot = snapshots.take_due();
       report(r);
     };
-    const std::optional<engine::SettledBed> bed = beds->load(engine::fill_key(spec));
-    if (bed) control.settled_bed = &*bed;
+    const std::string branch = api::branch_key(spec);
+    std::optional<storage::FlowStore::Found> warm;
+    if (job.warm_start) warm = flows->nearest(branch, {spec.mu_s, spec.mu_r, spec.rpm});
+    std::optional<engine::SettledBed> bed;
+    if (warm) {
+      control.flow_start = &warm->flow;
+    } else {
+      bed = beds->load(engine::fill_key(spec));
+      if (bed) control.settled_bed = &*bed;
+    }
     engine::DrumResult result = engine::run_drum(spec, control);
     out.series.t_s = std::move(result.t_s);
     out.series.aor_deg = std::move(result.aor_deg);
@@ -57,15 +69,22 @@ JobRunner make_engine_runner(int threads, std::string engine_version, std::strin
       out.kind = JobOutcome::Kind::kCancelled;
       return out;
     }
-    if (result.status == engine::RunStatus::kUnstable) {
-      out.error = "unstable run: " + (result.error.empty() ? "no reason given" : result.error);
+    if (result.status != engine::RunStatus::kDone) {
+      const std::string why = result.error.empty() ? "no reason given" : result.error;
+      out.error = (result.status == engine::RunStatus::kUnstable ? "unstable run: "
+                                                                  : "invalid run: ") +
+                  why;
       return out;
     }
     if (!std::isfinite(result.aor.mean_deg) || !std::isfinite(result.aor.std_deg)) {
       out.error = "unstable run: the AoR statistics are not finite";
       return out;
     }
-    if (!bed && !beds->store(result.bed)) {
+    if (job.warm_start && !flows->store(branch, job.id, result.flow_end)) {
+      service::log_line("flow store: could not store the flow of job " + std::to_string(job.id) +
+                        " (disk full or not writable); later jobs of its branch start elsewhere");
+    }
+    if (!warm && !bed && !beds->store(result.bed)) {
       service::log_line("bed cache: could not store the settled bed " + result.bed.fill_key +
                         " (disk full or not writable); the next job of this fill settles again");
     }
@@ -79,6 +98,7 @@ JobRunner make_engine_runner(int threads, std::string engine_version, std::strin
     numbers.n_particles = static_cast<std::int64_t>(result.n_particles);
     numbers.wall_time_s = result.wall_time_s + result.settle_wall_time_s;
     numbers.particle_steps_per_s = result.particle_steps_per_s;
+    if (warm) numbers.warm_start_job_id = warm->job_id;
     out.result = job_result(job, spec, numbers, engine_version);
     out.kind = JobOutcome::Kind::kDone;
     return out;

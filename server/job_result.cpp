@@ -34,6 +34,7 @@ storage::ResultRecord job_result(const storage::JobRecord& job, const engine::Dr
   r.n_particles = run.n_particles;
   r.wall_time_s = run.wall_time_s;
   r.particle_steps_per_s = run.particle_steps_per_s;
+  r.warm_start_job_id = run.warm_start_job_id;
   r.engine_version = engine_version;
   r.contact_law = engine::contact_law_label();
   r.spec_json = job.spec_json;

@@ -25,6 +25,7 @@ struct RunNumbers {
   std::int64_t n_particles = 0;
   double wall_time_s = 0.0;  // rotation plus settling (0 when the bed came from the cache)
   double particle_steps_per_s = 0.0;
+  std::optional<std::int64_t> warm_start_job_id;  // the job whose flow the run rotated on from
 };
 
 // The result record of `job` (run with `spec`) by engine `engine_version`; the contact law is the

@@ -57,7 +57,9 @@ std::unique_ptr<Executor> make_executor(const ServeOptions& o,
                                         const std::filesystem::path& state_dir) {
   if (o.executor == "local") {
     return std::make_unique<LocalExecutor>(
-        make_engine_runner(o.threads_per_job, kVersion, (state_dir / "beds").string()), o.workers);
+        make_engine_runner(o.threads_per_job, kVersion, (state_dir / "beds").string(),
+                           (state_dir / "flows").string()),
+        o.workers);
   }
   SlurmConfig c;
   std::error_code ec;

@@ -4,6 +4,7 @@ add_library(repose_storage STATIC
   binary_file.cpp
   database.cpp
   flow_file.cpp
+  flow_store.cpp
   job_snapshots.cpp
   job_queue.cpp
   measurement_datasets.cpp

@@ -12,6 +12,27 @@ constexpr char kMagic[8] = {'R', 'P', 'S', 'F', 'L', 'O', 'W', '1'};
 constexpr std::uint64_t kMaxParticles = 10'000'000;
 constexpr std::uint64_t kMaxPairs = 20 * kMaxParticles;
 
+// Opens path and reads the magic and the header into *f; false with *error set on failure.
+bool read_header(std::ifstream& in, const std::string& path, engine::FlowState* f,
+                 std::string* error) {
+  if (!in) {
+    *error = "cannot open " + path;
+    return false;
+  }
+  char magic[8];
+  if (!in.read(magic, 8) || !std::equal(magic, magic + 8, kMagic)) {
+    *error = path + " is not a Repose flow-state file";
+    return false;
+  }
+  using binary::get;
+  if (!(binary::get_string(in, f->fill_key, 256) && get(in, f->particle_density_kg_m3) &&
+        get(in, f->mu_s) && get(in, f->mu_r) && get(in, f->rpm) && get(in, f->rotation_time_s))) {
+    *error = path + " is truncated or damaged";
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool write_flow_state(const std::string& path, const engine::FlowState& flow) {
@@ -39,24 +60,20 @@ bool write_flow_state(const std::string& path, const engine::FlowState& flow) {
   });
 }
 
+std::optional<engine::FlowState> read_flow_header(const std::string& path, std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  engine::FlowState f;
+  if (!read_header(in, path, &f, error)) return std::nullopt;
+  return f;
+}
+
 std::optional<engine::FlowState> read_flow_state(const std::string& path, std::string* error) {
-  using binary::get;
   using binary::get_array;
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    *error = "cannot open " + path;
-    return std::nullopt;
-  }
-  char magic[8];
-  if (!in.read(magic, 8) || !std::equal(magic, magic + 8, kMagic)) {
-    *error = path + " is not a Repose flow-state file";
-    return std::nullopt;
-  }
   engine::FlowState f;
+  if (!read_header(in, path, &f, error)) return std::nullopt;
   engine::DemState& s = f.dem;
   const bool ok =
-      binary::get_string(in, f.fill_key, 256) && get(in, f.particle_density_kg_m3) &&
-      get(in, f.mu_s) && get(in, f.mu_r) && get(in, f.rpm) && get(in, f.rotation_time_s) &&
       get_array(in, s.position_m, kMaxParticles) && get_array(in, s.velocity_m_s, kMaxParticles) &&
       get_array(in, s.angular_velocity_rad_s, kMaxParticles) &&
       get_array(in, s.force_n, kMaxParticles) && get_array(in, s.torque_n_m, kMaxParticles) &&

@@ -62,7 +62,7 @@ constexpr const char* kJobColumns =
     "id, request_json, spec_json, spec_hash, preset, status, progress, eta_s, phase, "
     "current_aor_deg, steady, "
     "attempts, error, cancel_requested, created_at, started_at, finished_at, updated_at, "
-    "executor_ref";
+    "executor_ref, warm_start";
 
 JobRecord read_job(const Statement& q) {
   JobRecord j;
@@ -85,6 +85,7 @@ JobRecord read_job(const Statement& q) {
   j.finished_at = q.column_text(16);
   j.updated_at = q.column_text(17);
   j.executor_ref = q.column_text(18);
+  j.warm_start = q.column_int(19) != 0;
   return j;
 }
 
@@ -139,10 +140,11 @@ JobQueue::Inserted insert_job_row(Connection& db, const NewJob& job, bool force)
     if (q.step()) return {read_job(q), false};
   }
   Statement ins(db.handle(),
-                sql_now("INSERT INTO jobs (request_json, spec_json, spec_hash, preset, status, "
-                        "created_at, updated_at) VALUES (?1, ?2, ?3, ?4, " +
+                sql_now("INSERT INTO jobs (request_json, spec_json, spec_hash, preset, warm_start, "
+                        "status, created_at, updated_at) VALUES (?1, ?2, ?3, ?4, ?5, " +
                         sql_status(JobStatus::kQueued) + ", $NOW, $NOW)"));
   ins.bind(1, job.request_json).bind(2, job.spec_json).bind(3, job.spec_hash).bind(4, job.preset);
+  ins.bind(5, job.warm_start ? 1 : 0);
   ins.run();
   return {*get_job_row(db, db.last_insert_rowid()), true};
 }

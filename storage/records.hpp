@@ -33,6 +33,7 @@ struct JobRecord {
   bool cancel_requested = false;
   std::string created_at, started_at, finished_at, updated_at;
   std::string executor_ref;  // where it runs outside this process (a Slurm job id), else empty
+  bool warm_start = false;   // branch from the nearest finished flow of its spec's branch
 };
 
 // What a new job needs; the store fills in the rest.
@@ -41,6 +42,7 @@ struct NewJob {
   std::string spec_json;
   std::string spec_hash;
   std::string preset;
+  bool warm_start = false;
 };
 
 // A running job's latest progress report.
@@ -88,6 +90,7 @@ struct ResultRecord {
   std::optional<std::int64_t> n_particles;
   std::optional<double> wall_time_s;
   std::optional<double> particle_steps_per_s;
+  std::optional<std::int64_t> warm_start_job_id;  // the job whose flowing state it started from
   std::string engine_version;
   std::string contact_law;
   std::string spec_json;

@@ -6,7 +6,7 @@ namespace {
 constexpr const char* kResultColumns =
     "id, job_id, source, preset, mu_s, mu_r, rpm, drum_diameter_m, aor_mean_deg, aor_std_deg, "
     "steady_from_s, steady_to_s, steady, n_particles, wall_time_s, particle_steps_per_s, "
-    "engine_version, contact_law, spec_json, created_at, aor_sd_deg";
+    "engine_version, contact_law, spec_json, created_at, aor_sd_deg, warm_start_job_id";
 
 ResultRecord read_result(const Statement& q) {
   ResultRecord r;
@@ -31,6 +31,7 @@ ResultRecord read_result(const Statement& q) {
   r.spec_json = q.column_text(18);
   r.created_at = q.column_text(19);
   r.aor_sd_deg = q.column_optional_double(20);
+  r.warm_start_job_id = q.column_optional_int(21);
   return r;
 }
 
@@ -41,14 +42,14 @@ std::int64_t insert_result_row(Connection& db, const ResultRecord& r) {
               sql_now("INSERT INTO results (job_id, source, preset, mu_s, mu_r, rpm, "
                       "drum_diameter_m, aor_mean_deg, aor_std_deg, steady_from_s, steady_to_s, "
                       "steady, n_particles, wall_time_s, particle_steps_per_s, engine_version, "
-                      "contact_law, spec_json, aor_sd_deg, created_at) VALUES (?1,?2,?3,?4,?5,?6,"
-                      "?7,?8,?9,?10,?11,?12,?13,?14,?15,?16,?17,?18,?19,$NOW)"));
+                      "contact_law, spec_json, aor_sd_deg, warm_start_job_id, created_at) VALUES (?1,?2,"
+                      "?3,?4,?5,?6,?7,?8,?9,?10,?11,?12,?13,?14,?15,?16,?17,?18,?19,?20,$NOW)"));
   q.bind(1, r.job_id).bind(2, r.source).bind(3, r.preset).bind(4, r.mu_s).bind(5, r.mu_r);
   q.bind(6, r.rpm).bind(7, r.drum_diameter_m).bind(8, r.aor_mean_deg).bind(9, r.aor_std_deg);
   q.bind(10, r.steady_from_s).bind(11, r.steady_to_s).bind(12, r.steady ? 1 : 0);
   q.bind(13, r.n_particles).bind(14, r.wall_time_s).bind(15, r.particle_steps_per_s);
   q.bind(16, r.engine_version).bind(17, r.contact_law).bind(18, r.spec_json);
-  q.bind(19, r.aor_sd_deg);
+  q.bind(19, r.aor_sd_deg).bind(20, r.warm_start_job_id);
   q.run();
   return db.last_insert_rowid();
 }

@@ -152,6 +152,13 @@ CREATE TABLE job_snapshots (
   updated_at      TEXT NOT NULL
 );
 )sql",
+      // 7 (issue 16): warm starts. A job may ask to rotate on from the flowing state of the
+      // nearest finished job of its branch (same spec but friction and speed) instead of its bed
+      // at rest; its result names the job it branched from (NULL: it started cold).
+      R"sql(
+ALTER TABLE jobs ADD COLUMN warm_start INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE results ADD COLUMN warm_start_job_id INTEGER REFERENCES jobs(id);
+)sql",
   };
   return kMigrations;
 }

@@ -7,10 +7,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "api/spec_json.hpp"
 #include "engine/drum/spec.hpp"
 #include "server/executor/run_dir.hpp"
 #include "server/job_result.hpp"
 #include "service/log.hpp"
+#include "storage/flow_store.hpp"
 
 namespace repose::server {
 namespace fs = std::filesystem;
@@ -100,6 +102,16 @@ bool SlurmExecutor::write_job_files(const storage::JobRecord& job, const std::st
     return false;
   }
   const std::string threads = std::to_string(std::max(1, config_.threads_per_job));
+  // A warm-start job rotates on from the nearest flow of its branch that has landed by now, and
+  // leaves its own there for later jobs (the flows live under the shared work directory).
+  std::string warm_args;
+  if (engine::DrumSpec spec; job.warm_start && !parse_job_spec(job, &spec)) {
+    const storage::FlowStore flows((fs::path(config_.workdir) / "flows").string());
+    const std::string branch = api::branch_key(spec);
+    if (const auto found = flows.nearest(branch, {spec.mu_s, spec.mu_r, spec.rpm}))
+      warm_args += " --warm-start " + shell_quote(found->path);
+    warm_args += " --flow-out " + shell_quote(flows.path_of(branch, job.id));
+  }
   std::ostringstream script;
   script << "#!/bin/sh\n"
          << "# Repose job " << job.id << ", attempt " << job.attempts
@@ -110,7 +122,7 @@ bool SlurmExecutor::write_job_files(const storage::JobRecord& job, const std::st
          << "export REPOSE_STATE_DIR=" << shell_quote(config_.workdir) << "\n"
          << "export OMP_NUM_THREADS=" << threads << "\n"
          << "exec " << shell_quote(config_.repose_path) << " run spec.json --threads " << threads
-         << " --out " << shell_quote(dir) << " --json\n";
+         << warm_args << " --out " << shell_quote(dir) << " --json\n";
   if (!run_dir::write_atomically(dir, "spec.json", job.request_json + "\n") ||
       !run_dir::write_atomically(dir, "job.sh", script.str())) {
     *error = "cannot write the job files in " + dir;
@@ -351,6 +363,8 @@ JobOutcome SlurmExecutor::conclude(Tracked& t, const std::optional<SlurmJobState
       n.n_particles = result->value("n_particles", std::int64_t{0});
       n.wall_time_s = result->value("wall_time_s", 0.0) + result->value("settle_wall_time_s", 0.0);
       n.particle_steps_per_s = result->value("particle_steps_per_s", 0.0);
+      if (const auto w = result->find("warm_start"); w != result->end() && w->is_object())
+        n.warm_start_job_id = storage::FlowStore::job_of_file(w->value("file", ""));
       out.result =
           job_result(t.job, spec, n, result->value("engine_version", config_.engine_version));
       out.kind = JobOutcome::Kind::kDone;

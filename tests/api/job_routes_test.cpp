@@ -1,5 +1,6 @@
 // Job and sweep routes without sockets: what a dashboard or an integrator polls.
 #include "api/job_routes.hpp"
+#include "api/sweep_order.hpp"
 #include "api/sweep_routes.hpp"
 
 #include <gtest/gtest.h>
@@ -72,6 +73,58 @@ TEST_F(JobRoutes, ASweepReportsOverallProgressAndEta) {
   EXPECT_DOUBLE_EQ(s.at("eta_s").get<double>(), 10.0 + 2 * 20.0);
   context_->workers = 2;
   EXPECT_DOUBLE_EQ(json::parse(call("GET", path).body).at("eta_s").get<double>(), 10.0 + 20.0);
+}
+
+TEST_F(JobRoutes, AJobAsksForAWarmStartWithABoolean) {
+  const Response warm = call("POST", "/v1/jobs", R"({"preset":"tiny","warm_start":true})");
+  ASSERT_EQ(warm.status, 202) << warm.body;
+  EXPECT_EQ(json::parse(warm.body)["warm_start"], true);
+  EXPECT_TRUE(store_->jobs().get(1)->warm_start);
+  EXPECT_FALSE(json::parse(warm.body)["spec"].contains("warm_start")) << "not a spec field";
+  const Response cold = call("POST", "/v1/jobs", R"({"preset":"tiny","rpm":30})");
+  EXPECT_EQ(json::parse(cold.body)["warm_start"], false);
+  const Response bad = call("POST", "/v1/jobs", R"({"preset":"tiny","warm_start":"yes"})");
+  EXPECT_EQ(bad.status, 400);
+  EXPECT_EQ(json::parse(bad.body)["error"]["field"], "warm_start") << bad.body;
+  finish_next(40.0, 1.0);
+  const json done = json::parse(call("GET", "/v1/jobs/1").body);
+  EXPECT_TRUE(done["result"]["warm_start_job_id"].is_null());
+}
+
+TEST(BranchOrder, ChainsEachPointToTheNearestNotYetTaken) {
+  // On a line in mu_s: from the first point, always the nearest remaining one.
+  const std::vector<engine::FlowPoint> line = {
+      {0.5, 0.1, 20}, {0.1, 0.1, 20}, {0.6, 0.1, 20}, {0.9, 0.1, 20}, {0.45, 0.1, 20}};
+  EXPECT_EQ(branch_order(line), (std::vector<std::size_t>{0, 4, 2, 3, 1}));
+  // Speed counts in units of 25 rpm: 5 rpm away (0.2) is nearer than 0.3 in mu_r.
+  const std::vector<engine::FlowPoint> mixed = {{0.5, 0.5, 20}, {0.5, 0.8, 20}, {0.5, 0.5, 25}};
+  EXPECT_EQ(branch_order(mixed), (std::vector<std::size_t>{0, 2, 1}));
+  EXPECT_TRUE(branch_order({}).empty());
+}
+
+TEST_F(JobRoutes, AWarmSweepQueuesItsPointsAsAChain) {
+  const Response posted =
+      call("POST", "/v1/sweeps",
+           R"({"preset":"tiny","warm_start":true,"grid":{"mu_s":[0.1,0.9,0.2],"mu_r":[0.1],
+               "rpm":[20]}})");
+  ASSERT_EQ(posted.status, 202) << posted.body;
+  const json ids = json::parse(posted.body)["job_ids"];
+  ASSERT_EQ(ids.size(), 3u);
+  std::vector<double> mu_s;
+  for (const json& id : ids) {
+    const auto job = store_->jobs().get(id.get<std::int64_t>());
+    ASSERT_TRUE(job);
+    EXPECT_TRUE(job->warm_start);
+    mu_s.push_back(json::parse(job->spec_json)["mu_s"].get<double>());
+  }
+  EXPECT_EQ(mu_s, (std::vector<double>{0.1, 0.2, 0.9}));
+  const json sweep = json::parse(call("GET", "/v1/sweeps/1").body);
+  EXPECT_EQ(sweep["request"]["warm_start"], true);
+  const Response bad = call("POST", "/v1/sweeps",
+                            R"({"preset":"tiny","warm_start":1,"grid":{"mu_s":[0.1],"mu_r":[0.1],
+                                "rpm":[20]}})");
+  EXPECT_EQ(bad.status, 400);
+  EXPECT_EQ(json::parse(bad.body)["error"]["field"], "warm_start") << bad.body;
 }
 
 TEST_F(JobRoutes, TheSnapshotIsTheJobsLatestParticleState) {

@@ -367,5 +367,32 @@ TEST_F(ServeTest, SweepCreatesItsJobs) {
   EXPECT_EQ(bad.status, 422);
 }
 
+TEST_F(ServeTest, AWarmSweepBranchesEachJobFromTheFlowBeforeIt) {
+  start();
+  const json body = {{"base", short_tiny(0.5, 0.1, 20)},
+                     {"warm_start", true},
+                     {"grid", {{"mu_s", {0.3, 0.6}}, {"mu_r", {0.1}}, {"rpm", {20}}}}};
+  const auto r = call("POST", "/v1/sweeps", body.dump());
+  ASSERT_EQ(r.status, 202) << r.body;
+  const json ids = json::parse(r.body).at("job_ids");
+  ASSERT_EQ(ids.size(), 2u);
+  const json first = wait_job(ids[0], "done");
+  const json second = wait_job(ids[1], "done");
+  ASSERT_EQ(first.at("status"), "done") << first.dump();
+  ASSERT_EQ(second.at("status"), "done") << second.dump();
+  EXPECT_TRUE(first["result"]["warm_start_job_id"].is_null()) << "nothing had run before it";
+  EXPECT_EQ(second["result"]["warm_start_job_id"], ids[0]);
+  // Each warm-start job leaves its flow for the next; a cold job of the branch neither takes one
+  // nor leaves one.
+  const auto cold = call("POST", "/v1/jobs", tiny_job(0.4, 0.1, 20));
+  const json third = wait_job(json::parse(cold.body).at("id"), "done");
+  ASSERT_EQ(third.at("status"), "done") << third.dump();
+  EXPECT_TRUE(third["result"]["warm_start_job_id"].is_null());
+  int flows = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir_ / "flows"))
+    flows += e.is_regular_file() && e.path().extension() == ".flow";
+  EXPECT_EQ(flows, 2);
+}
+
 }  // namespace
 }  // namespace repose::testing

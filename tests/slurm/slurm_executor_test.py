@@ -6,9 +6,11 @@
      each AoR equals the same spec run by `repose serve --executor local` (bit for bit);
   2. a job scancel'ed behind the daemon's back is noticed and run again (attempts 1, done);
   3. a job cancelled through the API leaves squeue within 5 s and ends cancelled;
-  4. the daemon is killed with SIGKILL while jobs run in Slurm and started again: no job is
+  4. a warm-start job posted after another of its branch has landed rotates on from that one's
+     flow (--warm-start in its job script, warm_start_job_id in its result);
+  5. the daemon is killed with SIGKILL while jobs run in Slurm and started again: no job is
      submitted twice (sbatch calls counted by a wrapper on PATH), each ends done exactly once;
-  5. the cluster is torn down (its own processes, by pid).
+  6. the cluster is torn down (its own processes, by pid).
 
 Prints the measured overheads (Slurm against local, same sweep) and writes them as JSON to
 OUT_DIR/slurm_drills.json. Needs root (it starts slurmctld/slurmd); installs slurm-wlm and munge
@@ -224,7 +226,21 @@ def main():
             print(f"slurm test: DELETE /v1/jobs/{doomed}: gone from squeue in "
                   f"{figures['api_cancel_gone_from_squeue_s']:.1f} s, status cancelled")
 
-            # 4. SIGKILL the daemon while jobs run in Slurm, start it again.
+            # 4. Warm start: the second job of a branch branches from the first's flow.
+            warm = {"preset": "tiny", "mu_r": 0.2, "rpm": 20, "warm_start": True}
+            first = wait_final(slurm, [post_job(slurm, {**warm, "mu_s": 0.55})], 300)[0]
+            second = wait_final(slurm, [post_job(slurm, {**warm, "mu_s": 0.6})], 300)[0]
+            for j in (first, second):
+                check(j["status"] == "done", f"warm job {j['id']} ended {j['status']}: {j['error']}")
+            check(first["result"]["warm_start_job_id"] is None,
+                  f"first warm job branched from {first['result']['warm_start_job_id']}")
+            check(second["result"]["warm_start_job_id"] == first["id"],
+                  f"second warm job branched from {second['result']['warm_start_job_id']}, "
+                  f"not job {first['id']}")
+            print(f"slurm test: warm-start job {second['id']} rotated on from job {first['id']}'s "
+                  f"flow")
+
+            # 5. SIGKILL the daemon while jobs run in Slurm, start it again.
             batch = [post_job(slurm, {"preset": "tiny", "mu_s": 0.7, "mu_r": r, "rpm": 20})
                      for r in (0.05, 0.15, 0.25, 0.35)]
             wait_for("all four placed in Slurm",

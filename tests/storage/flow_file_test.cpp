@@ -1,5 +1,6 @@
 // Flow-state files: what is written reads back bit for bit; a damaged or foreign file is refused
-// with a reason instead of handing the engine an inconsistent state.
+// with a reason instead of handing the engine an inconsistent state. The flow store: a warm start
+// gets the nearest readable flow of its own branch.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -7,17 +8,18 @@
 #include <fstream>
 
 #include "storage/flow_file.hpp"
+#include "storage/flow_store.hpp"
 
 namespace repose::storage {
 namespace {
 
-engine::FlowState sample_flow() {
+engine::FlowState sample_flow(double mu_s = 0.8, double mu_r = 0.35, double rpm = 20) {
   engine::FlowState f;
   f.fill_key = "0123abcd";
   f.particle_density_kg_m3 = 634.5;
-  f.mu_s = 0.8;
-  f.mu_r = 0.35;
-  f.rpm = 20;
+  f.mu_s = mu_s;
+  f.mu_r = mu_r;
+  f.rpm = rpm;
   f.rotation_time_s = 12.5;
   engine::DemState& s = f.dem;
   for (std::uint32_t i = 0; i < 3; ++i) {
@@ -88,6 +90,67 @@ TEST_F(FlowFileTest, RefusesTruncatedForeignAndInconsistentFiles) {
 
   EXPECT_FALSE(read_flow_state((dir_ / "missing.flow").string(), &error));
   EXPECT_NE(error.find("cannot open"), std::string::npos) << error;
+}
+
+TEST_F(FlowFileTest, HeaderReadsWithoutTheParticles) {
+  const std::string path = (dir_ / "c.flow").string();
+  ASSERT_TRUE(write_flow_state(path, sample_flow(0.4, 0.1, 12)));
+  std::string error;
+  const auto head = read_flow_header(path, &error);
+  ASSERT_TRUE(head) << error;
+  EXPECT_EQ(head->mu_s, 0.4);
+  EXPECT_EQ(head->mu_r, 0.1);
+  EXPECT_EQ(head->rpm, 12);
+  EXPECT_EQ(head->fill_key, "0123abcd");
+  EXPECT_TRUE(head->dem.position_m.empty());
+}
+
+TEST(FlowDistance, CountsSpeedInUnitsOf25Rpm) {
+  EXPECT_DOUBLE_EQ(engine::flow_distance({0.8, 0.35, 20}, {0.8, 0.35, 45}), 1.0);
+  EXPECT_DOUBLE_EQ(engine::flow_distance({0.1, 0.1, 5}, {0.4, 0.5, 5}), 0.5);
+  EXPECT_DOUBLE_EQ(engine::flow_distance({0.1, 0.1, 5}, {0.1, 0.1, 5}), 0.0);
+}
+
+TEST_F(FlowFileTest, StoreFindsTheNearestFlowOfTheBranch) {
+  const FlowStore store(dir_.string());
+  EXPECT_FALSE(store.nearest("branch-a", {0.5, 0.5, 10})) << "an empty store has none";
+  ASSERT_TRUE(store.store("branch-a", 3, sample_flow(0.2, 0.2, 10)));
+  ASSERT_TRUE(store.store("branch-a", 4, sample_flow(0.9, 0.9, 30)));
+  ASSERT_TRUE(store.store("branch-a", 5, sample_flow(0.6, 0.5, 12)));
+  ASSERT_TRUE(store.store("branch-b", 6, sample_flow(0.5, 0.5, 10)));  // another branch
+  auto found = store.nearest("branch-a", {0.5, 0.5, 10});
+  ASSERT_TRUE(found);
+  EXPECT_EQ(found->job_id, 5);
+  EXPECT_DOUBLE_EQ(found->distance, engine::flow_distance({0.6, 0.5, 12}, {0.5, 0.5, 10}));
+  EXPECT_EQ(found->flow.mu_s, 0.6);
+  EXPECT_EQ(found->flow.dem.radius_m.size(), 3u) << "the whole state, not just its header";
+  found = store.nearest("branch-a", {0.95, 0.9, 28});
+  ASSERT_TRUE(found);
+  EXPECT_EQ(found->job_id, 4);
+  EXPECT_FALSE(store.nearest("branch-c", {0.5, 0.5, 10}));
+}
+
+TEST_F(FlowFileTest, StoreSkipsDamagedFilesAndBreaksTiesByEarliestJob) {
+  const FlowStore store(dir_.string());
+  ASSERT_TRUE(store.store("br", 8, sample_flow(0.5, 0.5, 10)));
+  ASSERT_TRUE(store.store("br", 7, sample_flow(0.5, 0.5, 10)));
+  ASSERT_TRUE(store.store("br", 9, sample_flow(0.3, 0.3, 10)));
+  auto found = store.nearest("br", {0.5, 0.5, 10});
+  ASSERT_TRUE(found);
+  EXPECT_EQ(found->job_id, 7) << "equal distance: the earlier job";
+  // Job 7's file loses its tail (its header still reads): the next nearest is taken instead.
+  const auto seven = dir_ / "br" / "job-7.flow";
+  std::filesystem::resize_file(seven, std::filesystem::file_size(seven) - 5);
+  found = store.nearest("br", {0.5, 0.5, 10});
+  ASSERT_TRUE(found);
+  EXPECT_EQ(found->job_id, 8);
+  // Files not named job-<id>.flow are not flows of the store.
+  std::ofstream(dir_ / "br" / "notes.txt") << "x";
+  std::filesystem::copy_file(dir_ / "br" / "job-9.flow", dir_ / "br" / "job-x.flow");
+  std::filesystem::remove(dir_ / "br" / "job-8.flow");
+  found = store.nearest("br", {0.5, 0.5, 10});
+  ASSERT_TRUE(found);
+  EXPECT_EQ(found->job_id, 9);
 }
 
 }  // namespace

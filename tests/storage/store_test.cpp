@@ -164,6 +164,27 @@ TEST_F(StoreTest, CompleteWritesResultAndSeriesTogether) {
   EXPECT_EQ(store.results().count("paper"), 0);
 }
 
+TEST_F(StoreTest, KeepsTheWarmStartFlagAndWhereAResultBranchedFrom) {
+  Store store(path_);
+  const auto cold = store.jobs().insert(job("cold"), false).job;
+  NewJob w = job("warm");
+  w.warm_start = true;
+  const auto warm = store.jobs().insert(w, false).job;
+  EXPECT_FALSE(store.jobs().get(cold.id)->warm_start);
+  EXPECT_TRUE(store.jobs().get(warm.id)->warm_start);
+  ResultRecord r;
+  r.preset = "tiny";
+  r.engine_version = "0.1.0";
+  r.contact_law = "hertz-mindlin/1";
+  store.jobs().claim_next();
+  store.jobs().complete(cold.id, r, {});
+  r.warm_start_job_id = cold.id;
+  store.jobs().claim_next();
+  store.jobs().complete(warm.id, r, {});
+  EXPECT_FALSE(store.results().for_job(cold.id)->warm_start_job_id);
+  EXPECT_EQ(store.results().for_job(warm.id)->warm_start_job_id, cold.id);
+}
+
 TEST_F(StoreTest, CancelQueuedAtOnceRunningOnRequest) {
   Store store(path_);
   auto a = store.jobs().insert(job("a"), false).job.id;
