@@ -33,10 +33,10 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT REPOSE_SANITIZE AND NOT
    AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
   set(REPOSE_AVX512_KERNEL ON)
 endif()
-# The sanitizer builds compile without optimisation: a third faster to build than -O1 (most of
-# their time is Beast, nlohmann/json and GoogleTest templates), and their tests run in minutes.
+# The sanitizer builds stay at -O1: -O0 builds a third faster, but Eigen unoptimised makes the
+# diagnosis tests minutes each under ASan, which costs more than the build saves.
 if(REPOSE_SANITIZE)
-  add_compile_options(-O0 -fsanitize=address,undefined -fno-omit-frame-pointer
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -46,7 +46,7 @@ if(REPOSE_TSAN)
   endif()
   # -Wno-tsan: Boost.Asio's std::atomic_thread_fence is not modelled by TSan; that can only add
   # false reports, and the tests run clean without them.
-  add_compile_options(-O0 -fsanitize=thread -fno-omit-frame-pointer -Wno-tsan)
+  add_compile_options(-O1 -fsanitize=thread -fno-omit-frame-pointer -Wno-tsan)
   add_link_options(-fsanitize=thread)
 endif()
 
