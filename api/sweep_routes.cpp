@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <set>
 
 #include "api/error.hpp"
@@ -84,7 +85,7 @@ std::vector<double> number_list(const nlohmann::json& grid, const std::string& k
 }
 
 std::vector<engine::FlowPoint> design_points(ServiceContext& ctx, const nlohmann::json& body,
-                                      const std::string& preset, double drum_diameter_m) {
+                                             const std::string& preset, double drum_diameter_m) {
   check_keys(body, {"preset", "base", "design", "n", "seed", "box", "force"});
   const std::string kind = body["design"].is_string() ? body["design"].get<std::string>() : "";
   model::DesignBox box;
@@ -173,7 +174,7 @@ Response post_sweep(ServiceContext& ctx, const Request& request) {
   }
   // Warm: queue the points as a nearest-neighbour chain, so each can branch from one before it.
   std::vector<std::size_t> order(points.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::iota(order.begin(), order.end(), std::size_t{0});
   if (warm_start) order = branch_order(points);
   std::vector<storage::NewJob> jobs;
   for (std::size_t i : order) {

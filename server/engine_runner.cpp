@@ -21,9 +21,9 @@ JobRunner make_engine_runner(int threads, std::string engine_version, std::strin
                              std::string flow_dir) {
   auto beds = std::make_shared<storage::BedCache>(std::move(bed_dir));
   auto flows = std::make_shared<storage::FlowStore>(std::move(flow_dir));
-  return [threads, engine_version, beds, flows](const storage::JobRecord& job,
-                                         const std::atomic<bool>& cancel,
-                                         const std::function<void(const RunReport&)>& report) {
+  return [threads, engine_version, beds, flows](
+             const storage::JobRecord& job, const std::atomic<bool>& cancel,
+             const std::function<void(const RunReport&)>& report) {
     JobOutcome out;
     engine::DrumSpec spec;
     if (auto error = parse_job_spec(job, &spec)) {
