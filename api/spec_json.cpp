@@ -46,6 +46,21 @@ const std::vector<std::string>& convention_names() {
   return names;
 }
 
+// The stopping fields of each mode: a resolved spec carries only its own mode's.
+std::set<std::string> fixed_stopping_fields() {
+  return {"duration_s", "stats_from_s"};
+}
+std::set<std::string> auto_stopping_fields() {
+  return {"steady_window_s", "steady_window_turns", "max_duration_s", "steady_sem_deg"};
+}
+
+// "a, b, c".
+std::string joined(const std::set<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 // Index of `value` in `names`, or -1.
 int index_of(const std::vector<std::string>& names, const std::string& value) {
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -176,9 +191,7 @@ json spec_to_json(const DrumSpec& s) {
   json j;
   // Each mode's own stopping fields only: an auto-mode run never reads duration_s/stats_from_s.
   const bool fixed = s.mode == engine::AorMode::kFixed;
-  const std::set<std::string> unused =
-      fixed ? std::set<std::string>{"steady_window_s", "max_duration_s", "steady_sem_deg"}
-            : std::set<std::string>{"duration_s", "stats_from_s"};
+  const std::set<std::string> unused = fixed ? auto_stopping_fields() : fixed_stopping_fields();
   for (const Field& f : fields()) {
     if (is_real(f) && !unused.count(f.name)) {
       const double v = f.get(s);
@@ -252,7 +265,8 @@ json field_schema(const Field& f) {
            {"enum", mode_names()},
            {"description",
             "fixed: statistics over [stats_from_s, duration_s]; auto: stop once "
-            "steady for steady_window_s (or at max_duration_s)"}};
+            "steady, without drift, for steady_window_s and steady_window_turns with the "
+            "mean's standard error within steady_sem_deg (or at max_duration_s)"}};
       break;
     case Kind::kModulusConvention:
       s = {{"type", "string"}, {"enum", convention_names()}};
@@ -316,12 +330,15 @@ json spec_json_schema() {
 json resolved_spec_json_schema() {
   json props = json::object();
   json required = json::array();
-  const std::set<std::string> stopping = {"duration_s", "stats_from_s", "steady_window_s",
-                                          "max_duration_s", "steady_sem_deg"};
+  const std::set<std::string> fixed_only = fixed_stopping_fields();
+  const std::set<std::string> auto_only = auto_stopping_fields();
   for (const Field& f : fields()) {
     props[f.name] = field_schema(f);
-    if (!stopping.count(f.name)) required.push_back(f.name);
+    if (!fixed_only.count(f.name) && !auto_only.count(f.name)) required.push_back(f.name);
   }
+  json fixed_excludes = json::object(), auto_excludes = json::object();
+  for (const std::string& k : auto_only) fixed_excludes[k] = false;
+  for (const std::string& k : fixed_only) auto_excludes[k] = false;
   props["engine_version"] = {{"type", "string"}};
   props["contact_law"] = contact_law_schema();
   required.push_back("engine_version");
@@ -330,19 +347,14 @@ json resolved_spec_json_schema() {
   return {{"type", "object"},
           {"description",
            "Every field of the spec that ran, including the contact law; only the stopping "
-           "fields of its mode (fixed: duration_s, stats_from_s; auto: steady_window_s, "
-           "max_duration_s, steady_sem_deg)"},
+           "fields of its mode (fixed: " +
+               joined(fixed_only) + "; auto: " + joined(auto_only) + ")"},
           {"properties", props},
           {"required", required},
           {"additionalProperties", false},
           {"if", fixed},
-          {"then",
-           {{"required", {"duration_s", "stats_from_s"}},
-            {"properties",
-             {{"steady_window_s", false}, {"max_duration_s", false}, {"steady_sem_deg", false}}}}},
-          {"else",
-           {{"required", {"steady_window_s", "max_duration_s", "steady_sem_deg"}},
-            {"properties", {{"duration_s", false}, {"stats_from_s", false}}}}}};
+          {"then", {{"required", fixed_only}, {"properties", fixed_excludes}}},
+          {"else", {{"required", auto_only}, {"properties", auto_excludes}}}};
 }
 
 std::string spec_hash(const DrumSpec& s) {
@@ -361,6 +373,7 @@ std::string branch_key(const DrumSpec& s) {
   b.steady_window_s = d.steady_window_s;
   b.max_duration_s = d.max_duration_s;
   b.steady_sem_deg = d.steady_sem_deg;
+  b.steady_window_turns = d.steady_window_turns;
   b.sample_interval_s = d.sample_interval_s;
   return "branch-" + spec_hash(b);
 }

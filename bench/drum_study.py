@@ -9,11 +9,14 @@ jobs an earlier stop interrupted. Standard library only.
 
 Replicates (--replicate MU_S,MU_R,RPM[,RPM...] --replicate-seeds K) are posted before the sweep
 as single jobs, one per seed 1..K at each speed: the seed-to-seed scatter of a run's mean at that
-point; --replicate-after posts more the same way after the sweep. --base is a JSON object of spec fields given to every job (e.g. a stop-rule bound).
+point; --replicate-after posts more the same way after the sweep. --base is a JSON object of
+spec fields given to every job (e.g. a stop-rule bound). --warm-start posts the sweep with
+"warm_start": true: its points run as a chain, each from the flowing state of the nearest finished
+one (replicates, each its own fill, start cold).
 
 Usage: drum_study.py REPOSE STATE [--n 48] [--seed 16] [--workers N] [--preset quick]
                      [--base JSON] [--replicate 0.8,0.35,5 --replicate-after 0.8,0.35,20]
-                     [--replicate-seeds 5]"""
+                     [--replicate-seeds 5] [--warm-start]"""
 import argparse
 import json
 import os
@@ -69,6 +72,7 @@ def main():
     p.add_argument("--replicate", default="", help="MU_S,MU_R,RPM[,RPM...]")
     p.add_argument("--replicate-after", default="", help="MU_S,MU_R,RPM[,RPM...]")
     p.add_argument("--replicate-seeds", type=int, default=5)
+    p.add_argument("--warm-start", action="store_true")
     args = p.parse_args()
     base = json.loads(args.base)
     state = Path(args.state)
@@ -81,7 +85,7 @@ def main():
     else:
         sweep = post(port, "/v1/sweeps", {"preset": args.preset, "base": base,
                                           "design": "adaptive", "n": args.n, "seed": args.seed,
-                                          "box": BOX})
+                                          "box": BOX, "warm_start": args.warm_start})
         sweep_file.write_text(json.dumps(sweep, indent=2) + "\n")
     replicates += post_replicates(port, args.replicate_after, args, base,
                                   state / "replicates-after.json")

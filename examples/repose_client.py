@@ -279,11 +279,12 @@ class Client:
                     gravity_m_s2 (float in [0.1, 100]): Preset values: paper 9.81, quick 9.81,
                         coarse 9.81, tiny 9.81
                     max_duration_s (float in [0.2, 600]): Preset values: paper 60, quick 60, coarse
-                        20, tiny 5
+                        40, tiny 5
                     max_particles (int in [1, 300000])
                     mode (str, one of "fixed", "auto"): fixed: statistics over [stats_from_s,
-                        duration_s]; auto: stop once steady for steady_window_s (or at
-                        max_duration_s)
+                        duration_s]; auto: stop once steady, without drift, for steady_window_s and
+                        steady_window_turns with the mean's standard error within steady_sem_deg
+                        (or at max_duration_s)
                     modulus_convention (str, one of "literal", "physical")
                     mu_r (float in [0, 10]): Preset values: paper 0.35, quick 0.35, coarse 0.35,
                         tiny 0.35
@@ -325,6 +326,8 @@ class Client:
                         0.3, tiny 0
                     steady_window_s (float in [0.2, 600]): Preset values: paper 10, quick 10,
                         coarse 6, tiny 2
+                    steady_window_turns (float in [0, 100]): Preset values: paper 0, quick 2,
+                        coarse 2, tiny 0
                     tangential_damping (float in [0, 10]): Preset values: paper 0, quick 0, coarse
                         0, tiny 0
                     warm_start (bool, default false): rotate on from the flowing state of the

@@ -87,6 +87,8 @@ RotationResult rotate_bed(const DrumSpec& spec, const SettledBed& bed, const Siz
     res.aor_deg.push_back(current_aor_deg(sys, spec));
     snapshots.offer(sys);
     res.steady = find_steady(res.t_s, res.aor_deg, window);
+    if (spec.mode == AorMode::kAuto)
+      res.steady = trim_drift(res.t_s, res.aor_deg, res.steady, window);
     if (steady_target_met(spec, res.steady)) break;
   }
   res.final_state = sys.state();

@@ -31,19 +31,24 @@ bool preset_spec(std::string_view name, DrumSpec* out) {
     // autocorrelation), so that slow drums, whose slumping series are noisier and slower, run
     // longer instead of ending with a less certain mean; at most 60 s of rotation.
     s.steady_sem_deg = 0.2;
+    // And over at least 2 drum turns (24 s at 5 rpm): a shorter window of a slow drum misses the
+    // bed's recirculation, and its own standard error is then 2-3x too small (docs/study.md).
+    s.steady_window_turns = 2.0;
     s.max_duration_s = 60.0;
   } else if (name == "coarse") {
     // The study preset: the paper's drum and PSD with particles x8 instead of x5 (d50 = 7.24 mm,
     // D / d50 = 19), in a periodic slice 4 d50 thick: about 1000 particles and a 1.6x longer time
     // step, so a point costs about a tenth of quick. Its offset against paper and quick is
-    // measured in docs/study.md. Steady for 6 s and the mean known to 0.3 deg, at most 20 s.
+    // measured in docs/study.md. Steady for 6 s and 2 drum turns, the mean known to 0.3 deg, at
+    // most 40 s.
     s.psd_scale = 8.0;
     s.periodic_axial = true;
     s.drum_length_m = 4.0 * 8.0 * 0.9046e-3;
     s.mode = AorMode::kAuto;
     s.steady_window_s = 6.0;
     s.steady_sem_deg = 0.3;
-    s.max_duration_s = 20.0;
+    s.steady_window_turns = 2.0;
+    s.max_duration_s = 40.0;
   } else if (name == "tiny") {
     // A few hundred particles: 8 cm drum, 2 cm periodic slice, particles x8 instead of x5.
     s.drum_diameter_m = 0.08;

@@ -18,8 +18,8 @@ namespace repose::engine {
 // How the AoR statistics window is chosen.
 enum class AorMode {
   kFixed,  // run duration_s, statistics over [stats_from_s, duration_s] (the paper: 30 s, 15-30 s)
-  kAuto,   // stop once steady for steady_window_s (or at max_duration_s), statistics over that
-           // window
+  kAuto,   // stop once steady for steady_window_s and steady_window_turns, without drift (or at
+           // max_duration_s), statistics over that window
 };
 
 // Effective-modulus convention: the paper does not say which one MercuryDPM was fed.
@@ -96,10 +96,17 @@ struct DrumSpec {
   // Auto mode: keep rotating past steady_window_s until the steady mean's standard error (from
   // the series' autocorrelation) is at most this [deg]; 0: no target.
   double steady_sem_deg = 0.0;
+  // Auto mode: the steady window also spans at least this many drum turns (60 / rpm s each), so
+  // that a slow drum averages over its bed's slow recirculation; 0: no floor.
+  double steady_window_turns = 0.0;
   double sample_interval_s = 0.1;
 
   // The PSD table the run uses: psd, or Table 1 when it is empty (unscaled).
   std::vector<PsdPoint> psd_points() const;
+
+  // Auto mode: how long the steady window must be [s], steady_window_s or steady_window_turns
+  // turns, whichever is longer.
+  double steady_window_needed_s() const;
 
   // The first broken invariant, or nothing: every number in its range (spec_fields()), the
   // statistics window inside the run, a valid PSD, and a fill of at most max_particles.

@@ -1,4 +1,5 @@
 // DrumSpec's field table and validate(): the one place the spec's invariants are written.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -84,6 +85,7 @@ const std::vector<SpecField>& spec_fields() {
       NUM(steady_window_s, 0.2, kMaxSimulatedSeconds),
       NUM(max_duration_s, 0.2, kMaxSimulatedSeconds),
       NUM(steady_sem_deg, 0.0, 10.0),
+      NUM(steady_window_turns, 0.0, 100.0),
       NUM(sample_interval_s, 0.01, 1.0),
   };
   return table;
@@ -115,6 +117,10 @@ DrumSpecError SpecField::out_of_range(double v) const {
   return {name, range_text(), o.str()};
 }
 
+double DrumSpec::steady_window_needed_s() const {
+  return std::max(steady_window_s, steady_window_turns * 60.0 / rpm);
+}
+
 std::optional<DrumSpecError> DrumSpec::validate() const {
   for (const SpecField& f : spec_fields()) {
     if (f.get && !f.contains(f.get(*this))) return f.out_of_range(f.get(*this));
@@ -126,6 +132,13 @@ std::optional<DrumSpecError> DrumSpec::validate() const {
   if (mode == AorMode::kAuto && steady_window_s >= max_duration_s) {
     const std::string allowed = "below max_duration_s (" + number_text(max_duration_s) + ")";
     return DrumSpecError{"steady_window_s", allowed, "steady_window_s must be " + allowed};
+  }
+  if (mode == AorMode::kAuto && steady_window_turns * 60.0 / rpm >= max_duration_s) {
+    const std::string allowed =
+        "below max_duration_s x rpm / 60 (" + number_text(max_duration_s * rpm / 60.0) + ")";
+    return DrumSpecError{
+        "steady_window_turns", allowed,
+        "steady_window_turns = " + number_text(steady_window_turns) + " must be " + allowed};
   }
   const std::int64_t n = estimated_particles(*this);
   if (n <= 0) {

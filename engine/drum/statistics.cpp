@@ -82,9 +82,49 @@ SteadyState find_steady(const std::vector<double>& t, const std::vector<double>&
   return out;
 }
 
+namespace {
+
+double mean_of(const std::vector<double>& y, std::size_t from, std::size_t to) {
+  double s = 0.0;
+  for (std::size_t i = from; i < to; ++i) s += y[i];
+  return s / static_cast<double>(to - from);
+}
+
+double sem_of(const std::vector<double>& y, std::size_t from, std::size_t to) {
+  return mean_standard_error(std::vector<double>(y.begin() + from, y.begin() + to));
+}
+
+}  // namespace
+
+SteadyState trim_drift(const std::vector<double>& t, const std::vector<double>& y,
+                       const SteadyState& steady, int min_half) {
+  if (!steady.steady || t.empty()) return steady;
+  const std::size_t n = t.size();
+  std::size_t i0 = 0;
+  while (i0 < n && t[i0] < steady.from_s - 1e-9) ++i0;
+  const std::size_t min_len = 2 * static_cast<std::size_t>(std::max(2, min_half));
+  SteadyState out = steady;
+  while (n - i0 >= min_len) {
+    const std::size_t mid = i0 + (n - i0) / 2;
+    out.drift = mean_of(y, mid, n) - mean_of(y, i0, mid);
+    // Both halves' errors from the later half's series: a transient in the first half would
+    // inflate that half's autocorrelation time, and with it the threshold meant to catch it.
+    const double sem_late = sem_of(y, mid, n);
+    out.drift_sd = sem_late * std::sqrt(1.0 + static_cast<double>(n - mid) / (mid - i0));
+    if (std::fabs(out.drift) <= kDriftSigmas * out.drift_sd) break;
+    i0 = mid;
+  }
+  if (t[i0] > steady.from_s + 1e-9) {
+    out.from_s = t[i0];
+    window_stats(t, y, out.from_s, out.to_s, &out.mean, &out.std);
+    out.sem = mean_standard_error(std::vector<double>(y.begin() + i0, y.end()), &out.tau_samples);
+  }
+  return out;
+}
+
 bool steady_window_complete(const DrumSpec& spec, const SteadyState& steady) {
   return spec.mode == AorMode::kAuto && steady.steady &&
-         steady.to_s - steady.from_s >= spec.steady_window_s - 1e-9;
+         steady.to_s - steady.from_s >= spec.steady_window_needed_s() - 1e-9;
 }
 
 bool steady_target_met(const DrumSpec& spec, const SteadyState& steady) {
@@ -109,7 +149,7 @@ AorStats aor_statistics(const DrumSpec& spec, const std::vector<double>& t_s,
   } else {
     // Never steady for a whole window: report the last window, flagged as not steady.
     a.to_s = t_s.empty() ? 0.0 : t_s.back();
-    a.from_s = std::max(0.0, a.to_s - spec.steady_window_s);
+    a.from_s = std::max(0.0, a.to_s - spec.steady_window_needed_s());
     window_stats(t_s, aor_deg, a.from_s, a.to_s, &a.mean_deg, &a.std_deg);
     a.steady = false;
   }

@@ -24,6 +24,10 @@ struct SteadyState {
   double std = 0.0;
   double sem = 0.0;          // standard error of that mean (mean_standard_error)
   double tau_samples = 1.0;  // the stretch's integrated autocorrelation time [samples]
+  // The second half's mean minus the first half's, and that difference's standard error
+  // (trim_drift fills them; 0 when the stretch was too short to halve).
+  double drift = 0.0;
+  double drift_sd = 0.0;
 };
 
 // Moving mean and standard deviation over windows of `window` samples (the paper: 1 s). The
@@ -34,6 +38,17 @@ struct SteadyState {
 inline constexpr double kSteadyBandSigmas = 2.0;
 SteadyState find_steady(const std::vector<double>& t, const std::vector<double>& y, int window,
                         double band_sigmas = kSteadyBandSigmas);
+
+// A steady stretch can still hold a slow transient, such as the decay of a cold start's spin-up,
+// that the moving-window band is too wide to see. trim_drift compares the stretch's two halves:
+// while their means differ by more than kDriftSigmas standard errors of the difference, it drops
+// the first half, as long as each half keeps at least min_half samples. Both halves' errors are
+// taken from the later half's series (its std and autocorrelation time, mean_standard_error),
+// since a transient in the first half would inflate that half's own estimate. Returns the stretch that is left, its statistics and its last drift test.
+// A stretch that is not steady is returned as it is.
+inline constexpr double kDriftSigmas = 3.0;
+SteadyState trim_drift(const std::vector<double>& t, const std::vector<double>& y,
+                       const SteadyState& steady, int min_half);
 
 // Mean and sample standard deviation of y over samples with from <= t <= to.
 void window_stats(const std::vector<double>& t, const std::vector<double>& y, double from,
@@ -57,7 +72,7 @@ struct AorStats {
   bool steady = false;  // the steady-state rule held over the window
 };
 
-// True when the series has been steady for steady_window_s (auto mode).
+// True when the series has been steady for spec.steady_window_needed_s() (auto mode).
 bool steady_window_complete(const DrumSpec& spec, const SteadyState& steady);
 // True when an auto-mode run may stop: the steady window is complete and, when the spec sets
 // steady_sem_deg, its mean's standard error is within it (so that a run's mean is equally
@@ -66,7 +81,7 @@ bool steady_target_met(const DrumSpec& spec, const SteadyState& steady);
 
 // The statistics of a finished rotation's series (t_s, aor_deg), whose steady state at the end
 // was `steady`: fixed mode over [stats_from_s, duration_s]; auto mode over the steady window
-// when it was complete, else over the last steady_window_s, flagged as not steady.
+// when it was complete, else over the last steady_window_needed_s(), flagged as not steady.
 AorStats aor_statistics(const DrumSpec& spec, const std::vector<double>& t_s,
                         const std::vector<double>& aor_deg, const SteadyState& steady);
 

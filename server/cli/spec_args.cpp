@@ -32,8 +32,11 @@ std::string default_bed_cache() {
 void SpecArgs::add_to(CLI::App* cmd, bool positional_spec) {
   if (positional_spec)
     cmd->add_option("spec", spec_file, "SPEC.json: a spec object (fields as in POST /v1/jobs)");
+  std::string names;
+  for (const std::string& n : engine::preset_names()) names += (names.empty() ? "" : ", ") + n;
   cmd->add_option("--preset", preset,
-                  "Base preset: paper, quick or tiny (default: the spec's, else quick)");
+                  "Base preset: " + names + " (default: the spec's, else " +
+                      api::default_preset(api::PresetUse::kJob) + ")");
   engine::DrumSpec d;  // every preset shares these defaults
   engine::preset_spec(api::default_preset(api::PresetUse::kJob), &d);
   auto text = [](double v) {

@@ -10,25 +10,10 @@
 #include "engine/drum/progress.hpp"
 #include "engine/drum/statistics.hpp"
 #include "engine/random.hpp"
+#include "tests/engine/ar1_series.hpp"
 
 namespace repose::engine {
 namespace {
-
-// Normal deviates by Box-Muller from the engine's generator.
-double normal(Random& rng) {
-  const double u1 = std::max(rng.uniform(), 1e-300), u2 = rng.uniform();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
-}
-
-std::vector<double> ar1(Random& rng, double phi, int n, double mean = 40.0) {
-  std::vector<double> y(n);
-  double x = normal(rng) / std::sqrt(1.0 - phi * phi);  // start in the stationary distribution
-  for (int i = 0; i < n; ++i) {
-    y[i] = mean + x;
-    x = phi * x + normal(rng);
-  }
-  return y;
-}
 
 TEST(MeanStandardError, IntegratedAutocorrelationTimeOfAr1) {
   Random rng(11);
