@@ -48,6 +48,28 @@ TEST(SpecJson, ErrorsNameTheFieldAndRange) {
   EXPECT_EQ(e->field, "duration_s");
   e = spec_from_json({{"preset", "tiny"}, {"mu_r", std::nan("")}}, &s);
   ASSERT_TRUE(e);
+  // quick's two-turn floor is 120 s at 1 rpm, past its 60 s bound: a 422 naming the floor.
+  e = spec_from_json({{"preset", "quick"}, {"rpm", 1}}, &s);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->field, "steady_window_turns");
+  EXPECT_TRUE(e->out_of_range);
+  EXPECT_NE(e->message.find("below max_duration_s x rpm / 60 (1)"), std::string::npos)
+      << e->message;
+  EXPECT_FALSE(spec_from_json({{"preset", "quick"}, {"rpm", 1}, {"max_duration_s", 200}}, &s));
+}
+
+TEST(SpecJson, EachModeWritesOnlyItsOwnStoppingFields) {
+  engine::DrumSpec s;
+  ASSERT_FALSE(spec_from_json({{"preset", "quick"}}, &s));
+  json j = spec_to_json(s);
+  for (const char* k : {"steady_window_s", "steady_window_turns", "max_duration_s",
+                        "steady_sem_deg"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_FALSE(j.contains("duration_s"));
+  ASSERT_FALSE(spec_from_json({{"preset", "paper"}}, &s));
+  j = spec_to_json(s);
+  EXPECT_FALSE(j.contains("steady_window_turns"));
+  EXPECT_TRUE(j.contains("stats_from_s"));
 }
 
 TEST(SpecJson, RoundTripKeepsEveryFieldAndHash) {
