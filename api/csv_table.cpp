@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "api/blank_trim.hpp"
 #include "api/utf8.hpp"
 
 namespace repose::api {
@@ -18,12 +19,6 @@ std::string where(std::size_t line, std::size_t column, const std::string& name)
     if (!name.empty()) s += " (" + name + ")";
   }
   return s.empty() ? std::string("csv") : s;
-}
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
 }
 
 // Splits one line into cells; throws on an unterminated quote.
@@ -42,11 +37,11 @@ std::vector<std::string> split(std::string_view line, std::size_t line_no) {
       } else {
         cell += ch;
       }
-    } else if (ch == '"' && trim(cell).empty()) {
+    } else if (ch == '"' && trim_blanks(cell).empty()) {
       quoted = was_quoted = true;
       cell.clear();
     } else if (ch == ',') {
-      cells.push_back(was_quoted ? cell : std::string(trim(cell)));
+      cells.push_back(was_quoted ? cell : std::string(trim_blanks(cell)));
       cell.clear();
       was_quoted = false;
     } else {
@@ -54,7 +49,7 @@ std::vector<std::string> split(std::string_view line, std::size_t line_no) {
     }
   }
   if (quoted) throw CsvError(line_no, cells.size() + 1, "", "unterminated quote");
-  cells.push_back(was_quoted ? cell : std::string(trim(cell)));
+  cells.push_back(was_quoted ? cell : std::string(trim_blanks(cell)));
   return cells;
 }
 
@@ -100,7 +95,7 @@ CsvTable CsvTable::parse(std::string_view text,
     text = nl == std::string_view::npos ? std::string_view() : text.substr(nl + 1);
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (trim(line).empty()) continue;
+    if (trim_blanks(line).empty()) continue;
     std::vector<std::string> cells = split(line, line_no);
     if (!have_header) {
       have_header = true;

@@ -87,7 +87,7 @@ const ParamDoc& baseline_param() {
                           .fallback = "refit"};
   return p;
 }
-const ParamDoc& preset_param() {
+const ParamDoc& diagnosis_preset_param() {
   static const ParamDoc p = preset_param_doc(
       "the preset `current` means, and the one an extension is stored for", PresetUse::kModel);
   return p;
@@ -112,8 +112,9 @@ const ParamDoc& exclude_outliers_param() {
   return p;
 }
 const std::vector<ParamDoc>& diagnosis_fields() {
-  static const std::vector<ParamDoc> q = {dataset_param(), baseline_param(), preset_param(),
-                                          alpha_param(), exclude_outliers_param()};
+  static const std::vector<ParamDoc> q = {dataset_param(), baseline_param(),
+                                          diagnosis_preset_param(), alpha_param(),
+                                          exclude_outliers_param()};
   return q;
 }
 
@@ -302,8 +303,8 @@ Response get_measurement(storage::MeasurementDatasets& store, const std::string&
 Response get_diagnosis(ServiceContext& ctx, const Request& req) {
   check_query_params(req, diagnosis_fields());
   const Loaded l = load_dataset(ctx.store.datasets(), *param_string(req, dataset_param()));
-  const std::string preset =
-      param_string(req, preset_param()).value_or(preset_param().fallback.get<std::string>());
+  const std::string preset = param_string(req, diagnosis_preset_param())
+                                 .value_or(diagnosis_preset_param().fallback.get<std::string>());
   const model::Baseline baseline = baseline_of(
       ctx,
       param_string(req, baseline_param()).value_or(baseline_param().fallback.get<std::string>()),
@@ -324,8 +325,8 @@ Response post_extend(ServiceContext& ctx, const Request& req) {
   if (!body.contains("dataset") || !body.at("dataset").is_string())
     throw ApiError(400, "bad_request", "dataset must be a string", "dataset");
   const Loaded l = load_dataset(ctx.store.datasets(), body.at("dataset").get<std::string>());
-  const std::string preset = json_optional_string(body, preset_param())
-                                 .value_or(preset_param().fallback.get<std::string>());
+  const std::string preset = json_optional_string(body, diagnosis_preset_param())
+                                 .value_or(diagnosis_preset_param().fallback.get<std::string>());
   const model::Baseline baseline =
       baseline_of(ctx,
                   json_optional_string(body, baseline_param())
@@ -394,7 +395,6 @@ std::string measurements_csv_format() {
 void add_diagnosis_routes(Router& router, ServiceContext& context) {
   ServiceContext* c = &context;
   storage::MeasurementDatasets* datasets = &context.store.datasets();
-  auto json_content = [](json schema) { return Content{"application/json", std::move(schema)}; };
   router.add({"POST",
               "/v1/measurements",
               [datasets](const Request& r) { return post_measurements(*datasets, r); },

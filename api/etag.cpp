@@ -3,14 +3,10 @@
 #include <cstdio>
 #include <functional>
 
+#include "api/blank_trim.hpp"
+
 namespace repose::api {
 namespace {
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
 
 std::string_view opaque(std::string_view tag) {
   if (tag.substr(0, 2) == "W/") tag.remove_prefix(2);
@@ -32,7 +28,7 @@ bool etag_matches(std::string_view if_none_match, std::string_view etag) {
   while (start <= if_none_match.size()) {
     std::size_t comma = if_none_match.find(',', start);
     if (comma == std::string_view::npos) comma = if_none_match.size();
-    const std::string_view tag = trim(if_none_match.substr(start, comma - start));
+    const std::string_view tag = trim_blanks(if_none_match.substr(start, comma - start));
     if (tag == "*" || (!tag.empty() && opaque(tag) == opaque(etag))) return true;
     start = comma + 1;
   }

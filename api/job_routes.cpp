@@ -6,9 +6,9 @@
 #include <set>
 
 #include "api/error.hpp"
+#include "api/job_intake.hpp"
 #include "api/job_json.hpp"
 #include "api/json_response.hpp"
-#include "api/job_intake.hpp"
 #include "api/json_schema.hpp"
 #include "api/prediction_limits.hpp"
 #include "api/presets.hpp"
@@ -33,16 +33,16 @@ const ParamDoc& status_param() {
       .name = "status", .description = "only the jobs in this status", .values = status_names()};
   return p;
 }
-const ParamDoc& limit_param() {
+const ParamDoc& job_limit_param() {
   static const ParamDoc p = page_limit_param(kMaxPageSize, 100);
   return p;
 }
-const ParamDoc& offset_param() {
+const ParamDoc& job_offset_param() {
   static const ParamDoc p = page_offset_param("jobs to skip (newest first)");
   return p;
 }
-const std::vector<ParamDoc>& list_query() {
-  static const std::vector<ParamDoc> q = {status_param(), limit_param(), offset_param()};
+const std::vector<ParamDoc>& job_list_query() {
+  static const std::vector<ParamDoc> q = {status_param(), job_limit_param(), job_offset_param()};
   return q;
 }
 
@@ -66,13 +66,13 @@ Response post_job(ServiceContext& ctx, const Request& request) {
 }
 
 Response list_jobs(ServiceContext& ctx, const Request& request) {
-  check_query_params(request, list_query());
+  check_query_params(request, job_list_query());
   std::optional<storage::JobStatus> status;
   if (const auto name = param_string(request, status_param())) {
     status = storage::parse_job_status(*name);
   }
-  const std::int64_t limit = param_int(request, limit_param());
-  const std::int64_t offset = param_int(request, offset_param());
+  const std::int64_t limit = param_int(request, job_limit_param());
+  const std::int64_t offset = param_int(request, job_offset_param());
   nlohmann::json jobs = nlohmann::json::array();
   for (const auto& job : ctx.store.jobs().list(status, limit, offset)) {
     std::optional<storage::ResultRecord> result;
@@ -143,16 +143,11 @@ nlohmann::json job_body_schema() {
   return s;
 }
 
-Content json_body(nlohmann::json schema) {
-  return {"application/json", std::move(schema)};
-}
-
 }  // namespace
-
 
 void add_job_routes(Router& router, ServiceContext& ctx) {
   ServiceContext* c = &ctx;
-  const Content job = json_body(schema::ref("Job"));
+  const Content job = json_content(schema::ref("Job"));
   router.add({"POST",
               "/v1/jobs",
               [c](const Request& r) { return post_job(*c, r); },
@@ -164,16 +159,16 @@ void add_job_routes(Router& router, ServiceContext& ctx) {
                "too_costly).",
                {200, 202, 422},
                {job},
-               {json_body(job_body_schema())}},
+               {json_content(job_body_schema())}},
               true});
   router.add({"GET",
               "/v1/jobs",
               [c](const Request& r) { return list_jobs(*c, r); },
               {"List jobs, newest first, with the total count",
-               list_query(),
+               job_list_query(),
                "",
                {200, 422},
-               {json_body(schema::ref("JobList"))}}});
+               {json_content(schema::ref("JobList"))}}});
   router.add({"GET",
               "/v1/jobs/{id}",
               [c](const Request& r) { return get_job(*c, r); },
@@ -189,7 +184,7 @@ void add_job_routes(Router& router, ServiceContext& ctx) {
                {},
                "",
                {200, 404},
-               {json_body(schema::ref("Series")),
+               {json_content(schema::ref("Series")),
                 {"text/csv", schema::string("header t_s,aor_deg, then one row per sample")}}}});
   router.add({"GET",
               "/v1/jobs/{id}/snapshot",
@@ -201,7 +196,7 @@ void add_job_routes(Router& router, ServiceContext& ctx) {
                "cross-section (x horizontal, z up, from the axis). Before the first one, t_s is "
                "null and the arrays are empty.",
                {200, 404},
-               {json_body(schema::ref("Snapshot"))}}});
+               {json_content(schema::ref("Snapshot"))}}});
   router.add({"DELETE",
               "/v1/jobs/{id}",
               [c](const Request& r) { return delete_job(*c, r); },

@@ -272,10 +272,6 @@ nlohmann::json calibrate_body_schema() {
   return s;
 }
 
-Content json_content(nlohmann::json schema) {
-  return {"application/json", std::move(schema)};
-}
-
 }  // namespace
 
 void add_model_routes(Router& router, ServiceContext& ctx) {

@@ -26,11 +26,11 @@ const ParamDoc& list_preset_param() {
   static const ParamDoc p = preset_param_doc("only the results of this fidelity", std::nullopt);
   return p;
 }
-const ParamDoc& limit_param() {
+const ParamDoc& result_limit_param() {
   static const ParamDoc p = page_limit_param(kMaxResultsPage, 1000);
   return p;
 }
-const ParamDoc& offset_param() {
+const ParamDoc& result_offset_param() {
   static const ParamDoc p = page_offset_param("results to skip (oldest first)");
   return p;
 }
@@ -42,9 +42,9 @@ const ParamDoc& format_param() {
                           .values = {"csv", "json"}};
   return p;
 }
-const std::vector<ParamDoc>& list_query() {
-  static const std::vector<ParamDoc> q = {list_preset_param(), limit_param(), offset_param(),
-                                          format_param()};
+const std::vector<ParamDoc>& result_list_query() {
+  static const std::vector<ParamDoc> q = {list_preset_param(), result_limit_param(),
+                                          result_offset_param(), format_param()};
   return q;
 }
 
@@ -66,10 +66,10 @@ const std::vector<ParamDoc>& import_query() {
 }
 
 Response get_results(ServiceContext& ctx, const Request& request) {
-  check_query_params(request, list_query());
+  check_query_params(request, result_list_query());
   const std::string preset = param_string(request, list_preset_param()).value_or("");
-  const std::int64_t limit = param_int(request, limit_param());
-  const std::int64_t offset = param_int(request, offset_param());
+  const std::int64_t limit = param_int(request, result_limit_param());
+  const std::int64_t offset = param_int(request, result_offset_param());
   bool csv = wants_csv(request.accept);
   if (const auto format = param_string(request, format_param())) csv = *format == "csv";
   const auto results = ctx.store.results().list(preset, limit, offset);
@@ -143,7 +143,7 @@ void add_result_routes(Router& router, ServiceContext& ctx) {
               "/v1/results",
               [c](const Request& r) { return get_results(*c, r); },
               {"Steady-state results, oldest first (CSV with Accept: text/csv or format=csv)",
-               list_query(),
+               result_list_query(),
                "",
                {200, 422},
                {{"application/json", schema::ref("ResultList")},

@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "api/http_types.hpp"
@@ -21,6 +22,11 @@ struct Content {
   std::string media_type;
   nlohmann::json schema;
 };
+
+// An application/json body whose content follows `schema`.
+inline Content json_content(nlohmann::json schema) {
+  return {"application/json", std::move(schema)};
+}
 
 // What the OpenAPI document says about a route. `query` is also the list of query parameters
 // the handler accepts and reads (api/query.hpp's param_* readers), so both come from one table.

@@ -7,9 +7,9 @@
 #include <set>
 
 #include "api/error.hpp"
+#include "api/job_intake.hpp"
 #include "api/job_json.hpp"
 #include "api/json_response.hpp"
-#include "api/job_intake.hpp"
 #include "api/json_schema.hpp"
 #include "api/prediction_limits.hpp"
 #include "api/presets.hpp"
@@ -67,7 +67,6 @@ const std::vector<BoxField>& box_fields() {
   }();
   return fields;
 }
-
 
 std::vector<double> number_list(const nlohmann::json& grid, const std::string& key) {
   const std::string field = "grid." + key;
@@ -270,10 +269,6 @@ nlohmann::json sweep_body_schema() {
         {{"required", {"design"}}, {"properties", {{"grid", false}}}, {"allOf", {by_design}}}}}};
 }
 
-Content json_body(nlohmann::json schema) {
-  return {"application/json", std::move(schema)};
-}
-
 }  // namespace
 
 void add_sweep_routes(Router& router, ServiceContext& ctx) {
@@ -290,8 +285,8 @@ void add_sweep_routes(Router& router, ServiceContext& ctx) {
                "most " +
                    std::to_string(kMaxSweepJobs) + " jobs.",
                {202, 422},
-               {json_body(schema::ref("SweepCreated"))},
-               {json_body(sweep_body_schema())}},
+               {json_content(schema::ref("SweepCreated"))},
+               {json_content(sweep_body_schema())}},
               true});
   router.add({"GET",
               "/v1/sweeps/{id}",
@@ -300,8 +295,7 @@ void add_sweep_routes(Router& router, ServiceContext& ctx) {
                {},
                "",
                {200, 404},
-               {json_body(schema::ref("Sweep"))}}});
+               {json_content(schema::ref("Sweep"))}}});
 }
 
 }  // namespace repose::api
-

@@ -11,11 +11,6 @@
 namespace repose::model::diagnosis_detail {
 namespace {
 
-std::size_t distinct_count(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return static_cast<std::size_t>(std::unique(v.begin(), v.end()) - v.begin());
-}
-
 std::vector<std::string> fixed_names(const FitSetup& s) {
   std::vector<std::string> fixed;
   for (const auto& name : parameter_names(s.form))

@@ -26,11 +26,6 @@ bool safe_divisor(const std::vector<double>& v) {
   return (*lo > 0.0 || *hi < 0.0) && std::min(std::abs(*lo), std::abs(*hi)) > 1e-9;
 }
 
-std::size_t distinct_count(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return static_cast<std::size_t>(std::unique(v.begin(), v.end()) - v.begin());
-}
-
 EffectCandidate single(const std::string& x, double x0) {
   EffectCandidate c;
   c.term = "linear(" + x + ")";

@@ -130,7 +130,7 @@ bool reads_friction(const Form& form) {
   return false;
 }
 
-std::string fmt(double v, int prec = 3) {
+std::string fixed_text(double v, int prec = 3) {
   std::ostringstream s;
   s.precision(prec);
   s << std::fixed << v;
@@ -231,12 +231,12 @@ Calibration calibrate(const Model& model, std::span<const Observation> measured,
         "speeds does not depend on (mu_s, mu_r): drum runs at several speeds constrain only the "
         "friction factor P(mu_s, mu_r) = 1 + f mu_s^2 (mu_r + c)/((mu_s^2 + e)(mu_r + d))";
     if (std::isfinite(cal.friction_factor))
-      text +=
-          " (here P = " + fmt(cal.friction_factor) + " +/- " + fmt(cal.friction_factor_se) + ")";
+      text += " (here P = " + fixed_text(cal.friction_factor) + " +/- " +
+              fixed_text(cal.friction_factor_se) + ")";
     text +=
         ", never mu_s and mu_r separately. Every pair on the locus fits equally well; the chosen "
         "point follows only from the stated prior mu_s = " +
-        fmt(opt.prior_mu_s, 2) +
+        fixed_text(opt.prior_mu_s, 2) +
         ". To separate them, measure one friction independently (e.g. mu_s from a shear test).";
   } else {
     text =
@@ -245,7 +245,7 @@ Calibration calibrate(const Model& model, std::span<const Observation> measured,
   }
   if (!cal.found) text += " No (mu_s, mu_r) in the searched box is consistent with the data.";
   if (cal.dof > 0 && cal.chi2_min / cal.dof > 3.0)
-    text += " The best chi2/dof is " + fmt(cal.chi2_min / cal.dof, 2) +
+    text += " The best chi2/dof is " + fixed_text(cal.chi2_min / cal.dof, 2) +
             ": the speed dependence of the data disagrees with the model.";
   if (cal.n < 2) text += " A single speed gives no check of the model's speed dependence.";
   cal.identifiability = text;
@@ -293,17 +293,18 @@ SpeedSolution rpm_for_target(const Model& model, const Observation& at, double t
       o.froude = s.froude;
       s.extrapolation = outside_domain(model, o);
       s.message = s.extrapolation ? "reachable by extrapolation: outside the fitted domain (Fr " +
-                                        fmt(model.domain.froude.lo, 3) + " to " +
-                                        fmt(model.domain.froude.hi, 3) + ", drum " +
-                                        fmt(model.domain.drum_diameter_m.lo, 3) + " to " +
-                                        fmt(model.domain.drum_diameter_m.hi, 3) + " m)"
+                                        fixed_text(model.domain.froude.lo, 3) + " to " +
+                                        fixed_text(model.domain.froude.hi, 3) + ", drum " +
+                                        fixed_text(model.domain.drum_diameter_m.lo, 3) + " to " +
+                                        fixed_text(model.domain.drum_diameter_m.hi, 3) + " m)"
                                   : "reachable";
       return s;
     }
   }
-  s.message = "unreachable: at these frictions the model gives " + fmt(s.aor_range_deg.lo, 2) +
-              " to " + fmt(s.aor_range_deg.hi, 2) + " deg for " + fmt(s.rpm_range.lo, 1) + " to " +
-              fmt(s.rpm_range.hi, 1) + " rpm";
+  s.message = "unreachable: at these frictions the model gives " +
+              fixed_text(s.aor_range_deg.lo, 2) + " to " + fixed_text(s.aor_range_deg.hi, 2) +
+              " deg for " + fixed_text(s.rpm_range.lo, 1) + " to " + fixed_text(s.rpm_range.hi, 1) +
+              " rpm";
   return s;
 }
 

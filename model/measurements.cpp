@@ -167,4 +167,9 @@ MeasurementSet without_rows(const MeasurementSet& set, const std::vector<std::si
   return out;
 }
 
+std::size_t distinct_count(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return static_cast<std::size_t>(std::unique(v.begin(), v.end()) - v.begin());
+}
+
 }  // namespace repose::model

@@ -54,6 +54,9 @@ struct MeasurementSet {
   std::vector<double> values(const std::string& variable_name) const;
 };
 
+// How many distinct values v holds (exact comparison).
+std::size_t distinct_count(std::vector<double> v);
+
 // The model's own columns; every other numeric column is a covariate.
 bool is_model_column(const std::string& name);
 

@@ -9,7 +9,7 @@
 namespace repose::storage {
 namespace {
 
-constexpr char kMagic[8] = {'R', 'P', 'S', 'B', 'E', 'D', '0', '2'};
+constexpr char kBedMagic[8] = {'R', 'P', 'S', 'B', 'E', 'D', '0', '2'};
 
 }  // namespace
 
@@ -22,7 +22,7 @@ std::optional<engine::SettledBed> BedCache::load(const std::string& fill_key) co
   std::ifstream in(path_of(fill_key), std::ios::binary);
   if (!in) return std::nullopt;
   char magic[8];
-  if (!in.read(magic, 8) || !std::equal(magic, magic + 8, kMagic)) return std::nullopt;
+  if (!in.read(magic, 8) || !std::equal(magic, magic + 8, kBedMagic)) return std::nullopt;
   engine::SettledBed bed;
   std::uint64_t n = 0;
   if (!binary::get_string(in, bed.fill_key, 256) || bed.fill_key != fill_key) return std::nullopt;
@@ -42,7 +42,7 @@ std::optional<engine::SettledBed> BedCache::load(const std::string& fill_key) co
 bool BedCache::store(const engine::SettledBed& bed) const {
   using binary::put;
   return binary::write_atomically(path_of(bed.fill_key), [&](std::ostream& out) {
-    out.write(kMagic, 8);
+    out.write(kBedMagic, 8);
     binary::put_string(out, bed.fill_key);
     put(out, bed.particle_density_kg_m3);
     put(out, bed.settle_time_s);

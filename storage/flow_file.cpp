@@ -8,7 +8,7 @@
 namespace repose::storage {
 namespace {
 
-constexpr char kMagic[8] = {'R', 'P', 'S', 'F', 'L', 'O', 'W', '1'};
+constexpr char kFlowMagic[8] = {'R', 'P', 'S', 'F', 'L', 'O', 'W', '1'};
 constexpr std::uint64_t kMaxParticles = 10'000'000;
 constexpr std::uint64_t kMaxPairs = 20 * kMaxParticles;
 
@@ -20,7 +20,7 @@ bool read_header(std::ifstream& in, const std::string& path, engine::FlowState* 
     return false;
   }
   char magic[8];
-  if (!in.read(magic, 8) || !std::equal(magic, magic + 8, kMagic)) {
+  if (!in.read(magic, 8) || !std::equal(magic, magic + 8, kFlowMagic)) {
     *error = path + " is not a Repose flow-state file";
     return false;
   }
@@ -39,7 +39,7 @@ bool write_flow_state(const std::string& path, const engine::FlowState& flow) {
   using binary::put;
   using binary::put_array;
   return binary::write_atomically(path, [&](std::ostream& out) {
-    out.write(kMagic, 8);
+    out.write(kFlowMagic, 8);
     binary::put_string(out, flow.fill_key);
     put(out, flow.particle_density_kg_m3);
     put(out, flow.mu_s);

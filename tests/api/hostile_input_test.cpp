@@ -11,23 +11,19 @@
 #include "api/diagnosis_routes.hpp"
 #include "api/error.hpp"
 #include "api/job_routes.hpp"
-#include "api/sweep_routes.hpp"
 #include "api/model_routes.hpp"
 #include "api/query.hpp"
 #include "api/result_routes.hpp"
+#include "api/sweep_routes.hpp"
 #include "api/utf8.hpp"
 #include "storage/sqlite.hpp"
+#include "tests/api/error_body.hpp"
 #include "tests/api/service_fixture.hpp"
 
 namespace repose::api {
 namespace {
 
 using nlohmann::json;
-
-json error_of(const Response& r) {
-  const json body = json::parse(r.body);  // throws (fails the test) when not JSON
-  return body.at("error");
-}
 
 TEST(Utf8, AcceptsWellFormedAndRejectsEveryIllFormedKind) {
   EXPECT_TRUE(is_valid_utf8(""));

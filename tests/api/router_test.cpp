@@ -8,6 +8,7 @@
 #include "api/http_types.hpp"
 #include "api/openapi.hpp"
 #include "api/query.hpp"
+#include "tests/api/error_body.hpp"
 
 namespace repose::api {
 namespace {
@@ -18,10 +19,6 @@ Request make(const std::string& method, const std::string& target, const std::st
   EXPECT_TRUE(parse_target(target, &r));
   r.body = body;
   return r;
-}
-
-nlohmann::json error_of(const Response& r) {
-  return nlohmann::json::parse(r.body).at("error");
 }
 
 Router sample_router() {

@@ -62,8 +62,8 @@ TEST(SpecJson, EachModeWritesOnlyItsOwnStoppingFields) {
   engine::DrumSpec s;
   ASSERT_FALSE(spec_from_json({{"preset", "quick"}}, &s));
   json j = spec_to_json(s);
-  for (const char* k : {"steady_window_s", "steady_window_turns", "max_duration_s",
-                        "steady_sem_deg"})
+  for (const char* k :
+       {"steady_window_s", "steady_window_turns", "max_duration_s", "steady_sem_deg"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_FALSE(j.contains("duration_s"));
   ASSERT_FALSE(spec_from_json({{"preset", "paper"}}, &s));
