@@ -33,7 +33,9 @@ target_link_libraries(repose_engine PUBLIC OpenMP::OpenMP_CXX)
 target_compile_options(repose_engine PRIVATE -fno-trapping-math)
 if(REPOSE_AVX512_KERNEL)
   target_sources(repose_engine PRIVATE contact/batch_avx512.cpp)
+  # Its own target flags, so never merged into a unity batch (CMAKE_UNITY_BUILD).
   set_source_files_properties(contact/batch_avx512.cpp PROPERTIES
-    COMPILE_OPTIONS "-march=x86-64-v4;-mprefer-vector-width=512")
+    COMPILE_OPTIONS "-march=x86-64-v4;-mprefer-vector-width=512"
+    SKIP_UNITY_BUILD_INCLUSION ON)
   target_compile_definitions(repose_engine PUBLIC REPOSE_AVX512_KERNEL)
 endif()
