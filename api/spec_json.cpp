@@ -47,11 +47,14 @@ const std::vector<std::string>& convention_names() {
 }
 
 // The stopping fields of each mode: a resolved spec carries only its own mode's.
-std::set<std::string> fixed_stopping_fields() {
-  return {"duration_s", "stats_from_s"};
+const std::set<std::string>& fixed_stopping_fields() {
+  static const std::set<std::string> names = {"duration_s", "stats_from_s"};
+  return names;
 }
-std::set<std::string> auto_stopping_fields() {
-  return {"steady_window_s", "steady_window_turns", "max_duration_s", "steady_sem_deg"};
+const std::set<std::string>& auto_stopping_fields() {
+  static const std::set<std::string> names = {"steady_window_s", "steady_window_turns",
+                                              "max_duration_s", "steady_sem_deg"};
+  return names;
 }
 
 // "a, b, c".
@@ -191,7 +194,7 @@ json spec_to_json(const DrumSpec& s) {
   json j;
   // Each mode's own stopping fields only: an auto-mode run never reads duration_s/stats_from_s.
   const bool fixed = s.mode == engine::AorMode::kFixed;
-  const std::set<std::string> unused = fixed ? auto_stopping_fields() : fixed_stopping_fields();
+  const std::set<std::string>& unused = fixed ? auto_stopping_fields() : fixed_stopping_fields();
   for (const Field& f : fields()) {
     if (is_real(f) && !unused.count(f.name)) {
       const double v = f.get(s);
@@ -330,8 +333,8 @@ json spec_json_schema() {
 json resolved_spec_json_schema() {
   json props = json::object();
   json required = json::array();
-  const std::set<std::string> fixed_only = fixed_stopping_fields();
-  const std::set<std::string> auto_only = auto_stopping_fields();
+  const std::set<std::string>& fixed_only = fixed_stopping_fields();
+  const std::set<std::string>& auto_only = auto_stopping_fields();
   for (const Field& f : fields()) {
     props[f.name] = field_schema(f);
     if (!fixed_only.count(f.name) && !auto_only.count(f.name)) required.push_back(f.name);

@@ -56,6 +56,20 @@ double mean_standard_error(const std::vector<double>& y, double* tau_samples) {
   return std::sqrt(sample_var * tau / n);
 }
 
+namespace {
+
+// Marks s steady over samples [first, end) of the series and fills in that stretch's statistics.
+void set_stretch(const std::vector<double>& t, const std::vector<double>& y, std::size_t first,
+                 SteadyState* s) {
+  s->steady = true;
+  s->from_s = t[first];
+  s->to_s = t.back();
+  window_stats(t, y, s->from_s, s->to_s, &s->mean, &s->std);
+  s->sem = mean_standard_error(std::vector<double>(y.begin() + first, y.end()), &s->tau_samples);
+}
+
+}  // namespace
+
 SteadyState find_steady(const std::vector<double>& t, const std::vector<double>& y, int window,
                         double band_sigmas) {
   SteadyState out;
@@ -74,11 +88,7 @@ SteadyState find_steady(const std::vector<double>& t, const std::vector<double>&
   const double band = band_sigmas * std::sqrt(v / (window - 1));
   int onset = n - 1;
   while (onset - 1 >= window - 1 && std::fabs(mean[onset - 1] - m_last) <= band) --onset;
-  out.steady = true;
-  out.from_s = t[onset];
-  out.to_s = t[n - 1];
-  window_stats(t, y, out.from_s, out.to_s, &out.mean, &out.std);
-  out.sem = mean_standard_error(std::vector<double>(y.begin() + onset, y.end()), &out.tau_samples);
+  set_stretch(t, y, static_cast<std::size_t>(onset), &out);
   return out;
 }
 
@@ -114,11 +124,7 @@ SteadyState trim_drift(const std::vector<double>& t, const std::vector<double>& 
     if (std::fabs(out.drift) <= kDriftSigmas * out.drift_sd) break;
     i0 = mid;
   }
-  if (t[i0] > steady.from_s + 1e-9) {
-    out.from_s = t[i0];
-    window_stats(t, y, out.from_s, out.to_s, &out.mean, &out.std);
-    out.sem = mean_standard_error(std::vector<double>(y.begin() + i0, y.end()), &out.tau_samples);
-  }
+  if (t[i0] > steady.from_s + 1e-9) set_stretch(t, y, i0, &out);
   return out;
 }
 

@@ -24,8 +24,8 @@ struct SteadyState {
   double std = 0.0;
   double sem = 0.0;          // standard error of that mean (mean_standard_error)
   double tau_samples = 1.0;  // the stretch's integrated autocorrelation time [samples]
-  // The second half's mean minus the first half's, and that difference's standard error
-  // (trim_drift fills them; 0 when the stretch was too short to halve).
+  // trim_drift's last test: the second half's mean minus the first half's, and that
+  // difference's standard error (0 when it made no test).
   double drift = 0.0;
   double drift_sd = 0.0;
 };
@@ -44,8 +44,9 @@ SteadyState find_steady(const std::vector<double>& t, const std::vector<double>&
 // while their means differ by more than kDriftSigmas standard errors of the difference, it drops
 // the first half, as long as each half keeps at least min_half samples. Both halves' errors are
 // taken from the later half's series (its std and autocorrelation time, mean_standard_error),
-// since a transient in the first half would inflate that half's own estimate. Returns the stretch that is left, its statistics and its last drift test.
-// A stretch that is not steady is returned as it is.
+// since a transient in the first half would inflate that half's own estimate. Returns the
+// stretch that is left, its statistics and the last test made. A stretch that is not steady is
+// returned as it is.
 inline constexpr double kDriftSigmas = 3.0;
 SteadyState trim_drift(const std::vector<double>& t, const std::vector<double>& y,
                        const SteadyState& steady, int min_half);
