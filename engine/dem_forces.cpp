@@ -1,6 +1,6 @@
 // DemSystem's force evaluation: the pair pass (particle-particle contacts gathered into batches
-// for engine/contact/batch.hpp), then per particle the second-member shares, the walls, gravity
-// and the closing half-kick.
+// for engine/contact/batch.hpp), then per block of particles the second-member shares, the wall
+// contacts (batched per kind of wall), gravity and the closing half-kick.
 #include <algorithm>
 
 #include "engine/contact/batch.hpp"
@@ -160,12 +160,12 @@ void DemSystem::pair_pass() {
 }
 
 void DemSystem::second_member_pass(double kick_h) {
-  // Gathers second-member shares (stored in transposed order, so each particle reads a
-  // contiguous run) in slot order, then walls (only for the few particles near one, or leaving
-  // one) and gravity, then the closing half-kick.
+  // Per block of particles: the second-member shares (stored in transposed order, so each
+  // particle reads a contiguous run) gathered in slot order; then the block's wall contacts,
+  // resolved as one batch per kind of wall; then per particle its walls (cylinder, top plate,
+  // bottom plate), gravity and the closing half-kick. Every sum keeps that order, so blocks give
+  // the same bits as particle after particle.
   const std::size_t n = p_.size();
-  const Vec3* const x = p_.x.data();
-  const double* const r = p_.r.data();
   const double* const m = p_.m.data();
   const double* const inv_m = p_.inv_m.data();
   const double* const inv_i = p_.inv_i.data();
@@ -175,75 +175,109 @@ void DemSystem::second_member_pass(double kick_h) {
   Vec3* const t = p_.t.data();
   const PairShare* const share = second_share_.data();
   const std::uint32_t* const second_begin = list_.second_begins();
-  const std::uint8_t* const wall_touch = wall_touch_.data();
-  const double radius = walls_.radius_m;
-  const double half = 0.5 * walls_.length_m;
-  const bool cylinder = walls_.cylinder;
-  const bool plates = !walls_.periodic_axial;
   const Vec3 g = gravity_;
   const bool kick = kick_h > 0.0;
   const double h = kick_h;
+  // At most one cylinder and two plate contacts per particle.
+  constexpr std::size_t kBlock = WallBatch::kCapacity / 2;
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
 #pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec3 fi = f[i], ti = t[i];
-    const std::uint32_t q_end = second_begin[i + 1];
-    for (std::uint32_t q = second_begin[i]; q < q_end; ++q) {
-      fi += share[q].force;
-      ti += share[q].torque;
+  for (std::size_t blk = 0; blk < blocks; ++blk) {
+    const std::size_t i0 = blk * kBlock, i1 = std::min(n, i0 + kBlock);
+    // The wall contacts first: their springs are the pass's one scattered read, so they are
+    // prefetched there and loaded after the gather.
+    WallBatch cylinder, plates;
+    for (std::size_t i = i0; i < i1; ++i) collect_wall_contacts(i, cylinder, plates);
+    for (std::size_t i = i0; i < i1; ++i) {
+      Vec3 fi = f[i], ti = t[i];
+      const std::uint32_t q_end = second_begin[i + 1];
+      for (std::uint32_t q = second_begin[i]; q < q_end; ++q) {
+        fi += share[q].force;
+        ti += share[q].torque;
+      }
+      f[i] = fi;
+      t[i] = ti;
     }
-    const Vec3 xi = x[i];
-    const double ri = r[i];
-    const bool near_cylinder = cylinder && may_touch_cylinder(xi, ri, radius);
-    const bool near_plate = plates && (end_wall_geometry(xi, ri, half, 1.0).delta > 0.0 ||
-                                       end_wall_geometry(xi, ri, half, -1.0).delta > 0.0);
-    if (near_cylinder || near_plate || wall_touch[i] != 0) wall_forces(i, fi, ti);
-    fi += m[i] * g;
-    f[i] = fi;
-    t[i] = ti;
-    if (kick) {
-      v[i] += (h * inv_m[i]) * fi;
-      w[i] += (h * inv_i[i]) * ti;
+    if (cylinder.size > 0) resolve_wall_contacts(table_.cylinder, cylinder);
+    if (plates.size > 0) resolve_wall_contacts(table_.end_wall, plates);
+    int next_cylinder = 0, next_plate = 0;
+    for (std::size_t i = i0; i < i1; ++i) {
+      Vec3 fi = f[i], ti = t[i];
+      if (next_cylinder < cylinder.size && cylinder.particle[next_cylinder] == i) {
+        const int c = next_cylinder++;
+        fi += Vec3{cylinder.fx[c], cylinder.fy[c], cylinder.fz[c]};
+        ti += Vec3{cylinder.tx[c], cylinder.ty[c], cylinder.tz[c]};
+      }
+      while (next_plate < plates.size && plates.particle[next_plate] == i) {
+        const int c = next_plate++;
+        fi += Vec3{plates.fx[c], plates.fy[c], plates.fz[c]};
+        ti += Vec3{plates.tx[c], plates.ty[c], plates.tz[c]};
+      }
+      fi += m[i] * g;
+      f[i] = fi;
+      t[i] = ti;
+      if (kick) {
+        v[i] += (h * inv_m[i]) * fi;
+        w[i] += (h * inv_i[i]) * ti;
+      }
     }
   }
 }
 
-void DemSystem::wall_forces(std::size_t i, Vec3& fi, Vec3& ti) {
+void DemSystem::collect_wall_contacts(std::size_t i, WallBatch& cylinder, WallBatch& plates) {
   const Vec3 xi = p_.x[i];
-  const Vec3 vi = p_.v[i];
-  const Vec3 wi = p_.w[i];
   const double ri = p_.r[i];
-  const double mi = p_.m[i];
-  const double omega = walls_.omega_rad_s;
   std::uint8_t& touch = wall_touch_[i];
-  WallHistory& hist = wall_history_[i];
+  const WallHistory& hist = wall_history_[i];
   // A wall history is cleared when its contact ends, not rewritten at every step without one.
-  auto wall = [&](Wall kind, bool in_contact, const ContactParams& p, const WallGeometry& g) {
+  auto wall = [&](Wall kind, bool in_contact, const WallGeometry& g, WallBatch& b) {
     const int bit = 1 << kind;
-    ContactHistory& h = hist[kind];
     if (in_contact) {
-      Vec3 arm;
-      const ContactInput c = wall_contact(g, xi, vi, wi, ri, mi, omega, arm);
-      const ContactOutput o = resolve_contact(p, c, dt_, h.xi, h.xi_r);
-      fi += o.force;
-      ti += wall_torque(arm, o);
+      const int c = b.size++;
+      const Vec3 vi = p_.v[i], wi = p_.w[i];
+      __builtin_prefetch(&hist[kind]);
+      b.nx[c] = g.n.x, b.ny[c] = g.n.y, b.nz[c] = g.n.z, b.delta[c] = g.delta;
+      b.px[c] = xi.x, b.py[c] = xi.y, b.pz[c] = xi.z;
+      b.vx[c] = vi.x, b.vy[c] = vi.y, b.vz[c] = vi.z;
+      b.wx[c] = wi.x, b.wy[c] = wi.y, b.wz[c] = wi.z;
+      b.r[c] = ri, b.m[c] = p_.m[i];
+      b.particle[c] = static_cast<std::uint32_t>(i);
+      b.wall[c] = static_cast<std::uint32_t>(kind);
       touch |= bit;
     } else if (touch & bit) {
-      h = ContactHistory{};
+      wall_history_[i][kind] = ContactHistory{};
       touch &= ~bit;
     }
   };
+  // Within reach, rho > 0: the normal is defined. Only particles near a wall, or leaving one,
+  // get further than these tests.
   if (walls_.cylinder) {
-    // Within reach, rho > 0: the normal is defined.
     const bool near = may_touch_cylinder(xi, ri, walls_.radius_m);
-    const WallGeometry g = near ? cylinder_geometry(xi, ri, walls_.radius_m) : WallGeometry{};
-    wall(kCylinder, near && g.delta > 0.0, table_.cylinder, g);
+    if (near || (touch & (1 << kCylinder))) {
+      const WallGeometry g = near ? cylinder_geometry(xi, ri, walls_.radius_m) : WallGeometry{};
+      wall(kCylinder, near && g.delta > 0.0, g, cylinder);
+    }
   }
   if (!walls_.periodic_axial) {
     const double half = 0.5 * walls_.length_m;
     const WallGeometry top = end_wall_geometry(xi, ri, half, 1.0);
-    wall(kTopPlate, top.delta > 0.0, table_.end_wall, top);
+    wall(kTopPlate, top.delta > 0.0, top, plates);
     const WallGeometry bottom = end_wall_geometry(xi, ri, half, -1.0);
-    wall(kBottomPlate, bottom.delta > 0.0, table_.end_wall, bottom);
+    wall(kBottomPlate, bottom.delta > 0.0, bottom, plates);
+  }
+}
+
+void DemSystem::resolve_wall_contacts(const ContactParams& params, WallBatch& b) {
+  for (int c = 0; c < b.size; ++c) {
+    const ContactHistory& h = wall_history_[b.particle[c]][b.wall[c]];
+    b.sx[c] = h.xi.x, b.sy[c] = h.xi.y, b.sz[c] = h.xi.z;
+    b.rx[c] = h.xi_r.x, b.ry[c] = h.xi_r.y, b.rz[c] = h.xi_r.z;
+  }
+  resolve_wall_batch(params, dt_, walls_.omega_rad_s, b);
+  for (int c = 0; c < b.size; ++c) {
+    ContactHistory& h = wall_history_[b.particle[c]][b.wall[c]];
+    h.xi = Vec3{b.sx[c], b.sy[c], b.sz[c]};
+    h.xi_r = Vec3{b.rx[c], b.ry[c], b.rz[c]};
   }
 }
 

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/contact/batch.hpp"
 #include "engine/contact/params.hpp"
 #include "engine/dem_state.hpp"
 #include "engine/neighbor_list.hpp"
@@ -79,8 +80,13 @@ class DemSystem {
   void compute_forces(double kick_h);
   void pair_pass();
   void second_member_pass(double kick_h);
-  // Adds the cylinder's and plates' force and torque on particle i (and keeps their histories).
-  void wall_forces(std::size_t i, Vec3& fi, Vec3& ti);
+  // Appends particle i's cylinder contact to `cylinder` and its plate contacts to `plates`
+  // (all but their springs, which it prefetches), and clears the history of a wall contact that
+  // has ended.
+  void collect_wall_contacts(std::size_t i, WallBatch& cylinder, WallBatch& plates);
+  // Loads the springs of one kind of wall's batch, resolves it with the wall's parameters and
+  // stores the advanced springs.
+  void resolve_wall_contacts(const ContactParams& params, WallBatch& b);
   // The walls a particle can touch, as indices into its WallHistory and bits of wall_touch_.
   enum Wall { kCylinder = 0, kTopPlate = 1, kBottomPlate = 2 };
   // A particle's springs with each wall. (A pair's springs live in its neighbour-list slot, which

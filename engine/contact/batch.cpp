@@ -9,6 +9,10 @@ void resolve_batch_portable(const ContactParams& p, double dt, ContactBatch& b) 
   resolve_batch_lanes(p, dt, b);
 }
 
+void resolve_wall_batch_portable(const ContactParams& p, double dt, double omega, WallBatch& b) {
+  resolve_wall_batch_lanes(p, dt, omega, b);
+}
+
 bool avx512_kernel_available() {
 #ifdef REPOSE_AVX512_KERNEL
   static const bool available = __builtin_cpu_supports("x86-64-v4");
@@ -26,6 +30,16 @@ void resolve_batch(const ContactParams& p, double dt, ContactBatch& b) {
   }
 #endif
   resolve_batch_portable(p, dt, b);
+}
+
+void resolve_wall_batch(const ContactParams& p, double dt, double omega, WallBatch& b) {
+#ifdef REPOSE_AVX512_KERNEL
+  if (avx512_kernel_available()) {
+    resolve_wall_batch_avx512(p, dt, omega, b);
+    return;
+  }
+#endif
+  resolve_wall_batch_portable(p, dt, omega, b);
 }
 
 }  // namespace repose::engine

@@ -1,7 +1,8 @@
-// The loop driver of particle-particle contacts: a batch held in structure-of-arrays form,
-// resolved by the contact model (engine/contact/model.hpp) on the geometry of
-// engine/contact/geometry.hpp, several lanes at a time. SI units. A ContactBatch is per-thread
-// scratch of fixed capacity (no allocation); resolve_batch is pure apart from the batch.
+// The loop drivers of contacts: a batch of particle-particle contacts (ContactBatch) or of one
+// wall's contacts (WallBatch) held in structure-of-arrays form, resolved by the contact model
+// (engine/contact/model.hpp) on the geometry of engine/contact/geometry.hpp, several lanes at a
+// time. SI units. A batch is per-thread scratch of fixed capacity (no allocation); the resolve
+// functions are pure apart from the batch.
 #pragma once
 
 #include <cstdint>
@@ -34,5 +35,31 @@ struct ContactBatch {
 
 // Resolves contacts [0, b.size) of b with the particle-particle parameters p.
 void resolve_batch(const ContactParams& p, double dt, ContactBatch& b);
+
+// Contacts of particles P with a kinematic wall I rotating about +y at omega (the cylinder or an
+// end plate), whose normal and overlap the caller found with geometry.hpp.
+struct WallBatch {
+  static constexpr int kCapacity = 64;
+  int size = 0;
+  // Inputs.
+  double nx[kCapacity], ny[kCapacity], nz[kCapacity];  // unit normal from the wall into P
+  double delta[kCapacity];                             // overlap [m], > 0
+  double px[kCapacity], py[kCapacity], pz[kCapacity];  // x_P [m]
+  double vx[kCapacity], vy[kCapacity], vz[kCapacity];  // v_P [m/s]
+  double wx[kCapacity], wy[kCapacity], wz[kCapacity];  // w_P [rad/s]
+  double r[kCapacity], m[kCapacity];                   // radius [m], mass [kg] of P
+  // History in, updated in place: tangential spring xi and rolling spring xi_r [m].
+  double sx[kCapacity], sy[kCapacity], sz[kCapacity];
+  double rx[kCapacity], ry[kCapacity], rz[kCapacity];
+  // Outputs: force [N] and torque [N m] on P.
+  double fx[kCapacity], fy[kCapacity], fz[kCapacity];
+  double tx[kCapacity], ty[kCapacity], tz[kCapacity];
+  // Bookkeeping for the caller: the particle and which of its walls each contact is.
+  std::uint32_t particle[kCapacity], wall[kCapacity];
+};
+
+// Resolves contacts [0, b.size) of b with the wall's parameters p and angular velocity omega
+// [rad/s] about +y.
+void resolve_wall_batch(const ContactParams& p, double dt, double omega, WallBatch& b);
 
 }  // namespace repose::engine

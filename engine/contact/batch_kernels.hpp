@@ -1,4 +1,5 @@
-// The instruction-set variants behind resolve_batch (engine/contact/batch.hpp), exposed so that
+// The instruction-set variants behind resolve_batch and resolve_wall_batch
+// (engine/contact/batch.hpp), exposed so that
 // tests can check they agree bit for bit. resolve_batch picks one once per process; thread-safe.
 #pragma once
 
@@ -8,11 +9,13 @@ namespace repose::engine {
 
 // The loop compiled for the build's -march (REPOSE_ARCH).
 void resolve_batch_portable(const ContactParams& p, double dt, ContactBatch& b);
+void resolve_wall_batch_portable(const ContactParams& p, double dt, double omega, WallBatch& b);
 // True when this build has the x86-64-v4 (AVX-512) loop and this CPU can run it.
 bool avx512_kernel_available();
 #ifdef REPOSE_AVX512_KERNEL
 // The loop compiled for x86-64-v4; call only when avx512_kernel_available().
 void resolve_batch_avx512(const ContactParams& p, double dt, ContactBatch& b);
+void resolve_wall_batch_avx512(const ContactParams& p, double dt, double omega, WallBatch& b);
 #endif
 
 }  // namespace repose::engine

@@ -1,5 +1,6 @@
-// The batched contact loop against the single-contact laws, and its instruction-set variants
-// against each other (they must agree bit for bit, or results would depend on the CPU).
+// The batched contact loops (pairs and walls) against the single-contact laws, and their
+// instruction-set variants against each other (they must agree bit for bit, or results would
+// depend on the CPU).
 #include "engine/contact/batch.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <random>
 
 #include "engine/contact/batch_kernels.hpp"
+#include "engine/contact/geometry.hpp"
 #include "engine/contact/model.hpp"
 
 namespace repose::engine {
@@ -91,6 +93,91 @@ TEST(ContactBatch, Avx512LoopAgreesBitForBitWithThePortableOne) {
     resolve_batch_portable(p, 2.4e-5, a);
     resolve_batch_avx512(p, 2.4e-5, b);
     EXPECT_EQ(std::memcmp(&a, &b, sizeof(ContactBatch)), 0) << "size " << size;
+  }
+#else
+  GTEST_SKIP() << "this build has no AVX-512 loop (not x86-64, not optimised, or sanitized)";
+#endif
+}
+
+// A batch of `size` contacts of particles with the cylinder of radius 70 mm (or, with `plate`,
+// the top plate at y = 90 mm), overlapping by up to 3 % of their radius, with random velocities
+// and springs.
+WallBatch random_wall_batch(int size, unsigned seed, bool plate) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), radius(1.2e-3, 3.4e-3);
+  const double drum_radius = 0.07, half = 0.09;
+  WallBatch b;
+  b.size = size;
+  for (int c = 0; c < size; ++c) {
+    const double r = radius(rng), overlap = 0.03 * r * (0.5 + 0.5 * unit(rng));
+    Vec3 x;
+    WallGeometry g;
+    if (plate) {
+      x = Vec3{0.05 * unit(rng), half - r + overlap, 0.05 * unit(rng)};
+      g = end_wall_geometry(x, r, half, 1.0);
+    } else {
+      const double phi = M_PI * unit(rng), rho = drum_radius - r + overlap;
+      x = Vec3{rho * std::cos(phi), 0.08 * unit(rng), rho * std::sin(phi)};
+      g = cylinder_geometry(x, r, drum_radius);
+    }
+    b.nx[c] = g.n.x, b.ny[c] = g.n.y, b.nz[c] = g.n.z, b.delta[c] = g.delta;
+    b.px[c] = x.x, b.py[c] = x.y, b.pz[c] = x.z;
+    b.vx[c] = 0.2 * unit(rng), b.vy[c] = 0.2 * unit(rng), b.vz[c] = 0.2 * unit(rng);
+    b.wx[c] = 50 * unit(rng), b.wy[c] = 50 * unit(rng), b.wz[c] = 50 * unit(rng);
+    b.r[c] = r, b.m[c] = 600.0 * 4.18879 * r * r * r;
+    b.sx[c] = 1e-4 * unit(rng), b.sy[c] = 1e-4 * unit(rng), b.sz[c] = 1e-4 * unit(rng);
+    b.rx[c] = 1e-4 * unit(rng), b.ry[c] = 1e-4 * unit(rng), b.rz[c] = 1e-4 * unit(rng);
+  }
+  return b;
+}
+
+TEST(WallBatch, MatchesTheSingleContactLaws) {
+  // The cylinder's no-slip row and a frictionless plate, as the paper's drum has them.
+  ContactParams cylinder = paper_like_params(), plate = paper_like_params();
+  cylinder.sliding_no_slip = cylinder.rolling_no_slip = true;
+  plate.mu_s = plate.mu_r = 0.0;
+  const double dt = 2.4e-5, omega = 2.0;
+  for (bool is_plate : {false, true}) {
+    const ContactParams& p = is_plate ? plate : cylinder;
+    WallBatch b = random_wall_batch(WallBatch::kCapacity, 5, is_plate);
+    const WallBatch in = b;
+    resolve_wall_batch(p, dt, omega, b);
+    for (int c = 0; c < in.size; ++c) {
+      const WallGeometry g{Vec3{in.nx[c], in.ny[c], in.nz[c]}, in.delta[c]};
+      Vec3 arm;
+      const ContactInput ci =
+          wall_contact(g, Vec3{in.px[c], in.py[c], in.pz[c]}, Vec3{in.vx[c], in.vy[c], in.vz[c]},
+                       Vec3{in.wx[c], in.wy[c], in.wz[c]}, in.r[c], in.m[c], omega, arm);
+      Vec3 xi{in.sx[c], in.sy[c], in.sz[c]}, xi_r{in.rx[c], in.ry[c], in.rz[c]};
+      const ContactOutput o = resolve_contact(p, ci, dt, xi, xi_r);
+      const Vec3 t = wall_torque(arm, o);
+      const double f_scale = norm(o.force), t_scale = norm(t) + 1e-30;
+      EXPECT_NEAR(b.fx[c], o.force.x, 1e-12 * f_scale) << c;
+      EXPECT_NEAR(b.fy[c], o.force.y, 1e-12 * f_scale) << c;
+      EXPECT_NEAR(b.fz[c], o.force.z, 1e-12 * f_scale) << c;
+      EXPECT_NEAR(b.tx[c], t.x, 1e-12 * t_scale) << c;
+      EXPECT_NEAR(b.ty[c], t.y, 1e-12 * t_scale) << c;
+      EXPECT_NEAR(b.tz[c], t.z, 1e-12 * t_scale) << c;
+      EXPECT_NEAR(b.sx[c], xi.x, 1e-12 * norm(xi) + 1e-30) << c;
+      EXPECT_NEAR(b.rz[c], xi_r.z, 1e-12 * norm(xi_r) + 1e-30) << c;
+    }
+  }
+}
+
+TEST(WallBatch, Avx512LoopAgreesBitForBitWithThePortableOne) {
+#ifdef REPOSE_AVX512_KERNEL
+  if (!avx512_kernel_available()) GTEST_SKIP() << "this CPU has no x86-64-v4";
+  ContactParams cylinder = paper_like_params();
+  cylinder.sliding_no_slip = cylinder.rolling_no_slip = true;
+  for (int size : {WallBatch::kCapacity, 29, 1}) {
+    for (bool is_plate : {false, true}) {
+      WallBatch a = random_wall_batch(size, 3 + static_cast<unsigned>(size), is_plate);
+      WallBatch b = a;
+      const ContactParams p = is_plate ? paper_like_params() : cylinder;
+      resolve_wall_batch_portable(p, 2.4e-5, 1.5, a);
+      resolve_wall_batch_avx512(p, 2.4e-5, 1.5, b);
+      EXPECT_EQ(std::memcmp(&a, &b, sizeof(WallBatch)), 0) << "size " << size;
+    }
   }
 #else
   GTEST_SKIP() << "this build has no AVX-512 loop (not x86-64, not optimised, or sanitized)";
