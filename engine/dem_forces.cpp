@@ -146,7 +146,7 @@ void DemSystem::pair_pass() {
   const bool periodic = walls_.periodic_axial;
   // Blocks of kBlock first members. A batch depends only on its block, never on the thread that
   // runs it, so results are bit-identical for any thread count.
-  constexpr std::size_t kBlock = 16;
+  constexpr std::size_t kBlock = 256;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t blk = 0; blk < blocks; ++blk) {

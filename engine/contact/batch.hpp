@@ -39,7 +39,7 @@ void resolve_batch(const ContactParams& p, double dt, ContactBatch& b);
 // Contacts of particles P with a kinematic wall I rotating about +y at omega (the cylinder or an
 // end plate), whose normal and overlap the caller found with geometry.hpp.
 struct WallBatch {
-  static constexpr int kCapacity = 64;
+  static constexpr int kCapacity = 256;
   int size = 0;
   // Inputs.
   double nx[kCapacity], ny[kCapacity], nz[kCapacity];  // unit normal from the wall into P
