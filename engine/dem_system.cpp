@@ -8,6 +8,26 @@
 #include "engine/spatial_sort.hpp"
 
 namespace repose::engine {
+namespace {
+
+// The two largest of a set of values (squared displacements [m^2]), as an OpenMP reduction.
+struct TopTwo {
+  double first = 0.0, second = 0.0;
+  void add(double d) {
+    if (d > first) {
+      second = first;
+      first = d;
+    } else if (d > second) {
+      second = d;
+    }
+  }
+  void merge(const TopTwo& o) {
+    add(o.first);
+    add(o.second);
+  }
+};
+
+}  // namespace
 
 DemSystem::DemSystem(const DrumWalls& walls, const ContactTable& table, Vec3 gravity, double dt,
                      double skin, int threads)
@@ -126,30 +146,19 @@ void DemSystem::rebuild() {
   // A slot with a carried spring was touching at the last evaluation (a touching contact with
   // zero springs has nothing to clear). Second-member shares are zero except behind a contact,
   // so the gather reads them without a flag.
-  const std::vector<ContactHistory>& hist = list_.history();
-  touching_.resize(list_.pairs());
-  for (std::size_t k = 0; k < hist.size(); ++k) {
+  const ContactHistory* const hist = list_.history().data();
+  const std::size_t slots = list_.pairs();
+  touching_.resize(slots);
+  second_share_.resize(slots);
+  std::uint8_t* const touching = touching_.data();
+  PairShare* const share = second_share_.data();
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::size_t k = 0; k < slots; ++k) {
     const ContactHistory& h = hist[k];
-    touching_[k] = norm2(h.xi) + norm2(h.xi_r) > 0.0 ? 1 : 0;
+    touching[k] = norm2(h.xi) + norm2(h.xi_r) > 0.0 ? 1 : 0;
+    share[k] = PairShare{};
   }
-  second_share_.assign(list_.pairs(), PairShare{});
   ++rebuilds_;
-}
-
-bool DemSystem::needs_rebuild() const {
-  // A pair outside the list was at least r_i + r_j + skin apart at the build, so it can touch
-  // only once |dx_i| + |dx_j| > skin: the two largest displacements decide.
-  double first = 0.0, second = 0.0;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    const double d2 = norm2(p_.x[i] - x_at_build_[i]);
-    if (d2 > first) {
-      second = first;
-      first = d2;
-    } else if (d2 > second) {
-      second = d2;
-    }
-  }
-  return std::sqrt(first) + std::sqrt(second) > skin_;
 }
 
 void DemSystem::step() {
@@ -163,15 +172,18 @@ void DemSystem::step() {
   const double* inv_m = p_.inv_m.data();
   const double* inv_i = p_.inv_i.data();
   const Vec3* x0 = x_at_build_.data();
-  double max_disp2 = 0.0;
-#pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : max_disp2)
+  // A pair outside the list was at least r_i + r_j + skin apart at the build, so it can touch
+  // only once |dx_i| + |dx_j| > skin: the two largest displacements since the build decide.
+  TopTwo top;
+#pragma omp declare reduction(top_two:TopTwo : omp_out.merge(omp_in))
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(top_two : top)
   for (std::size_t i = 0; i < n; ++i) {
     v[i] += (h * inv_m[i]) * f[i];
     w[i] += (h * inv_i[i]) * t[i];
     x[i] += dt_ * v[i];
-    max_disp2 = std::max(max_disp2, norm2(x[i] - x0[i]));
+    top.add(norm2(x[i] - x0[i]));
   }
-  if (4.0 * max_disp2 > skin_ * skin_ && needs_rebuild()) rebuild();
+  if (std::sqrt(top.first) + std::sqrt(top.second) > skin_) rebuild();
   compute_forces(h);
   time_ += dt_;
   ++steps_;

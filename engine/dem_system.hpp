@@ -74,7 +74,6 @@ class DemSystem {
   Vec3 pair_offset(Vec3 xi, Vec3 xj) const;  // xi - xj, minimum image when periodic
   void rebuild();
   void sort_spatially();
-  bool needs_rebuild() const;
   // Forces and torques of the current state; then, if kick_h > 0, v and w advanced by kick_h [s]
   // under them (the closing half-kick, fused into the last sweep over the particles).
   void compute_forces(double kick_h);

@@ -158,10 +158,13 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   }
 
   // Carry contact history over: both lists are sorted by (i, j).
-  new_history_.assign(new_j_.size(), ContactHistory{});
-  if (!j_.empty() && begin_.size() == n + 1) {
+  new_history_.resize(new_j_.size());
+  const bool carry = !j_.empty() && begin_.size() == n + 1;
 #pragma omp parallel for schedule(static) num_threads(threads)
-    for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
+    std::fill(new_history_.begin() + new_begin_[i], new_history_.begin() + new_begin_[i + 1],
+              ContactHistory{});
+    if (carry) {
       std::uint32_t a = begin_[i], b = new_begin_[i];
       const std::uint32_t ae = begin_[i + 1], be = new_begin_[i + 1];
       while (a < ae && b < be) {
