@@ -12,7 +12,10 @@ as single jobs, one per seed 1..K at each speed: the seed-to-seed scatter of a r
 point; --replicate-after posts more the same way after the sweep. --base is a JSON object of
 spec fields given to every job (e.g. a stop-rule bound). --warm-start posts the sweep with
 "warm_start": true: its points run as a chain, each from the flowing state of the nearest finished
-one (replicates, each its own fill, start cold).
+one. Replicates are then warm-start jobs too: each seed is its own fill, so its first speed starts
+cold and the later speeds branch from it (speeds in the order given; "force": true, so that they
+are not answered by an earlier cold job of the same spec). A later speed that starts before its
+seed's earlier run has finished runs cold; its result's warm_start_job_id is then null.
 
 Usage: drum_study.py REPOSE STATE [--n 48] [--seed 16] [--workers N] [--preset quick]
                      [--base JSON] [--replicate 0.8,0.35,5 --replicate-after 0.8,0.35,20]
@@ -128,6 +131,8 @@ def post_replicates(port, point, args, base, record):
         for rpm in speeds:
             for seed in range(1, args.replicate_seeds + 1):
                 spec = dict(base, preset=args.preset, mu_s=mu_s, mu_r=mu_r, rpm=rpm, seed=seed)
+                if args.warm_start:
+                    spec.update(warm_start=True, force=True)
                 ids.append(post(port, "/v1/jobs", spec)["id"])
     record.write_text(json.dumps(ids) + "\n")
     return ids
