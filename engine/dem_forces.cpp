@@ -190,20 +190,10 @@ void DemSystem::second_member_pass(double kick_h) {
     for (std::size_t i = i0; i < i1; ++i) collect_wall_contacts(i, cylinder, plates);
     for (std::size_t i = i0; i < i1; ++i) {
       Vec3 fi = f[i], ti = t[i];
-      const std::uint32_t q0 = second_begin[i], q_end = second_begin[i + 1];
-      if (q_end - q0 <= kSharesUnrolled) {
-        // Most particles: a fixed count of entries, those past the particle's own not added,
-        // so no loop exit to mispredict (the array ends in kSharesUnrolled spare entries).
-        for (std::uint32_t u = 0; u < kSharesUnrolled; ++u) {
-          const bool own = q0 + u < q_end;
-          fi = select(own, fi + share[q0 + u].force, fi);
-          ti = select(own, ti + share[q0 + u].torque, ti);
-        }
-      } else {
-        for (std::uint32_t q = q0; q < q_end; ++q) {
-          fi += share[q].force;
-          ti += share[q].torque;
-        }
+      const std::uint32_t q_end = second_begin[i + 1];
+      for (std::uint32_t q = second_begin[i]; q < q_end; ++q) {
+        fi += share[q].force;
+        ti += share[q].torque;
       }
       f[i] = fi;
       t[i] = ti;

@@ -149,10 +149,9 @@ void DemSystem::rebuild() {
   const ContactHistory* const hist = list_.history().data();
   const std::size_t slots = list_.pairs();
   touching_.resize(slots);
-  second_share_.resize(slots + kSharesUnrolled);
+  second_share_.resize(slots);
   std::uint8_t* const touching = touching_.data();
   PairShare* const share = second_share_.data();
-  std::fill(share + slots, share + slots + kSharesUnrolled, PairShare{});
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t k = 0; k < slots; ++k) {
     const ContactHistory& h = hist[k];

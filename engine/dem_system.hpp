@@ -26,9 +26,6 @@ struct PairShare {
   Vec3 torque;
 };
 
-// The second-member shares a particle gathers without a loop, when it has no more.
-inline constexpr std::uint32_t kSharesUnrolled = 8;
-
 class DemSystem {
  public:
   DemSystem(const DrumWalls& walls, const ContactTable& table, Vec3 gravity, double dt, double skin,
