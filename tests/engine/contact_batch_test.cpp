@@ -51,6 +51,21 @@ ContactBatch random_batch(int size, unsigned seed) {
   return b;
 }
 
+// Expects one lane of a batch (its force f, torque t on P and springs s, r after the call) to
+// equal the single-contact law's output o, torque and springs xi, xi_r to 1e-12 relative.
+void expect_lane_matches(int c, Vec3 f, Vec3 t, Vec3 s, Vec3 r, const ContactOutput& o, Vec3 torque,
+                         Vec3 xi, Vec3 xi_r) {
+  const double f_scale = norm(o.force), t_scale = norm(torque) + 1e-30;
+  const double s_scale = norm(xi) + 1e-30, r_scale = norm(xi_r) + 1e-30;
+  for (int k = 0; k < 3; ++k) {
+    auto at = [k](Vec3 v) { return k == 0 ? v.x : (k == 1 ? v.y : v.z); };
+    EXPECT_NEAR(at(f), at(o.force), 1e-12 * f_scale) << "lane " << c << ", component " << k;
+    EXPECT_NEAR(at(t), at(torque), 1e-12 * t_scale) << "lane " << c << ", component " << k;
+    EXPECT_NEAR(at(s), at(xi), 1e-12 * s_scale) << "lane " << c << ", component " << k;
+    EXPECT_NEAR(at(r), at(xi_r), 1e-12 * r_scale) << "lane " << c << ", component " << k;
+  }
+}
+
 TEST(ContactBatch, MatchesTheSingleContactLaws) {
   const ContactParams p = paper_like_params();
   const double dt = 2.4e-5;
@@ -72,14 +87,8 @@ TEST(ContactBatch, MatchesTheSingleContactLaws) {
     Vec3 xi{in.sx[c], in.sy[c], in.sz[c]}, xi_r{in.rx[c], in.ry[c], in.rz[c]};
     const ContactOutput o = resolve_contact(p, ci, dt, xi, xi_r);
     const Vec3 tp = cross(arm_p, o.tangential) + o.rolling;
-    const double f_scale = norm(o.force), t_scale = norm(tp) + 1e-30;
-    EXPECT_NEAR(b.fx[c], o.force.x, 1e-12 * f_scale) << c;
-    EXPECT_NEAR(b.fy[c], o.force.y, 1e-12 * f_scale) << c;
-    EXPECT_NEAR(b.fz[c], o.force.z, 1e-12 * f_scale) << c;
-    EXPECT_NEAR(b.tpx[c], tp.x, 1e-12 * t_scale) << c;
-    EXPECT_NEAR(b.tpz[c], tp.z, 1e-12 * t_scale) << c;
-    EXPECT_NEAR(b.sx[c], xi.x, 1e-12 * norm(xi) + 1e-30) << c;
-    EXPECT_NEAR(b.rz[c], xi_r.z, 1e-12 * norm(xi_r) + 1e-30) << c;
+    expect_lane_matches(c, {b.fx[c], b.fy[c], b.fz[c]}, {b.tpx[c], b.tpy[c], b.tpz[c]},
+                        {b.sx[c], b.sy[c], b.sz[c]}, {b.rx[c], b.ry[c], b.rz[c]}, o, tp, xi, xi_r);
   }
 }
 
@@ -151,15 +160,8 @@ TEST(WallBatch, MatchesTheSingleContactLaws) {
       Vec3 xi{in.sx[c], in.sy[c], in.sz[c]}, xi_r{in.rx[c], in.ry[c], in.rz[c]};
       const ContactOutput o = resolve_contact(p, ci, dt, xi, xi_r);
       const Vec3 t = wall_torque(arm, o);
-      const double f_scale = norm(o.force), t_scale = norm(t) + 1e-30;
-      EXPECT_NEAR(b.fx[c], o.force.x, 1e-12 * f_scale) << c;
-      EXPECT_NEAR(b.fy[c], o.force.y, 1e-12 * f_scale) << c;
-      EXPECT_NEAR(b.fz[c], o.force.z, 1e-12 * f_scale) << c;
-      EXPECT_NEAR(b.tx[c], t.x, 1e-12 * t_scale) << c;
-      EXPECT_NEAR(b.ty[c], t.y, 1e-12 * t_scale) << c;
-      EXPECT_NEAR(b.tz[c], t.z, 1e-12 * t_scale) << c;
-      EXPECT_NEAR(b.sx[c], xi.x, 1e-12 * norm(xi) + 1e-30) << c;
-      EXPECT_NEAR(b.rz[c], xi_r.z, 1e-12 * norm(xi_r) + 1e-30) << c;
+      expect_lane_matches(c, {b.fx[c], b.fy[c], b.fz[c]}, {b.tx[c], b.ty[c], b.tz[c]},
+                          {b.sx[c], b.sy[c], b.sz[c]}, {b.rx[c], b.ry[c], b.rz[c]}, o, t, xi, xi_r);
     }
   }
 }
