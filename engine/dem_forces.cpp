@@ -178,16 +178,19 @@ void DemSystem::second_member_pass(double kick_h) {
   const Vec3 g = gravity_;
   const bool kick = kick_h > 0.0;
   const double h = kick_h;
-  // At most one cylinder and two plate contacts per particle.
-  constexpr std::size_t kBlock = WallBatch::kCapacity / 2;
+  const std::uint32_t* const candidates = wall_candidates_.data();
+  const std::uint32_t* const candidate_begin = wall_candidate_begin_.data();
+  constexpr std::size_t kBlock = kSecondPassBlock;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t blk = 0; blk < blocks; ++blk) {
     const std::size_t i0 = blk * kBlock, i1 = std::min(n, i0 + kBlock);
-    // The wall contacts first: their springs are the pass's one scattered read, so they are
-    // prefetched there and loaded after the gather.
+    // The wall contacts first, of the block's particles that can reach a wall before the next
+    // rebuild: their springs are the pass's one scattered read, so they are prefetched there and
+    // loaded after the gather.
     WallBatch cylinder, plates;
-    for (std::size_t i = i0; i < i1; ++i) collect_wall_contacts(i, cylinder, plates);
+    for (std::uint32_t c = candidate_begin[blk]; c < candidate_begin[blk + 1]; ++c)
+      collect_wall_contacts(candidates[c], cylinder, plates);
     for (std::size_t i = i0; i < i1; ++i) {
       Vec3 fi = f[i], ti = t[i];
       const std::uint32_t q_end = second_begin[i + 1];

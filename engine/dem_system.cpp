@@ -158,7 +158,28 @@ void DemSystem::rebuild() {
     touching[k] = norm2(h.xi) + norm2(h.xi_r) > 0.0 ? 1 : 0;
     share[k] = PairShare{};
   }
+  find_wall_candidates();
   ++rebuilds_;
+}
+
+void DemSystem::find_wall_candidates() {
+  const std::size_t n = p_.size();
+  const double reach = walls_.radius_m - skin_;  // rho beyond reach - r: within reach
+  const double half = 0.5 * walls_.length_m - skin_;
+  const std::size_t blocks = (n + kSecondPassBlock - 1) / kSecondPassBlock;
+  wall_candidates_.clear();
+  wall_candidate_begin_.assign(blocks + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 x = p_.x[i];
+    const double r = p_.r[i];
+    const bool cylinder = walls_.cylinder && may_touch_cylinder(x, r, reach);
+    const bool plates = !walls_.periodic_axial && std::fabs(x.y) > half - r;
+    if (cylinder || plates || wall_touch_[i] != 0) {
+      wall_candidates_.push_back(static_cast<std::uint32_t>(i));
+      ++wall_candidate_begin_[i / kSecondPassBlock + 1];
+    }
+  }
+  for (std::size_t b = 0; b < blocks; ++b) wall_candidate_begin_[b + 1] += wall_candidate_begin_[b];
 }
 
 void DemSystem::step() {

@@ -26,6 +26,10 @@ struct PairShare {
   Vec3 torque;
 };
 
+// Particles per block of the second-member pass: at most one cylinder and two plate contacts
+// each, so a block's contacts of one kind of wall fit one WallBatch.
+inline constexpr std::size_t kSecondPassBlock = WallBatch::kCapacity / 2;
+
 class DemSystem {
  public:
   DemSystem(const DrumWalls& walls, const ContactTable& table, Vec3 gravity, double dt, double skin,
@@ -79,6 +83,10 @@ class DemSystem {
   void compute_forces(double kick_h);
   void pair_pass();
   void second_member_pass(double kick_h);
+  // Lists the particles within reach of a wall (or touching one) at a rebuild, per block of the
+  // second-member pass: no other particle can touch a wall before the next rebuild, since none
+  // moves further than the skin in between.
+  void find_wall_candidates();
   // Appends particle i's cylinder contact to `cylinder` and its plate contacts to `plates`
   // (all but their springs, which it prefetches), and clears the history of a wall contact that
   // has ended.
@@ -108,10 +116,12 @@ class DemSystem {
   Particles p_;
   NeighborList list_;
   std::vector<Vec3> x_at_build_;
-  std::vector<std::uint8_t> touching_;     // per slot: in contact at the last evaluation
-  std::vector<PairShare> second_share_;    // per transposed entry
-  std::vector<WallHistory> wall_history_;  // per particle
-  std::vector<std::uint8_t> wall_touch_;   // per particle: bit 1 << Wall when touching it
+  std::vector<std::uint8_t> touching_;               // per slot: in contact at the last evaluation
+  std::vector<PairShare> second_share_;              // per transposed entry
+  std::vector<WallHistory> wall_history_;            // per particle
+  std::vector<std::uint8_t> wall_touch_;             // per particle: bit 1 << Wall when touching it
+  std::vector<std::uint32_t> wall_candidates_;       // ascending particle indices
+  std::vector<std::uint32_t> wall_candidate_begin_;  // per second-pass block, and one past
 };
 
 }  // namespace repose::engine

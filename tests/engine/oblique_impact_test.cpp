@@ -1,8 +1,10 @@
 // Oblique impact of a sphere on a flat wall (Di Renzo & Di Maio 2004's benchmark): in gross
 // sliding the rebound follows impulse theory, at small angles the contact point's tangential
-// velocity reverses (tangential compliance of the Mindlin spring).
+// velocity reverses (tangential compliance of the Mindlin spring). And a normal impact from far
+// away on the plate and on the cylinder, across several list builds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/dem_system.hpp"
@@ -73,6 +75,38 @@ TEST(ObliqueImpact, FrictionlessWallLeavesTangentialMotionAlone) {
   const Rebound b = impact(1.0, 0.5, 0.0, 0.5);
   EXPECT_DOUBLE_EQ(b.v_t, 0.5);
   EXPECT_DOUBLE_EQ(b.omega, 0.0);
+}
+
+TEST(WallImpact, ASphereLaunchedFromFarAwayReboundsFromEachWall) {
+  // Launched from the drum's middle, many skins from either wall: only a particle near a wall at
+  // a list build is tested against it, so this holds only if the builds on the way keep that
+  // set current. Elastic and frictionless: the normal speed comes back whole.
+  const double r = 2e-3, vn = 0.5, length = 0.1, radius = 0.05;
+  ContactTable table;
+  table.end_wall = testing::pp_params(1.0, 0.0, 0.0);
+  table.cylinder = table.end_wall;
+  const double dt = rayleigh_time(r, testing::kDensity, 4e5, 0.4) / 50.0;
+  for (bool cylinder : {false, true}) {
+    DrumWalls walls = testing::plates_only(length);
+    if (cylinder) walls.cylinder = true, walls.periodic_axial = true, walls.radius_m = radius;
+    DemSystem sys(walls, table, Vec3{}, dt, 0.2 * r, 1);
+    const Vec3 v0 = cylinder ? Vec3{0, 0, -vn} : Vec3{0, -vn, 0};
+    sys.add_particle({0, 0, 0}, r, testing::kDensity, v0);
+    sys.initialise();
+    double deepest = 0.0;  // largest overlap with the wall [m]
+    const int steps = static_cast<int>(2.0 * (0.5 * length) / vn / dt);
+    for (int s = 0; s < steps; ++s) {
+      sys.step();
+      const Vec3 x = sys.particles().x[0];
+      const double gap =
+          cylinder ? radius - std::sqrt(x.x * x.x + x.z * x.z) - r : x.y + 0.5 * length - r;
+      deepest = std::max(deepest, -gap);
+    }
+    const Vec3 v = sys.particles().v[0];
+    EXPECT_NEAR(cylinder ? v.z : v.y, vn, 1e-3 * vn) << (cylinder ? "cylinder" : "plate");
+    EXPECT_GT(deepest, 0.0) << "never reached the wall";
+    EXPECT_LT(deepest, 0.1 * r) << "went through the wall";
+  }
 }
 
 }  // namespace
