@@ -164,7 +164,8 @@ void DemSystem::rebuild() {
 
 void DemSystem::find_wall_candidates() {
   const std::size_t n = p_.size();
-  const double reach = walls_.radius_m - skin_;  // rho beyond reach - r: within reach
+  // Within a skin of touching: rho > R - skin - r, or |y| > L/2 - skin - r.
+  const double reach = walls_.radius_m - skin_;
   const double half = 0.5 * walls_.length_m - skin_;
   const std::size_t blocks = (n + kSecondPassBlock - 1) / kSecondPassBlock;
   wall_candidates_.clear();
