@@ -243,11 +243,23 @@ TEST_F(ServeTest, FiftyConcurrentPostsGiveFiftyDurableJobs) {
 
 TEST_F(ServeTest, KillNineDuringARunningJobThenRestartCompletesIt) {
   start();
-  const auto posted = call("POST", "/v1/jobs", tiny_job(0.6, 0.2, 25));
+  // At least 2.5 s of rotation (a steady window that long), about 1.4 s of one fast core: the
+  // kill below lands inside it on any machine (the 0.5 s job of the other tests can end first).
+  json spec = short_tiny(0.6, 0.2, 25);
+  spec["steady_window_s"] = 2.5;
+  spec["max_duration_s"] = 3.0;
+  const auto posted = call("POST", "/v1/jobs", spec.dump());
   const auto id = json::parse(posted.body).at("id").get<std::int64_t>();
-  const json running = wait_job(id, "running");
-  ASSERT_EQ(running.at("status"), "running");
-  std::this_thread::sleep_for(300ms);
+  ASSERT_EQ(wait_job(id, "running").at("status"), "running");
+  const auto deadline = std::chrono::steady_clock::now() + 120s;
+  json job;
+  do {
+    std::this_thread::sleep_for(20ms);
+    job = get_json("/v1/jobs/" + std::to_string(id));
+  } while (job.at("phase") != "rotate" && job.at("status") == "running" &&
+           std::chrono::steady_clock::now() < deadline);
+  ASSERT_EQ(job.at("phase"), "rotate") << job.dump();
+  ASSERT_EQ(job.at("status"), "running") << job.dump();
   server_->kill_hard();
   start();
   EXPECT_NE(server_->log().find("1 interrupted jobs queued again"), std::string::npos)
