@@ -1,6 +1,6 @@
 // The instruction-set variants behind resolve_batch and resolve_wall_batch
-// (engine/contact/batch.hpp), exposed so that
-// tests can check they agree bit for bit. resolve_batch picks one once per process; thread-safe.
+// (engine/contact/batch.hpp), exposed so that tests can check they agree bit for bit. Both pick
+// one once per process; thread-safe.
 #pragma once
 
 #include "engine/contact/batch.hpp"

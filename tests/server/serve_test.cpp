@@ -51,18 +51,29 @@ class ServeTest : public ::testing::Test {
     return json::parse(r.body);
   }
 
-  // Polls the job until its status is `want` (or any final state), up to `timeout`.
-  json wait_job(std::int64_t id, const std::string& want, std::chrono::seconds timeout = 120s) {
+  // Polls the job until `stop(job)` holds, up to `timeout`; returns its last state.
+  template <class Stop>
+  json poll_job(std::int64_t id, Stop stop, std::chrono::seconds timeout = 120s) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     json job;
     while (std::chrono::steady_clock::now() < deadline) {
       job = get_json("/v1/jobs/" + std::to_string(id));
-      const std::string s = job.at("status");
-      if (s == want) return job;
-      if (want != "running" && (s == "done" || s == "failed" || s == "cancelled")) return job;
-      std::this_thread::sleep_for(50ms);
+      if (stop(job)) return job;
+      std::this_thread::sleep_for(20ms);
     }
     return job;
+  }
+
+  // Polls the job until its status is `want` (or any final state), up to `timeout`.
+  json wait_job(std::int64_t id, const std::string& want, std::chrono::seconds timeout = 120s) {
+    return poll_job(
+        id,
+        [&want](const json& job) {
+          const std::string s = job.at("status");
+          return s == want ||
+                 (want != "running" && (s == "done" || s == "failed" || s == "cancelled"));
+        },
+        timeout);
   }
 
   std::int64_t count_rows(const std::string& sql) {
@@ -251,13 +262,8 @@ TEST_F(ServeTest, KillNineDuringARunningJobThenRestartCompletesIt) {
   const auto posted = call("POST", "/v1/jobs", spec.dump());
   const auto id = json::parse(posted.body).at("id").get<std::int64_t>();
   ASSERT_EQ(wait_job(id, "running").at("status"), "running");
-  const auto deadline = std::chrono::steady_clock::now() + 120s;
-  json job;
-  do {
-    std::this_thread::sleep_for(20ms);
-    job = get_json("/v1/jobs/" + std::to_string(id));
-  } while (job.at("phase") != "rotate" && job.at("status") == "running" &&
-           std::chrono::steady_clock::now() < deadline);
+  const json job = poll_job(
+      id, [](const json& j) { return j.at("phase") == "rotate" || j.at("status") != "running"; });
   ASSERT_EQ(job.at("phase"), "rotate") << job.dump();
   ASSERT_EQ(job.at("status"), "running") << job.dump();
   server_->kill_hard();
