@@ -94,6 +94,14 @@ class ServeTest : public ::testing::Test {
     return {{"preset", "tiny"},    {"mu_s", mu_s},           {"mu_r", mu_r},         {"rpm", rpm},
             {"settle_max_s", 0.1}, {"steady_window_s", 0.2}, {"max_duration_s", 0.5}};
   }
+  // A job that is still running when a test acts on it: at least 2.5 s of rotation (a steady
+  // window that long), about 1.4 s of one fast core (the 0.5 s job above can end within 0.3 s).
+  static json long_tiny(double mu_s, double mu_r, double rpm) {
+    json spec = short_tiny(mu_s, mu_r, rpm);
+    spec["steady_window_s"] = 2.5;
+    spec["max_duration_s"] = 3.0;
+    return spec;
+  }
   static std::string tiny_job(double mu_s = 0.5, double mu_r = 0.1, double rpm = 20) {
     return short_tiny(mu_s, mu_r, rpm).dump();
   }
@@ -254,12 +262,7 @@ TEST_F(ServeTest, FiftyConcurrentPostsGiveFiftyDurableJobs) {
 
 TEST_F(ServeTest, KillNineDuringARunningJobThenRestartCompletesIt) {
   start();
-  // At least 2.5 s of rotation (a steady window that long), about 1.4 s of one fast core: the
-  // kill below lands inside it on any machine (the 0.5 s job of the other tests can end first).
-  json spec = short_tiny(0.6, 0.2, 25);
-  spec["steady_window_s"] = 2.5;
-  spec["max_duration_s"] = 3.0;
-  const auto posted = call("POST", "/v1/jobs", spec.dump());
+  const auto posted = call("POST", "/v1/jobs", long_tiny(0.6, 0.2, 25).dump());
   const auto id = json::parse(posted.body).at("id").get<std::int64_t>();
   ASSERT_EQ(wait_job(id, "running").at("status"), "running");
   const json job = poll_job(
@@ -283,7 +286,7 @@ TEST_F(ServeTest, KillNineDuringARunningJobThenRestartCompletesIt) {
 
 TEST_F(ServeTest, SigtermRequeuesTheRunningJobAndExitsZero) {
   start();
-  const auto posted = call("POST", "/v1/jobs", tiny_job(0.7, 0.3, 15));
+  const auto posted = call("POST", "/v1/jobs", long_tiny(0.7, 0.3, 15).dump());
   const auto id = json::parse(posted.body).at("id").get<std::int64_t>();
   ASSERT_EQ(wait_job(id, "running").at("status"), "running");
   const auto t0 = std::chrono::steady_clock::now();

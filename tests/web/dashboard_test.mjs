@@ -122,8 +122,12 @@ script("scancel", 'grep -vx "$1" $d/jobs > $d/jobs.new; mv $d/jobs.new $d/jobs')
 script("scontrol", 'echo "JobId=$4 JobState=CANCELLED Reason=None ExitCode=0:0 WorkDir=/tmp"');
 script("sacct", 'echo "CANCELLED|0:0|None|/tmp"');
 const tinyJobs = [];
-for (const [mu_s, mu_r, rpm] of [[0.5, 0.1, 20], [0.8, 0.35, 20], [0.3, 0.2, 30]])
+for (const [mu_s, mu_r, rpm] of [[0.5, 0.1, 20], [0.8, 0.35, 20]])
   tinyJobs.push((await api("POST", "/v1/jobs", { preset: "tiny", mu_s, mu_r, rpm })).id);
+// The job the page watches while it runs: 60 s of rotation (tens of seconds of wall, where a plain
+// tiny job now ends in about one), so that it still runs when its view opens; cancelled once seen.
+const watched = (await api("POST", "/v1/jobs",
+  { preset: "tiny", mu_s: 0.3, mu_r: 0.2, rpm: 30, steady_window_s: 59, max_duration_s: 60 })).id;
 // A plant dataset whose AoR rises 4 % over the humidity range (the closed loop's test case).
 const rows = [];
 for (let i = 0; i < 30; ++i) {
@@ -133,7 +137,7 @@ for (let i = 0; i < 30; ++i) {
   rows.push({ rpm, aor_deg: aor, aor_sd_deg: 0.3, humidity_pct: h, temperature_c: t });
 }
 await api("POST", "/v1/measurements", { name: "plant", mu_s: 0.8, mu_r: 0.35, rows });
-console.log(`server on ${base}: 2000 results imported, tiny jobs ${tinyJobs.join(", ")} posted (${elapsed()})`);
+console.log(`server on ${base}: 2000 results imported, tiny jobs ${[...tinyJobs, watched].join(", ")} posted (${elapsed()})`);
 
 // --- the browser ---------------------------------------------------------------------------
 
@@ -205,18 +209,21 @@ try {
   check((await fieldError.textContent()) === "", "a good value clears the field's error");
   await shot("jobs");
 
-  // One job while it runs: the series grows in the page.
-  const watched = tinyJobs[2];
+  // One job while it runs: the series grows in the page; then it is cancelled.
+  await until(`job ${watched} running`, async () => (await api("GET", `/v1/jobs/${watched}`)).status === "running", 240000);
   await open(`#job/${watched}`, "job");
   const seen = [];
-  await until(`job ${watched} rotating and then done`, async () => {
+  await until(`the series of job ${watched} drawn at two lengths`, async () => {
     const job = await api("GET", `/v1/jobs/${watched}`);
     const n = await linePoints("#series-chart .aor-line path");
     if (job.status === "running" && n > 0 && n !== seen[seen.length - 1]) seen.push(n);
-    return job.status !== "running" && job.status !== "queued";
-  }, 240000);
+    return seen.length >= 3 || job.status !== "running";
+  }, 60000);
   check(seen.length >= 2 && seen[seen.length - 1] > seen[0],
     `job view: the AoR series grows while job ${watched} runs (points seen: ${seen.join(", ")})`);
+  console.log(`job view: the series of running job ${watched} drawn with ${seen.join(", ")} points`);
+  await api("DELETE", `/v1/jobs/${watched}`);
+  await until(`job ${watched} cancelled`, async () => (await api("GET", `/v1/jobs/${watched}`)).status === "cancelled", 30000);
 
   // Finished jobs: Fig. 5 and the bed.
   for (const id of tinyJobs)
