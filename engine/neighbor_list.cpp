@@ -6,6 +6,8 @@
 
 #include <omp.h>
 
+#include "engine/contact/geometry.hpp"
+
 namespace repose::engine {
 namespace {
 
@@ -15,40 +17,18 @@ struct Grid {
   Vec3 lo;
   bool periodic_y;
 
-  int clamp(int v, int n) const { return v < 0 ? 0 : (v >= n ? n - 1 : v); }
-  std::uint32_t cell(Vec3 p) const {
-    const int cx = clamp(static_cast<int>(std::floor((p.x - lo.x) / sx)), nx);
-    const int cy = clamp(static_cast<int>(std::floor((p.y - lo.y) / sy)), ny);
-    const int cz = clamp(static_cast<int>(std::floor((p.z - lo.z) / sz)), nz);
-    return static_cast<std::uint32_t>((cz * ny + cy) * nx + cx);
+  // The cell of coordinate v along an axis starting at `from` with n cells of size s (clamped to
+  // the edge cells): monotone in v, so the cells of [v - a, v + a] are those from
+  // index(v - a) to index(v + a).
+  static int index(double v, double from, double s, int n) {
+    const int c = static_cast<int>(std::floor((v - from) / s));
+    return c < 0 ? 0 : (c >= n ? n - 1 : c);
   }
-  // The distinct cells around cell c (at most 27). A periodic axis of fewer than three cells
-  // reaches the same cell twice; only then are the cells sorted to drop the repeats.
-  int around(std::uint32_t c, std::array<std::uint32_t, 27>& out) const {
-    const int cx = static_cast<int>(c % nx);
-    const int cy = static_cast<int>((c / nx) % ny);
-    const int cz = static_cast<int>(c / (nx * ny));
-    int k = 0;
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int z = cz + dz;
-      if (z < 0 || z >= nz) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        int y = cy + dy;
-        if (periodic_y) {
-          y = (y + ny) % ny;
-        } else if (y < 0 || y >= ny) {
-          continue;
-        }
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int x = cx + dx;
-          if (x < 0 || x >= nx) continue;
-          out[k++] = static_cast<std::uint32_t>((z * ny + y) * nx + x);
-        }
-      }
-    }
-    if (!periodic_y || ny >= 3) return k;
-    std::sort(out.begin(), out.begin() + k);
-    return static_cast<int>(std::unique(out.begin(), out.begin() + k) - out.begin());
+  std::uint32_t cell(Vec3 p) const {
+    const int cx = index(p.x, lo.x, sx, nx);
+    const int cy = index(p.y, lo.y, sy, ny);
+    const int cz = index(p.z, lo.z, sz, nz);
+    return static_cast<std::uint32_t>((cz * ny + cy) * nx + cx);
   }
 };
 
@@ -99,30 +79,88 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
       cell_items_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
-  // Appends to out[used...] the partners j > i of particle i closer than r_i + r_j + skin, in
-  // cell order. Items of a cell are in index order, so each cell is entered past its last j <= i;
-  // every candidate is written and only a near one kept, so the test does not branch.
-  auto visit = [&](std::size_t i, std::vector<std::uint32_t>& out, std::size_t used) {
-    std::array<std::uint32_t, 27> cells;
-    const int nc = grid.around(cell_of_[i], cells);
-    std::size_t room = 0;
-    for (int c = 0; c < nc; ++c) room += cell_start_[cells[c] + 1] - cell_start_[cells[c]];
-    if (out.size() < used + room) out.resize(2 * (used + room));
-    std::uint32_t* const dst = out.data();
-    const std::uint32_t* const items = cell_items_.data();
+  // The cells' particles laid out in cell order (positions and radii side by side), so that the
+  // candidates of a row of cells are one contiguous run of memory.
+  cell_x_.resize(n), cell_y_.resize(n), cell_z_.resize(n), cell_r_.resize(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    const std::uint32_t j = cell_items_[q];
+    cell_x_[q] = x[j].x, cell_y_[q] = x[j].y, cell_z_[q] = x[j].z, cell_r_[q] = r[j];
+  }
+
+  // Appends to out[used...] the partners j > i of particle i closer than r_i + r_j + skin. The
+  // cells around i's form up to nine rows of three cells along x, each a contiguous run in cell
+  // order: a run's distance tests are one vectorised loop into `keep`, and a second loop keeps
+  // the near partners after i, without branching.
+  const double inv_period = 1.0 / period;
+  auto visit = [&](std::size_t i, std::vector<std::uint32_t>& out, std::size_t used,
+                   std::vector<std::int64_t>& keep) {
+    const std::uint32_t c = cell_of_[i];
+    const int cx = static_cast<int>(c % grid.nx);
+    const int cy = static_cast<int>((c / grid.nx) % grid.ny);
+    const int cz = static_cast<int>(c / (grid.nx * grid.ny));
+    // A partner lies within reach = r_i + r_max + skin of x_i along each axis: of the cells
+    // around, only those overlapping [x_i - reach, x_i + reach] (a small particle away from its
+    // cell's faces skips a layer of them).
     const Vec3 xi = x[i];
-    const double ri = r[i];
-    for (int c = 0; c < nc; ++c) {
-      const std::uint32_t* const first = items + cell_start_[cells[c]];
-      const std::uint32_t* const last = items + cell_start_[cells[c] + 1];
-      for (const std::uint32_t* it = std::upper_bound(first, last, static_cast<std::uint32_t>(i));
-           it != last; ++it) {
-        const std::uint32_t j = *it;
-        Vec3 d = xi - x[j];
-        if (grid.periodic_y) d.y -= period * std::nearbyint(d.y / period);
-        const double cut = ri + r[j] + skin;
-        dst[used] = j;
-        used += norm2(d) < cut * cut ? 1 : 0;
+    const double reach = r[i] + r_max + skin;
+    auto span = [](int c, int from_reach, int to_reach, int* lo, int* hi) {
+      *lo = std::max(c - 1, from_reach);
+      *hi = std::min(c + 1, to_reach);
+    };
+    int x0, x1, z0, z1;
+    span(cx, Grid::index(xi.x - reach, grid.lo.x, grid.sx, grid.nx),
+         Grid::index(xi.x + reach, grid.lo.x, grid.sx, grid.nx), &x0, &x1);
+    span(cz, Grid::index(xi.z - reach, grid.lo.z, grid.sz, grid.nz),
+         Grid::index(xi.z + reach, grid.lo.z, grid.sz, grid.nz), &z0, &z1);
+    // The distinct rows in y. A periodic axis wraps (all three rows; fewer than three cells reach
+    // one twice); a bounded one is trimmed like x and z.
+    std::array<int, 3> ys;
+    int nys = 0;
+    if (grid.periodic_y) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int y = (cy + dy + grid.ny) % grid.ny;
+        if (std::find(ys.begin(), ys.begin() + nys, y) == ys.begin() + nys) ys[nys++] = y;
+      }
+    } else {
+      int y0, y1;
+      span(cy, Grid::index(xi.y - reach, grid.lo.y, grid.sy, grid.ny),
+           Grid::index(xi.y + reach, grid.lo.y, grid.sy, grid.ny), &y0, &y1);
+      for (int y = y0; y <= y1; ++y) ys[nys++] = y;
+    }
+    const double ri = r[i] + skin, len_y = period, inv_len_y = inv_period;
+    const std::uint32_t self = static_cast<std::uint32_t>(i);
+    for (int z = z0; z <= z1; ++z) {
+      for (int k = 0; k < nys; ++k) {
+        const std::size_t row = (static_cast<std::size_t>(z) * grid.ny + ys[k]) * grid.nx;
+        const std::uint32_t lo = cell_start_[row + x0], hi = cell_start_[row + x1 + 1];
+        const std::uint32_t len = hi - lo;
+        if (out.size() < used + len) out.resize(2 * (used + len));
+        if (keep.size() < len) keep.resize(2 * len);
+        const double* __restrict px = cell_x_.data() + lo;
+        const double* __restrict py = cell_y_.data() + lo;
+        const double* __restrict pz = cell_z_.data() + lo;
+        const double* __restrict pr = cell_r_.data() + lo;
+        std::int64_t* __restrict near = keep.data();
+        if (grid.periodic_y) {
+          for (std::uint32_t q = 0; q < len; ++q) {
+            const double dy = nearest_image(xi.y - py[q], len_y, inv_len_y);
+            const double dx = xi.x - px[q], dz = xi.z - pz[q], cut = ri + pr[q];
+            near[q] = dx * dx + dy * dy + dz * dz < cut * cut ? 1 : 0;
+          }
+        } else {
+          for (std::uint32_t q = 0; q < len; ++q) {
+            const double dx = xi.x - px[q], dy = xi.y - py[q], dz = xi.z - pz[q];
+            const double cut = ri + pr[q];
+            near[q] = dx * dx + dy * dy + dz * dz < cut * cut ? 1 : 0;
+          }
+        }
+        const std::uint32_t* const items = cell_items_.data() + lo;
+        std::uint32_t* const dst = out.data();
+        for (std::uint32_t q = 0; q < len; ++q) {
+          const std::uint32_t j = items[q];
+          dst[used] = j;
+          used += static_cast<std::size_t>(near[q] & (j > self ? 1 : 0));
+        }
       }
     }
     return used;
@@ -138,10 +176,11 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
     std::vector<std::uint32_t>& out = part_j_[tid];
+    std::vector<std::int64_t> keep;
     std::size_t used = 0;
     for (std::size_t i = n * tid / nt; i < n * (tid + 1) / nt; ++i) {
       const std::size_t from = used;
-      used = visit(i, out, used);
+      used = visit(i, out, used, keep);
       std::sort(out.begin() + static_cast<std::ptrdiff_t>(from),
                 out.begin() + static_cast<std::ptrdiff_t>(used));
       count_[i] = static_cast<std::uint32_t>(used - from);

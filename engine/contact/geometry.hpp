@@ -14,8 +14,13 @@ namespace repose::engine {
 // ---- Particle pairs: P and I, d = x_P - x_I (the minimum image when periodic) [m].
 
 // The axial offset dy [m] wrapped to the nearest image of a period [m] (inv_period = 1/period).
+// The nearest whole number of periods is rounded by adding and subtracting 1.5 * 2^52 (to
+// nearest, ties to even, as nearbyint does, for |dy| < 2^51 periods), which unlike nearbyint
+// lets a loop over offsets vectorise.
 inline double nearest_image(double dy, double period, double inv_period) {
-  return dy - period * std::nearbyint(dy * inv_period);
+  constexpr double kRound = 6755399441055744.0;
+  const double periods = (dy * inv_period + kRound) - kRound;
+  return dy - period * periods;
 }
 
 // True when the spheres overlap; the test of the loops over every neighbour (no square root).

@@ -15,13 +15,13 @@ struct Collision {
   double contact_time_s;
 };
 
-// Two spheres of radius r approach each other along x at relative speed v.
-Collision collide(double e, double v, double r = 1e-3) {
+// Two spheres of radius r, `gap` apart, approach each other along x at relative speed v (the
+// neighbour list's skin is 0.2 r).
+Collision collide(double e, double v, double r = 1e-3, double gap = 0.5e-3) {
   ContactTable table;
   table.particle = testing::pp_params(e, 0.0, 0.0);
   const double dt = rayleigh_time(r, testing::kDensity, 4e5, 0.4) / 50.0;
   DemSystem sys(testing::free_space(), table, Vec3{}, dt, 0.2 * r, 1);
-  const double gap = 0.5 * r;
   sys.add_particle({-r - gap / 2, 0, 0}, r, testing::kDensity, {v / 2, 0, 0});
   sys.add_particle({r + gap / 2, 0, 0}, r, testing::kDensity, {-v / 2, 0, 0});
   sys.initialise();
@@ -52,6 +52,15 @@ TEST(Collision, OtherRestitutionsAreMetToo) {
   for (double e : {0.1, 0.3, 0.7, 0.9}) {
     EXPECT_NEAR(collide(e, 0.5).restitution, e, 0.003) << "e = " << e;
   }
+}
+
+TEST(Collision, APairListedApartIsFoundWhenItCloses) {
+  // 0.15 r apart at the build, within the 0.2 r skin: a slot of the list that is not a contact
+  // yet. The spheres touch before the next build, which its contact test has to see.
+  const Collision far = collide(0.5, 0.5, 1e-3, 0.15e-3);
+  const Collision reference = collide(0.5, 0.5);
+  EXPECT_NEAR(far.restitution, 0.500, 0.003);
+  EXPECT_NEAR(far.contact_time_s / reference.contact_time_s, 1.0, 0.02);
 }
 
 TEST(Collision, UndampedHertzContactTimeMatchesTheory) {
