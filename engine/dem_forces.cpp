@@ -3,6 +3,8 @@
 // contacts (batched per kind of wall), gravity and the closing half-kick.
 #include <algorithm>
 
+#include <omp.h>
+
 #include "engine/contact/batch.hpp"
 #include "engine/contact/geometry.hpp"
 #include "engine/dem_system.hpp"
@@ -145,16 +147,40 @@ void DemSystem::pair_pass() {
   a.period = walls_.length_m, a.inv_period = inv_length_;
   const bool periodic = walls_.periodic_axial;
   // Blocks of kBlock first members. A batch depends only on its block, never on the thread that
-  // runs it, so results are bit-identical for any thread count.
+  // runs it, so results are bit-identical for any thread count. Each thread takes a contiguous
+  // run of blocks, the same at every step so that its data stay in its core's caches, holding
+  // its share of the slots (their work: equal runs of particles can differ by 5 % in slots).
   constexpr std::size_t kBlock = 256;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::size_t blk = 0; blk < blocks; ++blk) {
-    const std::size_t i0 = blk * kBlock, i1 = std::min(n, i0 + kBlock);
-    if (periodic) {
-      pair_block<true>(a, i0, i1);
-    } else {
-      pair_block<false>(a, i0, i1);
+  const std::uint32_t* const begin = a.begin;
+  const double slots = static_cast<double>(list_.pairs());
+#pragma omp parallel num_threads(threads_)
+  {
+    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
+    // The first block whose first slot lies at or past part / nt of the slots.
+    auto first_block = [&](std::size_t part) {
+      if (part == nt) return blocks;
+      const double target = slots * static_cast<double>(part) / static_cast<double>(nt);
+      std::size_t lo = 0, hi = blocks;
+      while (lo < hi) {
+        const std::size_t mid = (lo + hi) / 2;
+        if (static_cast<double>(begin[mid * kBlock]) < target) {
+          lo = mid + 1;
+        } else {
+          hi = mid;
+        }
+      }
+      return lo;
+    };
+    const std::size_t b1 = first_block(tid + 1);
+    for (std::size_t blk = first_block(tid); blk < b1; ++blk) {
+      const std::size_t i0 = blk * kBlock, i1 = std::min(n, i0 + kBlock);
+      if (periodic) {
+        pair_block<true>(a, i0, i1);
+      } else {
+        pair_block<false>(a, i0, i1);
+      }
     }
   }
 }

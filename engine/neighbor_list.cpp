@@ -103,6 +103,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     // cell's faces skips a layer of them).
     const Vec3 xi = x[i];
     const double reach = r[i] + r_max + skin;
+    const std::uint32_t self = static_cast<std::uint32_t>(i);
     auto span = [](int c, int from_reach, int to_reach, int* lo, int* hi) {
       *lo = std::max(c - 1, from_reach);
       *hi = std::min(c + 1, to_reach);
@@ -128,11 +129,17 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
       for (int y = y0; y <= y1; ++y) ys[nys++] = y;
     }
     const double ri = r[i] + skin, len_y = period, inv_len_y = inv_period;
-    const std::uint32_t self = static_cast<std::uint32_t>(i);
     for (int z = z0; z <= z1; ++z) {
       for (int k = 0; k < nys; ++k) {
         const std::size_t row = (static_cast<std::size_t>(z) * grid.ny + ys[k]) * grid.nx;
-        const std::uint32_t lo = cell_start_[row + x0], hi = cell_start_[row + x1 + 1];
+        // Past the row's leading cells that hold no index above i (their items are in index
+        // order, so a cell's last is its largest; after a spatial sort, whole rows below i).
+        int first = x0;
+        while (first <= x1 && (cell_start_[row + first] == cell_start_[row + first + 1] ||
+                               cell_items_[cell_start_[row + first + 1] - 1] <= self))
+          ++first;
+        if (first > x1) continue;
+        const std::uint32_t lo = cell_start_[row + first], hi = cell_start_[row + x1 + 1];
         const std::uint32_t len = hi - lo;
         if (out.size() < used + len) out.resize(2 * (used + len));
         if (keep.size() < len) keep.resize(2 * len);
@@ -233,30 +240,44 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
 void NeighborList::renumber(const std::vector<std::uint32_t>& new_of_old) {
   const std::size_t n = new_of_old.size();
   if (begin_.size() != n + 1) return;  // nothing stored for this particle count
+  // The pairs with a spring, renamed (first < second), counted by first member, placed, then
+  // sorted by second member within each first member's few.
   struct Row {
-    std::uint64_t key;  // new (first << 32 | second)
+    std::uint32_t second;
     ContactHistory h;
   };
+  std::vector<std::uint32_t> first_of;
   std::vector<Row> rows;
-  rows.reserve(j_.size());
   for (std::size_t a = 0; a < n; ++a) {
     for (std::uint32_t k = begin_[a]; k < begin_[a + 1]; ++k) {
-      std::uint64_t p = new_of_old[a], q = new_of_old[j_[k]];
       ContactHistory h = history_[k];
+      if (norm2(h.xi) + norm2(h.xi_r) == 0.0) continue;
+      std::uint32_t p = new_of_old[a], q = new_of_old[j_[k]];
       if (p > q) {
         std::swap(p, q);
         h.xi = -h.xi;
       }
-      rows.push_back({p << 32 | q, h});
+      first_of.push_back(p);
+      rows.push_back({q, h});
     }
   }
-  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.key < b.key; });
   begin_.assign(n + 1, 0);
-  for (const Row& r : rows) ++begin_[(r.key >> 32) + 1];
+  for (std::uint32_t p : first_of) ++begin_[p + 1];
   for (std::size_t i = 0; i < n; ++i) begin_[i + 1] += begin_[i];
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    j_[k] = static_cast<std::uint32_t>(rows[k].key & 0xffffffffu);
-    history_[k] = rows[k].h;
+  std::vector<Row> placed(rows.size());
+  {
+    std::vector<std::uint32_t> fill(begin_.begin(), begin_.end() - 1);
+    for (std::size_t k = 0; k < rows.size(); ++k) placed[fill[first_of[k]]++] = rows[k];
+  }
+  j_.resize(placed.size());
+  history_.resize(placed.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    std::sort(placed.begin() + begin_[i], placed.begin() + begin_[i + 1],
+              [](const Row& x, const Row& y) { return x.second < y.second; });
+    for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k) {
+      j_[k] = placed[k].second;
+      history_[k] = placed[k].h;
+    }
   }
 }
 

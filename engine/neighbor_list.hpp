@@ -27,11 +27,11 @@ class NeighborList {
   void build(const std::vector<Vec3>& x, const std::vector<double>& r, const CellGridBox& box,
              double skin, int threads);
 
-  // Renames the particles (old index a becomes new_of_old[a]) in the stored pairs and their
-  // histories, so that the next build() carries the histories over to the new numbering. A pair
-  // whose members swap roles negates its tangential spring (P's displacement relative to I); its
-  // rolling spring stays (the normal and w_P - w_I both change sign). Until build() only the
-  // pairs and histories are valid.
+  // Renames the particles (old index a becomes new_of_old[a]) in the stored pairs with a spring
+  // (the others are dropped) and their histories, so that the next build() carries the histories
+  // over to the new numbering. A pair whose members swap roles negates its tangential spring (P's
+  // displacement relative to I); its rolling spring stays (the normal and w_P - w_I both change
+  // sign). Until build() only the pairs and histories are valid.
   void renumber(const std::vector<std::uint32_t>& new_of_old);
 
   // The pairs whose springs are not zero, sorted by (i, j); and the inverse: stores `springs`
