@@ -163,11 +163,18 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
         }
         const std::uint32_t* const items = cell_items_.data() + lo;
         std::uint32_t* const dst = out.data();
-        for (std::uint32_t q = 0; q < len; ++q) {
+        auto keep_near = [&](std::uint32_t q) {
           const std::uint32_t j = items[q];
           dst[used] = j;
           used += static_cast<std::size_t>(near[q] & (j > self ? 1 : 0));
+        };
+        // About one candidate in thirty is near: groups of four with none are passed over.
+        std::uint32_t q = 0;
+        for (; q + 4 <= len; q += 4) {
+          if ((near[q] | near[q + 1] | near[q + 2] | near[q + 3]) == 0) continue;
+          for (std::uint32_t u = q; u < q + 4; ++u) keep_near(u);
         }
+        for (; q < len; ++q) keep_near(q);
       }
     }
     return used;
