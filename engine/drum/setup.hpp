@@ -27,8 +27,9 @@ ContactTable settling_contact_table(const DrumSpec& spec);
 
 DrumWalls walls_of(const DrumSpec& spec, double omega);
 
-// Verlet skin [m]: the smallest radius. Measured on the quick drum, 0.5 R_min rebuilt every ~20
-// steps and ran ~20 % slower; 1 to 2 R_min are within noise of each other.
+// Verlet skin [m]: 1.3 x the smallest radius. Measured on the quick drum, 0.5 R_min rebuilt
+// every ~20 steps and ran ~20 % slower; on the flowing paper drum (after 0.5 s of rotation,
+// a rebuild every ~30 steps at 1 R_min) 1.3 R_min ran 2-3 % faster than 1 and than 1.6.
 double skin_of(const SizeDistribution& psd);
 
 // Neighbour-list rebuilds between spatial re-sorts of a drum's particles (DemSystem): a flowing
