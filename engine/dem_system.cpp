@@ -155,7 +155,7 @@ void DemSystem::rebuild() {
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t k = 0; k < slots; ++k) {
     const ContactHistory& h = hist[k];
-    touching[k] = norm2(h.xi) + norm2(h.xi_r) > 0.0 ? 1 : 0;
+    touching[k] = has_spring(h) ? 1 : 0;
     share[k] = PairShare{};
   }
   find_wall_candidates();

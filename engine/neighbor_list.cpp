@@ -128,7 +128,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
            Grid::index(xi.y + reach, grid.lo.y, grid.sy, grid.ny), &y0, &y1);
       for (int y = y0; y <= y1; ++y) ys[nys++] = y;
     }
-    const double ri = r[i] + skin, len_y = period, inv_len_y = inv_period;
+    const double ri_skin = r[i] + skin;  // the cut-off is ri_skin + r_j
     for (int z = z0; z <= z1; ++z) {
       for (int k = 0; k < nys; ++k) {
         const std::size_t row = (static_cast<std::size_t>(z) * grid.ny + ys[k]) * grid.nx;
@@ -150,14 +150,14 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
         std::int64_t* __restrict near = keep.data();
         if (grid.periodic_y) {
           for (std::uint32_t q = 0; q < len; ++q) {
-            const double dy = nearest_image(xi.y - py[q], len_y, inv_len_y);
-            const double dx = xi.x - px[q], dz = xi.z - pz[q], cut = ri + pr[q];
+            const double dy = nearest_image(xi.y - py[q], period, inv_period);
+            const double dx = xi.x - px[q], dz = xi.z - pz[q], cut = ri_skin + pr[q];
             near[q] = dx * dx + dy * dy + dz * dz < cut * cut ? 1 : 0;
           }
         } else {
           for (std::uint32_t q = 0; q < len; ++q) {
             const double dx = xi.x - px[q], dy = xi.y - py[q], dz = xi.z - pz[q];
-            const double cut = ri + pr[q];
+            const double cut = ri_skin + pr[q];
             near[q] = dx * dx + dy * dy + dz * dz < cut * cut ? 1 : 0;
           }
         }
@@ -258,7 +258,7 @@ void NeighborList::renumber(const std::vector<std::uint32_t>& new_of_old) {
   for (std::size_t a = 0; a < n; ++a) {
     for (std::uint32_t k = begin_[a]; k < begin_[a + 1]; ++k) {
       ContactHistory h = history_[k];
-      if (norm2(h.xi) + norm2(h.xi_r) == 0.0) continue;
+      if (!has_spring(h)) continue;
       std::uint32_t p = new_of_old[a], q = new_of_old[j_[k]];
       if (p > q) {
         std::swap(p, q);
@@ -294,8 +294,7 @@ std::vector<PairSpring> NeighborList::springs() const {
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k) {
       const ContactHistory& h = history_[k];
-      if (norm2(h.xi) + norm2(h.xi_r) > 0.0)
-        out.push_back({static_cast<std::uint32_t>(i), j_[k], h});
+      if (has_spring(h)) out.push_back({static_cast<std::uint32_t>(i), j_[k], h});
     }
   }
   return out;

@@ -38,6 +38,12 @@ struct ContactHistory {
   Vec3 xi_r;
 };
 
+// True when either spring is not zero: the contact was touching at its last evaluation (a
+// touching contact with zero springs has nothing to carry).
+inline bool has_spring(const ContactHistory& h) {
+  return norm2(h.xi) + norm2(h.xi_r) > 0.0;
+}
+
 // The parameters of every kind of contact in a drum.
 struct ContactTable {
   ContactParams particle;  // particle-particle

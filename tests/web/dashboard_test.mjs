@@ -213,7 +213,7 @@ try {
   await until(`job ${watched} running`, async () => (await api("GET", `/v1/jobs/${watched}`)).status === "running", 240000);
   await open(`#job/${watched}`, "job");
   const seen = [];
-  await until(`the series of job ${watched} drawn at two lengths`, async () => {
+  await until(`the series of job ${watched} drawn at three lengths`, async () => {
     const job = await api("GET", `/v1/jobs/${watched}`);
     const n = await linePoints("#series-chart .aor-line path");
     if (job.status === "running" && n > 0 && n !== seen[seen.length - 1]) seen.push(n);
