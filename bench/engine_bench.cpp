@@ -24,9 +24,11 @@ void BM_MindlinAndRolling(benchmark::State& state) {
   double u = 1e-3;
   for (auto _ : state) {
     const double s = std::sqrt(1e-3 * 1e-5);
-    const double fn = hertz_normal_force(p, s, 1e-5, 1e-6, u);
+    const double ms_root = std::sqrt(1e-6 * s);
+    const double fn = hertz_normal_force(p, s, 1e-5, ms_root, u);
     const double kt0 = mindlin_stiffness(p, s);
-    Vec3 ft = mindlin_tangential_force(p, kt0, std::fabs(fn), 1e-6, n, Vec3{u, 0, 0}, 2.4e-5, h.xi);
+    Vec3 ft =
+        mindlin_tangential_force(p, kt0, std::fabs(fn), ms_root, n, Vec3{u, 0, 0}, 2.4e-5, h.xi);
     Vec3 tr = rolling_torque(p, kt0, std::fabs(fn), 1e-3, n, Vec3{0, 0, u}, 2.4e-5, h.xi_r);
     benchmark::DoNotOptimize(ft);
     benchmark::DoNotOptimize(tr);

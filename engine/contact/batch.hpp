@@ -33,7 +33,9 @@ struct ContactBatch {
   std::uint32_t particle[kCapacity], partner[kCapacity], slot[kCapacity];
 };
 
-// Resolves contacts [0, b.size) of b with the particle-particle parameters p.
+// Resolves contacts [0, b.size) of b with the particle-particle parameters p. Each contact's
+// result depends only on its own lane; the lanes from b.size to the next multiple of 8 are
+// overwritten.
 void resolve_batch(const ContactParams& p, double dt, ContactBatch& b);
 
 // Contacts of particles P with a kinematic wall I rotating about +y at omega (the cylinder or an
@@ -59,7 +61,7 @@ struct WallBatch {
 };
 
 // Resolves contacts [0, b.size) of b with the wall's parameters p and angular velocity omega
-// [rad/s] about +y.
+// [rad/s] about +y; its lanes as resolve_batch's.
 void resolve_wall_batch(const ContactParams& p, double dt, double omega, WallBatch& b);
 
 }  // namespace repose::engine

@@ -4,18 +4,44 @@
 // inlined into it. Not a public header.
 #pragma once
 
+#include <cstddef>
+
 #include "engine/contact/batch.hpp"
 #include "engine/contact/geometry.hpp"
 
 namespace repose::engine {
 namespace {
 
+// Every contact is resolved by the loop's vector body, never by a remainder loop, which can
+// round differently: a contact's result then depends neither on the batch around it nor on the
+// instruction set. So the loop runs to a multiple of kLanes, the lanes past the batch's size
+// repeating its last contact (their results are not used). kLanes is a multiple of every
+// vector width the loop is built for.
+constexpr int kLanes = 8;
+
+static_assert(ContactBatch::kCapacity % kLanes == 0 && WallBatch::kCapacity % kLanes == 0);
+
+inline int padded_size(int size) {
+  return (size + kLanes - 1) / kLanes * kLanes;
+}
+
+template <std::size_t N>
+void repeat_last_lane(double* const (&inputs)[N], int size) {
+  if (size == 0) return;
+  for (double* a : inputs) {
+    for (int c = size; c < padded_size(size); ++c) a[c] = a[size - 1];
+  }
+}
+
 // flatten: every call below is inlined, or the loop does not vectorise (GCC stops inlining
 // resolve_contact once a file holds two loops of it).
 [[gnu::flatten]] inline void resolve_batch_lanes(const ContactParams& params, double dt,
                                                  ContactBatch& b) {
   const ContactParams p = params;  // a local copy: the batch's stores cannot alias it
-  const int size = b.size;
+  double* const inputs[] = {b.dx,  b.dy,  b.dz,  b.rp,  b.ri,  b.mp, b.mi, b.vx, b.vy, b.vz, b.wpx,
+                            b.wpy, b.wpz, b.wix, b.wiy, b.wiz, b.sx, b.sy, b.sz, b.rx, b.ry, b.rz};
+  repeat_last_lane(inputs, b.size);
+  const int size = padded_size(b.size);
   for (int c = 0; c < size; ++c) {
     const Vec3 wp{b.wpx[c], b.wpy[c], b.wpz[c]};
     const Vec3 wi{b.wix[c], b.wiy[c], b.wiz[c]};
@@ -39,7 +65,10 @@ namespace {
 [[gnu::flatten]] inline void resolve_wall_batch_lanes(const ContactParams& params, double dt,
                                                       double omega, WallBatch& b) {
   const ContactParams p = params;  // a local copy: the batch's stores cannot alias it
-  const int size = b.size;
+  double* const inputs[] = {b.nx, b.ny, b.nz, b.delta, b.px, b.py, b.pz, b.vx, b.vy, b.vz, b.wx,
+                            b.wy, b.wz, b.r,  b.m,     b.sx, b.sy, b.sz, b.rx, b.ry, b.rz};
+  repeat_last_lane(inputs, b.size);
+  const int size = padded_size(b.size);
   for (int c = 0; c < size; ++c) {
     const WallGeometry g{Vec3{b.nx[c], b.ny[c], b.nz[c]}, b.delta[c]};
     Vec3 arm;

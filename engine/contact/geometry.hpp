@@ -44,14 +44,18 @@ inline PairGeometry pair_geometry(Vec3 d, double rp, double ri) {
 // The ContactInput of a touching pair with masses mp, mi [kg], relative velocity dv = v_P - v_I
 // [m/s] and spins wp, wi [rad/s]; arm_p and arm_i are set to the lever arms from x_P and from x_I
 // to the contact point (mid-overlap) [m].
+// (pair_geometry's three quotients, 1 / |d|, 1 / (r_P + r_I) and 1 / (m_P + m_I), come from one
+// division: the loops over contacts are bound by the divider.)
 inline ContactInput pair_contact(Vec3 d, double rp, double ri, double mp, double mi, Vec3 dv,
                                  Vec3 wp, Vec3 wi, Vec3& arm_p, Vec3& arm_i) {
-  const PairGeometry g = pair_geometry(d, rp, ri);
+  const double rs = rp + ri, ms = mp + mi;
+  const double dist = std::sqrt(norm2(d));
+  const double inv = 1.0 / (dist * rs * ms);
   ContactInput in;
-  in.n = g.n;
-  in.delta = g.delta;
-  in.r_eff = g.r_eff;
-  in.m_eff = mp * mi / (mp + mi);
+  in.n = (rs * ms * inv) * d;
+  in.delta = rs - dist;
+  in.r_eff = rp * ri * (dist * ms * inv);
+  in.m_eff = mp * mi * (dist * rs * inv);
   arm_p = -(rp - 0.5 * in.delta) * in.n;
   arm_i = (ri - 0.5 * in.delta) * in.n;
   in.u = dv + cross(wp, arm_p) - cross(wi, arm_i);

@@ -19,13 +19,16 @@ inline double damping_ratio_from_restitution(double e) {
   return std::sqrt(5.0 * l / (l + M_PI * M_PI));
 }
 
+// The dampers below need sqrt(m* k) for k = k_n and k = kt0, both proportional to
+// s = sqrt(R* delta): they take ms_root = sqrt(m* s) [sqrt(kg m)], one square root per contact.
+
 // Hertz normal force [N] with restitution-derived damping, never clipped at zero.
-//   s = sqrt(R* delta) [m]; k_n = 4/3 E* s; F_n = k_n delta - gamma_n sqrt(m* k_n) u_n.
-// u_n > 0 means the pair separates.
-inline double hertz_normal_force(const ContactParams& p, double s, double delta, double m_eff,
+//   s = sqrt(R* delta) [m]; k_n = 4/3 E* s; F_n = k_n delta - gamma_n sqrt(m* k_n) u_n,
+//   sqrt(m* k_n) = sqrt(4/3 E*) ms_root. u_n > 0 means the pair separates.
+inline double hertz_normal_force(const ContactParams& p, double s, double delta, double ms_root,
                                  double u_n) {
   const double kn = (4.0 / 3.0) * p.e_star * s;
-  return kn * delta - p.gamma_n * std::sqrt(m_eff * kn) * u_n;
+  return kn * delta - p.gamma_n * std::sqrt((4.0 / 3.0) * p.e_star) * ms_root * u_n;
 }
 
 // Elastic energy stored in a Hertz contact [J]: (8/15) E* sqrt(R*) delta^(5/2).
@@ -63,11 +66,12 @@ inline Vec3 project_to_tangent_plane(Vec3 spring, Vec3 n) {
 }
 
 // Mindlin "no-slip" tangential force [N] (Di Renzo & Di Maio), total-spring form.
-//   kt0 = 8 G* sqrt(R* delta); F_e = -(2/3) kt0 xi; Coulomb test on the elastic part, strict.
+//   kt0 = 8 G* sqrt(R* delta); F_e = -(2/3) kt0 xi; Coulomb test on the elastic part, strict;
+//   damping gamma_t sqrt(m* kt0) u_t, sqrt(m* kt0) = sqrt(8 G*) ms_root.
 // xi is projected and advanced by u_t dt here. N = |F_n|. Inactive (zero force, xi untouched)
 // when N = 0, or mu_s = 0 without no-slip.
 inline Vec3 mindlin_tangential_force(const ContactParams& p, double kt0, double normal_abs,
-                                     double m_eff, Vec3 n, Vec3 u_t, double dt, Vec3& xi) {
+                                     double ms_root, Vec3 n, Vec3 u_t, double dt, Vec3& xi) {
   const double limit = coulomb_cap(p.mu_s, p.sliding_no_slip) * normal_abs;  // +inf: no slip
   const bool active = limit > 0.0;
   const Vec3 advanced = project_to_tangent_plane(xi, n) + dt * u_t;
@@ -75,9 +79,11 @@ inline Vec3 mindlin_tangential_force(const ContactParams& p, double kt0, double 
   const Vec3 fe = -kt * advanced;
   const double fe2 = norm2(fe);
   const bool stick = fe2 < limit * limit;
-  const Vec3 f_stick = fe - (p.gamma_t * std::sqrt(m_eff * kt0)) * u_t;
-  const Vec3 f_slip = (limit / std::sqrt(fe2)) * fe;
-  const Vec3 xi_slip = (-1.0 / kt) * f_slip;
+  const Vec3 f_stick = fe - (p.gamma_t * std::sqrt(8.0 * p.g_star) * ms_root) * u_t;
+  // Sliding, the spring shrinks to the cap: xi = -F_slip / kt, which is `advanced` scaled as F.
+  const double cap = limit / std::sqrt(fe2);
+  const Vec3 f_slip = cap * fe;
+  const Vec3 xi_slip = cap * advanced;
   xi = select(active, select(stick, advanced, xi_slip), xi);
   return select(active, select(stick, f_stick, f_slip), Vec3{});
 }

@@ -56,11 +56,12 @@ inline ContactOutput resolve_contact(const ContactParams& p, const ContactInput&
   const double u_n = dot(c.u, c.n);
   const Vec3 u_t = c.u - u_n * c.n;
   const double s = std::sqrt(c.r_eff * c.delta);
-  const double fn = hertz_normal_force(p, s, c.delta, c.m_eff, u_n);
+  const double ms_root = std::sqrt(c.m_eff * s);
+  const double fn = hertz_normal_force(p, s, c.delta, ms_root, u_n);
   const double normal_abs = std::fabs(fn);
   const double kt0 = mindlin_stiffness(p, s);
   ContactOutput out;
-  out.tangential = mindlin_tangential_force(p, kt0, normal_abs, c.m_eff, c.n, u_t, dt, xi);
+  out.tangential = mindlin_tangential_force(p, kt0, normal_abs, ms_root, c.n, u_t, dt, xi);
   out.rolling = rolling_torque(p, kt0, normal_abs, c.r_eff, c.n, c.dw, dt, xi_r);
   out.force = fn * c.n + out.tangential;
   return out;

@@ -92,6 +92,43 @@ TEST(ContactBatch, MatchesTheSingleContactLaws) {
   }
 }
 
+// The pair pass cuts batches wherever they fill: a contact's result must not depend on the
+// batch around it, its lane, or the batch's size (a remainder loop would round differently).
+TEST(ContactBatch, AContactsResultDoesNotDependOnItsBatch) {
+  const ContactParams p = paper_like_params();
+  ContactBatch whole = random_batch(ContactBatch::kCapacity, 5);
+  const ContactBatch in = whole;
+  resolve_batch(p, 2.4e-5, whole);
+  for (int from : {1, 7, 8, 13}) {
+    for (int size : {1, 3, 8, 9, 20, ContactBatch::kCapacity - from}) {
+      ContactBatch part;
+      part.size = size;
+      auto copy = [&](double* to, const double* of) {
+        std::memcpy(to, of + from, sizeof(double) * static_cast<std::size_t>(size));
+      };
+      copy(part.dx, in.dx), copy(part.dy, in.dy), copy(part.dz, in.dz);
+      copy(part.rp, in.rp), copy(part.ri, in.ri), copy(part.mp, in.mp), copy(part.mi, in.mi);
+      copy(part.vx, in.vx), copy(part.vy, in.vy), copy(part.vz, in.vz);
+      copy(part.wpx, in.wpx), copy(part.wpy, in.wpy), copy(part.wpz, in.wpz);
+      copy(part.wix, in.wix), copy(part.wiy, in.wiy), copy(part.wiz, in.wiz);
+      copy(part.sx, in.sx), copy(part.sy, in.sy), copy(part.sz, in.sz);
+      copy(part.rx, in.rx), copy(part.ry, in.ry), copy(part.rz, in.rz);
+      resolve_batch(p, 2.4e-5, part);
+      for (int c = 0; c < size; ++c) {
+        const int q = from + c;
+        const double got[] = {part.fx[c],  part.fy[c],  part.fz[c],  part.tpx[c], part.tpy[c],
+                              part.tpz[c], part.tix[c], part.tiy[c], part.tiz[c], part.sx[c],
+                              part.sy[c],  part.sz[c],  part.rx[c],  part.ry[c],  part.rz[c]};
+        const double want[] = {whole.fx[q],  whole.fy[q],  whole.fz[q],  whole.tpx[q], whole.tpy[q],
+                               whole.tpz[q], whole.tix[q], whole.tiy[q], whole.tiz[q], whole.sx[q],
+                               whole.sy[q],  whole.sz[q],  whole.rx[q],  whole.ry[q],  whole.rz[q]};
+        EXPECT_EQ(std::memcmp(got, want, sizeof got), 0)
+            << "contact " << q << " as lane " << c << " of " << size;
+      }
+    }
+  }
+}
+
 TEST(ContactBatch, Avx512LoopAgreesBitForBitWithThePortableOne) {
 #ifdef REPOSE_AVX512_KERNEL
   if (!avx512_kernel_available()) GTEST_SKIP() << "this CPU has no x86-64-v4";

@@ -25,10 +25,11 @@ TEST(ContactLaws, HertzForceIsNotClippedWhenDampingDominates) {
   p.e_star = 1e6;
   p.gamma_n = damping_ratio_from_restitution(0.5);
   const double delta = 1e-7, r_eff = 1e-3, s = std::sqrt(r_eff * delta);
+  const double ms_root = std::sqrt(1e-6 * s);  // m* = 1 mg
   // Separating fast at tiny overlap: damping exceeds the spring, the force turns attractive.
-  EXPECT_LT(hertz_normal_force(p, s, delta, 1e-6, 1.0), 0.0);
+  EXPECT_LT(hertz_normal_force(p, s, delta, ms_root, 1.0), 0.0);
   // At rest the force is the Hertz spring (4/3) E* sqrt(R*) delta^1.5.
-  EXPECT_NEAR(hertz_normal_force(p, s, delta, 1e-6, 0.0),
+  EXPECT_NEAR(hertz_normal_force(p, s, delta, ms_root, 0.0),
               4.0 / 3.0 * 1e6 * std::sqrt(r_eff) * std::pow(delta, 1.5), 1e-15);
 }
 
@@ -44,26 +45,27 @@ TEST(ContactLaws, MindlinSticksBelowAndSlipsAboveCoulomb) {
   ContactParams p;
   p.g_star = 4e5;
   p.mu_s = 0.5;
-  const double kt0 = 8.0 * p.g_star * 1e-5;
+  const double kt0 = 8.0 * p.g_star * 1e-5;       // s = 1e-5 m
+  const double ms_root = std::sqrt(1e-6 * 1e-5);  // m* = 1 mg
   const Vec3 n{0, 0, 1};
   Vec3 xi{};
   // A small displacement sticks: F = -(2/3) kt0 u dt.
-  Vec3 f = mindlin_tangential_force(p, kt0, 1.0, 1e-6, n, Vec3{1e-3, 0, 0}, 1e-3, xi);
+  Vec3 f = mindlin_tangential_force(p, kt0, 1.0, ms_root, n, Vec3{1e-3, 0, 0}, 1e-3, xi);
   EXPECT_NEAR(f.x, -(2.0 / 3.0) * kt0 * 1e-6, 1e-15);
   // A large one slips at mu N and the spring is reset to the slip value.
-  f = mindlin_tangential_force(p, kt0, 1e-6, 1e-6, n, Vec3{10.0, 0, 0}, 1e-3, xi);
+  f = mindlin_tangential_force(p, kt0, 1e-6, ms_root, n, Vec3{10.0, 0, 0}, 1e-3, xi);
   EXPECT_NEAR(norm(f), 0.5e-6, 1e-18);
   EXPECT_NEAR(-(2.0 / 3.0) * kt0 * xi.x, f.x, 1e-18);
   // No-slip never caps.
   p.sliding_no_slip = true;
   Vec3 xi2{};
-  f = mindlin_tangential_force(p, kt0, 1e-6, 1e-6, n, Vec3{10.0, 0, 0}, 1e-3, xi2);
+  f = mindlin_tangential_force(p, kt0, 1e-6, ms_root, n, Vec3{10.0, 0, 0}, 1e-3, xi2);
   EXPECT_NEAR(f.x, -(2.0 / 3.0) * kt0 * 1e-2, 1e-12);
   // Zero friction: no force and the spring is not touched.
   p.sliding_no_slip = false;
   p.mu_s = 0.0;
   Vec3 xi3{1e-6, 0, 0};
-  f = mindlin_tangential_force(p, kt0, 1.0, 1e-6, n, Vec3{1.0, 0, 0}, 1e-3, xi3);
+  f = mindlin_tangential_force(p, kt0, 1.0, ms_root, n, Vec3{1.0, 0, 0}, 1e-3, xi3);
   EXPECT_EQ(norm(f), 0.0);
   EXPECT_EQ(xi3.x, 1e-6);
 }
