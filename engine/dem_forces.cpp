@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include "engine/block_schedule.hpp"
 #include "engine/contact/batch.hpp"
 #include "engine/contact/geometry.hpp"
 #include "engine/dem_system.hpp"
@@ -147,42 +148,36 @@ void DemSystem::pair_pass() {
   a.period = walls_.length_m, a.inv_period = inv_length_;
   const bool periodic = walls_.periodic_axial;
   // Blocks of kBlock first members. A batch depends only on its block, never on the thread that
-  // runs it, so results are bit-identical for any thread count. Each thread takes a contiguous
-  // run of blocks, the same at every step so that its data stay in its core's caches, holding
-  // its share of the slots (their work: equal runs of particles can differ by 5 % in slots).
+  // runs it, so results are bit-identical for any thread count. Each thread's share of the
+  // blocks holds its share of the slots (their work: equal runs of particles can differ by 5 %
+  // in slots).
   constexpr std::size_t kBlock = 256;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   const std::uint32_t* const begin = a.begin;
   const double slots = static_cast<double>(list_.pairs());
-#pragma omp parallel num_threads(threads_)
-  {
-    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
-    // The first block whose first slot lies at or past part / nt of the slots.
-    auto first_block = [&](std::size_t part) {
-      if (part == nt) return blocks;
-      const double target = slots * static_cast<double>(part) / static_cast<double>(nt);
-      std::size_t lo = 0, hi = blocks;
-      while (lo < hi) {
-        const std::size_t mid = (lo + hi) / 2;
-        if (static_cast<double>(begin[mid * kBlock]) < target) {
-          lo = mid + 1;
-        } else {
-          hi = mid;
-        }
-      }
-      return lo;
-    };
-    const std::size_t b1 = first_block(tid + 1);
-    for (std::size_t blk = first_block(tid); blk < b1; ++blk) {
-      const std::size_t i0 = blk * kBlock, i1 = std::min(n, i0 + kBlock);
-      if (periodic) {
-        pair_block<true>(a, i0, i1);
+  // The first block whose first slot lies at or past part / nt of the slots.
+  auto share_begin = [&](std::size_t part, std::size_t nt) {
+    if (part == nt) return blocks;
+    const double target = slots * static_cast<double>(part) / static_cast<double>(nt);
+    std::size_t lo = 0, hi = blocks;
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi) / 2;
+      if (static_cast<double>(begin[mid * kBlock]) < target) {
+        lo = mid + 1;
       } else {
-        pair_block<false>(a, i0, i1);
+        hi = mid;
       }
     }
-  }
+    return lo;
+  };
+  schedule_.run(share_begin, [&](std::size_t blk) {
+    const std::size_t i0 = blk * kBlock, i1 = std::min(n, i0 + kBlock);
+    if (periodic) {
+      pair_block<true>(a, i0, i1);
+    } else {
+      pair_block<false>(a, i0, i1);
+    }
+  });
 }
 
 void DemSystem::second_member_pass(double kick_h) {
@@ -208,8 +203,9 @@ void DemSystem::second_member_pass(double kick_h) {
   const std::uint32_t* const candidate_begin = wall_candidate_begin_.data();
   constexpr std::size_t kBlock = kSecondPassBlock;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::size_t blk = 0; blk < blocks; ++blk) {
+  auto share_begin = [blocks](std::size_t part, std::size_t nt) { return blocks * part / nt; };
+  // (The body takes its pointers by value: copies the optimiser knows are not stored through.)
+  schedule_.run(share_begin, [=, this](std::size_t blk) {
     const std::size_t i0 = blk * kBlock, i1 = std::min(n, i0 + kBlock);
     // The wall contacts first, of the block's particles that can reach a wall before the next
     // rebuild: their springs are the pass's one scattered read, so they are prefetched there and
@@ -250,7 +246,7 @@ void DemSystem::second_member_pass(double kick_h) {
         w[i] += (h * inv_i[i]) * ti;
       }
     }
-  }
+  });
 }
 
 void DemSystem::collect_wall_contacts(std::size_t i, WallBatch& cylinder, WallBatch& plates) {

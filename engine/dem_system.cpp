@@ -37,7 +37,8 @@ DemSystem::DemSystem(const DrumWalls& walls, const ContactTable& table, Vec3 gra
       dt_(dt),
       skin_(skin),
       inv_length_(1.0 / walls.length_m),
-      threads_(threads < 1 ? 1 : threads) {
+      threads_(threads < 1 ? 1 : threads),
+      schedule_(threads_) {
   assert(table.validate().empty());
 }
 

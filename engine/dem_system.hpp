@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/block_schedule.hpp"
 #include "engine/contact/batch.hpp"
 #include "engine/contact/params.hpp"
 #include "engine/dem_state.hpp"
@@ -108,6 +109,7 @@ class DemSystem {
   double skin_;
   double inv_length_;  // 1 / drum length [1/m]
   int threads_;
+  BlockSchedule schedule_;  // the blocks of the force passes over threads_
   int sort_every_ = 0;
   double time_ = 0.0;
   std::int64_t steps_ = 0;

@@ -1,7 +1,7 @@
 repose_test(engine_unit_tests LABEL unit
   SOURCES aor_test.cpp collision_test.cpp conservation_test.cpp contact_batch_test.cpp
           contact_laws_test.cpp contact_model_test.cpp dem_state_test.cpp drum_spec_test.cpp
-          determinism_test.cpp incline_test.cpp mean_error_test.cpp neighbor_list_test.cpp
+          block_schedule_test.cpp determinism_test.cpp incline_test.cpp mean_error_test.cpp neighbor_list_test.cpp
           oblique_impact_test.cpp
           steady_window_test.cpp
           psd_test.cpp
