@@ -42,11 +42,12 @@ struct PairPassArrays {
   double inv_period;  // its inverse [1/m]
 };
 
-// The pairs whose first member is in [i0, i1): each touching one goes to a batch, which is
-// resolved several contacts at a time when full. The first member's share is summed into f, t
-// in slot order (only this block owns those particles); the second member's share goes to the
-// slot's transposed entry. Slots not in contact write only a batch row, which the next one
-// overwrites, unless the contact has just broken.
+// The pairs whose first member is in the block [i0, i1): each touching one goes to a batch,
+// which is resolved several contacts at a time when full. The first member's share is summed
+// into f, t in slot order (only this block owns those particles), and so is the second
+// member's when it lies in the block; else it goes to the slot's transposed entry. Slots not in
+// contact write only a batch row, which the next one overwrites, unless the contact has just
+// broken.
 template <bool kPeriodic>
 void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
   const Vec3* const x = a.x;
@@ -67,7 +68,7 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
 
   ContactBatch batch;
   int size = 0;
-  auto flush = [&] {
+  auto flush = [&]() __attribute__((always_inline)) {
     for (int c = 0; c < size; ++c) {
       const std::uint32_t i = batch.particle[c], j = batch.partner[c], k = batch.slot[c];
       batch.rp[c] = r[i], batch.ri[c] = r[j];
@@ -83,20 +84,27 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
     batch.size = size;
     resolve_batch(pp, dt, batch);
     for (int c = 0; c < size; ++c) {
-      const std::uint32_t i = batch.particle[c], k = batch.slot[c];
-      f[i] += Vec3{batch.fx[c], batch.fy[c], batch.fz[c]};
+      const std::uint32_t i = batch.particle[c], j = batch.partner[c], k = batch.slot[c];
+      const Vec3 fc{batch.fx[c], batch.fy[c], batch.fz[c]};
+      const Vec3 tc{batch.tix[c], batch.tiy[c], batch.tiz[c]};
+      f[i] += fc;
       t[i] += Vec3{batch.tpx[c], batch.tpy[c], batch.tpz[c]};
-      PairShare& s = share[entry[k]];
-      s.force = -Vec3{batch.fx[c], batch.fy[c], batch.fz[c]};
-      s.torque = Vec3{batch.tix[c], batch.tiy[c], batch.tiz[c]};
+      if (j < i1) {
+        f[j] -= fc;
+        t[j] += tc;
+      } else {
+        PairShare& s = share[entry[k]];
+        s.force = -fc;
+        s.torque = tc;
+      }
       hist[k].xi = Vec3{batch.sx[c], batch.sy[c], batch.sz[c]};
       hist[k].xi_r = Vec3{batch.rx[c], batch.ry[c], batch.rz[c]};
     }
     size = 0;
   };
+  std::fill(f + i0, f + i1, Vec3{});
+  std::fill(t + i0, t + i1, Vec3{});
   for (std::size_t i = i0; i < i1; ++i) {
-    f[i] = Vec3{};
-    t[i] = Vec3{};
     const Vec3 xi = x[i];
     const double ri = r[i];
     const std::uint32_t k_end = begin[i + 1];
@@ -151,7 +159,7 @@ void DemSystem::pair_pass() {
   // runs it, so results are bit-identical for any thread count. Each thread's share of the
   // blocks holds its share of the slots (their work: equal runs of particles can differ by 5 %
   // in slots).
-  constexpr std::size_t kBlock = 256;
+  constexpr std::size_t kBlock = kPairPassBlock;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   const std::uint32_t* const begin = a.begin;
   const double slots = static_cast<double>(list_.pairs());
@@ -181,11 +189,11 @@ void DemSystem::pair_pass() {
 }
 
 void DemSystem::second_member_pass(double kick_h) {
-  // Per block of particles: the second-member shares (stored in transposed order, so each
-  // particle reads a contiguous run) gathered in slot order; then the block's wall contacts,
-  // resolved as one batch per kind of wall; then per particle its walls (cylinder, top plate,
-  // bottom plate), gravity and the closing half-kick. Every sum keeps that order, so blocks give
-  // the same bits as particle after particle.
+  // Per block of particles: the second-member shares of the pairs across pair-pass blocks
+  // (stored in transposed order, so each particle reads a contiguous run) gathered in slot order;
+  // then the block's wall contacts, resolved as one batch per kind of wall; then per particle its
+  // walls (cylinder, top plate, bottom plate), gravity and the closing half-kick. Every sum keeps
+  // that order, so blocks give the same bits as particle after particle.
   const std::size_t n = p_.size();
   const double* const m = p_.m.data();
   const double* const inv_m = p_.inv_m.data();

@@ -142,23 +142,19 @@ void DemSystem::rebuild() {
     for (Vec3& x : p_.x) x.y -= len * std::floor(x.y / len + 0.5);
   }
   if (sort_every_ > 0 && rebuilds_ % sort_every_ == 0) sort_spatially();
-  list_.build(p_.x, p_.r, grid_box(), skin_, threads_);
+  list_.build(p_.x, p_.r, grid_box(), skin_, threads_, kPairPassBlock);
   x_at_build_ = p_.x;
   // A slot with a carried spring was touching at the last evaluation (a touching contact with
   // zero springs has nothing to clear). Second-member shares are zero except behind a contact,
-  // so the gather reads them without a flag.
+  // so the gather reads them without a flag; the spare entry past them takes the writes of
+  // the slots within a block.
   const ContactHistory* const hist = list_.history().data();
   const std::size_t slots = list_.pairs();
   touching_.resize(slots);
-  second_share_.resize(slots);
   std::uint8_t* const touching = touching_.data();
-  PairShare* const share = second_share_.data();
 #pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::size_t k = 0; k < slots; ++k) {
-    const ContactHistory& h = hist[k];
-    touching[k] = has_spring(h) ? 1 : 0;
-    share[k] = PairShare{};
-  }
+  for (std::size_t k = 0; k < slots; ++k) touching[k] = has_spring(hist[k]) ? 1 : 0;
+  second_share_.assign(list_.transposed_size() + 1, PairShare{});
   find_wall_candidates();
   ++rebuilds_;
 }

@@ -20,12 +20,17 @@
 namespace repose::engine {
 
 // Force [N] and torque [N m] of a particle-particle contact on its pair's second member, kept
-// per transposed list entry (zero unless the pair touches); one 48-byte record, so a contact's
-// share is mostly one cache line.
+// per transposed list entry (zero unless the pair touches) for the pairs whose members lie in
+// different pair-pass blocks; one 48-byte record, so a contact's share is mostly one cache line.
 struct PairShare {
   Vec3 force;
   Vec3 torque;
 };
+
+// Particles per block of the pair pass. A block's pairs are resolved by one thread, in slot
+// order, which adds both members' shares when both lie in the block; the fixed blocks, not the
+// threads, set the order of every sum.
+inline constexpr std::size_t kPairPassBlock = 1024;
 
 // Particles per block of the second-member pass: at most one cylinder and two plate contacts
 // each, so a block's contacts of one kind of wall fit one WallBatch.
@@ -119,7 +124,7 @@ class DemSystem {
   NeighborList list_;
   std::vector<Vec3> x_at_build_;
   std::vector<std::uint8_t> touching_;               // per slot: in contact at the last evaluation
-  std::vector<PairShare> second_share_;              // per transposed entry
+  std::vector<PairShare> second_share_;              // per transposed entry, and a spare
   std::vector<WallHistory> wall_history_;            // per particle
   std::vector<std::uint8_t> wall_touch_;             // per particle: bit 1 << Wall when touching it
   std::vector<std::uint32_t> wall_candidates_;       // ascending particle indices

@@ -56,7 +56,7 @@ Grid make_grid(const CellGridBox& box, double cell, std::size_t particles) {
 }  // namespace
 
 void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& r,
-                         const CellGridBox& box, double skin, int threads) {
+                         const CellGridBox& box, double skin, int threads, std::size_t block) {
   const std::size_t n = x.size();
   double r_max = 0.0;
   for (double ri : r) r_max = std::max(r_max, ri);
@@ -235,13 +235,24 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   j_.swap(new_j_);
   history_.swap(new_history_);
 
-  // Transposed index: for each j, the slots where it is the second member, in slot order.
+  // Transposed index: for each j, the slots across blocks where it is the second member, in
+  // slot order.
+  auto across = [block](std::size_t i, std::size_t j) {
+    return block == 0 || i / block != j / block;
+  };
   second_begin_.assign(n + 1, 0);
-  for (std::uint32_t j : j_) ++second_begin_[j + 1];
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k)
+      if (across(i, j_[k])) ++second_begin_[j_[k] + 1];
+  }
   for (std::size_t i = 0; i < n; ++i) second_begin_[i + 1] += second_begin_[i];
   std::vector<std::uint32_t> fill(second_begin_.begin(), second_begin_.end() - 1);
+  const std::uint32_t none = second_begin_[n];
   entry_of_slot_.resize(j_.size());
-  for (std::uint32_t k = 0; k < j_.size(); ++k) entry_of_slot_[k] = fill[j_[k]]++;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k)
+      entry_of_slot_[k] = across(i, j_[k]) ? fill[j_[k]]++ : none;
+  }
 }
 
 void NeighborList::renumber(const std::vector<std::uint32_t>& new_of_old) {

@@ -23,9 +23,12 @@ struct CellGridBox {
 class NeighborList {
  public:
   // Rebuilds the list for positions x and radii r (positions outside the box are clamped to its
-  // edge cells; with periodic_y they must already be wrapped into [lo.y, hi.y)).
+  // edge cells; with periodic_y they must already be wrapped into [lo.y, hi.y)). `block` > 0:
+  // a pair whose members lie in the same block of `block` consecutive indices (the blocks of
+  // the force pass) gets no transposed entry, since that pass adds its second member's share
+  // itself; 0: every pair gets one.
   void build(const std::vector<Vec3>& x, const std::vector<double>& r, const CellGridBox& box,
-             double skin, int threads);
+             double skin, int threads, std::size_t block = 0);
 
   // Renames the particles (old index a becomes new_of_old[a]) in the stored pairs with a spring
   // (the others are dropped) and their histories, so that the next build() carries the histories
@@ -43,14 +46,17 @@ class NeighborList {
   // Slots of particle i as the first member: [begin(i), begin(i+1)).
   std::uint32_t begin(std::size_t i) const { return begin_[i]; }
   std::uint32_t partner(std::size_t slot) const { return j_[slot]; }
-  // Slots where particle j is the second member, in increasing slot order, are the entries
-  // [second_begins()[j], second_begins()[j+1]) of the transposed order; transposed_entries()[k]
-  // is slot k's entry. These and the arrays above as raw pointers for the force loops (n + 1
-  // begins, one entry per slot); valid until the next build() or renumber().
+  // The slots across blocks where particle j is the second member, in increasing slot order,
+  // are the entries [second_begins()[j], second_begins()[j+1]) of the transposed order, which
+  // has transposed_size() entries; transposed_entries()[k] is slot k's entry, or
+  // transposed_size() (an entry of no particle's) for a slot within a block. These and the
+  // arrays above as raw pointers for the force loops (n + 1 begins, one entry per slot); valid
+  // until the next build() or renumber().
   const std::uint32_t* begins() const { return begin_.data(); }
   const std::uint32_t* partners() const { return j_.data(); }
   const std::uint32_t* second_begins() const { return second_begin_.data(); }
   const std::uint32_t* transposed_entries() const { return entry_of_slot_.data(); }
+  std::size_t transposed_size() const { return second_begin_.empty() ? 0 : second_begin_.back(); }
 
   std::vector<ContactHistory>& history() { return history_; }
   const std::vector<ContactHistory>& history() const { return history_; }

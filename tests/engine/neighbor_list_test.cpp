@@ -1,7 +1,7 @@
 // NeighborList against brute force: every pair closer than r_i + r_j + skin, once, i < j, sorted
 // by partner, for a polydisperse 1:4 mixture (the paper's size ratio) in a bounded and in a
-// periodic box, with particles outside the box, at one and at two threads; and the springs carried
-// to the same pairs at the next build.
+// periodic box, with particles outside the box, at one and at two threads; the springs carried
+// to the same pairs at the next build; and the transposed index of the pairs across blocks.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -111,6 +111,52 @@ TEST(NeighborList, ARebuildCarriesEachSpringToItsPair) {
       }
     }
   EXPECT_GT(kept, before.size() / 2);
+}
+
+}  // namespace
+}  // namespace repose::engine
+
+namespace repose::engine {
+namespace {
+
+// The transposed index lists, for each particle j, exactly the slots where j is the second
+// member and the first lies in another block, in slot order; the others point at the spare
+// entry past them.
+TEST(NeighborList, TransposesThePairsAcrossBlocks) {
+  const Cloud c = cloud(11, 3000, false);
+  for (std::size_t block : {std::size_t{0}, std::size_t{64}, std::size_t{1024}}) {
+    NeighborList list;
+    list.build(c.x, c.r, c.box, 0.5e-3, 2, block);
+    const std::size_t n = c.x.size();
+    auto across = [&](std::size_t i, std::size_t j) {
+      return block == 0 || i / block != j / block;
+    };
+    std::vector<std::vector<std::uint32_t>> expected(n);
+    std::size_t cross = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t k = list.begin(i); k < list.begin(i + 1); ++k) {
+        if (across(i, list.partner(k))) {
+          expected[list.partner(k)].push_back(k);
+          ++cross;
+        } else {
+          EXPECT_EQ(list.transposed_entries()[k], list.transposed_size()) << "slot " << k;
+        }
+      }
+    ASSERT_EQ(list.transposed_size(), cross) << "block " << block;
+    if (block == 0) {
+      EXPECT_EQ(cross, list.pairs());
+    } else {
+      EXPECT_LT(cross, list.pairs());
+    }
+    std::vector<std::uint32_t> slot_of_entry(cross);
+    for (std::uint32_t k = 0; k < list.pairs(); ++k)
+      if (list.transposed_entries()[k] < cross) slot_of_entry[list.transposed_entries()[k]] = k;
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::vector<std::uint32_t> got(slot_of_entry.begin() + list.second_begins()[j],
+                                           slot_of_entry.begin() + list.second_begins()[j + 1]);
+      EXPECT_EQ(got, expected[j]) << "particle " << j << ", block " << block;
+    }
+  }
 }
 
 }  // namespace
