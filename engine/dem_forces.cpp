@@ -204,6 +204,7 @@ void DemSystem::second_member_pass(double kick_h) {
   Vec3* const t = p_.t.data();
   const PairShare* const share = second_share_.data();
   const std::uint32_t* const second_begin = list_.second_begins();
+  const std::uint32_t* const second_member = list_.second_members();
   const Vec3 g = gravity_;
   const bool kick = kick_h > 0.0;
   const double h = kick_h;
@@ -221,15 +222,12 @@ void DemSystem::second_member_pass(double kick_h) {
     WallBatch cylinder, plates;
     for (std::uint32_t c = candidate_begin[blk]; c < candidate_begin[blk + 1]; ++c)
       collect_wall_contacts(candidates[c], cylinder, plates);
-    for (std::size_t i = i0; i < i1; ++i) {
-      Vec3 fi = f[i], ti = t[i];
-      const std::uint32_t q_end = second_begin[i + 1];
-      for (std::uint32_t q = second_begin[i]; q < q_end; ++q) {
-        fi += share[q].force;
-        ti += share[q].torque;
-      }
-      f[i] = fi;
-      t[i] = ti;
+    // The block's shares in transposed order, each added to its particle: one loop without a
+    // per-particle exit (most particles have none), the same sums as particle after particle.
+    for (std::uint32_t q = second_begin[i0]; q < second_begin[i1]; ++q) {
+      const std::uint32_t j = second_member[q];
+      f[j] += share[q].force;
+      t[j] += share[q].torque;
     }
     if (cylinder.size > 0) resolve_wall_contacts(table_.cylinder, cylinder);
     if (plates.size > 0) resolve_wall_contacts(table_.end_wall, plates);

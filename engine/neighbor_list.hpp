@@ -56,6 +56,8 @@ class NeighborList {
   const std::uint32_t* partners() const { return j_.data(); }
   const std::uint32_t* second_begins() const { return second_begin_.data(); }
   const std::uint32_t* transposed_entries() const { return entry_of_slot_.data(); }
+  // Per transposed entry: its second member j.
+  const std::uint32_t* second_members() const { return second_of_entry_.data(); }
   std::size_t transposed_size() const { return second_begin_.empty() ? 0 : second_begin_.back(); }
 
   std::vector<ContactHistory>& history() { return history_; }
@@ -67,6 +69,7 @@ class NeighborList {
   std::vector<ContactHistory> history_;      // per slot
   std::vector<std::uint32_t> second_begin_;  // n + 1
   std::vector<std::uint32_t> entry_of_slot_;
+  std::vector<std::uint32_t> second_of_entry_;
   // Cell list scratch, kept to avoid reallocating at every rebuild.
   std::vector<std::uint32_t> cell_of_, cell_start_, cell_items_, count_;
   std::vector<double> cell_x_, cell_y_, cell_z_, cell_r_;  // per cell item: position, radius

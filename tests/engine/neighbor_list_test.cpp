@@ -155,6 +155,8 @@ TEST(NeighborList, TransposesThePairsAcrossBlocks) {
       const std::vector<std::uint32_t> got(slot_of_entry.begin() + list.second_begins()[j],
                                            slot_of_entry.begin() + list.second_begins()[j + 1]);
       EXPECT_EQ(got, expected[j]) << "particle " << j << ", block " << block;
+      for (std::uint32_t q = list.second_begins()[j]; q < list.second_begins()[j + 1]; ++q)
+        EXPECT_EQ(list.second_members()[q], j) << "entry " << q;
     }
   }
 }
