@@ -36,6 +36,7 @@ struct PairPassArrays {
   const std::uint32_t* begin;
   const std::uint32_t* partner;
   const std::uint32_t* entry;
+  const std::uint32_t* first;  // NeighborList::first_members()
   ContactParams params;
   double dt;
   double period;      // axial period [m] when kPeriodic
@@ -63,6 +64,7 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
   const std::uint32_t* const begin = a.begin;
   const std::uint32_t* const partner = a.partner;
   const std::uint32_t* const entry = a.entry;
+  const std::uint32_t* const first = a.first;
   const ContactParams pp = a.params;
   const double dt = a.dt, period = a.period, inv_period = a.inv_period;
 
@@ -104,37 +106,37 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
   };
   std::fill(f + i0, f + i1, Vec3{});
   std::fill(t + i0, t + i1, Vec3{});
-  for (std::size_t i = i0; i < i1; ++i) {
+  // One loop over the block's slots, each with its first member: a loop per particle would
+  // mispredict its exit at nearly every particle (about five slots each, varying).
+  const std::uint32_t k_end = begin[i1];
+  for (std::uint32_t k = begin[i0]; k < k_end; ++k) {
+    const std::uint32_t i = first[k], j = partner[k];
     const Vec3 xi = x[i];
     const double ri = r[i];
-    const std::uint32_t k_end = begin[i + 1];
-    for (std::uint32_t k = begin[i]; k < k_end; ++k) {
-      const std::uint32_t j = partner[k];
-      Vec3 d = xi - x[j];
-      if constexpr (kPeriodic) d.y = nearest_image(d.y, period, inv_period);
-      int in = spheres_touch(d, ri, r[j]) ? 1 : 0;
-      // Opaque to the optimiser: without this it turns the test into a jump on the comparison,
-      // which mispredicts on about a third of the slots.
-      asm("" : "+r"(in));
-      if (in != touching[k]) [[unlikely]] {  // contact made or broken
-        touching[k] = static_cast<std::uint8_t>(in);
-        if (in == 0) {
-          hist[k] = ContactHistory{};
-          share[entry[k]] = PairShare{};
-        }
+    Vec3 d = xi - x[j];
+    if constexpr (kPeriodic) d.y = nearest_image(d.y, period, inv_period);
+    int in = spheres_touch(d, ri, r[j]) ? 1 : 0;
+    // Opaque to the optimiser: without this it turns the test into a jump on the comparison,
+    // which mispredicts on about a third of the slots.
+    asm("" : "+r"(in));
+    if (in != touching[k]) [[unlikely]] {  // contact made or broken
+      touching[k] = static_cast<std::uint8_t>(in);
+      if (in == 0) {
+        hist[k] = ContactHistory{};
+        share[entry[k]] = PairShare{};
       }
-      // Every slot is written to the next batch row; only a touching one advances the row, so
-      // the contact test does not branch.
-      batch.particle[size] = static_cast<std::uint32_t>(i);
-      batch.partner[size] = j;
-      batch.slot[size] = k;
-      batch.dx[size] = d.x, batch.dy[size] = d.y, batch.dz[size] = d.z;
-      // The flush reads a touching slot's springs and writes its share, which lies far from the
-      // slots around it (transposed order): start both now, for every slot.
-      __builtin_prefetch(&hist[k]), __builtin_prefetch(&share[entry[k]], 1);
-      size += in;
-      if (size == ContactBatch::kCapacity) flush();
     }
+    // Every slot is written to the next batch row; only a touching one advances the row, so
+    // the contact test does not branch.
+    batch.particle[size] = i;
+    batch.partner[size] = j;
+    batch.slot[size] = k;
+    batch.dx[size] = d.x, batch.dy[size] = d.y, batch.dz[size] = d.z;
+    // The flush reads a touching slot's springs and writes its share, which lies far from the
+    // slots around it (transposed order): start both now, for every slot.
+    __builtin_prefetch(&hist[k]), __builtin_prefetch(&share[entry[k]], 1);
+    size += in;
+    if (size == ContactBatch::kCapacity) flush();
   }
   flush();
 }
@@ -151,6 +153,7 @@ void DemSystem::pair_pass() {
   a.share = second_share_.data();
   a.touching = touching_.data();
   a.begin = list_.begins(), a.partner = list_.partners(), a.entry = list_.transposed_entries();
+  a.first = list_.first_members();
   a.params = table_.particle;
   a.dt = dt_;
   a.period = walls_.length_m, a.inv_period = inv_length_;

@@ -249,6 +249,10 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   std::vector<std::uint32_t> fill(second_begin_.begin(), second_begin_.end() - 1);
   const std::uint32_t none = second_begin_[n];
   entry_of_slot_.resize(j_.size());
+  first_of_slot_.resize(j_.size());
+  for (std::size_t i = 0; i < n; ++i)
+    std::fill(first_of_slot_.begin() + begin_[i], first_of_slot_.begin() + begin_[i + 1],
+              static_cast<std::uint32_t>(i));
   second_of_entry_.resize(none);
   for (std::size_t j = 0; j < n; ++j)
     std::fill(second_of_entry_.begin() + second_begin_[j],

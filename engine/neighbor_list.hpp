@@ -54,6 +54,7 @@ class NeighborList {
   // until the next build() or renumber().
   const std::uint32_t* begins() const { return begin_.data(); }
   const std::uint32_t* partners() const { return j_.data(); }
+  const std::uint32_t* first_members() const { return first_of_slot_.data(); }  // per slot
   const std::uint32_t* second_begins() const { return second_begin_.data(); }
   const std::uint32_t* transposed_entries() const { return entry_of_slot_.data(); }
   // Per transposed entry: its second member j.
@@ -69,6 +70,7 @@ class NeighborList {
   std::vector<ContactHistory> history_;      // per slot
   std::vector<std::uint32_t> second_begin_;  // n + 1
   std::vector<std::uint32_t> entry_of_slot_;
+  std::vector<std::uint32_t> first_of_slot_;
   std::vector<std::uint32_t> second_of_entry_;
   // Cell list scratch, kept to avoid reallocating at every rebuild.
   std::vector<std::uint32_t> cell_of_, cell_start_, cell_items_, count_;

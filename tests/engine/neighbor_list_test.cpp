@@ -59,6 +59,7 @@ std::set<std::pair<std::uint32_t, std::uint32_t>> listed(const NeighborList& lis
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t k = list.begin(i); k < list.begin(i + 1); ++k) {
       EXPECT_GT(list.partner(k), i);
+      EXPECT_EQ(list.first_members()[k], i) << "slot " << k;
       if (k > list.begin(i)) {
         EXPECT_GT(list.partner(k), list.partner(k - 1)) << "sorted";
       }
