@@ -193,7 +193,7 @@ void DemSystem::pair_pass() {
 
 void DemSystem::second_member_pass(double kick_h) {
   // Per block of particles: the second-member shares of the pairs across pair-pass blocks
-  // (stored in transposed order, so each particle reads a contiguous run) gathered in slot order;
+  // (stored in transposed order, so a block's are one contiguous run) added in slot order;
   // then the block's wall contacts, resolved as one batch per kind of wall; then per particle its
   // walls (cylinder, top plate, bottom plate), gravity and the closing half-kick. Every sum keeps
   // that order, so blocks give the same bits as particle after particle.

@@ -250,16 +250,17 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   const std::uint32_t none = second_begin_[n];
   entry_of_slot_.resize(j_.size());
   first_of_slot_.resize(j_.size());
-  for (std::size_t i = 0; i < n; ++i)
-    std::fill(first_of_slot_.begin() + begin_[i], first_of_slot_.begin() + begin_[i + 1],
-              static_cast<std::uint32_t>(i));
   second_of_entry_.resize(none);
-  for (std::size_t j = 0; j < n; ++j)
-    std::fill(second_of_entry_.begin() + second_begin_[j],
-              second_of_entry_.begin() + second_begin_[j + 1], static_cast<std::uint32_t>(j));
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k)
-      entry_of_slot_[k] = across(i, j_[k]) ? fill[j_[k]]++ : none;
+    for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k) {
+      const std::uint32_t j = j_[k];
+      first_of_slot_[k] = static_cast<std::uint32_t>(i);
+      entry_of_slot_[k] = none;
+      if (across(i, j)) {
+        entry_of_slot_[k] = fill[j]++;
+        second_of_entry_[entry_of_slot_[k]] = j;
+      }
+    }
   }
 }
 
