@@ -4,13 +4,14 @@
 // the share with most left, so that no thread waits at the pass's end for a slower core. Every
 // block runs exactly once, on some thread: callers whose blocks depend on nothing but their
 // index get the same results for any thread count. Passes may share an instance when they run
-// one after another; run() is called from outside a parallel region.
+// one after another; run() and run_chained() are called from outside a parallel region.
 #pragma once
 
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <utility>
 
 #include <omp.h>
 
@@ -19,7 +20,9 @@ namespace repose::engine {
 class BlockSchedule {
  public:
   explicit BlockSchedule(int threads)
-      : threads_(threads < 1 ? 1 : threads), left_(new Left[static_cast<std::size_t>(threads_)]) {}
+      : threads_(threads < 1 ? 1 : threads),
+        left_(new Left[static_cast<std::size_t>(threads_)]),
+        second_(new Left[static_cast<std::size_t>(threads_)]) {}
 
   // Runs body(block) for every block of [0, share_begin(nt, nt)); thread t of nt owns the
   // blocks [share_begin(t, nt), share_begin(t + 1, nt)) (share_begin(0, nt) = 0,
@@ -32,23 +35,50 @@ class BlockSchedule {
       const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
       left_[tid].range.store(pack(share_begin(tid, nt), share_begin(tid + 1, nt)));
 #pragma omp barrier
-      std::size_t b;
-      while (take_front(left_[tid], &b)) body(b);
-      for (;;) {
-        std::size_t victim = nt, most = 0;
-        for (std::size_t u = 0; u < nt; ++u) {
-          const std::uint64_t r = left_[u].range.load(std::memory_order_relaxed);
-          if (end_of(r) - next_of(r) > most) most = end_of(r) - next_of(r), victim = u;
-        }
-        if (victim == nt) break;
-        if (take_back(left_[victim], &b)) body(b);
-      }
+      run_share(left_.get(), tid, nt, all_front, body);
+    }
+  }
+
+  // Two passes in one parallel region, without a barrier between them: body1(block) for every
+  // block of the first pass, as run() does, then body2(block) for every block of the second,
+  // where block b2 starts only once every first-pass block in [needs(b2).first,
+  // needs(b2).second] has finished (with its writes visible). Shares as for run(); thread 0
+  // runs its second share front to back and the others back to front, since a share's front
+  // is the part that can need the blocks a thread before it finished last.
+  template <class Begin1, class Body1, class Begin2, class Needs, class Body2>
+  void run_chained(std::size_t blocks1, Begin1 begin1, Body1 body1, Begin2 begin2, Needs needs,
+                   Body2 body2) {
+    if (blocks1 > done_size_) {
+      done_.reset(new std::atomic<std::uint64_t>[blocks1]);
+      for (std::size_t b = 0; b < blocks1; ++b) done_[b].store(0, std::memory_order_relaxed);
+      done_size_ = blocks1;
+    }
+    const std::uint64_t pass = ++passes_;
+    std::atomic<std::uint64_t>* const done = done_.get();
+#pragma omp parallel num_threads(threads_)
+    {
+      const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+      const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
+      left_[tid].range.store(pack(begin1(tid, nt), begin1(tid + 1, nt)));
+      second_[tid].range.store(pack(begin2(tid, nt), begin2(tid + 1, nt)));
+#pragma omp barrier
+      run_share(left_.get(), tid, nt, all_front, [&](std::size_t b) {
+        body1(b);
+        done[b].store(pass, std::memory_order_release);
+      });
+      auto thread0_front = [](std::size_t u) { return u == 0; };
+      run_share(second_.get(), tid, nt, thread0_front, [&](std::size_t b) {
+        const std::pair<std::size_t, std::size_t> need = needs(b);
+        for (std::size_t u = need.first; u <= need.second; ++u)
+          while (done[u].load(std::memory_order_acquire) != pass) pause();
+        body2(b);
+      });
     }
   }
 
  private:
-  // A share's blocks not yet taken, [next, end), in one word so that the owner (taking from the
-  // front) and a thief (from the back) never both take the last one.
+  // A share's blocks not yet taken, [next, end), in one word so that the owner (taking from one
+  // end) and a thief (from the other) never both take the last one.
   struct alignas(64) Left {
     std::atomic<std::uint64_t> range{0};
   };
@@ -60,6 +90,36 @@ class BlockSchedule {
   }
   static std::uint64_t end_of(std::uint64_t r) {
     return r >> 32;
+  }
+  // Runs the thread's own share of `left` (from its front if `own_front(tid)`, else from its
+  // back), then, while any share has blocks left, one from the other end of the share with
+  // most left.
+  template <class OwnFront, class Body>
+  static void run_share(Left* left, std::size_t tid, std::size_t nt, OwnFront own_front,
+                        Body body) {
+    std::size_t b;
+    if (own_front(tid)) {
+      while (take_front(left[tid], &b)) body(b);
+    } else {
+      while (take_back(left[tid], &b)) body(b);
+    }
+    for (;;) {
+      std::size_t victim = nt, most = 0;
+      for (std::size_t u = 0; u < nt; ++u) {
+        const std::uint64_t r = left[u].range.load(std::memory_order_relaxed);
+        if (end_of(r) - next_of(r) > most) most = end_of(r) - next_of(r), victim = u;
+      }
+      if (victim == nt) break;
+      if (own_front(victim) ? take_back(left[victim], &b) : take_front(left[victim], &b)) body(b);
+    }
+  }
+  static bool all_front(std::size_t) {
+    return true;
+  }
+  static void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
   }
   static bool take_front(Left& l, std::size_t* b) {
     std::uint64_t r = l.range.load(std::memory_order_relaxed);
@@ -80,7 +140,11 @@ class BlockSchedule {
   }
 
   int threads_;
-  std::unique_ptr<Left[]> left_;
+  std::unique_ptr<Left[]> left_;    // per thread: its share of run()'s or the first pass's
+  std::unique_ptr<Left[]> second_;  // per thread: its share of the second pass
+  std::unique_ptr<std::atomic<std::uint64_t>[]> done_;  // per first-pass block: its last pass
+  std::size_t done_size_ = 0;
+  std::uint64_t passes_ = 0;
 };
 
 }  // namespace repose::engine

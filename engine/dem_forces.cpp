@@ -2,8 +2,7 @@
 // for engine/contact/batch.hpp), then per block of particles the second-member shares, the wall
 // contacts (batched per kind of wall), gravity and the closing half-kick.
 #include <algorithm>
-
-#include <omp.h>
+#include <utility>
 
 #include "engine/block_schedule.hpp"
 #include "engine/contact/batch.hpp"
@@ -11,11 +10,6 @@
 #include "engine/dem_system.hpp"
 
 namespace repose::engine {
-
-void DemSystem::compute_forces(double kick_h) {
-  pair_pass();
-  second_member_pass(kick_h);
-}
 
 namespace {
 
@@ -143,7 +137,52 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
 
 }  // namespace
 
-void DemSystem::pair_pass() {
+void DemSystem::compute_forces(double kick_h) {
+  // The pair pass in blocks of kPairPassBlock first members, then the second-member pass in
+  // blocks of kSecondPassBlock particles, in one parallel region: a second-pass block starts as
+  // soon as the pair blocks that write its particles' forces and shares (and read their
+  // velocities, which it kicks) are done, so no thread waits at the end of the pair pass for
+  // another's last block. Every block depends only on its index, never on the thread that runs
+  // it, so results are bit-identical for any thread count.
+  const std::size_t n = p_.size();
+  const std::size_t pair_blocks = (n + kPairPassBlock - 1) / kPairPassBlock;
+  const std::uint32_t* const begin = list_.begins();
+  const double slots = static_cast<double>(list_.pairs());
+  // Each thread's share of the pair blocks holds its share of the slots (their work: equal runs
+  // of particles can differ by 5 % in slots): the first block whose first slot lies at or past
+  // part / nt of the slots.
+  auto pair_share_begin = [&](std::size_t part, std::size_t nt) {
+    if (part == nt) return pair_blocks;
+    const double target = slots * static_cast<double>(part) / static_cast<double>(nt);
+    std::size_t lo = 0, hi = pair_blocks;
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi) / 2;
+      if (static_cast<double>(begin[mid * kPairPassBlock]) < target) {
+        lo = mid + 1;
+      } else {
+        hi = mid;
+      }
+    }
+    return lo;
+  };
+  // The second pass's shares cover the same particles as the pair pass's.
+  static_assert(kPairPassBlock % kSecondPassBlock == 0);
+  constexpr std::size_t kPer = kPairPassBlock / kSecondPassBlock;
+  const std::size_t second_blocks = (n + kSecondPassBlock - 1) / kSecondPassBlock;
+  auto second_share_begin = [&](std::size_t part, std::size_t nt) {
+    return std::min(second_blocks, pair_share_begin(part, nt) * kPer);
+  };
+  const std::uint32_t* const source = share_source_.data();
+  auto needs = [source](std::size_t blk) {
+    return std::pair<std::size_t, std::size_t>{source[blk], blk / kPer};
+  };
+  schedule_.run_chained(
+      pair_blocks, pair_share_begin, [this](std::size_t blk) { pair_pass_block(blk); },
+      second_share_begin, needs,
+      [this, kick_h](std::size_t blk) { second_pass_block(blk, kick_h); });
+}
+
+void DemSystem::pair_pass_block(std::size_t blk) {
   const std::size_t n = p_.size();
   PairPassArrays a;
   a.x = p_.x.data(), a.v = p_.v.data(), a.w = p_.w.data();
@@ -157,46 +196,20 @@ void DemSystem::pair_pass() {
   a.params = table_.particle;
   a.dt = dt_;
   a.period = walls_.length_m, a.inv_period = inv_length_;
-  const bool periodic = walls_.periodic_axial;
-  // Blocks of kBlock first members. A batch depends only on its block, never on the thread that
-  // runs it, so results are bit-identical for any thread count. Each thread's share of the
-  // blocks holds its share of the slots (their work: equal runs of particles can differ by 5 %
-  // in slots).
-  constexpr std::size_t kBlock = kPairPassBlock;
-  const std::size_t blocks = (n + kBlock - 1) / kBlock;
-  const std::uint32_t* const begin = a.begin;
-  const double slots = static_cast<double>(list_.pairs());
-  // The first block whose first slot lies at or past part / nt of the slots.
-  auto share_begin = [&](std::size_t part, std::size_t nt) {
-    if (part == nt) return blocks;
-    const double target = slots * static_cast<double>(part) / static_cast<double>(nt);
-    std::size_t lo = 0, hi = blocks;
-    while (lo < hi) {
-      const std::size_t mid = (lo + hi) / 2;
-      if (static_cast<double>(begin[mid * kBlock]) < target) {
-        lo = mid + 1;
-      } else {
-        hi = mid;
-      }
-    }
-    return lo;
-  };
-  schedule_.run(share_begin, [&](std::size_t blk) {
-    const std::size_t i0 = blk * kBlock, i1 = std::min(n, i0 + kBlock);
-    if (periodic) {
-      pair_block<true>(a, i0, i1);
-    } else {
-      pair_block<false>(a, i0, i1);
-    }
-  });
+  const std::size_t i0 = blk * kPairPassBlock, i1 = std::min(n, i0 + kPairPassBlock);
+  if (walls_.periodic_axial) {
+    pair_block<true>(a, i0, i1);
+  } else {
+    pair_block<false>(a, i0, i1);
+  }
 }
 
-void DemSystem::second_member_pass(double kick_h) {
-  // Per block of particles: the second-member shares of the pairs across pair-pass blocks
-  // (stored in transposed order, so a block's are one contiguous run) added in slot order;
-  // then the block's wall contacts, resolved as one batch per kind of wall; then per particle its
-  // walls (cylinder, top plate, bottom plate), gravity and the closing half-kick. Every sum keeps
-  // that order, so blocks give the same bits as particle after particle.
+void DemSystem::second_pass_block(std::size_t blk, double kick_h) {
+  // The block's second-member shares of the pairs across pair-pass blocks (stored in
+  // transposed order, so a block's are one contiguous run) added in slot order; then the
+  // block's wall contacts, resolved as one batch per kind of wall; then per particle its walls
+  // (cylinder, top plate, bottom plate), gravity and the closing half-kick. Every sum keeps that
+  // order, so blocks give the same bits as particle after particle.
   const std::size_t n = p_.size();
   const double* const m = p_.m.data();
   const double* const inv_m = p_.inv_m.data();
@@ -213,49 +226,43 @@ void DemSystem::second_member_pass(double kick_h) {
   const double h = kick_h;
   const std::uint32_t* const candidates = wall_candidates_.data();
   const std::uint32_t* const candidate_begin = wall_candidate_begin_.data();
-  constexpr std::size_t kBlock = kSecondPassBlock;
-  const std::size_t blocks = (n + kBlock - 1) / kBlock;
-  auto share_begin = [blocks](std::size_t part, std::size_t nt) { return blocks * part / nt; };
-  // (The body takes its pointers by value: copies the optimiser knows are not stored through.)
-  schedule_.run(share_begin, [=, this](std::size_t blk) {
-    const std::size_t i0 = blk * kBlock, i1 = std::min(n, i0 + kBlock);
-    // The wall contacts first, of the block's particles that can reach a wall before the next
-    // rebuild: their springs are the pass's one scattered read, so they are prefetched there and
-    // loaded after the gather.
-    WallBatch cylinder, plates;
-    for (std::uint32_t c = candidate_begin[blk]; c < candidate_begin[blk + 1]; ++c)
-      collect_wall_contacts(candidates[c], cylinder, plates);
-    // The block's shares in transposed order, each added to its particle: one loop without a
-    // per-particle exit (most particles have none), the same sums as particle after particle.
-    for (std::uint32_t q = second_begin[i0]; q < second_begin[i1]; ++q) {
-      const std::uint32_t j = second_member[q];
-      f[j] += share[q].force;
-      t[j] += share[q].torque;
+  const std::size_t i0 = blk * kSecondPassBlock, i1 = std::min(n, i0 + kSecondPassBlock);
+  // The wall contacts first, of the block's particles that can reach a wall before the next
+  // rebuild: their springs are the pass's one scattered read, so they are prefetched there and
+  // loaded after the gather.
+  WallBatch cylinder, plates;
+  for (std::uint32_t c = candidate_begin[blk]; c < candidate_begin[blk + 1]; ++c)
+    collect_wall_contacts(candidates[c], cylinder, plates);
+  // The block's shares in transposed order, each added to its particle: one loop without a
+  // per-particle exit (most particles have none), the same sums as particle after particle.
+  for (std::uint32_t q = second_begin[i0]; q < second_begin[i1]; ++q) {
+    const std::uint32_t j = second_member[q];
+    f[j] += share[q].force;
+    t[j] += share[q].torque;
+  }
+  if (cylinder.size > 0) resolve_wall_contacts(table_.cylinder, cylinder);
+  if (plates.size > 0) resolve_wall_contacts(table_.end_wall, plates);
+  int next_cylinder = 0, next_plate = 0;
+  for (std::size_t i = i0; i < i1; ++i) {
+    Vec3 fi = f[i], ti = t[i];
+    if (next_cylinder < cylinder.size && cylinder.particle[next_cylinder] == i) {
+      const int c = next_cylinder++;
+      fi += Vec3{cylinder.fx[c], cylinder.fy[c], cylinder.fz[c]};
+      ti += Vec3{cylinder.tx[c], cylinder.ty[c], cylinder.tz[c]};
     }
-    if (cylinder.size > 0) resolve_wall_contacts(table_.cylinder, cylinder);
-    if (plates.size > 0) resolve_wall_contacts(table_.end_wall, plates);
-    int next_cylinder = 0, next_plate = 0;
-    for (std::size_t i = i0; i < i1; ++i) {
-      Vec3 fi = f[i], ti = t[i];
-      if (next_cylinder < cylinder.size && cylinder.particle[next_cylinder] == i) {
-        const int c = next_cylinder++;
-        fi += Vec3{cylinder.fx[c], cylinder.fy[c], cylinder.fz[c]};
-        ti += Vec3{cylinder.tx[c], cylinder.ty[c], cylinder.tz[c]};
-      }
-      while (next_plate < plates.size && plates.particle[next_plate] == i) {
-        const int c = next_plate++;
-        fi += Vec3{plates.fx[c], plates.fy[c], plates.fz[c]};
-        ti += Vec3{plates.tx[c], plates.ty[c], plates.tz[c]};
-      }
-      fi += m[i] * g;
-      f[i] = fi;
-      t[i] = ti;
-      if (kick) {
-        v[i] += (h * inv_m[i]) * fi;
-        w[i] += (h * inv_i[i]) * ti;
-      }
+    while (next_plate < plates.size && plates.particle[next_plate] == i) {
+      const int c = next_plate++;
+      fi += Vec3{plates.fx[c], plates.fy[c], plates.fz[c]};
+      ti += Vec3{plates.tx[c], plates.ty[c], plates.tz[c]};
     }
-  });
+    fi += m[i] * g;
+    f[i] = fi;
+    t[i] = ti;
+    if (kick) {
+      v[i] += (h * inv_m[i]) * fi;
+      w[i] += (h * inv_i[i]) * ti;
+    }
+  }
 }
 
 void DemSystem::collect_wall_contacts(std::size_t i, WallBatch& cylinder, WallBatch& plates) {

@@ -155,8 +155,25 @@ void DemSystem::rebuild() {
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t k = 0; k < slots; ++k) touching[k] = has_spring(hist[k]) ? 1 : 0;
   second_share_.assign(list_.transposed_size() + 1, PairShare{});
+  find_share_sources();
   find_wall_candidates();
   ++rebuilds_;
+}
+
+void DemSystem::find_share_sources() {
+  const std::size_t n = p_.size();
+  const std::size_t blocks = (n + kSecondPassBlock - 1) / kSecondPassBlock;
+  share_source_.resize(blocks);
+  for (std::size_t b = 0; b < blocks; ++b)
+    share_source_[b] = static_cast<std::uint32_t>(b * kSecondPassBlock / kPairPassBlock);
+  // A pair writes (and reads) its second member's block from its first member's pair block.
+  const std::uint32_t* const first = list_.first_members();
+  const std::uint32_t* const partner = list_.partners();
+  for (std::size_t k = 0, slots = list_.pairs(); k < slots; ++k) {
+    const std::uint32_t src = static_cast<std::uint32_t>(first[k] / kPairPassBlock);
+    std::uint32_t& lowest = share_source_[partner[k] / kSecondPassBlock];
+    lowest = std::min(lowest, src);
+  }
 }
 
 void DemSystem::find_wall_candidates() {

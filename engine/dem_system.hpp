@@ -87,8 +87,13 @@ class DemSystem {
   // Forces and torques of the current state; then, if kick_h > 0, v and w advanced by kick_h [s]
   // under them (the closing half-kick, fused into the last sweep over the particles).
   void compute_forces(double kick_h);
-  void pair_pass();
-  void second_member_pass(double kick_h);
+  // The pair pass's block blk (kPairPassBlock first members) and the second-member pass's
+  // (kSecondPassBlock particles, closing with the half-kick of kick_h when > 0).
+  void pair_pass_block(std::size_t blk);
+  void second_pass_block(std::size_t blk, double kick_h);
+  // Finds, per second-pass block, the first pair-pass block with a pair reaching into it (a
+  // block's pairs reach only later particles, and only within about a layer of cells).
+  void find_share_sources();
   // Lists the particles within reach of a wall (or touching one) at a rebuild, per block of the
   // second-member pass: no other particle can touch a wall before the next rebuild, since none
   // moves further than the skin in between.
@@ -129,6 +134,7 @@ class DemSystem {
   std::vector<std::uint8_t> wall_touch_;             // per particle: bit 1 << Wall when touching it
   std::vector<std::uint32_t> wall_candidates_;       // ascending particle indices
   std::vector<std::uint32_t> wall_candidate_begin_;  // per second-pass block, and one past
+  std::vector<std::uint32_t> share_source_;  // per second-pass block: first pair block writing it
 };
 
 }  // namespace repose::engine

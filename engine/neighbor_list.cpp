@@ -236,29 +236,51 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   history_.swap(new_history_);
 
   // Transposed index: for each j, the slots across blocks where it is the second member, in
-  // slot order.
+  // slot order. Each thread counts, then places, the slots of a contiguous range of first
+  // members; j's entries from one thread follow those from the threads before it, so the order
+  // is the slots' for any thread count.
   auto across = [block](std::size_t i, std::size_t j) {
     return block == 0 || i / block != j / block;
   };
   second_begin_.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k)
-      if (across(i, j_[k])) ++second_begin_[j_[k] + 1];
-  }
-  for (std::size_t i = 0; i < n; ++i) second_begin_[i + 1] += second_begin_[i];
-  std::vector<std::uint32_t> fill(second_begin_.begin(), second_begin_.end() - 1);
-  const std::uint32_t none = second_begin_[n];
   entry_of_slot_.resize(j_.size());
   first_of_slot_.resize(j_.size());
-  second_of_entry_.resize(none);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k) {
-      const std::uint32_t j = j_[k];
-      first_of_slot_[k] = static_cast<std::uint32_t>(i);
-      entry_of_slot_[k] = none;
-      if (across(i, j)) {
-        entry_of_slot_[k] = fill[j]++;
-        second_of_entry_[entry_of_slot_[k]] = j;
+  part_count_.resize(static_cast<std::size_t>(parts));
+#pragma omp parallel num_threads(parts)
+  {
+    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t i0 = n * tid / nt, i1 = n * (tid + 1) / nt;
+    std::vector<std::uint32_t>& next = part_count_[tid];  // counts, then next entries, per j
+    next.assign(n, 0);
+    for (std::size_t i = i0; i < i1; ++i) {
+      for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k)
+        if (across(i, j_[k])) ++next[j_[k]];
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t j = 0; j < n; ++j) {
+        std::uint32_t at = second_begin_[j];
+        for (std::size_t u = 0; u < nt; ++u) {
+          const std::uint32_t c = part_count_[u][j];
+          part_count_[u][j] = at;
+          at += c;
+        }
+        second_begin_[j + 1] = at;
+      }
+      second_of_entry_.resize(second_begin_[n]);
+    }
+    const std::uint32_t none = second_begin_[n];
+    for (std::size_t i = i0; i < i1; ++i) {
+      for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k) {
+        const std::uint32_t j = j_[k];
+        first_of_slot_[k] = static_cast<std::uint32_t>(i);
+        entry_of_slot_[k] = none;
+        if (across(i, j)) {
+          entry_of_slot_[k] = next[j]++;
+          second_of_entry_[entry_of_slot_[k]] = j;
+        }
       }
     }
   }

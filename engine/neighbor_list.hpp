@@ -76,7 +76,8 @@ class NeighborList {
   std::vector<std::uint32_t> cell_of_, cell_start_, cell_items_, count_;
   std::vector<double> cell_x_, cell_y_, cell_z_, cell_r_;  // per cell item: position, radius
   std::vector<std::uint32_t> new_begin_, new_j_;
-  std::vector<std::vector<std::uint32_t>> part_j_;  // per thread: partners found by one build
+  std::vector<std::vector<std::uint32_t>> part_j_;      // per thread: partners found by one build
+  std::vector<std::vector<std::uint32_t>> part_count_;  // per thread: its entries per j
   std::vector<ContactHistory> new_history_;
 };
 
