@@ -53,7 +53,7 @@ const std::set<std::string>& fixed_stopping_fields() {
 }
 const std::set<std::string>& auto_stopping_fields() {
   static const std::set<std::string> names = {"steady_window_s", "steady_window_turns",
-                                              "max_duration_s", "steady_sem_deg"};
+                                              "max_duration_s", "steady_sem_deg", "spin_up_s"};
   return names;
 }
 
@@ -269,7 +269,8 @@ json field_schema(const Field& f) {
            {"description",
             "fixed: statistics over [stats_from_s, duration_s]; auto: stop once "
             "steady, without drift, for steady_window_s and steady_window_turns with the "
-            "mean's standard error within steady_sem_deg (or at max_duration_s)"}};
+            "mean's standard error within steady_sem_deg (or at max_duration_s), the window "
+            "beginning no earlier than spin_up_s into a cold start"}};
       break;
     case Kind::kModulusConvention:
       s = {{"type", "string"}, {"enum", convention_names()}};
@@ -323,7 +324,8 @@ json spec_json_schema() {
   return {{"type", "object"},
           {"description",
            "A preset plus overrides of its fields. Also checked: stats_from_s below duration_s "
-           "(fixed mode), steady_window_s below max_duration_s (auto mode), and the fill needing "
+           "(fixed mode), steady_window_s below max_duration_s and spin_up_s below max_duration_s "
+           "minus the steady window (auto mode), and the fill needing "
            "at most max_particles (at most " +
                std::to_string(engine::kMaxParticlesLimit) + ") particles"},
           {"properties", props},
@@ -377,6 +379,7 @@ std::string branch_key(const DrumSpec& s) {
   b.max_duration_s = d.max_duration_s;
   b.steady_sem_deg = d.steady_sem_deg;
   b.steady_window_turns = d.steady_window_turns;
+  b.spin_up_s = d.spin_up_s;
   b.sample_interval_s = d.sample_interval_s;
   return "branch-" + spec_hash(b);
 }

@@ -35,7 +35,7 @@ std::optional<SpecError> validate_spec(const engine::DrumSpec& spec);
 // The full resolved spec, every field, including the contact law's name and version, so a
 // stored result says exactly what produced it. Infinite friction is written as the string "inf".
 // Only the stopping fields of the spec's mode appear (fixed: duration_s, stats_from_s; auto:
-// steady_window_s, steady_window_turns, max_duration_s, steady_sem_deg).
+// steady_window_s, steady_window_turns, max_duration_s, steady_sem_deg, spin_up_s).
 nlohmann::json spec_to_json(const engine::DrumSpec& spec);
 
 // JSON Schemas generated from the field table spec_from_json checks (types, ranges, open lower

@@ -249,8 +249,8 @@ class Client:
             body: the request body, as
                 application/json (dict): A preset plus overrides of its fields. Also checked:
                     stats_from_s below duration_s (fixed mode), steady_window_s below
-                    max_duration_s (auto mode), and the fill needing at most max_particles (at most
-                    300000) particles
+                    max_duration_s and spin_up_s below max_duration_s minus the steady window (auto
+                    mode), and the fill needing at most max_particles (at most 300000) particles
                     bulk_density_kg_m3 (float in [10, 20000]): Preset values: paper 368, quick 368,
                         coarse 368, tiny 368
                     contact_law (any): ignored (resolved specs carry it)
@@ -284,7 +284,8 @@ class Client:
                     mode (str, one of "fixed", "auto"): fixed: statistics over [stats_from_s,
                         duration_s]; auto: stop once steady, without drift, for steady_window_s and
                         steady_window_turns with the mean's standard error within steady_sem_deg
-                        (or at max_duration_s)
+                        (or at max_duration_s), the window beginning no earlier than spin_up_s into
+                        a cold start
                     modulus_convention (str, one of "literal", "physical")
                     mu_r (float in [0, 10]): Preset values: paper 0.35, quick 0.35, coarse 0.35,
                         tiny 0.35
@@ -320,6 +321,8 @@ class Client:
                         0.5, tiny 0.5
                     shear_modulus_pa (float in [1000, 1000000000000]): Preset values: paper 400000,
                         quick 400000, coarse 400000, tiny 400000
+                    spin_up_s (float in [0, 600]): Preset values: paper 0, quick 5, coarse 5, tiny
+                        0
                     stats_from_s (float in [0, 600]): Preset values: paper 15, quick 15, coarse 15,
                         tiny 15
                     steady_sem_deg (float in [0, 10]): Preset values: paper 0, quick 0.2, coarse

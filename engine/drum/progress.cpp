@@ -8,9 +8,11 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-double expected_rotation_end(const DrumSpec& spec, const SteadyState& steady, double now_s) {
+double expected_rotation_end(const DrumSpec& spec, const SteadyState& steady, double now_s,
+                             double earliest_s) {
   if (spec.mode == AorMode::kFixed) return spec.duration_s;
-  double end = (steady.steady ? steady.from_s : now_s) + spec.steady_window_needed_s();
+  const double start = std::max(earliest_s, steady.steady ? steady.from_s : now_s);
+  double end = start + spec.steady_window_needed_s();
   if (steady.steady && spec.steady_sem_deg > 0.0 && steady.sem > spec.steady_sem_deg) {
     // The standard error falls as 1/sqrt(length): the window this target needs.
     const double ratio = steady.sem / spec.steady_sem_deg;

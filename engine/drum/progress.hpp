@@ -19,9 +19,11 @@ double seconds_since(std::chrono::steady_clock::time_point t0);
 
 // When the rotation is expected to end [s of rotation]: duration_s in fixed mode; in auto mode
 // the end of the steady window, counted from the current steady stretch's onset when the series
-// is steady, else from now (the soonest it can end); with a steady_sem_deg target the stretch
-// long enough to meet it at the current standard error; never past max_duration_s.
-double expected_rotation_end(const DrumSpec& spec, const SteadyState& steady, double now_s);
+// is steady, else from now (the soonest it can end), and never from before earliest_s (the
+// run's steady_window_earliest_s); with a steady_sem_deg target the stretch long enough to meet
+// it at the current standard error; never past max_duration_s.
+double expected_rotation_end(const DrumSpec& spec, const SteadyState& steady, double now_s,
+                             double earliest_s);
 
 class ProgressReporter {
  public:

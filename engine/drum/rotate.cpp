@@ -49,6 +49,7 @@ RotationResult rotate_bed(const DrumSpec& spec, const SettledBed& bed, const Siz
   const double t_end = spec.mode == AorMode::kFixed ? spec.duration_s : spec.max_duration_s;
   const int samples_max = static_cast<int>(std::llround(t_end / spec.sample_interval_s));
   const int window = std::max(2, static_cast<int>(std::llround(1.0 / spec.sample_interval_s)));
+  const double earliest_s = spec.steady_window_earliest_s(control.flow_start != nullptr);
   ProgressReporter progress(control, "rotate", sys.particles().size());
   Snapshots snapshots(control, dt);
   double fraction = 0.0;  // reported progress; never goes back
@@ -66,7 +67,8 @@ RotationResult rotate_bed(const DrumSpec& spec, const SettledBed& bed, const Siz
       if ((k & 63) != 63) continue;
       if (control.cancelled()) return finish(RunStatus::kCancelled);
       if (progress.due()) {
-        const double t_expected = expected_rotation_end(spec, res.steady, sys.time());
+        const double t_expected =
+            expected_rotation_end(spec, res.steady, sys.time(), earliest_s);
         fraction = std::max(fraction, std::min(1.0, sys.time() / t_expected));
         RunProgress p;
         p.fraction = fraction;
@@ -87,8 +89,10 @@ RotationResult rotate_bed(const DrumSpec& spec, const SettledBed& bed, const Siz
     res.aor_deg.push_back(current_aor_deg(sys, spec));
     snapshots.offer(sys);
     res.steady = find_steady(res.t_s, res.aor_deg, window);
-    if (spec.mode == AorMode::kAuto)
+    if (spec.mode == AorMode::kAuto) {
+      res.steady = shed_spin_up(res.t_s, res.aor_deg, res.steady, earliest_s);
       res.steady = trim_drift(res.t_s, res.aor_deg, res.steady, window);
+    }
     if (steady_target_met(spec, res.steady)) break;
   }
   res.final_state = sys.state();

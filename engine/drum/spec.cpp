@@ -35,6 +35,9 @@ bool preset_spec(std::string_view name, DrumSpec* out) {
     // bed's recirculation, and its own standard error is then 2-3x too small (docs/study.md).
     s.steady_window_turns = 2.0;
     s.max_duration_s = 60.0;
+    // A cold start's window begins 5 s into the rotation, past its spin-up (measured on
+    // coarse, the same drum: docs/study.md "The spin-up of a cold start").
+    s.spin_up_s = 5.0;
   } else if (name == "coarse") {
     // The study preset: the paper's drum and PSD with particles x8 instead of x5 (d50 = 7.24 mm,
     // D / d50 = 19), in a periodic slice 4 d50 thick: about 1000 particles and a 1.6x longer time
@@ -49,6 +52,9 @@ bool preset_spec(std::string_view name, DrumSpec* out) {
     s.steady_sem_deg = 0.3;
     s.steady_window_turns = 2.0;
     s.max_duration_s = 40.0;
+    // A cold start's window begins 5 s into the rotation: an earlier one read 0.3-0.5 deg high
+    // at 20-30 rpm (docs/study.md "The spin-up of a cold start").
+    s.spin_up_s = 5.0;
   } else if (name == "tiny") {
     // A few hundred particles: 8 cm drum, 2 cm periodic slice, particles x8 instead of x5.
     s.drum_diameter_m = 0.08;

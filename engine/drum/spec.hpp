@@ -99,6 +99,10 @@ struct DrumSpec {
   // Auto mode: the steady window also spans at least this many drum turns (60 / rpm s each), so
   // that a slow drum averages over its bed's slow recirculation; 0: no floor.
   double steady_window_turns = 0.0;
+  // Auto mode, a cold start (from the bed at rest): the steady window begins no earlier than
+  // this far into the rotation [s], so that the slow decay of the spin-up, which the drift test
+  // cannot see inside a short window, is not averaged in; a warm start has no spin-up. 0: none.
+  double spin_up_s = 0.0;
   double sample_interval_s = 0.1;
 
   // The PSD table the run uses: psd, or Table 1 when it is empty (unscaled).
@@ -107,6 +111,9 @@ struct DrumSpec {
   // Auto mode: how long the steady window must be [s], steady_window_s or steady_window_turns
   // turns, whichever is longer.
   double steady_window_needed_s() const;
+  // Auto mode: when the steady window may begin [s into the rotation]: spin_up_s for a cold
+  // start, 0 for a warm one.
+  double steady_window_earliest_s(bool warm_start) const { return warm_start ? 0.0 : spin_up_s; }
 
   // The first broken invariant, or nothing: every number in its range (spec_fields()), the
   // statistics window inside the run, a valid PSD, and a fill of at most max_particles.

@@ -86,6 +86,7 @@ const std::vector<SpecField>& spec_fields() {
       NUM(max_duration_s, 0.2, kMaxSimulatedSeconds),
       NUM(steady_sem_deg, 0.0, 10.0),
       NUM(steady_window_turns, 0.0, 100.0),
+      NUM(spin_up_s, 0.0, kMaxSimulatedSeconds),
       NUM(sample_interval_s, 0.01, 1.0),
   };
   return table;
@@ -139,6 +140,12 @@ std::optional<DrumSpecError> DrumSpec::validate() const {
     return DrumSpecError{
         "steady_window_turns", allowed,
         "steady_window_turns = " + number_text(steady_window_turns) + " must be " + allowed};
+  }
+  if (mode == AorMode::kAuto && spin_up_s + steady_window_needed_s() >= max_duration_s) {
+    const std::string allowed = "below max_duration_s minus the steady window (" +
+                                number_text(max_duration_s - steady_window_needed_s()) + ")";
+    return DrumSpecError{"spin_up_s", allowed,
+                         "spin_up_s = " + number_text(spin_up_s) + " must be " + allowed};
   }
   const std::int64_t n = estimated_particles(*this);
   if (n <= 0) {

@@ -106,6 +106,17 @@ double sem_of(const std::vector<double>& y, std::size_t from, std::size_t to) {
 
 }  // namespace
 
+SteadyState shed_spin_up(const std::vector<double>& t, const std::vector<double>& y,
+                         const SteadyState& steady, double earliest_s) {
+  if (!steady.steady || steady.from_s >= earliest_s - 1e-9) return steady;
+  std::size_t first = 0;
+  while (first < t.size() && t[first] < earliest_s - 1e-9) ++first;
+  if (t.size() - first < 2) return SteadyState{};
+  SteadyState out = steady;
+  set_stretch(t, y, first, &out);
+  return out;
+}
+
 SteadyState trim_drift(const std::vector<double>& t, const std::vector<double>& y,
                        const SteadyState& steady, int min_half) {
   if (!steady.steady || t.empty()) return steady;

@@ -39,6 +39,13 @@ inline constexpr double kSteadyBandSigmas = 2.0;
 SteadyState find_steady(const std::vector<double>& t, const std::vector<double>& y, int window,
                         double band_sigmas = kSteadyBandSigmas);
 
+// A cold start's steady stretch begun no earlier than earliest_s (DrumSpec::spin_up_s): the part
+// from the first sample at or after earliest_s, with its own statistics, or not steady while
+// fewer than two samples lie there. A stretch that begins later, or is not steady, is returned as
+// it is.
+SteadyState shed_spin_up(const std::vector<double>& t, const std::vector<double>& y,
+                         const SteadyState& steady, double earliest_s);
+
 // A steady stretch can still hold a slow transient, such as the decay of a cold start's spin-up,
 // that the moving-window band is too wide to see. trim_drift compares the stretch's two halves:
 // while their means differ by more than kDriftSigmas standard errors of the difference, it drops

@@ -56,6 +56,15 @@ TEST(SpecJson, ErrorsNameTheFieldAndRange) {
   EXPECT_NE(e->message.find("below max_duration_s x rpm / 60 (1)"), std::string::npos)
       << e->message;
   EXPECT_FALSE(spec_from_json({{"preset", "quick"}, {"rpm", 1}, {"max_duration_s", 200}}, &s));
+  // A spin-up that leaves no room for coarse's 6 s window within its 40 s: a 422 naming it.
+  e = spec_from_json({{"preset", "coarse"}, {"rpm", 20}, {"spin_up_s", 35}}, &s);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->field, "spin_up_s");
+  EXPECT_TRUE(e->out_of_range);
+  EXPECT_NE(e->message.find("below max_duration_s minus the steady window (34)"),
+            std::string::npos)
+      << e->message;
+  EXPECT_FALSE(spec_from_json({{"preset", "coarse"}, {"rpm", 20}, {"spin_up_s", 33}}, &s));
 }
 
 TEST(SpecJson, EachModeWritesOnlyItsOwnStoppingFields) {
@@ -63,12 +72,13 @@ TEST(SpecJson, EachModeWritesOnlyItsOwnStoppingFields) {
   ASSERT_FALSE(spec_from_json({{"preset", "quick"}}, &s));
   json j = spec_to_json(s);
   for (const char* k :
-       {"steady_window_s", "steady_window_turns", "max_duration_s", "steady_sem_deg"})
+       {"steady_window_s", "steady_window_turns", "max_duration_s", "steady_sem_deg", "spin_up_s"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_FALSE(j.contains("duration_s"));
   ASSERT_FALSE(spec_from_json({{"preset", "paper"}}, &s));
   j = spec_to_json(s);
   EXPECT_FALSE(j.contains("steady_window_turns"));
+  EXPECT_FALSE(j.contains("spin_up_s"));
   EXPECT_TRUE(j.contains("stats_from_s"));
 }
 

@@ -74,13 +74,13 @@ TEST(SteadyTarget, AnAutoRunStopsOnceItsMeanIsAsCertainAsAsked) {
   spec.steady_sem_deg = 0.2;
   EXPECT_FALSE(steady_target_met(spec, s));
   // The window a 0.2 deg target needs: four times as long (sem falls as 1/sqrt(length)).
-  EXPECT_NEAR(expected_rotation_end(spec, s, 15.0), 5.0 + 40.0, 1e-9);
+  EXPECT_NEAR(expected_rotation_end(spec, s, 15.0, 0.0), 5.0 + 40.0, 1e-9);
   s.sem = 0.19;
   EXPECT_TRUE(steady_target_met(spec, s));
   s.to_s = 14.0;  // too short, however certain
   EXPECT_FALSE(steady_target_met(spec, s));
   s.sem = 2.0;  // the bound holds whatever the target asks
-  EXPECT_EQ(expected_rotation_end(spec, s, 14.0), 60.0);
+  EXPECT_EQ(expected_rotation_end(spec, s, 14.0, 0.0), 60.0);
 }
 
 TEST(SteadyTarget, FindSteadyEstimatesTheErrorOfItsMean) {

@@ -1,6 +1,7 @@
 // The auto-mode steady window against numbers known in advance: its floor in drum turns (60 / rpm
-// s each), and trim_drift, which must remove a decaying spin-up that the moving-window band lets
-// in, leaving the true mean, while leaving a stationary series' window alone.
+// s each), trim_drift, which must remove a decaying spin-up that the moving-window band lets
+// in, leaving the true mean, while leaving a stationary series' window alone, and the spin-up
+// floor of a cold start, which sheds what is too small for the drift test to see.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -33,6 +34,21 @@ TEST(SteadyWindow, SpansTwoDrumTurnsInTheStudyPresets) {
   EXPECT_DOUBLE_EQ(preset("paper", 5).steady_window_needed_s(), 10.0);  // no floor
 }
 
+TEST(SteadyWindow, BeginsFiveSecondsIntoAColdStartOfTheStudyPresets) {
+  EXPECT_DOUBLE_EQ(preset("coarse", 20).steady_window_earliest_s(false), 5.0);
+  EXPECT_DOUBLE_EQ(preset("quick", 20).steady_window_earliest_s(false), 5.0);
+  EXPECT_DOUBLE_EQ(preset("coarse", 20).steady_window_earliest_s(true), 0.0);
+  // Progress expects a cold run's window from 5 s on: 5 + 6 s at 20 rpm, steady or not yet.
+  DrumSpec spec = preset("coarse", 20);
+  spec.steady_sem_deg = 0.0;
+  EXPECT_NEAR(expected_rotation_end(spec, SteadyState{}, 1.0, 5.0), 11.0, 1e-9);
+  SteadyState early;
+  early.steady = true;
+  early.from_s = 2.0;
+  early.to_s = 4.0;
+  EXPECT_NEAR(expected_rotation_end(spec, early, 4.0, 5.0), 11.0, 1e-9);
+}
+
 TEST(SteadyWindow, ASlowDrumIsNotDoneBeforeItsTurns) {
   DrumSpec spec = preset("quick", 5);
   spec.steady_sem_deg = 0.0;
@@ -41,7 +57,7 @@ TEST(SteadyWindow, ASlowDrumIsNotDoneBeforeItsTurns) {
   s.from_s = 3.0;
   s.to_s = 3.0 + 12.0;  // one turn: longer than steady_window_s, shorter than two turns
   EXPECT_FALSE(steady_window_complete(spec, s));
-  EXPECT_NEAR(expected_rotation_end(spec, s, s.to_s), 3.0 + 24.0, 1e-9);
+  EXPECT_NEAR(expected_rotation_end(spec, s, s.to_s, 0.0), 3.0 + 24.0, 1e-9);
   s.to_s = 3.0 + 24.0;
   EXPECT_TRUE(steady_window_complete(spec, s));
   EXPECT_TRUE(steady_target_met(spec, s));
@@ -112,6 +128,64 @@ TEST(TrimDrift, LeavesAStationaryWindowAlmostAlways) {
     }
   }
   EXPECT_LE(trimmed_runs, runs * 3 / 100);
+}
+
+// The auto-mode stop of a cold start, sample by sample: the first stretch (after shedding
+// earliest_s of spin-up, then trim_drift) that spans window_s.
+SteadyState stop_of(const Series& s, double window_s, double earliest_s) {
+  Series head;
+  for (std::size_t i = 0; i < s.t.size(); ++i) {
+    head.t.push_back(s.t[i]);
+    head.y.push_back(s.y[i]);
+    SteadyState st = find_steady(head.t, head.y, 10);
+    st = shed_spin_up(head.t, head.y, st, earliest_s);
+    st = trim_drift(head.t, head.y, st, 10);
+    if (st.steady && st.to_s - st.from_s >= window_s - 1e-9) return st;
+  }
+  return SteadyState{};
+}
+
+TEST(ShedSpinUp, ASpinUpTooSmallForTheDriftTestIsShedByTheFloor) {
+  // A 0.6 deg spin-up decaying over 4 s under 0.5 deg of noise, stopped at the first 6 s
+  // window (coarse at 20 rpm): the halves of a 6 s window are too noisy for the drift test to
+  // see it, so the window reads high. From 10 s on, what is left of the decay averages 0.03 deg.
+  Random rng(24);
+  const int runs = 200;
+  double bias_cold = 0.0, bias_shed = 0.0;
+  for (int k = 0; k < runs; ++k) {
+    const Series s = spun_up(rng, 400, 0.6, 4.0);
+    const SteadyState cold = stop_of(s, 6.0, 0.0);
+    const SteadyState shed = stop_of(s, 6.0, 10.0);
+    ASSERT_TRUE(cold.steady && shed.steady);
+    EXPECT_GE(shed.from_s, 10.0 - 1e-9);
+    bias_cold += (cold.mean - 40.0) / runs;
+    bias_shed += (shed.mean - 40.0) / runs;
+  }
+  // Each window's mean has a standard error of about 0.09 deg; the average's, 0.006.
+  EXPECT_GT(bias_cold, 0.15);
+  EXPECT_LT(std::fabs(bias_shed - 0.026), 0.025);
+}
+
+TEST(ShedSpinUp, CutsOnlyAStretchThatBeginsBeforeTheFloor) {
+  Random rng(25);
+  const Series s = spun_up(rng, 100, 0.0, 1.0);  // 0.1-10 s
+  SteadyState early;
+  early.steady = true;
+  early.from_s = 2.0;
+  const SteadyState cut = shed_spin_up(s.t, s.y, early, 4.0);
+  ASSERT_TRUE(cut.steady);
+  EXPECT_NEAR(cut.from_s, 4.0, 1e-9);
+  EXPECT_NEAR(cut.to_s, 10.0, 1e-9);
+  double mean = 0.0, std = 0.0;
+  window_stats(s.t, s.y, 4.0, 10.0, &mean, &std);
+  EXPECT_DOUBLE_EQ(cut.mean, mean);
+  EXPECT_DOUBLE_EQ(cut.std, std);
+  SteadyState late = early;
+  late.from_s = 5.0;
+  EXPECT_EQ(shed_spin_up(s.t, s.y, late, 4.0).from_s, 5.0);
+  // Fewer than two samples past the floor: not steady yet.
+  EXPECT_FALSE(shed_spin_up(s.t, s.y, early, 9.95).steady);
+  EXPECT_FALSE(shed_spin_up(s.t, s.y, SteadyState{}, 4.0).steady);
 }
 
 TEST(TrimDrift, ANonSteadyOrShortStretchIsLeftAsItIs) {

@@ -1,6 +1,7 @@
 // A warm start (RunControl::flow_start) rotates on from the flowing state another run ended in:
 // the angle is there from the first sample instead of rising from a bed at rest, a run under
-// other friction settles to its own angle, and a state from another fill is refused.
+// other friction settles to its own angle, only a cold start sheds a spin-up (spin_up_s), and a
+// state from another fill is refused.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -71,6 +72,24 @@ TEST_F(WarmStart, OtherFrictionSettlesToItsOwnAngle) {
   EXPECT_LT(std::abs(warm_low.aor.mean_deg - cold_low.aor.mean_deg),
             std::abs(warm_low.aor.mean_deg - cold_->aor.mean_deg))
       << "nearer its own friction's angle than the state's";
+}
+
+TEST_F(WarmStart, OnlyAColdStartShedsItsSpinUp) {
+  DrumSpec floored = spec_;
+  floored.spin_up_s = 2.5;  // of tiny's at most 5 s, with its 2 s window
+  RunControl c;
+  c.settled_bed = bed_;
+  const DrumResult cold = run_drum(floored, c);
+  ASSERT_EQ(cold.status, RunStatus::kDone) << cold.error;
+  ASSERT_TRUE(cold.aor.steady);
+  EXPECT_GE(cold.aor.from_s, 2.5 - 1e-9);
+  EXPECT_GE(cold.sim_time_s, 2.5 + 2.0 - 1e-9);
+  // The same spec from the flowing state: no spin-up to shed, so its window may begin at once.
+  c.flow_start = &cold_->flow_end;
+  const DrumResult warm = run_drum(floored, c);
+  ASSERT_EQ(warm.status, RunStatus::kDone) << warm.error;
+  ASSERT_TRUE(warm.aor.steady);
+  EXPECT_LT(warm.aor.from_s, 2.5);
 }
 
 TEST_F(WarmStart, RefusesAStateFromAnotherFill) {
