@@ -67,8 +67,7 @@ RotationResult rotate_bed(const DrumSpec& spec, const SettledBed& bed, const Siz
       if ((k & 63) != 63) continue;
       if (control.cancelled()) return finish(RunStatus::kCancelled);
       if (progress.due()) {
-        const double t_expected =
-            expected_rotation_end(spec, res.steady, sys.time(), earliest_s);
+        const double t_expected = expected_rotation_end(spec, res.steady, sys.time(), earliest_s);
         fraction = std::max(fraction, std::min(1.0, sys.time() / t_expected));
         RunProgress p;
         p.fraction = fraction;

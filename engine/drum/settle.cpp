@@ -60,7 +60,8 @@ void settle(const DrumSpec& spec, const RunControl& control, const SizeDistribut
     }
     if (progress.due()) {
       // At most what is left of settle_max_s, then the rotation, at this phase's rate.
-      const double left = spec.settle_max_s - sys.time() + expected_rotation_end(spec, {}, 0.0, spec.spin_up_s);
+      const double left =
+          spec.settle_max_s - sys.time() + expected_rotation_end(spec, {}, 0.0, spec.spin_up_s);
       progress.send(RunProgress{}, sys.time(), left, sys.steps());
     }
     if (sys.time() < t_min) continue;

@@ -61,8 +61,7 @@ TEST(SpecJson, ErrorsNameTheFieldAndRange) {
   ASSERT_TRUE(e);
   EXPECT_EQ(e->field, "spin_up_s");
   EXPECT_TRUE(e->out_of_range);
-  EXPECT_NE(e->message.find("below max_duration_s minus the steady window (34)"),
-            std::string::npos)
+  EXPECT_NE(e->message.find("below max_duration_s minus the steady window (34)"), std::string::npos)
       << e->message;
   EXPECT_FALSE(spec_from_json({{"preset", "coarse"}, {"rpm", 20}, {"spin_up_s", 33}}, &s));
 }

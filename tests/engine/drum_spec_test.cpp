@@ -73,7 +73,7 @@ TEST(DrumSpec, FieldTableCoversTheNumbersWithAccessors) {
     ++numeric;
     f.set(s, f.get(s));  // a round trip leaves the spec valid
   }
-  EXPECT_EQ(numeric, 35);
+  EXPECT_EQ(numeric, 36);
   EXPECT_FALSE(s.validate());
 }
 
