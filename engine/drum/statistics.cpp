@@ -117,6 +117,19 @@ SteadyState shed_spin_up(const std::vector<double>& t, const std::vector<double>
   return out;
 }
 
+HalvesTest compare_halves(const std::vector<double>& y, std::size_t from, std::size_t to) {
+  HalvesTest h;
+  if (to - from < 4) return h;
+  const std::size_t mid = from + (to - from) / 2;
+  h.drift = mean_of(y, mid, to) - mean_of(y, from, mid);
+  // Both halves' errors from the later half's series: a transient in the first half would
+  // inflate that half's autocorrelation time, and with it the threshold meant to catch it.
+  const double sem_late = sem_of(y, mid, to);
+  h.drift_sd = sem_late * std::sqrt(1.0 + static_cast<double>(to - mid) / (mid - from));
+  h.agree = std::fabs(h.drift) <= kDriftSigmas * h.drift_sd;
+  return h;
+}
+
 SteadyState trim_drift(const std::vector<double>& t, const std::vector<double>& y,
                        const SteadyState& steady, int min_half) {
   if (!steady.steady || t.empty()) return steady;
@@ -126,14 +139,11 @@ SteadyState trim_drift(const std::vector<double>& t, const std::vector<double>& 
   const std::size_t min_len = 2 * static_cast<std::size_t>(std::max(2, min_half));
   SteadyState out = steady;
   while (n - i0 >= min_len) {
-    const std::size_t mid = i0 + (n - i0) / 2;
-    out.drift = mean_of(y, mid, n) - mean_of(y, i0, mid);
-    // Both halves' errors from the later half's series: a transient in the first half would
-    // inflate that half's autocorrelation time, and with it the threshold meant to catch it.
-    const double sem_late = sem_of(y, mid, n);
-    out.drift_sd = sem_late * std::sqrt(1.0 + static_cast<double>(n - mid) / (mid - i0));
-    if (std::fabs(out.drift) <= kDriftSigmas * out.drift_sd) break;
-    i0 = mid;
+    const HalvesTest h = compare_halves(y, i0, n);
+    out.drift = h.drift;
+    out.drift_sd = h.drift_sd;
+    if (h.agree) break;
+    i0 += (n - i0) / 2;
   }
   if (t[i0] > steady.from_s + 1e-9) set_stretch(t, y, i0, &out);
   return out;
@@ -156,7 +166,14 @@ AorStats aor_statistics(const DrumSpec& spec, const std::vector<double>& t_s,
     a.from_s = spec.stats_from_s;
     a.to_s = spec.duration_s;
     window_stats(t_s, aor_deg, a.from_s, a.to_s, &a.mean_deg, &a.std_deg);
-    a.steady = steady.steady && steady.from_s <= spec.stats_from_s + 1e-9;
+    // Steady by the band rule from the window's start, or by the window's own halves: the
+    // band's reference is one moving window, whose mean and std alone can fail a steady series
+    // (a smooth full-depth drum, a slumping slow one).
+    std::size_t first = 0, end = t_s.size();
+    while (first < end && t_s[first] < a.from_s - 1e-9) ++first;
+    while (end > first && t_s[end - 1] > a.to_s + 1e-9) --end;
+    a.steady = (steady.steady && steady.from_s <= spec.stats_from_s + 1e-9) ||
+               compare_halves(aor_deg, first, end).agree;
   } else if (steady_window_complete(spec, steady)) {
     a.mean_deg = steady.mean;
     a.std_deg = steady.std;

@@ -46,6 +46,17 @@ SteadyState find_steady(const std::vector<double>& t, const std::vector<double>&
 SteadyState shed_spin_up(const std::vector<double>& t, const std::vector<double>& y,
                          const SteadyState& steady, double earliest_s);
 
+// The halves test of samples [from, to) of y: the second half's mean minus the first's, that
+// difference's standard error (both halves' errors from the second half's series, see
+// trim_drift), and whether they agree within kDriftSigmas of it. Fewer than 4 samples: no test
+// (agree false, drift and drift_sd 0).
+struct HalvesTest {
+  double drift = 0.0;
+  double drift_sd = 0.0;
+  bool agree = false;
+};
+HalvesTest compare_halves(const std::vector<double>& y, std::size_t from, std::size_t to);
+
 // A steady stretch can still hold a slow transient, such as the decay of a cold start's spin-up,
 // that the moving-window band is too wide to see. trim_drift compares the stretch's two halves:
 // while their means differ by more than kDriftSigmas standard errors of the difference, it drops
@@ -88,8 +99,10 @@ bool steady_window_complete(const DrumSpec& spec, const SteadyState& steady);
 bool steady_target_met(const DrumSpec& spec, const SteadyState& steady);
 
 // The statistics of a finished rotation's series (t_s, aor_deg), whose steady state at the end
-// was `steady`: fixed mode over [stats_from_s, duration_s]; auto mode over the steady window
-// when it was complete, else over the last steady_window_needed_s(), flagged as not steady.
+// was `steady`: fixed mode over [stats_from_s, duration_s], steady when the band rule's onset is
+// at or before stats_from_s or the window's halves agree (compare_halves); auto mode over the
+// steady window when it was complete, else over the last steady_window_needed_s(), flagged as
+// not steady.
 AorStats aor_statistics(const DrumSpec& spec, const std::vector<double>& t_s,
                         const std::vector<double>& aor_deg, const SteadyState& steady);
 

@@ -188,6 +188,27 @@ TEST(ShedSpinUp, CutsOnlyAStretchThatBeginsBeforeTheFloor) {
   EXPECT_FALSE(shed_spin_up(s.t, s.y, SteadyState{}, 4.0).steady);
 }
 
+TEST(FixedWindow, IsSteadyWhenItsHalvesAgreeWhateverTheLastMovingWindow) {
+  // 30 s about 40 deg whose last second happens to be quiet and 0.3 deg low: the band rule,
+  // whose reference is that one window, puts the onset in the last second; the halves of the
+  // 15-30 s window agree, so the paper's window is steady.
+  DrumSpec spec = preset("paper", 20);  // fixed: 30 s, statistics over 15-30 s
+  Random rng(26);
+  Series s = spun_up(rng, 300, 0.0, 1.0);
+  for (int i = 290; i < 300; ++i) s.y[i] = 39.7 + (i % 2 == 0 ? 0.01 : -0.01);
+  const SteadyState band = find_steady(s.t, s.y, 10);
+  EXPECT_GT(band.from_s, 29.0);
+  const AorStats a = aor_statistics(spec, s.t, s.y, band);
+  EXPECT_TRUE(a.steady);
+  EXPECT_NEAR(a.mean_deg, 40.0, 0.1);
+  // A window that drifts by 1.5 deg is not steady by either test.
+  Series ramp = spun_up(rng, 300, 0.0, 1.0);
+  for (std::size_t i = 0; i < ramp.y.size(); ++i) ramp.y[i] += 0.1 * ramp.t[i];
+  const SteadyState ramp_band = find_steady(ramp.t, ramp.y, 10);
+  EXPECT_GT(ramp_band.from_s, 15.0);
+  EXPECT_FALSE(aor_statistics(spec, ramp.t, ramp.y, ramp_band).steady);
+}
+
 TEST(TrimDrift, ANonSteadyOrShortStretchIsLeftAsItIs) {
   Random rng(23);
   const Series s = spun_up(rng, 15, 0.0, 1.0);
