@@ -1,10 +1,10 @@
-// BlockSchedule: runs the blocks of one pass over an OpenMP team. Each thread first runs its own
-// contiguous share of the blocks, front to back, the same share at every call so that its data
-// stay in its core's caches; a thread done with its share then takes blocks from the back of
+// BlockSchedule: runs the blocks of two chained passes over an OpenMP team. Each thread first runs
+// its own contiguous share of the blocks, front to back, the same share at every call so that its
+// data stay in its core's caches; a thread done with its share then takes blocks from the back of
 // the share with most left, so that no thread waits at the pass's end for a slower core. Every
 // block runs exactly once, on some thread: callers whose blocks depend on nothing but their
-// index get the same results for any thread count. Passes may share an instance when they run
-// one after another; run() and run_chained() are called from outside a parallel region.
+// index get the same results for any thread count. run_chained() is called from outside a
+// parallel region, one call at a time.
 #pragma once
 
 #include <atomic>
@@ -24,27 +24,14 @@ class BlockSchedule {
         left_(new Left[static_cast<std::size_t>(threads_)]),
         second_(new Left[static_cast<std::size_t>(threads_)]) {}
 
-  // Runs body(block) for every block of [0, share_begin(nt, nt)); thread t of nt owns the
-  // blocks [share_begin(t, nt), share_begin(t + 1, nt)) (share_begin(0, nt) = 0,
-  // non-decreasing in t).
-  template <class ShareBegin, class Body>
-  void run(ShareBegin share_begin, Body body) {
-#pragma omp parallel num_threads(threads_)
-    {
-      const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
-      const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
-      left_[tid].range.store(pack(share_begin(tid, nt), share_begin(tid + 1, nt)));
-#pragma omp barrier
-      run_share(left_.get(), tid, nt, all_front, body);
-    }
-  }
-
-  // Two passes in one parallel region, without a barrier between them: body1(block) for every
-  // block of the first pass, as run() does, then body2(block) for every block of the second,
-  // where block b2 starts only once every first-pass block in [needs(b2).first,
-  // needs(b2).second] has finished (with its writes visible). Shares as for run(); thread 0
-  // runs its second share front to back and the others back to front, since a share's front
-  // is the part that can need the blocks a thread before it finished last.
+  // Two passes in one parallel region, without a barrier between them. body1(block) runs for
+  // every block of [0, blocks1); thread t of nt owns the blocks [begin1(t, nt), begin1(t + 1,
+  // nt)) (begin1(0, nt) = 0, begin1(nt, nt) = blocks1, non-decreasing in t). Then body2(block)
+  // runs for every block of the second pass, shared out by begin2 alike, where block b2 starts
+  // only once every first-pass block in [needs(b2).first, needs(b2).second] has finished (with
+  // its writes visible). Thread 0 runs its second share front to back and the others back to
+  // front, since a share's front is the part that can need the blocks a thread before it
+  // finished last. (An empty second pass: begin2 always 0.)
   template <class Begin1, class Body1, class Begin2, class Needs, class Body2>
   void run_chained(std::size_t blocks1, Begin1 begin1, Body1 body1, Begin2 begin2, Needs needs,
                    Body2 body2) {
@@ -140,8 +127,8 @@ class BlockSchedule {
   }
 
   int threads_;
-  std::unique_ptr<Left[]> left_;    // per thread: its share of run()'s or the first pass's
-  std::unique_ptr<Left[]> second_;  // per thread: its share of the second pass
+  std::unique_ptr<Left[]> left_;                        // per thread: its share of the first pass
+  std::unique_ptr<Left[]> second_;                      // per thread: its share of the second pass
   std::unique_ptr<std::atomic<std::uint64_t>[]> done_;  // per first-pass block: its last pass
   std::size_t done_size_ = 0;
   std::uint64_t passes_ = 0;

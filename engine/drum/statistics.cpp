@@ -166,14 +166,7 @@ AorStats aor_statistics(const DrumSpec& spec, const std::vector<double>& t_s,
     a.from_s = spec.stats_from_s;
     a.to_s = spec.duration_s;
     window_stats(t_s, aor_deg, a.from_s, a.to_s, &a.mean_deg, &a.std_deg);
-    // Steady by the band rule from the window's start, or by the window's own halves: the
-    // band's reference is one moving window, whose mean and std alone can fail a steady series
-    // (a smooth full-depth drum, a slumping slow one).
-    std::size_t first = 0, end = t_s.size();
-    while (first < end && t_s[first] < a.from_s - 1e-9) ++first;
-    while (end > first && t_s[end - 1] > a.to_s + 1e-9) --end;
-    a.steady = (steady.steady && steady.from_s <= spec.stats_from_s + 1e-9) ||
-               compare_halves(aor_deg, first, end).agree;
+    a.steady = steady.steady && steady.from_s <= spec.stats_from_s + 1e-9;
   } else if (steady_window_complete(spec, steady)) {
     a.mean_deg = steady.mean;
     a.std_deg = steady.std;
@@ -191,6 +184,11 @@ AorStats aor_statistics(const DrumSpec& spec, const std::vector<double>& t_s,
   for (std::size_t i = 0; i < t_s.size(); ++i) {
     if (t_s[i] >= a.from_s - 1e-9 && t_s[i] <= a.to_s + 1e-9) window.push_back(aor_deg[i]);
   }
+  // Fixed mode is also steady by the window's own halves: the band's reference is one moving
+  // window, whose mean and std alone can fail a steady series (a smooth full-depth drum, a
+  // slumping slow one).
+  if (spec.mode == AorMode::kFixed && !a.steady)
+    a.steady = compare_halves(window, 0, window.size()).agree;
   double tau_samples = 1.0;
   a.sem_deg = mean_standard_error(window, &tau_samples);
   a.tau_s = tau_samples * spec.sample_interval_s;

@@ -14,6 +14,17 @@
 namespace repose::engine {
 namespace {
 
+// The first pass alone: a chained run whose second pass is empty.
+template <class Share, class Body>
+void run_one_pass(BlockSchedule& schedule, std::size_t blocks, Share share, Body body) {
+  schedule.run_chained(
+      blocks, share, body, [](std::size_t, std::size_t) { return std::size_t{0}; },
+      [](std::size_t b) {
+        return std::pair<std::size_t, std::size_t>{b, b};
+      },
+      [](std::size_t) {});
+}
+
 TEST(BlockSchedule, RunsEveryBlockOnceForAnyThreadsAndShares) {
   for (int threads : {1, 2, 3, 8}) {
     for (std::size_t blocks : {0, 1, 5, 97}) {
@@ -21,7 +32,8 @@ TEST(BlockSchedule, RunsEveryBlockOnceForAnyThreadsAndShares) {
       for (bool lopsided : {false, true}) {
         std::vector<std::atomic<int>> runs(blocks);
         BlockSchedule schedule(threads);
-        schedule.run(
+        run_one_pass(
+            schedule, blocks,
             [&](std::size_t part, std::size_t nt) {
               if (lopsided) return part == nt ? blocks : 0;
               return blocks * part / nt;
@@ -40,11 +52,12 @@ TEST(BlockSchedule, AnIdleThreadTakesBlocksFromABusyOnesShare) {
   std::vector<int> ran_on(kBlocks, -1);
   BlockSchedule schedule(2);
   // Thread 0 owns every block; each takes a millisecond, so thread 1 has time to take some.
-  schedule.run([](std::size_t part, std::size_t) { return part == 0 ? 0 : kBlocks; },
-               [&](std::size_t b) {
-                 ran_on[b] = omp_get_thread_num();
-                 std::this_thread::sleep_for(std::chrono::milliseconds(1));
-               });
+  run_one_pass(
+      schedule, kBlocks, [](std::size_t part, std::size_t) { return part == 0 ? 0 : kBlocks; },
+      [&](std::size_t b) {
+        ran_on[b] = omp_get_thread_num();
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      });
   int by_thief = 0;
   for (int t : ran_on) by_thief += t == 1 ? 1 : 0;
   EXPECT_GT(by_thief, 0);

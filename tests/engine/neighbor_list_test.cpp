@@ -114,12 +114,6 @@ TEST(NeighborList, ARebuildCarriesEachSpringToItsPair) {
   EXPECT_GT(kept, before.size() / 2);
 }
 
-}  // namespace
-}  // namespace repose::engine
-
-namespace repose::engine {
-namespace {
-
 // The transposed index lists, for each particle j, exactly the slots where j is the second
 // member and the first lies in another block, in slot order; the others point at the spare
 // entry past them.
