@@ -18,6 +18,9 @@ option(REPOSE_TSAN "Build with ThreadSanitizer (the tsan preset; not with REPOSE
 option(REPOSE_BUILD_BENCH "Build the Google Benchmark targets in bench/" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# __FILE__ relative to the source tree (GoogleTest's failure lines name tests/...): no object then
+# depends on the folder the tree was cloned into, so ccache shares its entries between clones.
+add_compile_options(-fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
 if(REPOSE_ARCH)
   add_compile_options(-march=${REPOSE_ARCH} -mtune=generic)
 endif()
@@ -33,12 +36,16 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT REPOSE_SANITIZE AND NOT
    AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
   set(REPOSE_AVX512_KERNEL ON)
 endif()
-# The sanitizer builds stay at -O1: -O0 builds a third faster, but Eigen unoptimised makes the
-# diagnosis tests minutes each under ASan, which costs more than the build saves.
+# The sanitizer builds compile at -O1: -O0 builds a third faster, but Eigen unoptimised makes the
+# diagnosis tests minutes each under ASan, and the DEM loops crawl. The targets that hold neither
+# (the store, the use cases, the HTTP mapping, the server and their tests) opt down to -O0 with
+# repose_sanitized_at_O0(), where a third of the sanitizer builds' compile time was.
 if(REPOSE_SANITIZE)
   add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # -no-pie: a position-independent test program spent half of its 0.21 s start-up applying
+  # relocations to its 44 MB of instrumented data, and CTest starts one per test (0.13 s without).
+  add_link_options(-fsanitize=address,undefined -no-pie)
 endif()
 if(REPOSE_TSAN)
   if(REPOSE_SANITIZE)
@@ -50,6 +57,13 @@ if(REPOSE_TSAN)
   add_link_options(-fsanitize=thread)
 endif()
 
+# repose_sanitized_at_O0(TARGET): in the sanitizer builds, compile TARGET at -O0 (see above).
+function(repose_sanitized_at_O0 target)
+  if(REPOSE_SANITIZE OR REPOSE_TSAN)
+    target_compile_options(${target} PRIVATE -O0)
+  endif()
+endfunction()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -59,6 +73,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 include(cmake/precompiled_headers.cmake)
+include(cmake/compiler_cache.cmake)
 
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/repose/version.hpp @ONLY)
 add_library(repose_version INTERFACE)

@@ -6,8 +6,9 @@
 #                                     the fuzz preset and bench/fuzz.sh)
 set -euo pipefail
 
+# ninja-build: the generator of every CMake preset; ccache: the compiler cache (cmake/compiler_cache.cmake).
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config ninja-build ccache
   libeigen3-dev libboost-dev nlohmann-json3-dev libsqlite3-dev sqlite3 libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   curl

@@ -39,3 +39,8 @@ if(REPOSE_AVX512_KERNEL)
     SKIP_UNITY_BUILD_INCLUSION ON)
   target_compile_definitions(repose_engine PUBLIC REPOSE_AVX512_KERNEL)
 endif()
+# Optimised builds compile the engine file by file whatever CMAKE_UNITY_BUILD says, so the inner
+# loop's machine code, measured against LIGGGHTS, never depends on which files share a batch.
+if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+  set_target_properties(repose_engine PROPERTIES UNITY_BUILD OFF)
+endif()

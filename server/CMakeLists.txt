@@ -17,6 +17,7 @@ target_include_directories(repose_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(repose_server PUBLIC repose_api repose_service repose_storage repose_model repose_engine
   repose_version Boost::boost Threads::Threads)
 repose_precompile(repose_server nlohmann/json.hpp)
+repose_sanitized_at_O0(repose_server)
 
 # The `repose` executable: main plus one file per subcommand in cli/.
 add_executable(repose
@@ -36,4 +37,4 @@ add_executable(repose
 target_include_directories(repose PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(repose PRIVATE repose_api repose_model repose_engine repose_version CLI11::CLI11)
 target_link_libraries(repose PRIVATE repose_server)
-repose_precompile(repose nlohmann/json.hpp)
+repose_precompile(repose nlohmann/json.hpp CLI/CLI.hpp)

@@ -12,3 +12,4 @@ target_include_directories(repose_service PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(repose_service PUBLIC repose_engine repose_model repose_storage
   nlohmann_json::nlohmann_json Threads::Threads)
 repose_precompile(repose_service nlohmann/json.hpp)
+repose_sanitized_at_O0(repose_service)

@@ -17,3 +17,4 @@ add_library(repose_storage STATIC
 )
 target_include_directories(repose_storage PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(repose_storage PUBLIC repose_engine SQLite::SQLite3)
+repose_sanitized_at_O0(repose_storage)

@@ -1,8 +1,11 @@
-# One GoogleTest executable per library; tests are labelled "unit" (fast, also run under the
-# sanitizers) or "slow" (real drums and servers, Release only).
+# Four GoogleTest executables, so that a build compiles four test precompiled headers and links four
+# test programs (there were fourteen, one per folder and label; their headers alone were 9 % of a
+# release build's CPU).
+# Each folder below adds its test files to them. Tests are labelled "unit" (fast, also run under
+# the sanitizers) or "slow" (real drums and servers, Release only).
 function(repose_test name)
-  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
+  cmake_parse_arguments(T "" "LABEL" "LIBS" ${ARGN})
+  add_executable(${name})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   repose_precompile(${name} gtest/gtest.h nlohmann/json.hpp)
@@ -14,6 +17,15 @@ endfunction()
 
 # `unit_tests` builds only the fast tests (what the sanitizer run needs).
 add_custom_target(unit_tests)
+
+repose_test(engine_unit_tests LABEL unit LIBS repose_engine)
+repose_test(model_unit_tests LABEL unit LIBS repose_model)
+# The store, the refit, the HTTP mapping and the server: what the ThreadSanitizer build runs.
+repose_test(service_unit_tests LABEL unit LIBS repose_server)
+repose_sanitized_at_O0(service_unit_tests)
+# Real drums, the false-discovery study and the real `repose serve` binary over HTTP.
+repose_test(slow_tests LABEL slow LIBS repose_service SQLite::SQLite3 nlohmann_json::nlohmann_json)
+add_dependencies(slow_tests repose)
 
 add_subdirectory(engine)
 add_subdirectory(model)

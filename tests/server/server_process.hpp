@@ -19,6 +19,14 @@
 
 namespace repose::testing {
 
+// The `repose` binary of the same build (build/PRESET/server/repose beside this test's
+// build/PRESET/tests/), found from the test's own path so that its object does not depend on
+// where the tree was cloned.
+inline std::string repose_binary() {
+  const auto self = std::filesystem::read_symlink("/proc/self/exe");
+  return (self.parent_path().parent_path() / "server" / "repose").string();
+}
+
 class ServerProcess {
  public:
   // `dir` holds the database (repose.db) and the log; it survives restarts.
@@ -33,8 +41,8 @@ class ServerProcess {
     log_ = dir_ / ("server-" + std::to_string(++starts) + ".log");
     std::filesystem::remove(log_);
     std::vector<std::string> args = {
-        REPOSE_BINARY, "serve", "--db",   (dir_ / "repose.db").string(),
-        "--host",      host_,   "--port", "0"};
+        repose_binary(), "serve", "--db",   (dir_ / "repose.db").string(),
+        "--host",        host_,   "--port", "0"};
     args.insert(args.end(), extra_.begin(), extra_.end());
     pid_ = ::fork();
     if (pid_ == 0) {

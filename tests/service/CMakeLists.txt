@@ -1,2 +1,2 @@
-repose_test(closed_loop_trace_tests LABEL slow SOURCES trace_test.cpp LIBS repose_service)
-repose_test(refit_loop_tests LABEL unit SOURCES refit_loop_test.cpp LIBS repose_api)
+target_sources(service_unit_tests PRIVATE refit_loop_test.cpp)
+target_sources(slow_tests PRIVATE trace_test.cpp)

@@ -1,4 +1,3 @@
-repose_test(storage_tests LABEL unit
-  SOURCES store_test.cpp flow_file_test.cpp job_snapshots_test.cpp placed_jobs_test.cpp
-          result_error_test.cpp
-  LIBS repose_storage)
+target_sources(service_unit_tests PRIVATE
+  flow_file_test.cpp job_snapshots_test.cpp placed_jobs_test.cpp result_error_test.cpp
+  store_test.cpp)
