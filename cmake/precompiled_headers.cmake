@@ -1,7 +1,7 @@
 # Precompiled headers for the third-party headers that most translation units include and that
-# cost seconds each to parse (nlohmann/json, GoogleTest, Eigen): each target parses them once
-# instead of once per file (13.5 % of the CPU time of an ASan build of model_tests). REPOSE_PCH=OFF
-# builds without them, to check that every file includes what it uses.
+# cost seconds each to parse (nlohmann/json, GoogleTest, Eigen, CLI11): each target parses them
+# once instead of once per file or unity batch. REPOSE_PCH=OFF with CMAKE_UNITY_BUILD=OFF builds
+# every file on its own, which checks that each file includes what it uses.
 option(REPOSE_PCH "Precompile the heavy third-party headers of each target" ON)
 
 # repose_precompile(TARGET HEADER...): precompile these <headers> for TARGET's own files.
