@@ -1,6 +1,7 @@
 # repose_api: request->response handlers, spec and CSV parsing (no sockets).
 add_library(repose_api STATIC
   csv_table.cpp
+  cross_site.cpp
   utf8.cpp
   diagnosis_json.cpp
   diagnosis_routes.cpp

@@ -17,6 +17,8 @@ struct Request {
   std::string accept;
   std::string authorization;
   std::string if_none_match;  // the If-None-Match header, for conditional GETs (api/etag.hpp)
+  std::string host;           // the Host header ("" when absent)
+  std::string origin;         // the Origin header a browser adds ("" when absent: curl, scripts)
   std::map<std::string, std::string> path_params;  // filled by the router: {id} -> "3"
 };
 

@@ -23,6 +23,9 @@ const std::map<int, std::string>& status_texts() {
       {202, "Accepted"},
       {400, "Malformed request: bad JSON or CSV, a missing, unknown or mistyped field"},
       {401, "Unauthorized: this server needs a bearer token on mutating requests"},
+      {403,
+       "Refused as a web page's request: an Origin other than this server's own "
+       "(cross_origin), or a Host that is not one of its loopback names (host_not_allowed)"},
       {404, "Not found"},
       {405, "Method not allowed"},
       {409, "Conflict"},
@@ -130,7 +133,10 @@ json responses_of(const Route& route) {
   std::set<int> implied;
   if (!route.doc.query.empty() || !route.doc.body.empty()) implied.insert(400);
   if (route.pattern.find('{') != std::string::npos) implied.insert(404);
-  if (route.mutating) implied.insert(401);
+  if (route.mutating) {
+    implied.insert(401);
+    implied.insert(403);
+  }
   if (!route.doc.body.empty()) implied.insert(413);
   for (int status : implied) {
     if (!responses.contains(std::to_string(status)))

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <exception>
 
+#include "api/cross_site.hpp"
 #include "api/error.hpp"
 #include "api/etag.hpp"
 #include "storage/sqlite.hpp"
@@ -114,6 +115,9 @@ Response Router::dispatch(Request& request, std::string* pattern) const noexcept
     return error_response(
         401, "unauthorized",
         "this server requires 'Authorization: Bearer <token>' on " + found->method + " requests");
+  }
+  if (found->mutating) {
+    if (auto refused = cross_site_refusal(request, allowed_hosts_)) return std::move(*refused);
   }
   const std::string route = found->method + " " + found->pattern;
   try {

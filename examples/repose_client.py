@@ -347,7 +347,7 @@ class Client:
                 spec, spec_hash, started_at, status, steady, updated_at, warm_start
 
         Raises:
-            ApiError: 400, 401, 413, 422, or any other error status
+            ApiError: 400, 401, 403, 413, 422, or any other error status
         """
         return self._call("POST", "/v1/jobs", body=body, content_type='application/json')
 
@@ -368,7 +368,7 @@ class Client:
                 spec, spec_hash, started_at, status, steady, updated_at, warm_start
 
         Raises:
-            ApiError: 401, 404, 409, or any other error status
+            ApiError: 401, 403, 404, 409, or any other error status
         """
         return self._call("DELETE", f"/v1/jobs/{int(id)}")
 
@@ -469,7 +469,7 @@ class Client:
             Dataset (dict): covariates, created_at, id, labels, n, name
 
         Raises:
-            ApiError: 400, 401, 409, 413, or any other error status
+            ApiError: 400, 401, 403, 409, 413, or any other error status
         """
         query = {"name": name}
         return self._call("POST", "/v1/measurements", query=query, body=body,
@@ -545,7 +545,7 @@ class Client:
                 extension_id, model, model_version, outliers, preset, remaining
 
         Raises:
-            ApiError: 400, 401, 404, 413, 422, or any other error status
+            ApiError: 400, 401, 403, 404, 413, 422, or any other error status
         """
         return self._call("POST", "/v1/model/extend", body=body, content_type='application/json')
 
@@ -729,7 +729,7 @@ class Client:
             ImportReport (dict): ids, imported, preset, source
 
         Raises:
-            ApiError: 400, 401, 413, 422, or any other error status
+            ApiError: 400, 401, 403, 413, 422, or any other error status
         """
         query = {"preset": preset, "source": source}
         return self._call("POST", "/v1/results/import", query=query, body=body,
@@ -767,7 +767,7 @@ class Client:
             SweepCreated (dict): created_at, id, job_ids, kind
 
         Raises:
-            ApiError: 400, 401, 413, 422, or any other error status
+            ApiError: 400, 401, 403, 413, 422, or any other error status
         """
         return self._call("POST", "/v1/sweeps", body=body, content_type='application/json')
 

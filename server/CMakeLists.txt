@@ -18,6 +18,9 @@ target_link_libraries(repose_server PUBLIC repose_api repose_service repose_stor
   repose_version Boost::boost Threads::Threads)
 repose_precompile(repose_server nlohmann/json.hpp)
 repose_sanitized_at_O0(repose_server)
+# Compiled on its own in unity builds: included into a batch, GCC takes it for a header and warns
+# that HttpServer::Impl holds its file-local (anonymous-namespace) types (-Wsubobject-linkage).
+set_source_files_properties(http_server.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # The `repose` executable: main plus one file per subcommand in cli/.
 add_executable(repose

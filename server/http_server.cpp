@@ -148,6 +148,8 @@ class Session : public std::enable_shared_from_this<Session> {
       request.accept = std::string(req[http::field::accept]);
       request.authorization = std::string(req[http::field::authorization]);
       request.if_none_match = std::string(req[http::field::if_none_match]);
+      request.host = std::string(req[http::field::host]);
+      request.origin = std::string(req[http::field::origin]);
       if (shared_.router.runs_long(request)) return compute(std::move(request), req);
       response = shared_.router.dispatch(request, &pattern);
     }

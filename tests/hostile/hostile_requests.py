@@ -6,7 +6,8 @@
 Starts `BINARY serve` on 127.0.0.1 (a free port, a fresh SQLite file in a temporary folder, one
 worker with one thread), queues one legitimate tiny job, then sends
 
-  1. every request issue 12 names (D1, D2, D3, D5, D6), and
+  1. every request issue 12 names (D1, D2, D3, D5, D6) and issue 30's cross-site writes (X1),
+     each refused with 403, and
   2. a seeded, reproducible set of generated hostile requests: mutated targets, garbage query
      parameters, JSON and CSV bodies that are each invalid by construction, malformed HTTP,
      non-HTTP bytes, and in-range predictions,
@@ -44,7 +45,7 @@ import tempfile
 import time
 
 from generator import Generator
-from issue_requests import issue_cases
+from issue_requests import cross_site_cases, issue_cases
 from judging import Case, judge
 from raw_http import clip, exchange, http_request, strict_json
 from server_process import Server, SetupError, exit_text
@@ -222,7 +223,8 @@ class HostileTest:
     def run(self):
         started = time.monotonic()
         self.post_legit_job()
-        self.issue_answers = [(case, self.send(case)) for case in issue_cases()]
+        self.issue_answers = [(case, self.send(case))
+                              for case in issue_cases() + cross_site_cases()]
         self.check_health()
         self.check_store("after the issue's requests")
         self.cancel_strays()

@@ -1,5 +1,5 @@
-"""The requests issue 12 names (D1, D2, D3, D5, D6), for the hostile-request test
-(hostile_requests.py)."""
+"""The requests issue 12 names (D1, D2, D3, D5, D6) and issue 30's cross-site writes (X1), for the
+hostile-request test (hostile_requests.py)."""
 from judging import Case
 from raw_http import http_request
 
@@ -61,3 +61,34 @@ def issue_cases():
         post("D6", "/v1/results/import?preset=quick", poisoned,
              "four rows of rpm 1e-300 and aor_sd_deg 1e-300", "text/csv"),
     ]
+
+
+def cross_site_cases():
+    """Issue 30, item 1: writes a web page could send to the tokenless server on loopback, each
+    refused with 403 before it stores anything: from another site's Origin (a text/plain or
+    form post needs no CORS preflight), and through DNS rebinding (a Host naming the page's own
+    domain, resolved to 127.0.0.1)."""
+    evil = ("Origin: http://evil.example",)
+
+    def write(what, method, target, body=b"", ctype=None, headers=evil, host="127.0.0.1"):
+        return Case("X1", f"{method} {target}, {what}",
+                    http_request(method, target, body, ctype, headers, host), status=403)
+
+    return [
+        write("a text/plain CSV from another site", "POST",
+              "/v1/results/import?preset=paper&source=x", RESULTS_CSV, "text/plain"),
+        write("a form post of a job from another site", "POST", "/v1/jobs",
+              b"preset=tiny", "application/x-www-form-urlencoded"),
+        write("a multipart measurement from another site", "POST", "/v1/measurements?name=x1",
+              MEASUREMENTS_CSV, "multipart/form-data; boundary=x"),
+        write("a job cancelled from another site", "DELETE", "/v1/jobs/1"),
+        write("an opaque origin", "POST", "/v1/jobs", LEGIT_JOB_X1, "text/plain",
+              ("Origin: null",)),
+        write("a JSON job through DNS rebinding", "POST", "/v1/jobs", LEGIT_JOB_X1,
+              "application/json", ("Origin: http://evil.example:8080",), "evil.example:8080"),
+        write("a JSON job naming another Host, no Origin", "POST", "/v1/jobs", LEGIT_JOB_X1,
+              "application/json", (), "evil.example"),
+    ]
+
+
+LEGIT_JOB_X1 = b'{"preset":"tiny","mu_s":0.31,"mu_r":0.1,"rpm":20}'

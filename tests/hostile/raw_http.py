@@ -12,12 +12,13 @@ import socket
 import time
 
 
-def http_request(method, target, body=b"", content_type=None, headers=()):
+def http_request(method, target, body=b"", content_type=None, headers=(), host="127.0.0.1"):
     """One HTTP/1.1 request with the target byte for byte as given (str parts must be ASCII)."""
     method = method.encode("ascii") if isinstance(method, str) else method
     target = target.encode("ascii") if isinstance(target, str) else target
     body = body.encode("utf-8") if isinstance(body, str) else body
-    lines = [method + b" " + target + b" HTTP/1.1", b"Host: 127.0.0.1", b"Connection: close"]
+    lines = [method + b" " + target + b" HTTP/1.1", b"Host: " + host.encode("ascii"),
+             b"Connection: close"]
     if content_type:
         lines.append(b"Content-Type: " + content_type.encode("ascii"))
     if body or method not in (b"GET", b"DELETE"):

@@ -1,0 +1,73 @@
+#include "api/cross_site.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include "api/error.hpp"
+
+namespace repose::api {
+namespace {
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return out;
+}
+
+// Whether `port` is empty or all digits.
+bool is_port(std::string_view port) {
+  return std::all_of(port.begin(), port.end(),
+                     [](unsigned char c) { return std::isdigit(c) != 0; });
+}
+
+}  // namespace
+
+std::string host_of(std::string_view host_header) {
+  if (host_header.empty()) return {};
+  if (host_header.front() == '[') {  // [v6]:port
+    const auto close = host_header.find(']');
+    if (close == std::string_view::npos) return {};
+    const std::string_view rest = host_header.substr(close + 1);
+    if (!rest.empty() && (rest.front() != ':' || !is_port(rest.substr(1)))) return {};
+    return lower(host_header.substr(1, close - 1));
+  }
+  const auto colon = host_header.find(':');
+  if (colon != std::string_view::npos && !is_port(host_header.substr(colon + 1))) return {};
+  const std::string_view name = host_header.substr(0, colon);
+  const bool plain = std::all_of(name.begin(), name.end(), [](unsigned char c) {
+    return std::isalnum(c) != 0 || c == '.' || c == '-' || c == '_';
+  });
+  return plain ? lower(name) : std::string{};
+}
+
+std::optional<Response> cross_site_refusal(const Request& request,
+                                           const std::vector<std::string>& allowed_hosts) {
+  if (!allowed_hosts.empty()) {
+    const std::string host = host_of(request.host);
+    if (host.empty() ||
+        std::find(allowed_hosts.begin(), allowed_hosts.end(), host) == allowed_hosts.end()) {
+      std::string names;
+      for (const std::string& h : allowed_hosts) names += (names.empty() ? "" : ", ") + h;
+      return error_response(403, "host_not_allowed",
+                            "Host '" + request.host + "' is not a name of this server (allowed: " +
+                                names + "); state-changing requests must name it",
+                            "Host");
+    }
+  }
+  if (!request.origin.empty()) {
+    const std::string origin = lower(request.origin);
+    const std::string self = lower(request.host);
+    if (self.empty() || (origin != "http://" + self && origin != "https://" + self)) {
+      return error_response(403, "cross_origin",
+                            "Origin '" + request.origin + "' is not this server's own (http://" +
+                                request.host +
+                                "); state-changing requests from pages on other origins are "
+                                "refused",
+                            "Origin");
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace repose::api

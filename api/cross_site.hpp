@@ -1,0 +1,30 @@
+// The browser as an attacker (docs/reliability.md, "Threat model"): any web page a user opens can
+// send state-changing requests to a tokenless server on 127.0.0.1, either cross-site (its Origin
+// names the other site) or through DNS rebinding (its Host names the attacker's domain, resolved
+// to 127.0.0.1). These checks refuse both; curl and scripts send no Origin and a loopback Host.
+// Pure functions of the request, safe from any thread.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "api/http_types.hpp"
+
+namespace repose::api {
+
+// The host of a Host header value, lower-cased, without its port or IPv6 brackets:
+// "LocalHost:8080" -> "localhost", "[::1]:80" -> "::1". "" when the value is not a host[:port].
+std::string host_of(std::string_view host_header);
+
+// The refusal of a state-changing request that a web page on another origin could have sent, or
+// nullopt when it may proceed:
+// - 403 host_not_allowed when `allowed_hosts` is not empty and the Host header (required) names
+//   none of them (DNS rebinding);
+// - 403 cross_origin when an Origin header is present and is not http:// or https:// followed by
+//   the request's own Host ("null" included: sandboxed frames, file: pages).
+std::optional<Response> cross_site_refusal(const Request& request,
+                                           const std::vector<std::string>& allowed_hosts);
+
+}  // namespace repose::api
