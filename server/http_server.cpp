@@ -135,7 +135,9 @@ class Session : public std::enable_shared_from_this<Session> {
     api::Request request;
     method_ = std::string(req.method_string());
     target_ = std::string(req.target());
-    request.method = method_;
+    // HEAD is answered as GET without the body: same status and headers, Content-Length included.
+    head_ = req.method() == http::verb::head;
+    request.method = head_ ? "GET" : method_;
     std::string pattern = "unmatched";
     api::Response response;
     if (!api::parse_target(target_, &request)) {
@@ -181,6 +183,7 @@ class Session : public std::enable_shared_from_this<Session> {
     res_.result(static_cast<unsigned>(response.status));
     res_.set(http::field::server, "repose");
     res_.set(http::field::content_type, response.content_type);
+    res_.set("X-Content-Type-Options", "nosniff");  // a JSON or CSV answer is never run as a page
     if (!response.etag.empty()) res_.set(http::field::etag, response.etag);
     if (!response.cache_control.empty())
       res_.set(http::field::cache_control, response.cache_control);
@@ -189,12 +192,14 @@ class Session : public std::enable_shared_from_this<Session> {
     res_.keep_alive(keep_alive);
     res_.body() = std::move(response.body);
     res_.prepare_payload();
+    const std::size_t body_bytes = res_.body().size();
+    if (head_) res_.body().clear();  // Content-Length still gives the GET body's size
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     shared_.metrics.record(method_, pattern, response.status, seconds);
     if (shared_.log_requests) {
       char tail[96];
-      std::snprintf(tail, sizeof tail, " %d %zuB %.3fms", response.status, res_.body().size(),
+      std::snprintf(tail, sizeof tail, " %d %zuB %.3fms", response.status, body_bytes,
                     seconds * 1e3);
       service::log_line("http " + method_ + " " + target_ + tail);
     }
@@ -246,6 +251,7 @@ class Session : public std::enable_shared_from_this<Session> {
   net::steady_timer grace_{stream_.get_executor()};  // closes an idle connection when stopping
   Shared& shared_;
   bool busy_ = false;  // between a complete read and the end of its answer (strand-only)
+  bool head_ = false;  // the request being answered is a HEAD (strand-only)
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
   http::response<http::string_body> res_;

@@ -58,7 +58,7 @@ class HttpConnection {
     msg += "\r\n";
     msg += body;
     send_all(msg);
-    return read_reply();
+    return read_reply(method == "HEAD");
   }
 
   // Sends these bytes as they are (a malformed request, say) and reads the answer.
@@ -96,7 +96,8 @@ class HttpConnection {
     return true;
   }
 
-  HttpReply read_reply() {
+  // `head_only`: the answer to a HEAD, whose Content-Length announces no body on the wire.
+  HttpReply read_reply(bool head_only = false) {
     std::size_t end;
     while ((end = buffer_.find("\r\n\r\n")) == std::string::npos) {
       if (!fill()) throw std::runtime_error("connection closed before a reply");
@@ -119,8 +120,9 @@ class HttpConnection {
       value.erase(0, value.find_first_not_of(' '));
       reply.headers[name] = value;
     }
-    const std::size_t length =
-        reply.headers.count("content-length") ? std::stoul(reply.headers["content-length"]) : 0;
+    const std::size_t length = !head_only && reply.headers.count("content-length")
+                                   ? std::stoul(reply.headers["content-length"])
+                                   : 0;
     while (buffer_.size() < length) {
       if (!fill()) throw std::runtime_error("connection closed inside a body");
     }

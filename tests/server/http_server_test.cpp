@@ -80,6 +80,25 @@ TEST_F(HttpServerTest, ConcurrentKeepAliveClientsEachGetTheirOwnAnswers) {
   EXPECT_EQ(wrong.load(), 0);
 }
 
+// Issue 30, item 8: HEAD got a 405 with a body, so a keep-alive client read that body as the
+// start of its next answer.
+TEST_F(HttpServerTest, HeadAnswersAsGetWithoutABodyAndTheConnectionGoesOn) {
+  testing::HttpConnection conn(server_->port());
+  const auto get = conn.request("GET", "/echo/x", {}, {{"Connection", "keep-alive"}});
+  ASSERT_EQ(get.status, 200);
+  const auto head = conn.request("HEAD", "/echo/x", {}, {{"Connection", "keep-alive"}});
+  EXPECT_EQ(head.status, 200);
+  EXPECT_EQ(head.headers.at("content-length"), std::to_string(get.body.size()));
+  EXPECT_EQ(head.headers.at("etag"), get.headers.at("etag"));
+  EXPECT_EQ(head.headers.at("x-content-type-options"), "nosniff");
+  EXPECT_TRUE(head.body.empty());
+  // The next answer on the same connection is whole and its own (no stray body bytes before it).
+  const auto next = conn.request("GET", "/echo/y", {}, {{"Connection", "keep-alive"}});
+  EXPECT_EQ(next.status, 200);
+  EXPECT_EQ(next.body, "{\"id\":\"y\"}");
+  EXPECT_EQ(conn.request("HEAD", "/nowhere").status, 404);
+}
+
 TEST_F(HttpServerTest, MalformedRequestsGetAJsonBadRequest) {
   for (const char* raw :
        {"GARBAGE\r\n\r\n", "GET / HTTP/9.1\r\n\r\n",
