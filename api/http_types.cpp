@@ -12,10 +12,12 @@ int hex_value(char c) {
   return -1;
 }
 
-bool decode(std::string_view in, std::string* out) {
+// %-decodes `in`. `plus_is_space`: '+' stands for a space, as in a query (form encoding); in a
+// path it is a plain '+' (RFC 3986).
+bool decode(std::string_view in, std::string* out, bool plus_is_space) {
   out->clear();
   for (std::size_t i = 0; i < in.size(); ++i) {
-    if (in[i] == '+') {
+    if (in[i] == '+' && plus_is_space) {
       *out += ' ';
     } else if (in[i] == '%') {
       if (i + 2 >= in.size()) return false;
@@ -36,7 +38,7 @@ bool decode(std::string_view in, std::string* out) {
 bool parse_target(std::string_view target, Request* request) {
   if (target.empty() || target[0] != '/') return false;
   const std::size_t q = target.find('?');
-  if (!decode(target.substr(0, q), &request->path)) return false;
+  if (!decode(target.substr(0, q), &request->path, false)) return false;
   request->query.clear();
   if (q == std::string_view::npos) return true;
   std::string_view rest = target.substr(q + 1);
@@ -47,8 +49,8 @@ bool parse_target(std::string_view target, Request* request) {
     if (pair.empty()) continue;
     const std::size_t eq = pair.find('=');
     std::string key, value;
-    if (!decode(pair.substr(0, eq), &key)) return false;
-    if (eq != std::string_view::npos && !decode(pair.substr(eq + 1), &value)) return false;
+    if (!decode(pair.substr(0, eq), &key, true)) return false;
+    if (eq != std::string_view::npos && !decode(pair.substr(eq + 1), &value, true)) return false;
     request->query[key] = value;
   }
   return true;

@@ -30,9 +30,10 @@ struct Response {
   std::string cache_control;  // the Cache-Control header, or "" for none
 };
 
-// Splits "path?a=1&b=x%20y" into the request's path and decoded query map. Returns false when
-// the target is not an origin-form path, a %-escape is malformed, or a decoded path, name or
-// value is not valid UTF-8 (so every string a handler sees can be echoed in JSON).
+// Splits "path?a=1&b=x%20y" into the request's path and decoded query map ('+' is a space in the
+// query only). Returns false when the target is not an origin-form path, a %-escape is
+// malformed, or a decoded path, name or value is not valid UTF-8 (so every string a handler sees
+// can be echoed in JSON).
 bool parse_target(std::string_view target, Request* request);
 
 }  // namespace repose::api

@@ -60,6 +60,15 @@ TEST(ParseTarget, DecodesPathAndQuery) {
   EXPECT_EQ(r.query.at("y"), "/");
 }
 
+// Issue 30, item 10: '+' in a path decoded as a space, so /v1/measurements/a+b named "a b".
+TEST(ParseTarget, APlusIsASpaceInTheQueryOnly) {
+  Request r;
+  ASSERT_TRUE(parse_target("/v1/measurements/a+b?name=a+b&x=%2B", &r));
+  EXPECT_EQ(r.path, "/v1/measurements/a+b");
+  EXPECT_EQ(r.query.at("name"), "a b");
+  EXPECT_EQ(r.query.at("x"), "+");
+}
+
 TEST(ParseTarget, RejectsMalformedEscapesAndAbsoluteForms) {
   Request r;
   EXPECT_FALSE(parse_target("/v1?x=%4", &r));
