@@ -41,6 +41,12 @@ std::string host_of(std::string_view host_header) {
   return plain ? lower(name) : std::string{};
 }
 
+std::vector<std::string> loopback_host_names(const std::string& bound) {
+  std::vector<std::string> names = {"127.0.0.1", "localhost", "::1"};
+  if (std::find(names.begin(), names.end(), bound) == names.end()) names.push_back(bound);
+  return names;
+}
+
 std::optional<Response> cross_site_refusal(const Request& request,
                                            const std::vector<std::string>& allowed_hosts) {
   if (!allowed_hosts.empty()) {

@@ -18,6 +18,10 @@ namespace repose::api {
 // "LocalHost:8080" -> "localhost", "[::1]:80" -> "::1". "" when the value is not a host[:port].
 std::string host_of(std::string_view host_header);
 
+// The names a Host header may give for a server bound to the loopback address `bound`
+// ("127.0.0.1", "localhost", "::1", and `bound` itself when it is another loopback address).
+std::vector<std::string> loopback_host_names(const std::string& bound);
+
 // The refusal of a state-changing request that a web page on another origin could have sent, or
 // nullopt when it may proceed:
 // - 403 host_not_allowed when `allowed_hosts` is not empty and the Host header (required) names

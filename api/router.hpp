@@ -67,13 +67,12 @@ class Router {
   void set_error_log(std::function<void(const std::string&)> log) { error_log_ = std::move(log); }
 
   // Finds the route, fills request.path_params, checks auth and (on mutating routes) the
-  // request's Origin and Host, runs the handler and turns every
-  // exception into the JSON error format: an ApiError as it says, a full disk 507 and a busy
-  // database 503 (both retryable), anything else 500. A GET's 200 answer carries an ETag and
-  // Cache-Control: no-cache, and becomes a 304 with no body when If-None-Match names its tag
-  // (api/etag.hpp). Messages of unexpected failures (SQL text,
-  // file names) go to the error log, never to the client. Never throws. *pattern receives the
-  // matched pattern (for metrics), or "unmatched".
+  // request's Origin and Host, runs the handler and turns every exception into the JSON error
+  // format: an ApiError as it says, a full disk 507 and a busy database 503 (both retryable),
+  // anything else 500. A GET's 200 answer carries an ETag and Cache-Control: no-cache, and
+  // becomes a 304 with no body when If-None-Match names its tag (api/etag.hpp). Messages of
+  // unexpected failures (SQL text, file names) go to the error log, never to the client. Never
+  // throws. *pattern receives the matched pattern (for metrics), or "unmatched".
   Response dispatch(Request& request, std::string* pattern = nullptr) const noexcept;
 
   // Whether the route this request names is long_running (false when none matches).

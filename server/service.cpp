@@ -5,7 +5,6 @@
 
 #include <boost/asio/ip/address.hpp>
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -14,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "api/cross_site.hpp"
 #include "api/diagnosis_routes.hpp"
 #include "api/job_routes.hpp"
 #include "api/model_routes.hpp"
@@ -171,12 +171,8 @@ int run_serve(ServeOptions o) {
     router.set_token(token);
     // On loopback a state-changing request must name a loopback host: any other Host is a web
     // page whose domain was rebound to this address (api/cross_site.hpp).
-    if (address.is_loopback()) {
-      std::vector<std::string> hosts = {"127.0.0.1", "localhost", "::1"};
-      if (std::find(hosts.begin(), hosts.end(), address.to_string()) == hosts.end())
-        hosts.push_back(address.to_string());
-      router.set_allowed_hosts(std::move(hosts));
-    }
+    if (address.is_loopback())
+      router.set_allowed_hosts(api::loopback_host_names(address.to_string()));
     router.set_error_log([](const std::string& line) { service::log_line(line); });
 
     HttpServer http(router, metrics, o.log_requests);

@@ -37,7 +37,7 @@ class CrossSite : public ServiceFixture {
     ServiceFixture::SetUp();
     add_job_routes(router_, *context_);
     add_result_routes(router_, *context_);
-    router_.set_allowed_hosts({"127.0.0.1", "localhost", "::1"});
+    router_.set_allowed_hosts(loopback_host_names("127.0.0.1"));
   }
   Response send(const std::string& method, const std::string& target, const std::string& body,
                 const std::string& host, const std::string& origin,
