@@ -16,14 +16,18 @@ class ApiError : public std::runtime_error {
       : std::runtime_error(message),
         status_(status),
         code_(std::move(code)),
+        message_(std::move(message)),
         field_(std::move(field)) {}
   int status() const { return status_; }
   const std::string& code() const { return code_; }
+  // The whole message: what() is a C string and ends at the first NUL a request's text put in it.
+  const std::string& message() const { return message_; }
   const std::string& field() const { return field_; }
 
  private:
   int status_;
   std::string code_;
+  std::string message_;
   std::string field_;
 };
 
@@ -31,7 +35,7 @@ class ApiError : public std::runtime_error {
 Response error_response(int status, const std::string& code, const std::string& message,
                         const std::string& field = {});
 inline Response error_response(const ApiError& e) {
-  return error_response(e.status(), e.code(), e.what(), e.field());
+  return error_response(e.status(), e.code(), e.message(), e.field());
 }
 
 }  // namespace repose::api

@@ -3,11 +3,25 @@
 #include <sstream>
 
 namespace repose::api {
+namespace {
+
+// The method label: one of HTTP's registered methods, or "other". A label is kept forever, so
+// it must come from a closed set; the request line's method is the client's to choose.
+const std::string& method_label(const std::string& method) {
+  static const std::string kMethods[] = {"GET",     "HEAD",    "POST",  "PUT",  "DELETE",
+                                         "CONNECT", "OPTIONS", "TRACE", "PATCH"};
+  static const std::string kOther = "other";
+  for (const std::string& m : kMethods)
+    if (m == method) return m;
+  return kOther;
+}
+
+}  // namespace
 
 void Metrics::record(const std::string& method, const std::string& route, int status,
                      double seconds) {
   std::lock_guard lock(mutex_);
-  ++requests_[{method, route, status}];
+  ++requests_[{method_label(method), route, status}];
   for (std::size_t i = 0; i < kLatencyBucketsS.size(); ++i) {
     if (seconds <= kLatencyBucketsS[i]) {
       ++buckets_[i];

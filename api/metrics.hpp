@@ -20,6 +20,8 @@ class Metrics {
   static constexpr std::array<double, 12> kLatencyBucketsS = {
       0.0001, 0.00025, 0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.5, 2.5};
 
+  // Counts one answered request. `route` is the matched pattern (a closed set); a method that is
+  // not one of HTTP's registered methods is counted as "other", so no label grows without bound.
   void record(const std::string& method, const std::string& route, int status, double seconds);
   void set_particle_steps_per_s(double value) { particle_steps_per_s_.store(value); }
   void add_refit() { refits_.fetch_add(1); }

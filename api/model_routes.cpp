@@ -167,6 +167,10 @@ Response post_calibrate(ServiceContext& ctx, const Request& request) {
     throw ApiError(422, "out_of_range",
                    "at most " + std::to_string(kMaxBatchPoints) + " measurements", "measurements");
   }
+  // A model with covariate terms reads them at every measurement, as a prediction does.
+  const auto covariates = covariate_names(active->model);
+  std::set<std::string> allowed(covariates.begin(), covariates.end());
+  for (const ParamDoc* f : {&rpm_param(), &aor_param(), &sd_field()}) allowed.insert(f->name);
   std::vector<model::Observation> measured;
   for (std::size_t i = 0; i < it->size(); ++i) {
     const auto& m = (*it)[i];
@@ -174,11 +178,15 @@ Response post_calibrate(ServiceContext& ctx, const Request& request) {
     if (!m.is_object()) {
       throw ApiError(400, "bad_request", where + " must be an object", "measurements");
     }
-    check_keys(m, {rpm_param().name, aor_param().name, sd_field().name}, where);
+    check_keys(m, allowed, where);
     model::Observation o = query_point(0, 0, json_double(m, rpm_param(), where), d);
     o.aor_deg = json_double(m, aor_param(), where);
     o.sd_deg =
         json_optional_double(m, sd_field(), where).value_or(sd_field().fallback.get<double>());
+    const ParamDoc& range = covariates_param();
+    for (const auto& name : covariates) {
+      o.covariates[name] = json_double(m, name, *range.min, *range.max, where);
+    }
     measured.push_back(o);
   }
   const auto c = model::calibrate(active->model, measured, options);
@@ -261,8 +269,12 @@ nlohmann::json predict_body_schema() {
 
 nlohmann::json calibrate_body_schema() {
   using namespace schema;
-  Json measurements = array(fields_schema({rpm_param(), aor_param(), sd_field()}),
-                            "AoR measured at drum speeds, in the drum of drum_diameter_m");
+  Json measurement = fields_schema({rpm_param(), aor_param(), sd_field()});
+  measurement["additionalProperties"] =
+      described(param_schema(covariates_param())["additionalProperties"],
+                "a covariate the model's extra terms read, required when it has such terms");
+  Json measurements =
+      array(measurement, "AoR measured at drum speeds, in the drum of drum_diameter_m");
   measurements["minItems"] = 1;
   measurements["maxItems"] = kMaxBatchPoints;
   Json s =

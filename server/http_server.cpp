@@ -40,6 +40,16 @@ constexpr auto kListenerStopTimeout = std::chrono::seconds(5);
 
 class Session;
 
+// Every line of a header a client may repeat, joined as one comma-separated list (RFC 9110 5.3).
+std::string joined_lines(const http::request<http::string_body>& req, http::field field) {
+  std::string out;
+  for (auto [it, end] = req.equal_range(field); it != end; ++it) {
+    if (!out.empty()) out += ", ";
+    out += std::string(it->value());
+  }
+  return out;
+}
+
 // What the listener and every session share. The registry lets stop() reach open sessions (see
 // Session::stop for what each then does).
 struct Shared {
@@ -140,16 +150,24 @@ class Session : public std::enable_shared_from_this<Session> {
     request.method = head_ ? "GET" : method_;
     std::string pattern = "unmatched";
     api::Response response;
+    const auto hosts = req.equal_range(http::field::host);
+    const auto host_lines = std::distance(hosts.first, hosts.second);
     if (!api::parse_target(target_, &request)) {
       response = api::error_response(
           400, "bad_request",
           "malformed request target: not an origin-form path, a bad %-escape, or not UTF-8");
+    } else if (host_lines > 1 || (host_lines == 0 && req.version() >= 11)) {
+      // RFC 9112 3.2: an HTTP/1.1 request has exactly one Host line.
+      response = api::error_response(
+          400, "bad_request",
+          host_lines > 1 ? "more than one Host header" : "an HTTP/1.1 request needs a Host header",
+          "Host");
     } else {
       request.body = std::move(req.body());
       request.content_type = std::string(req[http::field::content_type]);
       request.accept = std::string(req[http::field::accept]);
       request.authorization = std::string(req[http::field::authorization]);
-      request.if_none_match = std::string(req[http::field::if_none_match]);
+      request.if_none_match = joined_lines(req, http::field::if_none_match);
       request.host = std::string(req[http::field::host]);
       request.origin = std::string(req[http::field::origin]);
       if (shared_.router.runs_long(request)) return compute(std::move(request), req);

@@ -133,10 +133,11 @@ std::string sql_status(JobStatus status) {
 JobQueue::Inserted insert_job_row(Connection& db, const NewJob& job, bool force) {
   if (!force) {
     Statement q(db.handle(), std::string("SELECT ") + kJobColumns +
-                                 " FROM jobs WHERE spec_hash = ?1 AND status NOT IN (" +
+                                 " FROM jobs WHERE spec_hash = ?1 AND warm_start = ?2"
+                                 " AND cancel_requested = 0 AND status NOT IN (" +
                                  sql_status(JobStatus::kFailed) + "," +
                                  sql_status(JobStatus::kCancelled) + ") ORDER BY id LIMIT 1");
-    q.bind(1, job.spec_hash);
+    q.bind(1, job.spec_hash).bind(2, job.warm_start ? 1 : 0);
     if (q.step()) return {read_job(q), false};
   }
   Statement ins(db.handle(),

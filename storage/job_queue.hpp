@@ -26,8 +26,9 @@ class JobQueue {
     JobRecord job;
     bool created = false;  // false: an identical spec (same hash) already had this job
   };
-  // Queues a job, unless force is false and a job with the same spec hash exists (any status
-  // but failed/cancelled), which is returned instead.
+  // Queues a job, unless force is false and a job of the same identity exists, which is returned
+  // instead: the same spec hash and the same warm_start, not failed or cancelled, and no cancel
+  // requested (a dying job is not an answer).
   Inserted insert(const NewJob& job, bool force);
   std::optional<JobRecord> get(std::int64_t id);
   // Newest first; status filter optional.

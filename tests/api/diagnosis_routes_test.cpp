@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "api/diagnosis_routes.hpp"
+#include "api/model_routes.hpp"
 #include "model/observation.hpp"
 #include "tests/api/service_fixture.hpp"
 
@@ -24,6 +25,7 @@ class DiagnosisRoutes : public ServiceFixture {
   void SetUp() override {
     ServiceFixture::SetUp();
     add_diagnosis_routes(router_, *context_);
+    add_model_routes(router_, *context_);
   }
   Response post_csv(const std::string& name, const std::string& csv) {
     Request r;
@@ -186,6 +188,39 @@ TEST_F(DiagnosisRoutes, DiagnosisAndExtension) {
   ASSERT_EQ(ext.size(), 1u);
   EXPECT_EQ(ext[0].term, "linear(humidity_pct)");
   EXPECT_EQ(json::parse(ext[0].before_json).at("loo_rmse_deg"), dj["before"]["loo_rmse_deg"]);
+}
+
+TEST_F(DiagnosisRoutes, CalibrationWithACovariateModelReadsTheCovariate) {
+  // Issue 30 item 5: calibrating against a model with a covariate term answered 500.
+  ASSERT_EQ(post_csv("plant", humid_csv()).status, 201);
+  const Response e = call("POST", "/v1/model/extend", R"({"dataset":"plant","preset":"quick"})");
+  ASSERT_EQ(e.status, 201) << e.body;
+  const auto version = json::parse(e.body).at("model_version").get<std::int64_t>();
+  const std::string without = R"({"preset":"quick","measurements":[{"rpm":5,"aor_deg":37.3},
+      {"rpm":20,"aor_deg":40.3}]})";
+  const Response missing = call("POST", "/v1/calibrate", without);
+  EXPECT_EQ(missing.status, 400) << missing.body;
+  EXPECT_EQ(json::parse(missing.body)["error"]["field"], "measurements[0].humidity_pct");
+  const std::string with = R"({"preset":"quick","measurements":[
+      {"rpm":5,"aor_deg":37.3,"humidity_pct":50},{"rpm":20,"aor_deg":40.3,"humidity_pct":50}]})";
+  const Response ok = call("POST", "/v1/calibrate", with);
+  ASSERT_EQ(ok.status, 200) << ok.body;
+  EXPECT_TRUE(json::parse(ok.body).at("found").get<bool>());
+  const std::string points =
+      R"(,"measurements":[{"rpm":5,"aor_deg":37.3},{"rpm":20,"aor_deg":40.3}]})";
+  const Response pinned =
+      call("POST", "/v1/calibrate", R"({"model_version":)" + std::to_string(version) + points);
+  EXPECT_EQ(pinned.status, 400) << pinned.body;
+  const Response paper = call("POST", "/v1/calibrate", R"({"model_version":0)" + points);
+  EXPECT_EQ(paper.status, 200) << paper.body;
+}
+
+// Issue 30 item 10: a message quoting a name with a NUL in it ended at the NUL.
+TEST_F(DiagnosisRoutes, AnErrorMessageKeepsTheWholeNameItQuotes) {
+  const Response r = call("GET", "/v1/measurements/hum%00x");
+  EXPECT_EQ(r.status, 404);
+  EXPECT_EQ(json::parse(r.body)["error"]["message"].get<std::string>(),
+            std::string("no dataset named 'hum\0x'", 24));
 }
 
 TEST_F(DiagnosisRoutes, NoEffectStoresNoVersion) {

@@ -152,7 +152,8 @@ std::int64_t store_version(storage::Store& store, const std::string& preset, dou
 TEST_F(ModelRoutes, PredictionsCanBePinnedToAModelVersion) {
   const auto v1 = store_version(*store_, "quick", 21.0);
   const auto v2 = store_version(*store_, "quick", 23.0);
-  auto newest = std::make_shared<service::ActiveModel>(*service::active_from_record(*store_->model_versions().get(v2)));
+  auto newest = std::make_shared<service::ActiveModel>(
+      *service::active_from_record(*store_->model_versions().get(v2)));
   models_.install(newest);  // quick now answers with v2
   auto aor = [&](const std::string& target) {
     const Response r = call("GET", target);
@@ -175,8 +176,7 @@ TEST_F(ModelRoutes, PredictionsCanBePinnedToAModelVersion) {
   ASSERT_EQ(batch.status, 200) << batch.body;
   EXPECT_NEAR(nlohmann::json::parse(batch.body)["predictions"][0]["aor_deg"].get<double>(),
               paper_eq3(0.5, 0.2, 10, 0.14, 21.0), 1e-6);
-  EXPECT_EQ(aor("/v1/predict/rpm?mu_s=0.5&mu_r=0.2&aor_deg=30&model_version=" +
-                std::to_string(v1))
+  EXPECT_EQ(aor("/v1/predict/rpm?mu_s=0.5&mu_r=0.2&aor_deg=30&model_version=" + std::to_string(v1))
                 .at("model_version"),
             v1);
   EXPECT_EQ(aor("/v1/model?model_version=" + std::to_string(v1)).at("version"), v1);
@@ -199,15 +199,15 @@ TEST_F(ModelRoutes, PredictionsEchoTheDrumAndFlagItsDomain) {
   EXPECT_DOUBLE_EQ(wide.at("drum_diameter_m").get<double>(), 1.0);
   EXPECT_TRUE(wide.at("extrapolation").get<bool>());
   // preset=tiny uses the tiny drum (8 cm), and says so.
-  const auto tiny = nlohmann::json::parse(
-      call("GET", "/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20&preset=tiny").body);
+  const auto tiny =
+      nlohmann::json::parse(call("GET", "/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20&preset=tiny").body);
   EXPECT_DOUBLE_EQ(tiny.at("drum_diameter_m").get<double>(), 0.08);
   EXPECT_TRUE(tiny.at("extrapolation").get<bool>());
 }
 
 TEST_F(ModelRoutes, RpmInverseFlagsAnAnswerOutsideTheFittedDomain) {
-  const auto in = nlohmann::json::parse(
-      call("GET", "/v1/predict/rpm?mu_s=0.8&mu_r=0.35&aor_deg=40").body);
+  const auto in =
+      nlohmann::json::parse(call("GET", "/v1/predict/rpm?mu_s=0.8&mu_r=0.35&aor_deg=40").body);
   ASSERT_TRUE(in.at("reachable").get<bool>());
   EXPECT_FALSE(in.at("extrapolation").get<bool>());
   EXPECT_EQ(in.at("message"), "reachable");
@@ -266,6 +266,20 @@ TEST_F(ModelRoutes, HealthMetricsAndOpenApi) {
   for (const auto& route : router_.routes()) {
     EXPECT_TRUE(doc["paths"].contains(route.pattern)) << route.pattern;
   }
+}
+
+TEST_F(ModelRoutes, MetricsKeepOneLabelForEveryUnregisteredMethod) {
+  // Issue 30 item 4: 1,500 distinct 10 KB method names made /metrics 15 MB.
+  for (int i = 0; i < 1500; ++i) {
+    metrics_.record(std::string(10000, 'X') + std::to_string(i), "unmatched", 405, 0.0001);
+  }
+  metrics_.record("DELETE", "/v1/jobs/{id}", 200, 0.0001);
+  const std::string body = call("GET", "/metrics").body;
+  EXPECT_LT(body.size(), 20000u);
+  EXPECT_NE(body.find("repose_http_requests_total{method=\"other\",route=\"unmatched\",status="
+                      "\"405\"} 1500"),
+            std::string::npos);
+  EXPECT_NE(body.find("method=\"DELETE\""), std::string::npos);
 }
 
 }  // namespace

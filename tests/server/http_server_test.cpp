@@ -113,6 +113,32 @@ TEST_F(HttpServerTest, MalformedRequestsGetAJsonBadRequest) {
   EXPECT_EQ(conn.request("GET", "/echo/%FF").status, 400);
 }
 
+// Issue 30 item 10: an HTTP/1.1 request without Host was answered (RFC 9112 3.2 says 400).
+TEST_F(HttpServerTest, AnHttp11RequestNeedsExactlyOneHostLine) {
+  for (const char* raw :
+       {"GET /echo/x HTTP/1.1\r\n\r\n", "GET /echo/x HTTP/1.1\r\nHost: a\r\nHost: b\r\n\r\n"}) {
+    testing::HttpConnection conn(server_->port());
+    const auto reply = conn.raw(raw);
+    EXPECT_EQ(reply.status, 400) << raw;
+    EXPECT_NE(reply.body.find("\"field\":\"Host\""), std::string::npos) << reply.body;
+  }
+  testing::HttpConnection http10(server_->port());
+  EXPECT_EQ(http10.raw("GET /echo/x HTTP/1.0\r\n\r\n").status, 200);
+}
+
+// Issue 30 item 10: only the first If-None-Match line counted.
+TEST_F(HttpServerTest, EveryIfNoneMatchLineCounts) {
+  testing::HttpConnection conn(server_->port());
+  const auto get = conn.request("GET", "/echo/x", {}, {{"Connection", "keep-alive"}});
+  ASSERT_EQ(get.status, 200);
+  const std::string etag = get.headers.at("etag");
+  const auto again = conn.raw(
+      "GET /echo/x HTTP/1.1\r\nHost: 127.0.0.1\r\nIf-None-Match: \"other\"\r\n"
+      "If-None-Match: " +
+      etag + "\r\n\r\n");
+  EXPECT_EQ(again.status, 304);
+}
+
 TEST_F(HttpServerTest, StopAnswersEveryRequestAlreadyReceived) {
   constexpr int kClients = 6;
   std::atomic<int> answered{0}, failed{0};

@@ -94,6 +94,34 @@ TEST_F(StoreTest, FailedJobIsNotReusedForSameHash) {
   EXPECT_TRUE(b.created);
 }
 
+TEST_F(StoreTest, AJobWhoseCancelWasRequestedIsNotReusedForTheSameHash) {
+  Store store(path_);
+  auto a = store.jobs().insert(job("x"), false);
+  ASSERT_TRUE(store.jobs().claim_next());
+  ASSERT_EQ(store.jobs().request_cancel(a.job.id), JobQueue::CancelOutcome::kRequested);
+  auto b = store.jobs().insert(job("x"), false);
+  EXPECT_TRUE(b.created);
+  EXPECT_NE(b.job.id, a.job.id);
+  EXPECT_FALSE(b.job.cancel_requested);
+}
+
+TEST_F(StoreTest, WarmStartIsPartOfAJobsIdentity) {
+  Store store(path_);
+  NewJob warm = job("x");
+  warm.warm_start = true;
+  auto cold = store.jobs().insert(job("x"), false);
+  auto w1 = store.jobs().insert(warm, false);
+  auto w2 = store.jobs().insert(warm, false);
+  auto cold_again = store.jobs().insert(job("x"), false);
+  EXPECT_TRUE(w1.created);
+  EXPECT_NE(w1.job.id, cold.job.id);
+  EXPECT_TRUE(w1.job.warm_start);
+  EXPECT_FALSE(w2.created);
+  EXPECT_EQ(w2.job.id, w1.job.id);
+  EXPECT_FALSE(cold_again.created);
+  EXPECT_EQ(cold_again.job.id, cold.job.id);
+}
+
 TEST_F(StoreTest, ClaimsOldestFirstAndOnlyOnce) {
   Store store(path_);
   auto a = store.jobs().insert(job("a"), false).job.id;
