@@ -6,8 +6,9 @@
 Starts `BINARY serve` on 127.0.0.1 (a free port, a fresh SQLite file in a temporary folder, one
 worker with one thread), queues one legitimate tiny job, then sends
 
-  1. every request issue 12 names (D1, D2, D3, D5, D6) and issue 30's cross-site writes (X1),
-     each refused with 403, and
+  1. every request issue 12 names (D1, D2, D3, D5, D6), issue 30's cross-site writes (X1),
+     each refused with 403, and the rest of its probe (P2: long method names, then /metrics
+     must stay under 64 KB; HTTP/1.1 without Host; a NUL in a name), and
   2. a seeded, reproducible set of generated hostile requests: mutated targets, garbage query
      parameters, JSON and CSV bodies that are each invalid by construction, malformed HTTP,
      non-HTTP bytes, and in-range predictions,
@@ -45,7 +46,7 @@ import tempfile
 import time
 
 from generator import Generator
-from issue_requests import cross_site_cases, issue_cases
+from issue_requests import cross_site_cases, issue_cases, probe_two_cases
 from judging import Case, judge
 from raw_http import clip, exchange, http_request, strict_json
 from server_process import Server, SetupError, exit_text
@@ -148,6 +149,16 @@ class HostileTest:
 
     # checks
 
+    def check_metrics(self):
+        """After the probe's long method names, /metrics stays small (it grew 10 KB a name)."""
+        case = Case("check", "GET /metrics", http_request("GET", "/metrics"))
+        answer = self.exchange(case)
+        if answer is None:
+            return
+        if answer.status != 200 or len(answer.body) > 64 * 1024:
+            self.violation("metrics", case, f"status {answer.status}, {len(answer.body)} bytes "
+                           "after the long method names (at most 64 KB)", answer)
+
     def check_health(self):
         case = Case("health", "GET /v1/health", http_request("GET", "/v1/health"))
         answer = self.exchange(case)
@@ -224,7 +235,8 @@ class HostileTest:
         started = time.monotonic()
         self.post_legit_job()
         self.issue_answers = [(case, self.send(case))
-                              for case in issue_cases() + cross_site_cases()]
+                              for case in issue_cases() + cross_site_cases() + probe_two_cases()]
+        self.check_metrics()
         self.check_health()
         self.check_store("after the issue's requests")
         self.cancel_strays()
@@ -269,8 +281,15 @@ class HostileTest:
         print(f"  health: {self.health_checks} checks, slowest {self.slowest_health * 1e3:.1f} ms;"
               f" slowest request {self.slowest[0] * 1e3:.1f} ms ({self.slowest[1][:80]})")
         print("  issue 12's requests:")
+        repeated = collections.Counter()  # numbered cases ("..., #N") print once, with a count
         for case, answer in self.issue_answers:
-            print(f"    {case.group} {case.label[:76]:76} -> {short(answer)}")
+            stem, numbered, _ = case.label.partition(", #")
+            repeated[stem] += 1
+            if not numbered or repeated[stem] == 1:
+                print(f"    {case.group} {case.label[:76]:76} -> {short(answer)}")
+        for stem, n in repeated.items():
+            if n > 1:
+                print(f"    ({n} cases '{stem}, #N' in all; the first is shown)")
         if not self.violations:
             print("hostile_requests: no violations")
             return

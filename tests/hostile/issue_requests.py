@@ -1,5 +1,5 @@
-"""The requests issue 12 names (D1, D2, D3, D5, D6) and issue 30's cross-site writes (X1), for the
-hostile-request test (hostile_requests.py)."""
+"""The requests issue 12 names (D1, D2, D3, D5, D6), issue 30's cross-site writes (X1) and the rest
+of its probe (P2), for the hostile-request test (hostile_requests.py)."""
 from judging import Case
 from raw_http import http_request
 
@@ -92,3 +92,24 @@ def cross_site_cases():
 
 
 LEGIT_JOB_X1 = b'{"preset":"tiny","mu_s":0.31,"mu_r":0.1,"rpm":20}'
+
+
+METHOD_NAMES_P2 = 200  # distinct 10 KB method names; each once was a /metrics label kept forever
+
+
+def probe_two_cases():
+    """Issue 30, items 4 and 10: distinct long method names (answered 4xx, counted under one
+    label: hostile_requests.py checks the size of /metrics after them), an HTTP/1.1 request with
+    no Host or two, and a name with a NUL in it."""
+    cases = [Case("P2", f"a 10 KB method name, #{i}",
+                  http_request(b"X" * 10000 + b"%d" % i, "/v1/health"))
+             for i in range(METHOD_NAMES_P2)]
+    no_host = b"GET /v1/health HTTP/1.1\r\nConnection: close\r\n\r\n"
+    two_hosts = (b"GET /v1/health HTTP/1.1\r\nHost: 127.0.0.1\r\nHost: evil.example\r\n"
+                 b"Connection: close\r\n\r\n")
+    return cases + [
+        Case("P2", "HTTP/1.1 without Host", no_host, status=400),
+        Case("P2", "HTTP/1.1 with two Host lines", two_hosts, status=400),
+        Case("P2", "GET /v1/measurements/hum%00x", http_request("GET", "/v1/measurements/hum%00x"),
+             status=404),
+    ]
