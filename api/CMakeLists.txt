@@ -25,6 +25,7 @@ add_library(repose_api STATIC
   presets.cpp
   query.cpp
   param_doc.cpp
+  result_identity.cpp
   result_routes.cpp
   router.cpp
   system_routes.cpp

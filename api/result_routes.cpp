@@ -1,6 +1,6 @@
 #include "api/result_routes.hpp"
 
-#include <cstdio>
+#include <charconv>
 
 #include "api/error.hpp"
 #include "api/job_json.hpp"
@@ -8,17 +8,29 @@
 #include "api/json_schema.hpp"
 #include "api/presets.hpp"
 #include "api/query.hpp"
+#include "api/result_identity.hpp"
 #include "api/results_csv.hpp"
+#include "engine/contact/model.hpp"
 #include "engine/drum/spec.hpp"
 
 namespace repose::api {
 namespace {
 
 constexpr std::int64_t kMaxResultsPage = 100000;
+constexpr std::size_t kMaxReasons = 20;  // rows an import answer says it could not restore
 
-// The columns of the results CSV, written by GET /v1/results and read by the import.
+// The columns of the results CSV, written by GET /v1/results and read by the import; the
+// identity columns (api/result_identity.hpp) follow them.
 constexpr const char* kResultsCsvHeader =
     "source,preset,rpm,mu_s,mu_r,aor_deg,aor_sd_deg,drum_diameter_m";
+
+// Appends ",v" with the shortest decimal that reads back to v exactly, so that an exported row
+// re-resolves to the same spec (and hash) on import.
+void append_number(std::string* out, double v) {
+  char text[32];
+  *out += ',';
+  out->append(text, std::to_chars(text, text + sizeof text, v).ptr);
+}
 
 // --- the query parameters the handlers read, and the OpenAPI document lists -------------------
 
@@ -100,7 +112,10 @@ Response import_results(ServiceContext& ctx, const Request& request) {
     throw ApiError(400, "bad_csv", e.what(), e.column_name());
   }
   std::vector<storage::ResultRecord> records;
-  for (const auto& o : csv.observations) {
+  std::vector<storage::JobQueue::Restored> restored;
+  nlohmann::json not_restored = nlohmann::json::array();
+  for (std::size_t i = 0; i < csv.observations.size(); ++i) {
+    const model::Observation& o = csv.observations[i];
     storage::ResultRecord r;
     r.source = "import:" + source;
     r.preset = preset;
@@ -114,24 +129,52 @@ Response import_results(ServiceContext& ctx, const Request& request) {
     r.steady = true;
     r.engine_version = "import:" + source;
     r.contact_law = "external";
+    // A row exported with its identity is restored as its done job, when it resolves to the same
+    // spec here; else it is imported as a plain result and the answer says why.
+    if (const RowIdentity& id = csv.identities[i]; !id.spec_hash.empty()) {
+      r.contact_law = engine::contact_law_label();
+      RestoredRun run = restore_run(preset, id, r);
+      if (run.run) {
+        restored.push_back(std::move(*run.run));
+        continue;
+      }
+      r.contact_law = "external";
+      if (not_restored.size() < kMaxReasons)
+        not_restored.push_back({{"line", csv.lines[i]}, {"why", run.why_not}});
+    }
     records.push_back(r);
   }
-  const auto ids = ctx.store.results().insert_all(records);
-  if (ctx.hooks.results_landed) ctx.hooks.results_landed(preset);
-  return json_response(
-      200,
-      {{"imported", ids.size()}, {"ids", ids}, {"preset", preset}, {"source", "import:" + source}});
+  // One transaction: every row or none.
+  std::vector<storage::JobQueue::Restored> all = std::move(restored);
+  const std::size_t n_restorable = all.size();
+  for (auto& r : records) all.push_back({std::nullopt, std::move(r)});
+  const auto stored = ctx.store.jobs().restore_done(all);
+  std::vector<std::int64_t> ids;
+  std::size_t restored_jobs = 0, already_present = 0;
+  for (std::size_t i = 0; i < stored.size(); ++i) {
+    if (stored[i]) ids.push_back(*stored[i]);
+    if (i < n_restorable) (stored[i] ? restored_jobs : already_present) += 1;
+  }
+  if (ctx.hooks.results_landed && !ids.empty()) ctx.hooks.results_landed(preset);
+  return json_response(200, {{"imported", ids.size()},
+                             {"ids", ids},
+                             {"preset", preset},
+                             {"source", "import:" + source},
+                             {"restored_jobs", restored_jobs},
+                             {"already_present", already_present},
+                             {"not_restored", not_restored}});
 }
 
 }  // namespace
 
 std::string results_to_csv(const std::vector<storage::ResultRecord>& results) {
-  std::string out = std::string(kResultsCsvHeader) + "\n";
-  char line[256];
+  std::string out = std::string(kResultsCsvHeader) + "," + kIdentityCsvHeader + "\n";
   for (const auto& r : results) {
-    std::snprintf(line, sizeof line, ",%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", r.rpm, r.mu_s,
-                  r.mu_r, r.aor_mean_deg, storage::fit_sd_deg(r), r.drum_diameter_m);
-    out += r.source + "," + r.preset + line;
+    out += r.source + "," + r.preset;
+    for (double v : {r.rpm, r.mu_s, r.mu_r, r.aor_mean_deg, storage::fit_sd_deg(r),
+                     r.drum_diameter_m})
+      append_number(&out, v);
+    out += "," + identity_csv_cells(r) + "\n";
   }
   return out;
 }

@@ -22,6 +22,9 @@ constexpr Rule kRules[] = {{"rpm", 0.1, 200.0, false, false},
                            {"aor_sd_deg", 0.01, 90.0, false, false},
                            {"drum_diameter_m", 0.01, 10.0, false, false}};
 
+// The identity columns of an export, in RowIdentity's order (api/result_identity.hpp).
+constexpr const char* kIdentityColumns[] = {"seed", "warm_start", "spec_hash", "engine_version"};
+
 std::string range_text(const Rule& r) {
   std::ostringstream s;
   s << (r.lo_open ? "(" : "[") << r.lo << ", " << r.hi << (r.hi_open ? ")" : "]");
@@ -44,6 +47,7 @@ double checked(const CsvTable& t, std::size_t row, int col, const Rule& r) {
 ResultsCsv parse_results_csv(std::string_view text, ResultsKind kind) {
   std::map<std::string, ColumnType, std::less<>> declared;
   for (const Rule& r : kRules) declared[r.name] = ColumnType::kNumber;
+  for (const char* name : kIdentityColumns) declared[name] = ColumnType::kLabel;
   const CsvTable t = CsvTable::parse(text, declared);
   auto col = [&](const char* name) { return t.index(name); };
   const int c_rpm = col("rpm"), c_fr = col("froude"), c_s = col("mu_s"), c_r = col("mu_r"),
@@ -103,6 +107,14 @@ ResultsCsv parse_results_csv(std::string_view text, ResultsKind kind) {
     o.sd_deg = c_sd >= 0 ? checked(t, row, c_sd, rule("aor_sd_deg")) : 1.0;
     for (std::size_t k = 0; k < cov_cols.size(); ++k)
       o.covariates[out.covariates[k]] = t.number(row, static_cast<std::size_t>(cov_cols[k]));
+    RowIdentity id;
+    std::string* cells[] = {&id.seed, &id.warm_start, &id.spec_hash, &id.engine_version};
+    for (std::size_t k = 0; k < std::size(kIdentityColumns); ++k) {
+      if (const int c = t.index(kIdentityColumns[k]); c >= 0)
+        *cells[k] = t.label(row, static_cast<std::size_t>(c));
+    }
+    if (c_rpm >= 0) id.rpm = t.number(row, static_cast<std::size_t>(c_rpm));
+    out.identities.push_back(std::move(id));
     out.observations.push_back(std::move(o));
     out.lines.push_back(t.line(row));
   }

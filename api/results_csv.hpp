@@ -2,11 +2,13 @@
 //   rpm or froude (one is required; both must agree), mu_s, mu_r, aor_deg,
 //   optional aor_sd_deg (> 0), optional drum_diameter_m (> 0, default 0.14).
 // Every other numeric column becomes a named covariate of each observation (drum_length_m,
-// fill_fraction, humidity, ...); label columns (e.g. `source`) are ignored. For measurements
-// (calibrate) mu_s and mu_r are optional. Errors are CsvError naming line, column and the allowed
-// range. Stateless; thread-safe.
+// fill_fraction, humidity, ...); label columns (e.g. `source`) are ignored, and the identity
+// columns of an export (seed, warm_start, spec_hash, engine_version) are read as text. For
+// measurements (calibrate) mu_s and mu_r are optional. Errors are CsvError naming line, column and
+// the allowed range. Stateless; thread-safe.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,8 +23,17 @@ enum class ResultsKind {
   kMeasurements,  // mu_s and mu_r optional (experiments to calibrate against)
 };
 
+// The identity columns a results export adds to each row (api/result_identity.hpp), as written:
+// empty cells (or no such columns) for a row without one. `rpm` is the rpm cell exactly as read
+// (an observation keeps only its Froude number).
+struct RowIdentity {
+  std::string seed, warm_start, spec_hash, engine_version;
+  std::optional<double> rpm;
+};
+
 struct ResultsCsv {
   std::vector<model::Observation> observations;
+  std::vector<RowIdentity> identities;  // one per observation
   std::vector<std::size_t> lines;       // source line of each observation
   bool has_sd = false;                  // aor_sd_deg given (else sd_deg = 1, unit weights)
   std::vector<std::string> covariates;  // names of the extra numeric columns

@@ -83,6 +83,40 @@ std::vector<double> number_list(const nlohmann::json& grid, const std::string& k
   return out;
 }
 
+// The points a sweep lists one by one ({"points":[{"mu_s","mu_r","rpm"},...]}): a design made
+// elsewhere, or a study's plan posted again to resume it (docs/study.md).
+std::vector<engine::FlowPoint> listed_points(const nlohmann::json& body) {
+  check_keys(body, {"preset", "base", "points"});
+  const auto& list = body["points"];
+  if (!list.is_array() || list.empty()) {
+    throw ApiError(400, "bad_request", "points must be a non-empty array of {mu_s, mu_r, rpm}",
+                   "points");
+  }
+  if (list.size() > kMaxSweepJobs) {
+    throw ApiError(422, "out_of_range",
+                   "a sweep may create at most " + std::to_string(kMaxSweepJobs) + " jobs",
+                   "points");
+  }
+  std::vector<engine::FlowPoint> points;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string where = "points[" + std::to_string(i) + "]";
+    const auto& p = list[i];
+    if (!p.is_object()) throw ApiError(400, "bad_request", where + " must be an object", where);
+    check_keys(p, {"mu_s", "mu_r", "rpm"}, where + ".");
+    double v[3];
+    const char* names[] = {"mu_s", "mu_r", "rpm"};
+    for (int k = 0; k < 3; ++k) {
+      const auto it = p.find(names[k]);
+      const std::string field = where + "." + names[k];
+      if (it == p.end()) throw ApiError(400, "bad_request", "missing field " + field, field);
+      if (!it->is_number()) throw ApiError(400, "bad_request", field + " must be a number", field);
+      v[k] = it->get<double>();
+    }
+    points.push_back({v[0], v[1], v[2]});
+  }
+  return points;
+}
+
 std::vector<engine::FlowPoint> design_points(ServiceContext& ctx, const nlohmann::json& body,
                                              const std::string& preset, double drum_diameter_m) {
   check_keys(body, {"preset", "base", "design", "n", "seed", "box", "force"});
@@ -165,11 +199,14 @@ Response post_sweep(ServiceContext& ctx, const Request& request) {
       for (double s : ms)
         for (double m : mr) points.push_back({s, m, r});
     kind = "grid";
+  } else if (body.contains("points")) {
+    points = listed_points(body);
+    kind = "points";
   } else if (body.contains("design")) {
     points = design_points(ctx, body, preset, base_spec.drum_diameter_m);
     kind = body["design"].get<std::string>();
   } else {
-    throw ApiError(400, "bad_request", "a sweep needs either grid or design", "grid");
+    throw ApiError(400, "bad_request", "a sweep needs one of grid, design or points", "grid");
   }
   // Warm: queue the points as a nearest-neighbour chain, so each can branch from one before it.
   std::vector<std::size_t> order(points.size());
@@ -243,6 +280,12 @@ nlohmann::json sweep_body_schema() {
   Json grid = object({{"mu_s", values("mu_s")}, {"mu_r", values("mu_r")}, {"rpm", values("rpm")}});
   grid["description"] =
       "every combination becomes a job, at most " + std::to_string(kMaxSweepJobs) + " in all";
+  Json point = object({{"mu_s", spec["properties"]["mu_s"]},
+                       {"mu_r", spec["properties"]["mu_r"]},
+                       {"rpm", spec["properties"]["rpm"]}});
+  Json points = array(point, "each point becomes a job, in this order; at most " +
+                                 std::to_string(kMaxSweepJobs));
+  points["minItems"] = 1;
   std::vector<ParamDoc> box;
   for (const BoxField& f : box_fields()) box.push_back(f.doc);
   const Json by_design = {{"if", {{"properties", {{"design", {{"const", design_names()[0]}}}}}}},
@@ -258,6 +301,7 @@ nlohmann::json sweep_body_schema() {
                    "every job warm-starts (see Job.warm_start), and the points are queued as a "
                    "nearest-neighbour chain so that each can branch from one before it")},
         {"grid", grid},
+        {"points", points}, 
         {"design", one_of_strings(design_names(), "a design drawn over `box`")},
         {n_field().name, param_schema(n_field())},
         {seed_field().name, param_schema(seed_field())},
@@ -265,8 +309,14 @@ nlohmann::json sweep_body_schema() {
       {"additionalProperties", false},
       {"oneOf",
        {{{"required", {"grid"}},
-         {"properties", {{"design", false}, {"n", false}, {"seed", false}, {"box", false}}}},
-        {{"required", {"design"}}, {"properties", {{"grid", false}}}, {"allOf", {by_design}}}}}};
+         {"properties",
+          {{"points", false}, {"design", false}, {"n", false}, {"seed", false}, {"box", false}}}},
+        {{"required", {"points"}},
+         {"properties",
+          {{"grid", false}, {"design", false}, {"n", false}, {"seed", false}, {"box", false}}}},
+        {{"required", {"design"}},
+         {"properties", {{"grid", false}, {"points", false}}},
+         {"allOf", {by_design}}}}}};
 }
 
 }  // namespace
@@ -278,8 +328,9 @@ void add_sweep_routes(Router& router, ServiceContext& ctx) {
               [c](const Request& r) { return post_sweep(*c, r); },
               {"Queue a sweep of jobs",
                {},
-               "Either a grid (every combination of mu_s x mu_r x rpm) or a design (paper-grid, "
-               "sobol, lhs, adaptive) of n points over a box; each job is the preset and base "
+               "A grid (every combination of mu_s x mu_r x rpm), a design (paper-grid, "
+               "sobol, lhs, adaptive) of n points over a box, or a list of points (a design made "
+               "elsewhere, or a study's plan posted again); each job is the preset and base "
                "spec with that point. With warm_start, each job rotates on from the nearest "
                "finished warm-start flow of its branch and the points are queued as a chain. At "
                "most " +

@@ -17,9 +17,19 @@ cold and the later speeds branch from it (speeds in the order given; "force": tr
 are not answered by an earlier cold job of the same spec). A later speed that starts before its
 seed's earlier run has finished runs cold; its result's warm_start_job_id is then null.
 
+A study that survives stops (issue 31): --plan FILE posts a plan instead of a design (FILE holds
+{"preset", "base", "points": [{mu_s, mu_r, rpm}...], "replicates": [{mu_s, mu_r, rpm, seed}...]},
+e.g. docs/data/study-quick-plan.json, the points an adaptive design drew), as a sweep of listed
+points and single jobs; posting it again anywhere gives the same jobs. --import CSV first imports
+a results export (GET /v1/results as CSV, with its identity columns) into a fresh STATE: each run
+in it is restored as a done job, so only the runs it lacks are run. --results-out PATH writes the
+results CSV there too each time results land (the file to commit, slice by slice). To resume on a
+new machine: drum_study.py REPOSE NEW_STATE --plan PLAN --import CSV --results-out CSV.
+
 Usage: drum_study.py REPOSE STATE [--n 48] [--seed 16] [--workers N] [--preset quick]
                      [--base JSON] [--replicate 0.8,0.35,5 --replicate-after 0.8,0.35,20]
-                     [--replicate-seeds 5] [--warm-start]"""
+                     [--replicate-seeds 5] [--warm-start] [--plan FILE [--import CSV]]
+                     [--results-out PATH] [--min-fit-results 12]"""
 import argparse
 import json
 import os
@@ -52,7 +62,8 @@ def start(args, state):
     log = open(log_file, "a")
     proc = subprocess.Popen([args.repose, "serve", "--db", str(state / "repose.db"), "--port", "0",
                              "--workers", str(args.workers), "--threads-per-job", "1",
-                             "--min-fit-results", "12"], stdout=log, stderr=subprocess.STDOUT)
+                             "--min-fit-results", str(args.min_fit_results)],
+                            stdout=log, stderr=subprocess.STDOUT)
     deadline = time.time() + 60
     while time.time() < deadline:
         found = re.findall(r"listening on http://127\.0\.0\.1:(\d+)",
@@ -76,22 +87,30 @@ def main():
     p.add_argument("--replicate-after", default="", help="MU_S,MU_R,RPM[,RPM...]")
     p.add_argument("--replicate-seeds", type=int, default=5)
     p.add_argument("--warm-start", action="store_true")
+    p.add_argument("--plan", help="post this plan (points and replicates) instead of a design")
+    p.add_argument("--import", dest="import_csv", help="a results export to restore first")
+    p.add_argument("--results-out", help="also write the results CSV here as results land")
+    p.add_argument("--min-fit-results", type=int, default=12)
     args = p.parse_args()
     base = json.loads(args.base)
     state = Path(args.state)
     state.mkdir(parents=True, exist_ok=True)
     proc, port = start(args, state)
-    replicates = post_replicates(port, args.replicate, args, base, state / "replicates.json")
-    sweep_file = state / "sweep.json"
-    if sweep_file.exists():
-        sweep = json.loads(sweep_file.read_text())
+    if args.plan:
+        sweep, replicates = post_plan(port, args, state)
     else:
-        sweep = post(port, "/v1/sweeps", {"preset": args.preset, "base": base,
-                                          "design": "adaptive", "n": args.n, "seed": args.seed,
-                                          "box": BOX, "warm_start": args.warm_start})
-        sweep_file.write_text(json.dumps(sweep, indent=2) + "\n")
-    replicates += post_replicates(port, args.replicate_after, args, base,
-                                  state / "replicates-after.json")
+        replicates = post_replicates(port, args.replicate, args, base, state / "replicates.json")
+        sweep_file = state / "sweep.json"
+        if sweep_file.exists():
+            sweep = json.loads(sweep_file.read_text())
+        else:
+            sweep = post(port, "/v1/sweeps", {"preset": args.preset, "base": base,
+                                              "design": "adaptive", "n": args.n,
+                                              "seed": args.seed, "box": BOX,
+                                              "warm_start": args.warm_start})
+            sweep_file.write_text(json.dumps(sweep, indent=2) + "\n")
+        replicates += post_replicates(port, args.replicate_after, args, base,
+                                      state / "replicates-after.json")
     t0, landed = time.time(), -1
     try:
         while True:
@@ -102,7 +121,10 @@ def main():
             done = s["counts"].get("done", 0) + s["counts"].get("failed", 0)
             if done != landed:
                 landed = done
-                (state / "results.csv").write_text(results_csv(port, args.preset))
+                csv = results_csv(port, args.preset)
+                (state / "results.csv").write_text(csv)
+                if args.results_out:
+                    Path(args.results_out).write_text(csv)
                 for name, path in (("results", f"/v1/results?preset={args.preset}&limit=1000"),
                                    ("jobs", "/v1/jobs?limit=1000")):
                     (state / f"{name}.json").write_text(json.dumps(get(port, path)) + "\n")
@@ -119,6 +141,32 @@ def main():
     finally:
         proc.terminate()
         proc.wait(60)
+
+
+def post_plan(port, args, state):
+    """Imports --import into a fresh STATE (its runs become done jobs), then posts the plan: its
+    points as one sweep and its replicates as single jobs. Posting a plan again gives back the
+    same jobs (identical specs are one job), so this runs on every start. Returns (sweep, ids)."""
+    plan = json.loads(Path(args.plan).read_text())
+    args.preset = plan["preset"]  # what the results and model files follow
+    imported = state / "imported.json"
+    if args.import_csv and not imported.exists():
+        req = urllib.request.Request(
+            f"http://127.0.0.1:{port}/v1/results/import?preset={plan['preset']}&source=study",
+            Path(args.import_csv).read_bytes(), {"Content-Type": "text/csv"}, method="POST")
+        with urllib.request.urlopen(req, timeout=600) as r:
+            answer = json.loads(r.read())
+        imported.write_text(json.dumps(answer) + "\n")
+        print(f"drum study: imported {args.import_csv}: {answer['restored_jobs']} runs restored, "
+              f"{answer['already_present']} already here, {len(answer['not_restored'])} not "
+              "restorable", flush=True)
+    sweep = post(port, "/v1/sweeps", {"preset": plan["preset"], "base": plan.get("base", {}),
+                                      "points": plan["points"]})
+    (state / "sweep.json").write_text(json.dumps(sweep, indent=2) + "\n")
+    ids = [post(port, "/v1/jobs", dict(plan.get("base", {}), preset=plan["preset"], **job))["id"]
+           for job in plan.get("replicates", [])]
+    (state / "replicates.json").write_text(json.dumps(ids) + "\n")
+    return sweep, ids
 
 
 def post_replicates(port, point, args, base, record):

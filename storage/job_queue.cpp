@@ -274,6 +274,32 @@ std::int64_t JobQueue::complete(std::int64_t id, ResultRecord result, const Seri
   });
 }
 
+std::vector<std::optional<std::int64_t>> JobQueue::restore_done(const std::vector<Restored>& runs) {
+  return db_.with([&](Connection& db) {
+    Transaction tx(db);
+    std::vector<std::optional<std::int64_t>> ids;
+    ids.reserve(runs.size());
+    for (const Restored& run : runs) {
+      if (!run.job) {
+        ids.emplace_back(insert_result_row(db, run.result));
+        continue;
+      }
+      const Inserted job = insert_job_row(db, *run.job, false);
+      if (!job.created) {
+        ids.emplace_back(std::nullopt);
+        continue;
+      }
+      ResultRecord result = run.result;
+      result.job_id = job.job.id;
+      ids.emplace_back(insert_result_row(db, result));
+      move_job(db, job.job.id, JobStatus::kRunning);  // along the table's edges: queued, running,
+      move_job(db, job.job.id, JobStatus::kDone);     // done
+    }
+    tx.commit();
+    return ids;
+  });
+}
+
 void JobQueue::fail(std::int64_t id, const std::string& reason, const Series& series) {
   finish_with_series(db_, id, JobStatus::kFailed, series, ", error = ?2", &reason);
 }

@@ -76,6 +76,18 @@ class JobQueue {
 
   Series series(std::int64_t job_id);
 
+  // A finished run restored from an export (POST /v1/results/import of rows with their identity):
+  // the job as it was posted and the result it gave; without a job, a plain imported result.
+  struct Restored {
+    std::optional<NewJob> job;
+    ResultRecord result;
+  };
+  // Stores all in one transaction: each with a job as a done job with its result, unless a job of
+  // the same identity (see insert) exists, when the row is skipped; each without as a result.
+  // Returns the new result id of each, or nullopt for a skipped one. Restoring the same export
+  // twice stores none of its identified rows the second time.
+  std::vector<std::optional<std::int64_t>> restore_done(const std::vector<Restored>& runs);
+
  private:
   Database& db_;
 };

@@ -95,6 +95,10 @@ struct ResultRecord {
   std::string contact_law;
   std::string spec_json;
   std::string created_at;
+  // Read back, never written: the fill seed of its spec and its job's warm_start flag (both
+  // empty for an imported row without a job), for the identity an export carries.
+  std::optional<std::int64_t> seed;
+  std::optional<bool> job_warm_start;
 };
 
 // The error a fit weights result r by [deg]: its aor_sd_deg (the error of its mean), or for rows

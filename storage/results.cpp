@@ -6,7 +6,9 @@ namespace {
 constexpr const char* kResultColumns =
     "id, job_id, source, preset, mu_s, mu_r, rpm, drum_diameter_m, aor_mean_deg, aor_std_deg, "
     "steady_from_s, steady_to_s, steady, n_particles, wall_time_s, particle_steps_per_s, "
-    "engine_version, contact_law, spec_json, created_at, aor_sd_deg, warm_start_job_id";
+    "engine_version, contact_law, spec_json, created_at, aor_sd_deg, warm_start_job_id, "
+    "CASE WHEN json_valid(spec_json) THEN json_extract(spec_json, '$.seed') END, "
+    "(SELECT warm_start FROM jobs WHERE jobs.id = results.job_id)";
 
 ResultRecord read_result(const Statement& q) {
   ResultRecord r;
@@ -32,6 +34,8 @@ ResultRecord read_result(const Statement& q) {
   r.created_at = q.column_text(19);
   r.aor_sd_deg = q.column_optional_double(20);
   r.warm_start_job_id = q.column_optional_int(21);
+  r.seed = q.column_optional_int(22);
+  if (const auto warm = q.column_optional_int(23)) r.job_warm_start = *warm != 0;
   return r;
 }
 

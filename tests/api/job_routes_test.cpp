@@ -75,6 +75,35 @@ TEST_F(JobRoutes, ASweepReportsOverallProgressAndEta) {
   EXPECT_DOUBLE_EQ(json::parse(call("GET", path).body).at("eta_s").get<double>(), 10.0 + 20.0);
 }
 
+TEST_F(JobRoutes, ASweepOfListedPointsQueuesThemInOrderAndNamesABadOne) {
+  const Response posted = call("POST", "/v1/sweeps",
+                               R"({"preset":"tiny","points":[{"mu_s":0.3,"mu_r":0.1,"rpm":20},
+                                   {"mu_s":0.7,"mu_r":0.25,"rpm":12.5}]})");
+  ASSERT_EQ(posted.status, 202) << posted.body;
+  const json created = json::parse(posted.body);
+  EXPECT_EQ(created["kind"], "points");
+  ASSERT_EQ(created["job_ids"].size(), 2u);
+  const json second =
+      json::parse(call("GET", "/v1/jobs/" + std::to_string(created["job_ids"][1].get<int>())).body);
+  EXPECT_DOUBLE_EQ(second["spec"]["mu_s"].get<double>(), 0.7);
+  EXPECT_DOUBLE_EQ(second["spec"]["rpm"].get<double>(), 12.5);
+  // Posted again, the same points are the same jobs.
+  const json again =
+      json::parse(call("POST", "/v1/sweeps",
+                       R"({"preset":"tiny","points":[{"mu_s":0.3,"mu_r":0.1,"rpm":20},
+                                          {"mu_s":0.7,"mu_r":0.25,"rpm":12.5}]})")
+                      .body);
+  EXPECT_EQ(again["job_ids"], created["job_ids"]);
+  const Response missing =
+      call("POST", "/v1/sweeps", R"({"preset":"tiny","points":[{"mu_s":0.3,"mu_r":0.1}]})");
+  EXPECT_EQ(missing.status, 400);
+  EXPECT_EQ(json::parse(missing.body)["error"]["field"], "points[0].rpm");
+  const Response both = call("POST", "/v1/sweeps",
+                             R"({"preset":"tiny","design":"sobol","n":2,
+                                 "points":[{"mu_s":0.3,"mu_r":0.1,"rpm":20}]})");
+  EXPECT_EQ(both.status, 400);
+}
+
 TEST_F(JobRoutes, AJobAsksForAWarmStartWithABoolean) {
   const Response warm = call("POST", "/v1/jobs", R"({"preset":"tiny","warm_start":true})");
   ASSERT_EQ(warm.status, 202) << warm.body;
