@@ -20,6 +20,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include <sys/resource.h>
+
 #include "api/error.hpp"
 #include "service/log.hpp"
 
@@ -39,6 +41,26 @@ constexpr auto kStopGrace = std::chrono::milliseconds(200);  // for a request on
 constexpr auto kListenerStopTimeout = std::chrono::seconds(5);
 
 class Session;
+
+// Open connections: past kMaxConnections (or the file-descriptor limit less kFdReserve, when that
+// is lower) each new one makes idle connections close; past the cap + kConnectionsOverCap a new
+// one gets a 503 and is closed. An accept that fails (no descriptor left) waits kAcceptBackoff.
+constexpr std::size_t kMaxConnections = 1024;
+constexpr std::size_t kFdReserve = 96;  // the database, the workers' files, logs, the backlog
+constexpr std::size_t kConnectionsOverCap = 32;
+constexpr std::size_t kIdleClosedAtOnce = 16;
+constexpr auto kAcceptBackoff = std::chrono::milliseconds(50);
+
+std::size_t connection_cap() {
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_NOFILE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY)
+    return kMaxConnections;
+  const auto fds = static_cast<std::size_t>(limit.rlim_cur);
+  const std::size_t usable = fds > 2 * (kFdReserve + kConnectionsOverCap)
+                                 ? fds - kFdReserve - kConnectionsOverCap
+                                 : fds / 2;
+  return std::min(kMaxConnections, usable);
+}
 
 // Every line of a header a client may repeat, joined as one comma-separated list (RFC 9110 5.3).
 std::string joined_lines(const http::request<http::string_body>& req, http::field field) {
@@ -321,19 +343,68 @@ class Listener : public std::enable_shared_from_this<Listener> {
 
   void on_accept(beast::error_code ec, tcp::socket socket) {
     if (!acceptor_.is_open()) return;
-    if (!ec) start_session(std::move(socket));
+    if (ec) {
+      // Out of file descriptors (or memory): the connection stays in the backlog and accepting
+      // again at once fails again, so free idle connections and wait before the next try.
+      close_idle_sessions();
+      backoff_.expires_after(kAcceptBackoff);
+      backoff_.async_wait([self = shared_from_this()](beast::error_code) { self->do_accept(); });
+      return;
+    }
+    start_session(std::move(socket));
     do_accept();
   }
 
   void start_session(tcp::socket socket) {
+    const std::size_t open = open_sessions();
+    if (open >= connection_cap_) close_idle_sessions();
+    if (open >= connection_cap_ + kConnectionsOverCap) return refuse(std::move(socket));
     beast::error_code ignored;
     socket.set_option(tcp::no_delay(true), ignored);
     std::make_shared<Session>(std::move(socket), shared_)->run();
   }
 
+  std::size_t open_sessions() {
+    std::lock_guard lock(shared_.mutex);
+    return shared_.sessions.size();
+  }
+
+  // Asks some open connections to close if idle (Session::stop: one between requests closes
+  // after kStopGrace; one being answered, or with a request arriving, stays).
+  void close_idle_sessions() {
+    std::vector<std::shared_ptr<Session>> some;
+    {
+      std::lock_guard lock(shared_.mutex);
+      for (auto& [key, weak] : shared_.sessions) {
+        if (some.size() == kIdleClosedAtOnce) break;
+        if (auto session = weak.lock()) some.push_back(std::move(session));
+      }
+    }
+    for (auto& session : some) session->stop();
+  }
+
+  // Far over the cap: a short 503 without reading the request, then the connection is closed.
+  static void refuse(tcp::socket socket) {
+    static const std::string answer = [] {
+      const std::string body =
+          "{\"error\":{\"code\":\"busy\",\"field\":null,\"message\":\"too many open "
+          "connections; retry in a second\"}}";
+      return "HTTP/1.1 503 Service Unavailable\r\nContent-Type: application/json\r\n"
+             "Retry-After: 1\r\nConnection: close\r\nContent-Length: " +
+             std::to_string(body.size()) + "\r\n\r\n" + body;
+    }();
+    beast::error_code ec;
+    socket.non_blocking(true, ec);
+    socket.write_some(net::buffer(answer), ec);
+    socket.shutdown(tcp::socket::shutdown_both, ec);
+    socket.close(ec);
+  }
+
   net::io_context& ioc_;
   tcp::acceptor acceptor_;
   Shared& shared_;
+  net::steady_timer backoff_{acceptor_.get_executor()};
+  const std::size_t connection_cap_ = connection_cap();
 };
 
 }  // namespace

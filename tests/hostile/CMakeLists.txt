@@ -7,3 +7,10 @@ add_test(NAME hostile_requests
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile_requests.py
                  $<TARGET_FILE:repose> --seed 12 --count 20000)
 set_tests_properties(hostile_requests PROPERTIES LABELS slow TIMEOUT 300)
+
+# Idle connections at the file-descriptor limit (issue 30, item 9): the server neither spins nor
+# stops answering health.
+add_test(NAME fd_limit
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fd_limit_test.py
+                 $<TARGET_FILE:repose>)
+set_tests_properties(fd_limit PROPERTIES LABELS slow TIMEOUT 120)
