@@ -12,6 +12,26 @@ Database::Database(const std::string& path)
   db_->exec("PRAGMA synchronous=FULL");
   db_->exec("PRAGMA foreign_keys=ON");
   schema_version_ = migrate(*db_);
+  for (int i = 0; i < kReaders; ++i) {
+    readers_.push_back(std::make_unique<Connection>(path));
+    readers_.back()->exec("PRAGMA query_only=ON");
+    idle_.push_back(readers_.back().get());
+  }
+}
+
+Database::Lease::Lease(Database& database) : db(database) {
+  std::unique_lock lock(db.readers_mutex_);
+  db.reader_free_.wait(lock, [&] { return !db.idle_.empty(); });
+  connection = db.idle_.back();
+  db.idle_.pop_back();
+}
+
+Database::Lease::~Lease() {
+  {
+    std::lock_guard lock(db.readers_mutex_);
+    db.idle_.push_back(connection);
+  }
+  db.reader_free_.notify_one();
 }
 
 void Database::set_size_limit(std::int64_t bytes) {

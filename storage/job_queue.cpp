@@ -159,12 +159,12 @@ JobQueue::Inserted JobQueue::insert(const NewJob& job, bool force) {
 }
 
 std::optional<JobRecord> JobQueue::get(std::int64_t id) {
-  return db_.with([&](Connection& db) { return get_job_row(db, id); });
+  return db_.read([&](Connection& db) { return get_job_row(db, id); });
 }
 
 std::vector<JobRecord> JobQueue::list(std::optional<JobStatus> status, std::int64_t limit,
                                       std::int64_t offset) {
-  return db_.with([&](Connection& db) {
+  return db_.read([&](Connection& db) {
     std::string sql = std::string("SELECT ") + kJobColumns + " FROM jobs";
     if (status) sql += " WHERE status = ?3";
     sql += " ORDER BY id DESC LIMIT ?1 OFFSET ?2";
@@ -178,7 +178,7 @@ std::vector<JobRecord> JobQueue::list(std::optional<JobStatus> status, std::int6
 }
 
 std::map<JobStatus, std::int64_t> JobQueue::count_by_status() {
-  return db_.with([&](Connection& db) {
+  return db_.read([&](Connection& db) {
     std::map<JobStatus, std::int64_t> out;
     for (JobStatus s : all_job_statuses()) out[s] = 0;
     Statement q(db.handle(), "SELECT status, COUNT(*) FROM jobs GROUP BY status");
@@ -254,7 +254,7 @@ bool JobQueue::retry_or_fail(std::int64_t id, const std::string& reason, int max
 }
 
 bool JobQueue::cancel_requested(std::int64_t id) {
-  return db_.with([&](Connection& db) {
+  return db_.read([&](Connection& db) {
     Statement q(db.handle(), "SELECT cancel_requested FROM jobs WHERE id = ?1");
     q.bind(1, id);
     return q.step() && q.column_int(0) != 0;
@@ -349,7 +349,7 @@ std::vector<JobRecord> JobQueue::running_placed() {
 }
 
 Series JobQueue::series(std::int64_t job_id) {
-  return db_.with([&](Connection& db) {
+  return db_.read([&](Connection& db) {
     Statement q(db.handle(), "SELECT t_s, aor_deg FROM series WHERE job_id = ?1 ORDER BY idx");
     q.bind(1, job_id);
     Series s;

@@ -3,8 +3,8 @@
 // failed or cancelled; a running job can also go back to queued (graceful stop, crash recovery).
 // Every status change is one row of the transition table in job_queue.cpp; a change a job's
 // current status does not allow leaves the row untouched.
-// Thread-safe: every call takes the Database lock for its statements; claim_next() hands each
-// queued job to exactly one caller.
+// Thread-safe: writes take the Database write lock, reads a reading connection; claim_next()
+// hands each queued job to exactly one caller.
 #pragma once
 
 #include <cstdint>

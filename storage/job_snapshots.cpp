@@ -56,7 +56,7 @@ void JobSnapshots::put(std::int64_t job_id, const JobSnapshot& snapshot) {
 }
 
 std::optional<JobSnapshot> JobSnapshots::latest(std::int64_t job_id) {
-  return db_.with([&](Connection& db) -> std::optional<JobSnapshot> {
+  return db_.read([&](Connection& db) -> std::optional<JobSnapshot> {
     Statement q(db.handle(),
                 "SELECT t_s, drum_diameter_m, n_particles, particles FROM job_snapshots "
                 "WHERE job_id = ?1");

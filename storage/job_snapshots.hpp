@@ -1,6 +1,6 @@
 // JobSnapshots: the latest particle state (records.hpp's JobSnapshot) of each job, kept for the
 // dashboard's picture of the bed: one row per job, replaced by every newer state, deleted with
-// its job. Thread-safe: every call takes the Database lock.
+// its job. Thread-safe: writes take the Database write lock, reads a reading connection.
 #pragma once
 
 #include <cstdint>

@@ -42,7 +42,7 @@ std::optional<DatasetRecord> MeasurementDatasets::insert(DatasetRecord d) {
 }
 
 std::optional<DatasetRecord> MeasurementDatasets::get(const std::string& name) {
-  return db_.with([&](Connection& db) -> std::optional<DatasetRecord> {
+  return db_.read([&](Connection& db) -> std::optional<DatasetRecord> {
     Statement q(db.handle(),
                 "SELECT id, name, format, body, n, columns_json, created_at FROM "
                 "measurement_datasets WHERE name = ?1");
@@ -53,7 +53,7 @@ std::optional<DatasetRecord> MeasurementDatasets::get(const std::string& name) {
 }
 
 std::vector<DatasetRecord> MeasurementDatasets::list() {
-  return db_.with([&](Connection& db) {
+  return db_.read([&](Connection& db) {
     Statement q(db.handle(),
                 "SELECT id, name, format, '', n, columns_json, created_at FROM "
                 "measurement_datasets ORDER BY id");
@@ -83,7 +83,7 @@ ExtensionRecord MeasurementDatasets::insert_extension(ModelVersionRecord* m, Ext
 }
 
 std::vector<ExtensionRecord> MeasurementDatasets::list_extensions(std::int64_t dataset_id) {
-  return db_.with([&](Connection& db) {
+  return db_.read([&](Connection& db) {
     Statement q(db.handle(),
                 "SELECT id, dataset_id, baseline, term, model_version_id, before_json, "
                 "after_json, diagnosis_json, created_at FROM model_extensions WHERE dataset_id = "

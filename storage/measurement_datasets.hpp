@@ -1,6 +1,7 @@
 // MeasurementDatasets: named measured datasets (arbitrary columns, kept as posted) and the model
 // extensions the closed loop found on them (tables of migration 2, storage/schema.cpp).
-// Every write is one transaction. Thread-safe: every call takes the Database lock.
+// Every write is one transaction. Thread-safe: writes take the Database write lock, reads a
+// reading connection.
 #pragma once
 
 #include <cstdint>

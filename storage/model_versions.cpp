@@ -62,7 +62,7 @@ ModelVersionRecord ModelVersions::insert(ModelVersionRecord record) {
 }
 
 std::vector<ModelVersionRecord> ModelVersions::list(const std::string& preset) {
-  return db_.with([&](Connection& db) {
+  return db_.read([&](Connection& db) {
     return select_models(db, preset.empty() ? "ORDER BY id" : "WHERE preset = ?1 ORDER BY id",
                          [&](Statement& q) {
                            if (!preset.empty()) q.bind(1, preset);
@@ -71,7 +71,7 @@ std::vector<ModelVersionRecord> ModelVersions::list(const std::string& preset) {
 }
 
 std::optional<ModelVersionRecord> ModelVersions::latest(const std::string& preset) {
-  auto rows = db_.with([&](Connection& db) {
+  auto rows = db_.read([&](Connection& db) {
     return select_models(db, "WHERE preset = ?1 ORDER BY id DESC LIMIT 1",
                          [&](Statement& q) { q.bind(1, preset); });
   });
@@ -80,7 +80,7 @@ std::optional<ModelVersionRecord> ModelVersions::latest(const std::string& prese
 }
 
 std::optional<ModelVersionRecord> ModelVersions::get(std::int64_t id) {
-  auto rows = db_.with([&](Connection& db) {
+  auto rows = db_.read([&](Connection& db) {
     return select_models(db, "WHERE id = ?1", [&](Statement& q) { q.bind(1, id); });
   });
   if (rows.empty()) return std::nullopt;

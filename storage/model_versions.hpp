@@ -1,7 +1,7 @@
 // ModelVersions: every model a preset has answered predictions with, one row per version (ids
 // grow; a row never changes). Written by service::publish_model only, read at start-up, for the
 // version history and for predictions pinned to a version.
-// Thread-safe: every call takes the Database lock for its statements.
+// Thread-safe: writes take the Database write lock, reads a reading connection.
 #pragma once
 
 #include <cstdint>

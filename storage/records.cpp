@@ -5,7 +5,11 @@
 namespace repose::storage {
 
 double fit_sd_deg(const ResultRecord& r) {
-  return std::max(r.aor_sd_deg.value_or(r.aor_std_deg), kMinFitSdDeg);
+  return fit_sd_deg(r.aor_sd_deg, r.aor_std_deg);
+}
+
+double fit_sd_deg(std::optional<double> aor_sd_deg, double aor_std_deg) {
+  return std::max(aor_sd_deg.value_or(aor_std_deg), kMinFitSdDeg);
 }
 
 std::string_view to_string(JobStatus status) {

@@ -102,6 +102,7 @@ struct ResultRecord {
 // not get infinite weight.
 inline constexpr double kMinFitSdDeg = 0.1;
 double fit_sd_deg(const ResultRecord& r);
+double fit_sd_deg(std::optional<double> aor_sd_deg, double aor_std_deg);
 
 // One fitted model; the JSON fields hold arrays/objects as text.
 struct ModelVersionRecord {

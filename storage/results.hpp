@@ -1,6 +1,7 @@
 // Results: the steady-state AoR results, one per finished engine job or imported row. Rows are
 // never changed once written; fits read them by preset (fidelities never mix).
-// Thread-safe: every call takes the Database lock for its statements.
+// Thread-safe: writes take the Database's write lock, reads a reading connection (never waiting
+// for a write).
 #pragma once
 
 #include <cstdint>
@@ -13,20 +14,43 @@
 
 namespace repose::storage {
 
+// What a fit reads of one result: its id and the numbers its observation is made of (rpm,
+// drum diameter in m, frictions, mean AoR and the sd it is weighted by, fit_sd_deg, in deg).
+struct FitRow {
+  std::int64_t id = 0;
+  double rpm = 0, drum_diameter_m = 0, mu_s = 0, mu_r = 0, aor_mean_deg = 0, sd_deg = 0;
+};
+
 class Results {
  public:
   explicit Results(Database& db) : db_(db) {}
 
   std::int64_t insert(const ResultRecord& result);  // an imported result (job_id empty)
-  std::vector<std::int64_t> insert_all(const std::vector<ResultRecord>& results);  // one txn
+  // All or none, in one transaction with one prepared statement (100 000 rows: well under 1 s).
+  std::vector<std::int64_t> insert_all(const std::vector<ResultRecord>& results);
   std::optional<ResultRecord> for_job(std::int64_t job_id);
   // Oldest first; preset filter optional (empty string: all).
   std::vector<ResultRecord> list(const std::string& preset, std::int64_t limit,
                                  std::int64_t offset);
   std::int64_t count(const std::string& preset);
+  // Every result of a preset, oldest first, as the refit reads them: only the columns a fit needs
+  // (200 000 rows in a fraction of a second; writes go on meanwhile).
+  std::vector<FitRow> fit_rows(const std::string& preset);
 
  private:
   Database& db_;
+};
+
+// Inserts result rows with one prepared statement on a connection whose write lock (and
+// transaction) the caller holds. Not thread-safe: used by one caller inside with().
+class ResultInserter {
+ public:
+  explicit ResultInserter(Connection& db);
+  std::int64_t insert(const ResultRecord& result);  // the new row's id
+
+ private:
+  Connection& db_;
+  Statement q_;
 };
 
 // Inserts one row on a connection whose lock (and transaction) the caller holds: for the job

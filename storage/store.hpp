@@ -1,9 +1,10 @@
 // Store: the service's durable state in one SQLite file, as one object per table group that all
-// share the file's Database (one connection, one lock): the job queue, results, model versions,
-// sweeps, measurement datasets and the jobs' latest particle snapshots. Every write is one
-// transaction; a call returns after its commit. Thread-safe: every member may be used from any
-// thread (statements are serialised on the Database's mutex; each call is a few statements, well
-// under a millisecond).
+// share the file's Database (one writing connection, a few reading ones): the job queue, results,
+// model versions, sweeps, measurement datasets and the jobs' latest particle snapshots. Every
+// write is one transaction; a call returns after its commit. Thread-safe: every member may be
+// used from any thread (writes are serialised on the Database's write lock, each a few statements
+// well under a millisecond, a 100 000-row import a fraction of a second; reads never wait for
+// them).
 #pragma once
 
 #include <cstdint>

@@ -36,7 +36,7 @@ SweepRecord Sweeps::create(const std::string& kind, const std::string& request_j
 }
 
 std::optional<SweepRecord> Sweeps::get(std::int64_t id) {
-  return db_.with([&](Connection& db) -> std::optional<SweepRecord> {
+  return db_.read([&](Connection& db) -> std::optional<SweepRecord> {
     Statement q(db.handle(),
                 "SELECT id, kind, request_json, created_at FROM sweeps WHERE id = ?1");
     q.bind(1, id);
@@ -54,7 +54,7 @@ std::optional<SweepRecord> Sweeps::get(std::int64_t id) {
 }
 
 std::map<JobStatus, std::int64_t> Sweeps::count_jobs_by_status(std::int64_t sweep_id) {
-  return db_.with([&](Connection& db) {
+  return db_.read([&](Connection& db) {
     std::map<JobStatus, std::int64_t> out;
     for (JobStatus s : all_job_statuses()) out[s] = 0;
     Statement q(db.handle(),
@@ -82,7 +82,7 @@ Sweeps::Progress Sweeps::progress(std::int64_t sweep_id) {
       "  (SELECT AVG(r.wall_time_s) FROM results r JOIN sweep_jobs t ON t.job_id = r.job_id "
       "   WHERE t.sweep_id = ?1) "
       "FROM sweep_jobs s JOIN jobs j ON j.id = s.job_id WHERE s.sweep_id = ?1";
-  return db_.with([&](Connection& db) {
+  return db_.read([&](Connection& db) {
     Progress p;
     Statement q(db.handle(), sql);
     q.bind(1, sweep_id);

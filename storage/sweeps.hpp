@@ -1,6 +1,6 @@
 // Sweeps: a named group of jobs posted together (a grid, a Sobol or an adaptive design), with
 // where its jobs stand for an overall progress and ETA. The jobs themselves live in the JobQueue.
-// Thread-safe: every call takes the Database lock for its statements.
+// Thread-safe: writes take the Database write lock, reads a reading connection.
 #pragma once
 
 #include <cstdint>
