@@ -10,6 +10,7 @@
 #include "model/fit.hpp"
 #include "service/log.hpp"
 #include "service/refit/publish.hpp"
+#include "service/thread_priority.hpp"
 
 namespace repose::service {
 namespace {
@@ -71,6 +72,7 @@ void RefitLoop::stop() {
 }
 
 void RefitLoop::run() {
+  lower_this_thread_priority();
   std::unique_lock lock(mutex_);
   while (true) {
     wake_.wait(lock, [&] { return stopping_ || !dirty_.empty(); });
@@ -97,7 +99,8 @@ bool RefitLoop::refit(const std::string& preset) {
   // the base form is refitted to the results and the extension's terms are carried onto it.
   const auto current = models_.get(preset);
   const bool extended = current->version != 0 && !current->model.form.terms.empty();
-  const auto results = store_.results().list(preset, 1'000'000, 0);
+  const auto started = std::chrono::steady_clock::now();
+  const auto results = store_.results().fit_rows(preset);
   if (static_cast<int>(results.size()) < min_results_) {
     log_line("refit " + preset + ": " + std::to_string(results.size()) + " results, need " +
              std::to_string(min_results_) + "; the reference model keeps answering");
@@ -105,18 +108,20 @@ bool RefitLoop::refit(const std::string& preset) {
   }
   std::vector<model::Observation> data;
   std::vector<std::int64_t> ids;
+  data.reserve(results.size());
+  ids.reserve(results.size());
   for (const auto& r : results) {
     model::Observation o;
     o.froude = model::froude_from_rpm(r.rpm, r.drum_diameter_m);
     o.mu_s = r.mu_s;
     o.mu_r = r.mu_r;
     o.aor_deg = r.aor_mean_deg;
-    o.sd_deg = storage::fit_sd_deg(r);
+    o.sd_deg = r.sd_deg;
     o.drum_diameter_m = r.drum_diameter_m;
     data.push_back(o);
     ids.push_back(r.id);
   }
-  const auto started = std::chrono::steady_clock::now();
+  const auto fitting = std::chrono::steady_clock::now();
   model::FitOptions options;
   options.model_name = "fit:" + preset;
   model::Model fitted = model::fit(model::base_form(), data, options);
@@ -128,15 +133,20 @@ bool RefitLoop::refit(const std::string& preset) {
     return false;
   }
 
+  const auto storing = std::chrono::steady_clock::now();
   const Published published = publish_model(
       store_, models_, fitted, {preset, static_cast<std::int64_t>(fitted.stats.n), ids, nullptr});
   if (on_published_) on_published_();
-  char tail[128];
-  std::snprintf(
-      tail, sizeof tail, ": version %lld from %zu results, chi2/dof %.3g, %.0f ms",
-      static_cast<long long>(published.version.id), data.size(), fitted.stats.chi2_dof,
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
-          .count());
+  const auto ms = [](auto from, auto to) {
+    return std::chrono::duration<double, std::milli>(to - from).count();
+  };
+  const auto done = std::chrono::steady_clock::now();
+  char tail[160];
+  std::snprintf(tail, sizeof tail,
+                ": version %lld from %zu results, chi2/dof %.3g, %.0f ms (read %.0f, fit %.0f, "
+                "store %.0f)",
+                static_cast<long long>(published.version.id), data.size(), fitted.stats.chi2_dof,
+                ms(started, done), ms(started, fitting), ms(fitting, storing), ms(storing, done));
   log_line("refit " + preset + tail);
   return true;
 }

@@ -4,6 +4,9 @@
 // (service/refit/publish.hpp): stored as a new model version, then installed in the registry. A preset
 // with fewer than min_results results keeps the reference model (version 0); a preset whose model
 // was extended with covariate terms (closed loop) keeps that model.
+// The rows are read on a reading connection (Results::fit_rows; no write waits for it), the fit
+// holds no lock, and only the publication is a (short) write. The loop's thread runs at
+// background priority (service/thread_priority.hpp).
 // Thread-safe: schedule() may be called from any thread; start() and stop() from the owning
 // thread; refit() runs on the loop's thread (or on the caller's, in tests). mutex_ guards dirty_
 // and stopping_; the fit itself runs without it.
