@@ -1,5 +1,6 @@
 #include "api/result_routes.hpp"
 
+#include <chrono>
 #include <cstdio>
 
 #include "api/error.hpp"
@@ -10,11 +11,16 @@
 #include "api/query.hpp"
 #include "api/results_csv.hpp"
 #include "engine/drum/spec.hpp"
+#include "service/log.hpp"
 
 namespace repose::api {
 namespace {
 
 constexpr std::int64_t kMaxResultsPage = 100000;
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
 
 // The columns of the results CSV, written by GET /v1/results and read by the import.
 constexpr const char* kResultsCsvHeader =
@@ -93,12 +99,19 @@ Response import_results(ServiceContext& ctx, const Request& request) {
   const auto src = param_string(request, source_param());
   const std::string source =
       src ? checked_label(*src, source_param().name) : source_param().fallback.get<std::string>();
+  const auto started = std::chrono::steady_clock::now();
   ResultsCsv csv;
   try {
     csv = parse_results_csv(request.body, ResultsKind::kResults);
   } catch (const CsvError& e) {
     throw ApiError(400, "bad_csv", e.what(), e.column_name());
   }
+  if (csv.observations.size() > static_cast<std::size_t>(kMaxImportRows)) {
+    throw ApiError(422, "too_many_rows",
+                   std::to_string(csv.observations.size()) + " rows; one import holds at most " +
+                       std::to_string(kMaxImportRows) + " (split the file)");
+  }
+  const double parse_ms = ms_since(started);
   std::vector<storage::ResultRecord> records;
   for (const auto& o : csv.observations) {
     storage::ResultRecord r;
@@ -116,7 +129,12 @@ Response import_results(ServiceContext& ctx, const Request& request) {
     r.contact_law = "external";
     records.push_back(r);
   }
+  const auto storing = std::chrono::steady_clock::now();
   const auto ids = ctx.store.results().insert_all(records);
+  char timing[96];
+  std::snprintf(timing, sizeof timing, " rows parsed in %.1f ms, stored in %.1f ms", parse_ms,
+                ms_since(storing));
+  service::log_line("import " + preset + ": " + std::to_string(ids.size()) + timing);
   if (ctx.hooks.results_landed) ctx.hooks.results_landed(preset);
   return json_response(
       200,
@@ -155,10 +173,14 @@ void add_result_routes(Router& router, ServiceContext& ctx) {
               [c](const Request& r) { return import_results(*c, r); },
               {"Import results computed elsewhere (CSV in the `repose fit` format)",
                import_query(),
-               "Every row is checked before any is stored; a refit of the preset follows.",
+               "At most " + std::to_string(kMaxImportRows) +
+                   " rows (422 too_many_rows) in a body of at most 1 MiB (413). Every row is "
+                   "checked before any is stored, and all are stored in one transaction or "
+                   "none; a refit of the preset follows.",
                {200, 422},
                {{"application/json", schema::ref("ImportReport")}},
                {{"text/csv", schema::string(results_csv_format())}}},
+              true,
               true});
 }
 

@@ -3,10 +3,18 @@
 // tagged with its source and the preset/fidelity it belongs to).
 #pragma once
 
+#include <cstdint>
+#include <string>
+#include <vector>
+
 #include "api/router.hpp"
 #include "api/service_context.hpp"
 
 namespace repose::api {
+
+// The most rows one POST /v1/results/import stores (422 too_many_rows beyond). A 1 MiB body holds
+// at most about 130 000 of the shortest rows; 100 000 store in well under a second.
+inline constexpr std::int64_t kMaxImportRows = 100000;
 
 void add_result_routes(Router& router, ServiceContext& context);
 

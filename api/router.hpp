@@ -47,8 +47,8 @@ struct Route {
   Handler handler;
   RouteDoc doc;
   bool mutating = false;  // needs the bearer token when the server has one
-  // Takes seconds of CPU (a leave-one-out diagnosis): the server answers it on a compute thread,
-  // never on an io thread.
+  // Takes seconds of CPU or a long write (a leave-one-out diagnosis, a 100 000-row import): the
+  // server answers it on a compute thread, never on an io thread.
   bool long_running = false;
 };
 

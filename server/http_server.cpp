@@ -22,6 +22,7 @@
 
 #include "api/error.hpp"
 #include "service/log.hpp"
+#include "service/thread_priority.hpp"
 
 namespace repose::server {
 namespace {
@@ -48,7 +49,8 @@ struct Shared {
   const api::Router& router;
   api::Metrics& metrics;
   bool log_requests;
-  // Runs the routes that take seconds of CPU (Route::long_running), so no io thread is held.
+  // Runs the routes that take seconds of CPU or a long write (Route::long_running), so no io
+  // thread is held; its threads run at background priority (service/thread_priority.hpp).
   std::optional<net::thread_pool> compute;
   std::atomic<bool> stopping{false};
   std::mutex mutex;
@@ -166,6 +168,7 @@ class Session : public std::enable_shared_from_this<Session> {
               [self = shared_from_this(), work = net::make_work_guard(stream_.get_executor()),
                request = std::move(request), version = req.version(),
                keep_alive = req.keep_alive()]() mutable {
+                service::lower_this_thread_priority();
                 auto pattern = std::make_shared<std::string>();
                 auto response = std::make_shared<api::Response>(
                     self->shared_.router.dispatch(request, pattern.get()));

@@ -2,7 +2,8 @@
 // reads one request at a time (keep-alive), hands it to the Router as a plain api::Request, writes
 // the response, logs one line and records metrics. Bodies over kMaxBodyBytes get 413, malformed
 // HTTP 400 (then the connection closes). Routes marked long_running (a diagnosis: seconds of
-// CPU) are answered on a pool of compute threads, so io threads only parse, route and write.
+// CPU; a results import: a long write) are answered on a pool of compute threads at background
+// priority, so io threads only parse, route and write, and get a core first.
 // Runs its own io and compute threads; start() and stop() from one controlling thread.
 #pragma once
 
