@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <string>
+
 #include "service_fixture.hpp"
 
 namespace repose::api {
@@ -60,6 +62,41 @@ TEST_F(ResultRoutes, BadCsvAndBadPresetAreRejected) {
   EXPECT_EQ(call("POST", "/v1/results/import?preset=big", "x").status, 422);
   EXPECT_EQ(call("GET", "/v1/results?limit=0").status, 422);
   EXPECT_TRUE(landed_.empty());
+}
+
+// n rows of 9 bytes each ("5,3,1,35\n"): 100 000 of them are 900 KB, the import of issue 30.
+std::string short_rows(std::int64_t n) {
+  std::string csv = "rpm,mu_s,mu_r,aor_deg\n";
+  for (std::int64_t i = 0; i < n; ++i) csv += std::to_string(1 + i % 9) + ",3,1,35\n";
+  return csv;
+}
+
+TEST_F(ResultRoutes, TheLargestImportIsStoredWhole) {
+  Response r = call("POST", "/v1/results/import?preset=quick", short_rows(kMaxImportRows));
+  ASSERT_EQ(r.status, 200) << r.body.substr(0, 300);
+  EXPECT_EQ(nlohmann::json::parse(r.body).at("imported"), kMaxImportRows);
+  EXPECT_EQ(store_->results().count("quick"), kMaxImportRows);
+  EXPECT_EQ(landed_, std::vector<std::string>{"quick"});
+}
+
+TEST_F(ResultRoutes, AnImportOverTheRowLimitIsRefusedNamingItAndStoresNothing) {
+  Response r = call("POST", "/v1/results/import?preset=quick", short_rows(kMaxImportRows + 1));
+  ASSERT_EQ(r.status, 422) << r.body;
+  const auto error = nlohmann::json::parse(r.body).at("error");
+  EXPECT_EQ(error.at("code"), "too_many_rows");
+  EXPECT_NE(error.at("message").get<std::string>().find("at most 100000"), std::string::npos)
+      << error;
+  EXPECT_EQ(store_->results().count(""), 0);
+  EXPECT_TRUE(landed_.empty());
+}
+
+TEST_F(ResultRoutes, ABigImportWithOneBadRowAtTheEndStoresNothing) {
+  call("POST", "/v1/results/import?preset=quick", short_rows(3));
+  Response r = call("POST", "/v1/results/import?preset=quick",
+                    short_rows(kMaxImportRows - 1) + "5,3,1,95\n");  // aor_deg out of range
+  ASSERT_EQ(r.status, 400) << r.body;
+  EXPECT_EQ(nlohmann::json::parse(r.body)["error"]["field"], "aor_deg");
+  EXPECT_EQ(store_->results().count("quick"), 3);  // the earlier rows, untouched
 }
 
 }  // namespace
