@@ -6,8 +6,8 @@
 Starts `BINARY serve` on 127.0.0.1 (a free port, a fresh SQLite file in a temporary folder, one
 worker with one thread), queues one legitimate tiny job, then sends
 
-  1. every request issue 12 names (D1, D2, D3, D5, D6) and issue 30's cross-site writes (X1),
-     each refused with 403, and
+  1. every request issue 12 names (D1, D2, D3, D5, D6), issue 30's cross-site writes (X1), each
+     refused with 403, and its big imports (B1: over the row limit 422, a bad last row 400),
   2. a seeded, reproducible set of generated hostile requests: mutated targets, garbage query
      parameters, JSON and CSV bodies that are each invalid by construction, malformed HTTP,
      non-HTTP bytes, and in-range predictions,
@@ -22,6 +22,8 @@ and checks that
   - GET /v1/health answers 200 within --health-limit-s every --health-every requests;
   - nothing a refused request carried is stored, and /v1/results, /v1/measurements and
     /v1/model/versions answer 200 with JSON;
+  - at the end, a valid import of the largest size (100 000 rows) is stored whole while
+    GET /v1/health, asked every 50 ms meanwhile, answers within --health-limit-s each time;
   - the legitimate job ends `done`, and SIGTERM stops the daemon with exit code 0.
 
 Every request is raw bytes on its own connection (`Connection: close`; nothing re-encodes the
@@ -42,10 +44,12 @@ import dataclasses
 import os
 import sys
 import tempfile
+import threading
 import time
 
 from generator import Generator
-from issue_requests import cross_site_cases, issue_cases
+from issue_requests import (MAX_IMPORT_ROWS, big_import_cases, cross_site_cases, issue_cases,
+                            short_rows)
 from judging import Case, judge
 from raw_http import clip, exchange, http_request, strict_json
 from server_process import Server, SetupError, exit_text
@@ -194,6 +198,42 @@ class HostileTest:
                     exchange(self.server.port, http_request("DELETE", f"/v1/jobs/{job['id']}"),
                              self.args.timeout_s)
 
+    def big_import_under_probes(self):
+        """The largest valid import, stored whole, while health keeps answering in time."""
+        started = time.monotonic()
+        case = Case("B1", f"POST /v1/results/import, {MAX_IMPORT_ROWS} valid rows",
+                    http_request("POST", "/v1/results/import?preset=quick&source=b1",
+                                 short_rows(MAX_IMPORT_ROWS), "text/csv"))
+        answer = []
+        importer = threading.Thread(
+            target=lambda: answer.append(exchange(self.server.port, case.data, 60)))
+        importer.start()
+        health = Case("B1", "GET /v1/health during the import", http_request("GET", "/v1/health"))
+        slowest = 0.0
+        while importer.is_alive():
+            probe = exchange(self.server.port, health.data, self.args.timeout_s)
+            slowest = max(slowest, probe.seconds)
+            if probe.status != 200 or probe.seconds > self.args.health_limit_s:
+                self.violation("big import", health, f"not 200 within {self.args.health_limit_s}"
+                               f" s while {MAX_IMPORT_ROWS} rows were imported", probe)
+                break
+            time.sleep(0.05)
+        importer.join()
+        self.phase_times["big import"] = time.monotonic() - started
+        self.slowest_health = max(self.slowest_health, slowest)
+        try:
+            imported = strict_json(answer[0].body).get("imported")
+        except ValueError:
+            imported = None
+        if answer[0].status != 200 or imported != MAX_IMPORT_ROWS:
+            self.violation("big import", case, f"not 200 with imported {MAX_IMPORT_ROWS}",
+                           answer[0])
+        total = (self.get_json("/v1/results?preset=quick&limit=1", "after the big import")
+                 or {}).get("total")
+        if total != MAX_IMPORT_ROWS:
+            self.violation("big import", case, f"{total} quick results stored, not "
+                           f"{MAX_IMPORT_ROWS}")
+
     def post_legit_job(self):
         answer = exchange(self.server.port, http_request("POST", "/v1/jobs", LEGIT_JOB,
                                                          "application/json"), self.args.timeout_s)
@@ -224,7 +264,7 @@ class HostileTest:
         started = time.monotonic()
         self.post_legit_job()
         self.issue_answers = [(case, self.send(case))
-                              for case in issue_cases() + cross_site_cases()]
+                              for case in issue_cases() + cross_site_cases() + big_import_cases()]
         self.check_health()
         self.check_store("after the issue's requests")
         self.cancel_strays()
@@ -253,6 +293,7 @@ class HostileTest:
 
         self.check_store("at the end")
         self.cancel_strays()
+        self.big_import_under_probes()
         self.wait_legit_job()
         code = self.server.stop()
         if code != 0:
@@ -268,7 +309,7 @@ class HostileTest:
         print("  answers: " + ", ".join(f"{k}: {v}" for k, v in sorted(self.statuses.items())))
         print(f"  health: {self.health_checks} checks, slowest {self.slowest_health * 1e3:.1f} ms;"
               f" slowest request {self.slowest[0] * 1e3:.1f} ms ({self.slowest[1][:80]})")
-        print("  issue 12's requests:")
+        print("  the issues' requests:")
         for case, answer in self.issue_answers:
             print(f"    {case.group} {case.label[:76]:76} -> {short(answer)}")
         if not self.violations:

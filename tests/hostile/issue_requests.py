@@ -1,5 +1,5 @@
-"""The requests issue 12 names (D1, D2, D3, D5, D6) and issue 30's cross-site writes (X1), for the
-hostile-request test (hostile_requests.py)."""
+"""The requests issue 12 names (D1, D2, D3, D5, D6), issue 30's cross-site writes (X1) and its big
+imports (B1), for the hostile-request test (hostile_requests.py)."""
 from judging import Case
 from raw_http import http_request
 
@@ -88,6 +88,32 @@ def cross_site_cases():
               "application/json", ("Origin: http://evil.example:8080",), "evil.example:8080"),
         write("a JSON job naming another Host, no Origin", "POST", "/v1/jobs", LEGIT_JOB_X1,
               "application/json", (), "evil.example"),
+    ]
+
+
+# The most rows one import stores (api/result_routes.hpp, kMaxImportRows).
+MAX_IMPORT_ROWS = 100000
+
+
+def short_rows(n):
+    """A results CSV of n rows of 9 bytes each: 100 000 of them are 900 KB, as in issue 30."""
+    return b"rpm,mu_s,mu_r,aor_deg\n" + b"".join(
+        b"%d,%d,1,3%d\n" % (1 + i % 9, i % 7, i % 10) for i in range(n))
+
+
+def big_import_cases():
+    """Issue 30, item 2: imports at the row limit that must each be refused whole, before
+    anything is stored (the valid largest import is sent at the end of the test, under load)."""
+    def post(what, body, status):
+        return Case("B1", f"POST /v1/results/import?preset=quick, {what}",
+                    http_request("POST", "/v1/results/import?preset=quick&source=b1", body,
+                                 "text/csv"), status=status)
+
+    return [
+        post(f"{MAX_IMPORT_ROWS + 1} rows (one over the limit)", short_rows(MAX_IMPORT_ROWS + 1),
+             422),
+        post(f"{MAX_IMPORT_ROWS} rows, the last out of range",
+             short_rows(MAX_IMPORT_ROWS - 1) + b"5,3,1,95\n", 400),
     ]
 
 
