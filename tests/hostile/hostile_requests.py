@@ -89,7 +89,8 @@ class HostileTest:
         once more if it never reached the server. Returns the answer, or None when the server
         died of it."""
         for _ in range(2):
-            answer = exchange(self.server.port, case.data, self.args.timeout_s)
+            answer = exchange(self.server.port, case.data,
+                              max(self.args.timeout_s, case.timeout_s or 0))
             self.history.append((case, answer))
             # A crash shows as a connection closed without an answer, or refused when it came
             # after an answer: give the process a moment to end then.

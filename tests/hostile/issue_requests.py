@@ -103,11 +103,12 @@ def short_rows(n):
 
 def big_import_cases():
     """Issue 30, item 2: imports at the row limit that must each be refused whole, before
-    anything is stored (the valid largest import is sent at the end of the test, under load)."""
+    anything is stored (the valid largest import is sent at the end of the test, under load).
+    Parsing 100 000 rows at background priority can take seconds on a loaded machine: 60 s."""
     def post(what, body, status):
         return Case("B1", f"POST /v1/results/import?preset=quick, {what}",
                     http_request("POST", "/v1/results/import?preset=quick&source=b1", body,
-                                 "text/csv"), status=status)
+                                 "text/csv"), status=status, timeout_s=60)
 
     return [
         post(f"{MAX_IMPORT_ROWS + 1} rows (one over the limit)", short_rows(MAX_IMPORT_ROWS + 1),

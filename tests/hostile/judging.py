@@ -14,6 +14,7 @@ class Case:
     data: bytes
     expect: str = "error"  # error | error_or_close | predict
     status: int | None = None  # an exact status the answer must have
+    timeout_s: float | None = None  # the answer's time limit when longer than --timeout-s
 
 
 def error_body_problem(answer):
