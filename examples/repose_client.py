@@ -709,7 +709,9 @@ class Client:
     def post_results_import(self, preset, body, *, source=None):
         """Import results computed elsewhere (CSV in the `repose fit` format).
 
-        Every row is checked before any is stored; a refit of the preset follows.
+        At most 100000 rows (422 too_many_rows) in a body of at most 1 MiB (413). Every row is
+        checked before any is stored, and all are stored in one transaction or none; a refit of the
+        preset follows.
 
         POST /v1/results/import
 
