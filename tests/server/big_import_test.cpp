@@ -82,9 +82,13 @@ TEST_F(BigImport, HealthJobsAndPredictAnswerWhileALargestImportWaitsForTheWriteL
   ForeignWriter writer((dir_ / "t.db").string());
   testing::HttpReply imported;
   std::thread importer([&] {
-    testing::HttpConnection c(server_.port());
-    imported = c.request("POST", "/v1/results/import?preset=quick&source=big", csv,
-                         {{"Content-Type", "text/csv"}});
+    try {  // parsing and storing 100 000 rows under ThreadSanitizer takes well over 30 s
+      testing::HttpConnection c(server_.port(), 600);
+      imported = c.request("POST", "/v1/results/import?preset=quick&source=big", csv,
+                           {{"Content-Type", "text/csv"}});
+    } catch (const std::exception& e) {
+      imported.body = e.what();
+    }
   });
   std::this_thread::sleep_for(300ms);  // the import is read and waits for the lock
   for (int round = 0; round < 3; ++round) {

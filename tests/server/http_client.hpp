@@ -24,7 +24,8 @@ struct HttpReply {
 
 class HttpConnection {
  public:
-  explicit HttpConnection(std::uint16_t port) {
+  // Waits at most receive_timeout_s for each read of an answer.
+  explicit HttpConnection(std::uint16_t port, int receive_timeout_s = 30) {
     fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
     if (fd_ < 0) throw std::runtime_error("socket failed");
     sockaddr_in addr{};
@@ -38,7 +39,7 @@ class HttpConnection {
     }
     int one = 1;
     ::setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-    timeval tv{30, 0};
+    timeval tv{receive_timeout_s, 0};
     ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   }
   ~HttpConnection() {
