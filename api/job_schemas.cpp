@@ -141,7 +141,16 @@ nlohmann::json job_schemas() {
       {"ImportReport", object({{"imported", integer()},
                                {"ids", ids("the stored results")},
                                {"preset", one_of_strings(engine::preset_names())},
-                               {"source", string("import:<source>")}})}};
+                               {"source", string("import:<source>")},
+                               {"restored_jobs", integer("rows restored as done jobs (an export "
+                                                         "with its identity)")},
+                               {"already_present", integer("identified rows whose job exists "
+                                                           "here: not stored again")},
+                               {"not_restored",
+                                array(object({{"line", integer("the CSV line")},
+                                              {"why", string("why its identity did not match")}}),
+                                      "identified rows stored as plain results (at most 20 "
+                                      "listed)")}})}};
 }
 
 }  // namespace repose::api

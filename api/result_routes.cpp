@@ -1,6 +1,8 @@
 #include "api/result_routes.hpp"
 
 #include <charconv>
+#include <chrono>
+#include <cstdio>
 
 #include "api/error.hpp"
 #include "api/job_json.hpp"
@@ -12,12 +14,17 @@
 #include "api/results_csv.hpp"
 #include "engine/contact/model.hpp"
 #include "engine/drum/spec.hpp"
+#include "service/log.hpp"
 
 namespace repose::api {
 namespace {
 
 constexpr std::int64_t kMaxResultsPage = 100000;
 constexpr std::size_t kMaxReasons = 20;  // rows an import answer says it could not restore
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
 
 // The columns of the results CSV, written by GET /v1/results and read by the import; the
 // identity columns (api/result_identity.hpp) follow them.
@@ -105,12 +112,19 @@ Response import_results(ServiceContext& ctx, const Request& request) {
   const auto src = param_string(request, source_param());
   const std::string source =
       src ? checked_label(*src, source_param().name) : source_param().fallback.get<std::string>();
+  const auto started = std::chrono::steady_clock::now();
   ResultsCsv csv;
   try {
     csv = parse_results_csv(request.body, ResultsKind::kResults);
   } catch (const CsvError& e) {
     throw ApiError(400, "bad_csv", e.what(), e.column_name());
   }
+  if (csv.observations.size() > static_cast<std::size_t>(kMaxImportRows)) {
+    throw ApiError(422, "too_many_rows",
+                   std::to_string(csv.observations.size()) + " rows; one import holds at most " +
+                       std::to_string(kMaxImportRows) + " (split the file)");
+  }
+  const double parse_ms = ms_since(started);
   std::vector<storage::ResultRecord> records;
   std::vector<storage::JobQueue::Restored> restored;
   nlohmann::json not_restored = nlohmann::json::array();
@@ -145,6 +159,7 @@ Response import_results(ServiceContext& ctx, const Request& request) {
     records.push_back(r);
   }
   // One transaction: every row or none.
+  const auto storing = std::chrono::steady_clock::now();
   std::vector<storage::JobQueue::Restored> all = std::move(restored);
   const std::size_t n_restorable = all.size();
   for (auto& r : records) all.push_back({std::nullopt, std::move(r)});
@@ -155,6 +170,10 @@ Response import_results(ServiceContext& ctx, const Request& request) {
     if (stored[i]) ids.push_back(*stored[i]);
     if (i < n_restorable) (stored[i] ? restored_jobs : already_present) += 1;
   }
+  char timing[96];
+  std::snprintf(timing, sizeof timing, " rows parsed in %.1f ms, stored in %.1f ms", parse_ms,
+                ms_since(storing));
+  service::log_line("import " + preset + ": " + std::to_string(ids.size()) + timing);
   if (ctx.hooks.results_landed && !ids.empty()) ctx.hooks.results_landed(preset);
   return json_response(200, {{"imported", ids.size()},
                              {"ids", ids},
@@ -171,8 +190,8 @@ std::string results_to_csv(const std::vector<storage::ResultRecord>& results) {
   std::string out = std::string(kResultsCsvHeader) + "," + kIdentityCsvHeader + "\n";
   for (const auto& r : results) {
     out += r.source + "," + r.preset;
-    for (double v : {r.rpm, r.mu_s, r.mu_r, r.aor_mean_deg, storage::fit_sd_deg(r),
-                     r.drum_diameter_m})
+    for (double v :
+         {r.rpm, r.mu_s, r.mu_r, r.aor_mean_deg, storage::fit_sd_deg(r), r.drum_diameter_m})
       append_number(&out, v);
     out += "," + identity_csv_cells(r) + "\n";
   }
@@ -198,10 +217,14 @@ void add_result_routes(Router& router, ServiceContext& ctx) {
               [c](const Request& r) { return import_results(*c, r); },
               {"Import results computed elsewhere (CSV in the `repose fit` format)",
                import_query(),
-               "Every row is checked before any is stored; a refit of the preset follows.",
+               "At most " + std::to_string(kMaxImportRows) +
+                   " rows (422 too_many_rows) in a body of at most 1 MiB (413). Every row is "
+                   "checked before any is stored, and all are stored in one transaction or "
+                   "none; a refit of the preset follows.",
                {200, 422},
                {{"application/json", schema::ref("ImportReport")}},
                {{"text/csv", schema::string(results_csv_format())}}},
+              true,
               true});
 }
 

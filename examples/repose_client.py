@@ -709,7 +709,9 @@ class Client:
     def post_results_import(self, preset, body, *, source=None):
         """Import results computed elsewhere (CSV in the `repose fit` format).
 
-        Every row is checked before any is stored; a refit of the preset follows.
+        At most 100000 rows (422 too_many_rows) in a body of at most 1 MiB (413). Every row is
+        checked before any is stored, and all are stored in one transaction or none; a refit of the
+        preset follows.
 
         POST /v1/results/import
 
@@ -726,7 +728,8 @@ class Client:
                     is a covariate; text columns (e.g. source, preset) are ignored.
 
         Returns:
-            ImportReport (dict): ids, imported, preset, source
+            ImportReport (dict): already_present, ids, imported, not_restored, preset,
+                restored_jobs, source
 
         Raises:
             ApiError: 400, 401, 403, 413, 422, or any other error status
@@ -738,10 +741,11 @@ class Client:
     def post_sweeps(self, body):
         """Queue a sweep of jobs.
 
-        Either a grid (every combination of mu_s x mu_r x rpm) or a design (paper-grid, sobol, lhs,
-        adaptive) of n points over a box; each job is the preset and base spec with that point.
-        With warm_start, each job rotates on from the nearest finished warm-start flow of its
-        branch and the points are queued as a chain. At most 2000 jobs.
+        A grid (every combination of mu_s x mu_r x rpm), a design (paper-grid, sobol, lhs,
+        adaptive) of n points over a box, or a list of points (a design made elsewhere, or a
+        study's plan posted again); each job is the preset and base spec with that point. With
+        warm_start, each job rotates on from the nearest finished warm-start flow of its branch and
+        the points are queued as a chain. At most 2000 jobs.
 
         POST /v1/sweeps
 
@@ -756,6 +760,7 @@ class Client:
                         before
                     grid (dict): every combination becomes a job, at most 2000 in all
                     n (int in [1, 2000]): points to draw (not for paper-grid)
+                    points (list[dict]): each point becomes a job, in this order; at most 2000
                     preset (str, one of "paper", "quick", "coarse", "tiny", default "quick"): the
                         fidelity whose values every field not given takes
                     seed (int in [0, 1000000000000000000], default 1): seed of the design's sampler
