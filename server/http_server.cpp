@@ -340,23 +340,26 @@ class Listener : public std::enable_shared_from_this<Listener> {
 
  private:
   void do_accept() {
+    if (!acceptor_.is_open()) return;
     acceptor_.async_accept(net::make_strand(ioc_),
                            beast::bind_front_handler(&Listener::on_accept, shared_from_this()));
   }
 
   void on_accept(beast::error_code ec, tcp::socket socket) {
-    if (!acceptor_.is_open()) return;
-    if (ec) {
-      // Out of file descriptors (or memory): the connection stays in the backlog and accepting
-      // again at once fails again, so free idle connections and wait before the next try.
-      close_idle_sessions();
-      backoff_.expires_after(kAcceptBackoff);
-      backoff_.async_wait([self = shared_from_this()](beast::error_code) { self->do_accept(); });
-      return;
+    if (!ec) {
+      // Also once stop() has closed the acceptor: a connection accepted just before is answered
+      // like any other (its request may be on its way); dropping the socket would reset it.
+      start_session(std::move(socket));
+      return do_accept();
     }
-    start_session(std::move(socket));
-    do_accept();
+    if (!acceptor_.is_open()) return;
+    // Out of file descriptors (or memory): the connection stays in the backlog and accepting
+    // again at once fails again, so free idle connections and wait before the next try.
+    close_idle_sessions();
+    backoff_.expires_after(kAcceptBackoff);
+    backoff_.async_wait([self = shared_from_this()](beast::error_code) { self->do_accept(); });
   }
+
 
   void start_session(tcp::socket socket) {
     const std::size_t open = open_sessions();
