@@ -47,8 +47,8 @@ std::vector<std::string> loopback_host_names(const std::string& bound) {
   return names;
 }
 
-std::optional<Response> cross_site_refusal(const Request& request,
-                                           const std::vector<std::string>& allowed_hosts) {
+std::optional<Response> host_refusal(const Request& request,
+                                     const std::vector<std::string>& allowed_hosts) {
   if (!allowed_hosts.empty()) {
     const std::string host = host_of(request.host);
     if (host.empty() ||
@@ -57,10 +57,16 @@ std::optional<Response> cross_site_refusal(const Request& request,
       for (const std::string& h : allowed_hosts) names += (names.empty() ? "" : ", ") + h;
       return error_response(403, "host_not_allowed",
                             "Host '" + request.host + "' is not a name of this server (allowed: " +
-                                names + "); state-changing requests must name it",
+                                names + "); a request must name it",
                             "Host");
     }
   }
+  return std::nullopt;
+}
+
+std::optional<Response> cross_site_refusal(const Request& request,
+                                           const std::vector<std::string>& allowed_hosts) {
+  if (auto refused = host_refusal(request, allowed_hosts)) return refused;
   if (!request.origin.empty()) {
     const std::string origin = lower(request.origin);
     const std::string self = lower(request.host);

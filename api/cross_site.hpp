@@ -22,10 +22,15 @@ std::string host_of(std::string_view host_header);
 // ("127.0.0.1", "localhost", "::1", and `bound` itself when it is another loopback address).
 std::vector<std::string> loopback_host_names(const std::string& bound);
 
+// The refusal of any request, reads included, through DNS rebinding (a page whose own domain
+// was re-resolved to 127.0.0.1 reads what it fetches): 403 host_not_allowed when `allowed_hosts`
+// is not empty and the Host header (required) names none of them; else nullopt.
+std::optional<Response> host_refusal(const Request& request,
+                                     const std::vector<std::string>& allowed_hosts);
+
 // The refusal of a state-changing request that a web page on another origin could have sent, or
 // nullopt when it may proceed:
-// - 403 host_not_allowed when `allowed_hosts` is not empty and the Host header (required) names
-//   none of them (DNS rebinding);
+// - host_refusal's;
 // - 403 cross_origin when an Origin header is present and is not http:// or https:// followed by
 //   the request's own Host ("null" included: sandboxed frames, file: pages).
 std::optional<Response> cross_site_refusal(const Request& request,

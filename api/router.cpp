@@ -118,6 +118,8 @@ Response Router::dispatch(Request& request, std::string* pattern) const noexcept
   }
   if (found->mutating) {
     if (auto refused = cross_site_refusal(request, allowed_hosts_)) return std::move(*refused);
+  } else if (auto refused = host_refusal(request, allowed_hosts_)) {
+    return std::move(*refused);
   }
   const std::string route = found->method + " " + found->pattern;
   try {

@@ -58,16 +58,16 @@ class Router {
   // Requires `Authorization: Bearer <token>` on mutating routes (empty token: no auth).
   void set_token(std::string token) { token_ = std::move(token); }
   bool has_token() const { return !token_.empty(); }
-  // Refuses state-changing requests a web page could have sent (api/cross_site.hpp): a foreign
-  // Origin always, and a Host naming none of `hosts` when `hosts` is not empty (a server on
-  // loopback passes its loopback names: DNS rebinding).
+  // Refuses requests a web page could have sent (api/cross_site.hpp): a state-changing one with a
+  // foreign Origin always, and any one whose Host names none of `hosts` when `hosts` is not
+  // empty (a server on loopback passes its loopback names: DNS rebinding, which reads too).
   void set_allowed_hosts(std::vector<std::string> hosts) { allowed_hosts_ = std::move(hosts); }
 
   // Where internal failures are reported in full (the client gets only a reference to them).
   void set_error_log(std::function<void(const std::string&)> log) { error_log_ = std::move(log); }
 
-  // Finds the route, fills request.path_params, checks auth and (on mutating routes) the
-  // request's Origin and Host, runs the handler and turns every exception into the JSON error
+  // Finds the route, fills request.path_params, checks auth, the Host and (on mutating routes)
+  // the request's Origin, runs the handler and turns every exception into the JSON error
   // format: an ApiError as it says, a full disk 507 and a busy database 503 (both retryable),
   // anything else 500. A GET's 200 answer carries an ETag and Cache-Control: no-cache, and
   // becomes a 304 with no body when If-None-Match names its tag (api/etag.hpp). Messages of

@@ -52,7 +52,9 @@ class CrossSite : public ServiceFixture {
     return router_.dispatch(r);
   }
   std::int64_t total(const std::string& target) {
-    return json::parse(call("GET", target).body).at("total").get<std::int64_t>();
+    return json::parse(send("GET", target, "", "127.0.0.1:8080", "").body)
+        .at("total")
+        .get<std::int64_t>();
   }
 };
 
@@ -99,9 +101,22 @@ TEST_F(CrossSite, CurlScriptsAndTheDashboardStillWrite) {
   EXPECT_EQ(total("/v1/jobs"), 4);
 }
 
-TEST_F(CrossSite, ReadsAreNotRefused) {
-  const Response r = send("GET", "/v1/jobs", "", "evil.example", "http://evil.example");
+// Issue 30: a rebinding page reads what it fetches (it is same-origin to itself), so the Host
+// check covers reads too.
+TEST_F(CrossSite, AReadThroughDnsRebindingIsRefused) {
+  const Response r = send("GET", "/v1/jobs", "", "evil.example:8080", "http://evil.example:8080");
+  EXPECT_EQ(r.status, 403) << r.body;
+  EXPECT_EQ(error_of(r).at("code"), "host_not_allowed");
+  EXPECT_EQ(send("GET", "/v1/results", "", "evil.example", "").status, 403);
+}
+
+// A page on another site fetching http://127.0.0.1 names this server's Host; the browser hides
+// the answer from it (the server never sends Access-Control-Allow-Origin), so the read itself is
+// not refused.
+TEST_F(CrossSite, ACrossSiteReadNamingThisHostIsAnsweredWithoutCors) {
+  const Response r = send("GET", "/v1/jobs", "", "127.0.0.1:8080", "http://evil.example");
   EXPECT_EQ(r.status, 200) << r.body;
+  EXPECT_EQ(send("GET", "/v1/jobs", "", "localhost:8080", "").status, 200);
 }
 
 }  // namespace
