@@ -62,6 +62,9 @@ Json fitted_model() {
        {"converged", boolean()},
        {"iterations", integer()},
        {"message", string()},
+       {"fill_sd_deg",
+        number("the fill-to-fill sd added in quadrature to every run's error (0: none)")},
+       {"error_model", string("which error the fit weighted by, and why")},
        {"domain", described(domain, "the ranges it was fitted over")},
        {"provenance", string()}});
 }

@@ -507,9 +507,9 @@ class Client:
 
         Returns:
             Model (dict): at_bound, chi2, chi2_dof, coefficients, converged, covariance, dof,
-                domain, fitted_at, fixed, form, iterations, message, model, n, preset, prior,
-                provenance, regularised, requested_preset, residual_sd_deg, rmse_deg, stderr,
-                stderr_scaled, version, weighted
+                domain, error_model, fill_sd_deg, fitted_at, fixed, form, iterations, message,
+                model, n, preset, prior, provenance, regularised, requested_preset,
+                residual_sd_deg, rmse_deg, stderr, stderr_scaled, version, weighted
 
         Raises:
             ApiError: 400, 404, 422, or any other error status

@@ -8,6 +8,7 @@ add_library(repose_model STATIC
   diagnosis_step.cpp
   effects.cpp
   extension.cpp
+  fill_error.cpp
   fit.cpp
   fitted_model.cpp
   form.cpp

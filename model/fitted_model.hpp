@@ -45,6 +45,10 @@ struct FitStats {
   bool converged = false;
   int iterations = 0;
   std::string message;  // convergence / warnings in words
+  // The error each observation was weighted by (model/fill_error.hpp): the fill-to-fill sd added
+  // in quadrature to every stated error [deg] (0: the stated errors alone), and why, in words.
+  double fill_sd_deg = 0.0;
+  std::string error_model;
 };
 
 struct Model {

@@ -166,6 +166,8 @@ json model_to_json(const Model& m) {
           {"converged", s.converged},
           {"iterations", s.iterations},
           {"message", s.message},
+          {"fill_sd_deg", s.fill_sd_deg},
+          {"error_model", s.error_model},
           {"domain",
            {{"froude", range_json(m.domain.froude)},
             {"mu_s", range_json(m.domain.mu_s)},
@@ -230,6 +232,8 @@ Model model_from_json(const json& j) {
   s.converged = j.value("converged", false);
   s.iterations = j.value("iterations", 0);
   s.message = j.value("message", std::string());
+  s.fill_sd_deg = j.value("fill_sd_deg", 0.0);
+  s.error_model = j.value("error_model", std::string());
   const json& dom = need(j, "domain", "model");
   m.domain.froude = range_from(need(dom, "froude", "model.domain"), "model.domain.froude");
   m.domain.mu_s = range_from(need(dom, "mu_s", "model.domain"), "model.domain.mu_s");

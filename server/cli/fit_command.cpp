@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/results_csv.hpp"
+#include "model/fill_error.hpp"
 #include "model/fit.hpp"
 #include "model/model_json.hpp"
 #include "server/cli/commands.hpp"
@@ -47,6 +48,7 @@ void print_text(const model::Model& m) {
   std::cout << "domain: Fr [" << d.froude.lo << ", " << d.froude.hi << "], mu_s [" << d.mu_s.lo
             << ", " << d.mu_s.hi << "], mu_r [" << d.mu_r.lo << ", " << d.mu_r.hi << "]\n";
   std::cout << s.message << "\n";
+  if (!s.error_model.empty()) std::cout << "errors: " << s.error_model << "\n";
 }
 
 void run(const FitArgs& a) {
@@ -65,7 +67,11 @@ void run(const FitArgs& a) {
         " free parameters with an error estimate: give at least " + std::to_string(free + 1) +
         " results, or hold parameters at the paper's values with --fix");
   }
-  const model::Model m = model::fit(model::base_form(), csv.observations, opt);
+  // Stated errors are widened by the fill-to-fill scatter when replicates show one
+  // (model/fill_error.hpp); unit weights are relative only, so there is nothing to widen.
+  const model::Model m = csv.has_sd
+                             ? model::fit_with_fill_error(model::base_form(), csv.observations, opt)
+                             : model::fit(model::base_form(), csv.observations, opt);
   const nlohmann::json j = model::model_to_json(m);
   if (!a.out.empty()) {
     std::ofstream out(a.out);

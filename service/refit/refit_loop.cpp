@@ -7,7 +7,7 @@
 
 #include "engine/drum/spec.hpp"
 #include "model/extension.hpp"
-#include "model/fit.hpp"
+#include "model/fill_error.hpp"
 #include "service/log.hpp"
 #include "service/refit/publish.hpp"
 #include "service/thread_priority.hpp"
@@ -124,7 +124,7 @@ bool RefitLoop::refit(const std::string& preset) {
   const auto fitting = std::chrono::steady_clock::now();
   model::FitOptions options;
   options.model_name = "fit:" + preset;
-  model::Model fitted = model::fit(model::base_form(), data, options);
+  model::Model fitted = model::fit_with_fill_error(model::base_form(), data, options);
   fitted.provenance = "refit of " + std::to_string(data.size()) + " " + preset + " results";
   if (extended) fitted = model::carry_extension(fitted, current->model);
   if (const std::string why = unusable(fitted); !why.empty()) {
