@@ -3,6 +3,7 @@
 add_library(repose_model STATIC
   design.cpp
   diagnosis.cpp
+  diagnosis_cost.cpp
   diagnosis_fit.cpp
   diagnosis_stats.cpp
   diagnosis_step.cpp

@@ -100,6 +100,7 @@ DiagnosisReport select_effects(const MeasurementSet& set, const Baseline& baseli
   FitSetup cur;
   cur.form = baseline.model.form;
   cur.sd_known = set.sd_given;
+  cur.stop = options.stop;
   if (baseline.refit) cur.free = refit_free_parameters(set);
   rep.baseline_free = cur.free;
   const Folds folds = make_folds(set.rows, options);
@@ -184,6 +185,7 @@ FixedExtension extend_with_fixed_term(const MeasurementSet& set, const Baseline&
   s.form.terms.push_back(term);
   s.form.name = baseline.model.form.name + "+" + term.coefficient;
   s.sd_known = set.sd_given;
+  s.stop = options.stop;
   if (baseline.refit) s.free = refit_free_parameters(set);
   Eigen::VectorXd start(baseline.model.params.size() + 1);
   start.head(baseline.model.params.size()) = baseline.model.params;

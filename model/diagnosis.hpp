@@ -15,12 +15,14 @@
 // together. Rows beyond
 // outlier_z robust standard deviations of the final model are listed, and refit without on
 // request. On data without an effect the report names none. Pure function of its inputs (uses
-// fit.hpp); thread-safe.
+// fit.hpp); thread-safe. DiagnosisOptions::stop ends a diagnosis early (DiagnosisStopped).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -54,6 +56,15 @@ struct DiagnosisOptions {
   int k_folds = 10;
   std::uint64_t fold_seed = 1;  // assignment of rows to folds (k-fold only)
   CandidateOptions candidates;  // baseline_fixed is set from the baseline
+  // Once stop is requested (from any thread), the next fit throws DiagnosisStopped: a diagnosis
+  // stops within one fit (milliseconds for the datasets the service accepts).
+  std::stop_token stop;
+};
+
+// Thrown by diagnose() and extend_with_fixed_term() when DiagnosisOptions::stop was requested.
+class DiagnosisStopped : public std::runtime_error {
+ public:
+  DiagnosisStopped() : std::runtime_error("the diagnosis was stopped") {}
 };
 
 // Error figures of one model on the dataset.

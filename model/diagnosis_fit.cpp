@@ -35,6 +35,7 @@ std::vector<std::string> refit_free_parameters(const MeasurementSet& set) {
 
 Model fit_setup(const FitSetup& s, std::span<const Observation> rows, const Model& template_model,
                 const Eigen::VectorXd& start) {
+  if (s.stop.stop_requested()) throw DiagnosisStopped();
   if (s.free.empty()) {
     // Nothing to fit: the template's numbers, with zero covariance for any added term.
     Model m = template_model;

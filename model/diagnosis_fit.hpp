@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include <span>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -13,18 +14,22 @@
 
 namespace repose::model::diagnosis_detail {
 
-// One model to fit: form, the parameters left free, whether aor_sd_deg was stated.
+// One model to fit: form, the parameters left free, whether aor_sd_deg was stated, and the
+// diagnosis's stop request (DiagnosisOptions::stop), which every setup extended from it keeps.
 struct FitSetup {
   Form form;
   std::vector<std::string> free;
   bool sd_known = true;
+  std::stop_token stop;
 };
 
 // The parameters of the base form the dataset can determine when the baseline is refit.
 std::vector<std::string> refit_free_parameters(const MeasurementSet& set);
 
 // Fits the setup's free parameters to rows from `start`; with none free, the template's numbers
-// (zero covariance for an added term). Throws when the fit fails or gives non-finite numbers.
+// (zero covariance for an added term). Throws when the fit fails or gives non-finite numbers, and
+// DiagnosisStopped before fitting once s.stop is requested (callers that skip a failed fit let
+// DiagnosisStopped through).
 Model fit_setup(const FitSetup& s, std::span<const Observation> rows, const Model& template_model,
                 const Eigen::VectorXd& start);
 

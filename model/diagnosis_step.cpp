@@ -78,6 +78,8 @@ Model fit_best_knee(FitSetup* s, const std::vector<double>& knees,
         out = std::move(m);
         *s = std::move(at);
       }
+    } catch (const DiagnosisStopped&) {
+      throw;
     } catch (const std::exception&) {
       // A knee the fit cannot handle is skipped; its test still counts.
     }
@@ -137,6 +139,8 @@ CandidateResult score(const StepStart& st, EffectCandidate c, std::size_t tests_
     r.value = r.model.params[idx];
     r.stderr_value = r.model.std_errors()[idx];
     r.fitted = true;
+  } catch (const DiagnosisStopped&) {
+    throw;
   } catch (const std::exception& ex) {
     r.candidate = c;
     r.failed = std::string("fit failed: ") + ex.what();
@@ -197,6 +201,8 @@ std::string beaten_by_main_effects(const StepStart& st, const CandidateResult& r
     const double cv = cv_rmse(m, s, st.rows, st.folds);
     if (!(cv <= r.figures.cv_rmse_deg * (1.0 - opt.min_cv_gain))) return {};
     return "its main effects " + names + " predict better (CV RMSE " + fmt(cv) + " deg)";
+  } catch (const DiagnosisStopped&) {
+    throw;
   } catch (const std::exception&) {
     return {};
   }
@@ -232,6 +238,8 @@ std::vector<std::string> fragility(const StepStart& st, CandidateResult& r,
         worst_shift = shift;
         worst = i;
       }
+    } catch (const DiagnosisStopped&) {
+      throw;
     } catch (const std::exception&) {
       // A row whose removal the fit cannot handle is not the most influential one.
     }
@@ -252,6 +260,8 @@ std::vector<std::string> fragility(const StepStart& st, CandidateResult& r,
     if (!(cv_gain(fs, fl) > 0.0))
       missed.push_back("CV RMSE " + fmt(fs.cv_rmse_deg) + " -> " + fmt(fl.cv_rmse_deg) + " deg");
     return missed;
+  } catch (const DiagnosisStopped&) {
+    throw;
   } catch (const std::exception& e) {
     return {std::string("fit failed: ") + e.what()};
   }
