@@ -6,6 +6,7 @@
 
 #include "api/csv_table.hpp"
 #include "api/diagnosis_json.hpp"
+#include "api/diagnosis_limits.hpp"
 #include "api/error.hpp"
 #include "api/json_response.hpp"
 #include "api/json_schema.hpp"
@@ -14,6 +15,7 @@
 #include "api/query.hpp"
 #include "engine/drum/spec.hpp"
 #include "model/diagnosis.hpp"
+#include "model/diagnosis_cost.hpp"
 #include "model/model_json.hpp"
 #include "model/reference_models.hpp"
 #include "service/refit/publish.hpp"
@@ -212,13 +214,33 @@ model::Baseline baseline_of(ServiceContext& ctx, const std::string& name,
                  "baseline");
 }
 
+// 422 too_costly naming both limits when the diagnosis would exceed either (api/diagnosis_limits).
+void check_cost(const model::DiagnosisCost& cost) {
+  if (cost.tests <= kMaxDiagnosisTests && cost.row_fits() <= kMaxDiagnosisRowFits) return;
+  throw ApiError(422, "too_costly",
+                 "this diagnosis would fit " + std::to_string(cost.tests) + " candidate tests to " +
+                     std::to_string(cost.rows) + " rows, about " + std::to_string(cost.row_fits()) +
+                     " row-fits (rows x (tests + rows)) per step; this server's limits are " +
+                     std::to_string(kMaxDiagnosisTests) + " tests and " +
+                     std::to_string(kMaxDiagnosisRowFits) +
+                     " row-fits: store a dataset with fewer covariate columns or rows",
+                 "dataset");
+}
+
+// The diagnosis, refused before any fit when too costly; it stops when req.stop is requested.
 model::DiagnosisReport run_diagnosis(const model::MeasurementSet& set,
                                      const model::Baseline& baseline,
-                                     const model::DiagnosisOptions& options) {
+                                     model::DiagnosisOptions options, const Request& req) {
   try {
+    check_cost(model::diagnosis_cost(set, baseline, options));
+    options.stop = req.stop;
     return model::diagnose(set, baseline, options);
   } catch (const model::MeasurementError& e) {
     throw ApiError(422, "out_of_range", e.what(), "dataset");
+  } catch (const model::DiagnosisStopped&) {
+    throw ApiError(503, "cancelled",
+                   "the diagnosis was stopped before it finished: its client went away or the "
+                   "server is stopping; nothing was stored, retry");
   }
 }
 
@@ -312,7 +334,7 @@ Response get_diagnosis(ServiceContext& ctx, const Request& req) {
   model::DiagnosisOptions opt;
   if (auto a = param_optional_double(req, alpha_param())) opt.alpha = *a;
   opt.exclude_outliers = param_bool(req, exclude_outliers_param());
-  json j = diagnosis_to_json(run_diagnosis(l.set, baseline, opt), opt);
+  json j = diagnosis_to_json(run_diagnosis(l.set, baseline, opt, req), opt);
   j["dataset"] = l.record.name;
   return json_response(200, j);
 }
@@ -335,7 +357,7 @@ Response post_extend(ServiceContext& ctx, const Request& req) {
   model::DiagnosisOptions opt;
   if (auto a = json_optional_double(body, alpha_param())) opt.alpha = *a;
   opt.exclude_outliers = json_bool(body, exclude_outliers_param());
-  const model::DiagnosisReport rep = run_diagnosis(l.set, baseline, opt);
+  const model::DiagnosisReport rep = run_diagnosis(l.set, baseline, opt, req);
   const json diag = diagnosis_to_json(rep, opt);
   if (rep.effects.empty())
     throw ApiError(422, "no_effect", "no effect is clearly supported: " + rep.verdict, "dataset");
@@ -362,6 +384,16 @@ Response post_extend(ServiceContext& ctx, const Request& req) {
                              {"outliers", diag.at("outliers")},
                              {"excluded_rows", diag.at("excluded_rows")},
                              {"model", model::model_to_json(rep.after_model)}});
+}
+
+// What the routes that diagnose say about their cost, in the OpenAPI document.
+std::string diagnosis_cost_text() {
+  return "Refused with 422 too_costly (field dataset) before any fit when the dataset would need "
+         "more than " +
+         std::to_string(kMaxDiagnosisTests) + " candidate tests or " +
+         std::to_string(kMaxDiagnosisRowFits) +
+         " row-fits (rows x (tests + rows)). Stops when its client closes the connection; "
+         "answers 503 cancelled when the server stops first.";
 }
 
 // --- request body schemas, from the fields above -----------------------------------------------
@@ -432,8 +464,8 @@ void add_diagnosis_routes(Router& router, ServiceContext& context) {
               {"Residual diagnosis of a stored dataset: the effects the model lacks, accepted one "
                "at a time, what remains, and outlying rows",
                diagnosis_fields(),
-               "",
-               {200, 404, 422},
+               diagnosis_cost_text(),
+               {200, 404, 422, 503},
                {json_content(schema::ref("Diagnosis"))}},
               false,
               true});
@@ -442,8 +474,9 @@ void add_diagnosis_routes(Router& router, ServiceContext& context) {
               [c](const Request& r) { return post_extend(*c, r); },
               {"Turn the accepted effects of a dataset into a new model version of the preset",
                {},
-               "422 no_effect when no effect is clearly supported (nothing is stored then).",
-               {201, 404, 422},
+               "422 no_effect when no effect is clearly supported (nothing is stored then). " +
+                   diagnosis_cost_text(),
+               {201, 404, 422, 503},
                {json_content(schema::ref("Extension"))},
                {json_content(fields_schema(diagnosis_fields()))}},
               true,

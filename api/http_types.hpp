@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <stop_token>
 #include <string>
 #include <string_view>
 
@@ -20,6 +21,9 @@ struct Request {
   std::string host;           // the Host header ("" when absent)
   std::string origin;         // the Origin header a browser adds ("" when absent: curl, scripts)
   std::map<std::string, std::string> path_params;  // filled by the router: {id} -> "3"
+  // Requested (from another thread) when nobody waits for the answer any more: the client hung
+  // up or the server is stopping. Long-running handlers stop their work then; none: never set.
+  std::stop_token stop;
 };
 
 struct Response {

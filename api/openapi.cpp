@@ -5,11 +5,12 @@
 #include <set>
 #include <stdexcept>
 
+#include "api/diagnosis_limits.hpp"
 #include "api/job_routes.hpp"
-#include "api/sweep_routes.hpp"
 #include "api/model_routes.hpp"
 #include "api/openapi_schemas.hpp"
 #include "api/query.hpp"
+#include "api/sweep_routes.hpp"
 
 namespace repose::api {
 namespace {
@@ -30,7 +31,10 @@ const std::map<int, std::string>& status_texts() {
       {405, "Method not allowed"},
       {409, "Conflict"},
       {413, "Body too large"},
-      {422, "A value out of range, too costly, or not physical"}};
+      {422, "A value out of range, too costly, or not physical"},
+      {503,
+       "Not answered: the database is busy (busy), or the work was stopped before it finished "
+       "because the server is stopping (cancelled); nothing was stored, retry"}};
   return kTexts;
 }
 
@@ -155,8 +159,11 @@ std::string limits_text() {
          " bytes (413 beyond), headers of at most 16 KiB, JSON nesting of at most " +
          std::to_string(kMaxJsonDepth) + " levels (400), at most " +
          std::to_string(kMaxBatchPoints) + " points per batch prediction or calibration, " +
-         std::to_string(kMaxSweepJobs) + " jobs per sweep and " + std::to_string(kMaxPageSize) +
-         " jobs per page. Paths, query parameters and CSV bodies must be valid UTF-8.";
+         std::to_string(kMaxSweepJobs) + " jobs per sweep, " + std::to_string(kMaxPageSize) +
+         " jobs per page, and a diagnosis of at most " + std::to_string(kMaxDiagnosisTests) +
+         " candidate tests and " + std::to_string(kMaxDiagnosisRowFits) +
+         " row-fits (rows x (tests + rows); 422 too_costly beyond). Paths, query parameters and "
+         "CSV bodies must be valid UTF-8.";
 }
 
 json info_of(const std::string& version) {
@@ -171,7 +178,9 @@ json info_of(const std::string& version) {
             {"max_json_depth", kMaxJsonDepth},
             {"max_batch_points", kMaxBatchPoints},
             {"max_sweep_jobs", kMaxSweepJobs},
-            {"max_page_size", kMaxPageSize}}}};
+            {"max_page_size", kMaxPageSize},
+            {"max_diagnosis_tests", kMaxDiagnosisTests},
+            {"max_diagnosis_row_fits", kMaxDiagnosisRowFits}}}};
 }
 
 }  // namespace

@@ -1,24 +1,31 @@
 // The closed-loop routes without sockets: datasets stored only when valid, the diagnosis of a
 // stored dataset, and an extension stored with its before/after figures and installed as the
-// preset's model version.
+// preset's model version; a diagnosis beyond the cost limits refused before any fit, and one
+// whose request is stopped answered 503.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <random>
 #include <set>
 #include <sstream>
+#include <stop_token>
+#include <tuple>
 
+#include "api/diagnosis_limits.hpp"
 #include "api/diagnosis_routes.hpp"
 #include "api/model_routes.hpp"
 #include "model/observation.hpp"
+#include "tests/api/error_body.hpp"
 #include "tests/api/service_fixture.hpp"
 
 namespace repose::api {
 namespace {
 
 using nlohmann::json;
+using namespace std::chrono_literals;
 
 class DiagnosisRoutes : public ServiceFixture {
  protected:
@@ -233,6 +240,81 @@ TEST_F(DiagnosisRoutes, NoEffectStoresNoVersion) {
   EXPECT_EQ(e.status, 422) << e.body;
   EXPECT_TRUE(store_->model_versions().list("").empty());
   EXPECT_EQ(models_.get("paper")->version, 0);
+}
+
+// `rows` measurements with `covariates` uniform covariate columns, the AoR rising with the first.
+std::string wide_csv(int rows, int covariates) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::ostringstream s;
+  s << "rpm,mu_s,mu_r,aor_deg,aor_sd_deg";
+  for (int c = 0; c < covariates; ++c) s << ",c" << c;
+  s << "\n";
+  for (int i = 0; i < rows; ++i) {
+    std::ostringstream cells;
+    double first = 0.0;
+    for (int c = 0; c < covariates; ++c) {
+      const double x = u(rng);
+      if (c == 0) first = x;
+      cells << "," << x;
+    }
+    const double rpm = 5 + 25.0 * i / (rows - 1);
+    s << rpm << ",0.8,0.35," << 36 + 0.1 * rpm + 4 * first << ",0.3" << cells.str() << "\n";
+  }
+  return s.str();
+}
+
+// 40 rows with 80 covariates: 11,099 candidate tests, 7 MB and seconds of CPU on the old code;
+// now refused before any fit, by both routes that diagnose, naming both limits.
+TEST_F(DiagnosisRoutes, AWideDiagnosisIsRefusedBeforeAnyFitNamingTheLimit) {
+  ASSERT_EQ(post_csv("wide", wide_csv(40, 80)).status, 201);
+  const auto started = std::chrono::steady_clock::now();
+  const Response d = call("GET", "/v1/diagnosis?dataset=wide");
+  EXPECT_LT(std::chrono::steady_clock::now() - started, 500ms);
+  ASSERT_EQ(d.status, 422) << d.body;
+  const json err = error_of(d);
+  EXPECT_EQ(err.at("code"), "too_costly");
+  EXPECT_EQ(err.at("field"), "dataset");
+  const std::string message = err.at("message");
+  EXPECT_NE(message.find("11099 candidate tests to 40 rows"), std::string::npos) << message;
+  EXPECT_NE(message.find(std::to_string(kMaxDiagnosisTests) + " tests"), std::string::npos);
+  EXPECT_NE(message.find(std::to_string(kMaxDiagnosisRowFits) + " row-fits"), std::string::npos);
+
+  const Response e = call("POST", "/v1/model/extend", R"({"dataset":"wide"})");
+  EXPECT_EQ(e.status, 422) << e.body;
+  EXPECT_EQ(error_of(e).at("code"), "too_costly");
+  EXPECT_TRUE(store_->model_versions().list("").empty());
+}
+
+// Rows count as well as covariates: 600 rows without covariates exceed the row-fits limit.
+TEST_F(DiagnosisRoutes, ManyRowsAreRefusedByTheRowFitsLimit) {
+  ASSERT_EQ(post_csv("long", wide_csv(600, 0)).status, 201);
+  const Response d = call("GET", "/v1/diagnosis?dataset=long");
+  ASSERT_EQ(d.status, 422) << d.body;
+  EXPECT_EQ(error_of(d).at("code"), "too_costly");
+  ASSERT_EQ(post_csv("within", wide_csv(100, 10)).status, 201);  // within them: answered
+  EXPECT_EQ(call("GET", "/v1/diagnosis?dataset=within").status, 200);
+}
+
+// A request whose stop token is requested (the client left, the server stops) ends with 503
+// cancelled and stores nothing.
+TEST_F(DiagnosisRoutes, AStoppedRequestAnswers503AndStoresNothing) {
+  ASSERT_EQ(post_csv("plant", humid_csv()).status, 201);
+  std::stop_source stop;
+  stop.request_stop();
+  for (const auto& [method, target, body] :
+       {std::tuple<std::string, std::string, std::string>{"GET", "/v1/diagnosis?dataset=plant", ""},
+        {"POST", "/v1/model/extend", R"({"dataset":"plant"})"}}) {
+    Request r;
+    r.method = method;
+    ASSERT_TRUE(parse_target(target, &r));
+    r.body = body;
+    r.stop = stop.get_token();
+    const Response a = router_.dispatch(r);
+    EXPECT_EQ(a.status, 503) << method << " " << a.body;
+    EXPECT_EQ(error_of(a).at("code"), "cancelled");
+  }
+  EXPECT_TRUE(store_->model_versions().list("").empty());
 }
 
 }  // namespace
