@@ -65,15 +65,15 @@ void Router::add(Route route) {
   routes_.push_back(std::move(route));
 }
 
-bool Router::runs_long(const Request& request) const noexcept try {
+const Route* Router::long_running_route(const Request& request) const noexcept try {
   std::map<std::string, std::string> params;
   for (const Route& route : routes_) {
     if (route.method == request.method && match(route.pattern, request.path, &params))
-      return route.long_running;
+      return route.long_running ? &route : nullptr;
   }
-  return false;
+  return nullptr;
 } catch (...) {
-  return false;  // dispatch() then answers on the io thread, with its own error handling
+  return nullptr;  // dispatch() then answers on the io thread, with its own error handling
 }
 
 Response Router::internal_error(const std::string& route, const std::string& detail) const {

@@ -75,8 +75,8 @@ class Router {
   // throws. *pattern receives the matched pattern (for metrics), or "unmatched".
   Response dispatch(Request& request, std::string* pattern = nullptr) const noexcept;
 
-  // Whether the route this request names is long_running (false when none matches).
-  bool runs_long(const Request& request) const noexcept;
+  // The long_running route this request names, or nullptr (none matches, or it is not long).
+  const Route* long_running_route(const Request& request) const noexcept;
 
   const std::vector<Route>& routes() const { return routes_; }
 

@@ -16,6 +16,7 @@
 #include <future>
 #include <mutex>
 #include <optional>
+#include <stop_token>
 #include <thread>
 #include <unordered_map>
 #include <vector>
@@ -40,6 +41,9 @@ constexpr auto kStopTimeout = std::chrono::seconds(10);      // for answers in f
 constexpr auto kStopDrainTimeout = std::chrono::seconds(1);  // a client's close, when stopping
 constexpr auto kStopGrace = std::chrono::milliseconds(200);  // for a request on its way at stop()
 constexpr auto kListenerStopTimeout = std::chrono::seconds(5);
+// Bytes a client may send ahead (its next requests) while a long answer is computed and the
+// session watches for the client hanging up; beyond them the watch ends.
+constexpr std::size_t kMaxWatchBytes = 64 * 1024;
 
 class Session;
 
@@ -85,6 +89,9 @@ struct Shared {
   // thread is held; its threads run at background priority (service/thread_priority.hpp).
   std::optional<net::thread_pool> compute;
   std::atomic<bool> stopping{false};
+  // Requested by stop(): long-running work, running or queued, stops (each request's own
+  // stop_source follows it through a std::stop_callback).
+  std::stop_source shutdown;
   std::mutex mutex;
   std::unordered_map<const Session*, std::weak_ptr<Session>> sessions;
 };
@@ -194,7 +201,8 @@ class Session : public std::enable_shared_from_this<Session> {
       request.if_none_match = joined_lines(req, http::field::if_none_match);
       request.host = std::string(req[http::field::host]);
       request.origin = std::string(req[http::field::origin]);
-      if (shared_.router.runs_long(request)) return compute(std::move(request), req);
+      if (const api::Route* route = shared_.router.long_running_route(request))
+        return compute(std::move(request), req, route->pattern);
       response = shared_.router.dispatch(request, &pattern);
     }
     send(std::move(response), req.version(), req.keep_alive(), pattern);
@@ -202,21 +210,92 @@ class Session : public std::enable_shared_from_this<Session> {
 
   // Answers on a compute thread, then writes the answer from the session's strand. The session
   // stays busy meanwhile, so stop() waits for the answer; the work guard keeps the io threads
-  // running until it is written (no socket operation is pending while the answer is computed).
-  void compute(api::Request&& request, const http::request<http::string_body>& req) {
+  // running until it is written. Meanwhile a read stays pending on the socket (watch()): when
+  // the client closes or resets the connection, the request's stop token is requested, so the
+  // handler stops its work, and work still queued never starts. stop() requests it too; a
+  // request not started then is answered 503 cancelled.
+  void compute(api::Request&& request, const http::request<http::string_body>& req,
+               const std::string& pattern) {
+    stop_ = std::stop_source();
+    gone_ = false;
+    request.stop = stop_.get_token();
+    watch();
     net::post(*shared_.compute,
               [self = shared_from_this(), work = net::make_work_guard(stream_.get_executor()),
-               request = std::move(request), version = req.version(),
+               request = std::move(request), stop = stop_, pattern, version = req.version(),
                keep_alive = req.keep_alive()]() mutable {
                 service::lower_this_thread_priority();
-                auto pattern = std::make_shared<std::string>();
-                auto response = std::make_shared<api::Response>(
-                    self->shared_.router.dispatch(request, pattern.get()));
+                std::optional<api::Response> response;
+                {
+                  const std::stop_callback on_shutdown(self->shared_.shutdown.get_token(),
+                                                       [&stop] { stop.request_stop(); });
+                  if (!stop.stop_requested()) response = self->shared_.router.dispatch(request);
+                }
                 net::post(self->stream_.get_executor(),
-                          [self, work = std::move(work), response, pattern, version, keep_alive] {
-                            self->send(std::move(*response), version, keep_alive, *pattern);
+                          [self, work = std::move(work), response = std::move(response), pattern,
+                           version, keep_alive]() mutable {
+                            self->on_computed(std::move(response), pattern, version, keep_alive);
                           });
               });
+  }
+
+  // Reads what the client sends while its answer is computed (kept for the next request), to
+  // notice it hanging up.
+  void watch() {
+    if (buffer_.size() >= kMaxWatchBytes) return;
+    watching_ = true;
+    stream_.expires_never();
+    stream_.async_read_some(buffer_.prepare(kMaxWatchBytes - buffer_.size()),
+                            beast::bind_front_handler(&Session::on_watch, shared_from_this()));
+  }
+
+  void on_watch(beast::error_code ec, std::size_t n) {
+    watching_ = false;
+    if (!ec) buffer_.commit(n);
+    if (answer_) return send_answer();  // the read was cancelled for it, or data came meanwhile
+    if (!ec) return watch();
+    // The client closed (a half-close counts: it can send nothing more) or reset the connection.
+    gone_ = true;
+    stop_.request_stop();
+  }
+
+  // Nobody waits for an answer not computed (nullopt) unless the server is stopping.
+  void on_computed(std::optional<api::Response>&& response, const std::string& pattern,
+                   unsigned version, bool keep_alive) {
+    if (gone_) {
+      // Nothing else is pending: the session ends here and the socket closes.
+      record(499, 0, pattern, " (client gone)");
+      return;
+    }
+    if (!response)
+      response = api::error_response(503, "cancelled",
+                                     "the server is stopping: the request was not started; "
+                                     "nothing was stored, retry");
+    answer_ = Answer{std::move(*response), pattern, version, keep_alive};
+    if (!watching_) return send_answer();
+    beast::error_code ignored;
+    stream_.socket().cancel(ignored);  // on_watch then sends it
+  }
+
+  void send_answer() {
+    Answer a = std::move(*answer_);
+    answer_.reset();
+    stream_.expires_after(kIdleTimeout);
+    send(std::move(a.response), a.version, a.keep_alive, a.pattern);
+  }
+
+  // One line in the log and the metrics per answer (status 499: the client hung up first).
+  void record(int status, std::size_t body_bytes, const std::string& pattern,
+              const char* note = "") {
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    shared_.metrics.record(method_, pattern, status, seconds);
+    if (shared_.log_requests) {
+      char tail[128];
+      std::snprintf(tail, sizeof tail, " %d %zuB %.3fms%s", status, body_bytes, seconds * 1e3,
+                    note);
+      service::log_line("http " + method_ + " " + target_ + tail);
+    }
   }
 
   void send(api::Response&& response, unsigned version, bool keep_alive,
@@ -237,15 +316,7 @@ class Session : public std::enable_shared_from_this<Session> {
     res_.prepare_payload();
     const std::size_t body_bytes = res_.body().size();
     if (head_) res_.body().clear();  // Content-Length still gives the GET body's size
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-    shared_.metrics.record(method_, pattern, response.status, seconds);
-    if (shared_.log_requests) {
-      char tail[96];
-      std::snprintf(tail, sizeof tail, " %d %zuB %.3fms", response.status, body_bytes,
-                    seconds * 1e3);
-      service::log_line("http " + method_ + " " + target_ + tail);
-    }
+    record(response.status, body_bytes, pattern);
     http::async_write(
         stream_, res_,
         beast::bind_front_handler(&Session::on_write, shared_from_this(), !keep_alive));
@@ -290,11 +361,25 @@ class Session : public std::enable_shared_from_this<Session> {
     stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
   }
 
+  // A computed answer waiting for the watch read to end.
+  struct Answer {
+    api::Response response;
+    std::string pattern;
+    unsigned version;
+    bool keep_alive;
+  };
+
   beast::tcp_stream stream_;
   net::steady_timer grace_{stream_.get_executor()};  // closes an idle connection when stopping
   Shared& shared_;
   bool busy_ = false;  // between a complete read and the end of its answer (strand-only)
   bool head_ = false;  // the request being answered is a HEAD (strand-only)
+  // While a long-running answer is computed (strand-only): its stop source, whether the watch
+  // read is pending, whether the client hung up, and the answer once computed.
+  std::stop_source stop_;
+  bool watching_ = false;
+  bool gone_ = false;
+  std::optional<Answer> answer_;
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
   http::response<http::string_body> res_;
@@ -452,6 +537,7 @@ void HttpServer::stop() {
   // Drain: no new connections; idle ones closed after a short grace; requests being answered,
   // or arriving on connections already made, get their answer.
   impl_->shared.stopping = true;
+  impl_->shared.shutdown.request_stop();  // long-running work stops within one fit
   if (impl_->listener) impl_->listener->stop(kListenerStopTimeout);
   std::vector<std::shared_ptr<Session>> open;
   {

@@ -3,7 +3,9 @@
 // the response, logs one line and records metrics. Bodies over kMaxBodyBytes get 413, malformed
 // HTTP 400 (then the connection closes). Routes marked long_running (a diagnosis: seconds of
 // CPU; a results import: a long write) are answered on a pool of compute threads at background
-// priority, so io threads only parse, route and write, and get a core first.
+// priority, so io threads only parse, route and write, and get a core first. Their
+// api::Request::stop is requested when the client closes its connection (a half-close counts) or
+// the server stops, and work whose client left before it started never runs.
 // Runs its own io and compute threads; start() and stop() from one controlling thread.
 #pragma once
 
@@ -29,8 +31,9 @@ class HttpServer {
   // threads. Throws on failure.
   void start(const std::string& host, std::uint16_t port, int threads);
   std::uint16_t port() const;
-  // Stops accepting, closes idle connections, waits (up to 10 s) until every request being
-  // answered has had its answer written, then stops the io context and joins its threads.
+  // Stops accepting, closes idle connections, stops long-running work (running: 503 cancelled
+  // within one fit; queued: answered so without starting), waits (up to 10 s) until every request
+  // being answered has had its answer written, then stops the io context and joins its threads.
   void stop();
 
  private:
