@@ -159,6 +159,10 @@ class Client:
         """Residual diagnosis of a stored dataset: the effects the model lacks, accepted one at a
         time, what remains, and outlying rows.
 
+        Refused with 422 too_costly (field dataset) before any fit when the dataset would need more
+        than 2500 candidate tests or 250000 row-fits (rows x (tests + rows)). Stops when its client
+        closes the connection; answers 503 cancelled when the server stops first.
+
         GET /v1/diagnosis
 
         Args:
@@ -179,7 +183,7 @@ class Client:
                 skipped_constant, steps, verdict
 
         Raises:
-            ApiError: 400, 404, 422, or any other error status
+            ApiError: 400, 404, 422, 503, or any other error status
         """
         query = {
             "dataset": dataset,
@@ -520,7 +524,10 @@ class Client:
     def post_model_extend(self, body):
         """Turn the accepted effects of a dataset into a new model version of the preset.
 
-        422 no_effect when no effect is clearly supported (nothing is stored then).
+        422 no_effect when no effect is clearly supported (nothing is stored then). Refused with
+        422 too_costly (field dataset) before any fit when the dataset would need more than 2500
+        candidate tests or 250000 row-fits (rows x (tests + rows)). Stops when its client closes
+        the connection; answers 503 cancelled when the server stops first.
 
         POST /v1/model/extend
 
@@ -545,7 +552,7 @@ class Client:
                 extension_id, model, model_version, outliers, preset, remaining
 
         Raises:
-            ApiError: 400, 401, 403, 404, 413, 422, or any other error status
+            ApiError: 400, 401, 403, 404, 413, 422, 503, or any other error status
         """
         return self._call("POST", "/v1/model/extend", body=body, content_type='application/json')
 

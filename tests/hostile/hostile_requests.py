@@ -8,8 +8,9 @@ worker with one thread), queues one legitimate tiny job, then sends
 
   1. every request issue 12 names (D1, D2, D3, D5, D6), issue 30's cross-site writes (X1),
      each refused with 403, its big imports (B1: over the row limit 422, a bad last row 400),
-     and the rest of its probe (P2: long method names, then /metrics must stay under 64 KB;
-     HTTP/1.1 without Host; a NUL in a name), and
+     the rest of its probe (P2: long method names, then /metrics must stay under 64 KB;
+     HTTP/1.1 without Host; a NUL in a name) and its wide diagnoses (W1), each refused with 422
+     too_costly within a second, and
   2. a seeded, reproducible set of generated hostile requests: mutated targets, garbage query
      parameters, JSON and CSV bodies that are each invalid by construction, malformed HTTP,
      non-HTTP bytes, and in-range predictions,
@@ -26,7 +27,10 @@ and checks that
     /v1/model/versions answer 200 with JSON;
   - at the end, a valid import of the largest size (100 000 rows) is stored whole while
     GET /v1/health, asked every 50 ms meanwhile, answers within --health-limit-s each time;
-  - the legitimate job ends `done`, and SIGTERM stops the daemon with exit code 0.
+  - diagnoses whose clients hang up free the compute threads: a cheap diagnosis asked right
+    after four such clients left answers within --hang-up-limit-s (W1);
+  - the legitimate job ends `done`, and SIGTERM, sent while six diagnoses of seconds each are
+    asked, stops the daemon with exit code 0 within the documented 10 s (W1).
 
 Every request is raw bytes on its own connection (`Connection: close`; nothing re-encodes the
 target). The client half-closes after sending, so a server waiting for more bytes sees the end.
@@ -44,14 +48,16 @@ import argparse
 import collections
 import dataclasses
 import os
+import socket
 import sys
 import tempfile
 import threading
 import time
 
 from generator import Generator
-from issue_requests import (MAX_IMPORT_ROWS, big_import_cases, cross_site_cases, issue_cases,
-                            probe_two_cases, short_rows)
+from issue_requests import (MAX_IMPORT_ROWS, WIDE_DATASETS, big_import_cases, cross_site_cases,
+                            diagnosis_csv, issue_cases, probe_two_cases, short_rows,
+                            wide_diagnosis_cases)
 from judging import Case, judge
 from raw_http import clip, exchange, http_request, strict_json
 from server_process import Server, SetupError, exit_text
@@ -194,8 +200,9 @@ class HostileTest:
                                f"sent was invalid; sources: "
                                f"{sorted({repr(r.get('source')) for r in imported})[:5]}")
         datasets = self.get_json("/v1/measurements", when)
-        if datasets is not None and datasets.get("datasets"):
-            names = [d.get("name") for d in datasets["datasets"]]
+        names = [d.get("name") for d in (datasets or {}).get("datasets", [])
+                 if d.get("name") not in WIDE_DATASETS]
+        if names:
             self.violation("stored", Case("check", f"GET /v1/measurements ({when})", b""),
                            f"{len(names)} dataset(s) stored although every one sent was invalid: "
                            f"{names[:5]!r}")
@@ -271,15 +278,65 @@ class HostileTest:
                            f"{self.phase_times['legit job']:.0f} s (attempts "
                            f"{job.get('attempts')}, error {job.get('error')!r})")
 
+    # wide diagnoses (issue 30, item 3)
+
+    def store_wide_datasets(self):
+        for name, (rows, covariates) in WIDE_DATASETS.items():
+            answer = exchange(self.server.port, http_request(
+                "POST", f"/v1/measurements?name={name}", diagnosis_csv(rows, covariates),
+                "text/csv"), self.args.timeout_s)
+            if answer.status != 201:
+                raise SetupError(f"storing dataset {name}: {answer.summary()}")
+
+    def ask_diagnosis(self, name):
+        """A connection with a GET /v1/diagnosis of the named dataset sent, nothing read."""
+        sock = socket.create_connection(("127.0.0.1", self.server.port), self.args.timeout_s)
+        sock.sendall(http_request("GET", f"/v1/diagnosis?dataset={name}"))
+        return sock
+
+    def check_hang_up(self):
+        """Four clients ask for seconds of diagnosis and hang up; a cheap one must then answer
+        within --hang-up-limit-s, not wait behind their work."""
+        socks = [self.ask_diagnosis("w1-medium") for _ in range(4)]
+        time.sleep(0.3)
+        for sock in socks:
+            sock.close()
+        case = Case("W1", "GET /v1/diagnosis of 10 rows after 4 clients of 200-row diagnoses "
+                    "hung up", http_request("GET", "/v1/diagnosis?dataset=w1-cheap"))
+        answer = self.exchange(case)
+        self.issue_answers.append((case, answer))
+        if answer is not None and (answer.status != 200 or
+                                   answer.seconds > self.args.hang_up_limit_s):
+            self.violation("hang-up", case, f"not 200 within {self.args.hang_up_limit_s} s "
+                           f"({answer.seconds:.2f} s)", answer)
+
+    def stop_with_diagnoses_asked(self):
+        """SIGTERM while six clients wait for seconds of diagnosis each: exit 0 within 10 s."""
+        socks = [self.ask_diagnosis("w1-medium") for _ in range(6)]
+        time.sleep(0.5)
+        started = time.monotonic()
+        code = self.server.stop()
+        took = time.monotonic() - started
+        for sock in socks:
+            sock.close()
+        self.phase_times["SIGTERM with 6 diagnoses asked"] = took
+        case = Case("W1", "SIGTERM with 6 diagnoses of 200 rows asked", b"")
+        if code is not None and took > 10.0:
+            self.violation("slow stop", case, f"exit {took:.1f} s after SIGTERM, more than the "
+                           f"documented 10 s")
+        return code
+
     # the run
 
     def run(self):
         started = time.monotonic()
         self.post_legit_job()
+        self.store_wide_datasets()
         self.issue_answers = [(case, self.send(case))
                               for case in issue_cases() + cross_site_cases() + big_import_cases()
-                              + probe_two_cases()]
+                              + probe_two_cases() + wide_diagnosis_cases()]
         self.check_metrics()
+        self.check_hang_up()
         self.check_health()
         self.check_store("after the issue's requests")
         self.cancel_strays()
@@ -310,7 +367,7 @@ class HostileTest:
         self.cancel_strays()
         self.big_import_under_probes()
         self.wait_legit_job()
-        code = self.server.stop()
+        code = self.stop_with_diagnoses_asked()
         if code != 0:
             self.violation("exit code", Case("run", "SIGTERM at the end", b""),
                            f"repose serve ended with {exit_text(code)}, not exit code 0; log "
@@ -360,6 +417,8 @@ def short(answer):
         return "the server died"
     if answer.outcome != "answered":
         return answer.outcome
+    if answer.status < 400:
+        return f"{answer.status} ({len(answer.body)} B)"
     try:
         return f"{answer.status} {strict_json(answer.body)['error']['code']}"
     except (ValueError, KeyError, TypeError):
@@ -380,6 +439,8 @@ def main():
     p.add_argument("--timeout-s", type=float, default=5, help="per-request answer timeout")
     p.add_argument("--health-every", type=int, default=200, help="requests between health checks")
     p.add_argument("--health-limit-s", type=float, default=1.0, help="health answer time limit")
+    p.add_argument("--hang-up-limit-s", type=float, default=2.0,
+                   help="time limit of a cheap diagnosis asked after four clients hung up")
     p.add_argument("--job-timeout-s", type=float, default=240,
                    help="time the legitimate job has to finish, from its POST")
     p.add_argument("--max-crashes", type=int, default=25,

@@ -1,5 +1,8 @@
 """The requests issue 12 names (D1, D2, D3, D5, D6), issue 30's cross-site writes (X1), its big
-imports (B1) and the rest of its probe (P2), for the hostile-request test (hostile_requests.py)."""
+imports (B1), the rest of its probe (P2) and its wide diagnoses (W1), for the hostile-request
+test (hostile_requests.py)."""
+import random
+
 from judging import Case
 from raw_http import http_request
 
@@ -139,4 +142,38 @@ def probe_two_cases():
         Case("P2", "HTTP/1.1 with two Host lines", two_hosts, status=400),
         Case("P2", "GET /v1/measurements/hum%00x", http_request("GET", "/v1/measurements/hum%00x"),
              status=404),
+    ]
+
+
+def diagnosis_csv(rows, covariates, seed=30):
+    """A measured dataset: AoR rising with rpm and the first three of `covariates` uniform
+    covariate columns, plus noise of sd 0.3 deg."""
+    r = random.Random(seed)
+    head = ["rpm", "mu_s", "mu_r", "aor_deg", "aor_sd_deg"] + [f"c{i}" for i in range(covariates)]
+    lines = [",".join(head)]
+    for i in range(rows):
+        rpm = 5 + 25 * i / max(1, rows - 1)
+        c = [r.uniform(0, 1) for _ in range(covariates)]
+        aor = 36 + 0.1 * rpm + r.gauss(0, 0.3) + sum(k * x for k, x in zip((4, 3, 2), c))
+        lines.append(",".join([f"{rpm:.3f}", "0.8", "0.35", f"{aor:.3f}", "0.3"] +
+                              [f"{x:.4f}" for x in c]))
+    return ("\n".join(lines) + "\n").encode()
+
+
+# Issue 30, item 3: the datasets the wide-diagnosis checks name, stored before them (legitimate
+# posts): beyond the cost limit (40 rows with 80 covariates: 11,099 candidate tests, 8 s and 7 MB
+# before the limit), within it but seconds of work (200 rows with 20), and milliseconds of work.
+WIDE_DATASETS = {"w1-wide": (40, 80), "w1-medium": (200, 20), "w1-cheap": (10, 1)}
+
+
+def wide_diagnosis_cases():
+    """Issue 30, item 3: diagnoses beyond the cost limit, refused with 422 too_costly within a
+    second by both routes that diagnose."""
+    return [
+        Case("W1", "GET /v1/diagnosis of 40 rows with 80 covariates",
+             http_request("GET", "/v1/diagnosis?dataset=w1-wide"), status=422, code="too_costly",
+             max_s=1.0),
+        Case("W1", "POST /v1/model/extend of 40 rows with 80 covariates",
+             http_request("POST", "/v1/model/extend", b'{"dataset":"w1-wide"}',
+                          "application/json"), status=422, code="too_costly", max_s=1.0),
     ]

@@ -15,6 +15,8 @@ class Case:
     expect: str = "error"  # error | error_or_close | predict
     status: int | None = None  # an exact status the answer must have
     timeout_s: float | None = None  # the answer's time limit when longer than --timeout-s
+    code: str | None = None  # the error code it must carry
+    max_s: float | None = None  # the seconds within which it must come
 
 
 def error_body_problem(answer):
@@ -85,4 +87,8 @@ def judge(case, answer):
         problem = error_body_problem(answer)
         if problem:
             found.append(("bad error body", f"{problem}: {clip(answer.body, 300)}"))
+        elif case.code and strict_json(answer.body)["error"]["code"] != case.code:
+            found.append(("wrong code", f"not {case.code}: {clip(answer.body, 300)}"))
+    if case.max_s is not None and answer.seconds > case.max_s:
+        found.append(("slow", f"answered in {answer.seconds:.2f} s, more than {case.max_s} s"))
     return found

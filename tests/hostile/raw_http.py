@@ -1,7 +1,9 @@
 """HTTP over a raw socket, for the hostile-request test (hostile_requests.py).
 
 A request is built byte for byte (nothing re-encodes the target), sent on a fresh connection that
-the client half-closes, and the one response read back is an Answer, or the outcome when none came.
+the client half-closes (except on the long-running routes, where the server takes a half-close for
+the client hanging up and stops the work), and the one response read back is an Answer, or the
+outcome when none came.
 """
 from __future__ import annotations
 
@@ -10,6 +12,16 @@ import json
 import re
 import socket
 import time
+
+
+# Targets whose work the server stops when the client ends its side of the connection.
+LONG_RUNNING_TARGETS = (b"/v1/diagnosis", b"/v1/model/extend", b"/v1/results/import")
+
+
+def long_running(data):
+    """Whether the request's target is one of LONG_RUNNING_TARGETS."""
+    parts = data.split(b" ", 2)
+    return len(parts) > 1 and parts[1].startswith(LONG_RUNNING_TARGETS)
 
 
 def http_request(method, target, body=b"", content_type=None, headers=(), host="127.0.0.1"):
@@ -75,7 +87,8 @@ def parse_response(buf, eof):
 
 
 def exchange(port, data, timeout):
-    """Sends `data` on a fresh connection, half-closes, and reads one response."""
+    """Sends `data` on a fresh connection, half-closes (not on a long-running route), and reads
+    one response."""
     start = time.monotonic()
     deadline = start + timeout
 
@@ -94,7 +107,8 @@ def exchange(port, data, timeout):
     with sock:
         try:
             sock.sendall(data)
-            sock.shutdown(socket.SHUT_WR)
+            if not long_running(data):
+                sock.shutdown(socket.SHUT_WR)
         except socket.timeout:
             return done(Answer("timeout"))
         except OSError:
