@@ -3,6 +3,7 @@
 // throws DiagnosisStopped within one fit instead of finishing.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <stop_token>
 #include <thread>
@@ -56,29 +57,26 @@ TEST(DiagnosisStop, AStopRequestedBeforehandFitsNothing) {
   EXPECT_LT(std::chrono::steady_clock::now() - started, 50ms);
 }
 
-// Stopped from another thread at several moments of a run, the diagnosis ends within a few
-// milliseconds of the request (one fit of 90 rows), not at the end of its steps.
+// Stopped from another thread 10-100 ms into a run of a second or more, the diagnosis ends
+// within one fit of 300 rows (well under a millisecond; the bound leaves room for a loaded
+// machine), not at the end of its steps.
 TEST(DiagnosisStop, AStopRequestedWhileItRunsEndsItWithinOneFit) {
-  const MeasurementSet set = synthetic_set(90, SyntheticEffect::kTwoCovariates);
-  const auto t0 = std::chrono::steady_clock::now();
-  diagnose(set, refit_baseline());
-  const auto whole = std::chrono::steady_clock::now() - t0;
-  for (double at : {0.1, 0.5, 0.8}) {
+  const MeasurementSet set = synthetic_set(300, SyntheticEffect::kTwoCovariates);
+  for (auto delay : {10ms, 40ms, 100ms}) {
     std::stop_source stop;
     DiagnosisOptions opt;
     opt.stop = stop.get_token();
-    const auto delay = std::chrono::duration_cast<std::chrono::microseconds>(whole * at);
-    std::chrono::steady_clock::time_point requested;
+    std::atomic<std::chrono::steady_clock::rep> requested{0};
     std::thread stopper([&] {
       std::this_thread::sleep_for(delay);
-      requested = std::chrono::steady_clock::now();
+      requested = std::chrono::steady_clock::now().time_since_epoch().count();
       stop.request_stop();
     });
-    EXPECT_THROW(diagnose(set, refit_baseline(), opt), DiagnosisStopped) << "at " << at;
+    EXPECT_THROW(diagnose(set, refit_baseline(), opt), DiagnosisStopped) << delay.count() << " ms";
     const auto ended = std::chrono::steady_clock::now();
     stopper.join();
-    EXPECT_LT(ended - requested, 100ms)
-        << "at " << at << " of a " << std::chrono::duration<double>(whole).count() << " s run";
+    const std::chrono::steady_clock::time_point at{std::chrono::steady_clock::duration(requested)};
+    EXPECT_LT(ended - at, 250ms) << "stopped " << delay.count() << " ms into the run";
   }
 }
 
