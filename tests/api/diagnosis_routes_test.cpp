@@ -270,7 +270,8 @@ TEST_F(DiagnosisRoutes, AWideDiagnosisIsRefusedBeforeAnyFitNamingTheLimit) {
   ASSERT_EQ(post_csv("wide", wide_csv(40, 80)).status, 201);
   const auto started = std::chrono::steady_clock::now();
   const Response d = call("GET", "/v1/diagnosis?dataset=wide");
-  EXPECT_LT(std::chrono::steady_clock::now() - started, 500ms);
+  // 0.04 s in a release build; the old code took 8 s there. The bound leaves room for sanitizers.
+  EXPECT_LT(std::chrono::steady_clock::now() - started, 2s);
   ASSERT_EQ(d.status, 422) << d.body;
   const json err = error_of(d);
   EXPECT_EQ(err.at("code"), "too_costly");
