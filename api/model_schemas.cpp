@@ -20,7 +20,8 @@ Json range(const std::string& description = {}) {
 Json form() {
   const Json term = object(
       {{"coefficient", string("its coefficient's name")},
-       {"kind", one_of_strings({"linear", "square", "product", "ratio", "hinge", "hinge_below"})},
+       {"kind", one_of_strings({"linear", "square", "product", "ratio", "hinge", "hinge_below",
+                                "hinge_product", "hinge_below_product", "friction_slope"})},
        {"x", string("the variable it reads")},
        {"x0", number("the centre, or a hinge's knee")},
        {"y", string()},

@@ -14,3 +14,8 @@ target_link_libraries(engine_bench PRIVATE repose_engine benchmark::benchmark)
 # `diagnosis_study [NULL_SETS]`).
 add_executable(diagnosis_study diagnosis_study.cpp)
 target_link_libraries(diagnosis_study PRIVATE repose_model)
+
+# The speed-friction couplings of docs/closed-loop.md on study-shaped generated results (a plain
+# program: `diagnosis_coupling [NULL_SETS] [COUPLED_SETS]`).
+add_executable(diagnosis_coupling diagnosis_coupling.cpp)
+target_link_libraries(diagnosis_coupling PRIVATE repose_model)

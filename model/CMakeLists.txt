@@ -6,6 +6,7 @@ add_library(repose_model STATIC
   diagnosis_fit.cpp
   diagnosis_stats.cpp
   diagnosis_step.cpp
+  coupling.cpp
   effects.cpp
   extension.cpp
   fit.cpp

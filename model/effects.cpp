@@ -1,5 +1,7 @@
 #include "model/effects.hpp"
 
+#include "model/coupling.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -50,10 +52,8 @@ double quantile(const std::vector<double>& sorted, double p) {
   return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
 
-// A hinge (above = true) or its mirror in x, its knee profiled over the 10th, 20th, ..., 90th
-// percentiles that leave at least two rows on the active side. Empty knees: no hinge fits.
-EffectCandidate hinge(const std::string& x, std::vector<double> values, bool above) {
-  std::sort(values.begin(), values.end());
+// A hinge (above = true) or its mirror in x, its knee profiled over hinge_knees().
+EffectCandidate hinge(const std::string& x, const std::vector<double>& values, bool above) {
   EffectCandidate c;
   c.term = std::string(above ? "hinge(" : "hinge_below(") + x + ")";
   c.variables = {x};
@@ -65,18 +65,25 @@ EffectCandidate hinge(const std::string& x, std::vector<double> values, bool abo
                      "",
                      0.0,
                      0.0};
-  for (int decile = 1; decile <= 9; ++decile) {
-    const double x0 = quantile(values, 0.1 * decile);
-    const auto active = above ? values.end() - std::upper_bound(values.begin(), values.end(), x0)
-                              : std::lower_bound(values.begin(), values.end(), x0) - values.begin();
-    if (active < 2) continue;
-    if (c.knees.empty() || x0 > c.knees.back()) c.knees.push_back(x0);
-  }
+  c.knees = hinge_knees(values, above);
   if (!c.knees.empty()) c.form_term.x0 = c.knees[c.knees.size() / 2];
   return c;
 }
 
 }  // namespace
+
+std::vector<double> hinge_knees(std::vector<double> values, bool above) {
+  std::sort(values.begin(), values.end());
+  std::vector<double> knees;
+  for (int decile = 1; decile <= 9; ++decile) {
+    const double x0 = quantile(values, 0.1 * decile);
+    const auto active = above ? values.end() - std::upper_bound(values.begin(), values.end(), x0)
+                              : std::lower_bound(values.begin(), values.end(), x0) - values.begin();
+    if (active < 2) continue;
+    if (knees.empty() || x0 > knees.back()) knees.push_back(x0);
+  }
+  return knees;
+}
 
 std::string expression(const EffectCandidate& c) {
   if (!c.adds_term) return c.free_parameter + " refit";
@@ -192,6 +199,10 @@ std::vector<EffectCandidate> generate_candidates(const MeasurementSet& set,
         if (!h.knees.empty()) out.push_back(std::move(h));
       }
     }
+  }
+  if (options.couplings) {
+    std::vector<EffectCandidate> more = coupling_candidates(set, vars, options);
+    out.insert(out.end(), more.begin(), more.end());
   }
   return out;
 }

@@ -6,7 +6,8 @@
 // (1 + k max(0, x - x0)) and their mirrors (1 + k max(0, x0 - x)) in Fr and every covariate,
 // whose knee x0 is profiled over the data's 10th..90th percentiles. Against a fixed baseline (no
 // free parameters) two more corrections are candidates: a free scale `a` and a free speed slope
-// `b`. Pure functions; thread-safe.
+// `b`. Couplings of the model's own inputs (a speed factor that depends on mu_s or mu_r, a friction
+// factor that depends on Fr) come from coupling.hpp. Pure functions; thread-safe.
 #pragma once
 
 #include <cstddef>
@@ -39,6 +40,7 @@ struct CandidateOptions {
   bool baseline_fixed = false;  // true: the baseline has no free parameters (paper, a file)
   bool compounds = true;        // products and ratios of covariate pairs
   bool hinges = true;           // hinges and their mirrors in Fr and every covariate
+  bool couplings = true;        // speed x friction couplings (coupling.hpp)
   std::vector<std::string> only_covariates;  // non-empty: restrict covariates to these names
 };
 
@@ -48,11 +50,15 @@ std::vector<std::string> varying_covariates(const MeasurementSet& set,
                                             const CandidateOptions& options,
                                             std::vector<std::string>* skipped_constant);
 
+// The knees a hinge (above = true) or its mirror in these values is profiled over: the 10th,
+// 20th, ..., 90th percentiles that leave at least two rows on the active side, ascending.
+std::vector<double> hinge_knees(std::vector<double> values, bool above);
+
 // The candidate's factor in words, e.g. "(1 + k_humidity*(humidity - 50.2))" or "a refit".
 std::string expression(const EffectCandidate& candidate);
 
-// All candidates for the dataset, in a fixed order (singles, then froude, then squares, compounds
-// and hinges). Centres (x0) are the dataset means; a square or hinge needs three distinct values of
+// All candidates for the dataset, in a fixed order (singles, then froude, then squares, compounds,
+// hinges and couplings). Centres (x0) are the dataset means; a square or hinge needs three distinct values of
 // its variable, and each knee two rows on the hinge's active side. Throws MeasurementError when
 // only_covariates names a column that is missing or constant.
 std::vector<EffectCandidate> generate_candidates(const MeasurementSet& set,

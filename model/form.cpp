@@ -12,7 +12,8 @@ namespace {
 constexpr const char* kBaseNames[kBaseParams] = {"a", "b", "c", "d", "e", "f"};
 
 bool needs_y(TermKind k) {
-  return k == TermKind::kProduct || k == TermKind::kRatio;
+  return k == TermKind::kProduct || k == TermKind::kRatio || k == TermKind::kHingeProduct ||
+         k == TermKind::kHingeBelowProduct;
 }
 
 double lookup(const Observation& obs, const std::string& name) {
@@ -21,7 +22,8 @@ double lookup(const Observation& obs, const std::string& name) {
                               "', which the observation does not have");
 }
 
-double term_phi(const Term& t, const Observation& obs) {
+// phi of a term; `fric` is the base form's friction factor P at the observation.
+double term_phi(const Term& t, const Observation& obs, double fric) {
   const double x = lookup(obs, t.x) - t.x0;
   switch (t.kind) {
     case TermKind::kLinear:
@@ -31,11 +33,17 @@ double term_phi(const Term& t, const Observation& obs) {
     case TermKind::kProduct:
       return x * (lookup(obs, t.y) - t.y0) - t.offset;
     case TermKind::kRatio:
-      return x / lookup(obs, t.y) - t.offset;
+      return x / (lookup(obs, t.y) - t.y0) - t.offset;
     case TermKind::kHinge:
       return std::max(0.0, x);
     case TermKind::kHingeBelow:
       return std::max(0.0, -x);
+    case TermKind::kHingeProduct:
+      return std::max(0.0, x) * (lookup(obs, t.y) - t.y0) - t.offset;
+    case TermKind::kHingeBelowProduct:
+      return std::max(0.0, -x) * (lookup(obs, t.y) - t.y0) - t.offset;
+    case TermKind::kFrictionSlope:
+      return x * (fric - 1.0) / fric;
   }
   return 0.0;
 }
@@ -48,6 +56,7 @@ std::string number_text(double v) {
 
 std::string offset_text(const std::string& v, double v0) {
   if (v0 == 0.0) return v;
+  if (v0 < 0.0) return "(" + v + " + " + number_text(-v0) + ")";
   return "(" + v + " - " + number_text(v0) + ")";
 }
 
@@ -91,13 +100,26 @@ std::string describe(const Form& form) {
         phi = offset_text(x + "*" + offset_text(t.y, t.y0), t.offset);
         break;
       case TermKind::kRatio:
-        phi = offset_text(x + "/" + t.y, t.offset);
+        phi = offset_text(x + "/" + offset_text(t.y, t.y0), t.offset);
         break;
       case TermKind::kHinge:
         phi = "max(0, " + t.x + " - " + number_text(t.x0) + ")";
         break;
       case TermKind::kHingeBelow:
         phi = "max(0, " + number_text(t.x0) + " - " + t.x + ")";
+        break;
+      case TermKind::kHingeProduct:
+        phi = offset_text("max(0, " + t.x + " - " + number_text(t.x0) + ")*" +
+                              offset_text(t.y, t.y0),
+                          t.offset);
+        break;
+      case TermKind::kHingeBelowProduct:
+        phi = offset_text("max(0, " + number_text(t.x0) + " - " + t.x + ")*" +
+                              offset_text(t.y, t.y0),
+                          t.offset);
+        break;
+      case TermKind::kFrictionSlope:
+        phi = x + "*(1 - 1/P)";
         break;
     }
     s += "*(1 + " + t.coefficient + "*" + phi + ")";
@@ -160,7 +182,7 @@ double evaluate(const Form& form, std::span<const double> p, const Observation& 
   double factors[kMaxParams];
   double phis[kMaxParams];
   for (std::size_t i = 0; i < nt; ++i) {
-    phis[i] = term_phi(form.terms[i], obs);
+    phis[i] = term_phi(form.terms[i], obs, fric);
     factors[i] = 1.0 + p[kBaseParams + i] * phis[i];
     extra *= factors[i];
   }
@@ -169,18 +191,24 @@ double evaluate(const Form& form, std::span<const double> p, const Observation& 
   if (!grad.empty()) {
     grad[0] = speed * fric * extra;
     grad[1] = a * fr * fric * extra;
-    const double af = a * speed * f * extra;
-    grad[2] = af * ratio_s / (obs.mu_r + d);
-    grad[3] = -af * ratio_s * ratio_r / (obs.mu_r + d);
-    grad[4] = -af * ratio_r * s2 / ((s2 + e) * (s2 + e));
-    grad[5] = a * speed * q * extra;
+    // d AoR / dP: the friction factor P enters directly and through friction-slope terms.
+    double dvalue_dfric = a * speed * extra;
     for (std::size_t i = 0; i < nt; ++i) {
       // d/dk_i of base * prod_j factors_j = base * phi_i * prod_{j != i} factors_j
       double others = 1.0;
       for (std::size_t j = 0; j < nt; ++j)
         if (j != i) others *= factors[j];
       grad[kBaseParams + i] = base * phis[i] * others;
+      if (form.terms[i].kind == TermKind::kFrictionSlope) {
+        // phi_i = (x - x0)(1 - 1/P): d phi_i / dP = (x - x0) / P^2.
+        const double x = lookup(obs, form.terms[i].x) - form.terms[i].x0;
+        dvalue_dfric += base * others * p[kBaseParams + i] * x / (fric * fric);
+      }
     }
+    grad[2] = dvalue_dfric * f * ratio_s / (obs.mu_r + d);
+    grad[3] = -dvalue_dfric * f * ratio_s * ratio_r / (obs.mu_r + d);
+    grad[4] = -dvalue_dfric * f * ratio_r * s2 / ((s2 + e) * (s2 + e));
+    grad[5] = dvalue_dfric * q;
   }
   return value;
 }
@@ -193,7 +221,9 @@ bool speed_separable(const Form& form) {
   for (const Term& t : form.terms) {
     const bool two = needs_y(t.kind);
     const bool speed = is_speed(t.x) || (two && is_speed(t.y));
-    const bool friction = is_friction(t.x) || (two && is_friction(t.y));
+    // A friction slope scales the friction factor, so it reads mu_s and mu_r.
+    const bool friction = is_friction(t.x) || (two && is_friction(t.y)) ||
+                          t.kind == TermKind::kFrictionSlope;
     if (speed && friction) return false;
   }
   return true;

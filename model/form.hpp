@@ -22,9 +22,16 @@ enum class TermKind {
   kLinear,      // phi = x - x0
   kSquare,      // phi = (x - x0)^2
   kProduct,     // phi = (x - x0) * (y - y0)
-  kRatio,       // phi = (x - x0) / y
+  kRatio,       // phi = (x - x0) / (y - y0)
   kHinge,       // phi = max(0, x - x0): no effect below the knee x0, linear above it
   kHingeBelow,  // phi = max(0, x0 - x): the mirror, linear below the knee
+  // Couplings of a model input with a hinge in another: phi = max(0, x - x0) (y - y0), resp.
+  // max(0, x0 - x) (y - y0), e.g. a speed slope that changes below a friction knee.
+  kHingeProduct,
+  kHingeBelowProduct,
+  // The friction factor's strength as a function of x: f becomes f (1 + k (x - x0)), i.e.
+  // phi = (x - x0) (P - 1) / P with P the base form's friction factor (depends on c..f).
+  kFrictionSlope,
 };
 
 struct Term {
@@ -32,9 +39,9 @@ struct Term {
   TermKind kind = TermKind::kLinear;
   std::string x;  // first variable name
   double x0 = 0.0;
-  std::string y;  // second variable name (product, ratio)
+  std::string y;  // second variable name (product, ratio, hinge products)
   double y0 = 0.0;
-  // Subtracted from a product's or ratio's value: centring it on the data's mean keeps the term
+  // Subtracted from a product's, ratio's or hinge product's value: centring it on the data's mean keeps the term
   // from also acting as a level shift, which a fixed baseline cannot absorb.
   double offset = 0.0;
 };

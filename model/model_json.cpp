@@ -23,6 +23,12 @@ const char* kind_name(TermKind k) {
       return "hinge";
     case TermKind::kHingeBelow:
       return "hinge_below";
+    case TermKind::kHingeProduct:
+      return "hinge_product";
+    case TermKind::kHingeBelowProduct:
+      return "hinge_below_product";
+    case TermKind::kFrictionSlope:
+      return "friction_slope";
   }
   return "linear";
 }
@@ -34,9 +40,12 @@ TermKind kind_from(const std::string& s) {
   if (s == "ratio") return TermKind::kRatio;
   if (s == "hinge") return TermKind::kHinge;
   if (s == "hinge_below") return TermKind::kHingeBelow;
+  if (s == "hinge_product") return TermKind::kHingeProduct;
+  if (s == "hinge_below_product") return TermKind::kHingeBelowProduct;
+  if (s == "friction_slope") return TermKind::kFrictionSlope;
   throw std::invalid_argument("form.terms[].kind: '" + s +
                               "' is not one of linear, square, product, ratio, hinge, "
-                              "hinge_below");
+                              "hinge_below, hinge_product, hinge_below_product, friction_slope");
 }
 
 json number_or_null(double v) {
@@ -92,9 +101,11 @@ json form_to_json(const Form& form) {
   for (const Term& t : form.terms) {
     json jt = {
         {"coefficient", t.coefficient}, {"kind", kind_name(t.kind)}, {"x", t.x}, {"x0", t.x0}};
-    if (t.kind == TermKind::kProduct || t.kind == TermKind::kRatio) jt["y"] = t.y;
-    if (t.kind == TermKind::kProduct) jt["y0"] = t.y0;
-    if (t.kind == TermKind::kProduct || t.kind == TermKind::kRatio) jt["offset"] = t.offset;
+    if (!t.y.empty()) {  // the two-variable kinds
+      jt["y"] = t.y;
+      jt["y0"] = t.y0;
+      jt["offset"] = t.offset;
+    }
     terms.push_back(jt);
   }
   return {{"name", form.name},

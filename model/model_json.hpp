@@ -13,8 +13,9 @@
 namespace repose::model {
 
 // {"name","version","expression","parameters":[..],"terms":[{"coefficient","kind",
-//  "x","x0","y","y0"}]}; kind is "linear" | "square" | "product" | "ratio" | "hinge" |
-//  "hinge_below" (x0 is a hinge's knee).
+//  "x","x0","y","y0","offset"}]}; kind is "linear" | "square" | "product" | "ratio" | "hinge" |
+//  "hinge_below" | "hinge_product" | "hinge_below_product" | "friction_slope" (x0 is a hinge's
+//  knee); y, y0 and offset only for the two-variable kinds.
 nlohmann::json form_to_json(const Form& form);
 Form form_from_json(const nlohmann::json& j);
 
