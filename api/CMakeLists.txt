@@ -7,6 +7,7 @@ add_library(repose_api STATIC
   diagnosis_routes.cpp
   measurements_csv.cpp
   results_csv.cpp
+  results_dataset.cpp
   run_result_json.cpp
   spec_json.cpp
   # HTTP API handlers (service):

@@ -12,6 +12,7 @@
 #include "api/measurements_csv.hpp"
 #include "api/presets.hpp"
 #include "api/query.hpp"
+#include "api/results_dataset.hpp"
 #include "engine/drum/spec.hpp"
 #include "model/diagnosis.hpp"
 #include "model/model_json.hpp"
@@ -74,7 +75,19 @@ std::vector<std::string> baseline_names() {
 }
 const ParamDoc& dataset_param() {
   static const ParamDoc p{
-      .name = "dataset", .required = true, .description = "a stored dataset's name"};
+      .name = "dataset", .description = "a stored dataset's name (this or results is required)"};
+  return p;
+}
+// A preset's stored simulation results as the data (api/results_dataset.hpp).
+const ParamDoc& results_param() {
+  static const ParamDoc p = [] {
+    ParamDoc d = preset_param_doc(
+        "diagnose the stored results of this preset instead of a dataset: the model's own "
+        "simulations as the data",
+        std::nullopt);
+    d.name = "results";
+    return d;
+  }();
   return p;
 }
 const ParamDoc& baseline_param() {
@@ -112,9 +125,9 @@ const ParamDoc& exclude_outliers_param() {
   return p;
 }
 const std::vector<ParamDoc>& diagnosis_fields() {
-  static const std::vector<ParamDoc> q = {dataset_param(), baseline_param(),
-                                          diagnosis_preset_param(), alpha_param(),
-                                          exclude_outliers_param()};
+  static const std::vector<ParamDoc> q = {dataset_param(),          results_param(),
+                                          baseline_param(),          diagnosis_preset_param(),
+                                          alpha_param(),             exclude_outliers_param()};
   return q;
 }
 
@@ -196,6 +209,36 @@ Loaded load_dataset(storage::MeasurementDatasets& store, const std::string& name
   Loaded l{*rec, parse_dataset(rec->format, rec->body)};
   l.set.name = name;
   return l;
+}
+
+// What a diagnosis reads: a stored dataset or a preset's stored results, exactly one of them.
+struct DiagnosisData {
+  model::MeasurementSet set;
+  std::string name;                        // the dataset's name, or "results:PRESET"
+  std::optional<std::string> results;      // the preset whose results these are
+  std::optional<std::int64_t> dataset_id;  // a stored dataset's id
+  std::vector<std::int64_t> result_ids;    // the stored results read
+};
+
+DiagnosisData diagnosis_data(ServiceContext& ctx, const std::optional<std::string>& dataset,
+                             const std::optional<std::string>& results) {
+  if (dataset.has_value() == results.has_value())
+    throw ApiError(400, "bad_request", "give exactly one of dataset and results",
+                   dataset ? "results" : "dataset");
+  DiagnosisData d;
+  if (dataset) {
+    Loaded l = load_dataset(ctx.store.datasets(), *dataset);
+    d.set = std::move(l.set);
+    d.name = l.record.name;
+    d.dataset_id = l.record.id;
+    return d;
+  }
+  ResultsDataset r = results_dataset(ctx.store, *results);
+  d.set = std::move(r.set);
+  d.name = d.set.name;
+  d.results = results;
+  d.result_ids = std::move(r.result_ids);
+  return d;
 }
 
 // refit, paper, paper-table4, or current (the model the preset answers predictions with now).
@@ -302,7 +345,8 @@ Response get_measurement(storage::MeasurementDatasets& store, const std::string&
 
 Response get_diagnosis(ServiceContext& ctx, const Request& req) {
   check_query_params(req, diagnosis_fields());
-  const Loaded l = load_dataset(ctx.store.datasets(), *param_string(req, dataset_param()));
+  const auto dataset = param_string(req, dataset_param());
+  const auto results = param_string(req, results_param());
   const std::string preset = param_string(req, diagnosis_preset_param())
                                  .value_or(diagnosis_preset_param().fallback.get<std::string>());
   const model::Baseline baseline = baseline_of(
@@ -312,8 +356,10 @@ Response get_diagnosis(ServiceContext& ctx, const Request& req) {
   model::DiagnosisOptions opt;
   if (auto a = param_optional_double(req, alpha_param())) opt.alpha = *a;
   opt.exclude_outliers = param_bool(req, exclude_outliers_param());
+  const DiagnosisData l = diagnosis_data(ctx, dataset, results);
   json j = diagnosis_to_json(run_diagnosis(l.set, baseline, opt), opt);
-  j["dataset"] = l.record.name;
+  j["dataset"] = l.name;
+  if (l.results) j["results"] = *l.results;
   return json_response(200, j);
 }
 
@@ -322,9 +368,8 @@ Response post_extend(ServiceContext& ctx, const Request& req) {
   std::set<std::string> names;
   for (const ParamDoc& f : diagnosis_fields()) names.insert(f.name);
   check_keys(body, names);
-  if (!body.contains("dataset") || !body.at("dataset").is_string())
-    throw ApiError(400, "bad_request", "dataset must be a string", "dataset");
-  const Loaded l = load_dataset(ctx.store.datasets(), body.at("dataset").get<std::string>());
+  const auto dataset = json_optional_string(body, dataset_param());
+  const auto results = json_optional_string(body, results_param());
   const std::string preset = json_optional_string(body, diagnosis_preset_param())
                                  .value_or(diagnosis_preset_param().fallback.get<std::string>());
   const model::Baseline baseline =
@@ -335,24 +380,33 @@ Response post_extend(ServiceContext& ctx, const Request& req) {
   model::DiagnosisOptions opt;
   if (auto a = json_optional_double(body, alpha_param())) opt.alpha = *a;
   opt.exclude_outliers = json_bool(body, exclude_outliers_param());
+  const DiagnosisData l = diagnosis_data(ctx, dataset, results);
   const model::DiagnosisReport rep = run_diagnosis(l.set, baseline, opt);
   const json diag = diagnosis_to_json(rep, opt);
   if (rep.effects.empty())
     throw ApiError(422, "no_effect", "no effect is clearly supported: " + rep.verdict, "dataset");
 
+  // A stored dataset's extension is recorded with it; one fitted to the preset's own results is
+  // a model version whose provenance says so (model_extensions rows name a dataset).
   storage::ExtensionRecord ext;
-  ext.dataset_id = l.record.id;
+  ext.dataset_id = l.dataset_id.value_or(0);
   ext.baseline = rep.baseline;
   for (const auto& e : rep.effects) ext.term += (ext.term.empty() ? "" : "+") + e.candidate.term;
   ext.before_json = diag.at("before").dump();
   ext.after_json = diag.at("after").dump();
   ext.diagnosis_json = diag.dump();
-  const service::Published published = service::publish_model(
-      ctx.store, ctx.models, rep.after_model, {preset, static_cast<std::int64_t>(rep.n), {}, &ext});
-  return json_response(201, {{"model_version", published.version.id},
-                             {"extension_id", published.extension.id},
-                             {"preset", preset},
-                             {"dataset", l.record.name},
+  model::Model extended = rep.after_model;
+  if (l.results)
+    extended.provenance = "closed loop on the " + std::to_string(rep.n) + " stored results of " +
+                          *l.results + ": " + ext.term;
+  const service::Published published =
+      service::publish_model(ctx.store, ctx.models, extended,
+                             {preset, static_cast<std::int64_t>(rep.n), l.result_ids,
+                              l.dataset_id ? &ext : nullptr});
+  json answer = {{"model_version", published.version.id},
+                 {"extension_id", l.dataset_id ? json(published.extension.id) : json(nullptr)},
+                 {"preset", preset},
+                 {"dataset", l.name},
                              {"baseline", rep.baseline},
                              {"effect", diag.at("effect")},
                              {"effects", diag.at("effects")},
@@ -360,8 +414,10 @@ Response post_extend(ServiceContext& ctx, const Request& req) {
                              {"after", diag.at("after")},
                              {"remaining", diag.at("remaining")},
                              {"outliers", diag.at("outliers")},
-                             {"excluded_rows", diag.at("excluded_rows")},
-                             {"model", model::model_to_json(rep.after_model)}});
+                 {"excluded_rows", diag.at("excluded_rows")},
+                 {"model", model::model_to_json(extended)}};
+  if (l.results) answer["results"] = *l.results;
+  return json_response(201, answer);
 }
 
 // --- request body schemas, from the fields above -----------------------------------------------

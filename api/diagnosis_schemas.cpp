@@ -113,7 +113,8 @@ Json diagnosis() {
                                 {"outlier_z", number()},
                                 {"exclude_outliers", boolean()},
                                 {"rule", string()}});
-  return object({{"dataset", string()},
+  return object({{"dataset", string("the dataset's name, or results:PRESET")},
+                 {"results", string("the preset whose stored results were diagnosed")},
                  {"n", integer()},
                  {"baseline", string()},
                  {"baseline_free", names("parameters refit to the data")},
@@ -129,7 +130,8 @@ Json diagnosis() {
                  {"skipped_constant", names("variables constant over the dataset")},
                  {"criteria", criteria},
                  {"verdict", string("the decision in words")},
-                 {"model", ref("FittedModel")}});
+                 {"model", ref("FittedModel")}},
+                {"results"});
 }
 
 Json dataset_columns() {
@@ -149,9 +151,10 @@ nlohmann::json diagnosis_schemas() {
           {"Candidate", candidate()},
           {"Diagnosis", diagnosis()},
           {"Extension", object({{"model_version", integer("the new version")},
-                                {"extension_id", integer()},
+                                {"extension_id", nullable(integer("null for stored results"))},
                                 {"preset", one_of_strings(engine::preset_names())},
                                 {"dataset", string()},
+                                {"results", string("the preset whose results were used")},
                                 {"baseline", string()},
                                 {"effect", ref("Effect")},
                                 {"effects", array(ref("Effect"), "in the order accepted")},
@@ -160,7 +163,8 @@ nlohmann::json diagnosis_schemas() {
                                 {"remaining", ref("Remaining")},
                                 {"outliers", array(ref("Outlier"))},
                                 {"excluded_rows", array(integer())},
-                                {"model", ref("FittedModel")}})},
+                                {"model", ref("FittedModel")}},
+                               {"results"})},
           {"Dataset", object({{"id", integer()},
                               {"name", string()},
                               {"n", integer("rows")},

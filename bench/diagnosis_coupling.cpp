@@ -35,8 +35,8 @@ Tally run(Coupling coupling, int sets, std::uint64_t seed0) {
   const std::string want = coupling == Coupling::kMuS ? "mu_s" : "mu_r";
   for (int i = 0; i < sets; ++i) {
     const std::size_t n = 48 + static_cast<std::size_t>(i % 17);  // 48..64
-    const auto set = measurements_from_columns(
-        make_study_set({.n = n, .seed = seed0 + static_cast<std::uint64_t>(i), .coupling = coupling}));
+    const auto set = measurements_from_columns(make_study_set(
+        {.n = n, .seed = seed0 + static_cast<std::uint64_t>(i), .coupling = coupling}));
     const DiagnosisReport r = diagnose(set, refit_baseline());
     ++t.sets;
     t.cv_before += r.before.cv_rmse_deg;
@@ -68,8 +68,9 @@ void print(const char* name, const Tally& t, bool coupled) {
 int main(int argc, char** argv) {
   const int null_sets = argc > 1 ? std::atoi(argv[1]) : 400;
   const int coupled_sets = argc > 2 ? std::atoi(argv[2]) : 40;
-  std::printf("| truth | sets | with an effect | coupling named | CV RMSE before | after | first "
-              "accepted |\n|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| truth | sets | with an effect | coupling named | CV RMSE before | after | first "
+      "accepted |\n|---|---|---|---|---|---|---|\n");
   const Tally none = run(Coupling::kNone, null_sets, 9000);
   print("eq. 3 (null)", none, false);
   print("speed slope by mu_s", run(Coupling::kMuS, coupled_sets, 7000), true);

@@ -91,8 +91,8 @@ std::vector<EffectCandidate> coupling_candidates(const MeasurementSet& set,
   std::vector<std::string> vars = {"froude"};
   vars.insert(vars.end(), frictions.begin(), frictions.end());
   out.push_back(coupling("friction_slope(froude)", vars,
-                         Term{"k_friction_froude", TermKind::kFrictionSlope, "froude", coupling_mean(fr),
-                              "", 0.0, 0.0},
+                         Term{"k_friction_froude", TermKind::kFrictionSlope, "froude",
+                              coupling_mean(fr), "", 0.0, 0.0},
                          2));
   return out;
 }

@@ -37,4 +37,10 @@ Model carry_extension(const Model& base_fit, const Model& extended) {
   return out;
 }
 
+bool reads_only_results(const Form& form) {
+  for (const std::string& v : extra_variables(form))
+    if (!is_builtin_variable(v)) return false;
+  return true;
+}
+
 }  // namespace repose::model

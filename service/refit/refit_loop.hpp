@@ -3,7 +3,9 @@
 // fit. Each fit uses only the preset's own results (fidelities never mix) and is published
 // (service/refit/publish.hpp): stored as a new model version, then installed in the registry. A preset
 // with fewer than min_results results keeps the reference model (version 0); a preset whose model
-// was extended with covariate terms (closed loop) keeps that model.
+// was extended by the closed loop keeps its extended form: terms in covariates the results lack
+// are carried over with their coefficients (model/extension.hpp), terms in the results' own
+// variables (speed, friction) are refitted with the rest.
 // The rows are read on a reading connection (Results::fit_rows; no write waits for it), the fit
 // holds no lock, and only the publication is a (short) write. The loop's thread runs at
 // background priority (service/thread_priority.hpp).

@@ -41,7 +41,8 @@ TEST(Coupling, FrictionSlopeScalesTheFrictionFactorsStrength) {
   const Observation o = at(0.25, 0.3, 0.6);
   const double s2 = 0.09, k = -2.0;
   const double fk = 1.37 * (1.0 + k * (0.25 - 0.15));
-  const double want = 19.07 * (1 + 0.82 * 0.25) * (1 + fk * s2 * (0.6 + 0.11) / ((s2 + 0.02) * 0.95));
+  const double want =
+      19.07 * (1 + 0.82 * 0.25) * (1 + fk * s2 * (0.6 + 0.11) / ((s2 + 0.02) * 0.95));
   EXPECT_NEAR(paper_value(f, {k}, o), want, 1e-10);
   EXPECT_FALSE(speed_separable(f));
 }
@@ -108,12 +109,12 @@ TEST(Coupling, StudyShapedSetGetsEveryCouplingOnce) {
     tests += c.tests();
   }
   const std::vector<std::string> want = {
-      "product(froude,mu_s)",     "interaction(froude,mu_s)", "ratio(froude,mu_s)",
-      "ratio(froude,mu_s+0.05)",  "ratio(froude,mu_s+0.1)",   "ratio(froude,mu_s+0.2)",
-      "ratio(froude,mu_s+0.5)",   "hinge(mu_s)*froude",       "hinge_below(mu_s)*froude",
-      "product(froude,mu_r)",     "interaction(froude,mu_r)", "ratio(froude,mu_r)",
-      "ratio(froude,mu_r+0.05)",  "ratio(froude,mu_r+0.1)",   "ratio(froude,mu_r+0.2)",
-      "ratio(froude,mu_r+0.5)",   "hinge(mu_r)*froude",       "hinge_below(mu_r)*froude",
+      "product(froude,mu_s)",    "interaction(froude,mu_s)", "ratio(froude,mu_s)",
+      "ratio(froude,mu_s+0.05)", "ratio(froude,mu_s+0.1)",   "ratio(froude,mu_s+0.2)",
+      "ratio(froude,mu_s+0.5)",  "hinge(mu_s)*froude",       "hinge_below(mu_s)*froude",
+      "product(froude,mu_r)",    "interaction(froude,mu_r)", "ratio(froude,mu_r)",
+      "ratio(froude,mu_r+0.05)", "ratio(froude,mu_r+0.1)",   "ratio(froude,mu_r+0.2)",
+      "ratio(froude,mu_r+0.5)",  "hinge(mu_r)*froude",       "hinge_below(mu_r)*froude",
       "friction_slope(froude)"};
   EXPECT_EQ(terms, want);
   // 7 single tests and two hinges of 9 knees (48 distinct values) per friction, plus one.
@@ -137,8 +138,8 @@ bool names(const CandidateResult& e, const std::string& v) {
 void expect_coupling_found(Coupling coupling, const std::string& m, const std::string& other) {
   for (std::size_t n : {48, 64}) {
     for (std::uint64_t seed : {1, 2, 3}) {
-      const auto set = measurements_from_columns(
-          make_study_set({.n = n, .seed = seed, .coupling = coupling}));
+      const auto set =
+          measurements_from_columns(make_study_set({.n = n, .seed = seed, .coupling = coupling}));
       const DiagnosisReport r = diagnose(set, refit_baseline());
       const std::string where = m + " n " + std::to_string(n) + " seed " + std::to_string(seed);
       ASSERT_FALSE(r.effects.empty()) << where << ": " << r.verdict;

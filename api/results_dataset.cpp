@@ -1,0 +1,38 @@
+#include "api/results_dataset.hpp"
+
+#include "api/error.hpp"
+
+namespace repose::api {
+
+ResultsDataset results_dataset(storage::Store& store, const std::string& preset) {
+  const std::vector<storage::FitRow> rows = store.results().fit_rows(preset);
+  if (rows.empty())
+    throw ApiError(422, "out_of_range", "no stored results of preset '" + preset + "' to diagnose");
+  bool sd_given = true;
+  for (const auto& r : rows) sd_given = sd_given && r.sd_deg > 0.0;
+  model::MeasurementColumns c;
+  c.numeric_names = {"rpm", "mu_s", "mu_r", "aor_deg", "drum_diameter_m"};
+  if (sd_given) c.numeric_names.push_back("aor_sd_deg");
+  c.numeric.assign(c.numeric_names.size(), {});
+  ResultsDataset out;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const storage::FitRow& r = rows[i];
+    c.numeric[0].push_back(r.rpm);
+    c.numeric[1].push_back(r.mu_s);
+    c.numeric[2].push_back(r.mu_r);
+    c.numeric[3].push_back(r.aor_mean_deg);
+    c.numeric[4].push_back(r.drum_diameter_m);
+    if (sd_given) c.numeric[5].push_back(r.sd_deg);
+    c.source_line.push_back(i + 1);
+    out.result_ids.push_back(r.id);
+  }
+  try {
+    out.set = model::measurements_from_columns(c);
+  } catch (const model::MeasurementError& e) {
+    throw ApiError(422, "out_of_range", e.what());
+  }
+  out.set.name = "results:" + preset;
+  return out;
+}
+
+}  // namespace repose::api
