@@ -154,7 +154,7 @@ class Client:
         """
         return self._call("POST", "/v1/calibrate", body=body, content_type='application/json')
 
-    def get_diagnosis(self, dataset, *, baseline=None, preset=None, alpha=None,
+    def get_diagnosis(self, *, dataset=None, results=None, baseline=None, preset=None, alpha=None,
                       exclude_outliers=None):
         """Residual diagnosis of a stored dataset: the effects the model lacks, accepted one at a
         time, what remains, and outlying rows.
@@ -162,7 +162,9 @@ class Client:
         GET /v1/diagnosis
 
         Args:
-            dataset (str, required): a stored dataset's name
+            dataset (str): a stored dataset's name (this or results is required)
+            results (str, one of "paper", "quick", "coarse", "tiny"): diagnose the stored results
+                of this preset instead of a dataset: the model's own simulations as the data
             baseline (str, one of "refit", "current", "paper", "paper-table4", default "refit"):
                 the model the residuals are taken from: refit (the base form refit to the data),
                 current (the preset's answering model), or a reference model held fixed
@@ -175,7 +177,7 @@ class Client:
 
         Returns:
             Diagnosis (dict): after, baseline, baseline_free, before, candidates, criteria,
-                dataset, effect, effects, excluded_rows, model, n, outliers, remaining,
+                dataset, effect, effects, excluded_rows, model, n, outliers, remaining, results,
                 skipped_constant, steps, verdict
 
         Raises:
@@ -183,6 +185,7 @@ class Client:
         """
         query = {
             "dataset": dataset,
+            "results": results,
             "baseline": baseline,
             "preset": preset,
             "alpha": alpha,
@@ -533,16 +536,19 @@ class Client:
                         "refit"): the model the residuals are taken from: refit (the base form
                         refit to the data), current (the preset's answering model), or a reference
                         model held fixed
-                    dataset (str, required): a stored dataset's name
+                    dataset (str): a stored dataset's name (this or results is required)
                     exclude_outliers (bool, default false): diagnose again without the rows whose
                         residual from the final model lies beyond 4 robust standard deviations
                         (listed in outliers, their rows in excluded_rows)
                     preset (str, one of "paper", "quick", "coarse", "tiny", default "paper"): the
                         preset `current` means, and the one an extension is stored for
+                    results (str, one of "paper", "quick", "coarse", "tiny"): diagnose the stored
+                        results of this preset instead of a dataset: the model's own simulations as
+                        the data
 
         Returns:
             Extension (dict): after, baseline, before, dataset, effect, effects, excluded_rows,
-                extension_id, model, model_version, outliers, preset, remaining
+                extension_id, model, model_version, outliers, preset, remaining, results
 
         Raises:
             ApiError: 400, 401, 403, 404, 413, 422, or any other error status
