@@ -124,7 +124,9 @@ bool RefitLoop::refit(const std::string& preset) {
   const auto fitting = std::chrono::steady_clock::now();
   model::FitOptions options;
   options.model_name = "fit:" + preset;
-  model::Model fitted;
+  model::Model fitted = model::fit(model::base_form(), data, options);
+  fitted.provenance = "refit of " + std::to_string(data.size()) + " " + preset + " results";
+  if (extended) fitted = model::carry_extension(fitted, current->model);
   if (extended && model::reads_only_results(current->model.form)) {
     // Terms in the results' own variables (a speed slope by friction, say): the extended form
     // is refitted as a whole, every coefficient following the new results.
@@ -132,10 +134,6 @@ bool RefitLoop::refit(const std::string& preset) {
     fitted = model::fit(current->model.form, data, options);
     fitted.provenance = "refit of " + std::to_string(data.size()) + " " + preset +
                         " results with the extended form " + model::describe(fitted.form);
-  } else {
-    fitted = model::fit(model::base_form(), data, options);
-    fitted.provenance = "refit of " + std::to_string(data.size()) + " " + preset + " results";
-    if (extended) fitted = model::carry_extension(fitted, current->model);
   }
   if (const std::string why = unusable(fitted); !why.empty()) {
     log_line("refit " + preset + ": not published (" + why + "); version " +
