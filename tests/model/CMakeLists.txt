@@ -5,3 +5,4 @@ target_sources(model_unit_tests PRIVATE
   diagnosis_cost_test.cpp diagnosis_test.cpp fill_error_test.cpp)
 target_sources(service_unit_tests PRIVATE results_csv_test.cpp)
 target_sources(slow_tests PRIVATE diagnosis_fdr_test.cpp)
+target_sources(model_unit_tests PRIVATE diagnosis_coupling_test.cpp)

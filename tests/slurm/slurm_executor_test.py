@@ -200,7 +200,10 @@ def main():
                   f"{model['version']}")
 
             # 2. scancel behind the daemon's back: noticed, run again.
-            victim = post_job(slurm, {"preset": "tiny", "mu_s": 0.45, "mu_r": 0.1, "rpm": 20})
+            # A fixed 20 s of rotation (about 10 s of wall time), so that the scancel lands while
+            # it runs: an auto-mode tiny run can end (1.5 s) before the scancel reaches it.
+            victim = post_job(slurm, {"preset": "tiny", "mu_s": 0.45, "mu_r": 0.1, "rpm": 20,
+                                      "mode": "fixed", "duration_s": 20})
             sid = wait_running_in_slurm(slurm, env, victim)
             subprocess.run(["scancel", sid], env=env, check=True)
             t0 = time.monotonic()
