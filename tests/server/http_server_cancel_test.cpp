@@ -22,6 +22,12 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
+api::Response json_answer(std::string body) {
+  api::Response out;
+  out.body = std::move(body);
+  return out;
+}
+
 const std::string kWork = "GET /work HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
 
 // One io thread, so one compute thread: a second long request waits for the first.
@@ -42,7 +48,7 @@ class LongWorkTest : public ::testing::Test {
                      }
                      std::this_thread::sleep_for(1ms);
                    }
-                   return api::Response{200, "application/json", "{\"done\":true}"};
+                   return json_answer("{\"done\":true}");
                  },
                  {"work", {}, "", {200}},
                  false,
@@ -51,16 +57,14 @@ class LongWorkTest : public ::testing::Test {
                  "/brief",
                  [](const api::Request&) {
                    std::this_thread::sleep_for(200ms);
-                   return api::Response{200, "application/json", "{\"brief\":true}"};
+                   return json_answer("{\"brief\":true}");
                  },
                  {"brief", {}, "", {200}},
                  false,
                  true});
     router_.add({"GET",
                  "/echo",
-                 [](const api::Request&) {
-                   return api::Response{200, "application/json", "{}"};
-                 },
+                 [](const api::Request&) { return json_answer("{}"); },
                  {"echo", {}, "", {200}}});
     server_ = std::make_unique<HttpServer>(router_, metrics_, false);
     server_->start("127.0.0.1", 0, 1);
