@@ -82,4 +82,22 @@ std::optional<Response> cross_site_refusal(const Request& request,
   return std::nullopt;
 }
 
+std::optional<Response> media_type_refusal(const Request& request,
+                                           const std::vector<Content>& accepted) {
+  if (accepted.empty() || request.content_type.empty()) return std::nullopt;
+  std::string type = lower(request.content_type.substr(0, request.content_type.find(';')));
+  type.erase(0, type.find_first_not_of(" \t"));
+  type.erase(type.find_last_not_of(" \t") + 1);
+  std::string names;
+  for (const Content& c : accepted) {
+    if (lower(c.media_type) == type) return std::nullopt;
+    names += (names.empty() ? "" : " or ") + c.media_type;
+  }
+  return error_response(415, "unsupported_media_type",
+                        "Content-Type '" + request.content_type +
+                            "' is not accepted here; send " + names + " (curl: -H 'Content-Type: " +
+                            accepted.front().media_type + "')",
+                        "Content-Type");
+}
+
 }  // namespace repose::api

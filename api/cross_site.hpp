@@ -2,6 +2,8 @@
 // send state-changing requests to a tokenless server on 127.0.0.1, either cross-site (its Origin
 // names the other site) or through DNS rebinding (its Host names the attacker's domain, resolved
 // to 127.0.0.1). These checks refuse both; curl and scripts send no Origin and a loopback Host.
+// A body must also come in a media type its route documents (a form or text/plain post, which
+// a page may send without a CORS preflight, is not JSON or CSV here).
 // Pure functions of the request, safe from any thread.
 #pragma once
 
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "api/http_types.hpp"
+#include "api/router.hpp"
 
 namespace repose::api {
 
@@ -35,5 +38,12 @@ std::optional<Response> host_refusal(const Request& request,
 //   the request's own Host ("null" included: sandboxed frames, file: pages).
 std::optional<Response> cross_site_refusal(const Request& request,
                                            const std::vector<std::string>& allowed_hosts);
+
+// The refusal of a body in a media type its route does not document: 415 unsupported_media_type
+// naming Content-Type and the accepted types, when `accepted` (the route's RouteDoc::body) is not
+// empty and the request states a Content-Type (parameters such as charset ignored, case
+// insensitive) that is none of them. A request without Content-Type is read as the route's type.
+std::optional<Response> media_type_refusal(const Request& request,
+                                           const std::vector<Content>& accepted);
 
 }  // namespace repose::api

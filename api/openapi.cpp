@@ -31,6 +31,7 @@ const std::map<int, std::string>& status_texts() {
       {405, "Method not allowed"},
       {409, "Conflict"},
       {413, "Body too large"},
+      {415, "A body in a media type the route does not document (unsupported_media_type)"},
       {422, "A value out of range, too costly, or not physical"},
       {503,
        "Not answered: the database is busy (busy), or the work was stopped before it finished "
@@ -137,11 +138,12 @@ json responses_of(const Route& route) {
   std::set<int> implied;
   if (!route.doc.query.empty() || !route.doc.body.empty()) implied.insert(400);
   if (route.pattern.find('{') != std::string::npos) implied.insert(404);
-  if (route.mutating) {
-    implied.insert(401);
-    implied.insert(403);
+  if (route.mutating) implied.insert(401);
+  implied.insert(403);  // the Host check covers reads too; the Origin check, mutating routes
+  if (!route.doc.body.empty()) {
+    implied.insert(413);
+    implied.insert(415);
   }
-  if (!route.doc.body.empty()) implied.insert(413);
   for (int status : implied) {
     if (!responses.contains(std::to_string(status)))
       responses[std::to_string(status)] = error_response_doc(status);

@@ -121,6 +121,7 @@ Response Router::dispatch(Request& request, std::string* pattern) const noexcept
   } else if (auto refused = host_refusal(request, allowed_hosts_)) {
     return std::move(*refused);
   }
+  if (auto refused = media_type_refusal(request, found->doc.body)) return std::move(*refused);
   const std::string route = found->method + " " + found->pattern;
   try {
     Response response = found->handler(request);

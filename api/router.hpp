@@ -66,8 +66,8 @@ class Router {
   // Where internal failures are reported in full (the client gets only a reference to them).
   void set_error_log(std::function<void(const std::string&)> log) { error_log_ = std::move(log); }
 
-  // Finds the route, fills request.path_params, checks auth, the Host and (on mutating routes)
-  // the request's Origin, runs the handler and turns every exception into the JSON error
+  // Finds the route, fills request.path_params, checks auth, the Host, (on mutating routes) the
+  // request's Origin and the body's media type against the route's documented ones, runs the handler and turns every exception into the JSON error
   // format: an ApiError as it says, a full disk 507 and a busy database 503 (both retryable),
   // anything else 500. A GET's 200 answer carries an ETag and Cache-Control: no-cache, and
   // becomes a 304 with no body when If-None-Match names its tag (api/etag.hpp). Messages of

@@ -72,7 +72,7 @@ class Client:
             text/html text (str)
 
         Raises:
-            ApiError: any error status
+            ApiError: 403, or any other error status
         """
         return self._call("GET", "/")
 
@@ -92,7 +92,7 @@ class Client:
             text/css text (str); text/javascript text (str)
 
         Raises:
-            ApiError: 404, or any other error status
+            ApiError: 403, 404, or any other error status
         """
         return self._call("GET", f"/assets/{int(name)}", accept=accept)
 
@@ -106,7 +106,7 @@ class Client:
             text/plain text (str)
 
         Raises:
-            ApiError: any error status
+            ApiError: 403, or any other error status
         """
         return self._call("GET", "/metrics")
 
@@ -119,7 +119,7 @@ class Client:
             OpenApiDocument (dict): info, openapi, paths
 
         Raises:
-            ApiError: any error status
+            ApiError: 403, or any other error status
         """
         return self._call("GET", "/openapi.json")
 
@@ -150,7 +150,7 @@ class Client:
                 identifiability, locus, model_version, n, preset, prior_on_locus, separable
 
         Raises:
-            ApiError: 400, 404, 413, 422, or any other error status
+            ApiError: 400, 403, 404, 413, 415, 422, or any other error status
         """
         return self._call("POST", "/v1/calibrate", body=body, content_type='application/json')
 
@@ -185,7 +185,7 @@ class Client:
                 skipped_constant, steps, verdict
 
         Raises:
-            ApiError: 400, 404, 422, 503, or any other error status
+            ApiError: 400, 403, 404, 422, 503, or any other error status
         """
         query = {
             "dataset": dataset,
@@ -206,7 +206,7 @@ class Client:
             Executor (dict): config, kind, pending, running, submitted
 
         Raises:
-            ApiError: any error status
+            ApiError: 403, or any other error status
         """
         return self._call("GET", "/v1/executor")
 
@@ -219,7 +219,7 @@ class Client:
             Health (dict): executor, schema_version, status, version
 
         Raises:
-            ApiError: any error status
+            ApiError: 403, or any other error status
         """
         return self._call("GET", "/v1/health")
 
@@ -238,7 +238,7 @@ class Client:
             JobList (dict): jobs, limit, offset, total
 
         Raises:
-            ApiError: 400, 422, or any other error status
+            ApiError: 400, 403, 422, or any other error status
         """
         query = {"status": status, "limit": limit, "offset": offset}
         return self._call("GET", "/v1/jobs", query=query)
@@ -354,7 +354,7 @@ class Client:
                 spec, spec_hash, started_at, status, steady, updated_at, warm_start
 
         Raises:
-            ApiError: 400, 401, 403, 413, 422, or any other error status
+            ApiError: 400, 401, 403, 413, 415, 422, or any other error status
         """
         return self._call("POST", "/v1/jobs", body=body, content_type='application/json')
 
@@ -393,7 +393,7 @@ class Client:
                 spec, spec_hash, started_at, status, steady, updated_at, warm_start
 
         Raises:
-            ApiError: 404, or any other error status
+            ApiError: 403, 404, or any other error status
         """
         return self._call("GET", f"/v1/jobs/{int(id)}")
 
@@ -410,7 +410,7 @@ class Client:
             Series (dict): aor_deg, job_id, status, t_s; text/csv text (str)
 
         Raises:
-            ApiError: 404, or any other error status
+            ApiError: 403, 404, or any other error status
         """
         return self._call("GET", f"/v1/jobs/{int(id)}/series", accept=accept)
 
@@ -431,7 +431,7 @@ class Client:
             Snapshot (dict): drum_diameter_m, job_id, n_particles, particles, status, t_s
 
         Raises:
-            ApiError: 404, or any other error status
+            ApiError: 403, 404, or any other error status
         """
         return self._call("GET", f"/v1/jobs/{int(id)}/snapshot")
 
@@ -444,7 +444,7 @@ class Client:
             DatasetList (dict): datasets
 
         Raises:
-            ApiError: any error status
+            ApiError: 403, or any other error status
         """
         return self._call("GET", "/v1/measurements")
 
@@ -476,7 +476,7 @@ class Client:
             Dataset (dict): covariates, created_at, id, labels, n, name
 
         Raises:
-            ApiError: 400, 401, 403, 409, 413, or any other error status
+            ApiError: 400, 401, 403, 409, 413, 415, or any other error status
         """
         query = {"name": name}
         return self._call("POST", "/v1/measurements", query=query, body=body,
@@ -496,7 +496,7 @@ class Client:
             DatasetRows (dict): columns, covariates, labels, n, name
 
         Raises:
-            ApiError: 404, or any other error status
+            ApiError: 403, 404, or any other error status
         """
         return self._call("GET", f"/v1/measurements/{int(name)}")
 
@@ -519,7 +519,7 @@ class Client:
                 residual_sd_deg, rmse_deg, stderr, stderr_scaled, version, weighted
 
         Raises:
-            ApiError: 400, 404, 422, or any other error status
+            ApiError: 400, 403, 404, 422, or any other error status
         """
         query = {"preset": preset, "model_version": model_version}
         return self._call("GET", "/v1/model", query=query)
@@ -558,7 +558,7 @@ class Client:
                 extension_id, model, model_version, outliers, preset, remaining, results
 
         Raises:
-            ApiError: 400, 401, 403, 404, 413, 422, 503, or any other error status
+            ApiError: 400, 401, 403, 404, 413, 415, 422, 503, or any other error status
         """
         return self._call("POST", "/v1/model/extend", body=body, content_type='application/json')
 
@@ -575,7 +575,7 @@ class Client:
             ModelVersions (dict): versions
 
         Raises:
-            ApiError: 400, 422, or any other error status
+            ApiError: 400, 403, 422, or any other error status
         """
         query = {"preset": preset}
         return self._call("GET", "/v1/model/versions", query=query)
@@ -609,7 +609,7 @@ class Client:
                 model_version, pi95_deg, preset, se_mean_deg
 
         Raises:
-            ApiError: 400, 404, 422, or any other error status
+            ApiError: 400, 403, 404, 422, or any other error status
         """
         query = {
             "mu_s": mu_s,
@@ -645,7 +645,7 @@ class Client:
             BatchPrediction (dict): model_version, predictions, preset
 
         Raises:
-            ApiError: 400, 404, 413, 422, or any other error status
+            ApiError: 400, 403, 404, 413, 415, 422, or any other error status
         """
         return self._call("POST", "/v1/predict", body=body, content_type='application/json')
 
@@ -681,7 +681,7 @@ class Client:
                 model_version, preset, reachable, rpm, rpm_range
 
         Raises:
-            ApiError: 400, 404, 422, or any other error status
+            ApiError: 400, 403, 404, 422, or any other error status
         """
         query = {
             "mu_s": mu_s,
@@ -714,7 +714,7 @@ class Client:
             ResultList (dict): limit, offset, results, total; text/csv text (str)
 
         Raises:
-            ApiError: 400, 422, or any other error status
+            ApiError: 400, 403, 422, or any other error status
         """
         query = {"preset": preset, "limit": limit, "offset": offset, "format": format}
         return self._call("GET", "/v1/results", query=query, accept=accept)
@@ -745,7 +745,7 @@ class Client:
                 restored_jobs, source
 
         Raises:
-            ApiError: 400, 401, 403, 413, 422, or any other error status
+            ApiError: 400, 401, 403, 413, 415, 422, or any other error status
         """
         query = {"preset": preset, "source": source}
         return self._call("POST", "/v1/results/import", query=query, body=body,
@@ -785,7 +785,7 @@ class Client:
             SweepCreated (dict): created_at, id, job_ids, kind
 
         Raises:
-            ApiError: 400, 401, 403, 413, 422, or any other error status
+            ApiError: 400, 401, 403, 413, 415, 422, or any other error status
         """
         return self._call("POST", "/v1/sweeps", body=body, content_type='application/json')
 
@@ -801,6 +801,6 @@ class Client:
             Sweep (dict): counts, created_at, eta_s, id, job_ids, kind, progress, request, total
 
         Raises:
-            ApiError: 404, or any other error status
+            ApiError: 403, 404, or any other error status
         """
         return self._call("GET", f"/v1/sweeps/{int(id)}")

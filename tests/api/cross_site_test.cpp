@@ -101,6 +101,37 @@ TEST_F(CrossSite, CurlScriptsAndTheDashboardStillWrite) {
   EXPECT_EQ(total("/v1/jobs"), 4);
 }
 
+// Issue 30: a body is accepted only in a media type its route documents, so a form or text/plain
+// post (which a page sends without a CORS preflight) is not read as JSON or CSV.
+TEST_F(CrossSite, ABodyInAnUndocumentedMediaTypeIsRefusedNamingTheAcceptedOnes) {
+  const std::string job = R"({"preset":"tiny","rpm":14})";
+  const Response form = send("POST", "/v1/jobs", job, "127.0.0.1:8080", "",
+                             "application/x-www-form-urlencoded");
+  EXPECT_EQ(form.status, 415) << form.body;
+  EXPECT_EQ(error_of(form).at("code"), "unsupported_media_type");
+  EXPECT_EQ(error_of(form).at("field"), "Content-Type");
+  EXPECT_NE(error_of(form).at("message").get<std::string>().find("application/json"),
+            std::string::npos);
+  EXPECT_EQ(total("/v1/jobs"), 0);
+  const std::string csv = "rpm,mu_s,mu_r,aor_deg\n10,0.5,0.2,30\n20,0.5,0.2,31\n";
+  EXPECT_EQ(send("POST", "/v1/results/import?preset=paper", csv, "127.0.0.1:8080", "",
+                 "text/plain")
+                .status,
+            415);
+  EXPECT_EQ(total("/v1/results"), 0);
+  // The documented types, with parameters or in another case, and no Content-Type at all.
+  EXPECT_EQ(send("POST", "/v1/jobs", job, "127.0.0.1:8080", "", "Application/JSON; charset=utf-8")
+                .status,
+            202);
+  EXPECT_EQ(send("POST", "/v1/jobs", R"({"preset":"tiny","rpm":15})", "127.0.0.1:8080", "", "")
+                .status,
+            202);
+  EXPECT_EQ(send("POST", "/v1/results/import?preset=paper", csv, "127.0.0.1:8080", "",
+                 "text/csv")
+                .status,
+            200);
+}
+
 // Issue 30: a rebinding page reads what it fetches (it is same-origin to itself), so the Host
 // check covers reads too.
 TEST_F(CrossSite, AReadThroughDnsRebindingIsRefused) {
