@@ -94,9 +94,9 @@ std::optional<Response> media_type_refusal(const Request& request,
     names += (names.empty() ? "" : " or ") + c.media_type;
   }
   return error_response(415, "unsupported_media_type",
-                        "Content-Type '" + request.content_type +
-                            "' is not accepted here; send " + names + " (curl: -H 'Content-Type: " +
-                            accepted.front().media_type + "')",
+                        "Content-Type '" + request.content_type + "' is not accepted here; send " +
+                            names + " (curl: -H 'Content-Type: " + accepted.front().media_type +
+                            "')",
                         "Content-Type");
 }
 
