@@ -37,16 +37,24 @@ void handle(fuzz::Service& service, http::request<http::string_body>&& req) {
   api::Request request;
   const std::string method(req.method_string());
   const std::string target(req.target());
-  request.method = method;
+  const bool head = req.method() == http::verb::head;  // answered as GET without the body
+  request.method = head ? "GET" : method;
   std::string pattern = "unmatched";
   api::Response response;
+  const auto hosts = req.equal_range(http::field::host);
+  const auto host_lines = std::distance(hosts.first, hosts.second);
   if (!api::parse_target(target, &request)) {
     response = api::error_response(400, "bad_request", "malformed request target");
+  } else if (host_lines > 1 || (host_lines == 0 && req.version() >= 11)) {
+    response = api::error_response(400, "bad_request", "one Host line", "Host");
   } else {
     request.body = std::move(req.body());
     request.content_type = std::string(req[http::field::content_type]);
     request.accept = std::string(req[http::field::accept]);
     request.authorization = std::string(req[http::field::authorization]);
+    request.if_none_match = std::string(req[http::field::if_none_match]);
+    request.host = std::string(req[http::field::host]);
+    request.origin = std::string(req[http::field::origin]);
     response = service.router.dispatch(request, &pattern);
   }
   const double seconds =

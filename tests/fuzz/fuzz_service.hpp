@@ -35,6 +35,7 @@
 #include <string_view>
 #include <system_error>
 
+#include "api/cross_site.hpp"
 #include "api/http_types.hpp"
 #include "api/metrics.hpp"
 #include "service/model_registry.hpp"
@@ -60,6 +61,7 @@ struct Service {
   explicit Service(const std::string& db_path)
       : store(db_path), context{store, models, metrics, {}, "fuzz"} {
     server::build_router(router, context);
+    router.set_allowed_hosts(api::loopback_host_names("127.0.0.1"));  // as serve on loopback
     router.set_error_log([this](const std::string& line) { last_error = line; });
   }
   storage::Store store;
