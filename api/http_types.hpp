@@ -32,6 +32,8 @@ struct Response {
   std::string body;
   std::string etag;           // the ETag header (quotes included), or "" for none
   std::string cache_control;  // the Cache-Control header, or "" for none
+  std::string location;       // the Location header (what a 202 queued: /v1/jobs/7), or ""
+  std::string allow;          // the Allow header of a 405 (the path's methods), or ""
 };
 
 // Splits "path?a=1&b=x%20y" into the request's path and decoded query map ('+' is a space in the

@@ -62,7 +62,9 @@ Response post_job(ServiceContext& ctx, const Request& request) {
   if (inserted.created && ctx.hooks.job_queued) ctx.hooks.job_queued();
   nlohmann::json out = job_to_json(inserted.job, std::nullopt);
   out["created"] = inserted.created;
-  return json_response(inserted.created ? 202 : 200, out);
+  Response r = json_response(inserted.created ? 202 : 200, out);
+  if (inserted.created) r.location = "/v1/jobs/" + std::to_string(inserted.job.id);
+  return r;
 }
 
 Response list_jobs(ServiceContext& ctx, const Request& request) {

@@ -103,9 +103,11 @@ Response Router::dispatch(Request& request, std::string* pattern) const noexcept
   }
   if (!found) {
     if (path_known) {
-      return error_response(
+      Response refused = error_response(
           405, "method_not_allowed",
           request.method + " is not allowed on " + request.path + " (allowed: " + allowed + ")");
+      refused.allow = allowed;
+      return refused;
     }
     return error_response(404, "not_found", "no route " + request.path);
   }

@@ -226,10 +226,12 @@ Response post_sweep(ServiceContext& ctx, const Request& request) {
   request_doc["warm_start"] = warm_start;
   const auto sweep = ctx.store.sweeps().create(kind, request_doc.dump(), jobs, force);
   if (ctx.hooks.job_queued) ctx.hooks.job_queued();
-  return json_response(202, {{"id", sweep.id},
-                             {"kind", sweep.kind},
-                             {"created_at", sweep.created_at},
-                             {"job_ids", sweep.job_ids}});
+  Response r = json_response(202, {{"id", sweep.id},
+                                   {"kind", sweep.kind},
+                                   {"created_at", sweep.created_at},
+                                   {"job_ids", sweep.job_ids}});
+  r.location = "/v1/sweeps/" + std::to_string(sweep.id);
+  return r;
 }
 
 Response get_sweep(ServiceContext& ctx, const Request& request) {

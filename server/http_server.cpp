@@ -309,6 +309,8 @@ class Session : public std::enable_shared_from_this<Session> {
     if (!response.etag.empty()) res_.set(http::field::etag, response.etag);
     if (!response.cache_control.empty())
       res_.set(http::field::cache_control, response.cache_control);
+    if (!response.location.empty()) res_.set(http::field::location, response.location);
+    if (!response.allow.empty()) res_.set(http::field::allow, response.allow);
     // Once stopping, every answer closes its connection (and says so).
     keep_alive = keep_alive && !shared_.stopping;
     res_.keep_alive(keep_alive);

@@ -82,6 +82,7 @@ TEST_F(JobRoutes, ASweepOfListedPointsQueuesThemInOrderAndNamesABadOne) {
   ASSERT_EQ(posted.status, 202) << posted.body;
   const json created = json::parse(posted.body);
   EXPECT_EQ(created["kind"], "points");
+  EXPECT_EQ(posted.location, "/v1/sweeps/" + std::to_string(created["id"].get<int>()));
   ASSERT_EQ(created["job_ids"].size(), 2u);
   const json second =
       json::parse(call("GET", "/v1/jobs/" + std::to_string(created["job_ids"][1].get<int>())).body);
@@ -107,6 +108,7 @@ TEST_F(JobRoutes, ASweepOfListedPointsQueuesThemInOrderAndNamesABadOne) {
 TEST_F(JobRoutes, AJobAsksForAWarmStartWithABoolean) {
   const Response warm = call("POST", "/v1/jobs", R"({"preset":"tiny","warm_start":true})");
   ASSERT_EQ(warm.status, 202) << warm.body;
+  EXPECT_EQ(warm.location, "/v1/jobs/1");  // issue 34 item 8: where the queued job is
   EXPECT_EQ(json::parse(warm.body)["warm_start"], true);
   EXPECT_TRUE(store_->jobs().get(1)->warm_start);
   EXPECT_FALSE(json::parse(warm.body)["spec"].contains("warm_start")) << "not a spec field";

@@ -99,6 +99,14 @@ TEST_F(HttpServerTest, HeadAnswersAsGetWithoutABodyAndTheConnectionGoesOn) {
   EXPECT_EQ(conn.request("HEAD", "/nowhere").status, 404);
 }
 
+// Issue 34 item 8: a 405 says which methods the path has.
+TEST_F(HttpServerTest, AMethodNotAllowedSaysWhichAre) {
+  testing::HttpConnection conn(server_->port());
+  const auto reply = conn.request("POST", "/echo/x", "{}");
+  EXPECT_EQ(reply.status, 405);
+  EXPECT_EQ(reply.headers.at("allow"), "GET");
+}
+
 TEST_F(HttpServerTest, MalformedRequestsGetAJsonBadRequest) {
   for (const char* raw :
        {"GARBAGE\r\n\r\n", "GET / HTTP/9.1\r\n\r\n",
