@@ -285,8 +285,8 @@ nlohmann::json sweep_body_schema() {
   Json point = object({{"mu_s", spec["properties"]["mu_s"]},
                        {"mu_r", spec["properties"]["mu_r"]},
                        {"rpm", spec["properties"]["rpm"]}});
-  Json points = array(point, "each point becomes a job, in this order; at most " +
-                                 std::to_string(kMaxSweepJobs));
+  Json points = array(
+      point, "each point becomes a job, in this order; at most " + std::to_string(kMaxSweepJobs));
   points["minItems"] = 1;
   std::vector<ParamDoc> box;
   for (const BoxField& f : box_fields()) box.push_back(f.doc);
@@ -303,7 +303,7 @@ nlohmann::json sweep_body_schema() {
                    "every job warm-starts (see Job.warm_start), and the points are queued as a "
                    "nearest-neighbour chain so that each can branch from one before it")},
         {"grid", grid},
-        {"points", points}, 
+        {"points", points},
         {"design", one_of_strings(design_names(), "a design drawn over `box`")},
         {n_field().name, param_schema(n_field())},
         {seed_field().name, param_schema(seed_field())},
