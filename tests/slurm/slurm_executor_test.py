@@ -205,6 +205,11 @@ def main():
             victim = post_job(slurm, {"preset": "tiny", "mu_s": 0.45, "mu_r": 0.1, "rpm": 20,
                                       "mode": "fixed", "duration_s": 20})
             sid = wait_running_in_slurm(slurm, env, victim)
+            # Slurm shows RUNNING from the allocation on; a cancel while slurmd is still
+            # launching the batch step can miss the run, which then ends with its result. Cancel
+            # once the run has reported progress, so the cancel meets the run itself.
+            wait_for("the victim to report progress",
+                     lambda: slurm.get(f"/v1/jobs/{victim}")["phase"] is not None, 60)
             subprocess.run(["scancel", sid], env=env, check=True)
             t0 = time.monotonic()
             wait_for("the daemon to notice the scancel",
