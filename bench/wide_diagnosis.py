@@ -17,7 +17,6 @@ only; prints one line per measurement.
 import argparse
 import http.client
 import os
-import random
 import re
 import signal
 import socket
@@ -26,20 +25,16 @@ import sys
 import tempfile
 import threading
 import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests" / "hostile"))
+from issue_requests import diagnosis_csv  # noqa: E402  (the one generator of wide datasets)
 
 
 def dataset_csv(rows, covariates, seed=1):
-    """AoR rising with rpm and with the first three covariates, plus noise of sd 0.3 deg."""
-    r = random.Random(seed)
-    head = ["rpm", "mu_s", "mu_r", "aor_deg", "aor_sd_deg"] + [f"c{i}" for i in range(covariates)]
-    lines = [",".join(head)]
-    for i in range(rows):
-        rpm = 5 + 25 * i / max(1, rows - 1)
-        c = [r.uniform(0, 1) for _ in range(covariates)]
-        aor = 36 + 0.1 * rpm + r.gauss(0, 0.3) + sum(k * x for k, x in zip((4, 3, 2), c))
-        lines.append(",".join([f"{rpm:.3f}", "0.8", "0.35", f"{aor:.3f}", "0.3"] +
-                              [f"{x:.4f}" for x in c]))
-    return "\n".join(lines) + "\n"
+    """AoR rising with rpm and with the first three covariates, plus noise of sd 0.3 deg: the
+    hostile test's wide dataset (tests/hostile/issue_requests.py), as text."""
+    return diagnosis_csv(rows, covariates, seed).decode()
 
 
 class Server:
