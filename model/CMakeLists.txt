@@ -7,6 +7,7 @@ add_library(repose_model STATIC
   diagnosis_fit.cpp
   diagnosis_stats.cpp
   diagnosis_step.cpp
+  bridge.cpp
   coupling.cpp
   effects.cpp
   extension.cpp

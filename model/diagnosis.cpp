@@ -101,7 +101,7 @@ DiagnosisReport select_effects(const MeasurementSet& set, const Baseline& baseli
   cur.form = baseline.model.form;
   cur.sd_known = set.sd_given;
   cur.stop = options.stop;
-  if (baseline.refit) cur.free = refit_free_parameters(set);
+  cur.free = baseline_free_parameters(set, baseline);
   rep.baseline_free = cur.free;
   const Folds folds = make_folds(set.rows, options);
 
@@ -110,7 +110,8 @@ DiagnosisReport select_effects(const MeasurementSet& set, const Baseline& baseli
   rep.before = figures_of(rep.baseline_model, cur, set.rows, set.sd_given, folds);
 
   CandidateOptions copt = options.candidates;
-  copt.baseline_fixed = cur.free.empty();
+  copt.scale_held = std::find(cur.free.begin(), cur.free.end(), "a") == cur.free.end();
+  copt.slope_held = std::find(cur.free.begin(), cur.free.end(), "b") == cur.free.end();
   const std::vector<EffectCandidate> all = generate_candidates(set, copt, &rep.skipped_constant);
 
   Model model = rep.baseline_model;
@@ -171,6 +172,21 @@ Baseline fixed_baseline(const Model& model) {
   return b;
 }
 
+Baseline level_baseline(const Model& model) {
+  Baseline b;
+  b.name = model.name;
+  b.model = model;
+  b.refit = true;
+  b.free = {"a"};
+  return b;
+}
+
+std::vector<std::string> baseline_free_parameters(const MeasurementSet& set,
+                                                  const Baseline& baseline) {
+  if (!baseline.refit) return {};
+  return baseline.free.empty() ? refit_free_parameters(set) : baseline.free;
+}
+
 FixedExtension extend_with_fixed_term(const MeasurementSet& set, const Baseline& baseline,
                                       const Term& term, double coefficient,
                                       const DiagnosisOptions& options) {
@@ -186,7 +202,7 @@ FixedExtension extend_with_fixed_term(const MeasurementSet& set, const Baseline&
   s.form.name = baseline.model.form.name + "+" + term.coefficient;
   s.sd_known = set.sd_given;
   s.stop = options.stop;
-  if (baseline.refit) s.free = refit_free_parameters(set);
+  s.free = baseline_free_parameters(set, baseline);
   Eigen::VectorXd start(baseline.model.params.size() + 1);
   start.head(baseline.model.params.size()) = baseline.model.params;
   start[start.size() - 1] = coefficient;
@@ -198,7 +214,7 @@ FixedExtension extend_with_fixed_term(const MeasurementSet& set, const Baseline&
 }
 
 std::size_t minimum_rows(const MeasurementSet& set, const Baseline& baseline) {
-  const std::size_t free = baseline.refit ? refit_free_parameters(set).size() : 0;
+  const std::size_t free = baseline_free_parameters(set, baseline).size();
   return std::max<std::size_t>(free + 2, 3);
 }
 

@@ -38,12 +38,21 @@ struct Baseline {
   std::string name;  // reported as `baseline`
   Model model;       // refit: the starting point and the values of parameters not refit
   bool refit = true;
+  // refit: the parameters refit to the data; empty: those the data can determine (`a`, `b` when
+  // the speed varies, c..f when mu_s and mu_r both vary enough).
+  std::vector<std::string> free;
 };
+
+// The parameters a refit baseline refits to this dataset.
+std::vector<std::string> baseline_free_parameters(const MeasurementSet& set,
+                                                  const Baseline& baseline);
 
 // The default baseline: the base form refit to the data, starting from the paper's coefficients.
 Baseline refit_baseline();
 // A named reference model or a loaded model held fixed.
 Baseline fixed_baseline(const Model& model);
+// A model with only its level `a` refit to the data (its shape kept), e.g. another preset's fit.
+Baseline level_baseline(const Model& model);
 
 struct DiagnosisOptions {
   double alpha = 0.01;              // family-wise false-discovery probability, whole sequence
@@ -55,7 +64,7 @@ struct DiagnosisOptions {
   std::size_t loo_max_n = 30;       // leave-one-out up to this many rows, k-fold above
   int k_folds = 10;
   std::uint64_t fold_seed = 1;  // assignment of rows to folds (k-fold only)
-  CandidateOptions candidates;  // baseline_fixed is set from the baseline
+  CandidateOptions candidates;  // scale_held and slope_held are set from the baseline
   // Once stop is requested (from any thread), the next fit throws DiagnosisStopped: a diagnosis
   // stops within one fit (milliseconds for the datasets the service accepts).
   std::stop_token stop;

@@ -123,7 +123,7 @@ std::vector<EffectCandidate> generate_candidates(const MeasurementSet& set,
                                                  std::vector<std::string>* skipped_constant) {
   std::vector<EffectCandidate> out;
   const std::vector<std::string> vars = varying_covariates(set, options, skipped_constant);
-  if (options.baseline_fixed) {
+  if (options.scale_held) {
     EffectCandidate scale;
     scale.term = "scale";
     scale.adds_term = false;
@@ -134,7 +134,7 @@ std::vector<EffectCandidate> generate_candidates(const MeasurementSet& set,
 
   const std::vector<double> fr = set.values("froude");
   if (!is_constant(fr)) {
-    if (options.baseline_fixed) {
+    if (options.slope_held) {
       EffectCandidate slope;
       slope.term = "slope(froude)";
       slope.variables = {"froude"};

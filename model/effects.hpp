@@ -4,9 +4,8 @@
 // ratios x/y and y/x, centred on their dataset means, (1 + k (x y - <x y>)),
 // (1 + k (x / y - <x / y>)), so that a compound cannot pass for a level shift, and hinges
 // (1 + k max(0, x - x0)) and their mirrors (1 + k max(0, x0 - x)) in Fr and every covariate,
-// whose knee x0 is profiled over the data's 10th..90th percentiles. Against a fixed baseline (no
-// free parameters) two more corrections are candidates: a free scale `a` and a free speed slope
-// `b`. Couplings of the model's own inputs (a speed factor that depends on mu_s or mu_r, a friction
+// whose knee x0 is profiled over the data's 10th..90th percentiles. Against a baseline that holds
+// `a` a free scale `a` is a candidate, and against one that holds `b` a free speed slope `b`. Couplings of the model's own inputs (a speed factor that depends on mu_s or mu_r, a friction
 // factor that depends on Fr) come from coupling.hpp. Pure functions; thread-safe.
 #pragma once
 
@@ -37,7 +36,10 @@ struct EffectCandidate {
 };
 
 struct CandidateOptions {
-  bool baseline_fixed = false;  // true: the baseline has no free parameters (paper, a file)
+  // The baseline holds `a` (resp. `b`) at its value (paper, a file, another preset's shape), so
+  // freeing it is a candidate: "scale" (resp. "slope(froude)").
+  bool scale_held = false;
+  bool slope_held = false;
   bool compounds = true;        // products and ratios of covariate pairs
   bool hinges = true;           // hinges and their mirrors in Fr and every covariate
   bool couplings = true;        // speed x friction couplings (coupling.hpp)

@@ -51,6 +51,14 @@ struct FitStats {
   std::string error_model;
 };
 
+// One body of runs a model rests on: a preset (fidelity) and how many of its runs, in the role
+// they play ("fit": the model is fitted to them; "shape" and "correction": a bridge, bridge.hpp).
+struct Basis {
+  std::string preset;
+  std::size_t runs = 0;
+  std::string role;
+};
+
 struct Model {
   std::string name;  // "paper", "paper-table4", "fit", a file name, ...
   Form form;
@@ -62,6 +70,7 @@ struct Model {
   Domain domain;
   FitStats stats;
   std::string provenance;  // how the numbers came about, in words
+  std::vector<Basis> rests_on;  // the runs behind it, by preset (empty: not recorded, e.g. paper)
 
   // Standard error of each parameter: sqrt(diag(covariance)).
   Eigen::VectorXd std_errors() const { return covariance.diagonal().cwiseMax(0.0).cwiseSqrt(); }

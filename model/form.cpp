@@ -24,6 +24,7 @@ double lookup(const Observation& obs, const std::string& name) {
 
 // phi of a term; `fric` is the base form's friction factor P at the observation.
 double term_phi(const Term& t, const Observation& obs, double fric) {
+  if (t.kind == TermKind::kOffset) return 0.0;  // not a factor: evaluate() adds its coefficient
   const double x = lookup(obs, t.x) - t.x0;
   switch (t.kind) {
     case TermKind::kLinear:
@@ -44,6 +45,8 @@ double term_phi(const Term& t, const Observation& obs, double fric) {
       return std::max(0.0, -x) * (lookup(obs, t.y) - t.y0) - t.offset;
     case TermKind::kFrictionSlope:
       return x * (fric - 1.0) / fric;
+    case TermKind::kOffset:
+      break;
   }
   return 0.0;
 }
@@ -121,9 +124,13 @@ std::string describe(const Form& form) {
       case TermKind::kFrictionSlope:
         phi = x + "*(1 - 1/P)";
         break;
+      case TermKind::kOffset:
+        break;
     }
-    s += "*(1 + " + t.coefficient + "*" + phi + ")";
+    if (t.kind != TermKind::kOffset) s += "*(1 + " + t.coefficient + "*" + phi + ")";
   }
+  for (const Term& t : form.terms)
+    if (t.kind == TermKind::kOffset) s += " + " + t.coefficient;
   return s;
 }
 
@@ -136,6 +143,10 @@ std::string validate(const Form& form) {
     if (t.coefficient.empty()) return "a term has an empty coefficient name";
     if (!seen.insert(t.coefficient).second)
       return "coefficient name '" + t.coefficient + "' is used twice";
+    if (t.kind == TermKind::kOffset) {
+      if (!t.x.empty()) return "offset term '" + t.coefficient + "' reads no variable";
+      continue;
+    }
     if (t.x.empty()) return "term '" + t.coefficient + "' has no variable x";
     if (needs_y(t.kind) && t.y.empty())
       return "term '" + t.coefficient + "' (product/ratio) has no variable y";
@@ -178,16 +189,19 @@ double evaluate(const Form& form, std::span<const double> p, const Observation& 
   const double q = ratio_s * ratio_r;  // friction part without f
   const double fric = 1.0 + f * q;
   double extra = 1.0;
+  double shift = 0.0;  // offset terms [deg]
   // Term factors; at most kMaxParams - kBaseParams of them.
   double factors[kMaxParams];
   double phis[kMaxParams];
   for (std::size_t i = 0; i < nt; ++i) {
     phis[i] = term_phi(form.terms[i], obs, fric);
-    factors[i] = 1.0 + p[kBaseParams + i] * phis[i];
+    const bool offset = form.terms[i].kind == TermKind::kOffset;
+    factors[i] = offset ? 1.0 : 1.0 + p[kBaseParams + i] * phis[i];
+    if (offset) shift += p[kBaseParams + i];
     extra *= factors[i];
   }
   const double base = a * speed * fric;
-  const double value = base * extra;
+  const double value = base * extra + shift;
   if (!grad.empty()) {
     grad[0] = speed * fric * extra;
     grad[1] = a * fr * fric * extra;
@@ -198,7 +212,8 @@ double evaluate(const Form& form, std::span<const double> p, const Observation& 
       double others = 1.0;
       for (std::size_t j = 0; j < nt; ++j)
         if (j != i) others *= factors[j];
-      grad[kBaseParams + i] = base * phis[i] * others;
+      grad[kBaseParams + i] =
+          form.terms[i].kind == TermKind::kOffset ? 1.0 : base * phis[i] * others;
       if (form.terms[i].kind == TermKind::kFrictionSlope) {
         // phi_i = (x - x0)(1 - 1/P): d phi_i / dP = (x - x0) / P^2.
         const double x = lookup(obs, form.terms[i].x) - form.terms[i].x0;
@@ -219,6 +234,7 @@ bool speed_separable(const Form& form) {
   };
   auto is_friction = [](const std::string& v) { return v == "mu_s" || v == "mu_r"; };
   for (const Term& t : form.terms) {
+    if (t.kind == TermKind::kOffset) return false;
     const bool two = needs_y(t.kind);
     const bool speed = is_speed(t.x) || (two && is_speed(t.y));
     // A friction slope scales the friction factor, so it reads mu_s and mu_r.

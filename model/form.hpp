@@ -2,7 +2,7 @@
 //   AoR = a (1 + b Fr) (1 + f mu_s^2 (mu_r + c) / ((mu_s^2 + e)(mu_r + d)))   [deg],
 // with parameters named a..f. A form may carry extra multiplicative terms (1 + k * phi), each
 // adding one named coefficient k, where phi is built from named observation variables (see
-// variable() in observation.hpp). Parameter order: a, b, c, d, e, f, then one per term in order.
+// variable() in observation.hpp), and offset terms, which add k [deg] to the product. Parameter order: a, b, c, d, e, f, then one per term in order.
 // Forms are plain values (JSON round trip in model_json.hpp); evaluate() is pure and thread-safe.
 #pragma once
 
@@ -32,6 +32,9 @@ enum class TermKind {
   // The friction factor's strength as a function of x: f becomes f (1 + k (x - x0)), i.e.
   // phi = (x - x0) (P - 1) / P with P the base form's friction factor (depends on c..f).
   kFrictionSlope,
+  // A shift of the whole AoR by k degrees, added after the factors (reads no variable; x is
+  // empty): the level difference between presets that scale the particles (bridge.hpp).
+  kOffset,
 };
 
 struct Term {
@@ -82,7 +85,8 @@ double evaluate(const Form& form, std::span<const double> params, const Observat
 double friction_factor(std::span<const double> params, double mu_s, double mu_r);
 
 // True when the form stays a product speed-part x friction-part (no term mixes mu_s or mu_r with a
-// speed variable), so the AoR ratio between speeds does not depend on (mu_s, mu_r).
+// speed variable, and no offset shifts the product), so the AoR ratio between speeds does not
+// depend on (mu_s, mu_r).
 bool speed_separable(const Form& form);
 
 }  // namespace repose::model

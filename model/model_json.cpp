@@ -29,6 +29,8 @@ const char* kind_name(TermKind k) {
       return "hinge_below_product";
     case TermKind::kFrictionSlope:
       return "friction_slope";
+    case TermKind::kOffset:
+      return "offset";
   }
   return "linear";
 }
@@ -43,9 +45,11 @@ TermKind kind_from(const std::string& s) {
   if (s == "hinge_product") return TermKind::kHingeProduct;
   if (s == "hinge_below_product") return TermKind::kHingeBelowProduct;
   if (s == "friction_slope") return TermKind::kFrictionSlope;
+  if (s == "offset") return TermKind::kOffset;
   throw std::invalid_argument("form.terms[].kind: '" + s +
                               "' is not one of linear, square, product, ratio, hinge, "
-                              "hinge_below, hinge_product, hinge_below_product, friction_slope");
+                              "hinge_below, hinge_product, hinge_below_product, friction_slope, "
+                              "offset");
 }
 
 json number_or_null(double v) {
@@ -92,6 +96,25 @@ std::vector<bool> flags_from(const Form& form, const json& j, const std::string&
     flags[static_cast<std::size_t>(i)] = true;
   }
   return flags;
+}
+
+json rests_on_json(const std::vector<Basis>& bases) {
+  json out = json::array();
+  for (const Basis& b : bases) out.push_back({{"preset", b.preset}, {"runs", b.runs}, {"role", b.role}});
+  return out;
+}
+
+std::vector<Basis> rests_on_from(const json& j) {
+  if (!j.is_array()) throw std::invalid_argument("model.rests_on: expected an array");
+  std::vector<Basis> out;
+  for (const json& e : j) {
+    const json& runs = need(e, "runs", "model.rests_on");
+    if (!runs.is_number_unsigned())
+      throw std::invalid_argument("model.rests_on.runs: expected a count");
+    out.push_back({need(e, "preset", "model.rests_on").get<std::string>(), runs.get<std::size_t>(),
+                   e.value("role", std::string())});
+  }
+  return out;
 }
 
 }  // namespace
@@ -185,7 +208,8 @@ json model_to_json(const Model& m) {
             {"mu_r", range_json(m.domain.mu_r)},
             {"drum_diameter_m", range_json(m.domain.drum_diameter_m)},
             {"covariates", cov_dom}}},
-          {"provenance", m.provenance}};
+          {"provenance", m.provenance},
+          {"rests_on", rests_on_json(m.rests_on)}};
 }
 
 Model model_from_json(const json& j) {
@@ -256,6 +280,7 @@ Model model_from_json(const json& j) {
     for (const auto& [name, r] : dom.at("covariates").items())
       m.domain.covariates[name] = range_from(r, "model.domain.covariates." + name);
   m.provenance = j.value("provenance", std::string());
+  if (j.contains("rests_on")) m.rests_on = rests_on_from(j.at("rests_on"));
   return m;
 }
 

@@ -14,8 +14,8 @@ namespace repose::model {
 
 // {"name","version","expression","parameters":[..],"terms":[{"coefficient","kind",
 //  "x","x0","y","y0","offset"}]}; kind is "linear" | "square" | "product" | "ratio" | "hinge" |
-//  "hinge_below" | "hinge_product" | "hinge_below_product" | "friction_slope" (x0 is a hinge's
-//  knee); y, y0 and offset only for the two-variable kinds.
+//  "hinge_below" | "hinge_product" | "hinge_below_product" | "friction_slope" | "offset" (x0 is
+//  a hinge's knee; an offset has no x); y, y0 and offset only for the two-variable kinds.
 nlohmann::json form_to_json(const Form& form);
 Form form_from_json(const nlohmann::json& j);
 
@@ -23,7 +23,7 @@ Form form_from_json(const nlohmann::json& j);
 //  "fixed":[names],"at_bound":[names],"chi2_dof","chi2","dof","rmse_deg","n","residual_sd_deg",
 //  "stderr_scaled","weighted","regularised","prior","converged","iterations","message",
 //  "domain":{"froude":[lo,hi],"mu_s":[..],"mu_r":[..],"drum_diameter_m":[..],"covariates":{..}},
-//  "provenance"}. chi2_dof is null when undefined.
+//  "provenance","rests_on":[{"preset","runs","role"}]}. chi2_dof is null when undefined.
 nlohmann::json model_to_json(const Model& model);
 Model model_from_json(const nlohmann::json& j);
 

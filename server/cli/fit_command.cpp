@@ -1,5 +1,6 @@
 // `repose fit RESULTS.csv [--json] [--out MODEL.json]`: chi-square fit of the paper's eq. 3 to
 // drum results; prints coefficients with standard errors, chi2/dof, RMSE, n and the domain.
+// With --bridge-from CHEAP.csv, the bridged model of server/cli/fit_bridge.hpp instead.
 #include <algorithm>
 #include <fstream>
 #include <iomanip>
@@ -14,7 +15,9 @@
 #include "model/fit.hpp"
 #include "model/model_json.hpp"
 #include "server/cli/commands.hpp"
+#include "server/cli/fit_bridge.hpp"
 #include "server/cli/model_source.hpp"
+#include "server/cli/model_text.hpp"
 
 namespace repose::cli {
 namespace {
@@ -26,30 +29,8 @@ struct FitArgs {
   std::vector<std::string> fixed;
   std::string prior = "auto";
   bool no_scale = false;
+  BridgeArgs bridge;
 };
-
-void print_text(const model::Model& m) {
-  const auto names = model::parameter_names(m.form);
-  const Eigen::VectorXd se = m.std_errors();
-  const model::FitStats& s = m.stats;
-  std::cout << "form: " << model::describe(m.form) << "\n";
-  std::cout << std::setprecision(5);
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const auto k = static_cast<Eigen::Index>(i);
-    std::cout << "  " << std::setw(8) << std::left << names[i] << std::right << std::setw(12)
-              << m.params[k] << "  +/- " << se[k];
-    if (m.fixed[i]) std::cout << "  (fixed)";
-    if (m.at_bound[i]) std::cout << "  (at bound)";
-    std::cout << "\n";
-  }
-  std::cout << "n " << s.n << ", dof " << s.dof << ", chi2/dof " << s.chi2_dof << ", rmse "
-            << s.rmse_deg << " deg\n";
-  const model::Domain& d = m.domain;
-  std::cout << "domain: Fr [" << d.froude.lo << ", " << d.froude.hi << "], mu_s [" << d.mu_s.lo
-            << ", " << d.mu_s.hi << "], mu_r [" << d.mu_r.lo << ", " << d.mu_r.hi << "]\n";
-  std::cout << s.message << "\n";
-  if (!s.error_model.empty()) std::cout << "errors: " << s.error_model << "\n";
-}
 
 void run(const FitArgs& a) {
   const api::ResultsCsv csv = api::parse_results_csv(read_text_file(a.file));
@@ -81,7 +62,7 @@ void run(const FitArgs& a) {
   if (a.json)
     std::cout << j.dump(2) << "\n";
   else
-    print_text(m);
+    print_model_text(std::cout, m);
 }
 
 }  // namespace
@@ -103,8 +84,26 @@ void add_fit_command(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "never", "always"}));
   cmd->add_flag("--no-scale-stderr", args->no_scale,
                 "do not scale standard errors by sqrt(chi2/dof) when it exceeds 1");
+  cmd->add_option("--bridge-from", args->bridge.cheap_file,
+                  "results CSV of a cheaper preset: fit its eq. 3 for the shape and correct it "
+                  "on RESULTS (the level a refit, further terms chosen by the diagnosis's guards)");
+  cmd->add_option("--learning-curve", args->bridge.learning_curve,
+                  "with --bridge-from: held-out error of the bridge and of eq. 3 alone built "
+                  "from these numbers of RESULTS runs, e.g. 4,8,16,32")
+      ->delimiter(',');
+  cmd->add_option("--repeats", args->bridge.repeats,
+                  "random subsets per learning-curve point (default 20)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--seed", args->bridge.seed, "seed of the learning curve's subsets (default 1)");
   cmd->callback([args] {
     try {
+      if (!args->bridge.cheap_file.empty()) {
+        args->bridge.faithful_file = args->file;
+        args->bridge.json = args->json;
+        args->bridge.out = args->out;
+        run_fit_bridge(args->bridge);
+        return;
+      }
       run(*args);
     } catch (const std::exception& e) {
       std::cerr << "repose fit: " << args->file << ": " << e.what() << "\n";

@@ -115,7 +115,8 @@ TEST(Measurements, CompoundCandidatesForEveryPair) {
                                          "hinge_below(offset_mm)"};
   EXPECT_EQ(terms, want);
   CandidateOptions fixed;
-  fixed.baseline_fixed = true;
+  fixed.scale_held = true;
+  fixed.slope_held = true;
   fixed.compounds = false;
   fixed.hinges = false;
   terms.clear();

@@ -122,6 +122,28 @@ TEST(Form, ValidateRejectsBadTerms) {
   EXPECT_NE(validate(f), "");
 }
 
+TEST(Form, AnOffsetShiftsTheProductByItsCoefficient) {
+  Form f = base_form();
+  f.terms.push_back({"k_len", TermKind::kLinear, "drum_length_m", 0.18, "", 0.0});
+  f.terms.push_back({"k_level", TermKind::kOffset, "", 0.0, "", 0.0});
+  ASSERT_EQ(validate(f), "");
+  EXPECT_TRUE(extra_variables(f) == std::vector<std::string>{"drum_length_m"});
+  std::vector<double> p = {19.07, 0.82, 0.11, 0.35, 0.02, 1.37, 2.0, -2.5};
+  const Observation o = sample();
+  const double base = evaluate(base_form(), std::span<const double>(p.data(), 6), o);
+  std::vector<double> g(p.size());
+  EXPECT_NEAR(evaluate(f, p, o, g), base * (1 + 2.0 * (0.25 - 0.18)) - 2.5, 1e-12);
+  EXPECT_EQ(g[7], 1.0);
+  EXPECT_NEAR(g[0], base / 19.07 * (1 + 2.0 * (0.25 - 0.18)), 1e-12);  // a is not shifted
+  EXPECT_NE(describe(f).find(" + k_level"), std::string::npos) << describe(f);
+  const Form back = form_from_json(nlohmann::json::parse(form_to_json(f).dump()));
+  EXPECT_DOUBLE_EQ(evaluate(back, p, o), evaluate(f, p, o));
+  // An offset reads no variable, and it makes the AoR ratio between speeds depend on friction.
+  EXPECT_FALSE(speed_separable(f));
+  f.terms.back().x = "froude";
+  EXPECT_NE(validate(f), "");
+}
+
 TEST(Form, SeparabilityFollowsTheTerms) {
   EXPECT_TRUE(speed_separable(base_form()));
   Form f = base_form();
