@@ -67,7 +67,13 @@ Json fitted_model() {
         number("the fill-to-fill sd added in quadrature to every run's error (0: none)")},
        {"error_model", string("which error the fit weighted by, and why")},
        {"domain", described(domain, "the ranges it was fitted over")},
-       {"provenance", string()}});
+       {"provenance", string()},
+       {"rests_on",
+        array(object({{"preset", string()},
+                      {"runs", integer()},
+                      {"role", string("fit: fitted to them; shape and correction: a bridge "
+                                      "from a cheaper preset (its shape, corrected on these)")}}),
+              "the runs behind the model, by preset")}});
 }
 
 // fitted_model() plus what GET /v1/model adds.

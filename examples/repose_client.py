@@ -516,7 +516,7 @@ class Client:
             Model (dict): at_bound, chi2, chi2_dof, coefficients, converged, covariance, dof,
                 domain, error_model, fill_sd_deg, fitted_at, fixed, form, iterations, message,
                 model, n, preset, prior, provenance, regularised, requested_preset,
-                residual_sd_deg, rmse_deg, stderr, stderr_scaled, version, weighted
+                residual_sd_deg, rests_on, rmse_deg, stderr, stderr_scaled, version, weighted
 
         Raises:
             ApiError: 400, 403, 404, 422, or any other error status

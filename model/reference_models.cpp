@@ -46,6 +46,8 @@ Model reference(std::string name, Eigen::VectorXd params, std::string provenance
   m.stats.message = "reference model: covariance assumed (paper grid, sd " +
                     std::to_string(kPaperNoiseSdDeg) + " deg per point), not published";
   m.provenance = std::move(provenance);
+  // The paper's sweep: 4 speeds x 20 mu_s x 20 mu_r MercuryDPM runs of its full drum.
+  m.rests_on = {{"paper", grid.size(), "fit (the paper's own runs)"}};
   return m;
 }
 

@@ -33,7 +33,9 @@ add_executable(repose
   cli/calibrate_command.cpp
   cli/design_command.cpp
   cli/fit_command.cpp
+  cli/fit_bridge.cpp
   cli/model_source.cpp
+  cli/model_text.cpp
   cli/predict_command.cpp
   cli/serve_command.cpp
 )

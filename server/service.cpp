@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -118,6 +119,13 @@ int run_serve(ServeOptions o) {
               << " (not loopback) without --token-file: anyone on the network could queue jobs\n";
     return 2;
   }
+  std::map<std::string, std::string> bridges;
+  try {
+    bridges = service::parse_bridges(o.bridges);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "serve: --bridge " << e.what() << "\n";
+    return 2;
+  }
   if (o.threads_per_job <= 0) o.threads_per_job = std::min(cores(), 4);
   if (o.workers <= 0) o.workers = std::max(1, cores() / o.threads_per_job);
   if (o.io_threads <= 0) o.io_threads = std::min(cores(), 4);
@@ -153,6 +161,7 @@ int run_serve(ServeOptions o) {
     api::Metrics metrics;
     service::RefitLoop refits(store, models, o.min_fit_results,
                               [&metrics] { metrics.add_refit(); });
+    refits.set_bridges(bridges);
     Dispatcher jobs(
         store.jobs(), store.snapshots(), std::move(executor),
         [&refits](const storage::ResultRecord& r) { refits.schedule(r.preset); },

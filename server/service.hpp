@@ -22,6 +22,8 @@ struct ServeOptions {
   int io_threads = 0;         // 0: min(cores, 4)
   std::string token_file;     // bearer token required on mutating requests when set
   int min_fit_results = 8;    // results of a preset needed before its first refit
+  // Presets bridged from a cheaper one's fit (service/refit/refit_loop.hpp), FAITHFUL=CHEAP,...
+  std::string bridges = "quick=coarse";
   bool log_requests = true;
   double max_job_particle_steps = api::kDefaultMaxJobParticleSteps;
   std::string executor = "local";  // local | slurm

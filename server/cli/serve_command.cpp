@@ -32,6 +32,10 @@ void add_serve_command(CLI::App& app) {
                   "model, version 0, answers)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--bridge", options->bridges,
+                  "presets answered by a bridge from a cheaper preset's fit until their own "
+                  "results fit better, FAITHFUL=CHEAP,... (empty: none)")
+      ->capture_default_str();
   cmd->add_option("--max-job-particle-steps", options->max_job_particle_steps,
                   "refuse jobs whose worst-case cost exceeds this many particle-steps "
                   "(a paper-preset run is about 3.7e10)")

@@ -4,8 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
+#include <optional>
 
 #include "engine/drum/spec.hpp"
+#include "model/bridge.hpp"
 #include "model/extension.hpp"
 #include "model/fill_error.hpp"
 #include "service/log.hpp"
@@ -27,7 +30,65 @@ std::string unusable(const model::Model& m) {
   return {};
 }
 
+// Eq. 3 (or the closed loop's extended form) fitted to the preset's own results.
+model::Model direct_fit(const std::string& preset, const std::vector<model::Observation>& data,
+                       const ActiveModel& current, bool extended) {
+  model::FitOptions options;
+  options.model_name = "fit:" + preset;
+  model::Model fitted = model::fit_with_fill_error(model::base_form(), data, options);
+  fitted.provenance = "refit of " + std::to_string(data.size()) + " " + preset + " results";
+  if (extended) fitted = model::carry_extension(fitted, current.model);
+  if (extended && model::reads_only_results(current.model.form)) {
+    // Terms in the results' own variables (a speed slope by friction, say): the extended form
+    // is refitted as a whole, every coefficient following the new results.
+    options.start = current.model.params;
+    fitted = model::fit_with_fill_error(current.model.form, data, options);
+    fitted.provenance = "refit of " + std::to_string(data.size()) + " " + preset +
+                        " results with the extended form " + model::describe(fitted.form);
+  }
+  fitted.rests_on = {{preset, data.size(), "fit"}};
+  return fitted;
+}
+
+// The cheap preset's served model corrected on this preset's results (model/bridge.hpp).
+model::BridgeReport bridge_from(const ActiveModel& cheap, const std::vector<model::Observation>& data,
+                                const std::string& preset) {
+  model::Model shape = cheap.model;
+  shape.name = cheap.preset + " version " + std::to_string(cheap.version);
+  if (shape.rests_on.empty()) shape.rests_on = {{cheap.preset, shape.stats.n, "fit"}};
+  model::MeasurementSet set;
+  set.name = preset + " results";
+  set.rows = data;
+  set.sd_given = std::all_of(data.begin(), data.end(),
+                             [](const model::Observation& o) { return o.sd_deg > 0.0; });
+  set.rpm_given = true;
+  return model::bridge(shape, set, preset);
+}
+
 }  // namespace
+
+std::map<std::string, std::string> parse_bridges(const std::string& text) {
+  std::map<std::string, std::string> out;
+  const auto presets = engine::preset_names();
+  const auto known = [&](const std::string& p) {
+    return std::find(presets.begin(), presets.end(), p) != presets.end();
+  };
+  std::size_t from = 0;
+  while (from < text.size()) {
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    const std::string entry = text.substr(from, comma - from);
+    from = comma + 1;
+    const std::size_t eq = entry.find('=');
+    const std::string faithful = entry.substr(0, eq);
+    const std::string cheap = eq == std::string::npos ? "" : entry.substr(eq + 1);
+    if (!known(faithful) || !known(cheap) || faithful == cheap || out.count(faithful))
+      throw std::invalid_argument("'" + entry +
+                                  "': expected FAITHFUL=CHEAP, two different presets, each "
+                                  "faithful preset once");
+    out[faithful] = cheap;
+  }
+  return out;
+}
 
 RefitLoop::RefitLoop(storage::Store& store, ModelRegistry& models, int min_results,
                      std::function<void()> on_published)
@@ -98,14 +159,10 @@ bool RefitLoop::refit(const std::string& preset) {
   // A model extended by the closed loop has terms in covariates the stored results do not carry:
   // the base form is refitted to the results and the extension's terms are carried onto it.
   const auto current = models_.get(preset);
-  const bool extended = current->version != 0 && !current->model.form.terms.empty();
+  const bool bridged_now = current->model.name.rfind("bridge:", 0) == 0;
+  const bool extended = current->version != 0 && !bridged_now && !current->model.form.terms.empty();
   const auto started = std::chrono::steady_clock::now();
   const auto results = store_.results().fit_rows(preset);
-  if (static_cast<int>(results.size()) < min_results_) {
-    log_line("refit " + preset + ": " + std::to_string(results.size()) + " results, need " +
-             std::to_string(min_results_) + "; the reference model keeps answering");
-    return false;
-  }
   std::vector<model::Observation> data;
   std::vector<std::int64_t> ids;
   data.reserve(results.size());
@@ -122,29 +179,46 @@ bool RefitLoop::refit(const std::string& preset) {
     ids.push_back(r.id);
   }
   const auto fitting = std::chrono::steady_clock::now();
-  model::FitOptions options;
-  options.model_name = "fit:" + preset;
-  model::Model fitted = model::fit_with_fill_error(model::base_form(), data, options);
-  fitted.provenance = "refit of " + std::to_string(data.size()) + " " + preset + " results";
-  if (extended) fitted = model::carry_extension(fitted, current->model);
-  if (extended && model::reads_only_results(current->model.form)) {
-    // Terms in the results' own variables (a speed slope by friction, say): the extended form
-    // is refitted as a whole, every coefficient following the new results.
-    options.start = current->model.params;
-    fitted = model::fit_with_fill_error(current->model.form, data, options);
-    fitted.provenance = "refit of " + std::to_string(data.size()) + " " + preset +
-                        " results with the extended form " + model::describe(fitted.form);
+  std::optional<model::Model> fitted;
+  if (static_cast<int>(data.size()) >= min_results_) {
+    fitted = direct_fit(preset, data, *current, extended);
+    if (const std::string why = unusable(*fitted); !why.empty()) {
+      log_line("refit " + preset + ": the direct fit is not usable (" + why + ")");
+      fitted.reset();
+    }
   }
-  if (const std::string why = unusable(fitted); !why.empty()) {
-    log_line("refit " + preset + ": not published (" + why + "); version " +
+  // The bridge from a cheaper preset, unless the closed loop extended this preset's model.
+  std::string choice;
+  if (const auto b = bridges_.find(preset); b != bridges_.end() && !extended) {
+    const auto cheap = models_.get(b->second);
+    if (cheap->version != 0 && data.size() >= model::kMinBridgeRuns) {
+      const model::BridgeReport bridged = bridge_from(*cheap, data, preset);
+      char why[200];
+      std::snprintf(why, sizeof why,
+                    "; bridge from %s: cross-validated RMSE %.3g deg, eq. 3 alone %.3g deg",
+                    b->second.c_str(), bridged.selection.after.cv_rmse_deg,
+                    bridged.direct.cv_rmse_deg);
+      choice = why;
+      if (unusable(bridged.model).empty() && (!fitted || bridged.preferred)) {
+        fitted = bridged.model;
+        choice += ": the bridge answers";
+      }
+    }
+  }
+  if (!fitted) {
+    log_line("refit " + preset + ": " + std::to_string(data.size()) + " results, need " +
+             std::to_string(min_results_) + choice + "; version " +
              std::to_string(current->version) + " keeps answering");
     return false;
   }
 
   const auto storing = std::chrono::steady_clock::now();
   const Published published = publish_model(
-      store_, models_, fitted, {preset, static_cast<std::int64_t>(fitted.stats.n), ids, nullptr});
+      store_, models_, *fitted, {preset, static_cast<std::int64_t>(data.size()), ids, nullptr});
   if (on_published_) on_published_();
+  // Presets bridged from this one rest on its fit: they follow it.
+  for (const auto& [faithful, cheap] : bridges_)
+    if (cheap == preset) schedule(faithful);
   const auto ms = [](auto from, auto to) {
     return std::chrono::duration<double, std::milli>(to - from).count();
   };
@@ -153,9 +227,9 @@ bool RefitLoop::refit(const std::string& preset) {
   std::snprintf(tail, sizeof tail,
                 ": version %lld from %zu results, chi2/dof %.3g, %.0f ms (read %.0f, fit %.0f, "
                 "store %.0f)",
-                static_cast<long long>(published.version.id), data.size(), fitted.stats.chi2_dof,
+                static_cast<long long>(published.version.id), data.size(), fitted->stats.chi2_dof,
                 ms(started, done), ms(started, fitting), ms(fitting, storing), ms(storing, done));
-  log_line("refit " + preset + tail);
+  log_line("refit " + preset + tail + choice);
   return true;
 }
 

@@ -6,6 +6,11 @@
 // was extended by the closed loop keeps its extended form: terms in covariates the results lack
 // are carried over with their coefficients (model/extension.hpp), terms in the results' own
 // variables (speed, friction) are refitted with the rest.
+// A preset bridged from a cheaper one (set_bridges) may answer with the bridge instead
+// (model/bridge.hpp): the cheap preset's served fit corrected on this preset's results, from
+// kMinBridgeRuns results on, published when no direct fit is possible yet or when it
+// cross-validates better on the preset's results than eq. 3 refit to them alone. A new version of
+// the cheap preset schedules a refit of the presets bridged from it.
 // The rows are read on a reading connection (Results::fit_rows; no write waits for it), the fit
 // holds no lock, and only the publication is a (short) write. The loop's thread runs at
 // background priority (service/thread_priority.hpp).
@@ -16,6 +21,7 @@
 
 #include <condition_variable>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <set>
 #include <string>
@@ -26,12 +32,21 @@
 
 namespace repose::service {
 
+// "quick=coarse,..." (faithful=cheap) as a map; empty text: no bridge. Throws
+// std::invalid_argument naming the entry when a name is not a preset, a preset is bridged from
+// itself, or one is given twice.
+std::map<std::string, std::string> parse_bridges(const std::string& text);
+
 class RefitLoop {
  public:
   // on_published is called (on the loop's thread) after each new version is installed.
   RefitLoop(storage::Store& store, ModelRegistry& models, int min_results,
             std::function<void()> on_published = {});
   ~RefitLoop();
+
+  // Faithful preset -> the cheap preset it is bridged from (e.g. quick -> coarse). Call before
+  // start().
+  void set_bridges(std::map<std::string, std::string> bridges) { bridges_ = std::move(bridges); }
 
   // Installs the newest stored version of every preset (server start), then starts the thread.
   void start();
@@ -48,6 +63,7 @@ class RefitLoop {
   ModelRegistry& models_;
   int min_results_;
   std::function<void()> on_published_;
+  std::map<std::string, std::string> bridges_;
   std::mutex mutex_;
   std::condition_variable wake_;
   std::set<std::string> dirty_;
