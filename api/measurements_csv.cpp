@@ -1,5 +1,7 @@
 #include "api/measurements_csv.hpp"
 
+#include "api/results_csv.hpp"
+
 namespace repose::api {
 
 model::MeasurementSet parse_measurements_csv(std::string_view text,
@@ -8,6 +10,9 @@ model::MeasurementSet parse_measurements_csv(std::string_view text,
   for (const char* name :
        {"rpm", "froude", "aor_deg", "aor_sd_deg", "mu_s", "mu_r", "drum_diameter_m"})
     declared[name] = ColumnType::kNumber;
+  // A results export read as measurements (repose diagnose on a study's CSV): its identity
+  // columns are labels; a fill seed is no covariate, and a spec hash may look like a number.
+  for (const char* name : kIdentityColumns) declared[name] = ColumnType::kLabel;
   const CsvTable t = CsvTable::parse(text, declared);
   if (t.rows() == 0) throw CsvError(1, 0, "", "no data rows after the header");
   model::MeasurementColumns c;

@@ -22,9 +22,6 @@ constexpr Rule kRules[] = {{"rpm", 0.1, 200.0, false, false},
                            {"aor_sd_deg", 0.01, 90.0, false, false},
                            {"drum_diameter_m", 0.01, 10.0, false, false}};
 
-// The identity columns of an export, in RowIdentity's order (api/result_identity.hpp).
-constexpr const char* kIdentityColumns[] = {"seed", "warm_start", "spec_hash", "engine_version"};
-
 std::string range_text(const Rule& r) {
   std::ostringstream s;
   s << (r.lo_open ? "(" : "[") << r.lo << ", " << r.hi << (r.hi_open ? ")" : "]");

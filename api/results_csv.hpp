@@ -31,6 +31,11 @@ struct RowIdentity {
   std::optional<double> rpm;
 };
 
+// The identity columns of an export, in RowIdentity's order (api/result_identity.hpp): labels,
+// never numbers or covariates, in every reader of the format.
+inline constexpr const char* kIdentityColumns[] = {"seed", "warm_start", "spec_hash",
+                                                   "engine_version"};
+
 struct ResultsCsv {
   std::vector<model::Observation> observations;
   std::vector<RowIdentity> identities;  // one per observation

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "api/measurements_csv.hpp"
+
 namespace repose::api {
 namespace {
 
@@ -49,6 +51,22 @@ TEST(ResultsCsv, MeasurementsNeedNoFriction) {
       parse_results_csv("rpm,aor_deg,aor_sd_deg\n5,37.25,0.33\n", ResultsKind::kMeasurements);
   EXPECT_EQ(r.observations.size(), 1u);
   expect_error("rpm,aor_deg,aor_sd_deg\n5,37.25,0.33\n", 1, 0, "missing column 'mu_s'");
+}
+
+TEST(ResultsCsv, AnExportReadsAsMeasurementsWithItsIdentityAsLabels) {
+  // docs/data/study-quick.csv's shape: a spec hash of digits only beside hex ones, and seeds.
+  const std::string csv =
+      "source,preset,rpm,mu_s,mu_r,aor_deg,aor_sd_deg,drum_diameter_m,seed,warm_start,spec_hash,"
+      "engine_version\n"
+      "engine,quick,20,0.8,0.35,39.1,0.1,0.14,1,false,0f6d5d491cc084a4,0.1.0\n"
+      "engine,quick,5,0.5,0.2,30.2,0.1,0.14,2,false,1234567890123456,0.1.0\n"
+      "engine,quick,30,0.2,0.7,28.0,0.1,0.14,1,false,9e10,0.1.0\n";
+  const model::MeasurementSet m = parse_measurements_csv(csv);
+  ASSERT_EQ(m.size(), 3u);
+  EXPECT_TRUE(m.covariates.empty());  // a fill seed is no covariate
+  ASSERT_TRUE(m.labels.count("spec_hash"));
+  EXPECT_EQ(m.labels.at("spec_hash")[2], "9e10");
+  EXPECT_EQ(m.labels.at("seed")[1], "2");
 }
 
 TEST(ResultsCsv, BadInputsNameLineAndColumn) {
