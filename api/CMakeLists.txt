@@ -24,6 +24,7 @@ add_library(repose_api STATIC
   model_params.cpp
   model_routes.cpp
   presets.cpp
+  preset_routes.cpp
   query.cpp
   param_doc.cpp
   result_identity.cpp

@@ -381,7 +381,10 @@ Response get_diagnosis(ServiceContext& ctx, const Request& req) {
   const DiagnosisData l = diagnosis_data(ctx, dataset, results);
   json j = diagnosis_to_json(run_diagnosis(l.set, baseline, opt, req), opt);
   j["dataset"] = l.name;
-  if (l.results) j["results"] = *l.results;
+  if (l.results) {
+    j["results"] = *l.results;
+    j["result_ids"] = l.result_ids;  // which stored result each row is (the dashboard's join)
+  }
   return json_response(200, j);
 }
 

@@ -115,6 +115,9 @@ Json diagnosis() {
                                 {"rule", string()}});
   return object({{"dataset", string("the dataset's name, or results:PRESET")},
                  {"results", string("the preset whose stored results were diagnosed")},
+                 {"result_ids", array(integer(),
+                                      "with results: the stored result of each row, "
+                                      "in row order (GET /v1/results ids)")},
                  {"n", integer()},
                  {"baseline", string()},
                  {"baseline_free", names("parameters refit to the data")},
@@ -131,7 +134,7 @@ Json diagnosis() {
                  {"criteria", criteria},
                  {"verdict", string("the decision in words")},
                  {"model", ref("FittedModel")}},
-                {"results"});
+                {"results", "result_ids"});
 }
 
 Json dataset_columns() {

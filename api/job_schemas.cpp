@@ -92,6 +92,23 @@ Json result() {
                  {"created_at", timestamp()}});
 }
 
+// A sweep's standing; `full` (GET /v1/sweeps/{id}) adds its job ids and the request as posted.
+Json sweep(const Json& counts, bool full) {
+  std::vector<std::pair<std::string, Json>> keys = {
+      {"id", integer()},
+      {"kind", string("grid, points, or the design's name")},
+      {"created_at", timestamp()},
+      {"total", integer("jobs in the sweep")},
+      {"counts", counts},
+      {"progress", fraction("finished jobs plus the running ones' progress, per job")},
+      {"eta_s", nullable(number("seconds until every job has finished"))}};
+  if (full) {
+    keys.emplace_back("job_ids", ids("its jobs"));
+    keys.emplace_back("request", Json{{"type", "object"}, {"description", "the sweep as posted"}});
+  }
+  return object(keys);
+}
+
 Json page(const char* key, const char* item) {
   return object({{key, array(ref(item))},
                  {"total", integer("matching items in all")},
@@ -126,16 +143,10 @@ nlohmann::json job_schemas() {
                                {"kind", string("grid, or the design's name")},
                                {"created_at", timestamp()},
                                {"job_ids", ids("its jobs (existing identical jobs are reused)")}})},
-      {"Sweep",
-       object({{"id", integer()},
-               {"kind", string("grid, or the design's name")},
-               {"created_at", timestamp()},
-               {"total", integer("jobs in the sweep")},
-               {"counts", counts},
-               {"progress", fraction("finished jobs plus the running ones' progress, per job")},
-               {"eta_s", nullable(number("seconds until every job has finished"))},
-               {"job_ids", ids("its jobs")},
-               {"request", {{"type", "object"}, {"description", "the sweep as posted"}}}})},
+      {"Sweep", sweep(counts, true)},
+      {"SweepList", object({{"sweeps", array(sweep(counts, false), "newest first")},
+                            {"total", integer("sweeps stored in all")},
+                            {"limit", integer()}})},
       {"Result", result()},
       {"ResultList", page("results", "Result")},
       {"ImportReport", object({{"imported", integer()},

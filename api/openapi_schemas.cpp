@@ -35,7 +35,7 @@ nlohmann::json component_schemas() {
           {"paths", {{"type", "object"}}}}}}},
       {"Spec", spec_json_schema()},
       {"ResolvedSpec", resolved_spec_json_schema()}};
-  for (const Json& part : {job_schemas(), model_schemas(), diagnosis_schemas()}) {
+  for (const Json& part : {job_schemas(), model_schemas(), diagnosis_schemas(), preset_schemas()}) {
     for (const auto& [name, s] : part.items()) all[name] = s;
   }
   return all;

@@ -234,17 +234,16 @@ Response post_sweep(ServiceContext& ctx, const Request& request) {
   return r;
 }
 
-Response get_sweep(ServiceContext& ctx, const Request& request) {
-  const std::int64_t id = path_id(request);
-  const auto sweep = ctx.store.sweeps().get(id);
-  if (!sweep) throw ApiError(404, "not_found", "no sweep " + std::to_string(id), "id");
+// A sweep's standing: its per-status counts, overall progress and ETA (GET /v1/sweeps/{id} and
+// each item of GET /v1/sweeps).
+nlohmann::json sweep_standing(ServiceContext& ctx, const storage::SweepRecord& sweep) {
   nlohmann::json counts = nlohmann::json::object();
-  for (const auto& [s, n] : ctx.store.sweeps().count_jobs_by_status(id)) {
+  for (const auto& [s, n] : ctx.store.sweeps().count_jobs_by_status(sweep.id)) {
     counts[std::string(storage::to_string(s))] = n;
   }
   // Overall progress: finished jobs count 1, running ones their own fraction. ETA: the longest
   // running job, then the queued ones at the sweep's mean run time, spread over the workers.
-  const auto p = ctx.store.sweeps().progress(id);
+  const auto p = ctx.store.sweeps().progress(sweep.id);
   const double progress =
       p.total > 0 ? (static_cast<double>(p.finished) + p.running_progress) / p.total : 1.0;
   nlohmann::json eta = nullptr;
@@ -257,16 +256,34 @@ Response get_sweep(ServiceContext& ctx, const Request& request) {
   } else if (p.queued == 0 && p.running_max_eta_s) {
     eta = *p.running_max_eta_s;
   }
-  return json_response(200,
-                       {{"id", sweep->id},
-                        {"kind", sweep->kind},
-                        {"created_at", sweep->created_at},
-                        {"total", sweep->job_ids.size()},
-                        {"counts", counts},
-                        {"progress", progress},
-                        {"eta_s", eta},
-                        {"job_ids", sweep->job_ids},
-                        {"request", nlohmann::json::parse(sweep->request_json, nullptr, false)}});
+  return {{"id", sweep.id},   {"kind", sweep.kind}, {"created_at", sweep.created_at},
+          {"total", p.total}, {"counts", counts},   {"progress", progress},
+          {"eta_s", eta}};
+}
+
+Response get_sweep(ServiceContext& ctx, const Request& request) {
+  const std::int64_t id = path_id(request);
+  const auto sweep = ctx.store.sweeps().get(id);
+  if (!sweep) throw ApiError(404, "not_found", "no sweep " + std::to_string(id), "id");
+  nlohmann::json out = sweep_standing(ctx, *sweep);
+  out["job_ids"] = sweep->job_ids;
+  out["request"] = nlohmann::json::parse(sweep->request_json, nullptr, false);
+  return json_response(200, out);
+}
+
+const ParamDoc& sweep_limit_param() {
+  static const ParamDoc p = page_limit_param(kMaxSweepListSize, 20);
+  return p;
+}
+
+Response list_sweeps(ServiceContext& ctx, const Request& request) {
+  check_query_params(request, {sweep_limit_param()});
+  const std::int64_t limit = param_int(request, sweep_limit_param());
+  nlohmann::json sweeps = nlohmann::json::array();
+  for (const auto& sweep : ctx.store.sweeps().list_newest(limit))
+    sweeps.push_back(sweep_standing(ctx, sweep));
+  return json_response(
+      200, {{"sweeps", sweeps}, {"total", ctx.store.sweeps().count()}, {"limit", limit}});
 }
 
 // --- the request body schema, from the fields above and the spec's field table -------------
@@ -341,6 +358,15 @@ void add_sweep_routes(Router& router, ServiceContext& ctx) {
                {json_content(schema::ref("SweepCreated"))},
                {json_content(sweep_body_schema())}},
               true});
+  router.add({"GET",
+              "/v1/sweeps",
+              [c](const Request& r) { return list_sweeps(*c, r); },
+              {"The newest sweeps, newest first, each with its per-status counts, overall "
+               "progress and ETA, and the number of sweeps in all",
+               {sweep_limit_param()},
+               "",
+               {200, 422},
+               {json_content(schema::ref("SweepList"))}}});
   router.add({"GET",
               "/v1/sweeps/{id}",
               [c](const Request& r) { return get_sweep(*c, r); },

@@ -181,8 +181,8 @@ class Client:
 
         Returns:
             Diagnosis (dict): after, baseline, baseline_free, before, candidates, criteria,
-                dataset, effect, effects, excluded_rows, model, n, outliers, remaining, results,
-                skipped_constant, steps, verdict
+                dataset, effect, effects, excluded_rows, model, n, outliers, remaining, result_ids,
+                results, skipped_constant, steps, verdict
 
         Raises:
             ApiError: 400, 403, 404, 422, 503, or any other error status
@@ -695,6 +695,23 @@ class Client:
         }
         return self._call("GET", "/v1/predict/rpm", query=query)
 
+    def get_presets(self):
+        """Every preset (fidelity) the engine knows: its purpose, drum, particles, run length and
+        stored results, and the routes that default to it.
+
+        Read-only. route_defaults is read from the routes' own parameter and body documentation, so
+        it is what a request without a preset gets.
+
+        GET /v1/presets
+
+        Returns:
+            PresetList (dict): presets, route_defaults
+
+        Raises:
+            ApiError: 403, or any other error status
+        """
+        return self._call("GET", "/v1/presets")
+
     def get_results(self, *, preset=None, limit=None, offset=None, format=None,
                     accept='application/json'):
         """Steady-state results, oldest first (CSV with Accept: text/csv or format=csv).
@@ -750,6 +767,24 @@ class Client:
         query = {"preset": preset, "source": source}
         return self._call("POST", "/v1/results/import", query=query, body=body,
                           content_type='text/csv')
+
+    def get_sweeps(self, *, limit=None):
+        """The newest sweeps, newest first, each with its per-status counts, overall progress and
+        ETA, and the number of sweeps in all.
+
+        GET /v1/sweeps
+
+        Args:
+            limit (int in [1, 100], default 20): page size
+
+        Returns:
+            SweepList (dict): limit, sweeps, total
+
+        Raises:
+            ApiError: 400, 403, 422, or any other error status
+        """
+        query = {"limit": limit}
+        return self._call("GET", "/v1/sweeps", query=query)
 
     def post_sweeps(self, body):
         """Queue a sweep of jobs.

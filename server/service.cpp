@@ -17,6 +17,7 @@
 #include "api/diagnosis_routes.hpp"
 #include "api/job_routes.hpp"
 #include "api/model_routes.hpp"
+#include "api/preset_routes.hpp"
 #include "api/result_routes.hpp"
 #include "api/sweep_routes.hpp"
 #include "api/system_routes.hpp"
@@ -96,6 +97,7 @@ void build_router(api::Router& router, api::ServiceContext& context) {
   api::add_result_routes(router, context);
   api::add_model_routes(router, context);
   api::add_diagnosis_routes(router, context);
+  api::add_preset_routes(router, context);
   // Routes of other issues go here.
   api::add_system_routes(router, context);
 }

@@ -53,6 +53,31 @@ std::optional<SweepRecord> Sweeps::get(std::int64_t id) {
   });
 }
 
+std::vector<SweepRecord> Sweeps::list_newest(std::int64_t limit) {
+  return db_.read([&](Connection& db) {
+    Statement q(db.handle(),
+                "SELECT id, kind, request_json, created_at FROM sweeps ORDER BY id DESC LIMIT ?1");
+    q.bind(1, limit);
+    std::vector<SweepRecord> out;
+    while (q.step()) {
+      SweepRecord s;
+      s.id = q.column_int(0);
+      s.kind = q.column_text(1);
+      s.request_json = q.column_text(2);
+      s.created_at = q.column_text(3);
+      out.push_back(std::move(s));
+    }
+    return out;
+  });
+}
+
+std::int64_t Sweeps::count() {
+  return db_.read([&](Connection& db) {
+    Statement q(db.handle(), "SELECT COUNT(*) FROM sweeps");
+    return q.step() ? q.column_int(0) : std::int64_t{0};
+  });
+}
+
 std::map<JobStatus, std::int64_t> Sweeps::count_jobs_by_status(std::int64_t sweep_id) {
   return db_.read([&](Connection& db) {
     std::map<JobStatus, std::int64_t> out;

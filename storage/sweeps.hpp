@@ -23,6 +23,9 @@ class Sweeps {
   SweepRecord create(const std::string& kind, const std::string& request_json,
                      const std::vector<NewJob>& jobs, bool force);
   std::optional<SweepRecord> get(std::int64_t id);
+  // The newest `limit` sweeps, newest first, without their job_ids (get() reads those).
+  std::vector<SweepRecord> list_newest(std::int64_t limit);
+  std::int64_t count();
   std::map<JobStatus, std::int64_t> count_jobs_by_status(std::int64_t sweep_id);
 
   // Where a sweep's jobs stand, for its overall progress and ETA.

@@ -16,6 +16,23 @@ std::vector<std::string> preset_names() {
   return {"paper", "quick", "coarse", "tiny"};
 }
 
+std::string preset_purpose(std::string_view name) {
+  if (name == "paper")
+    return "The paper's set-up: the full-depth drum with end walls, a fixed run with statistics "
+           "over its second half. The reference fidelity eq. 3 was fitted to; hours per point.";
+  if (name == "quick")
+    return "The paper's cross-section and particles in a periodic slice, rotated until the AoR "
+           "is steady and its mean known to 0.2 deg: minutes per point on one core.";
+  if (name == "coarse")
+    return "The study preset: the paper's drum with particles 8x instead of 5x in a periodic "
+           "slice, steady to 0.3 deg; about a tenth of quick's cost per point, its offset "
+           "against paper and quick measured in docs/study.md.";
+  if (name == "tiny")
+    return "A few hundred particles in a small drum, for tests and demonstrations: seconds per "
+           "point, not for fitting a plant's powder.";
+  return "";
+}
+
 bool preset_spec(std::string_view name, DrumSpec* out) {
   DrumSpec s;  // defaults are the paper's drum
   s.psd = table1_psd();

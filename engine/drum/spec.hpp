@@ -151,12 +151,16 @@ struct SpecField {
 const std::vector<SpecField>& spec_fields();
 
 // The named presets: "paper" (full-depth drum as in the study), "quick" (periodic slice of the
-// same cross-section and particles, auto mode) and "tiny" (a few hundred particles, for tests).
+// same cross-section and particles, auto mode), "coarse" (the study preset: particles 8x, a
+// thinner slice) and "tiny" (a few hundred particles, for tests).
 // Returns false for an unknown name and leaves *out untouched.
 bool preset_spec(std::string_view name, DrumSpec* out);
 
 // The preset names, for messages and schemas.
 std::vector<std::string> preset_names();
+
+// What a preset is for, in a sentence or two (GET /v1/presets); "" for an unknown name.
+std::string preset_purpose(std::string_view name);
 
 // The paper's Table 1 (volume-cumulative, unscaled).
 std::vector<PsdPoint> table1_psd();

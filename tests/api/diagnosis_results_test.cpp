@@ -79,6 +79,10 @@ TEST_F(DiagnosisResults, APresetsResultsAreDiagnosedAndExtendTheModel) {
   const json dj = json::parse(d.body);
   EXPECT_EQ(dj.at("results"), "quick");
   EXPECT_EQ(dj.at("n"), 56);
+  // Which stored result each row is, in row order: the page joins residuals to results by it.
+  std::vector<std::int64_t> stored;
+  for (const auto& r : store_->results().list("quick", 1000, 0)) stored.push_back(r.id);
+  EXPECT_EQ(dj.at("result_ids").get<std::vector<std::int64_t>>(), stored);
   ASSERT_FALSE(dj.at("effect").is_null()) << dj.at("verdict");
   EXPECT_TRUE(names(dj["effect"], "froude") && names(dj["effect"], "mu_s")) << dj["effect"];
   EXPECT_LT(dj["after"]["loo_rmse_deg"].get<double>(),

@@ -185,5 +185,39 @@ TEST_F(JobRoutes, TheSnapshotIsTheJobsLatestParticleState) {
   EXPECT_EQ(call("GET", "/v1/jobs/9/snapshot").status, 404);
 }
 
+TEST_F(JobRoutes, TheSweepListIsNewestFirstWithEachSweepsStanding) {
+  EXPECT_EQ(json::parse(call("GET", "/v1/sweeps").body),
+            json::parse(R"({"sweeps":[],"total":0,"limit":20})"));
+  for (const char* grid : {R"({"mu_s":[0.3],"mu_r":[0.1],"rpm":[20]})",
+                           R"({"mu_s":[0.3,0.5],"mu_r":[0.1],"rpm":[20]})",
+                           R"({"mu_s":[0.3,0.5,0.7],"mu_r":[0.1],"rpm":[20]})"}) {
+    const Response r =
+        call("POST", "/v1/sweeps", std::string(R"({"preset":"tiny","grid":)") + grid + "}");
+    ASSERT_EQ(r.status, 202) << r.body;
+  }
+  finish_next(40.0, 10.0);  // the first sweep's job
+  const json all = json::parse(call("GET", "/v1/sweeps").body);
+  EXPECT_EQ(all.at("total"), 3);
+  ASSERT_EQ(all.at("sweeps").size(), 3u);
+  EXPECT_EQ(all["sweeps"][0].at("id"), 3);
+  EXPECT_EQ(all["sweeps"][0].at("total"), 3);
+  EXPECT_EQ(all["sweeps"][2].at("id"), 1);
+  EXPECT_DOUBLE_EQ(all["sweeps"][2].at("progress").get<double>(), 1.0);
+  EXPECT_EQ(all["sweeps"][2]["counts"].at("done"), 1);
+  EXPECT_FALSE(all["sweeps"][0].contains("job_ids"));
+  // Each item is what GET /v1/sweeps/{id} says, less the job ids and the request.
+  json one = json::parse(call("GET", "/v1/sweeps/2").body);
+  one.erase("job_ids");
+  one.erase("request");
+  EXPECT_EQ(all["sweeps"][1], one);
+  const json newest = json::parse(call("GET", "/v1/sweeps?limit=1").body);
+  ASSERT_EQ(newest.at("sweeps").size(), 1u);
+  EXPECT_EQ(newest["sweeps"][0].at("id"), 3);
+  EXPECT_EQ(newest.at("total"), 3);
+  EXPECT_EQ(call("GET", "/v1/sweeps?limit=0").status, 422);
+  EXPECT_EQ(call("GET", "/v1/sweeps?limit=" + std::to_string(kMaxSweepListSize + 1)).status, 422);
+  EXPECT_EQ(call("GET", "/v1/sweeps?offset=1").status, 400);
+}
+
 }  // namespace
 }  // namespace repose::api

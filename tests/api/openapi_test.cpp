@@ -15,6 +15,7 @@
 #include "api/job_routes.hpp"
 #include "api/sweep_routes.hpp"
 #include "api/model_routes.hpp"
+#include "api/preset_routes.hpp"
 #include "api/query.hpp"
 #include "api/result_routes.hpp"
 #include "api/spec_json.hpp"
@@ -36,6 +37,7 @@ class OpenApiDocument : public ServiceFixture {
     add_result_routes(router_, *context_);
     add_model_routes(router_, *context_);
     add_diagnosis_routes(router_, *context_);
+    add_preset_routes(router_, *context_);
     add_system_routes(router_, *context_);
     doc_ = openapi_document(router_, "test-version");
   }
@@ -183,6 +185,12 @@ TEST_F(OpenApiDocument, StatesServersLimitsTypesAndEnums) {
   EXPECT_EQ(doc_["paths"]["/v1/results/import"]["post"]["requestBody"]["content"].begin().key(),
             "text/csv");
   EXPECT_EQ(doc_["paths"]["/v1/jobs/{id}/series"]["get"]["responses"]["200"]["content"].size(), 2u);
+  EXPECT_EQ(doc_["paths"]["/v1/presets"]["get"]["operationId"], "getPresets");
+  const json& presets = doc_["components"]["schemas"]["PresetList"]["properties"]["presets"];
+  EXPECT_EQ(presets["items"]["properties"]["name"]["enum"], json(engine::preset_names()));
+  const json& sweeps = doc_["paths"]["/v1/sweeps"]["get"];
+  EXPECT_EQ(sweeps["operationId"], "getSweeps");
+  EXPECT_EQ(sweeps["parameters"][0]["schema"]["maximum"], kMaxSweepListSize);
 }
 
 TEST_F(OpenApiDocument, TheCovariateMapIsNoParameterOfItsOwn) {

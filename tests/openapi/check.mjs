@@ -264,6 +264,9 @@ await call("POST", "/v1/sweeps", 422, json({ preset: "tiny", design: "nope", n: 
 rejects("POST", "/v1/sweeps", { preset: "tiny", design: "nope", n: 3 });
 await call("GET", `/v1/sweeps/${sweep?.id ?? 1}`, 200);
 await call("GET", "/v1/sweeps/999999", 404);
+const sweeps = (await call("GET", "/v1/sweeps?limit=5", 200)).json;
+if (sweeps?.sweeps?.[0]?.id !== sweep?.id) fail(`GET /v1/sweeps: the newest is not sweep ${sweep?.id}`);
+await call("GET", "/v1/sweeps?limit=0", 422);
 
 // Results: ten imported rows of the quick preset, enough for its first refit.
 let csv = "source,rpm,mu_s,mu_r,aor_deg,aor_sd_deg\n";
@@ -280,6 +283,12 @@ await call("POST", "/v1/results/import?preset=quick&source=bad%20tag", 422, asCs
 await call("GET", "/v1/results", 200);
 await call("GET", "/v1/results?preset=quick&format=csv", 200);
 await call("GET", "/v1/results?format=xml", 422);
+const presets = (await call("GET", "/v1/presets", 200)).json;
+const quickPreset = presets?.presets?.find((p) => p.name === "quick");
+if (!(quickPreset?.n_results >= 10) || !presets.presets.some((p) => p.name === "coarse"))
+  fail(`GET /v1/presets: coarse listed and quick's 10 results counted: ${JSON.stringify(presets).slice(0, 300)}`);
+await call("DELETE", "/v1/presets", 405);
+await call("GET", "/v1/diagnosis?results=quick", 200);
 
 let fitted = null;
 for (let i = 0; i < 150 && !fitted; ++i) {
