@@ -54,6 +54,8 @@ set(REPOSE_WEB_FILES
   style.css
   api.js
   plots.js
+  presets.js
+  eta.js
   jobs_view.js
   job_view.js
   model_view.js

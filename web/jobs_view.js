@@ -1,29 +1,43 @@
 // Jobs and sweeps: every job's status, a progress bar with its ETA and the current AoR, a cancel
 // button; a form that posts a job or a sweep (the API's validation error shows beside the field
-// it names); the sweeps posted from this page with their overall progress.
-import { get, getData, post, del } from "./api.js";
+// it names; its presets are the service's, GET /v1/presets); the newest sweeps the service holds
+// (GET /v1/sweeps, wherever they were posted from) with their overall progress.
+import { get, post, del } from "./api.js";
 import { el, fmt, showFormError } from "./plots.js";
+import { loadPresets, presetOptions, routeDefault } from "./presets.js";
+import { EtaTracker } from "./eta.js";
 
 const kPage = 100;
-const sweepIds = () => JSON.parse(sessionStorage.getItem("repose.sweeps") || "[]");
+const kSweeps = 10;
 
-function progressCell(job) {
+function progressCell(job, etas) {
   const pct = Math.round(100 * (job.progress || 0));
-  const eta = job.status === "running" && job.eta_s !== null ? ` · ETA ${fmt(job.eta_s, 2)} s` : "";
+  const eta_s = etas.eta(job);
+  const eta = eta_s !== null ? ` · ETA ${fmt(eta_s, 2)} s` : "";
   return el("td", {},
     el("div", { class: "bar", title: `${pct} %` }, el("div", { class: "fill", style: `width:${pct}%` })),
     el("span", { class: "bar-text" }, `${pct} %${eta}`));
 }
 
+// A result's steady mean with the error of that mean (aor_sd_deg: the standard error from the
+// steady window's autocorrelation); the series' own scatter (aor_std_deg, the standard deviation
+// of the samples) is no uncertainty of the mean, so it is named as what it is.
 function aorCell(job) {
-  if (job.result) return el("td", {}, `${fmt(job.result.aor_mean_deg, 4)} ± ${fmt(job.result.aor_std_deg, 2)}`);
+  const r = job.result;
+  if (r) {
+    const scatter = `the samples' standard deviation over the steady window: ${fmt(r.aor_std_deg, 2)} deg`;
+    const text = r.aor_sd_deg !== null && r.aor_sd_deg !== undefined
+      ? `${fmt(r.aor_mean_deg, 4)} ± ${fmt(r.aor_sd_deg, 2)}`
+      : `${fmt(r.aor_mean_deg, 4)} (sd ${fmt(r.aor_std_deg, 2)})`;
+    return el("td", { class: "aor", title: `steady mean ± its standard error; ${scatter}` }, text);
+  }
   // The current AoR means something once the drum turns (the API reports 0 while filling).
   if (job.status === "running" && job.phase === "rotate" && job.current_aor_deg !== null)
     return el("td", {}, `${fmt(job.current_aor_deg, 4)} (now)`);
   return el("td", {}, "");
 }
 
-function row(job, refresh) {
+function row(job, refresh, etas) {
   const inputs = job.inputs || {};
   const live = job.status === "queued" || job.status === "running";
   const cancel = live
@@ -37,7 +51,7 @@ function row(job, refresh) {
     el("td", {}, el("a", { href: `#job/${job.id}` }, String(job.id))),
     el("td", {}, job.preset), el("td", {}, fmt(inputs.mu_s)), el("td", {}, fmt(inputs.mu_r)),
     el("td", {}, fmt(inputs.rpm)), el("td", { class: "status" }, job.status + (job.phase && job.status === "running" ? ` (${job.phase})` : "")),
-    progressCell(job), aorCell(job), el("td", {}, cancel));
+    progressCell(job, etas), aorCell(job), el("td", {}, cancel));
 }
 
 const list = (text) => text.split(/[\s,;]+/).filter((s) => s !== "").map(Number);
@@ -57,7 +71,6 @@ async function submit(form, refresh) {
       const body = { preset: f.get("preset"),
                      grid: { mu_s: list(f.get("mu_s")), mu_r: list(f.get("mu_r")), rpm: list(f.get("rpm")) } };
       const sweep = await post("/v1/sweeps", body);
-      sessionStorage.setItem("repose.sweeps", JSON.stringify([sweep.id, ...sweepIds()].slice(0, 10)));
       form.querySelector(".form-note").textContent = `sweep ${sweep.id}: ${sweep.job_ids.length} jobs`;
     }
     refresh();
@@ -76,8 +89,7 @@ function buildForm(refresh) {
   const form = el("form", { id: "post-form", class: "post-form" },
     el("label", {}, "post ", el("select", { name: "kind" },
       el("option", { value: "job" }, "one job"), el("option", { value: "sweep" }, "a sweep (grid)"))),
-    el("label", {}, "preset ", el("select", { name: "preset" },
-      ...["tiny", "quick", "paper"].map((p) => el("option", { value: p }, p))),
+    el("label", {}, "preset ", el("select", { name: "preset" }),
       el("span", { class: "field-error", "data-field": "preset" })),
     field("mu_s", "mu_s [-]", "0.5"), field("mu_r", "mu_r [-]", "0.1"), field("rpm", "speed [rpm]", "20"),
     el("label", {}, el("input", { type: "checkbox", name: "force" }), " again if identical"),
@@ -92,18 +104,39 @@ function buildForm(refresh) {
   return form;
 }
 
+// The preset list of the form: every preset the service knows, the one a job without a preset
+// gets (POST /v1/jobs's default) selected.
+function fillPresets(form, presets) {
+  const select = form.querySelector('select[name="preset"]');
+  select.replaceChildren(...presetOptions(presets, el));
+  select.value = routeDefault(presets, "POST", "/v1/jobs") || presets.presets[0].name;
+}
+
+function sweepItem(s) {
+  const c = s.counts || {};
+  return el("li", { "data-sweep": s.id }, `sweep ${s.id} (${s.kind}, ${s.created_at}): ${s.total} jobs, ` +
+    `${Math.round(100 * s.progress)} % done` + (s.eta_s !== null ? `, ETA ${fmt(s.eta_s, 2)} s` : "") +
+    ` — ${Object.entries(c).filter(([, n]) => n).map(([k, n]) => `${n} ${k}`).join(", ")}`);
+}
+
 export function jobsView(root, timing) {
   const table = el("table", { id: "jobs-table" }, el("thead", {}, el("tr", {},
-    ...["id", "preset", "mu_s [-]", "mu_r [-]", "speed [rpm]", "status", "progress, ETA", "AoR [deg]", ""]
+    ...["id", "preset", "mu_s [-]", "mu_r [-]", "speed [rpm]", "status", "progress, ETA",
+        "AoR [deg]: steady mean ± standard error", ""]
       .map((h) => el("th", {}, h)))), el("tbody", {}));
   const summary = el("p", { id: "jobs-summary" });
   const sweeps = el("ul", { id: "sweeps" });
-  let refresh;
+  const sweepsTitle = el("h2", { id: "sweeps-title" }, "Sweeps");
+  let refresh, presets = null;
+  const etas = new EtaTracker();
   const form = buildForm(() => refresh());
-  root.replaceChildren(el("h2", {}, "Post"), form, el("h2", {}, "Jobs"), summary, table,
-    el("h2", {}, "Sweeps posted from this page"), sweeps);
+  root.replaceChildren(el("h2", {}, "Post"), form, el("h2", {}, "Jobs"), summary, table, sweepsTitle, sweeps);
 
   refresh = async () => {
+    if (!presets) {
+      presets = await loadPresets();
+      fillPresets(form, presets);
+    }
     const { data, changed } = await get(`/v1/jobs?limit=${kPage}`);
     if (changed) {
       const started = performance.now();
@@ -111,18 +144,15 @@ export function jobsView(root, timing) {
       for (const j of data.jobs) counts[j.status] = (counts[j.status] || 0) + 1;
       summary.textContent = `${data.total} jobs; the newest ${data.jobs.length}: ` +
         Object.entries(counts).map(([s, n]) => `${n} ${s}`).join(", ");
-      table.tBodies[0].replaceChildren(...data.jobs.map((j) => row(j, refresh)));
+      table.tBodies[0].replaceChildren(...data.jobs.map((j) => row(j, refresh, etas)));
       timing.rendered(performance.now() - started);
     }
-    const items = [];
-    for (const id of sweepIds()) {
-      const s = await getData(`/v1/sweeps/${id}`);
-      const c = s.counts || {};
-      items.push(el("li", { "data-sweep": id }, `sweep ${id} (${s.kind}): ${s.total} jobs, ` +
-        `${Math.round(100 * s.progress)} % done` + (s.eta_s !== null ? `, ETA ${fmt(s.eta_s, 2)} s` : "") +
-        ` — ${Object.entries(c).filter(([, n]) => n).map(([k, n]) => `${n} ${k}`).join(", ")}`));
+    const list = await get(`/v1/sweeps?limit=${kSweeps}`);
+    if (list.changed) {
+      const { sweeps: items, total } = list.data;
+      sweepsTitle.textContent = total > items.length ? `Sweeps: the newest ${items.length} of ${total}` : `Sweeps (${total})`;
+      sweeps.replaceChildren(...(items.length ? items.map(sweepItem) : [el("li", { class: "none" }, "no sweep posted yet")]));
     }
-    sweeps.replaceChildren(...items);
   };
   return refresh;
 }

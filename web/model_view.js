@@ -2,8 +2,10 @@
 // (mu_s, mu_r) at a chosen speed as a heat map with contours and the simulated results at that
 // speed as markers (the paper's Fig. 6); a cross-section at fixed mu_r with the results near it
 // and the 95 % bands (Fig. 7); the predict form with both intervals and the extrapolation flag.
+// The presets to choose from are the service's (GET /v1/presets).
 import { get, getData, post } from "./api.js";
-import { Plot, show, el, fmt, showFormError } from "./plots.js";
+import { Plot, show, el, fmt, showFormError, kCentredAxis as kAxis, kAxisMargins as kMargins } from "./plots.js";
+import { loadPresets, presetOptions, routeDefault } from "./presets.js";
 
 const kGrid = 36;
 
@@ -36,6 +38,34 @@ function versionTable(versions) {
       el("td", {}, v.form), el("td", {}, v.n === null ? "" : String(v.n)), el("td", {}, fmt(v.chi2_dof)), el("td", {}, v.fitted_at || ""))));
 }
 
+// Where to write each contour's value: one label per level, on its line inside the grid (the
+// contours as d3-contour computes them for Plot's contour mark, in grid units, mapped to the data
+// as the mark maps them), at the point of the line farthest from the labels placed before it
+// (the first at its line's middle), so that the labels of close lines do not overprint.
+function contourLabels(values, thresholds, xs, ys) {
+  const placed = [];
+  for (const level of d3.contours().size([kGrid, kGrid]).thresholds(thresholds)(values)) {
+    const line = level.coordinates.flat().flat()
+      .filter(([gx, gy]) => Math.min(gx, gy, kGrid - gx, kGrid - gy) >= 1.5);
+    if (line.length < 3) continue;
+    const room = ([gx, gy]) => d3.min(placed, (p) => Math.hypot(p.gx - gx, p.gy - gy)) ?? Infinity;
+    const [gx, gy] = placed.length ? d3.greatest(line, room) : line[Math.floor(line.length / 2)];
+    placed.push({ gx, gy, value: level.value });
+  }
+  return placed.map((p) => ({ mu_s: xs[0] + (p.gx / kGrid) * (xs[1] - xs[0]),
+                              mu_r: ys[0] + (p.gy / kGrid) * (ys[1] - ys[0]), value: p.value }));
+}
+
+// The results at one speed, one marker per (mu_s, mu_r): replicates (the same inputs) share a
+// marker coloured by their mean and labelled with their count.
+function positions(atSpeed) {
+  const groups = d3.groups(atSpeed, (r) => `${r.mu_s}|${r.mu_r}`).map(([, rs]) => ({
+    mu_s: rs[0].mu_s, mu_r: rs[0].mu_r, n: rs.length, aor_mean_deg: d3.mean(rs, (r) => r.aor_mean_deg),
+    title: rs.map((r) => `result ${r.id}: ${fmt(r.aor_mean_deg, 4)} deg`).join("\n"),
+  }));
+  return groups;
+}
+
 async function surface(preset, model, rpm, results) {
   const xs = span(model.domain.mu_s), ys = span(model.domain.mu_r);
   const points = [];
@@ -46,18 +76,31 @@ async function surface(preset, model, rpm, results) {
   const answer = await post("/v1/predict", { preset, model_version: model.version, points });
   const values = answer.predictions.map((p) => p.aor_deg);
   const atSpeed = results.filter((r) => near(r.rpm, rpm, 0.5));
+  const markers = positions(atSpeed);
+  const stacked = markers.filter((m) => m.n > 1);
+  const [lo, hi] = d3.extent(values);
+  const thresholds = d3.ticks(lo, hi, 10).filter((v) => v > lo && v < hi);
+  const levelText = d3.format(`.${d3.precisionFixed(d3.tickStep(lo, hi, 10))}f`);
   show("surface-chart", {
-    width: 560, height: 460, x: { label: "mu_s [-]", domain: xs }, y: { label: "mu_r [-]", domain: ys },
+    width: 560, height: 460, ...kMargins,
+    x: { label: "mu_s [-]", domain: xs, ...kAxis }, y: { label: "mu_r [-]", domain: ys, ...kAxis },
     color: { type: "linear", scheme: "viridis", label: "predicted AoR [deg]", legend: true },
     marks: [
       Plot.raster(values, { width: kGrid, height: kGrid, x1: xs[0], x2: xs[1], y1: ys[0], y2: ys[1], className: "surface" }),
-      Plot.contour(values, { width: kGrid, height: kGrid, x1: xs[0], x2: xs[1], y1: ys[0], y2: ys[1], stroke: "white", strokeOpacity: 0.6, thresholds: 10, className: "contours" }),
-      Plot.dot(atSpeed, { x: "mu_s", y: "mu_r", fill: "aor_mean_deg", stroke: "black", r: 3.5, className: "result-markers",
-                          title: (r) => `result ${r.id}: ${fmt(r.aor_mean_deg, 4)} deg` }),
+      Plot.contour(values, { width: kGrid, height: kGrid, x1: xs[0], x2: xs[1], y1: ys[0], y2: ys[1], stroke: "white", strokeOpacity: 0.6, thresholds, className: "contours" }),
+      Plot.text(contourLabels(values, thresholds, xs, ys), { x: "mu_s", y: "mu_r", text: (l) => levelText(l.value), fill: "white",
+                stroke: "#222", strokeWidth: 2.5, paintOrder: "stroke", fontSize: 10, className: "contour-labels" }),
+      Plot.dot(markers, { x: "mu_s", y: "mu_r", fill: "aor_mean_deg", stroke: "black", r: 3.5, className: "result-markers", title: "title" }),
+      Plot.text(stacked, { x: "mu_s", y: "mu_r", text: (m) => `×${m.n}`, dx: 6, dy: -8, textAnchor: "start", fill: "white",
+                stroke: "black", strokeWidth: 2.5, paintOrder: "stroke", fontWeight: "bold", className: "replicate-labels" }),
     ],
   });
+  const replicates = stacked.length
+    ? `; ${d3.sum(stacked, (m) => m.n)} of them are replicates at ${stacked.length} position${stacked.length > 1 ? "s" : ""} (same inputs: one marker, their mean, labelled ×count)`
+    : "";
   document.getElementById("surface-caption").textContent =
-    `${values.length} predictions of model version ${answer.model_version} at ${rpm} rpm; ${atSpeed.length} simulated results at that speed (markers, same colour scale)`;
+    `${values.length} predictions of model version ${answer.model_version} at ${rpm} rpm; ${atSpeed.length} simulated results ` +
+    `at that speed as ${markers.length} markers (same colour scale)${replicates}; contours every ${fmt(thresholds[1] - thresholds[0], 2)} deg`;
   return atSpeed;
 }
 
@@ -70,7 +113,8 @@ async function crossSection(preset, model, rpm, muR, atSpeed) {
   const tol = Math.max(0.01, 0.02 * (span(model.domain.mu_r)[1] - span(model.domain.mu_r)[0]));
   const dots = atSpeed.filter((r) => near(r.mu_r, muR, tol));
   show("section-chart", {
-    width: 560, height: 340, x: { label: "mu_s [-]", domain: xs }, y: { label: "AoR [deg]", grid: true },
+    width: 560, height: 340, ...kMargins, x: { label: "mu_s [-]", domain: xs, ...kAxis },
+    y: { label: "AoR [deg]", grid: true, ...kAxis },
     marks: [
       Plot.areaY(line, { x: "mu_s", y1: "pi_lo", y2: "pi_hi", fill: "#9ecae1", fillOpacity: 0.5, className: "band-pi95" }),
       Plot.areaY(line, { x: "mu_s", y1: "ci_lo", y2: "ci_hi", fill: "#3182bd", fillOpacity: 0.5, className: "band-ci95" }),
@@ -110,8 +154,8 @@ function predictForm() {
 }
 
 export function modelView(root, timing) {
-  const preset = el("select", { id: "model-preset" }, ...["paper", "quick", "tiny"].map((p) => el("option", { value: p }, p)));
-  preset.value = sessionStorage.getItem("repose.preset") || "paper";
+  const preset = el("select", { id: "model-preset" });
+  let presets = null;
   const rpm = el("input", { id: "model-rpm", value: "20", size: 5 });
   const muR = el("input", { id: "model-mu-r", value: "", size: 5, placeholder: "auto" });
   const controls = el("form", { id: "model-controls" }, el("label", {}, "preset ", preset),
@@ -131,6 +175,14 @@ export function modelView(root, timing) {
   controls.addEventListener("submit", (ev) => { ev.preventDefault(); force = true; refresh(); });
   preset.addEventListener("change", () => { sessionStorage.setItem("repose.preset", preset.value); force = true; refresh(); });
   const refresh = async () => {
+    if (!presets) {
+      // Every preset the service knows; the one a model read without a preset answers for first.
+      presets = await loadPresets();
+      preset.replaceChildren(...presetOptions(presets, el));
+      const names = presets.presets.map((x) => x.name);
+      const kept = sessionStorage.getItem("repose.preset");
+      preset.value = names.includes(kept) ? kept : routeDefault(presets, "GET", "/v1/model") || names[0];
+    }
     const p = preset.value;
     const model = await get(`/v1/model?preset=${p}`);
     const versions = await get(`/v1/model/versions?preset=${p}`);

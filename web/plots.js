@@ -4,6 +4,12 @@
 
 export const Plot = window.Plot;
 
+// Axis options that centre an axis's label along it, outside its tick labels (no arrow), so the
+// label never sits on a tick as Plot's default corner placement can; give the chart room for it
+// with kAxisMargins.
+export const kCentredAxis = { labelAnchor: "center", labelArrow: "none" };
+export const kAxisMargins = { marginLeft: 58, marginBottom: 42, marginTop: 14, marginRight: 18 };
+
 // Renders `options` (a Plot.plot spec) into the element with this id, replacing what was there.
 export function show(id, options) {
   const figure = Plot.plot({ style: { fontSize: "12px" }, ...options });

@@ -16,6 +16,7 @@ if(REPOSE_NODE AND REPOSE_NPM)
                        FIXTURES_SETUP web_node_modules)
   add_test(NAME web_dashboard
            COMMAND ${REPOSE_NODE} dashboard_test.mjs $<TARGET_FILE:repose> ${PROJECT_BINARY_DIR}/web-test
+                   ${PROJECT_SOURCE_DIR}/docs/data/study.csv
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(web_dashboard PROPERTIES LABELS browser TIMEOUT 420 SKIP_RETURN_CODE 77
                        FIXTURES_REQUIRED web_node_modules)

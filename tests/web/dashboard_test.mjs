@@ -1,24 +1,30 @@
 // The dashboard in a real browser: starts `repose serve` on a fresh store in a temporary folder,
-// imports 2000 results of the paper preset, runs three tiny jobs and stores a measured dataset,
-// then drives Debian's chromium (playwright-core) through every view: each plot must hold the
-// data (marks counted in the DOM against the API's own numbers), its axes must name their units,
-// a bad form value must show the API's error beside its field, the job view must grow while the
-// job runs, and no console error may occur (except the refusals the test provokes). Then a
-// second server, whose executor is a stand-in Slurm, holds 2000 results and 50 running jobs to
-// time the jobs and model views under that load. Saves a
-// screenshot of every view and prints the first-paint and update times.
+// imports 2000 results of the paper preset and the coarse study (docs/data/study.csv), runs three
+// tiny jobs, posts a sweep through the API and stores two measured datasets, then drives Debian's
+// chromium (playwright-core) through every view: each plot must hold the data (marks counted in
+// the DOM against the API's own numbers), its axes must name their units without a label on a
+// tick, every preset list must be the service's (GET /v1/presets, coarse included), the sweeps
+// listed must be the API's (GET /v1/sweeps), the job chart must carry its legend, steady mean,
+// padded axes and the planned duration, a missing job must say so, the replicates and contour
+// values must be labelled, the diagnosis must show before and after side by side with error bars
+// and the residuals against Fr by friction band, a bad form value must show the API's error
+// beside its field, the job view must grow while the job runs, and no console error may occur
+// (except the refusals the test provokes). Then a second server, whose executor is a stand-in
+// Slurm, holds 2000 results and 50 running jobs to time the jobs and model views under that load
+// and to check that an ETA the server raises does not rise on the page while progress grows.
+// Saves a screenshot of every view and prints the first-paint and update times.
 //
 // Usage (from a folder holding node_modules, see CMakeLists.txt):
-//   node dashboard_test.mjs PATH/TO/repose OUT_DIR
+//   node dashboard_test.mjs PATH/TO/repose OUT_DIR PATH/TO/study.csv
 // Exits 77 (CTest's skip) when /usr/bin/chromium is missing: deploy/setup.sh installs it.
 import { spawn } from "node:child_process";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 
-const [binary, outDir] = process.argv.slice(2);
-if (!binary || !outDir) {
-  console.error("usage: node dashboard_test.mjs PATH/TO/repose OUT_DIR");
+const [binary, outDir, studyCsv] = process.argv.slice(2);
+if (!binary || !outDir || !studyCsv) {
+  console.error("usage: node dashboard_test.mjs PATH/TO/repose OUT_DIR PATH/TO/study.csv");
   process.exit(2);
 }
 const kChromium = "/usr/bin/chromium";
@@ -109,6 +115,9 @@ for (const rpm of kSpeeds)
     }
 const imported = await api("POST", "/v1/results/import?preset=paper&source=synthetic", csv, "text/csv");
 check(imported.imported === 2000, `imported 2000 results (got ${imported.imported})`);
+// The coarse study: 58 runs whose speed factor depends on mu_s (issue 32), with replicates.
+const study = await api("POST", "/v1/results/import?preset=coarse&source=study", fs.readFileSync(studyCsv, "utf8"), "text/csv");
+check(study.imported === 58, `imported the coarse study's 58 results (got ${study.imported})`);
 
 // A stand-in for Slurm's commands (the executor's only contact with a cluster): every submitted
 // job is RUNNING until scancel, and costs no CPU, so that 50 running jobs load the dashboard and
@@ -137,6 +146,17 @@ for (let i = 0; i < 30; ++i) {
   rows.push({ rpm, aor_deg: aor, aor_sd_deg: 0.3, humidity_pct: h, temperature_c: t });
 }
 await api("POST", "/v1/measurements", { name: "plant", mu_s: 0.8, mu_r: 0.35, rows });
+// The paper's Table 4 (measured, four speeds): nothing to add to a refit of eq. 3.
+await api("POST", "/v1/measurements", { name: "table4", mu_s: 0.8, mu_r: 0.35, rows: [
+  { rpm: 5, aor_deg: 37.25, aor_sd_deg: 0.33 }, { rpm: 10, aor_deg: 37.94, aor_sd_deg: 1.4 },
+  { rpm: 20, aor_deg: 40.28, aor_sd_deg: 0.67 }, { rpm: 30, aor_deg: 42.71, aor_sd_deg: 0.91 }] });
+// A sweep posted elsewhere than the page (its one point is the first tiny job: no new job).
+const apiSweep = await api("POST", "/v1/sweeps", { preset: "tiny", grid: { mu_s: [0.5], mu_r: [0.1], rpm: [20] } });
+const presets = await api("GET", "/v1/presets");
+const presetNames = presets.presets.map((p) => p.name);
+const routeDefault = (method, path) => presets.route_defaults.find((d) => d.method === method && d.path === path)?.preset;
+check(presetNames.includes("coarse") && presets.presets.find((p) => p.name === "coarse").n_results === 58,
+  `GET /v1/presets lists coarse with its 58 results (${presetNames})`);
 console.log(`server on ${base}: 2000 results imported, tiny jobs ${[...tinyJobs, watched].join(", ")} posted (${elapsed()})`);
 
 // --- the browser ---------------------------------------------------------------------------
@@ -147,7 +167,7 @@ const consoleErrors = [];
 let expectedRefusals = 0; // failed loads the test provokes on purpose (a 422 per bad form value)
 page.on("console", (m) => {
   if (m.type() !== "error") return;
-  if (expectedRefusals > 0 && /status of (400|422)/.test(m.text())) {
+  if (expectedRefusals > 0 && /status of (400|404|422)/.test(m.text())) {
     expectedRefusals--;
     return;
   }
@@ -157,11 +177,11 @@ page.on("pageerror", (e) => consoleErrors.push(`page error: ${e.message}`));
 
 const timings = {};
 let loads = 0;
-async function open(hash, view) {
+async function open(hash, view, timeout = 60000) {
   const started = Date.now();
   // A fresh load each time (the query makes it another document, where only the hash differs).
   await page.goto(`${base}/?load=${++loads}${hash}`);
-  await page.waitForFunction((v) => document.body.dataset.painted === v, view, { timeout: 60000 });
+  await page.waitForFunction((v) => document.body.dataset.painted === v, view, { timeout });
   const t = await page.evaluate(() => window.reposeTimings.firstPaint_ms);
   console.log(`view ${hash || "/"}: first paint ${t.toFixed(0)} ms after navigation (${Date.now() - started} ms wall)`);
   return t;
@@ -179,6 +199,43 @@ async function shot(name) {
   await page.screenshot({ path: file, fullPage: true });
   console.log(`screenshot ${file}`);
 }
+// The option values of a <select>, and the selected one.
+async function options(selector) {
+  return page.evaluate((s) => {
+    const select = document.querySelector(s);
+    return select ? { values: [...select.options].map((o) => o.value), texts: [...select.options].map((o) => o.textContent),
+                      selected: select.value } : { values: [], texts: [], selected: null };
+  }, selector);
+}
+// A chart's scale domain (Plot's figure.scale(name)), or null.
+async function domain(container, scale) {
+  return page.evaluate(([c, k]) => {
+    const chart = document.querySelector(`${c} .chart`);
+    return chart && chart.scale(k) ? chart.scale(k).domain : null;
+  }, [container, scale]);
+}
+// The axes of a chart whose label's box meets one of its tick labels' boxes.
+async function labelsOnTicks(container) {
+  return page.evaluate((c) => {
+    const boxes = (sel) => [...document.querySelectorAll(`${c} ${sel} text`)].map((t) => t.getBoundingClientRect());
+    const meet = (a, b) => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+    const out = [];
+    for (const axis of ["x", "y"]) {
+      const labels = boxes(`g[aria-label="${axis}-axis label"]`), ticks = boxes(`g[aria-label="${axis}-axis tick label"]`);
+      if (!labels.length || !ticks.length) out.push(`${axis}: no label or ticks`);
+      else if (labels.some((l) => ticks.some((t) => meet(l, t)))) out.push(axis);
+    }
+    return out;
+  }, container);
+}
+// How many results share each (mu_s, mu_r): the sizes of the stacks of replicates.
+function d3groups(results) {
+  const n = new Map();
+  for (const r of results) n.set(`${r.mu_s}|${r.mu_r}`, (n.get(`${r.mu_s}|${r.mu_r}`) ?? 0) + 1);
+  return [...n.values()];
+}
+const texts = (selector) => page.evaluate((s) => [...document.querySelectorAll(s)].map((t) => t.textContent), selector);
+
 // Points of a Plot line (one path: M, then an L per further point).
 async function linePoints(selector) {
   return page.evaluate((s) => {
@@ -192,6 +249,14 @@ try {
   await open("#jobs", "jobs");
   check(await count("#jobs-table tbody tr") === 3, "jobs view lists the 3 jobs");
   check(await count("#jobs-table .bar .fill") === 3, "jobs view: a progress bar per job");
+  const formPresets = await options('#post-form select[name="preset"]');
+  check(JSON.stringify(formPresets.values) === JSON.stringify(presetNames),
+    `job form: the presets of GET /v1/presets, coarse included (has ${formPresets.values})`);
+  check(formPresets.selected === routeDefault("POST", "/v1/jobs"),
+    `job form: POST /v1/jobs's default preset selected (${formPresets.selected})`);
+  check(formPresets.texts[presetNames.indexOf("coarse")]?.includes("58 results"), `job form: coarse with its 58 results (${formPresets.texts})`);
+  await page.locator(`#sweeps li[data-sweep="${apiSweep.id}"]`).waitFor({ timeout: 10000 }).catch(() => {});
+  check(await count(`#sweeps li[data-sweep="${apiSweep.id}"]`) === 1, `jobs view: sweep ${apiSweep.id}, posted through the API, listed`);
   await page.fill('#post-form input[name="mu_s"]', "-1");
   expectedRefusals++;
   await page.click('#post-form button[type="submit"]');
@@ -200,12 +265,15 @@ try {
   console.log(`bad mu_s shows beside the field: "${await fieldError.textContent()}"`);
   await shot("jobs-form-error");
   await page.selectOption('#post-form select[name="kind"]', "sweep");
+  await page.selectOption('#post-form select[name="preset"]', "tiny");
   await page.fill('#post-form input[name="mu_s"]', "0.5");
   await page.fill('#post-form input[name="mu_r"]', "0.1");
   await page.fill('#post-form input[name="rpm"]', "20");
   await page.click('#post-form button[type="submit"]');
-  await page.locator("#sweeps li").first().waitFor({ timeout: 10000 });
-  check(/1 jobs/.test(await page.textContent("#sweeps li")), "the posted sweep is listed with its job");
+  await page.waitForFunction((id) => Number(document.querySelector("#sweeps li")?.dataset.sweep) > id, apiSweep.id, { timeout: 10000 });
+  const listed = await api("GET", "/v1/sweeps");
+  check(await count("#sweeps li") === listed.total && listed.total === 2, `jobs view: both sweeps listed (${listed.total})`);
+  check(/1 jobs/.test(await page.textContent("#sweeps li")), "the posted sweep is listed first with its job");
   check((await fieldError.textContent()) === "", "a good value clears the field's error");
   await shot("jobs");
 
@@ -221,6 +289,14 @@ try {
   }, 60000);
   check(seen.length >= 2 && seen[seen.length - 1] > seen[0],
     `job view: the AoR series grows while job ${watched} runs (points seen: ${seen.join(", ")})`);
+  if ((await api("GET", `/v1/jobs/${watched}`)).status === "running") {
+    const planned = await domain("#series-chart", "x");
+    check(planned && planned[1] >= 60, `job view: a running job's time axis spans its planned 60 s (${planned})`);
+    const rows = await texts("#result-table th");
+    check(rows.includes("ETA") && !rows.includes("error"), `job view: a running job's table has its ETA and no empty error row (${rows})`);
+  } else {
+    check(false, `job ${watched} still running when its axis is checked`);
+  }
   console.log(`job view: the series of running job ${watched} drawn with ${seen.join(", ")} points`);
   await api("DELETE", `/v1/jobs/${watched}`);
   await until(`job ${watched} cancelled`, async () => (await api("GET", `/v1/jobs/${watched}`)).status === "cancelled", 30000);
@@ -239,20 +315,65 @@ try {
   check(await linePoints("#series-chart .moving-mean path") === series.t_s.length, "job view: the moving mean drawn");
   check(await linePoints("#std-chart .moving-std path") === series.t_s.length, "job view: the moving std drawn");
   check(await count("#series-chart .steady-window rect") === 1, "job view: the steady window shaded");
+  const legend = (await texts("#series-legend [class$='-swatch']")).join(" | ");
+  for (const name of ["AoR samples", "1 s moving mean", "steady window", "steady mean"])
+    check(legend.includes(name), `job view: the legend names "${name}" (has: ${legend})`);
+  check(await count("#series-chart .steady-mean line") === 1, "job view: a line at the steady mean");
+  check((await texts("#series-chart .steady-mean-label text")).join("").includes(job.result.aor_mean_deg.toPrecision(4)),
+    "job view: the steady mean's value written at its line");
+  const [yLo, yHi] = (await domain("#series-chart", "y")) ?? [NaN, NaN];
+  const [aorLo, aorHi] = [Math.min(...series.aor_deg), Math.max(...series.aor_deg)];
+  const margin = 0.05 * (aorHi - aorLo);
+  check(yLo <= aorLo - margin && yHi >= aorHi + margin, `job view: the AoR axis [${yLo}, ${yHi}] pads the data [${aorLo}, ${aorHi}]`);
+  const [, tHi] = (await domain("#series-chart", "x")) ?? [];
+  check(Math.abs(tHi - series.t_s[series.t_s.length - 1]) < 1e-9, `job view: a finished job's time axis ends at its last sample (${tHi})`);
+  const [sdLo, sdHi] = (await domain("#std-chart", "y")) ?? [NaN, NaN];
+  check(sdLo === 0 && sdHi > 0, `job view: the moving std axis starts at 0 with room above (${sdLo}, ${sdHi})`);
+  check(!(await texts("#result-table th")).includes("error"), "job view: no error row for a job without an error");
+  for (const chart of ["#series-chart", "#std-chart", "#bed-chart"]) {
+    const hits = await labelsOnTicks(chart);
+    check(hits.length === 0, `job view: ${chart}'s axis labels clear of its ticks (${hits})`);
+  }
   check(snap.n_particles === job.result.n_particles && snap.t_s > 0, `the snapshot holds the result's ${job.result.n_particles} particles`);
   check(await count("#bed-chart .particles circle") === snap.n_particles, `job view: ${snap.n_particles} particles drawn`);
   checkLabels(await axisText("#view"), ["t [s]", "AoR [deg]", "moving std [deg]", "x [m]", "z [m]", "speed [m/s]"], "job view");
   check((await page.textContent("#result-table")).includes(job.result.aor_mean_deg.toPrecision(5)), "job view: the result's mean AoR");
   await shot("job");
 
+  // The jobs table's AoR: the steady mean with its standard error, not the series' scatter.
+  await open("#jobs", "jobs");
+  const cell = await page.textContent(`#jobs-table tr[data-job="${jobId}"] td.aor`).catch(() => "");
+  const se = job.result.aor_sd_deg.toPrecision(2), sd = job.result.aor_std_deg.toPrecision(2);
+  check(cell.includes(`± ${se}`) && !cell.includes(`± ${sd}`),
+    `jobs table: "${cell}" gives the mean ± its standard error ${se}, not the samples' sd ${sd}`);
+
+  // A job the server does not have.
+  expectedRefusals++;
+  await open("#job/999999", "job", 15000);
+  check((await page.textContent("#job-missing").catch(() => "")).includes("no job 999999"), "job view: a missing job says so");
+  check(await count("#series-chart") === 0 && await count("#result-table") === 0, "job view: a missing job draws no empty charts");
+  await shot("job-missing");
+
   // The model: its fit of the 2000 results, Fig. 6 and Fig. 7, the predict form.
   await until("a fitted paper model", async () =>
     (await api("GET", "/v1/model/versions?preset=paper")).versions.some((v) => v.version > 0), 60000);
   timings.model = await open("#model", "model");
+  const modelPresets = await options("#model-preset");
+  check(JSON.stringify(modelPresets.values) === JSON.stringify(presetNames),
+    `model view: the presets of GET /v1/presets, coarse included (has ${modelPresets.values})`);
+  check(modelPresets.selected === routeDefault("GET", "/v1/model"), `model view: GET /v1/model's default preset first (${modelPresets.selected})`);
   const atSpeed = 500; // imported results at 20 rpm
   check(await count("#surface-chart .result-markers circle") === atSpeed, `model view: ${atSpeed} result markers at 20 rpm`);
   check(await count("#surface-chart .surface image") === 1, "model view: the predicted surface");
   check(await count("#surface-chart .contours path") >= 5, "model view: contour lines");
+  const [cLo, cHi] = (await domain("#surface-chart", "color")) ?? [NaN, NaN];
+  const levels = (await texts("#surface-chart .contour-labels text")).map(Number);
+  check(levels.length >= 5 && levels.every((v) => v > cLo && v < cHi) && new Set(levels).size === levels.length,
+    `model view: each contour labelled with its value inside [${cLo}, ${cHi}] (${levels})`);
+  for (const chart of ["#surface-chart", "#section-chart"]) {
+    const hits = await labelsOnTicks(chart);
+    check(hits.length === 0, `model view: ${chart}'s axis labels clear of its ticks (${hits})`);
+  }
   check(await count("#section-chart .section-points circle") === 25, "model view: the 25 results of the cross-section");
   check(await count("#section-chart .band-pi95 path") === 1 && await count("#section-chart .band-ci95 path") === 1, "model view: both 95 % bands");
   check(await linePoints("#section-chart .prediction-line path") === 41, "model view: the prediction along mu_s");
@@ -270,14 +391,69 @@ try {
   check(/interval of the mean \[.*of a new run \[/.test(await page.textContent("#prediction")), "predict form: both intervals");
   await shot("model");
 
+  // The coarse study in the model view: its replicates (the same inputs) labelled with their count.
+  await until("a fitted coarse model", async () =>
+    (await api("GET", "/v1/model/versions?preset=coarse")).versions.some((v) => v.version > 0), 60000);
+  const coarse = (await api("GET", "/v1/results?preset=coarse&limit=1000")).results.filter((r) => Math.abs(r.rpm - 20) <= 0.5);
+  await page.selectOption("#model-preset", "coarse");
+  await page.waitForFunction((n) => document.getElementById("surface-caption").textContent.includes(`${n} simulated results`),
+    coarse.length, { timeout: 30000 });
+  const stacks = d3groups(coarse);
+  const stacked = stacks.filter((n) => n > 1);
+  check(await count("#surface-chart .result-markers circle") === stacks.length,
+    `model view, coarse: ${coarse.length} results at 20 rpm drawn as ${stacks.length} markers, one per inputs`);
+  const replicateLabels = (await texts("#surface-chart .replicate-labels text")).sort();
+  check(stacked.length > 0 && JSON.stringify(replicateLabels) === JSON.stringify(stacked.map((n) => `×${n}`).sort()),
+    `model view, coarse: replicates labelled with their count (${replicateLabels}; expected ${stacked.map((n) => `×${n}`)})`);
+  const caption = await page.textContent("#surface-caption");
+  check(caption.includes(`${coarse.length} simulated results`) && caption.includes(`${stacks.length} markers`) &&
+    caption.includes(`${stacked.reduce((a, b) => a + b, 0)} of them are replicates`), `model view, coarse: the caption counts what is drawn ("${caption}")`);
+  await shot("model-coarse");
+
   // Measurements and diagnosis.
   await open("#diagnosis", "diagnosis");
+  const sources = await options("#dataset");
+  check(["dataset:plant", "dataset:table4", ...presetNames.map((p) => `results:${p}`)].every((v) => sources.values.includes(v)),
+    `diagnosis view: every dataset and every preset's results to choose from (has ${sources.values})`);
   check(await count("#parity-chart .parity-points circle") === 60, "diagnosis view: 30 rows before and after");
+  const panels = await page.evaluate(() => [...document.querySelectorAll("#parity-chart .parity-points")].map((g) => g.querySelectorAll("circle").length));
+  check(JSON.stringify(panels) === "[30,30]", `diagnosis view: before and after side by side, neither hidden under the other (${panels})`);
+  check(await count("#parity-chart .error-bars line") === 60, "diagnosis view: an error bar per row and stage");
   for (const v of ["rpm", "humidity_pct", "temperature_c"])
     check(await count(`#residuals-${v} .residual-points circle`) === 60, `diagnosis view: residuals against ${v}`);
   checkLabels(await axisText("#view"), ["predicted AoR [deg]", "measured AoR [deg]", "residual [deg]", "speed [rpm]", "humidity_pct [pct]"], "diagnosis view");
   check(/accepting/.test(await page.textContent("#diagnosis-summary")), "diagnosis view: the accepted effect named");
   await shot("diagnosis");
+
+  // Table 4: nothing accepted, so one panel (before = after), and a tick at each of its speeds.
+  const diagnosed = (choice) => page.waitForFunction((c) => {
+    const t = document.getElementById("diagnosis-summary").textContent;
+    return document.getElementById("dataset").value === c && t !== "" && !t.startsWith("diagnosing");
+  }, choice, { timeout: 120000 });
+  await page.selectOption("#dataset", "dataset:table4");
+  await diagnosed("dataset:table4");
+  check(await count("#parity-chart .parity-points circle") === 4 && await count("#parity-chart .parity-points") === 1,
+    "diagnosis view, table4: no effect accepted, so one series, not a before hidden under an after");
+  check((await axisText("#parity-chart")).includes("no effect accepted"), "diagnosis view, table4: the panel says before = after");
+  const speedTicks = await texts('#residuals-rpm g[aria-label="x-axis tick label"] text');
+  check(["5", "10", "20", "30"].every((t) => speedTicks.includes(t)), `diagnosis view, table4: a tick at every speed (${speedTicks})`);
+  check(await count("#residuals-rpm .error-bars line") === 4, "diagnosis view, table4: error bars on the residuals");
+  await shot("diagnosis-table4");
+
+  // The coarse study's own results: residuals against Fr by mu_s band, before and after.
+  await page.selectOption("#dataset", "results:coarse");
+  await diagnosed("results:coarse");
+  const coarseDiagnosis = await api("GET", "/v1/diagnosis?results=coarse");
+  const stagesShown = coarseDiagnosis.effects.length ? 2 : 1;
+  check(coarseDiagnosis.effects.some((e) => e.variables.includes("froude")), "the coarse study's diagnosis accepts a speed effect");
+  check(await count("#residuals-by-friction .friction-points circle") === 58 * stagesShown,
+    "diagnosis view, coarse: the residuals against Fr of every run, before and after");
+  const bands = await texts("#residuals-by-friction [class$='-swatch']");
+  check(bands.length >= 2 && bands.every((b) => b.startsWith("mu_s")), `diagnosis view, coarse: grouped by mu_s band (${bands})`);
+  check(await count("#residuals-by-friction .friction-trends path") === bands.length * stagesShown,
+    "diagnosis view, coarse: each band's trend line before and after");
+  checkLabels(await axisText("#residuals-by-friction"), ["Fr [-]", "residual [deg]"], "diagnosis view, coarse");
+  await shot("diagnosis-coarse");
 
   // Load: 50 running jobs and 2000 results.
   base = await serve("load", ["--executor", "slurm", "--slurm-workdir", path.join(state, "slurm"),
@@ -294,11 +470,25 @@ try {
   const subdirs = (dir) => fs.readdirSync(dir, { withFileTypes: true })
     .filter((e) => e.isDirectory()).map((e) => path.join(dir, e.name));
   const runDirs = () => subdirs(path.join(state, "slurm")).flatMap(subdirs);
+  // The server's ETA rises while the progress grows (an auto-mode run whose expected end moves):
+  // the page's ETA must not.
+  const etaShown = [], etaServed = [];
+  const firstQuick = quick[0];
   for (let step = 1; step <= 8; ++step) {
-    const progress = { phase: "rotate", fraction: step / 10, eta_s: 100 - 10 * step, current_aor_deg: 30 + step, steady: false };
+    const progress = { phase: "rotate", fraction: step / 10, eta_s: 40 + 10 * step, current_aor_deg: 30 + step, steady: false };
     for (const dir of runDirs()) fs.writeFileSync(path.join(dir, "progress.json"), JSON.stringify(progress));
     await sleep(1250);
+    const served = await api("GET", `/v1/jobs/${firstQuick}`);
+    const shown = /ETA ([\d.e+]+) s/.exec(await page.textContent(`#jobs-table tr[data-job="${firstQuick}"]`).catch(() => ""));
+    if (shown) {
+      etaShown.push({ progress: served.progress, eta: Number(shown[1]) });
+      etaServed.push(served.eta_s);
+    }
   }
+  const grew = etaShown.filter((e, i) => i > 0 && e.progress > etaShown[i - 1].progress);
+  check(etaServed.length >= 3 && etaServed[etaServed.length - 1] > etaServed[0], `the stand-in's ETA rose (${etaServed})`);
+  check(grew.length >= 2 && etaShown.every((e, i) => i === 0 || e.progress <= etaShown[i - 1].progress || e.eta <= etaShown[i - 1].eta),
+    `jobs view: the ETA shown does not rise while progress grows (${etaShown.map((e) => `${e.progress}:${e.eta}`).join(", ")})`);
   const updates = await page.evaluate(() => window.reposeTimings.updates);
   const traffic = await page.evaluate(() => window.reposeTimings.traffic);
   check(await count("#jobs-table tr.running") >= 50, "jobs view under load: 50 running jobs listed");
