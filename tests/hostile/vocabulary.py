@@ -6,8 +6,8 @@ JSON fields and literals, CSV cells."""
 ROUTES = {
     "/": {"GET"}, "/openapi.json": {"GET"}, "/metrics": {"GET"}, "/v1/health": {"GET"},
     "/v1/jobs": {"GET", "POST"}, "/v1/jobs/{id}": {"GET", "DELETE"},
-    "/v1/jobs/{id}/series": {"GET"}, "/v1/jobs/{id}/snapshot": {"GET"}, "/v1/sweeps": {"POST"},
-    "/v1/sweeps/{id}": {"GET"},
+    "/v1/jobs/{id}/series": {"GET"}, "/v1/jobs/{id}/snapshot": {"GET"},
+    "/v1/sweeps": {"GET", "POST"}, "/v1/sweeps/{id}": {"GET"}, "/v1/presets": {"GET"},
     "/v1/results": {"GET"}, "/v1/results/import": {"POST"}, "/v1/model": {"GET"},
     "/v1/model/versions": {"GET"}, "/v1/predict": {"GET", "POST"}, "/v1/predict/rpm": {"GET"},
     "/v1/calibrate": {"POST"}, "/v1/measurements": {"GET", "POST"}, "/v1/diagnosis": {"GET"},
@@ -37,6 +37,7 @@ QUERY_ROUTES = {
     "/v1/jobs": {"status": ["", "QUEUED", "done%20", "x", "%FF", "running%00", "queued,done"],
                  "limit": NOT_INTEGERS + ["0", "-1", "100001"],
                  "offset": NOT_INTEGERS + ["-1", "9223372036854775807"]},
+    "/v1/sweeps": {"limit": NOT_INTEGERS + ["0", "-1", "101"]},
     "/v1/results": {"preset": ["", "big", "TINY", "tiny%00", "%FF", "paper,quick", "tiny%20"],
                     "limit": NOT_INTEGERS + ["0", "-1", "100001"],
                     "offset": NOT_INTEGERS + ["-1", "9223372036854775807"],
