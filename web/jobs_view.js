@@ -112,10 +112,12 @@ function fillPresets(form, presets) {
   select.value = routeDefault(presets, "POST", "/v1/jobs") || presets.presets[0].name;
 }
 
-function sweepItem(s) {
+// A sweep's line; its ETA shown by the same rule as a job's (it runs until its progress is 1).
+function sweepItem(s, etas) {
   const c = s.counts || {};
+  const eta = etas.eta({ id: s.id, status: s.progress < 1 ? "running" : "done", phase: null, progress: s.progress, eta_s: s.eta_s });
   return el("li", { "data-sweep": s.id }, `sweep ${s.id} (${s.kind}, ${s.created_at}): ${s.total} jobs, ` +
-    `${Math.round(100 * s.progress)} % done` + (s.eta_s !== null ? `, ETA ${fmt(s.eta_s, 2)} s` : "") +
+    `${Math.round(100 * s.progress)} % done` + (eta !== null ? `, ETA ${fmt(eta, 2)} s` : "") +
     ` — ${Object.entries(c).filter(([, n]) => n).map(([k, n]) => `${n} ${k}`).join(", ")}`);
 }
 
@@ -128,7 +130,7 @@ export function jobsView(root, timing) {
   const sweeps = el("ul", { id: "sweeps" });
   const sweepsTitle = el("h2", { id: "sweeps-title" }, "Sweeps");
   let refresh, presets = null;
-  const etas = new EtaTracker();
+  const etas = new EtaTracker(), sweepEtas = new EtaTracker();
   const form = buildForm(() => refresh());
   root.replaceChildren(el("h2", {}, "Post"), form, el("h2", {}, "Jobs"), summary, table, sweepsTitle, sweeps);
 
@@ -151,7 +153,7 @@ export function jobsView(root, timing) {
     if (list.changed) {
       const { sweeps: items, total } = list.data;
       sweepsTitle.textContent = total > items.length ? `Sweeps: the newest ${items.length} of ${total}` : `Sweeps (${total})`;
-      sweeps.replaceChildren(...(items.length ? items.map(sweepItem) : [el("li", { class: "none" }, "no sweep posted yet")]));
+      sweeps.replaceChildren(...(items.length ? items.map((s) => sweepItem(s, sweepEtas)) : [el("li", { class: "none" }, "no sweep posted yet")]));
     }
   };
   return refresh;
