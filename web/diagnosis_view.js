@@ -68,10 +68,11 @@ function facets(diagnosis, stages) {
   return { fx: { domain: stages, label: null, tickFormat: head }, color: { domain: stages, range: stages.map((s) => kColours[s]) } };
 }
 
-// Ticks at every value a variable takes when it takes few (the speeds of a measured series).
+// Ticks at every value a variable takes when it takes few (the speeds of a measured series),
+// else about five.
 function ticksOf(rows, v) {
   const values = [...new Set(rows.map((r) => r[v]))].sort((a, b) => a - b);
-  return values.length <= kMaxTickValues ? values : undefined;
+  return values.length <= kMaxTickValues ? values : 5;
 }
 
 // mu_s bands, low to high: each value its own when there are few, else tertiles of the values;

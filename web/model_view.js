@@ -88,9 +88,10 @@ async function surface(preset, model, rpm, results) {
     marks: [
       Plot.raster(values, { width: kGrid, height: kGrid, x1: xs[0], x2: xs[1], y1: ys[0], y2: ys[1], className: "surface" }),
       Plot.contour(values, { width: kGrid, height: kGrid, x1: xs[0], x2: xs[1], y1: ys[0], y2: ys[1], stroke: "white", strokeOpacity: 0.6, thresholds, className: "contours" }),
+      Plot.dot(markers, { x: "mu_s", y: "mu_r", fill: "aor_mean_deg", stroke: "black", r: 3.5, className: "result-markers", title: "title" }),
+      // The contour values over the markers, so that dense markers do not hide them.
       Plot.text(contourLabels(values, thresholds, xs, ys), { x: "mu_s", y: "mu_r", text: (l) => levelText(l.value), fill: "white",
                 stroke: "#222", strokeWidth: 2.5, paintOrder: "stroke", fontSize: 10, className: "contour-labels" }),
-      Plot.dot(markers, { x: "mu_s", y: "mu_r", fill: "aor_mean_deg", stroke: "black", r: 3.5, className: "result-markers", title: "title" }),
       Plot.text(stacked, { x: "mu_s", y: "mu_r", text: (m) => `×${m.n}`, dx: 6, dy: -8, textAnchor: "start", fill: "white",
                 stroke: "black", strokeWidth: 2.5, paintOrder: "stroke", fontWeight: "bold", className: "replicate-labels" }),
     ],
