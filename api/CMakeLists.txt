@@ -24,6 +24,7 @@ add_library(repose_api STATIC
   model_params.cpp
   model_routes.cpp
   presets.cpp
+  preset_routes.cpp
   query.cpp
   param_doc.cpp
   result_identity.cpp
@@ -53,6 +54,8 @@ set(REPOSE_WEB_FILES
   style.css
   api.js
   plots.js
+  presets.js
+  eta.js
   jobs_view.js
   job_view.js
   model_view.js
