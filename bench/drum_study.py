@@ -163,8 +163,9 @@ def post_plan(port, args, state):
     sweep = post(port, "/v1/sweeps", {"preset": plan["preset"], "base": plan.get("base", {}),
                                       "points": plan["points"]})
     (state / "sweep.json").write_text(json.dumps(sweep, indent=2) + "\n")
+    # Replicates, then any points added to the plan after it was first posted (`interior`).
     ids = [post(port, "/v1/jobs", dict(plan.get("base", {}), preset=plan["preset"], **job))["id"]
-           for job in plan.get("replicates", [])]
+           for job in plan.get("replicates", []) + plan.get("interior", [])]
     (state / "replicates.json").write_text(json.dumps(ids) + "\n")
     return sweep, ids
 
