@@ -1,7 +1,9 @@
 #include "api/router.hpp"
 
+#include <array>
 #include <atomic>
 #include <exception>
+#include <stdexcept>
 
 #include "api/cross_site.hpp"
 #include "api/error.hpp"
@@ -11,34 +13,57 @@
 namespace repose::api {
 namespace {
 
-std::vector<std::string_view> split_path(std::string_view path) {
-  std::vector<std::string_view> parts;
+// The segments of a path after its leading '/' ("/v1/jobs/" has three, the last empty), as views
+// into it. A path with more segments than any route could have matches none (too_long).
+constexpr std::size_t kMaxSegments = 16;
+struct PathParts {
+  std::array<std::string_view, kMaxSegments> part;
+  std::size_t n = 0;
+  bool too_long = false;
+};
+
+PathParts split_path(std::string_view path) {
+  PathParts out;
   std::size_t start = 1;
   while (start <= path.size()) {
     std::size_t slash = path.find('/', start);
     if (slash == std::string_view::npos) slash = path.size();
-    parts.push_back(path.substr(start, slash - start));
+    if (out.n == kMaxSegments) {
+      out.too_long = true;
+      return out;
+    }
+    out.part[out.n++] = path.substr(start, slash - start);
     start = slash + 1;
   }
-  return parts;
+  return out;
 }
 
-bool match(std::string_view pattern, std::string_view path,
-           std::map<std::string, std::string>* params) {
-  const auto want = split_path(pattern);
-  const auto have = split_path(path);
-  if (want.size() != have.size()) return false;
-  std::map<std::string, std::string> found;
-  for (std::size_t i = 0; i < want.size(); ++i) {
-    if (want[i].size() > 2 && want[i].front() == '{' && want[i].back() == '}') {
-      if (have[i].empty()) return false;
-      found[std::string(want[i].substr(1, want[i].size() - 2))] = std::string(have[i]);
-    } else if (want[i] != have[i]) {
-      return false;
-    }
+PathPattern compile(std::string_view pattern) {
+  const PathParts parts = split_path(pattern);
+  if (parts.too_long) throw std::invalid_argument("route pattern has too many segments");
+  PathPattern out;
+  for (std::size_t i = 0; i < parts.n; ++i) {
+    const std::string_view s = parts.part[i];
+    const bool param = s.size() > 2 && s.front() == '{' && s.back() == '}';
+    out.segments.emplace_back(param ? s.substr(1, s.size() - 2) : s);
+    out.parameter.push_back(param);
   }
-  *params = std::move(found);
+  return out;
+}
+
+bool matches(const PathPattern& want, const PathParts& have) {
+  if (have.too_long || want.segments.size() != have.n) return false;
+  for (std::size_t i = 0; i < have.n; ++i) {
+    if (want.parameter[i] ? have.part[i].empty() : want.segments[i] != have.part[i]) return false;
+  }
   return true;
+}
+
+std::map<std::string, std::string> params_of(const PathPattern& want, const PathParts& have) {
+  std::map<std::string, std::string> found;
+  for (std::size_t i = 0; i < have.n; ++i)
+    if (want.parameter[i]) found[want.segments[i]] = std::string(have.part[i]);
+  return found;
 }
 
 bool equal_constant_time(std::string_view a, std::string_view b) {
@@ -62,13 +87,15 @@ void revalidate(const Request& request, Response& response) {
 }  // namespace
 
 void Router::add(Route route) {
+  patterns_.push_back(compile(route.pattern));
   routes_.push_back(std::move(route));
 }
 
 const Route* Router::long_running_route(const Request& request) const noexcept try {
-  std::map<std::string, std::string> params;
-  for (const Route& route : routes_) {
-    if (route.method == request.method && match(route.pattern, request.path, &params))
+  const PathParts path = split_path(request.path);
+  for (std::size_t i = 0; i < routes_.size(); ++i) {
+    const Route& route = routes_[i];
+    if (route.method == request.method && matches(patterns_[i], path))
       return route.long_running ? &route : nullptr;
   }
   return nullptr;
@@ -90,14 +117,15 @@ Response Router::dispatch(Request& request, std::string* pattern) const noexcept
   const Route* found = nullptr;
   bool path_known = false;
   std::string allowed;
-  for (const Route& route : routes_) {
-    std::map<std::string, std::string> params;
-    if (!match(route.pattern, request.path, &params)) continue;
+  const PathParts path = split_path(request.path);
+  for (std::size_t i = 0; i < routes_.size(); ++i) {
+    const Route& route = routes_[i];
+    if (!matches(patterns_[i], path)) continue;
     path_known = true;
     allowed += (allowed.empty() ? "" : ", ") + route.method;
     if (route.method == request.method) {
       found = &route;
-      request.path_params = std::move(params);
+      request.path_params = params_of(patterns_[i], path);
       break;
     }
   }
@@ -124,7 +152,8 @@ Response Router::dispatch(Request& request, std::string* pattern) const noexcept
     return std::move(*refused);
   }
   if (auto refused = media_type_refusal(request, found->doc.body)) return std::move(*refused);
-  const std::string route = found->method + " " + found->pattern;
+  // Named in error reports only: not built on the way of a good answer.
+  const auto route = [found] { return found->method + " " + found->pattern; };
   try {
     Response response = found->handler(request);
     if (request.method == "GET" && response.status == 200) revalidate(request, response);
@@ -133,7 +162,7 @@ Response Router::dispatch(Request& request, std::string* pattern) const noexcept
     return error_response(e);
   } catch (const storage::SqliteError& e) {
     if (e.code() == SQLITE_FULL) {
-      if (error_log_) error_log_(route + ": " + e.what());
+      if (error_log_) error_log_(route() + ": " + e.what());
       return error_response(507, "storage_full",
                             "the database disk is full; nothing was stored, retry once space is "
                             "freed");
@@ -141,11 +170,11 @@ Response Router::dispatch(Request& request, std::string* pattern) const noexcept
     if (e.code() == SQLITE_BUSY || e.code() == SQLITE_LOCKED) {
       return error_response(503, "busy", "the database is busy; nothing was stored, retry");
     }
-    return internal_error(route, e.what());
+    return internal_error(route(), e.what());
   } catch (const std::exception& e) {
-    return internal_error(route, e.what());
+    return internal_error(route(), e.what());
   } catch (...) {
-    return internal_error(route, "unknown exception");
+    return internal_error(route(), "unknown exception");
   }
 } catch (...) {
   // Only reachable when building an answer itself fails (e.g. out of memory).

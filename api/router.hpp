@@ -52,6 +52,13 @@ struct Route {
   bool long_running = false;
 };
 
+// A route's path pattern split once into its segments (a "{name}" segment is a parameter), so
+// that matching a request allocates nothing.
+struct PathPattern {
+  std::vector<std::string> segments;  // a parameter's name without the braces
+  std::vector<bool> parameter;
+};
+
 class Router {
  public:
   void add(Route route);
@@ -84,6 +91,7 @@ class Router {
   Response internal_error(const std::string& route, const std::string& detail) const;
 
   std::vector<Route> routes_;
+  std::vector<PathPattern> patterns_;  // routes_[i]'s pattern, split
   std::string token_;
   std::vector<std::string> allowed_hosts_;
   std::function<void(const std::string&)> error_log_;

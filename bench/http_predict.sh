@@ -85,7 +85,7 @@ run_wrk "nginx static file" "http://127.0.0.1:$nginx_port/v1/predict"
 run_wrk "repose GET /v1/predict" "http://127.0.0.1:$port$query"
 
 # The same load with a quick-preset job running on every core.
-job=$(curl -sf -X POST "http://127.0.0.1:$port/v1/jobs" \
+job=$(curl -sf -X POST "http://127.0.0.1:$port/v1/jobs" -H 'Content-Type: application/json' \
   -d '{"preset":"quick","mu_s":0.5,"mu_r":0.1,"rpm":20,"force":true}' |
   python3 -c 'import json,sys; print(json.load(sys.stdin)["id"])')
 for _ in $(seq 600); do

@@ -11,6 +11,8 @@
 #include <boost/beast/http.hpp>
 
 #include <atomic>
+#include <charconv>
+#include <cstring>
 #include <chrono>
 #include <cstdio>
 #include <future>
@@ -291,10 +293,23 @@ class Session : public std::enable_shared_from_this<Session> {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     shared_.metrics.record(method_, pattern, status, seconds);
     if (shared_.log_requests) {
-      char tail[128];
-      std::snprintf(tail, sizeof tail, " %d %zuB %.3fms%s", status, body_bytes, seconds * 1e3,
-                    note);
-      service::log_line("http " + method_ + " " + target_ + tail);
+      // "http GET /v1/jobs/1 200 812B 0.410ms": to_chars, not printf (the request hot path).
+      char tail[96];
+      char* p = tail;
+      char* const end = tail + sizeof tail;
+      *p++ = ' ';
+      p = std::to_chars(p, end, status).ptr;
+      *p++ = ' ';
+      p = std::to_chars(p, end, body_bytes).ptr;
+      *p++ = 'B';
+      *p++ = ' ';
+      p = std::to_chars(p, end - 3, seconds * 1e3, std::chars_format::fixed, 3).ptr;
+      *p++ = 'm';
+      *p++ = 's';
+      std::string line;
+      line.reserve(6 + method_.size() + target_.size() + (p - tail) + std::strlen(note));
+      line.append("http ").append(method_).append(" ").append(target_).append(tail, p).append(note);
+      service::log_request_line(line);
     }
   }
 
