@@ -10,6 +10,7 @@ add_library(repose_server STATIC
   executor/subprocess.cpp
   job_result.cpp
   http_server.cpp
+  http_wire.cpp
   service.cpp
   snapshot_keeper.cpp
 )

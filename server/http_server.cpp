@@ -8,13 +8,14 @@
 #include <boost/asio/strand.hpp>
 #include <boost/asio/thread_pool.hpp>
 #include <boost/beast/core.hpp>
+#include <boost/asio/write.hpp>
 #include <boost/beast/http.hpp>
 
 #include <atomic>
 #include <charconv>
-#include <cstring>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <future>
 #include <mutex>
 #include <optional>
@@ -26,6 +27,7 @@
 #include <sys/resource.h>
 
 #include "api/error.hpp"
+#include "server/http_wire.hpp"
 #include "service/log.hpp"
 #include "service/thread_priority.hpp"
 
@@ -315,27 +317,12 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void send(api::Response&& response, unsigned version, bool keep_alive,
             const std::string& pattern) {
-    res_ = {};
-    res_.version(version);
-    res_.result(static_cast<unsigned>(response.status));
-    res_.set(http::field::server, "repose");
-    res_.set(http::field::content_type, response.content_type);
-    res_.set("X-Content-Type-Options", "nosniff");  // a JSON or CSV answer is never run as a page
-    if (!response.etag.empty()) res_.set(http::field::etag, response.etag);
-    if (!response.cache_control.empty())
-      res_.set(http::field::cache_control, response.cache_control);
-    if (!response.location.empty()) res_.set(http::field::location, response.location);
-    if (!response.allow.empty()) res_.set(http::field::allow, response.allow);
     // Once stopping, every answer closes its connection (and says so).
     keep_alive = keep_alive && !shared_.stopping;
-    res_.keep_alive(keep_alive);
-    res_.body() = std::move(response.body);
-    res_.prepare_payload();
-    const std::size_t body_bytes = res_.body().size();
-    if (head_) res_.body().clear();  // Content-Length still gives the GET body's size
-    record(response.status, body_bytes, pattern);
-    http::async_write(
-        stream_, res_,
+    wire_ = wire_response(response, version, keep_alive, head_);  // one buffer, one write
+    record(response.status, response.body.size(), pattern);
+    net::async_write(
+        stream_, net::buffer(wire_),
         beast::bind_front_handler(&Session::on_write, shared_from_this(), !keep_alive));
   }
 
@@ -399,7 +386,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::optional<Answer> answer_;
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
-  http::response<http::string_body> res_;
+  std::string wire_;  // the answer being written (server/http_wire.hpp)
   std::vector<char> scratch_;
   std::chrono::steady_clock::time_point started_;
   std::string method_, target_;
