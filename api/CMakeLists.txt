@@ -5,6 +5,8 @@ add_library(repose_api STATIC
   utf8.cpp
   diagnosis_json.cpp
   diagnosis_routes.cpp
+  measurement_routes.cpp
+  stored_dataset.cpp
   measurements_csv.cpp
   results_csv.cpp
   results_dataset.cpp
@@ -12,6 +14,7 @@ add_library(repose_api STATIC
   spec_json.cpp
   # HTTP API handlers (service):
   error.cpp
+  error_codes.cpp
   etag.cpp
   http_types.cpp
   job_json.cpp
@@ -23,6 +26,9 @@ add_library(repose_api STATIC
   metrics.cpp
   model_params.cpp
   model_routes.cpp
+  predict_routes.cpp
+  prediction_text.cpp
+  calibrate_route.cpp
   presets.cpp
   query.cpp
   param_doc.cpp

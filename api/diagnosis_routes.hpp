@@ -1,5 +1,5 @@
-// The closed-loop routes: POST /v1/measurements (store a named measured dataset, CSV or JSON),
-// GET /v1/measurements (list them), GET /v1/diagnosis?dataset=... (residuals, the effects traced
+// The closed-loop routes: the stored measured datasets (api/measurement_routes.hpp, registered
+// with these), GET /v1/diagnosis?dataset=... (residuals, the effects traced
 // one at a time, what remains, outliers, error before and after) and POST /v1/model/extend (the
 // accepted effects become one new model version of a preset, installed for predictions, with its
 // before/after figures stored).

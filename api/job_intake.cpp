@@ -30,6 +30,7 @@ const ParamDoc& warm_start_field() {
 }
 
 ApiError spec_error(const SpecError& e, const std::string& where) {
+  if (e.missing) return missing_preset(where + e.field);
   if (e.unknown_field) return ApiError(400, "unknown_field", where + e.message, where + e.field);
   if (e.out_of_range) return ApiError(422, "out_of_range", where + e.message, where + e.field);
   return ApiError(400, "invalid_spec", where + e.message, where + e.field);
@@ -37,6 +38,9 @@ ApiError spec_error(const SpecError& e, const std::string& where) {
 
 storage::NewJob new_job(const nlohmann::json& doc, double max_particle_steps,
                         const std::string& where) {
+  // A job's preset is its fidelity label (fits never mix them), so even a resolved spec, which
+  // needs none for its values, must name it.
+  if (doc.is_object() && !doc.contains("preset")) throw missing_preset(where + "preset");
   engine::DrumSpec spec;
   if (auto error = spec_from_json(doc, &spec)) throw spec_error(*error, where);
   if (const double cost = engine::max_particle_steps(spec); cost > max_particle_steps) {
@@ -53,9 +57,7 @@ storage::NewJob new_job(const nlohmann::json& doc, double max_particle_steps,
   job.request_json = doc.dump();
   job.spec_json = spec_to_json(spec).dump();
   job.spec_hash = spec_hash(spec);
-  job.preset = doc.contains("preset") && doc["preset"].is_string()
-                   ? doc["preset"].get<std::string>()
-                   : std::string(default_preset(PresetUse::kJob));
+  job.preset = doc.at("preset").get<std::string>();  // spec_from_json required it
   return job;
 }
 

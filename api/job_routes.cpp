@@ -10,7 +10,6 @@
 #include "api/job_json.hpp"
 #include "api/json_response.hpp"
 #include "api/json_schema.hpp"
-#include "api/prediction_limits.hpp"
 #include "api/presets.hpp"
 #include "api/query.hpp"
 #include "api/spec_json.hpp"
@@ -142,6 +141,7 @@ nlohmann::json job_body_schema() {
   nlohmann::json s = spec_json_schema();
   s["properties"][force_field().name] = param_schema(force_field());
   s["properties"][warm_start_field().name] = param_schema(warm_start_field());
+  s["required"] = {"preset"};
   return s;
 }
 
@@ -155,7 +155,9 @@ void add_job_routes(Router& router, ServiceContext& ctx) {
               [c](const Request& r) { return post_job(*c, r); },
               {"Queue a drum run: a preset plus spec overrides",
                {},
-               "202 with the new job; 200 with the existing job when an identical resolved spec "
+               "preset is required (400 bad_request listing every preset with its cost): a job "
+               "never silently gets a fidelity. 202 with the new job; 200 with the existing job "
+               "when an identical resolved spec "
                "was posted before (\"force\": true queues it again). A run that may cost more "
                "particle-steps than the server's --max-job-particle-steps is refused (422 "
                "too_costly).",

@@ -3,20 +3,16 @@
 #include <cstdio>
 
 #include "api/error.hpp"
-#include "api/prediction_limits.hpp"
 #include "api/presets.hpp"
 #include "api/query.hpp"
 #include "engine/drum/spec.hpp"
+#include "model/invert.hpp"
 #include "model/predict.hpp"
+#include "quantities/input_ranges.hpp"
 
 namespace repose::api {
 namespace {
 
-// Query and field ranges at the API edge (shared with `repose predict`).
-constexpr double kMuMax = kPredictMuMax;
-constexpr double kRpmMin = kPredictRpmMin, kRpmMax = kPredictRpmMax;
-constexpr double kDiameterMin = kPredictDiameterMinM, kDiameterMax = kPredictDiameterMaxM;
-constexpr double kAorMax = kPredictAorMaxDeg;
 constexpr double kCovariateLimit = 1e12;  // covariates: any finite value of sane magnitude
 
 }  // namespace
@@ -40,19 +36,19 @@ ParamDoc number(const char* name, double min, double max, const std::string& des
 }
 
 const ParamDoc& mu_s_param() {
-  static const ParamDoc p = number("mu_s", 0.0, kMuMax, "sliding friction coefficient");
+  static const ParamDoc p = quantity_param(quantities::kMuS);
   return p;
 }
 const ParamDoc& mu_r_param() {
-  static const ParamDoc p = number("mu_r", 0.0, kMuMax, "rolling friction coefficient");
+  static const ParamDoc p = quantity_param(quantities::kMuR);
   return p;
 }
 const ParamDoc& rpm_param() {
-  static const ParamDoc p = number("rpm", kRpmMin, kRpmMax, "drum speed, rpm");
+  static const ParamDoc p = quantity_param(quantities::kRpm);
   return p;
 }
 const ParamDoc& aor_param() {
-  static const ParamDoc p = number("aor_deg", 0.0, kAorMax, "dynamic angle of repose, deg");
+  static const ParamDoc p = quantity_param(quantities::kAorDeg);
   return p;
 }
 const ParamDoc& diameter_param() {
@@ -63,7 +59,7 @@ const ParamDoc& diameter_param() {
       std::snprintf(v, sizeof v, "%g", preset_diameter(name));
       text += (text.back() == '(' ? "" : ", ") + name + " " + v;
     }
-    return number("diameter_m", kDiameterMin, kDiameterMax, text + ")", false);
+    return quantity_param(quantities::kDrumDiameterM, false, text + ")");
   }();
   return p;
 }
@@ -127,30 +123,25 @@ const std::vector<ParamDoc>& predict_rpm_query() {
   return q;
 }
 
-const ParamDoc& calibrate_diameter_field() {
-  static const ParamDoc p = [] {
-    ParamDoc d = diameter_param();
-    d.name = "drum_diameter_m";
-    return d;
-  }();
-  return p;
-}
 const ParamDoc& prior_field() {
+  static const model::CalibrateOptions defaults;
   static const ParamDoc p{.name = "prior_mu_s",
                           .type = ParamType::kNumber,
-                          .description = "the sliding friction to choose on the locus",
-                          .min = 0.05,
-                          .max = 1.0,
-                          .fallback = 0.8};
+                          .description =
+                              "the sliding friction to choose on the locus, inside the searched "
+                              "mu_s range (as `repose calibrate --prior-mu-s`)",
+                          .min = defaults.mu_s_range.lo,
+                          .max = defaults.mu_s_range.hi,
+                          .fallback = defaults.prior_mu_s};
   return p;
 }
 const ParamDoc& sd_field() {
-  static const ParamDoc p{.name = "aor_sd_deg",
-                          .type = ParamType::kNumber,
-                          .description = "standard deviation of the measured AoR, deg",
-                          .min = 1e-3,
-                          .max = 45,
-                          .fallback = 0.5};
+  static const ParamDoc p = [] {
+    ParamDoc d =
+        quantity_param(quantities::kAorSdDeg, false, "standard deviation of the measured AoR, deg");
+    d.fallback = 0.5;
+    return d;
+  }();
   return p;
 }
 

@@ -1,7 +1,7 @@
 // The query parameters and body fields of the model routes (GET /v1/model, /v1/predict,
 // /v1/predict/rpm, POST /v1/calibrate) with their documented ranges, and which stored model a
-// request is answered with. Shared by api/model_routes.cpp; the ranges are those of
-// api/prediction_limits.hpp, which `repose predict` also uses.
+// request is answered with. Shared by the model routes; the ranges are the quantities' own
+// (quantities/input_ranges.hpp), which jobs and the CLI read too.
 #pragma once
 
 #include <cstdint>
@@ -29,7 +29,7 @@ const ParamDoc& mu_s_param();
 const ParamDoc& mu_r_param();
 const ParamDoc& rpm_param();
 const ParamDoc& aor_param();
-const ParamDoc& diameter_param();
+const ParamDoc& diameter_param();  // drum_diameter_m, default the preset's drum
 const ParamDoc& preset_param();
 const ParamDoc& version_param();
 const ParamDoc& extrapolate_param();
@@ -39,7 +39,6 @@ const std::vector<ParamDoc>& model_query();
 const std::vector<ParamDoc>& predict_query();
 const std::vector<ParamDoc>& predict_rpm_query();
 // Fields of the calibration body and of its measurements.
-const ParamDoc& calibrate_diameter_field();
 const ParamDoc& prior_field();
 const ParamDoc& sd_field();
 

@@ -1,7 +1,11 @@
-// Routes of the fitted model: GET /v1/model, GET /v1/model/versions, GET/POST /v1/predict,
-// GET /v1/predict/rpm and POST /v1/calibrate. Each answers from the model the registry holds for
-// the requested preset (default "paper"), so a refit switches them all at once.
+// Routes of the fitted model, all registered by add_model_routes: GET /v1/model and
+// GET /v1/model/versions (model_routes.cpp), GET/POST /v1/predict and GET /v1/predict/rpm
+// (predict_routes.cpp), POST /v1/calibrate (calibrate_route.cpp). Each answers from the model the
+// registry holds for the requested preset (default "paper"), so a refit switches them all at
+// once. Handlers are plain functions of the request; safe from many threads.
 #pragma once
+
+#include <cstddef>
 
 #include "api/router.hpp"
 #include "api/service_context.hpp"
@@ -11,6 +15,8 @@ namespace repose::api {
 // Most points one batch prediction or calibration may carry.
 inline constexpr std::size_t kMaxBatchPoints = 10000;
 
-void add_model_routes(Router& router, ServiceContext& context);
+void add_model_routes(Router& router, ServiceContext& context);  // every route above
+void add_predict_routes(Router& router, ServiceContext& context);
+void add_calibrate_route(Router& router, ServiceContext& context);
 
 }  // namespace repose::api

@@ -70,33 +70,45 @@ Json fitted_model() {
        {"provenance", string()}});
 }
 
+Json constant(Json value, const std::string& description = {}) {
+  Json s = {{"const", std::move(value)}};
+  if (!description.empty()) s["description"] = description;
+  return s;
+}
+
 // fitted_model() plus what GET /v1/model adds.
 Json active_model() {
   Json s = fitted_model();
   s["properties"]["version"] = integer("0: the built-in paper model");
-  s["properties"]["preset"] = preset();
+  s["properties"]["preset"] = described(preset(), "the preset asked for");
+  s["properties"]["fitted_preset"] =
+      nullable(described(preset(), "the preset this version was fitted for; null for version 0"));
+  s["properties"]["reference"] = boolean("version 0, the paper's reference model");
+  s["properties"]["served_by"] = string("which version answers for preset, in words");
   s["properties"]["fitted_at"] = nullable(timestamp());
-  s["properties"]["requested_preset"] = preset();
-  for (const char* k : {"version", "preset", "fitted_at", "requested_preset"})
+  for (const char* k :
+       {"version", "preset", "fitted_preset", "reference", "served_by", "fitted_at"})
     s["required"].push_back(k);
   return s;
 }
 
 Json versions() {
-  Json zero = integer();
-  zero["const"] = 0;
-  const Json reference = object({{"version", zero},
-                                 {"preset", {{"type", "null"}}},
-                                 {"form", string()},
-                                 {"model", string()},
-                                 {"n", {{"type", "null"}}},
-                                 {"chi2_dof", {{"type", "null"}}},
-                                 {"fitted_at", {{"type", "null"}}}});
+  const Json reference =
+      object({{"version", constant(0)},
+              {"preset", constant(nullptr, "serves every preset without a fit of its own")},
+              {"reference", constant(true)},
+              {"form", string()},
+              {"model", string()},
+              {"n", integer("the paper grid its covariance assumes, as GET /v1/model says")},
+              {"chi2_dof", {{"type", "null"}}},
+              {"fitted_at", {{"type", "null"}}}});
   Json id = integer();
   id["minimum"] = 1;
   const Json fitted = object({{"version", id},
                               {"preset", preset()},
+                              {"reference", constant(false)},
                               {"form", string()},
+                              {"model", nullable(string("its name"))},
                               {"coefficients", map_of(number())},
                               {"n", integer()},
                               {"chi2_dof", nullable(number())},
@@ -112,7 +124,10 @@ std::vector<std::pair<std::string, Json>> prediction_fields() {
           {"se_mean_deg", number("standard error of the mean")},
           {"froude", number("Fr = sqrt(w^2 D / 2 g)")},
           {"drum_diameter_m", number("the drum it is for")},
-          {"extrapolation", boolean("outside the model's fitted domain")}};
+          {"extrapolation", boolean("outside the model's fitted domain")},
+          {"outside_domain", array(string(),
+                                   "the inputs outside the fitted domain (froude, mu_s, mu_r, "
+                                   "drum_diameter_m or a covariate): why extrapolation is set")}};
 }
 
 Json prediction() {
@@ -153,7 +168,9 @@ Json calibration() {
                  {"prior_on_locus", boolean()},
                  {"identifiability", string()},
                  {"locus", array(point, "the (mu_s, mu_r) consistent with the measurements")},
-                 {"chosen", nullable(point)}});
+                 {"chosen", nullable(point)},
+                 {"warnings", array(string(), "what makes this calibration weak, in words")},
+                 {"dataset", nullable(string("the stored dataset calibrated from"))}});
 }
 
 }  // namespace
@@ -167,7 +184,14 @@ nlohmann::json model_schemas() {
           {"BatchPrediction",
            object({{"model_version", integer()},
                    {"preset", preset()},
-                   {"predictions", array(object(prediction_fields()), "in the order posted")}})},
+                   {"n", integer("points posted")},
+                   {"n_failed", integer("points answered with an error")},
+                   {"predictions",
+                    array({{"oneOf",
+                            {object(prediction_fields()),
+                             described(ref("Error"),
+                                       "why this point has no prediction (field: points[i].x)")}}},
+                          "one per point, in the order posted")}})},
           {"SpeedSolution", speed_solution()},
           {"Calibration", calibration()}};
 }

@@ -1,5 +1,6 @@
 #include "api/openapi_schemas.hpp"
 
+#include "api/error_codes.hpp"
 #include "api/json_schema.hpp"
 #include "api/spec_json.hpp"
 
@@ -10,7 +11,9 @@ using namespace schema;
 nlohmann::json component_schemas() {
   Json all = {
       {"Error",
-       object({{"error", object({{"code", string("machine-readable, e.g. out_of_range")},
+       object({{"error", object({{"code", one_of_strings(error_code_names(),
+                                                         "machine-readable (the table of "
+                                                         "codes: docs/service.md, Errors)")},
                                  {"message", string("what was wrong, in words")},
                                  {"field", nullable(string("the field or parameter at fault"))}},
                                 {"field"})}})},

@@ -29,8 +29,8 @@ nlohmann::json scalar_schema(const ParamDoc& p, ParamType type) {
       s["type"] = "boolean";
       break;
   }
-  if (p.min) s["minimum"] = bound(type, *p.min);
-  if (p.max) s["maximum"] = bound(type, *p.max);
+  if (p.min) s[p.min_open ? "exclusiveMinimum" : "minimum"] = bound(type, *p.min);
+  if (p.max) s[p.max_open ? "exclusiveMaximum" : "maximum"] = bound(type, *p.max);
   return s;
 }
 
@@ -66,6 +66,18 @@ std::string one_of_text(const std::vector<std::string>& values) {
   std::string out = "one of ";
   for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + values[i];
   return out;
+}
+
+ParamDoc quantity_param(const quantities::InputRange& q, bool required,
+                        const std::string& description) {
+  return {.name = std::string(q.name),
+          .type = ParamType::kNumber,
+          .required = required,
+          .description = description.empty() ? std::string(q.what) : description,
+          .min = q.lo,
+          .max = q.hi,
+          .min_open = q.lo_open,
+          .max_open = q.hi_open};
 }
 
 ParamDoc page_limit_param(std::int64_t max_page, std::int64_t default_page) {

@@ -1,7 +1,8 @@
 // ParamDoc: one query parameter or JSON body field with the facts that both validate it and
-// document it (JSON type, required, inclusive range, allowed strings, default). Handlers read
-// values through a ParamDoc (api/query.hpp's param_* and json_* readers) and the OpenAPI document
-// writes param_schema() of the same ParamDoc, so the contract cannot drift from what is checked.
+// document it (JSON type, required, range and whether its ends are open, allowed strings,
+// default). Handlers read values through a ParamDoc (api/query.hpp's param_* and json_* readers)
+// and the OpenAPI document writes param_schema() of the same ParamDoc, so the contract cannot
+// drift from what is checked. Ranges of physical quantities come from quantities/input_ranges.hpp.
 // Units are the field's own (named in its name: `_m`, `_deg`, `rpm`). Plain values; thread-safe.
 #pragma once
 
@@ -11,6 +12,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "quantities/input_ranges.hpp"
 
 namespace repose::api {
 
@@ -35,7 +38,13 @@ struct ParamDoc {
   std::vector<std::string> values{};   // the allowed strings; empty: any
   nlohmann::json fallback{};           // the value used when absent (null: none)
   std::string pattern{};               // documented ECMA-262 pattern of a checked string, or ""
+  bool min_open = false, max_open = false;  // a number's bound itself is not allowed
 };
+
+// A number parameter or field carrying a quantity of quantities/input_ranges.hpp: its name,
+// range and ends, and the quantity's words unless `description` is given.
+ParamDoc quantity_param(const quantities::InputRange& q, bool required = true,
+                        const std::string& description = {});
 
 // The paging parameters of a list route: `limit` in [1, max_page] (default `default_page`) and
 // `offset` >= 0, the number of `what` to skip (e.g. "jobs to skip (newest first)").

@@ -3,23 +3,41 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <sstream>
 
 #include "api/error.hpp"
+#include "quantities/input_ranges.hpp"
 
 namespace repose::api {
 namespace {
 
-std::string range_text(double min, double max) {
-  std::ostringstream out;
-  out << "[" << min << ", " << max << "]";
-  return out.str();
+// The bounds of one number, its ends open or closed.
+struct Bounds {
+  double min = -HUGE_VAL, max = HUGE_VAL;
+  bool min_open = false, max_open = false;
+};
+
+Bounds bounds_of(const ParamDoc& p) {
+  return {p.min.value_or(-HUGE_VAL), p.max.value_or(HUGE_VAL), p.min_open, p.max_open};
 }
 
-void check_range(const std::string& field, double value, double min, double max) {
-  if (!std::isfinite(value) || value < min || value > max) {
-    throw ApiError(422, "out_of_range", field + " must be in " + range_text(min, max), field);
+void check_range(const std::string& field, double value, const Bounds& b) {
+  const bool ok = std::isfinite(value) && (b.min_open ? value > b.min : value >= b.min) &&
+                  (b.max_open ? value < b.max : value <= b.max);
+  if (!ok) {
+    throw ApiError(422, "out_of_range",
+                   quantities::out_of_range_message(
+                       field, quantities::number_text(value),
+                       quantities::range_text(b.min, b.max, b.min_open, b.max_open)),
+                   field);
   }
+}
+
+ApiError integer_out_of_range(const std::string& field, std::int64_t value, std::int64_t min,
+                              std::int64_t max) {
+  return ApiError(422, "out_of_range",
+                  quantities::out_of_range_message(field, std::to_string(value),
+                                                   quantities::range_text(min, max)),
+                  field);
 }
 
 std::optional<double> parse_number(const std::string& text) {
@@ -30,16 +48,33 @@ std::optional<double> parse_number(const std::string& text) {
   return value;
 }
 
-}  // namespace
-
-std::optional<double> query_optional_double(const Request& request, const std::string& name,
-                                            double min, double max) {
+std::optional<double> query_number(const Request& request, const std::string& name,
+                                   const Bounds& b) {
   auto it = request.query.find(name);
   if (it == request.query.end()) return std::nullopt;
   auto value = parse_number(it->second);
   if (!value) throw ApiError(400, "bad_request", name + " must be a number", name);
-  check_range(name, *value, min, max);
+  check_range(name, *value, b);
   return value;
+}
+
+std::optional<double> json_number(const nlohmann::json& object, const std::string& name,
+                                  const Bounds& b, const std::string& where) {
+  auto it = object.find(name);
+  if (it == object.end() || it->is_null()) return std::nullopt;
+  if (!it->is_number()) {
+    throw ApiError(400, "bad_request", where + name + " must be a number", where + name);
+  }
+  const double value = it->get<double>();
+  check_range(where + name, value, b);
+  return value;
+}
+
+}  // namespace
+
+std::optional<double> query_optional_double(const Request& request, const std::string& name,
+                                            double min, double max) {
+  return query_number(request, name, {min, max});
 }
 
 double query_double(const Request& request, const std::string& name, double min, double max) {
@@ -58,11 +93,7 @@ std::int64_t query_int(const Request& request, const std::string& name, std::int
   if (ec != std::errc() || ptr != text.data() + text.size() || text.empty()) {
     throw ApiError(400, "bad_request", name + " must be an integer", name);
   }
-  if (value < min || value > max) {
-    throw ApiError(422, "out_of_range",
-                   name + " must be in [" + std::to_string(min) + ", " + std::to_string(max) + "]",
-                   name);
-  }
+  if (value < min || value > max) throw integer_out_of_range(name, value, min, max);
   return value;
 }
 
@@ -94,12 +125,13 @@ ApiError not_allowed(const ParamDoc& p, const std::string& field) {
 }  // namespace
 
 std::optional<double> param_optional_double(const Request& request, const ParamDoc& p) {
-  return query_optional_double(request, p.name, p.min.value_or(-HUGE_VAL),
-                               p.max.value_or(HUGE_VAL));
+  return query_number(request, p.name, bounds_of(p));
 }
 
 double param_double(const Request& request, const ParamDoc& p) {
-  return query_double(request, p.name, p.min.value_or(-HUGE_VAL), p.max.value_or(HUGE_VAL));
+  auto value = query_number(request, p.name, bounds_of(p));
+  if (!value) throw ApiError(400, "bad_request", "missing query parameter " + p.name, p.name);
+  return *value;
 }
 
 std::optional<std::int64_t> param_optional_int(const Request& request, const ParamDoc& p) {
@@ -196,14 +228,7 @@ void check_keys(const nlohmann::json& object, const std::set<std::string>& allow
 
 std::optional<double> json_optional_double(const nlohmann::json& object, const std::string& name,
                                            double min, double max, const std::string& where) {
-  auto it = object.find(name);
-  if (it == object.end() || it->is_null()) return std::nullopt;
-  if (!it->is_number()) {
-    throw ApiError(400, "bad_request", where + name + " must be a number", where + name);
-  }
-  const double value = it->get<double>();
-  check_range(where + name, value, min, max);
-  return value;
+  return json_number(object, name, {min, max}, where);
 }
 
 double json_double(const nlohmann::json& object, const std::string& name, double min, double max,
@@ -227,23 +252,19 @@ std::optional<std::int64_t> json_optional_int(const nlohmann::json& object, cons
           ? static_cast<std::int64_t>(std::min<std::uint64_t>(
                 it->get<std::uint64_t>(), static_cast<std::uint64_t>(INT64_MAX)))
           : it->get<std::int64_t>();
-  if (value < min || value > max) {
-    throw ApiError(
-        422, "out_of_range",
-        where + name + " must be in [" + std::to_string(min) + ", " + std::to_string(max) + "]",
-        where + name);
-  }
+  if (value < min || value > max) throw integer_out_of_range(where + name, value, min, max);
   return value;
 }
 
 double json_double(const nlohmann::json& object, const ParamDoc& p, const std::string& where) {
-  return json_double(object, p.name, p.min.value_or(-HUGE_VAL), p.max.value_or(HUGE_VAL), where);
+  auto value = json_number(object, p.name, bounds_of(p), where);
+  if (!value) throw ApiError(400, "bad_request", "missing field " + where + p.name, where + p.name);
+  return *value;
 }
 
 std::optional<double> json_optional_double(const nlohmann::json& object, const ParamDoc& p,
                                            const std::string& where) {
-  return json_optional_double(object, p.name, p.min.value_or(-HUGE_VAL), p.max.value_or(HUGE_VAL),
-                              where);
+  return json_number(object, p.name, bounds_of(p), where);
 }
 
 std::optional<std::int64_t> json_optional_int(const nlohmann::json& object, const ParamDoc& p,

@@ -3,41 +3,26 @@
 #include <cmath>
 #include <sstream>
 
+#include "quantities/input_ranges.hpp"
+
 namespace repose::api {
 namespace {
 
-struct Rule {
-  const char* name;
-  double lo, hi;
-  bool lo_open, hi_open;
-};
-
-// The same bounds as a job spec and a prediction: rpm from 0.1, drum from 1 cm. A stated sd
-// below 0.01 deg would weigh its row 1e4 times over one measured to 1 deg and swamp a fit.
-constexpr Rule kRules[] = {{"rpm", 0.1, 200.0, false, false},
-                           {"froude", 1e-4, 1.0, false, true},
-                           {"mu_s", 0.0, 10.0, false, false},
-                           {"mu_r", 0.0, 10.0, false, false},
-                           {"aor_deg", 0.0, 90.0, true, true},
-                           {"aor_sd_deg", 0.01, 90.0, false, false},
-                           {"drum_diameter_m", 0.01, 10.0, false, false}};
+// Every numeric column's range is its quantity's (quantities/input_ranges.hpp), as in a job
+// spec, a prediction and a calibration.
+using Rule = quantities::InputRange;
+constexpr Rule kRules[] = {quantities::kRpm,          quantities::kFroude, quantities::kMuS,
+                           quantities::kMuR,          quantities::kAorDeg, quantities::kAorSdDeg,
+                           quantities::kDrumDiameterM};
 
 // The identity columns of an export, in RowIdentity's order (api/result_identity.hpp).
 constexpr const char* kIdentityColumns[] = {"seed", "warm_start", "spec_hash", "engine_version"};
 
-std::string range_text(const Rule& r) {
-  std::ostringstream s;
-  s << (r.lo_open ? "(" : "[") << r.lo << ", " << r.hi << (r.hi_open ? ")" : "]");
-  return s.str();
-}
-
 double checked(const CsvTable& t, std::size_t row, int col, const Rule& r) {
   const double v = t.number(row, static_cast<std::size_t>(col));
-  const bool ok = (r.lo_open ? v > r.lo : v >= r.lo) && (r.hi_open ? v < r.hi : v <= r.hi);
-  if (!ok) {
-    std::ostringstream s;
-    s << v << " is outside the allowed range " << range_text(r);
-    throw CsvError(t.line(row), static_cast<std::size_t>(col) + 1, r.name, s.str());
+  if (!r.contains(v)) {
+    throw CsvError(t.line(row), static_cast<std::size_t>(col) + 1, std::string(r.name),
+                   quantities::out_of_range_message(r.name, v, r));
   }
   return v;
 }
@@ -46,7 +31,7 @@ double checked(const CsvTable& t, std::size_t row, int col, const Rule& r) {
 
 ResultsCsv parse_results_csv(std::string_view text, ResultsKind kind) {
   std::map<std::string, ColumnType, std::less<>> declared;
-  for (const Rule& r : kRules) declared[r.name] = ColumnType::kNumber;
+  for (const Rule& r : kRules) declared[std::string(r.name)] = ColumnType::kNumber;
   for (const char* name : kIdentityColumns) declared[name] = ColumnType::kLabel;
   const CsvTable t = CsvTable::parse(text, declared);
   auto col = [&](const char* name) { return t.index(name); };
@@ -70,7 +55,7 @@ ResultsCsv parse_results_csv(std::string_view text, ResultsKind kind) {
 
   const auto rule = [](const char* name) -> const Rule& {
     for (const Rule& r : kRules)
-      if (std::string_view(r.name) == name) return r;
+      if (r.name == name) return r;
     return kRules[0];
   };
   ResultsCsv out;
@@ -124,7 +109,7 @@ ResultsCsv parse_results_csv(std::string_view text, ResultsKind kind) {
 std::string results_csv_format() {
   const auto rule = [](const char* name) {
     for (const Rule& r : kRules)
-      if (std::string_view(r.name) == name) return std::string(name) + " " + range_text(r);
+      if (r.name == name) return std::string(name) + " " + r.text();
     return std::string(name);
   };
   std::ostringstream drum;

@@ -151,6 +151,17 @@ std::optional<SpecError> apply_field(const Field& f, const json& v, DrumSpec* s)
   return std::nullopt;
 }
 
+// A resolved spec (what spec_to_json writes): every field set, so no preset's values are read.
+bool is_resolved(const json& body) {
+  if (!body.contains("engine_version") || !body.contains("mode") || !body["mode"].is_string())
+    return false;
+  const bool fixed = body["mode"] == mode_names()[0];
+  const std::set<std::string>& unused = fixed ? auto_stopping_fields() : fixed_stopping_fields();
+  for (const Field& f : fields())
+    if (!unused.count(f.name) && !body.contains(f.name)) return false;
+  return true;
+}
+
 }  // namespace
 
 std::optional<SpecError> validate_spec(const DrumSpec& s) {
@@ -161,14 +172,17 @@ std::optional<SpecError> validate_spec(const DrumSpec& s) {
 std::optional<SpecError> spec_from_json(const json& body, DrumSpec* out,
                                         std::initializer_list<const char*> ignored) {
   if (!body.is_object()) return SpecError{"", "the spec must be a JSON object", false};
-  std::string preset = default_preset(PresetUse::kJob);
-  if (body.contains("preset")) {
-    if (!body["preset"].is_string())
-      return type_error("preset", "a string, " + one_of_text(engine::preset_names()));
-    preset = body["preset"].get<std::string>();
-  }
   DrumSpec spec;
-  if (!engine::preset_spec(preset, &spec))
+  const bool named = body.contains("preset");
+  if (!named && !is_resolved(body)) {
+    SpecError missing{"preset", missing_preset("preset").message()};
+    missing.missing = true;
+    return missing;
+  }
+  if (named && !body["preset"].is_string())
+    return type_error("preset", "a string, " + one_of_text(engine::preset_names()));
+  const std::string preset = named ? body["preset"].get<std::string>() : std::string();
+  if (named && !engine::preset_spec(preset, &spec))
     return SpecError{
         "preset",
         "preset must be " + one_of_text(engine::preset_names()) + " (got \"" + preset + "\")",
@@ -188,6 +202,12 @@ std::optional<SpecError> spec_from_json(const json& body, DrumSpec* out,
   if (auto err = validate_spec(spec)) return err;
   *out = spec;
   return std::nullopt;
+}
+
+std::optional<SpecError> spec_from_stored_json(json body, const std::string& job_preset,
+                                               DrumSpec* out) {
+  if (body.is_object() && !body.contains("preset")) body["preset"] = job_preset;
+  return spec_from_json(body, out);
 }
 
 json spec_to_json(const DrumSpec& s) {
@@ -315,8 +335,10 @@ json spec_json_schema() {
   json props = json::object();
   props["preset"] = {{"type", "string"},
                      {"enum", engine::preset_names()},
-                     {"default", default_preset(PresetUse::kJob)},
-                     {"description", "the fidelity whose values every field not given takes"}};
+                     {"description",
+                      "the fidelity whose values every field not given takes; required (no "
+                      "default: a job names what it costs): " +
+                          preset_costs_text()}};
   for (const Field& f : fields()) props[f.name] = field_schema(f);
   props["engine_version"] = {{"type", "string"},
                              {"description", "ignored (resolved specs carry it)"}};

@@ -11,7 +11,6 @@
 #include "api/job_json.hpp"
 #include "api/json_response.hpp"
 #include "api/json_schema.hpp"
-#include "api/prediction_limits.hpp"
 #include "api/presets.hpp"
 #include "api/query.hpp"
 #include "api/spec_json.hpp"
@@ -19,6 +18,7 @@
 #include "engine/drum/spec.hpp"
 #include "model/design.hpp"
 #include "model/observation.hpp"
+#include "quantities/input_ranges.hpp"
 
 namespace repose::api {
 namespace {
@@ -58,12 +58,13 @@ const std::vector<BoxField>& box_fields() {
           {.name = name, .type = ParamType::kNumber, .min = lo, .max = hi, .fallback = d.*m}, m};
     };
     using B = model::DesignBox;
-    return std::vector<BoxField>{field("rpm_lo", kPredictRpmMin, kPredictRpmMax, &B::rpm_lo),
-                                 field("rpm_hi", kPredictRpmMin, kPredictRpmMax, &B::rpm_hi),
-                                 field("mu_s_lo", 0, kPredictMuMax, &B::mu_s_lo),
-                                 field("mu_s_hi", 0, kPredictMuMax, &B::mu_s_hi),
-                                 field("mu_r_lo", 0, kPredictMuMax, &B::mu_r_lo),
-                                 field("mu_r_hi", 0, kPredictMuMax, &B::mu_r_hi)};
+    using namespace quantities;
+    return std::vector<BoxField>{field("rpm_lo", kRpm.lo, kRpm.hi, &B::rpm_lo),
+                                 field("rpm_hi", kRpm.lo, kRpm.hi, &B::rpm_hi),
+                                 field("mu_s_lo", kMuS.lo, kMuS.hi, &B::mu_s_lo),
+                                 field("mu_s_hi", kMuS.lo, kMuS.hi, &B::mu_s_hi),
+                                 field("mu_r_lo", kMuR.lo, kMuR.hi, &B::mu_r_lo),
+                                 field("mu_r_hi", kMuR.lo, kMuR.hi, &B::mu_r_hi)};
   }();
   return fields;
 }
@@ -174,9 +175,9 @@ Response post_sweep(ServiceContext& ctx, const Request& request) {
     base = *it;
   }
   if (body.contains("preset")) base["preset"] = body["preset"];
-  const std::string preset = base.contains("preset") && base["preset"].is_string()
-                                 ? base["preset"].get<std::string>()
-                                 : std::string(default_preset(PresetUse::kJob));
+  if (!base.contains("preset")) throw missing_preset("preset");  // here or in base
+  const std::string preset =
+      base["preset"].is_string() ? base["preset"].get<std::string>() : std::string();
   // Validate the base alone first, so its errors name base fields.
   engine::DrumSpec base_spec;
   if (auto error = spec_from_json(base, &base_spec)) throw spec_error(*error, "base.");
@@ -309,6 +310,10 @@ nlohmann::json sweep_body_schema() {
         {seed_field().name, param_schema(seed_field())},
         {"box", described(fields_schema(box), "the sampled ranges (each _lo at most its _hi)")}}},
       {"additionalProperties", false},
+      // The preset, at the top or in base: a sweep, like a job, never silently gets one.
+      {"anyOf",
+       {{{"required", {"preset"}}},
+        {{"required", {"base"}}, {"properties", {{"base", {{"required", {"preset"}}}}}}}}},
       {"oneOf",
        {{{"required", {"grid"}},
          {"properties",

@@ -249,6 +249,20 @@ Calibration calibrate(const Model& model, std::span<const Observation> measured,
             ": the speed dependence of the data disagrees with the model.";
   if (cal.n < 2) text += " A single speed gives no check of the model's speed dependence.";
   cal.identifiability = text;
+  if (cal.dof <= 0) {
+    cal.warnings.push_back(
+        "dof " + std::to_string(cal.dof) + ": " + std::to_string(cal.n) +
+        (cal.n == 1 ? " measurement determines" : " measurements determine") +
+        " the identified friction combination exactly, so chi2_min is 0 by construction and "
+        "nothing tests the model or the stated aor_sd_deg; the locus's width comes from the "
+        "stated error alone. Measure at more speeds (at least " +
+        std::to_string(identified + 1) + ") to check the result.");
+  }
+  if (cal.dof > 0 && cal.chi2_min / cal.dof > 3.0) {
+    cal.warnings.push_back("best chi2/dof " + fixed_text(cal.chi2_min / cal.dof, 2) +
+                           " is above 3: the measurements' speed dependence disagrees with the "
+                           "model, so the locus rests on a model that does not describe them.");
+  }
   return cal;
 }
 

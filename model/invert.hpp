@@ -54,6 +54,10 @@ struct Calibration {
   bool prior_on_locus = false;
   LocusPoint chosen;
   std::string identifiability;  // in words, for the output
+  // What makes this calibration weak, in words (empty: nothing): no degrees of freedom left
+  // (e.g. a single measurement: chi2 is 0 by construction and nothing tests the model), or a
+  // best chi2/dof above 3 (the data's speed dependence disagrees with the model).
+  std::vector<std::string> warnings;
 };
 
 // Measurements use froude, aor_deg, sd_deg, drum_diameter_m and covariates; their mu_s, mu_r are

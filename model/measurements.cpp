@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "quantities/input_ranges.hpp"
+
 namespace repose::model {
 namespace {
 
@@ -112,35 +114,39 @@ MeasurementSet measurements_from_columns(const MeasurementColumns& c,
   set.rows.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     Observation& o = set.rows[i];
-    auto check = [&](const char* column, double v, bool ok, const char* range) {
-      if (!ok) {
-        std::ostringstream s;
-        s << where(column, line(i)) << ": " << v << " is out of range (allowed " << range << ")";
-        throw MeasurementError(s.str());
-      }
+    // Each column's range is its quantity's (quantities/input_ranges.hpp), as everywhere.
+    auto check = [&](const quantities::InputRange& q, double v) {
+      if (!q.contains(v))
+        throw MeasurementError(where(std::string(q.name), line(i)) + ": " +
+                               quantities::out_of_range_message(q.name, v, q));
     };
     o.aor_deg = (*aor)[i];
-    check("aor_deg", o.aor_deg, o.aor_deg > 0.0 && o.aor_deg < 90.0, "0 < aor_deg < 90");
+    check(quantities::kAorDeg, o.aor_deg);
     o.drum_diameter_m = diameter ? (*diameter)[i] : defaults.drum_diameter_m;
-    check("drum_diameter_m", o.drum_diameter_m, o.drum_diameter_m > 0.0, "> 0");
+    check(quantities::kDrumDiameterM, o.drum_diameter_m);
     if (froude) {
       o.froude = (*froude)[i];
-      check("froude", o.froude, o.froude >= 0.0, ">= 0");
+      check(quantities::kFroude, o.froude);
       if (rpm) {
         const double from_rpm = froude_from_rpm((*rpm)[i], o.drum_diameter_m);
-        check("rpm", (*rpm)[i], std::abs(from_rpm - o.froude) <= 1e-3 * std::max(o.froude, 1e-3),
-              "consistent with the froude column, Fr = sqrt(w^2 D / (2 g))");
+        if (std::abs(from_rpm - o.froude) > 1e-3 * std::max(o.froude, 1e-3)) {
+          std::ostringstream s;
+          s << where("rpm", line(i)) << ": rpm = " << (*rpm)[i]
+            << " disagrees with the froude column (Fr = sqrt(w^2 D / (2 g)) = " << from_rpm
+            << ", not " << o.froude << "); give one of them";
+          throw MeasurementError(s.str());
+        }
       }
     } else {
-      check("rpm", (*rpm)[i], (*rpm)[i] >= 0.0, ">= 0");
+      check(quantities::kRpm, (*rpm)[i]);
       o.froude = froude_from_rpm((*rpm)[i], o.drum_diameter_m);
     }
     o.mu_s = mu_s ? (*mu_s)[i] : *defaults.mu_s;
-    check("mu_s", o.mu_s, o.mu_s >= 0.0, ">= 0");
+    check(quantities::kMuS, o.mu_s);
     o.mu_r = mu_r ? (*mu_r)[i] : *defaults.mu_r;
-    check("mu_r", o.mu_r, o.mu_r >= 0.0, ">= 0");
+    check(quantities::kMuR, o.mu_r);
     o.sd_deg = sd ? (*sd)[i] : 1.0;
-    if (sd) check("aor_sd_deg", o.sd_deg, o.sd_deg > 0.0, "> 0");
+    if (sd) check(quantities::kAorSdDeg, o.sd_deg);
     for (std::size_t j = 0; j < c.numeric.size(); ++j)
       if (!is_model_column(c.numeric_names[j])) o.covariates[c.numeric_names[j]] = c.numeric[j][i];
   }

@@ -264,7 +264,8 @@ json prediction_to_json(const Prediction& p) {
           {"se_mean_deg", p.se_mean_deg},
           {"ci95_deg", json::array({p.ci95_deg[0], p.ci95_deg[1]})},
           {"pi95_deg", json::array({p.pi95_deg[0], p.pi95_deg[1]})},
-          {"extrapolation", p.extrapolation}};
+          {"extrapolation", p.extrapolation},
+          {"outside_domain", p.outside_domain}};
 }
 
 json calibration_to_json(const Calibration& c, double prior_mu_s) {
@@ -292,7 +293,8 @@ json calibration_to_json(const Calibration& c, double prior_mu_s) {
           {"friction_factor", ff},
           {"chosen", chosen},
           {"locus", locus},
-          {"identifiability", c.identifiability}};
+          {"identifiability", c.identifiability},
+          {"warnings", c.warnings}};
 }
 
 json speed_solution_to_json(const SpeedSolution& s) {

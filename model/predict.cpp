@@ -7,19 +7,26 @@
 
 namespace repose::model {
 
-bool outside_domain(const Model& model, const Observation& q) {
+std::vector<std::string> outside_domain_variables(const Model& model, const Observation& q) {
   const Domain& d = model.domain;
-  if (!d.froude.contains(q.froude) || !d.mu_s.contains(q.mu_s) || !d.mu_r.contains(q.mu_r))
-    return true;
+  std::vector<std::string> out;
+  if (!d.froude.contains(q.froude)) out.emplace_back("froude");
+  if (!d.mu_s.contains(q.mu_s)) out.emplace_back("mu_s");
+  if (!d.mu_r.contains(q.mu_r)) out.emplace_back("mu_r");
   // A domain without a diameter (hi = 0) is from a model file that did not record one.
-  if (d.drum_diameter_m.hi > 0 && !d.drum_diameter_m.contains(q.drum_diameter_m)) return true;
+  if (d.drum_diameter_m.hi > 0 && !d.drum_diameter_m.contains(q.drum_diameter_m))
+    out.emplace_back("drum_diameter_m");
   for (const std::string& v : extra_variables(model.form)) {
     const auto range = d.covariates.find(v);
     const auto value = variable(q, v);
     if (range == d.covariates.end() || !value) continue;
-    if (!range->second.contains(*value)) return true;
+    if (!range->second.contains(*value)) out.push_back(v);
   }
-  return false;
+  return out;
+}
+
+bool outside_domain(const Model& model, const Observation& q) {
+  return !outside_domain_variables(model, q).empty();
 }
 
 Prediction predict(const Model& model, const Observation& q) {
@@ -44,7 +51,8 @@ Prediction predict(const Model& model, const Observation& q) {
                                           model.residual_sd_deg * model.residual_sd_deg);
   p.ci95_deg = {p.aor_deg - half_ci, p.aor_deg + half_ci};
   p.pi95_deg = {p.aor_deg - half_pi, p.aor_deg + half_pi};
-  p.extrapolation = outside_domain(model, q);
+  p.outside_domain = outside_domain_variables(model, q);
+  p.extrapolation = !p.outside_domain.empty();
   return p;
 }
 

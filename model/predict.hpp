@@ -2,13 +2,15 @@
 //   ci95_deg: interval for the MEAN AoR at the query (delta method, gradient' C gradient),
 //   pi95_deg: interval for a NEW observation there (adds Model::residual_sd_deg in quadrature).
 // Both use the normal 1.96 factor. `extrapolation` is set when the query lies outside the domain
-// the model was fitted on. Pure functions; thread-safe; no allocation per call for forms without
+// the model was fitted on, and `outside_domain` names the inputs that lie outside it. Pure
+// functions; thread-safe; no allocation per call inside the domain for forms without
 // covariate terms.
 #pragma once
 
 #include <array>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "model/fitted_model.hpp"
 #include "model/observation.hpp"
@@ -23,6 +25,9 @@ struct Prediction {
   std::array<double, 2> ci95_deg{};
   std::array<double, 2> pi95_deg{};
   bool extrapolation = false;
+  // The inputs outside the fitted domain, when extrapolation: froude, mu_s, mu_r,
+  // drum_diameter_m or a covariate's name, in that order (why the flag is set).
+  std::vector<std::string> outside_domain;
 };
 
 // Uses obs.froude, mu_s, mu_r and any covariates the form's terms need (aor_deg, sd_deg ignored).
@@ -44,5 +49,7 @@ std::string physical_check(Prediction* p, double froude);
 // True when the query lies outside the model's fitted domain (Fr, mu_s, mu_r, drum diameter,
 // covariates used).
 bool outside_domain(const Model& model, const Observation& query);
+// The variables of the query outside the fitted domain, as Prediction::outside_domain lists them.
+std::vector<std::string> outside_domain_variables(const Model& model, const Observation& query);
 
 }  // namespace repose::model

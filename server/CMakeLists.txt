@@ -35,6 +35,7 @@ add_executable(repose
   cli/fit_command.cpp
   cli/model_source.cpp
   cli/predict_command.cpp
+  cli/range_check.cpp
   cli/serve_command.cpp
 )
 target_include_directories(repose PRIVATE ${PROJECT_SOURCE_DIR})

@@ -10,7 +10,7 @@ namespace repose::server {
 std::optional<std::string> parse_job_spec(const storage::JobRecord& job, engine::DrumSpec* spec) {
   const auto doc = nlohmann::json::parse(job.request_json, nullptr, false);
   if (doc.is_discarded()) return std::string("stored spec is not valid JSON");
-  if (auto error = api::spec_from_json(doc, spec)) {
+  if (auto error = api::spec_from_stored_json(doc, job.preset, spec)) {
     return "invalid spec: " + error->field + ": " + error->message;
   }
   return std::nullopt;

@@ -2,10 +2,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
 #include "engine/drum/fill.hpp"
 #include "engine/drum/spec.hpp"
+#include "quantities/input_ranges.hpp"
 
 namespace repose::engine {
 namespace {
@@ -21,6 +21,8 @@ using Kind = SpecField::Kind;
 #define NUM(member, lo, hi) REPOSE_REAL(member, Kind::kNumber, lo, hi, false)
 #define NUM_OPEN(member, lo, hi) REPOSE_REAL(member, Kind::kNumber, lo, hi, true)
 #define FRICTION(member, hi) REPOSE_REAL(member, Kind::kFriction, 0.0, hi, false)
+// A member carrying a quantity of quantities/input_ranges.hpp, with that quantity's range.
+#define QUANTITY(member, q) REPOSE_REAL(member, Kind::kNumber, q.lo, q.hi, q.lo_open)
 // An integer member, stored from a double already known to be integral and in range.
 #define INTEGER(member, type, lo, hi)                                         \
   SpecField{#member, Kind::kInteger, lo, hi, false,                           \
@@ -42,7 +44,7 @@ std::string number_text(double v) {
 const std::vector<SpecField>& spec_fields() {
   static const std::vector<SpecField> table = {
       // Geometry.
-      NUM_OPEN(drum_diameter_m, 0.01, 2.0),
+      QUANTITY(drum_diameter_m, quantities::kDrumDiameterM),
       NUM_OPEN(drum_length_m, 0.002, 2.0),
       OTHER(periodic_axial, Kind::kBool),
       // Fill and particles.
@@ -62,19 +64,19 @@ const std::vector<SpecField>& spec_fields() {
       NUM(tangential_damping, 0.0, 10.0),
       NUM(rolling_damping_kg_s, 0.0, 1e3),
       // Friction per kind of contact.
-      NUM(mu_s, 0.0, 10.0),
-      NUM(mu_r, 0.0, 10.0),
-      FRICTION(cylinder_mu_s, 10.0),
-      FRICTION(cylinder_mu_r, 10.0),
-      FRICTION(end_wall_mu_s, 10.0),
-      FRICTION(end_wall_mu_r, 10.0),
+      QUANTITY(mu_s, quantities::kMuS),
+      QUANTITY(mu_r, quantities::kMuR),
+      FRICTION(cylinder_mu_s, quantities::kFriction.hi),
+      FRICTION(cylinder_mu_r, quantities::kFriction.hi),
+      FRICTION(end_wall_mu_s, quantities::kFriction.hi),
+      FRICTION(end_wall_mu_r, quantities::kFriction.hi),
       // Settling.
-      NUM(settle_mu_s, 0.0, 10.0),
-      NUM(settle_mu_r, 0.0, 10.0),
+      QUANTITY(settle_mu_s, quantities::kFriction),
+      QUANTITY(settle_mu_r, quantities::kFriction),
       NUM_OPEN(settle_energy_ratio, 0.0, 1.0),
       NUM(settle_max_s, 0.05, 60.0),
       // Process.
-      NUM(rpm, 0.1, 200.0),
+      QUANTITY(rpm, quantities::kRpm),
       NUM(gravity_m_s2, 0.1, 100.0),
       // Time stepping and AoR sampling.
       NUM(dt_s, 0.0, 1e-3),
@@ -96,6 +98,7 @@ const std::vector<SpecField>& spec_fields() {
 #undef NUM
 #undef NUM_OPEN
 #undef FRICTION
+#undef QUANTITY
 #undef INTEGER
 #undef OTHER
 
@@ -106,16 +109,12 @@ bool SpecField::contains(double v) const {
 }
 
 std::string SpecField::range_text() const {
-  std::ostringstream o;
-  o << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
-  if (kind == Kind::kFriction) o << " or \"inf\"";
-  return o.str();
+  return quantities::range_text(lo, hi, lo_open) + (kind == Kind::kFriction ? " or \"inf\"" : "");
 }
 
 DrumSpecError SpecField::out_of_range(double v) const {
-  std::ostringstream o;
-  o << name << " = " << v << " is outside the allowed range " << range_text();
-  return {name, range_text(), o.str()};
+  return {name, range_text(),
+          quantities::out_of_range_message(name, quantities::number_text(v), range_text())};
 }
 
 double DrumSpec::steady_window_needed_s() const {

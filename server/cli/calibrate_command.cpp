@@ -13,6 +13,7 @@
 #include "model/model_json.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/model_source.hpp"
+#include "server/cli/range_check.hpp"
 
 namespace repose::cli {
 namespace {
@@ -80,6 +81,7 @@ void run_locus(const CalibrateArgs& a, const model::Model& m) {
               << "]\n";
   }
   std::cout << c.identifiability << "\n";
+  for (const std::string& w : c.warnings) std::cout << "warning: " << w << "\n";
   if (!c.found) throw CLI::RuntimeError(1);
 }
 
@@ -92,17 +94,20 @@ void add_calibrate_command(CLI::App& app) {
       "Invert the model: (mu_s, mu_r) consistent with measured AoR (CSV: rpm or froude, aor_deg, "
       "aor_sd_deg), or the rpm for a target AoR (--target-aor-deg)");
   cmd->add_option("measured", a->file, "measurements CSV");
-  cmd->add_option("--prior-mu-s", a->prior_mu_s, "mu_s to read mu_r at (default 0.8)")
-      ->check(CLI::Range(0.0, 10.0));
+  const model::Range box = model::CalibrateOptions{}.mu_s_range;  // as POST /v1/calibrate
+  cmd->add_option("--prior-mu-s", a->prior_mu_s,
+                  "mu_s to read mu_r at, inside the searched mu_s range (default 0.8)")
+      ->check(CLI::Range(box.lo, box.hi));
   cmd->add_option("--model", a->model, "paper (default), paper-table4, or a model JSON file");
   cmd->add_option("--target-aor-deg", a->target_aor_deg, "target AoR in deg: solve for the rpm")
-      ->check(CLI::Range(1e-9, 90.0));
+      ->check(in_range(quantities::kAorDeg));
   cmd->add_option("--mu-s", a->mu_s, "with --target-aor-deg: sliding friction")
-      ->check(CLI::Range(0.0, 10.0));
+      ->check(in_range(quantities::kMuS));
   cmd->add_option("--mu-r", a->mu_r, "with --target-aor-deg: rolling friction")
-      ->check(CLI::Range(0.0, 10.0));
-  cmd->add_option("--diameter-m", a->diameter_m, "with --target-aor-deg: drum diameter in m")
-      ->check(CLI::Range(1e-9, 10.0));
+      ->check(in_range(quantities::kMuR));
+  cmd->add_option("--drum-diameter-m,--diameter-m", a->diameter_m,
+                  "with --target-aor-deg: drum diameter in m (--diameter-m is a deprecated alias)")
+      ->check(in_range(quantities::kDrumDiameterM));
   cmd->add_flag("--extrapolate", a->extrapolate,
                 "with --target-aor-deg: search 0 < Fr < 1, beyond the fitted domain");
   cmd->add_flag("--json", a->json, "print JSON");

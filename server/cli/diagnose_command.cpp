@@ -13,6 +13,7 @@
 #include "model/model_json.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/model_source.hpp"
+#include "server/cli/range_check.hpp"
 #include "service/closed_loop/trace.hpp"
 
 namespace repose::cli {
@@ -196,11 +197,14 @@ void add_diagnose_command(CLI::App& app) {
                   "refit (the base form refit to the data; default), paper, paper-table4, or a "
                   "model JSON file");
   cmd->add_flag("--json", args->json, "print one JSON document");
-  cmd->add_option("--mu-s", args->mu_s, "assumed mu_s when the file has no mu_s column");
-  cmd->add_option("--mu-r", args->mu_r, "assumed mu_r when the file has no mu_r column");
-  cmd->add_option("--diameter-m", args->diameter_m,
-                  "drum diameter when the file has no drum_diameter_m column")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--mu-s", args->mu_s, "assumed mu_s when the file has no mu_s column")
+      ->check(in_range(quantities::kMuS));
+  cmd->add_option("--mu-r", args->mu_r, "assumed mu_r when the file has no mu_r column")
+      ->check(in_range(quantities::kMuR));
+  cmd->add_option("--drum-diameter-m,--diameter-m", args->diameter_m,
+                  "drum diameter when the file has no drum_diameter_m column (--diameter-m is a "
+                  "deprecated alias)")
+      ->check(in_range(quantities::kDrumDiameterM));
   cmd->add_option("--alpha", args->options.alpha,
                   "family-wise false-discovery probability (Bonferroni over every test of "
                   "every step)")

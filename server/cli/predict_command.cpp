@@ -1,4 +1,4 @@
-// `repose predict --mu-s X --mu-r X --rpm X [--diameter-m D] [--model paper|paper-table4|FILE]
+// `repose predict --mu-s X --mu-r X --rpm X [--drum-diameter-m D] [--model paper|paper-table4|FILE]
 // [--json]`: the AoR with a 95 % interval for the mean (ci95_deg) and for a new observation
 // (pi95_deg), and whether the query extrapolates beyond the model's fitted domain.
 #include <iostream>
@@ -7,11 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/prediction_limits.hpp"
 #include "model/model_json.hpp"
 #include "model/predict.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/model_source.hpp"
+#include "server/cli/range_check.hpp"
 
 namespace repose::cli {
 namespace {
@@ -74,18 +74,19 @@ void run(const PredictArgs& a) {
 void add_predict_command(CLI::App& app) {
   auto a = std::make_shared<PredictArgs>();
   CLI::App* cmd = app.add_subcommand("predict", "Predict the dynamic AoR with 95% intervals");
-  // The same limits as HTTP predictions.
-  cmd->add_option("--mu-s", a->mu_s, "sliding friction coefficient, [0, 2]")
+  // The same ranges as HTTP predictions and job specs (quantities/input_ranges.hpp).
+  cmd->add_option("--mu-s", a->mu_s, "sliding friction coefficient")
       ->required()
-      ->check(CLI::Range(0.0, api::kPredictMuMax));
-  cmd->add_option("--mu-r", a->mu_r, "rolling friction coefficient, [0, 2]")
+      ->check(in_range(quantities::kMuS));
+  cmd->add_option("--mu-r", a->mu_r, "rolling friction coefficient")
       ->required()
-      ->check(CLI::Range(0.0, api::kPredictMuMax));
-  cmd->add_option("--rpm", a->rpm, "drum speed in rpm, [0.1, 200]")
+      ->check(in_range(quantities::kMuR));
+  cmd->add_option("--rpm", a->rpm, "drum speed in rpm")
       ->required()
-      ->check(CLI::Range(api::kPredictRpmMin, api::kPredictRpmMax));
-  cmd->add_option("--diameter-m", a->diameter_m, "drum diameter in m, [0.01, 10] (default 0.14)")
-      ->check(CLI::Range(api::kPredictDiameterMinM, api::kPredictDiameterMaxM));
+      ->check(in_range(quantities::kRpm));
+  cmd->add_option("--drum-diameter-m,--diameter-m", a->diameter_m,
+                  "drum diameter in m (default 0.14; --diameter-m is a deprecated alias)")
+      ->check(in_range(quantities::kDrumDiameterM));
   cmd->add_option("--model", a->model, "paper (default), paper-table4, or a model JSON file");
   cmd->add_option("--covariate", a->covariates,
                   "NAME=VALUE for a covariate an extended model form uses (repeatable)");

@@ -35,10 +35,10 @@ void SpecArgs::add_to(CLI::App* cmd, bool positional_spec) {
   std::string names;
   for (const std::string& n : engine::preset_names()) names += (names.empty() ? "" : ", ") + n;
   cmd->add_option("--preset", preset,
-                  "Base preset: " + names + " (default: the spec's, else " +
-                      api::default_preset(api::PresetUse::kJob) + ")");
-  engine::DrumSpec d;  // every preset shares these defaults
-  engine::preset_spec(api::default_preset(api::PresetUse::kJob), &d);
+                  "Base preset: " + names +
+                      " (required unless SPEC.json names one: a run never silently gets a "
+                      "fidelity; `repose run --help` lists what each costs)");
+  const engine::DrumSpec d;  // every preset shares these defaults
   auto text = [](double v) {
     std::ostringstream o;
     o << v;
@@ -91,6 +91,12 @@ std::optional<engine::DrumSpec> SpecArgs::resolve() const {
     body["seed"] = *seed;
   }
   engine::DrumSpec spec;
+  if (auto err = api::spec_from_json(body, &spec); err && err->missing) {
+    std::cerr << "error: --preset is required (or a SPEC.json naming \"preset\", or a resolved "
+                 "spec with every field), one of "
+              << api::preset_costs_text() << "\n";
+    return std::nullopt;
+  }
   if (auto err = api::spec_from_json(body, &spec)) {
     std::cerr << "error: " << (err->field.empty() ? "" : err->field + ": ") << err->message << "\n";
     return std::nullopt;

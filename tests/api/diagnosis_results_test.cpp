@@ -106,7 +106,7 @@ TEST_F(DiagnosisResults, APresetsResultsAreDiagnosedAndExtendTheModel) {
   for (double mu_s : {0.06, 0.8}) {
     for (double rpm : {6.0, 28.0}) {
       std::ostringstream q;
-      q << "/v1/predict?preset=quick&diameter_m=0.14&mu_r=0.4&mu_s=" << mu_s << "&rpm=" << rpm;
+      q << "/v1/predict?preset=quick&drum_diameter_m=0.14&mu_r=0.4&mu_s=" << mu_s << "&rpm=" << rpm;
       const Response p = call("GET", q.str());
       ASSERT_EQ(p.status, 200) << p.body;
       const json pj = json::parse(p.body);
@@ -126,8 +126,8 @@ TEST_F(DiagnosisResults, APresetsResultsAreDiagnosedAndExtendTheModel) {
   EXPECT_GT(err_eq3, 2.0 * err_ext);
 
   // The rpm inversion reads the extended form: its answer predicts the target.
-  const Response inv =
-      call("GET", "/v1/predict/rpm?preset=quick&diameter_m=0.14&mu_s=0.06&mu_r=0.4&aor_deg=26");
+  const Response inv = call(
+      "GET", "/v1/predict/rpm?preset=quick&drum_diameter_m=0.14&mu_s=0.06&mu_r=0.4&aor_deg=26");
   ASSERT_EQ(inv.status, 200) << inv.body;
   const json ij = json::parse(inv.body);
   ASSERT_TRUE(ij.at("reachable").get<bool>()) << ij;

@@ -233,7 +233,7 @@ TEST_F(HostileRoutes, MeasurementNamesAreCheckedBeforeAnythingIsStored) {
 }
 
 TEST_F(HostileRoutes, PredictionsAreAnglesOfReposeOrRefused) {
-  const Response far = call("GET", "/v1/predict?mu_s=0&mu_r=0&rpm=200&diameter_m=10");
+  const Response far = call("GET", "/v1/predict?mu_s=0&mu_r=0&rpm=200&drum_diameter_m=10");
   EXPECT_EQ(far.status, 422) << far.body;
   EXPECT_EQ(error_of(far).at("code"), "not_physical");
   // Every in-range query: a 422, or an AoR in (0, 90) with intervals inside [0, 90].
@@ -242,8 +242,9 @@ TEST_F(HostileRoutes, PredictionsAreAnglesOfReposeOrRefused) {
   int answered = 0;
   for (int i = 0; i < 900; ++i) {
     char target[200];
-    std::snprintf(target, sizeof target, "/v1/predict?mu_s=%.6g&mu_r=%.6g&rpm=%.6g&diameter_m=%.6g",
-                  mu(rng), mu(rng), rpm(rng), std::pow(10.0, logd(rng)));
+    std::snprintf(target, sizeof target,
+                  "/v1/predict?mu_s=%.6g&mu_r=%.6g&rpm=%.6g&drum_diameter_m=%.6g", mu(rng), mu(rng),
+                  rpm(rng), std::pow(10.0, logd(rng)));
     const Response r = call("GET", target);
     if (r.status == 422) {
       EXPECT_EQ(error_of(r).at("code"), "not_physical") << target;
@@ -261,11 +262,16 @@ TEST_F(HostileRoutes, PredictionsAreAnglesOfReposeOrRefused) {
     ++answered;
   }
   EXPECT_GT(answered, 100);  // most of the box below the critical speed is answered
-  const Response batch = call(
-      "POST", "/v1/predict",
-      R"({"points":[{"mu_s":0.8,"mu_r":0.35,"rpm":20},{"mu_s":0,"mu_r":0,"rpm":200,"diameter_m":10}]})");
-  EXPECT_EQ(batch.status, 422) << batch.body;
-  EXPECT_EQ(error_of(batch).at("field"), "points[1].rpm");
+  // A batch answers the point it cannot predict with that point's error, the others as usual.
+  const Response batch = call("POST", "/v1/predict",
+                              R"({"points":[{"mu_s":0.8,"mu_r":0.35,"rpm":20},)"
+                              R"({"mu_s":0,"mu_r":0,"rpm":200,"drum_diameter_m":10}]})");
+  ASSERT_EQ(batch.status, 200) << batch.body;
+  const json answer = json::parse(batch.body);
+  EXPECT_GT(answer.at("predictions")[0].at("aor_deg").get<double>(), 0.0);
+  EXPECT_EQ(answer.at("predictions")[1].at("error").at("code"), "not_physical");
+  EXPECT_EQ(answer.at("predictions")[1].at("error").at("field"), "points[1].rpm");
+  EXPECT_EQ(answer.at("n_failed"), 1);
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ class ModelRoutes : public ServiceFixture {
 };
 
 TEST_F(ModelRoutes, PredictUsesReferenceModelVersionZero) {
-  Response r = call("GET", "/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20&diameter_m=0.14");
+  Response r = call("GET", "/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20&drum_diameter_m=0.14");
   ASSERT_EQ(r.status, 200) << r.body;
   const auto j = nlohmann::json::parse(r.body);
   EXPECT_NEAR(j.at("aor_deg").get<double>(), paper_eq3(0.8, 0.35, 20, 0.14), 1e-6);
@@ -51,7 +51,7 @@ TEST_F(ModelRoutes, PredictSwitchesAtomicallyToAnInstalledModel) {
   active->model.params[0] = 25.0;  // a
   models_.install(active);
   const auto tiny = nlohmann::json::parse(
-      call("GET", "/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&diameter_m=0.14&preset=tiny").body);
+      call("GET", "/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&drum_diameter_m=0.14&preset=tiny").body);
   EXPECT_EQ(tiny.at("model_version"), 7);
   EXPECT_NEAR(tiny.at("aor_deg").get<double>(), paper_eq3(0.5, 0.2, 10, 0.14, 25.0), 1e-6);
   // Other presets still answer with version 0: fidelities never mix.
@@ -77,7 +77,7 @@ TEST_F(ModelRoutes, ACovariateTermNeedsItsQueryParameter) {
   active->model.fixed.assign(7, false);
   active->model.at_bound.assign(7, false);
   models_.install(active);
-  const std::string base = "/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&diameter_m=0.14&preset=quick";
+  const std::string base = "/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&drum_diameter_m=0.14&preset=quick";
   Response missing = call("GET", base);
   EXPECT_EQ(missing.status, 400) << missing.body;
   EXPECT_EQ(nlohmann::json::parse(missing.body)["error"]["field"], "humidity_pct");
@@ -87,7 +87,7 @@ TEST_F(ModelRoutes, ACovariateTermNeedsItsQueryParameter) {
               paper_eq3(0.5, 0.2, 10, 0.14) * (1 + 0.01 * (60 - 50)), 1e-6);
   Response batch = call("POST", "/v1/predict",
                         R"({"preset":"quick","points":[{"mu_s":0.5,"mu_r":0.2,"rpm":10,)"
-                        R"("diameter_m":0.14,"humidity_pct":40}]})");
+                        R"("drum_diameter_m":0.14,"humidity_pct":40}]})");
   ASSERT_EQ(batch.status, 200) << batch.body;
   EXPECT_NEAR(nlohmann::json::parse(batch.body)["predictions"][0]["aor_deg"].get<double>(),
               paper_eq3(0.5, 0.2, 10, 0.14) * 0.9, 1e-6);
@@ -101,9 +101,10 @@ TEST_F(ModelRoutes, PredictRejectsBadQueriesNamingTheField) {
   };
   EXPECT_EQ(field("/v1/predict?mu_s=0.5&mu_r=0.2", 400), "rpm");
   EXPECT_EQ(field("/v1/predict?mu_s=x&mu_r=0.2&rpm=10", 400), "mu_s");
-  EXPECT_EQ(field("/v1/predict?mu_s=0.5&mu_r=5&rpm=10", 422), "mu_r");
+  EXPECT_EQ(field("/v1/predict?mu_s=0.5&mu_r=11&rpm=10", 422), "mu_r");
   EXPECT_EQ(field("/v1/predict?mu_s=0.5&mu_r=0.2&rpm=1000", 422), "rpm");
-  EXPECT_EQ(field("/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&diameter_m=0", 422), "diameter_m");
+  EXPECT_EQ(field("/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&drum_diameter_m=0", 422),
+            "drum_diameter_m");
   EXPECT_EQ(field("/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&preset=huge", 422), "preset");
   EXPECT_EQ(field("/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&colour=red", 400), "colour");
 }
@@ -117,9 +118,10 @@ TEST_F(ModelRoutes, BatchPredictMatchesSingleQueries) {
   ASSERT_EQ(j.at("predictions").size(), 2u);
   EXPECT_NEAR(j["predictions"][0]["aor_deg"].get<double>(), paper_eq3(0.8, 0.35, 5, 0.14), 1e-6);
   EXPECT_NEAR(j["predictions"][1]["aor_deg"].get<double>(), paper_eq3(0.2, 0.1, 30, 0.14), 1e-6);
+  // A bad value fails its point alone (tests/api/predict_batch_test.cpp has the rest).
   Response bad = call("POST", "/v1/predict", R"({"points":[{"mu_s":0.8,"mu_r":0.35,"rpm":-1}]})");
-  EXPECT_EQ(bad.status, 422);
-  EXPECT_EQ(nlohmann::json::parse(bad.body)["error"]["field"], "points[0].rpm");
+  ASSERT_EQ(bad.status, 200) << bad.body;
+  EXPECT_EQ(nlohmann::json::parse(bad.body)["predictions"][0]["error"]["field"], "points[0].rpm");
 }
 
 TEST_F(ModelRoutes, RpmInverseRecoversTheSpeed) {
@@ -160,7 +162,7 @@ TEST_F(ModelRoutes, PredictionsCanBePinnedToAModelVersion) {
     EXPECT_EQ(r.status, 200) << target << " " << r.body;
     return nlohmann::json::parse(r.body);
   };
-  const std::string q = "/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&diameter_m=0.14";
+  const std::string q = "/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&drum_diameter_m=0.14";
   EXPECT_EQ(aor(q + "&preset=quick").at("model_version"), v2);
   const auto pinned = aor(q + "&model_version=" + std::to_string(v1));
   EXPECT_EQ(pinned.at("model_version"), v1);
@@ -172,7 +174,7 @@ TEST_F(ModelRoutes, PredictionsCanBePinnedToAModelVersion) {
   const Response batch =
       call("POST", "/v1/predict",
            R"({"model_version":)" + std::to_string(v1) +
-               R"(,"points":[{"mu_s":0.5,"mu_r":0.2,"rpm":10,"diameter_m":0.14}]})");
+               R"(,"points":[{"mu_s":0.5,"mu_r":0.2,"rpm":10,"drum_diameter_m":0.14}]})");
   ASSERT_EQ(batch.status, 200) << batch.body;
   EXPECT_NEAR(nlohmann::json::parse(batch.body)["predictions"][0]["aor_deg"].get<double>(),
               paper_eq3(0.5, 0.2, 10, 0.14, 21.0), 1e-6);
@@ -195,7 +197,7 @@ TEST_F(ModelRoutes, PredictionsEchoTheDrumAndFlagItsDomain) {
   EXPECT_DOUBLE_EQ(paper.at("drum_diameter_m").get<double>(), 0.14);
   EXPECT_FALSE(paper.at("extrapolation").get<bool>());
   const auto wide = nlohmann::json::parse(
-      call("GET", "/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20&diameter_m=1.0").body);
+      call("GET", "/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20&drum_diameter_m=1.0").body);
   EXPECT_DOUBLE_EQ(wide.at("drum_diameter_m").get<double>(), 1.0);
   EXPECT_TRUE(wide.at("extrapolation").get<bool>());
   // preset=tiny uses the tiny drum (8 cm), and says so.
@@ -203,6 +205,10 @@ TEST_F(ModelRoutes, PredictionsEchoTheDrumAndFlagItsDomain) {
       nlohmann::json::parse(call("GET", "/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20&preset=tiny").body);
   EXPECT_DOUBLE_EQ(tiny.at("drum_diameter_m").get<double>(), 0.08);
   EXPECT_TRUE(tiny.at("extrapolation").get<bool>());
+  // ... and why: only the drum lies outside the paper model's domain (the 14 cm drum).
+  EXPECT_EQ(tiny.at("outside_domain"), nlohmann::json::array({"drum_diameter_m"}));
+  EXPECT_EQ(paper.at("outside_domain"), nlohmann::json::array());
+  EXPECT_EQ(wide.at("outside_domain"), nlohmann::json::array({"froude", "drum_diameter_m"}));
 }
 
 TEST_F(ModelRoutes, RpmInverseFlagsAnAnswerOutsideTheFittedDomain) {

@@ -13,13 +13,14 @@
 
 #include "api/diagnosis_routes.hpp"
 #include "api/job_routes.hpp"
-#include "api/sweep_routes.hpp"
 #include "api/model_routes.hpp"
 #include "api/query.hpp"
 #include "api/result_routes.hpp"
 #include "api/spec_json.hpp"
+#include "api/sweep_routes.hpp"
 #include "api/system_routes.hpp"
 #include "engine/drum/spec.hpp"
+#include "quantities/input_ranges.hpp"
 #include "service_fixture.hpp"
 
 namespace repose::api {
@@ -74,6 +75,7 @@ std::vector<json> outside(const json& s) {
   if (s.contains("maximum")) out.push_back(beyond("maximum", 1));
   if (s.contains("minimum")) out.push_back(beyond("minimum", -1));
   if (s.contains("exclusiveMinimum")) out.push_back(bound(s, "exclusiveMinimum"));
+  if (s.contains("exclusiveMaximum")) out.push_back(bound(s, "exclusiveMaximum"));
   if (s.contains("enum")) out.push_back("no-such-value");
   if (s.value("type", "") == "boolean") out.push_back("maybe");
   if (integer) out.push_back(1.5);
@@ -109,7 +111,12 @@ void OpenApiDocument::probe_fields(const std::string& path, const json& schema, 
         name = array_key + "[0]." + key;
       }
       const Response r = call("POST", path, body.dump());
-      EXPECT_TRUE(refuses(error_of(r), name)) << path << " " << body.dump() << " -> " << r.body;
+      // A batch prediction refuses a bad point in that point's place (a 200 for the others).
+      const json answer = json::parse(r.body);
+      const json error = answer.contains("predictions")
+                             ? answer["predictions"][0].value("error", json())
+                             : answer.value("error", json());
+      EXPECT_TRUE(refuses(error, name)) << path << " " << body.dump() << " -> " << r.body;
       ++*probes;
     }
   }
@@ -172,11 +179,14 @@ TEST_F(OpenApiDocument, StatesServersLimitsTypesAndEnums) {
     } else if (p["name"] == "preset") {
       EXPECT_EQ(p["schema"]["enum"], json(engine::preset_names()));
     } else if (p["name"] == "mu_s") {
-      EXPECT_EQ(p["schema"]["maximum"], 2.0);
+      EXPECT_EQ(p["schema"]["maximum"], quantities::kMuS.hi);
+    } else if (p["name"] == "aor_deg") {
+      EXPECT_EQ(p["schema"]["exclusiveMinimum"], 0.0);
+      EXPECT_EQ(p["schema"]["exclusiveMaximum"], 90.0);
     }
   }
   const json& spec = doc_["components"]["schemas"]["Spec"]["properties"];
-  EXPECT_EQ(spec["drum_diameter_m"]["exclusiveMinimum"], 0.01);
+  EXPECT_EQ(spec["drum_diameter_m"]["minimum"], quantities::kDrumDiameterM.lo);
   EXPECT_EQ(spec["cylinder_mu_s"]["anyOf"][1]["const"], "inf");
   EXPECT_EQ(spec["mode"]["enum"], json::array({"fixed", "auto"}));
   EXPECT_EQ(spec["rpm"]["minimum"], 0.1);
@@ -231,7 +241,9 @@ TEST_F(OpenApiDocument, QueryParametersAreRefusedJustOutsideTheirDocumentedSchem
         const json& s = p["schema"];
         base[p["name"]] = s.contains("enum")      ? s["enum"][0].get<std::string>()
                           : s.contains("minimum") ? text_of(bound(s, "minimum"))
-                                                  : std::string("plant");
+                          : s.contains("exclusiveMinimum")
+                              ? text_of(s["exclusiveMinimum"].get<double>() + 1.0)
+                              : std::string("plant");
       }
       auto target = [&](const std::string& name, const json& value) {
         std::string t = path + "?";

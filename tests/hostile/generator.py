@@ -146,7 +146,7 @@ class Generator(HttpRequests, JsonRequests):
             p = {"mu_s": self.uniform(0, 2), "mu_r": self.uniform(0, 2),
                  "rpm": self.uniform(0.1, 200, log=True)}
             if self.rng.random() < 0.5:
-                p["diameter_m"] = self.uniform(0.01, 10, log=True)
+                p["drum_diameter_m"] = self.uniform(0.01, 10, log=True)
             return p
         preset = self.pick(PRESETS)
         if self.rng.random() < 0.7:

@@ -48,7 +48,7 @@ def issue_cases():
         post("D3", "/v1/results/import?preset=quick&source=%FF", RESULTS_CSV, "a valid CSV",
              "text/csv"),
         post("D3", "/v1/measurements?name=%FF", MEASUREMENTS_CSV, "a valid CSV", "text/csv"),
-        get("D5", "/v1/predict?mu_s=0&mu_r=0&rpm=200&diameter_m=10", expect="predict"),
+        get("D5", "/v1/predict?mu_s=0&mu_r=0&rpm=200&drum_diameter_m=10", expect="predict"),
         post("D6", "/v1/sweeps",
              '{"preset":"tiny","grid":{"mu_s":[0.5],"mu_r":[0.1],"rpm":[1e-400]}}',
              "grid rpm [1e-400]"),

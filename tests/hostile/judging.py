@@ -50,6 +50,14 @@ def prediction_problem(answer):
     if not isinstance(points, list):
         return "no predictions"
     for i, p in enumerate(points):
+        if isinstance(p, dict) and "error" in p and "predictions" in doc:
+            # A batch answers a point it cannot predict with that point's error.
+            err = p["error"]
+            if not (isinstance(err, dict) and isinstance(err.get("code"), str)
+                    and isinstance(err.get("message"), str)
+                    and str(err.get("field", "")).startswith(f"points[{i}].")):
+                return f"prediction {i}: {p!r} is neither a prediction nor that point's error"
+            continue
         aor = p.get("aor_deg") if isinstance(p, dict) else None
         if not isinstance(aor, (int, float)) or not 0 < aor < 90:
             return f"prediction {i}: aor_deg {aor!r} is not in (0, 90)"

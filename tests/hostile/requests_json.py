@@ -8,7 +8,7 @@ import re
 from judging import Case
 from raw_http import http_request
 from vocabulary import (BAD_NUMBER_LITERALS, BAD_UTF8_BYTES, BASE_FIELDS, BOOL_BAD, ELEMENT_BAD,
-                        GRID_BAD, MEASUREMENT_FIELDS, NUMBER_BAD, POINT_FIELDS, PRESETS,
+                        GRID_BAD, MEASUREMENT_FIELDS, NUMBER_BAD, PRESETS,
                         SPEC_FIELDS, STRING_BAD, UNKNOWN_KEYS)
 
 
@@ -77,8 +77,10 @@ class JsonRequests:
             points = [{"mu_s": r(0, 2), "mu_r": r(0, 2), "rpm": r(0.1, 200)}
                       for _ in range(self.rng.randint(1, 5))]
             doc = {"preset": self.pick(PRESETS), "points": points}
+            # A point's bad value fails that point alone (200 with its error in its place), so
+            # only its shape poisons the request: an unknown key (no fields to break).
             return Body(doc, [(doc, {"preset": STRING_BAD, "points": ["5", '"x"', "{}", "true"]}),
-                              (self.pick(points), POINT_FIELDS)], [(points, ELEMENT_BAD)])
+                              (self.pick(points), {})], [(points, ELEMENT_BAD)])
         if route == "/v1/calibrate":
             ms = [{"rpm": r(1, 60), "aor_deg": r(20, 50), "aor_sd_deg": r(0.1, 2)}
                   for _ in range(self.rng.randint(1, 5))]
@@ -132,6 +134,8 @@ class JsonRequests:
     def poison_doc(self, body, route, poison):
         obj, fields = self.pick(body.objects)
         if poison == "unknown_key":
+            obj[Raw(self.pick(UNKNOWN_KEYS))] = Raw(self.pick(["1", '"x"', "null", "{}", "[]"]))
+        elif poison == "bad_field" and not fields:
             obj[Raw(self.pick(UNKNOWN_KEYS))] = Raw(self.pick(["1", '"x"', "null", "{}", "[]"]))
         elif poison == "bad_field":
             name = self.pick(list(fields))

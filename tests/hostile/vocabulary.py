@@ -43,14 +43,15 @@ QUERY_ROUTES = {
                     "format": ["", "xml", "CSV", "json%00", "%FF"]},
     "/v1/model": {"preset": ["", "big", "TINY", "%FF", "paper%0D%0AX-Injected:%201"]},
     "/v1/model/versions": {"preset": ["", "big", "Quick", "%C3", "tiny%20"]},
-    "/v1/predict": {"mu_s": NOT_NUMBERS + ["-1", "3", "1e9"],
-                    "mu_r": NOT_NUMBERS + ["-1", "3", "1e9"],
+    "/v1/predict": {"mu_s": NOT_NUMBERS + ["-1", "11", "1e9"],
+                    "mu_r": NOT_NUMBERS + ["-1", "11", "1e9"],
                     "rpm": NOT_NUMBERS + ["0", "-5", "0.05", "201", "1e9", "1e-400"],
-                    "diameter_m": NOT_NUMBERS + ["0", "-1", "0.001", "11", "1e9"],
+                    "drum_diameter_m": NOT_NUMBERS + ["0", "-1", "0.001", "11", "1e9"],
                     "preset": ["", "big", "PAPER", "%FF"]},
-    "/v1/predict/rpm": {"mu_s": NOT_NUMBERS + ["-1", "3"], "mu_r": NOT_NUMBERS + ["-1", "3"],
+    "/v1/predict/rpm": {"mu_s": NOT_NUMBERS + ["-1", "11"], "mu_r": NOT_NUMBERS + ["-1", "11"],
                         "aor_deg": NOT_NUMBERS + ["-1", "91", "1e9"],
-                        "diameter_m": NOT_NUMBERS + ["0", "11"], "preset": ["", "big", "%FF"],
+                        "drum_diameter_m": NOT_NUMBERS + ["0", "11"],
+                        "preset": ["", "big", "%FF"],
                         "extrapolate": ["", "yes", "1", "TRUE", "%FF"]},
     "/v1/diagnosis": {"dataset": ["nosuch", "", "%FF", "%00", "a" * 300, "..%2f..%2fx"],
                       "baseline": ["", "nope", "%FF"], "preset": ["", "big", "%FF"],
@@ -59,7 +60,7 @@ QUERY_ROUTES = {
 REQUIRED_QUERY = {"/v1/predict": ["mu_s", "mu_r", "rpm"],
                   "/v1/predict/rpm": ["mu_s", "mu_r", "aor_deg"], "/v1/diagnosis": ["dataset"]}
 GOOD_QUERY = {"status": "queued", "limit": "10", "offset": "0", "preset": "paper", "format": "json",
-              "mu_s": "0.5", "mu_r": "0.1", "rpm": "20", "diameter_m": "0.14", "aor_deg": "38",
+              "mu_s": "0.5", "mu_r": "0.1", "rpm": "20", "drum_diameter_m": "0.14", "aor_deg": "38",
               "extrapolate": "true", "dataset": "nosuch", "baseline": "refit", "alpha": "0.05"}
 UNKNOWN_NAMES = ["x", "Mu_s", "mu_s%20", "%20rpm", "rpm%00", "%FF", "%C3", "%C0%AE", "__proto__",
                  "a" * 500, "%E2%80%AE", "preset[]", "limit%5B0%5D", "%0D%0AX-Injected:%201", "="]
@@ -85,7 +86,7 @@ BOOL_BAD = ['"true"', "1", "0", "[]", '"yes"', "{}"]
 SPEC_FIELDS = {
     "preset": STRING_BAD, "mu_s": NUMBER_BAD, "mu_r": NUMBER_BAD,
     "rpm": NUMBER_BAD + ["0", "0.05", "1e-400", "201"], "fill_fraction": NUMBER_BAD + ["0.9"],
-    "duration_s": NUMBER_BAD + ["601"], "drum_diameter_m": NUMBER_BAD + ["0", "3"],
+    "duration_s": NUMBER_BAD + ["601"], "drum_diameter_m": NUMBER_BAD + ["0", "11"],
     "restitution": NUMBER_BAD + ["0", "1.5"], "sample_interval_s": NUMBER_BAD + ["0", "2"],
     "seed": ["1.5", "-1", "1e30", '"1"', "[]", "18446744073709551615", "99999999999999999999"],
     "max_particles": ["0", "-1", "1.5", "1e9", '"5"', "-9223372036854775809"],
@@ -97,8 +98,6 @@ SPEC_FIELDS = {
 }
 # A sweep's base: its preset is replaced by the sweep's own, so it is no poison there.
 BASE_FIELDS = {k: v for k, v in SPEC_FIELDS.items() if k != "preset"}
-POINT_FIELDS = {"mu_s": NUMBER_BAD + ["3"], "mu_r": NUMBER_BAD + ["3"],
-                "rpm": NUMBER_BAD + ["0", "201", "1e-400"], "diameter_m": NUMBER_BAD + ["0", "11"]}
 MEASUREMENT_FIELDS = {"rpm": NUMBER_BAD + ["0", "201"], "aor_deg": NUMBER_BAD + ["91"],
                       "aor_sd_deg": NUMBER_BAD + ["0", "46"]}
 ELEMENT_BAD = ["5", '"x"', "[]", "null", "true", "[{}]"]  # where an object must be

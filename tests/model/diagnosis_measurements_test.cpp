@@ -155,7 +155,8 @@ TEST(Measurements, BadInputNamesColumnAndLine) {
   c.numeric[1][3] = 95.0;
   const std::string e = error_of(c);
   EXPECT_NE(e.find("column 'aor_deg', line 14"), std::string::npos) << e;
-  EXPECT_NE(e.find("0 < aor_deg < 90"), std::string::npos) << e;
+  // The one wording of a range error, with the range of quantities/input_ranges.hpp.
+  EXPECT_NE(e.find("aor_deg = 95 is outside the allowed range (0, 90)"), std::string::npos) << e;
 
   c = small();
   c.numeric_names.push_back("aor_sd_deg");

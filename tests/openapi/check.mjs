@@ -298,7 +298,7 @@ await call("GET", "/v1/model?model_version=999999", 404);
 await call("GET", "/v1/model?preset=nope", 422);
 
 await call("GET", "/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20", 200);
-const tinyPinned = "mu_s=0.8&mu_r=0.35&rpm=20&preset=tiny&diameter_m=0.1&model_version=0";
+const tinyPinned = "mu_s=0.8&mu_r=0.35&rpm=20&preset=tiny&drum_diameter_m=0.1&model_version=0";
 await call("GET", `/v1/predict?${tinyPinned}`, 200);
 if (fitted) {
   await call("GET", `/v1/predict?mu_s=0.5&mu_r=0.2&rpm=10&model_version=${fitted.version}`, 200);

@@ -1,0 +1,173 @@
+#include <sstream>
+
+#include "api/error.hpp"
+#include "api/json_response.hpp"
+#include "api/json_schema.hpp"
+#include "api/measurement_routes.hpp"
+#include "api/query.hpp"
+#include "api/stored_dataset.hpp"
+
+namespace repose::api {
+namespace {
+
+using nlohmann::json;
+
+const ParamDoc& csv_name_param() {
+  static const ParamDoc p{.name = "name",
+                          .description =
+                              "the dataset's name (CSV bodies; a JSON body names it "
+                              "in its own name field)",
+                          .pattern = kLabelPattern};
+  return p;
+}
+const ParamDoc& name_field() {
+  static const ParamDoc p{.name = "name",
+                          .required = true,
+                          .description = "the dataset's name",
+                          .pattern = kLabelPattern};
+  return p;
+}
+bool is_csv(const Request& r) {
+  return r.content_type.rfind("text/csv", 0) == 0;
+}
+
+Response post_measurements(storage::MeasurementDatasets& store, const Request& req) {
+  std::string name, format, body = req.body;
+  if (is_csv(req)) {
+    check_query_params(req, {csv_name_param()});
+    const auto value = param_string(req, csv_name_param());
+    if (!value || value->empty())
+      throw ApiError(400, "bad_request", "a CSV dataset needs ?name=", "name");
+    name = checked_label(*value, "name");
+    format = "csv";
+  } else {
+    const json j = parse_json_object(req.body);
+    check_keys(j, {name_field().name, "rows", default_mu_s_field().name, default_mu_r_field().name,
+                   default_diameter_field().name});
+    if (!j.contains("name") || !j.at("name").is_string() || j.at("name").get<std::string>().empty())
+      throw ApiError(400, "bad_request", "name must be a non-empty string", "name");
+    name = checked_label(j.at("name").get<std::string>(), "name");
+    format = "json";
+  }
+  // Everything is checked before anything is stored.
+  const model::MeasurementSet set = parse_dataset(format, body);
+  json labels = json::array();
+  for (const auto& [label, values] : set.labels) labels.push_back(label);
+  const json columns = {{"covariates", set.covariates}, {"labels", labels}};
+  storage::DatasetRecord rec{
+      0, name, format, body, static_cast<std::int64_t>(set.size()), columns.dump(), ""};
+  const auto stored = store.insert(rec);
+  if (!stored)
+    throw ApiError(409, "conflict", "a dataset named '" + name + "' exists already", "name");
+  return json_response(201, {{"id", stored->id},
+                             {"name", stored->name},
+                             {"n", stored->n},
+                             {"covariates", set.covariates},
+                             {"labels", labels},
+                             {"created_at", stored->created_at}});
+}
+
+Response list_measurements(storage::MeasurementDatasets& store) {
+  json out = json::array();
+  for (const auto& d : store.list())
+    out.push_back({{"id", d.id},
+                   {"name", d.name},
+                   {"format", d.format},
+                   {"n", d.n},
+                   {"columns", json::parse(d.columns_json)},
+                   {"created_at", d.created_at}});
+  return json_response(200, {{"datasets", out}});
+}
+
+// One dataset's rows as the model reads them, column by column: aor_deg, froude, rpm, mu_s, mu_r,
+// drum_diameter_m, aor_sd_deg (when given), every covariate, and the label columns.
+Response get_measurement(storage::MeasurementDatasets& store, const std::string& name) {
+  const StoredDataset l = load_dataset(store, name, "name");
+  std::vector<std::string> variables = {"aor_deg", "froude", "rpm",
+                                        "mu_s",    "mu_r",   "drum_diameter_m"};
+  if (l.set.sd_given) variables.push_back("aor_sd_deg");
+  variables.insert(variables.end(), l.set.covariates.begin(), l.set.covariates.end());
+  json columns = json::object();
+  for (const std::string& v : variables) {
+    json values = json::array();
+    for (const model::Observation& o : l.set.rows) {
+      if (v == "aor_deg")
+        values.push_back(o.aor_deg);
+      else if (v == "aor_sd_deg")
+        values.push_back(o.sd_deg);
+      else
+        values.push_back(*model::variable(o, v));
+    }
+    columns[v] = values;
+  }
+  json labels = json::object();
+  for (const auto& [label, values] : l.set.labels) labels[label] = values;
+  return json_response(200, {{"name", l.record.name},
+                             {"n", l.set.size()},
+                             {"covariates", l.set.covariates},
+                             {"columns", columns},
+                             {"labels", labels}});
+}
+
+json measurements_body_schema() {
+  using namespace schema;
+  const Json cell = {{"type", Json::array({"number", "string"})}};
+  Json rows = array(map_of(cell, "one measurement: numbers make numeric columns, strings labels"),
+                    "the measurements, every row with the same keys");
+  rows["minItems"] = 1;
+  Json s = fields_schema(
+      {name_field(), default_mu_s_field(), default_mu_r_field(), default_diameter_field()});
+  s["properties"]["rows"] = rows;
+  s["required"].push_back("rows");
+  return s;
+}
+
+std::string measurements_csv_format() {
+  std::ostringstream drum;
+  drum << model::MeasurementDefaults{}.drum_diameter_m;
+  return "A header row, then one row per measurement: aor_deg in (0, 90) and rpm or froude (>= "
+         "0; both must agree) required, mu_s and mu_r (>= 0) required, aor_sd_deg (> 0) and "
+         "drum_diameter_m (> 0, default " +
+         drum.str() +
+         ") optional. Every other numeric column is a covariate, every text column "
+         "a label.";
+}
+
+}  // namespace
+
+void add_measurement_routes(Router& router, ServiceContext& context) {
+  storage::MeasurementDatasets* datasets = &context.store.datasets();
+  router.add({"POST",
+              "/v1/measurements",
+              [datasets](const Request& r) { return post_measurements(*datasets, r); },
+              {"Store a named measured dataset (text/csv with ?name=, or JSON {name, rows})",
+               {csv_name_param()},
+               "Nothing is stored unless every row is valid; a name is used once (409).",
+               {201, 409},
+               {json_content(schema::ref("Dataset"))},
+               {json_content(measurements_body_schema()),
+                {"text/csv", schema::string(measurements_csv_format())}}},
+              true});
+  router.add({"GET",
+              "/v1/measurements",
+              [datasets](const Request&) { return list_measurements(*datasets); },
+              {"List the stored measured datasets",
+               {},
+               "",
+               {200},
+               {json_content(schema::ref("DatasetList"))}},
+              false});
+  router.add({"GET",
+              "/v1/measurements/{name}",
+              [datasets](const Request& r) {
+                return get_measurement(*datasets, r.path_params.at("name"));
+              },
+              {"One stored dataset's rows, column by column, as the model reads them",
+               {},
+               "Speeds as both froude and rpm, every covariate, and the label columns.",
+               {200, 404},
+               {json_content(schema::ref("DatasetRows"))}},
+              false});
+}
+
+}  // namespace repose::api
