@@ -3,6 +3,7 @@ add_library(repose_api STATIC
   csv_table.cpp
   cross_site.cpp
   utf8.cpp
+  diagnosis_advice.cpp
   diagnosis_json.cpp
   diagnosis_routes.cpp
   measurement_routes.cpp

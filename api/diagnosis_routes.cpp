@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "api/diagnosis_advice.hpp"
 #include "api/diagnosis_json.hpp"
 #include "api/diagnosis_limits.hpp"
 #include "api/error.hpp"
@@ -15,6 +16,7 @@
 #include "api/results_dataset.hpp"
 #include "api/stored_dataset.hpp"
 #include "engine/drum/spec.hpp"
+#include "model/assessment.hpp"
 #include "model/diagnosis.hpp"
 #include "model/diagnosis_cost.hpp"
 #include "model/model_json.hpp"
@@ -29,7 +31,7 @@ using nlohmann::json;
 // --- the parameters and fields the handlers read, and the OpenAPI document lists -------------
 
 std::vector<std::string> baseline_names() {
-  std::vector<std::string> names = {"refit", "current"};
+  std::vector<std::string> names = {"current", "refit"};
   for (const auto& n : model::reference_model_names()) names.push_back(n);
   return names;
 }
@@ -53,11 +55,23 @@ const ParamDoc& results_param() {
 const ParamDoc& baseline_param() {
   static const ParamDoc p{.name = "baseline",
                           .description =
-                              "the model the residuals are taken from: refit (the "
-                              "base form refit to the data), current (the preset's "
-                              "answering model), or a reference model held fixed",
+                              "the model the residuals are taken from: current (default: the "
+                              "model the preset answers predictions with, held fixed), refit "
+                              "(the base form refit to the data), or a reference model held "
+                              "fixed. Every answer also compares the data with the serving "
+                              "model (serving) whatever the baseline",
                           .values = baseline_names(),
-                          .fallback = "refit"};
+                          .fallback = "current"};
+  return p;
+}
+const ParamDoc& allow_refit_field() {
+  static const ParamDoc p{.name = "allow_refit",
+                          .type = ParamType::kBoolean,
+                          .description =
+                              "when no effect is accepted, adopt a refit of the serving model's "
+                              "free parameters to the data if it predicts better by "
+                              "cross-validation (false: 422 no_effect instead)",
+                          .fallback = true};
   return p;
 }
 const ParamDoc& diagnosis_preset_param() {
@@ -122,11 +136,10 @@ DiagnosisData diagnosis_data(ServiceContext& ctx, const std::optional<std::strin
 }
 
 // refit, paper, paper-table4, or current (the model the preset answers predictions with now).
-model::Baseline baseline_of(ServiceContext& ctx, const std::string& name,
-                            const std::string& preset) {
+model::Baseline baseline_of(const std::string& name, const service::ActiveModel& serving) {
   if (name == "refit") return model::refit_baseline();
   if (name == "current") {
-    model::Baseline b = model::fixed_baseline(ctx.models.get(preset)->model);
+    model::Baseline b = model::fixed_baseline(serving.model);
     b.name = "current";
     return b;
   }
@@ -148,14 +161,11 @@ void check_cost(const model::DiagnosisCost& cost) {
                  "dataset");
 }
 
-// The diagnosis, refused before any fit when too costly; it stops when req.stop is requested.
-model::DiagnosisReport run_diagnosis(const model::MeasurementSet& set,
-                                     const model::Baseline& baseline,
-                                     model::DiagnosisOptions options, const Request& req) {
+// Turns the model library's refusals into the API's: bad data 422, a stop 503 cancelled.
+template <typename Work>
+auto guarded(Work work) {
   try {
-    check_cost(model::diagnosis_cost(set, baseline, options));
-    options.stop = req.stop;
-    return model::diagnose(set, baseline, options);
+    return work();
   } catch (const model::MeasurementError& e) {
     throw ApiError(422, "out_of_range", e.what(), "dataset");
   } catch (const model::DiagnosisStopped&) {
@@ -165,79 +175,170 @@ model::DiagnosisReport run_diagnosis(const model::MeasurementSet& set,
   }
 }
 
+// One diagnosis as asked, with the comparison with the serving model.
+struct Diagnosed {
+  DiagnosisData data;
+  std::shared_ptr<const service::ActiveModel> serving;  // the preset's answering model, once
+  model::DiagnosisOptions options;
+  model::DiagnosisReport report;
+  model::Assessment assessment;
+  DiagnosisSubject subject;
+};
+
+bool one_material(const model::MeasurementSet& set) {
+  return model::distinct_count(set.values("mu_s")) == 1 &&
+         model::distinct_count(set.values("mu_r")) == 1;
+}
+
+// Reads the data, refuses a diagnosis that is too costly before any fit, and runs it; it stops
+// when req.stop is requested.
+Diagnosed diagnose(ServiceContext& ctx, const std::optional<std::string>& dataset,
+                   const std::optional<std::string>& results, const std::string& preset,
+                   const std::string& baseline_name, model::DiagnosisOptions opt,
+                   const Request& req) {
+  Diagnosed d;
+  d.serving = ctx.models.get(preset);
+  const model::Baseline baseline = baseline_of(baseline_name, *d.serving);
+  d.data = diagnosis_data(ctx, dataset, results);
+  opt.stop = req.stop;
+  d.options = opt;
+  d.report = guarded([&] {
+    check_cost(model::diagnosis_cost(d.data.set, baseline, opt));
+    return model::diagnose(d.data.set, baseline, opt);
+  });
+  d.assessment = guarded([&] { return model::assess(d.data.set, d.serving->model, opt); });
+  d.subject = {
+      dataset, results, preset, d.serving->version, baseline_name, one_material(d.data.set)};
+  return d;
+}
+
+// The diagnosis JSON with what it was run on and the comparison with the serving model.
+json diagnosis_answer(const Diagnosed& d) {
+  json j = diagnosis_to_json(d.report, d.options);
+  j["dataset"] = d.data.name;
+  if (d.data.results) j["results"] = *d.data.results;
+  j["serving"] = serving_json(d.subject, d.assessment);
+  j["next_step"] = next_step_json(d.subject, d.report, d.assessment, d.options);
+  return j;
+}
+
+template <typename Read>
+model::DiagnosisOptions options_of(Read read_alpha, bool exclude_outliers) {
+  model::DiagnosisOptions opt;
+  if (auto a = read_alpha()) opt.alpha = *a;
+  opt.exclude_outliers = exclude_outliers;
+  return opt;
+}
+
 Response get_diagnosis(ServiceContext& ctx, const Request& req) {
   check_query_params(req, diagnosis_fields());
-  const auto dataset = param_string(req, dataset_param());
-  const auto results = param_string(req, results_param());
   const std::string preset = param_string(req, diagnosis_preset_param())
                                  .value_or(diagnosis_preset_param().fallback.get<std::string>());
-  const model::Baseline baseline = baseline_of(
-      ctx,
-      param_string(req, baseline_param()).value_or(baseline_param().fallback.get<std::string>()),
-      preset);
-  model::DiagnosisOptions opt;
-  if (auto a = param_optional_double(req, alpha_param())) opt.alpha = *a;
-  opt.exclude_outliers = param_bool(req, exclude_outliers_param());
-  const DiagnosisData l = diagnosis_data(ctx, dataset, results);
-  json j = diagnosis_to_json(run_diagnosis(l.set, baseline, opt, req), opt);
-  j["dataset"] = l.name;
-  if (l.results) j["results"] = *l.results;
-  return json_response(200, j);
+  const std::string baseline =
+      param_string(req, baseline_param()).value_or(baseline_param().fallback.get<std::string>());
+  const auto opt = options_of([&] { return param_optional_double(req, alpha_param()); },
+                              param_bool(req, exclude_outliers_param()));
+  const Diagnosed d = diagnose(ctx, param_string(req, dataset_param()),
+                               param_string(req, results_param()), preset, baseline, opt, req);
+  return json_response(200, diagnosis_answer(d));
+}
+
+std::string cv_text(double from, double to) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3g -> %.3g deg", from, to);
+  return text;
 }
 
 Response post_extend(ServiceContext& ctx, const Request& req) {
   const json body = parse_json_object(req.body);
-  std::set<std::string> names;
+  std::set<std::string> names = {allow_refit_field().name};
   for (const ParamDoc& f : diagnosis_fields()) names.insert(f.name);
   check_keys(body, names);
-  const auto dataset = json_optional_string(body, dataset_param());
-  const auto results = json_optional_string(body, results_param());
   const std::string preset = json_optional_string(body, diagnosis_preset_param())
                                  .value_or(diagnosis_preset_param().fallback.get<std::string>());
-  const model::Baseline baseline =
-      baseline_of(ctx,
-                  json_optional_string(body, baseline_param())
-                      .value_or(baseline_param().fallback.get<std::string>()),
-                  preset);
-  model::DiagnosisOptions opt;
-  if (auto a = json_optional_double(body, alpha_param())) opt.alpha = *a;
-  opt.exclude_outliers = json_bool(body, exclude_outliers_param());
-  const DiagnosisData l = diagnosis_data(ctx, dataset, results);
-  const model::DiagnosisReport rep = run_diagnosis(l.set, baseline, opt, req);
-  const json diag = diagnosis_to_json(rep, opt);
-  if (rep.effects.empty())
-    throw ApiError(422, "no_effect", "no effect is clearly supported: " + rep.verdict, "dataset");
+  const std::string baseline = json_optional_string(body, baseline_param())
+                                   .value_or(baseline_param().fallback.get<std::string>());
+  const bool allow_refit = json_bool(body, allow_refit_field());
+  const auto opt = options_of([&] { return json_optional_double(body, alpha_param()); },
+                              json_bool(body, exclude_outliers_param()));
+  const Diagnosed d =
+      diagnose(ctx, json_optional_string(body, dataset_param()),
+               json_optional_string(body, results_param()), preset, baseline, opt, req);
+  const model::DiagnosisReport& rep = d.report;
+  const DiagnosisData& l = d.data;
+  const json diag = diagnosis_answer(d);
+  const bool effects = !rep.effects.empty();
+  const bool refit = !effects && allow_refit && refit_is_better(d.assessment, d.options);
+  if (!effects && !refit) {
+    std::string why = "nothing to adopt: no effect is clearly supported (" + rep.verdict + ")";
+    if (!allow_refit) {
+      why += ", and allow_refit is false";
+    } else if (d.assessment.refit) {
+      why += ", and a refit of the serving model predicts no better by cross-validation (" +
+             cv_text(d.assessment.serving.cv_rmse_deg, d.assessment.refit->figures.cv_rmse_deg) +
+             "; it must fall by " + std::to_string(static_cast<int>(opt.min_cv_gain * 100)) + " %)";
+    } else {
+      why += ", and the data cannot refit the serving model";
+    }
+    throw ApiError(422, "no_effect", why, "dataset");
+  }
 
   // A stored dataset's extension is recorded with it; one fitted to the preset's own results is
   // a model version whose provenance says so (model_extensions rows name a dataset).
   storage::ExtensionRecord ext;
   ext.dataset_id = l.dataset_id.value_or(0);
-  ext.baseline = rep.baseline;
-  for (const auto& e : rep.effects) ext.term += (ext.term.empty() ? "" : "+") + e.candidate.term;
-  ext.before_json = diag.at("before").dump();
-  ext.after_json = diag.at("after").dump();
+  ext.baseline = effects ? rep.baseline : "current";
+  model::Model adopted;
+  json before, after;
+  if (effects) {
+    for (const auto& e : rep.effects) ext.term += (ext.term.empty() ? "" : "+") + e.candidate.term;
+    adopted = rep.after_model;
+    before = diag.at("before");
+    after = diag.at("after");
+  } else {
+    const model::RefitAssessment& r = *d.assessment.refit;
+    for (const auto& p : r.free) ext.term += (ext.term.empty() ? "refit(" : ",") + p;
+    ext.term += ")";
+    adopted = r.model;
+    before = error_figures_to_json(d.assessment.serving);
+    after = error_figures_to_json(r.figures);
+    adopted.provenance = ext.term + " of version " + std::to_string(d.serving->version) +
+                         " (preset " + preset + ") to " + l.name + " (" +
+                         std::to_string(l.set.size()) + " rows): cross-validated RMSE " +
+                         cv_text(d.assessment.serving.cv_rmse_deg, r.figures.cv_rmse_deg);
+  }
+  ext.before_json = before.dump();
+  ext.after_json = after.dump();
   ext.diagnosis_json = diag.dump();
-  model::Model extended = rep.after_model;
-  if (l.results)
-    extended.provenance = "closed loop on the " + std::to_string(rep.n) + " stored results of " +
-                          *l.results + ": " + ext.term;
+  if (l.results && effects)
+    adopted.provenance = "closed loop on the " + std::to_string(rep.n) + " stored results of " +
+                         *l.results + ": " + ext.term;
   const service::Published published =
-      service::publish_model(ctx.store, ctx.models, extended,
-                             {preset, static_cast<std::int64_t>(rep.n), l.result_ids,
+      service::publish_model(ctx.store, ctx.models, adopted,
+                             {preset, static_cast<std::int64_t>(l.set.size()), l.result_ids,
                               l.dataset_id ? &ext : nullptr});
   json answer = {{"model_version", published.version.id},
                  {"extension_id", l.dataset_id ? json(published.extension.id) : json(nullptr)},
                  {"preset", preset},
                  {"dataset", l.name},
-                             {"baseline", rep.baseline},
-                             {"effect", diag.at("effect")},
-                             {"effects", diag.at("effects")},
-                             {"before", diag.at("before")},
-                             {"after", diag.at("after")},
-                             {"remaining", diag.at("remaining")},
-                             {"outliers", diag.at("outliers")},
+                 {"baseline", rep.baseline},
+                 {"adopted", effects ? "effects" : "refit"},
+                 {"effect", diag.at("effect")},
+                 {"effects", diag.at("effects")},
+                 {"before", before},
+                 {"after", after},
+                 {"remaining", diag.at("remaining")},
+                 {"outliers", diag.at("outliers")},
                  {"excluded_rows", diag.at("excluded_rows")},
-                 {"model", model::model_to_json(extended)}};
+                 {"serving", diag.at("serving")},
+                 {"model", model::model_to_json(adopted)}};
+  if (!effects) {
+    answer["note"] =
+        "a refit of the base parameters carries no term, so the preset's next refit to "
+        "simulation results (when results land) fits the base form to those results again and "
+        "replaces it: adopt it again then, or pin model_version " +
+        std::to_string(published.version.id);
+  }
   if (l.results) answer["results"] = *l.results;
   return json_response(201, answer);
 }
@@ -254,6 +355,12 @@ std::string diagnosis_cost_text() {
 
 // --- request body schemas, from the fields above -----------------------------------------------
 
+json extend_body_schema() {
+  std::vector<ParamDoc> fields = diagnosis_fields();
+  fields.push_back(allow_refit_field());
+  return fields_schema(fields);
+}
+
 }  // namespace
 
 void add_diagnosis_routes(Router& router, ServiceContext& context) {
@@ -265,7 +372,12 @@ void add_diagnosis_routes(Router& router, ServiceContext& context) {
               {"Residual diagnosis of a stored dataset: the effects the model lacks, accepted one "
                "at a time, what remains, and outlying rows",
                diagnosis_fields(),
-               diagnosis_cost_text(),
+               "By default against the model the preset answers predictions with (baseline "
+               "current). Every answer compares the data with that serving model (serving: its "
+               "version, error and a refit of its free parameters) and says what to do next in "
+               "words, with the request that does it (next_step: extend, refit, calibrate or "
+               "none). " +
+                   diagnosis_cost_text(),
                {200, 404, 422, 503},
                {json_content(schema::ref("Diagnosis"))}},
               false,
@@ -275,11 +387,16 @@ void add_diagnosis_routes(Router& router, ServiceContext& context) {
               [c](const Request& r) { return post_extend(*c, r); },
               {"Turn the accepted effects of a dataset into a new model version of the preset",
                {},
-               "422 no_effect when no effect is clearly supported (nothing is stored then). " +
+               "The accepted effects become the new version (adopted: effects). When none is "
+               "accepted, a refit of the serving model's free parameters to the data that "
+               "predicts better by cross-validation (by min_cv_gain) becomes it instead "
+               "(adopted: refit; unless allow_refit is false); its note says that the preset's "
+               "next refit to simulation results replaces it. 422 no_effect when there is "
+               "nothing to adopt (nothing is stored then). " +
                    diagnosis_cost_text(),
                {201, 404, 422, 503},
                {json_content(schema::ref("Extension"))},
-               {json_content(fields_schema(diagnosis_fields()))}},
+               {json_content(extend_body_schema())}},
               true,
               true});
 }

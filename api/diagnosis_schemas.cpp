@@ -130,8 +130,36 @@ Json diagnosis() {
                  {"skipped_constant", names("variables constant over the dataset")},
                  {"criteria", criteria},
                  {"verdict", string("the decision in words")},
-                 {"model", ref("FittedModel")}},
+                 {"model", ref("FittedModel")},
+                 {"serving", ref("Serving")},
+                 {"next_step", ref("NextStep")}},
                 {"results"});
+}
+
+// api/diagnosis_advice.cpp's serving_json and next_step_json.
+Json serving() {
+  Json figures = error_figures();
+  figures["properties"]["bias_se_deg"] = number("standard error of bias_deg");
+  figures["required"].push_back("bias_se_deg");
+  const Json refit =
+      object({{"free_parameters", names("the parameters refit to the data")},
+              {"figures", ref("ErrorFigures")},
+              {"cv_gain", stat("1 - its cross-validated RMSE / the serving model's")},
+              {"f_p_value", stat("nested F test of the refit against the model as it is")},
+              {"model", ref("FittedModel")}});
+  return object({{"model_version", integer("the version answering for preset now")},
+                 {"preset", one_of_strings(engine::preset_names())},
+                 {"figures", described(figures, "the model as it is on the data (nothing refit)")},
+                 {"refit", nullable(described(refit, "its free parameters refit to the data"))}});
+}
+
+Json next_step() {
+  const Json request = object({{"method", string()},
+                               {"path", string()},
+                               {"body", map_of(Json::object(), "the JSON body to send")}});
+  return object({{"action", one_of_strings({"extend", "refit", "calibrate", "none"})},
+                 {"advice", string("what to do, in words, with the numbers it rests on")},
+                 {"request", nullable(described(request, "the request that takes the step"))}});
 }
 
 Json dataset_columns() {
@@ -150,21 +178,27 @@ nlohmann::json diagnosis_schemas() {
           {"DiagnosisStep", step()},
           {"Candidate", candidate()},
           {"Diagnosis", diagnosis()},
-          {"Extension", object({{"model_version", integer("the new version")},
-                                {"extension_id", nullable(integer("null for stored results"))},
-                                {"preset", one_of_strings(engine::preset_names())},
-                                {"dataset", string()},
-                                {"results", string("the preset whose results were used")},
-                                {"baseline", string()},
-                                {"effect", ref("Effect")},
-                                {"effects", array(ref("Effect"), "in the order accepted")},
-                                {"before", ref("ErrorFigures")},
-                                {"after", ref("ErrorFigures")},
-                                {"remaining", ref("Remaining")},
-                                {"outliers", array(ref("Outlier"))},
-                                {"excluded_rows", array(integer())},
-                                {"model", ref("FittedModel")}},
-                               {"results"})},
+          {"Serving", serving()},
+          {"NextStep", next_step()},
+          {"Extension",
+           object({{"model_version", integer("the new version")},
+                   {"extension_id", nullable(integer("null for stored results"))},
+                   {"preset", one_of_strings(engine::preset_names())},
+                   {"dataset", string()},
+                   {"results", string("the preset whose results were used")},
+                   {"baseline", string()},
+                   {"adopted", one_of_strings({"effects", "refit"}, "what became the new version")},
+                   {"serving", ref("Serving")},
+                   {"note", string("what replaces an adopted refit")},
+                   {"effect", nullable(ref("Effect"))},
+                   {"effects", array(ref("Effect"), "in the order accepted")},
+                   {"before", ref("ErrorFigures")},
+                   {"after", ref("ErrorFigures")},
+                   {"remaining", ref("Remaining")},
+                   {"outliers", array(ref("Outlier"))},
+                   {"excluded_rows", array(integer())},
+                   {"model", ref("FittedModel")}},
+                  {"results", "note"})},
           {"Dataset", object({{"id", integer()},
                               {"name", string()},
                               {"n", integer("rows")},

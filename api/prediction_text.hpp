@@ -1,7 +1,8 @@
 // The JSON text of predictions, written without a JSON tree (GET /v1/predict is the service's
 // hot path): the one writer GET /v1/predict and POST /v1/predict share, so both answer the same
 // keys with numbers in the same form, the shortest decimal that reads back as the same double
-// (what nlohmann::json writes elsewhere). Angles in deg, diameters in m. Stateless; thread-safe.
+// (std::to_chars; the digits nlohmann::json writes elsewhere, without its ".0" on whole
+// numbers). Angles in deg, diameters in m. Stateless; thread-safe.
 #pragma once
 
 #include <cstdint>

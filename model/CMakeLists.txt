@@ -1,6 +1,7 @@
 # repose_model: AoR model forms, chi-square fit, prediction with intervals, inversion, sweep
 # design. Pure numerics on Eigen (JSON conversion via header-only nlohmann); no I/O.
 add_library(repose_model STATIC
+  assessment.cpp
   design.cpp
   diagnosis.cpp
   diagnosis_cost.cpp

@@ -74,7 +74,9 @@ bool names(const json& effect, const std::string& v) {
 TEST_F(DiagnosisResults, APresetsResultsAreDiagnosedAndExtendTheModel) {
   EXPECT_EQ(call("GET", "/v1/diagnosis?results=quick").status, 422);  // none stored yet
   store_results(56, 4);
-  const Response d = call("GET", "/v1/diagnosis?results=quick");
+  // Against eq. 3 refit to the results: the refit loop, which would have made such a fit the
+  // serving model (the default baseline), does not run in this fixture.
+  const Response d = call("GET", "/v1/diagnosis?results=quick&baseline=refit");
   ASSERT_EQ(d.status, 200) << d.body;
   const json dj = json::parse(d.body);
   EXPECT_EQ(dj.at("results"), "quick");
@@ -87,7 +89,8 @@ TEST_F(DiagnosisResults, APresetsResultsAreDiagnosedAndExtendTheModel) {
   EXPECT_EQ(call("GET", "/v1/diagnosis?results=quick&dataset=x").status, 400);
   EXPECT_EQ(call("GET", "/v1/diagnosis?results=nope").status, 422);  // not a preset
 
-  const Response e = call("POST", "/v1/model/extend", R"({"results":"quick","preset":"quick"})");
+  const Response e = call("POST", "/v1/model/extend",
+                          R"({"results":"quick","preset":"quick","baseline":"refit"})");
   ASSERT_EQ(e.status, 201) << e.body;
   const json ej = json::parse(e.body);
   EXPECT_TRUE(ej.at("extension_id").is_null());
@@ -149,8 +152,10 @@ TEST_F(DiagnosisResults, APresetsResultsAreDiagnosedAndExtendTheModel) {
 
 TEST_F(DiagnosisResults, ARefitOnLandingKeepsTheExtendedForm) {
   store_results(48, 5);
-  ASSERT_EQ(call("POST", "/v1/model/extend", R"({"results":"quick","preset":"quick"})").status,
-            201);
+  ASSERT_EQ(
+      call("POST", "/v1/model/extend", R"({"results":"quick","preset":"quick","baseline":"refit"})")
+          .status,
+      201);
   const auto extended = models_.get("quick");
   store_results(40, 6);  // more results land
   service::RefitLoop refits(*store_, models_, 8);

@@ -1,7 +1,9 @@
 // The closed-loop routes without sockets: datasets stored only when valid, the diagnosis of a
 // stored dataset, and an extension stored with its before/after figures and installed as the
 // preset's model version; a diagnosis beyond the cost limits refused before any fit, and one
-// whose request is stopped answered 503.
+// whose request is stopped answered 503. The effect tracing here runs against the base form refit
+// to the data (baseline=refit): the default baseline, the serving model held fixed, is
+// tests/api/diagnosis_serving_test.cpp's.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -82,7 +84,7 @@ std::string two_effect_csv(bool outliers) {
 
 TEST_F(DiagnosisRoutes, SeveralEffectsAreDiagnosedAndExtended) {
   ASSERT_EQ(post_csv("two", two_effect_csv(false)).status, 201);
-  const Response d = call("GET", "/v1/diagnosis?dataset=two");
+  const Response d = call("GET", "/v1/diagnosis?dataset=two&baseline=refit");
   ASSERT_EQ(d.status, 200) << d.body;
   const json dj = json::parse(d.body);
   ASSERT_EQ(dj.at("effects").size(), 2u) << dj.at("verdict");
@@ -99,7 +101,8 @@ TEST_F(DiagnosisRoutes, SeveralEffectsAreDiagnosedAndExtended) {
   EXPECT_TRUE(dj["outliers"].empty());
   EXPECT_EQ(dj["model"]["form"]["terms"].size(), 2u);
 
-  const Response e = call("POST", "/v1/model/extend", R"({"dataset":"two","preset":"quick"})");
+  const Response e =
+      call("POST", "/v1/model/extend", R"({"dataset":"two","preset":"quick","baseline":"refit"})");
   ASSERT_EQ(e.status, 201) << e.body;
   EXPECT_EQ(json::parse(e.body).at("effects").size(), 2u);
   EXPECT_EQ(models_.get("quick")->model.form.terms.size(), 2u);
@@ -112,12 +115,13 @@ TEST_F(DiagnosisRoutes, SeveralEffectsAreDiagnosedAndExtended) {
 
 TEST_F(DiagnosisRoutes, OutliersAreListedAndExcludedOnRequest) {
   ASSERT_EQ(post_csv("gross", two_effect_csv(true)).status, 201);
-  const json all = json::parse(call("GET", "/v1/diagnosis?dataset=gross").body);
+  const json all = json::parse(call("GET", "/v1/diagnosis?dataset=gross&baseline=refit").body);
   std::vector<int> rows;
   for (const auto& o : all.at("outliers")) rows.push_back(o.at("row").get<int>());
   EXPECT_EQ(rows, (std::vector<int>{10, 20, 30})) << all.at("verdict");
   EXPECT_TRUE(all.at("excluded_rows").empty());
-  const Response ex = call("GET", "/v1/diagnosis?dataset=gross&exclude_outliers=true");
+  const Response ex =
+      call("GET", "/v1/diagnosis?dataset=gross&baseline=refit&exclude_outliers=true");
   ASSERT_EQ(ex.status, 200) << ex.body;
   const json clean = json::parse(ex.body);
   EXPECT_EQ(clean.at("excluded_rows"), json::array({10, 20, 30}));
@@ -127,8 +131,8 @@ TEST_F(DiagnosisRoutes, OutliersAreListedAndExcludedOnRequest) {
   EXPECT_EQ(
       call("POST", "/v1/model/extend", R"({"dataset":"gross","exclude_outliers":"yes"})").status,
       400);
-  const Response e =
-      call("POST", "/v1/model/extend", R"({"dataset":"gross","exclude_outliers":true})");
+  const Response e = call("POST", "/v1/model/extend",
+                          R"({"dataset":"gross","baseline":"refit","exclude_outliers":true})");
   ASSERT_EQ(e.status, 201) << e.body;
   EXPECT_EQ(json::parse(e.body).at("excluded_rows"), json::array({10, 20, 30}));
 }
@@ -172,7 +176,7 @@ TEST_F(DiagnosisRoutes, OneDatasetsRowsComeColumnByColumn) {
 
 TEST_F(DiagnosisRoutes, DiagnosisAndExtension) {
   ASSERT_EQ(post_csv("plant", humid_csv()).status, 201);
-  const Response d = call("GET", "/v1/diagnosis?dataset=plant");
+  const Response d = call("GET", "/v1/diagnosis?dataset=plant&baseline=refit");
   ASSERT_EQ(d.status, 200) << d.body;
   const json dj = json::parse(d.body);
   ASSERT_FALSE(dj.at("effect").is_null()) << dj.at("verdict");
@@ -182,7 +186,8 @@ TEST_F(DiagnosisRoutes, DiagnosisAndExtension) {
   EXPECT_EQ(call("GET", "/v1/diagnosis?dataset=nope").status, 404);
   EXPECT_EQ(call("GET", "/v1/diagnosis?dataset=plant&baseline=magic").status, 422);
 
-  const Response e = call("POST", "/v1/model/extend", R"({"dataset":"plant","preset":"quick"})");
+  const Response e = call("POST", "/v1/model/extend",
+                          R"({"dataset":"plant","preset":"quick","baseline":"refit"})");
   ASSERT_EQ(e.status, 201) << e.body;
   const json ej = json::parse(e.body);
   const auto active = models_.get("quick");
@@ -200,7 +205,8 @@ TEST_F(DiagnosisRoutes, DiagnosisAndExtension) {
 TEST_F(DiagnosisRoutes, CalibrationWithACovariateModelReadsTheCovariate) {
   // Issue 30 item 5: calibrating against a model with a covariate term answered 500.
   ASSERT_EQ(post_csv("plant", humid_csv()).status, 201);
-  const Response e = call("POST", "/v1/model/extend", R"({"dataset":"plant","preset":"quick"})");
+  const Response e = call("POST", "/v1/model/extend",
+                          R"({"dataset":"plant","preset":"quick","baseline":"refit"})");
   ASSERT_EQ(e.status, 201) << e.body;
   const auto version = json::parse(e.body).at("model_version").get<std::int64_t>();
   const std::string without = R"({"preset":"quick","measurements":[{"rpm":5,"aor_deg":37.3},
@@ -236,8 +242,10 @@ TEST_F(DiagnosisRoutes, NoEffectStoresNoVersion) {
                      "10,0.8,0.35,37.94,1.4\n20,0.8,0.35,40.28,0.67\n30,0.8,0.35,42.71,0.91\n")
                 .status,
             201);
-  const Response e = call("POST", "/v1/model/extend", R"({"dataset":"t4"})");
+  // Nothing to adopt: no effect, and the refit it could adopt instead is turned down.
+  const Response e = call("POST", "/v1/model/extend", R"({"dataset":"t4","allow_refit":false})");
   EXPECT_EQ(e.status, 422) << e.body;
+  EXPECT_EQ(error_of(e).at("code"), "no_effect");
   EXPECT_TRUE(store_->model_versions().list("").empty());
   EXPECT_EQ(models_.get("paper")->version, 0);
 }
@@ -269,7 +277,7 @@ std::string wide_csv(int rows, int covariates) {
 TEST_F(DiagnosisRoutes, AWideDiagnosisIsRefusedBeforeAnyFitNamingTheLimit) {
   ASSERT_EQ(post_csv("wide", wide_csv(40, 80)).status, 201);
   const auto started = std::chrono::steady_clock::now();
-  const Response d = call("GET", "/v1/diagnosis?dataset=wide");
+  const Response d = call("GET", "/v1/diagnosis?dataset=wide&baseline=refit");
   // 0.04 s in a release build; the old code took 8 s there. The bound leaves room for sanitizers.
   EXPECT_LT(std::chrono::steady_clock::now() - started, 2s);
   ASSERT_EQ(d.status, 422) << d.body;
@@ -281,7 +289,7 @@ TEST_F(DiagnosisRoutes, AWideDiagnosisIsRefusedBeforeAnyFitNamingTheLimit) {
   EXPECT_NE(message.find(std::to_string(kMaxDiagnosisTests) + " tests"), std::string::npos);
   EXPECT_NE(message.find(std::to_string(kMaxDiagnosisRowFits) + " row-fits"), std::string::npos);
 
-  const Response e = call("POST", "/v1/model/extend", R"({"dataset":"wide"})");
+  const Response e = call("POST", "/v1/model/extend", R"({"dataset":"wide","baseline":"refit"})");
   EXPECT_EQ(e.status, 422) << e.body;
   EXPECT_EQ(error_of(e).at("code"), "too_costly");
   EXPECT_TRUE(store_->model_versions().list("").empty());
