@@ -313,7 +313,8 @@ nlohmann::json sweep_body_schema() {
       // The preset, at the top or in base: a sweep, like a job, never silently gets one.
       {"anyOf",
        {{{"required", {"preset"}}},
-        {{"required", {"base"}}, {"properties", {{"base", {{"required", {"preset"}}}}}}}}},
+        {{"required", {"base"}},
+         {"properties", {{"base", {{"type", "object"}, {"required", {"preset"}}}}}}}}},
       {"oneOf",
        {{{"required", {"grid"}},
          {"properties",

@@ -64,12 +64,20 @@ def main():
                                  "points": points})
     assert batch["model_version"] == version
     print(f"{len(points)} candidates (model version {batch['model_version']}):")
+    predicted = []
     for p, answer in zip(points, batch["predictions"]):
+        if "error" in answer:  # a point the model cannot answer carries its own error
+            print(f"  mu_s {p['mu_s']:.4f} mu_r {p['mu_r']:.4f} rpm {p['rpm']:.6f}: "
+                  f"no prediction ({answer['error']['code']}: {answer['error']['message']})")
+            continue
         low, high = answer["pi95_deg"]
         print(f"  mu_s {p['mu_s']:.4f} mu_r {p['mu_r']:.4f} rpm {p['rpm']:.6f}: "
               f"AoR {answer['aor_deg']:.6f} deg (95% PI {low:.3f}..{high:.3f})")
-    best, answer = min(zip(points, batch["predictions"]),
-                       key=lambda pa: abs(pa[1]["aor_deg"] - args.target_aor))
+        predicted.append((p, answer))
+    if not predicted:
+        print("no candidate could be predicted")
+        return 1
+    best, answer = min(predicted, key=lambda pa: abs(pa[1]["aor_deg"] - args.target_aor))
     print(f"closest to {args.target_aor:.4f} deg: mu_s {best['mu_s']:.4f} mu_r {best['mu_r']:.4f} "
           f"rpm {best['rpm']:.6f}, AoR {answer['aor_deg']:.6f} deg")
     return 0

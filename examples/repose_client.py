@@ -126,28 +126,36 @@ class Client:
     def post_calibrate(self, body):
         """Friction locus and chosen (mu_s, mu_r) from AoR measured at several speeds.
 
-        model_version pins the answer to one stored version (0: the paper model), so a search sees
-        one model while refits land; without it the preset's current model answers.
+        The measurements come as a list (in the drum of drum_diameter_m, default the preset's) or
+        as a stored dataset's name (each row in its own drum); exactly one of the two.
+        model_version pins the model (0: the paper model). warnings says what makes the result
+        weak: a single measurement leaves dof 0, so nothing tests it.
 
         POST /v1/calibrate
 
         Args:
             body: the request body, as
                 application/json (dict): a JSON object
+                    dataset (str matching ^[A-Za-z0-9._-]{1,64}$): a stored measured dataset (POST
+                        /v1/measurements) to calibrate from instead of measurements: its rows'
+                        speed, aor_deg, aor_sd_deg (default 0.5 when it has none), drum_diameter_m
+                        and covariates; its mu_s and mu_r are what is found, not read
                     drum_diameter_m (float in [0.01, 10]): drum diameter, m; default the preset's
                         drum (paper 0.14, quick 0.14, coarse 0.14, tiny 0.08)
-                    measurements (list[dict], at most 10000 items, required): AoR measured at drum
-                        speeds, in the drum of drum_diameter_m
+                    measurements (list[dict], at most 10000 items): AoR measured at drum speeds, in
+                        the drum of drum_diameter_m
                     model_version (int in [0, 9007199254740992]): answer with this stored version
                         (0: the paper model) instead of the preset's current one; 404 when unknown
                     preset (str, one of "paper", "quick", "coarse", "tiny", default "paper"): the
                         fidelity whose current model answers
                     prior_mu_s (float in [0.05, 1], default 0.8): the sliding friction to choose on
-                        the locus
+                        the locus, inside the searched mu_s range (as `repose calibrate
+                        --prior-mu-s`)
 
         Returns:
-            Calibration (dict): chi2_min, chosen, dof, found, friction_factor, friction_factor_se,
-                identifiability, locus, model_version, n, preset, prior_on_locus, separable
+            Calibration (dict): chi2_min, chosen, dataset, dof, found, friction_factor,
+                friction_factor_se, identifiability, locus, model_version, n, preset,
+                prior_on_locus, separable, warnings
 
         Raises:
             ApiError: 400, 403, 404, 413, 415, 422, or any other error status
@@ -159,9 +167,13 @@ class Client:
         """Residual diagnosis of a stored dataset: the effects the model lacks, accepted one at a
         time, what remains, and outlying rows.
 
-        Refused with 422 too_costly (field dataset) before any fit when the dataset would need more
-        than 2500 candidate tests or 250000 row-fits (rows x (tests + rows)). Stops when its client
-        closes the connection; answers 503 cancelled when the server stops first.
+        By default against the model the preset answers predictions with (baseline current). Every
+        answer compares the data with that serving model (serving: its version, error and a refit
+        of its free parameters) and says what to do next in words, with the request that does it
+        (next_step: extend, refit, calibrate or none). Refused with 422 too_costly (field dataset)
+        before any fit when the dataset would need more than 2500 candidate tests or 250000
+        row-fits (rows x (tests + rows)). Stops when its client closes the connection; answers 503
+        cancelled when the server stops first.
 
         GET /v1/diagnosis
 
@@ -169,9 +181,11 @@ class Client:
             dataset (str): a stored dataset's name (this or results is required)
             results (str, one of "paper", "quick", "coarse", "tiny"): diagnose the stored results
                 of this preset instead of a dataset: the model's own simulations as the data
-            baseline (str, one of "refit", "current", "paper", "paper-table4", default "refit"):
-                the model the residuals are taken from: refit (the base form refit to the data),
-                current (the preset's answering model), or a reference model held fixed
+            baseline (str, one of "current", "refit", "paper", "paper-table4", default "current"):
+                the model the residuals are taken from: current (default: the model the preset
+                answers predictions with, held fixed), refit (the base form refit to the data), or
+                a reference model held fixed. Every answer also compares the data with the serving
+                model (serving) whatever the baseline
             preset (str, one of "paper", "quick", "coarse", "tiny", default "paper"): the preset
                 `current` means, and the one an extension is stored for
             alpha (float in [1e-09, 0.5], default 0.01): family-wise false-discovery probability
@@ -181,8 +195,8 @@ class Client:
 
         Returns:
             Diagnosis (dict): after, baseline, baseline_free, before, candidates, criteria,
-                dataset, effect, effects, excluded_rows, model, n, outliers, remaining, results,
-                skipped_constant, steps, verdict
+                dataset, effect, effects, excluded_rows, model, n, next_step, outliers, remaining,
+                results, serving, skipped_constant, steps, verdict
 
         Raises:
             ApiError: 400, 403, 404, 422, 503, or any other error status
@@ -246,9 +260,10 @@ class Client:
     def post_jobs(self, body):
         """Queue a drum run: a preset plus spec overrides.
 
-        202 with the new job; 200 with the existing job when an identical resolved spec was posted
-        before ("force": true queues it again). A run that may cost more particle-steps than the
-        server's --max-job-particle-steps is refused (422 too_costly).
+        preset is required (400 bad_request listing every preset with its cost): a job never
+        silently gets a fidelity. 202 with the new job; 200 with the existing job when an identical
+        resolved spec was posted before ("force": true queues it again). A run that may cost more
+        particle-steps than the server's --max-job-particle-steps is refused (422 too_costly).
 
         POST /v1/jobs
 
@@ -265,7 +280,7 @@ class Client:
                         values: paper inf, quick inf, coarse inf, tiny inf
                     cylinder_mu_s (float in [0, 10] or "inf"): a number, or "inf" (no slip). Preset
                         values: paper inf, quick inf, coarse inf, tiny inf
-                    drum_diameter_m (float in (0.01, 2]): Preset values: paper 0.14, quick 0.14,
+                    drum_diameter_m (float in [0.01, 10]): Preset values: paper 0.14, quick 0.14,
                         coarse 0.14, tiny 0.08
                     drum_length_m (float in (0.002, 2]): Preset values: paper 0.18, quick 0.027138,
                         coarse 0.0289472, tiny 0.02
@@ -303,8 +318,15 @@ class Client:
                     periodic_axial (bool)
                     poisson_ratio (float in [0, 0.499]): Preset values: paper 0.4, quick 0.4,
                         coarse 0.4, tiny 0.4
-                    preset (str, one of "paper", "quick", "coarse", "tiny", default "quick"): the
-                        fidelity whose values every field not given takes
+                    preset (str, one of "paper", "quick", "coarse", "tiny", required): the fidelity
+                        whose values every field not given takes; required (no default: a job names
+                        what it costs): paper (0.14 m drum, about 25835 particles, at most 3.7e+10
+                        particle-steps: about 62 min on one core at 1e+07 particle-steps/s); quick
+                        (0.14 m drum, about 3895 particles, at most 1e+10 particle-steps: about 17
+                        min on one core at 1e+07 particle-steps/s); coarse (0.14 m drum, about 1014
+                        particles, at most 1.2e+09 particle-steps: about 117 s on one core at 1e+07
+                        particle-steps/s); tiny (0.08 m drum, about 229 particles, at most 3.5e+07
+                        particle-steps: about 4 s on one core at 1e+07 particle-steps/s)
                     psd (list[dict], at most 100 items): particle size distribution: cumulative
                         volume fraction (0-1) at each diameter, both increasing
                     psd_scale (float in (0, 100]): Preset values: paper 5, quick 5, coarse 8, tiny
@@ -460,8 +482,8 @@ class Client:
                 names it in its own name field)
             body: the request body, as
                 application/json (dict): a JSON object
-                    drum_diameter_m (float in [0.001, 10], default 0.14): drum diameter of every
-                        row without such a column, m
+                    drum_diameter_m (float in [0.01, 10], default 0.14): drum diameter of every row
+                        without such a column, m
                     mu_r (float in [0, 10]): rolling friction of every row without a mu_r column
                     mu_s (float in [0, 10]): sliding friction of every row without a mu_s column
                     name (str matching ^[A-Za-z0-9._-]{1,64}$, required): the dataset's name
@@ -501,8 +523,13 @@ class Client:
         return self._call("GET", f"/v1/measurements/{int(name)}")
 
     def get_model(self, *, preset=None, model_version=None):
-        """The model answering predictions: version, form, coefficients, stderr, chi2_dof, n,
-        domain, fitted_at.
+        """The model answering predictions for a preset: version, form, coefficients, stderr,
+        chi2_dof, n, domain, fitted_at.
+
+        preset is the preset asked for (default paper); fitted_preset the one the version was
+        fitted for (null for version 0, the paper reference model, which answers for every preset
+        without a fit of its own); served_by says which in words. n, chi2_dof and fitted_at are the
+        version's, as GET /v1/model/versions lists them.
 
         GET /v1/model
 
@@ -514,9 +541,9 @@ class Client:
 
         Returns:
             Model (dict): at_bound, chi2, chi2_dof, coefficients, converged, covariance, dof,
-                domain, error_model, fill_sd_deg, fitted_at, fixed, form, iterations, message,
-                model, n, preset, prior, provenance, regularised, requested_preset,
-                residual_sd_deg, rmse_deg, stderr, stderr_scaled, version, weighted
+                domain, error_model, fill_sd_deg, fitted_at, fitted_preset, fixed, form,
+                iterations, message, model, n, preset, prior, provenance, reference, regularised,
+                residual_sd_deg, rmse_deg, served_by, stderr, stderr_scaled, version, weighted
 
         Raises:
             ApiError: 400, 403, 404, 422, or any other error status
@@ -527,8 +554,12 @@ class Client:
     def post_model_extend(self, body):
         """Turn the accepted effects of a dataset into a new model version of the preset.
 
-        422 no_effect when no effect is clearly supported (nothing is stored then). Refused with
-        422 too_costly (field dataset) before any fit when the dataset would need more than 2500
+        The accepted effects become the new version (adopted: effects). When none is accepted, a
+        refit of the serving model's free parameters to the data that predicts better by
+        cross-validation (by min_cv_gain) becomes it instead (adopted: refit; unless allow_refit is
+        false); its note says that the preset's next refit to simulation results replaces it. 422
+        no_effect when there is nothing to adopt (nothing is stored then). Refused with 422
+        too_costly (field dataset) before any fit when the dataset would need more than 2500
         candidate tests or 250000 row-fits (rows x (tests + rows)). Stops when its client closes
         the connection; answers 503 cancelled when the server stops first.
 
@@ -537,12 +568,16 @@ class Client:
         Args:
             body: the request body, as
                 application/json (dict): a JSON object
+                    allow_refit (bool, default true): when no effect is accepted, adopt a refit of
+                        the serving model's free parameters to the data if it predicts better by
+                        cross-validation (false: 422 no_effect instead)
                     alpha (float in [1e-09, 0.5], default 0.01): family-wise false-discovery
                         probability
-                    baseline (str, one of "refit", "current", "paper", "paper-table4", default
-                        "refit"): the model the residuals are taken from: refit (the base form
-                        refit to the data), current (the preset's answering model), or a reference
-                        model held fixed
+                    baseline (str, one of "current", "refit", "paper", "paper-table4", default
+                        "current"): the model the residuals are taken from: current (default: the
+                        model the preset answers predictions with, held fixed), refit (the base
+                        form refit to the data), or a reference model held fixed. Every answer also
+                        compares the data with the serving model (serving) whatever the baseline
                     dataset (str): a stored dataset's name (this or results is required)
                     exclude_outliers (bool, default false): diagnose again without the rows whose
                         residual from the final model lies beyond 4 robust standard deviations
@@ -554,8 +589,9 @@ class Client:
                         the data
 
         Returns:
-            Extension (dict): after, baseline, before, dataset, effect, effects, excluded_rows,
-                extension_id, model, model_version, outliers, preset, remaining, results
+            Extension (dict): adopted, after, baseline, before, dataset, effect, effects,
+                excluded_rows, extension_id, model, model_version, note, outliers, preset,
+                remaining, results, serving
 
         Raises:
             ApiError: 400, 401, 403, 404, 413, 415, 422, 503, or any other error status
@@ -580,22 +616,24 @@ class Client:
         query = {"preset": preset}
         return self._call("GET", "/v1/model/versions", query=query)
 
-    def get_predict(self, mu_s, mu_r, rpm, *, diameter_m=None, preset=None, model_version=None,
-                    covariates=None):
+    def get_predict(self, mu_s, mu_r, rpm, *, drum_diameter_m=None, preset=None,
+                    model_version=None, covariates=None):
         """Predicted dynamic AoR with its 95 % intervals (mean and new observation).
 
         model_version pins the answer to one stored version (0: the paper model), so a search sees
-        one model while refits land; without it the preset's current model answers. At or above the
-        critical speed (Fr >= 1) the answer is 422 not_physical.
+        one model while refits land; without it the preset's current model answers. Numbers are the
+        shortest decimals that read back exactly, in GET and POST alike. At or above the critical
+        speed (Fr >= 1) the answer is 422 not_physical. outside_domain names the inputs outside the
+        model's fitted domain (GET /v1/model domain) when extrapolation is true.
 
         GET /v1/predict
 
         Args:
-            mu_s (float in [0, 2], required): sliding friction coefficient
-            mu_r (float in [0, 2], required): rolling friction coefficient
+            mu_s (float in [0, 10], required): sliding friction coefficient
+            mu_r (float in [0, 10], required): rolling friction coefficient
             rpm (float in [0.1, 200], required): drum speed, rpm
-            diameter_m (float in [0.01, 10]): drum diameter, m; default the preset's drum (paper
-                0.14, quick 0.14, coarse 0.14, tiny 0.08)
+            drum_diameter_m (float in [0.01, 10]): drum diameter, m; default the preset's drum
+                (paper 0.14, quick 0.14, coarse 0.14, tiny 0.08)
             preset (str, one of "paper", "quick", "coarse", "tiny", default "paper"): the fidelity
                 whose current model answers
             model_version (int in [0, 9007199254740992]): answer with this stored version (0: the
@@ -606,7 +644,7 @@ class Client:
 
         Returns:
             Prediction (dict): aor_deg, ci95_deg, drum_diameter_m, extrapolation, froude,
-                model_version, pi95_deg, preset, se_mean_deg
+                model_version, outside_domain, pi95_deg, preset, se_mean_deg
 
         Raises:
             ApiError: 400, 403, 404, 422, or any other error status
@@ -615,7 +653,7 @@ class Client:
             "mu_s": mu_s,
             "mu_r": mu_r,
             "rpm": rpm,
-            "diameter_m": diameter_m,
+            "drum_diameter_m": drum_diameter_m,
             "preset": preset,
             "model_version": model_version,
             **(covariates or {}),
@@ -623,11 +661,17 @@ class Client:
         return self._call("GET", "/v1/predict", query=query)
 
     def post_predict(self, body):
-        """Batch prediction, answered in order by one model version.
+        """Batch prediction, answered point by point, in order, by one model version.
 
         model_version pins the answer to one stored version (0: the paper model), so a search sees
-        one model while refits land; without it the preset's current model answers. At most 10000
-        points.
+        one model while refits land; without it the preset's current model answers. Numbers are the
+        shortest decimals that read back exactly, in GET and POST alike. At most 10000 points. A
+        point whose values cannot be predicted (a value missing, not a number or out of range: 400
+        bad_request or 422 out_of_range; Fr >= 1: 422 not_physical) answers {"error": {code,
+        message, field}} in its place, field naming it as points[i].x, and the others their
+        predictions: the answer is 200 with n_failed counting them. A request malformed as a whole
+        (not an object, points not an array or too long, a point not an object or with an unknown
+        key, an unknown preset or version) is refused whole with its 400, 404 or 422.
 
         POST /v1/predict
 
@@ -642,30 +686,31 @@ class Client:
                         fidelity whose current model answers
 
         Returns:
-            BatchPrediction (dict): model_version, predictions, preset
+            BatchPrediction (dict): model_version, n, n_failed, predictions, preset
 
         Raises:
             ApiError: 400, 403, 404, 413, 415, 422, or any other error status
         """
         return self._call("POST", "/v1/predict", body=body, content_type='application/json')
 
-    def get_predict_rpm(self, mu_s, mu_r, aor_deg, *, diameter_m=None, extrapolate=None,
+    def get_predict_rpm(self, mu_s, mu_r, aor_deg, *, drum_diameter_m=None, extrapolate=None,
                         preset=None, model_version=None, covariates=None):
         """Drum speed giving a target AoR at given frictions.
 
         model_version pins the answer to one stored version (0: the paper model), so a search sees
-        one model while refits land; without it the preset's current model answers. Searches the
-        model's fitted Froude domain unless extrapolate=true; an unreachable target answers 200
-        with reachable false.
+        one model while refits land; without it the preset's current model answers. Numbers are the
+        shortest decimals that read back exactly, in GET and POST alike. Searches the model's
+        fitted Froude domain unless extrapolate=true; an unreachable target answers 200 with
+        reachable false.
 
         GET /v1/predict/rpm
 
         Args:
-            mu_s (float in [0, 2], required): sliding friction coefficient
-            mu_r (float in [0, 2], required): rolling friction coefficient
-            aor_deg (float in [0, 90], required): dynamic angle of repose, deg
-            diameter_m (float in [0.01, 10]): drum diameter, m; default the preset's drum (paper
-                0.14, quick 0.14, coarse 0.14, tiny 0.08)
+            mu_s (float in [0, 10], required): sliding friction coefficient
+            mu_r (float in [0, 10], required): rolling friction coefficient
+            aor_deg (float > 0, required): dynamic angle of repose, deg
+            drum_diameter_m (float in [0.01, 10]): drum diameter, m; default the preset's drum
+                (paper 0.14, quick 0.14, coarse 0.14, tiny 0.08)
             extrapolate (bool, default false): search every speed below the critical one (0 < Fr <
                 1), not only the model's fitted Froude domain
             preset (str, one of "paper", "quick", "coarse", "tiny", default "paper"): the fidelity
@@ -687,7 +732,7 @@ class Client:
             "mu_s": mu_s,
             "mu_r": mu_r,
             "aor_deg": aor_deg,
-            "diameter_m": diameter_m,
+            "drum_diameter_m": drum_diameter_m,
             "extrapolate": extrapolate,
             "preset": preset,
             "model_version": model_version,
@@ -736,7 +781,7 @@ class Client:
             body: the request body, as
                 text/csv (str): A header row, then one row per observation. Columns: rpm [0.1, 200]
                     or froude [0.0001, 1) (one is required; both must agree), mu_s [0, 10], mu_r
-                    [0, 10], aor_deg (0, 90) (all required), aor_sd_deg [0.01, 90] (optional),
+                    [0, 10], aor_deg (0, 90) (all required), aor_sd_deg [0.01, 45] (optional),
                     drum_diameter_m [0.01, 10] (optional, default 0.14). Every other numeric column
                     is a covariate; text columns (e.g. source, preset) are ignored.
 
@@ -774,8 +819,15 @@ class Client:
                     grid (dict): every combination becomes a job, at most 2000 in all
                     n (int in [1, 2000]): points to draw (not for paper-grid)
                     points (list[dict]): each point becomes a job, in this order; at most 2000
-                    preset (str, one of "paper", "quick", "coarse", "tiny", default "quick"): the
-                        fidelity whose values every field not given takes
+                    preset (str, one of "paper", "quick", "coarse", "tiny"): the fidelity whose
+                        values every field not given takes; required (no default: a job names what
+                        it costs): paper (0.14 m drum, about 25835 particles, at most 3.7e+10
+                        particle-steps: about 62 min on one core at 1e+07 particle-steps/s); quick
+                        (0.14 m drum, about 3895 particles, at most 1e+10 particle-steps: about 17
+                        min on one core at 1e+07 particle-steps/s); coarse (0.14 m drum, about 1014
+                        particles, at most 1.2e+09 particle-steps: about 117 s on one core at 1e+07
+                        particle-steps/s); tiny (0.08 m drum, about 229 particles, at most 3.5e+07
+                        particle-steps: about 4 s on one core at 1e+07 particle-steps/s)
                     seed (int in [0, 1000000000000000000], default 1): seed of the design's sampler
                     warm_start (bool, default false): every job warm-starts (see Job.warm_start),
                         and the points are queued as a nearest-neighbour chain so that each can

@@ -6,3 +6,9 @@ add_test(NAME readme_curl_session
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/curl_session.py
                  $<TARGET_FILE:repose>)
 set_tests_properties(readme_curl_session PROPERTIES LABELS slow TIMEOUT 600)
+# Issue 34 at the command line: run needs a preset, the flags' ranges and range messages are the
+# API's, and a one-measurement calibration warns.
+add_test(NAME cli_inputs
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_inputs_test.py
+                 $<TARGET_FILE:repose>)
+set_tests_properties(cli_inputs PROPERTIES LABELS slow TIMEOUT 120)

@@ -186,7 +186,10 @@ async function call(method, target, expected, options = {}) {
   conforms(content.schema, value, `${what} (${media} body)`);
   if (answer.status < 300 && op) {
     checkQuery(op, target, `${method} ${target}`);
-    if (options.body !== undefined) {
+    // A batch prediction answers a point it refuses with that point's error (n_failed counts
+    // them), so its body may break the point schema although the answer is a 200.
+    const refusedPoints = media === "application/json" && value?.n_failed > 0;
+    if (options.body !== undefined && !refusedPoints) {
       const bodySchema = op.requestBody?.content?.[options.type ?? "application/json"]?.schema;
       if (!bodySchema) fail(`${what}: request body type not documented`);
       else {
@@ -226,6 +229,8 @@ const tiny = { preset: "tiny", mu_s: 0.5, mu_r: 0.1, rpm: 20 };
 const job = (await call("POST", "/v1/jobs", 202, json(tiny))).json;
 const jobId = job?.id ?? 1;
 await call("POST", "/v1/jobs", 200, json(tiny));
+await call("POST", "/v1/jobs", 400, json({ mu_s: 0.5 }));  // no preset: listed with their cost
+rejects("POST", "/v1/jobs", { mu_s: 0.5 });
 await call("POST", "/v1/jobs", 422, json({ ...tiny, rpm: 0 }));
 rejects("POST", "/v1/jobs", { ...tiny, rpm: 0 });
 await call("POST", "/v1/jobs", 400, json({ ...tiny, bogus: 1 }));
@@ -308,14 +313,22 @@ await call("GET", "/v1/predict?mu_r=0.35&rpm=20", 400);
 await call("GET", "/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20&model_version=999999", 404);
 const points = [
   { mu_s: 0.5, mu_r: 0.1, rpm: 20 },
-  { mu_s: 0.8, mu_r: 0.35, rpm: 10, diameter_m: 0.2 },
+  { mu_s: 0.8, mu_r: 0.35, rpm: 10, drum_diameter_m: 0.2 },
 ];
 await call("POST", "/v1/predict", 200, json({ points }));
 await call("POST", "/v1/predict", 200, json({ preset: "quick", model_version: 0, points }));
 const tooMany = { points: Array(limits.max_batch_points + 1).fill(points[0]) };
 await call("POST", "/v1/predict", 422, json(tooMany));
 rejects("POST", "/v1/predict", tooMany);
-await call("POST", "/v1/predict", 400, json({ points: [{ mu_s: 0.5 }] }));
+// A point it cannot predict carries its error, the others their predictions (a 200).
+const partial = (await call("POST", "/v1/predict", 200,
+  json({ points: [{ mu_s: 0.5 }, points[0], { mu_s: 0, mu_r: 0, rpm: 200, drum_diameter_m: 10 }] }))).json;
+if (partial && (partial.n_failed !== 2 || partial.predictions[0].error?.field !== "points[0].rpm" ||
+                partial.predictions[2].error?.code !== "not_physical" ||
+                typeof partial.predictions[1].aor_deg !== "number"))
+  fail(`POST /v1/predict: per-point errors expected, got ${JSON.stringify(partial)}`);
+await call("POST", "/v1/predict", 400, json({ points: [5] }));
+await call("POST", "/v1/predict", 400, json({ points: [{ ...points[0], diameter_m: 0.2 }] }));
 await call("GET", "/v1/predict/rpm?mu_s=0.8&mu_r=0.35&aor_deg=40", 200);
 await call("GET", "/v1/predict/rpm?mu_s=0.8&mu_r=0.35&aor_deg=60&extrapolate=true", 200);
 await call("GET", "/v1/predict/rpm?mu_s=0.8&mu_r=0.35&aor_deg=85", 200);
@@ -327,6 +340,7 @@ await call("POST", "/v1/calibrate", 200, json({ measurements: measured, prior_mu
 await call("POST", "/v1/calibrate", 400, json({ measurements: [] }));
 rejects("POST", "/v1/calibrate", { measurements: [] });
 await call("POST", "/v1/calibrate", 422, json({ measurements: measured, prior_mu_s: 3 }));
+await call("POST", "/v1/calibrate", 200, json({ measurements: measured.slice(0, 1) }));  // warns
 
 // The closed loop: a dataset whose AoR rises 4 % over the humidity range, and one without any
 // effect to find.
@@ -361,9 +375,14 @@ await call("POST", "/v1/measurements", 201, json({ name: "plant2", mu_s: 0.8, mu
 await call("GET", "/v1/diagnosis?dataset=plant2", 200);
 await call("GET", "/v1/diagnosis?dataset=plant2&exclude_outliers=true", 200);
 await call("GET", "/v1/diagnosis?dataset=plant2&exclude_outliers=maybe", 400);
-const extend = json({ dataset: "plant", preset: "tiny" });
+await call("POST", "/v1/calibrate", 200, json({ dataset: "flat" }));
+await call("POST", "/v1/calibrate", 404, json({ dataset: "nope" }));
+await call("POST", "/v1/calibrate", 400, json({ dataset: "flat", measurements: measured }));
+const extend = json({ dataset: "plant", preset: "tiny", baseline: "refit" });
 const extension = (await call("POST", "/v1/model/extend", 201, extend)).json;
-await call("POST", "/v1/model/extend", 422, json({ dataset: "flat" }));
+await call("POST", "/v1/model/extend", 422, json({ dataset: "flat", allow_refit: false }));
+// No effect in Table 4, but a refit of a and b predicts better: adopted as a version of coarse.
+await call("POST", "/v1/model/extend", 201, json({ dataset: "flat", preset: "coarse" }));
 await call("POST", "/v1/model/extend", 404, json({ dataset: "nope" }));
 if (extension) {
   // The extended model reads humidity_pct: the covariate parameter of the predict routes.

@@ -98,11 +98,11 @@ def check_errors(url, failures):
     from repose_client import ApiError, Client  # noqa: E402
     client = Client(url)
     try:
-        client.get_predict(5.0, 0.35, 20)
-        failures.append("mu_s 5 was not refused")
+        client.get_predict(11.0, 0.35, 20)
+        failures.append("mu_s 11 was not refused")
     except ApiError as e:
         if (e.status, e.code, e.field) != (422, "out_of_range", "mu_s"):
-            failures.append(f"mu_s 5: {e.status} {e.code} {e.field}")
+            failures.append(f"mu_s 11: {e.status} {e.code} {e.field}")
     if not client.get_results(format="csv").startswith("source,preset,rpm,"):
         failures.append("GET /v1/results?format=csv did not answer CSV text")
     print("client errors: ApiError carries status, code and field")

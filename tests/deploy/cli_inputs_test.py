@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""Issue 34 at the command line: `repose run` without a preset is refused listing the presets
+and their cost (it ran a 9-minute quick job), the CLI's ranges and range messages are the
+API's (quantities/input_ranges.hpp: mu_s up to 10, was 2 in `repose predict`), the drum is
+--drum-diameter-m (--diameter-m kept as a deprecated alias), and a calibration from one
+measurement warns that nothing tests it. Usage: cli_inputs_test.py path/to/repose"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def run(repose, *args):
+    return subprocess.run([repose, *args], capture_output=True, text=True, timeout=120)
+
+
+def main():
+    repose = sys.argv[1]
+    failures = []
+
+    def check(ok, what, result=None):
+        if not ok:
+            detail = "" if result is None else f" (exit {result.returncode}: {result.stderr.strip()}"\
+                                                 f"{result.stdout.strip()[:300]})"
+            failures.append(what + detail)
+
+    with tempfile.TemporaryDirectory() as tmp:
+        r = run(repose, "run", "--mu-s", "0.5", "--bed-cache", os.path.join(tmp, "beds"))
+        check(r.returncode != 0, "run without a preset must fail", r)
+        check("--preset is required" in r.stderr, "run names --preset", r)
+        for preset in ("paper", "quick", "coarse", "tiny"):
+            check(f"{preset} (" in r.stderr, f"run lists preset {preset} with its cost", r)
+        check("particle-steps" in r.stderr, "run states each preset's cost", r)
+
+        r = run(repose, "predict", "--mu-s", "5", "--mu-r", "0.35", "--rpm", "20", "--json")
+        check(r.returncode == 0, "predict takes mu_s 5 (the API's range [0, 10])", r)
+        r = run(repose, "predict", "--mu-s", "11", "--mu-r", "0.35", "--rpm", "20")
+        check(r.returncode != 0, "predict refuses mu_s 11", r)
+        check("mu_s = 11 is outside the allowed range [0, 10]" in r.stderr,
+              "predict words the range error as the API does", r)
+        new = run(repose, "predict", "--mu-s", "0.8", "--mu-r", "0.35", "--rpm", "20",
+                  "--drum-diameter-m", "0.2", "--json")
+        old = run(repose, "predict", "--mu-s", "0.8", "--mu-r", "0.35", "--rpm", "20",
+                  "--diameter-m", "0.2", "--json")
+        check(new.returncode == 0 and old.returncode == 0, "--drum-diameter-m and its alias", new)
+        if new.returncode == 0 and old.returncode == 0:
+            a, b = json.loads(new.stdout), json.loads(old.stdout)
+            check(a["drum_diameter_m"] == 0.2 and a["aor_deg"] == b["aor_deg"],
+                  "--diameter-m means --drum-diameter-m")
+            check(a.get("outside_domain") == ["drum_diameter_m"],
+                  "predict names what lies outside the domain", new)
+
+        one = os.path.join(tmp, "one.csv")
+        with open(one, "w") as f:
+            f.write("rpm,aor_deg,aor_sd_deg\n10,38,0.5\n")
+        r = run(repose, "calibrate", one, "--json")
+        check(r.returncode == 0, "calibrate from one measurement", r)
+        if r.returncode == 0:
+            warnings = json.loads(r.stdout).get("warnings", [])
+            check(len(warnings) == 1 and warnings[0].startswith("dof 0"),
+                  "a calibration from one measurement warns", r)
+
+    for f in failures:
+        print("FAIL:", f)
+    print("cli inputs:", "ok" if not failures else f"{len(failures)} failures")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
