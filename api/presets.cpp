@@ -9,7 +9,8 @@
 namespace repose::api {
 namespace {
 
-// The rate the cost estimates assume (engine/drum/time_step.hpp: ~1e-7 s per particle-step).
+// The rate the cost estimates assume (engine/drum/time_step.hpp: ~1e-7 s per particle-step), as
+// the message states it.
 constexpr double kNominalParticleStepsPerS = 1e7;
 
 std::string duration_text(double s) {
@@ -53,11 +54,10 @@ std::string preset_costs_text() {
     char text[224];
     std::snprintf(text, sizeof text,
                   "%s (%g m drum, about %lld particles, at most %.2g particle-steps: about %s "
-                  "on one core at %.0e particle-steps/s)",
+                  "on one core at 1e7 particle-steps/s)",
                   name.c_str(), spec.drum_diameter_m,
                   static_cast<long long>(engine::estimated_particles(spec)), steps,
-                  duration_text(steps / kNominalParticleStepsPerS).c_str(),
-                  kNominalParticleStepsPerS);
+                  duration_text(steps / kNominalParticleStepsPerS).c_str());
     out += (out.empty() ? "" : "; ") + std::string(text);
   }
   return out;

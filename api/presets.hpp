@@ -27,8 +27,8 @@ const char* default_preset(PresetUse use);
 ParamDoc preset_param_doc(std::string description, std::optional<PresetUse> use,
                           bool required = false);
 
-// Every preset with its cost at its own defaults, e.g. "tiny (0.08 m drum, about 250 particles,
-// at most 2.3e+08 particle-steps: about 23 s on one core at 1e7 particle-steps/s)", joined by
+// Every preset with its cost at its own defaults, e.g. "tiny (0.08 m drum, about 229 particles,
+// at most 3.5e+07 particle-steps: about 4 s on one core at 1e7 particle-steps/s)", joined by
 // "; ". The particle count is engine::estimated_particles, the steps engine::max_particle_steps
 // (the longest settle and rotation the preset allows; a run that turns steady stops sooner).
 std::string preset_costs_text();
