@@ -41,6 +41,10 @@ std::string body_text(const json& body) {
 
 // How the serving model does, in words.
 std::string serving_text(const DiagnosisSubject& s, const model::Assessment& a) {
+  if (!a.unavailable.empty())
+    return "The model that answers preset " + s.preset + " (version " +
+           std::to_string(s.serving_version) +
+           ") cannot be compared with these data: " + a.unavailable;
   const model::ErrorFigures& f = a.serving;
   std::string t = "Against the model that answers preset " + s.preset + " (version " +
                   std::to_string(s.serving_version) + ") these " +
@@ -62,6 +66,13 @@ bool refit_is_better(const model::Assessment& a, const model::DiagnosisOptions& 
 }
 
 json serving_json(const DiagnosisSubject& subject, const model::Assessment& a) {
+  if (!a.unavailable.empty()) {
+    return {{"model_version", subject.serving_version},
+            {"preset", subject.preset},
+            {"figures", nullptr},
+            {"refit", nullptr},
+            {"unavailable", a.unavailable}};
+  }
   json figures = error_figures_to_json(a.serving);
   figures["bias_se_deg"] = a.bias_se_deg;
   json refit = nullptr;
@@ -75,7 +86,8 @@ json serving_json(const DiagnosisSubject& subject, const model::Assessment& a) {
   return {{"model_version", subject.serving_version},
           {"preset", subject.preset},
           {"figures", figures},
-          {"refit", refit}};
+          {"refit", refit},
+          {"unavailable", nullptr}};
 }
 
 json next_step_json(const DiagnosisSubject& s, const model::DiagnosisReport& rep,
@@ -116,6 +128,13 @@ json next_step_json(const DiagnosisSubject& s, const model::DiagnosisReport& rep
   }
   const std::string none = "No effect beyond the model's form is clearly supported (" +
                            std::to_string(rep.steps.front().tests) + " tests). ";
+  if (!a.unavailable.empty()) {
+    return {{"action", "none"},
+            {"advice", none + serving +
+                           ". Give the dataset that column to compare them, or diagnose against "
+                           "another baseline (baseline=refit)."},
+            {"request", nullptr}};
+  }
   const bool better = refit_is_better(a, opt);
   const model::RefitAssessment* r = a.refit ? &*a.refit : nullptr;
   std::string refit_text;

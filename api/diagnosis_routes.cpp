@@ -206,6 +206,7 @@ Diagnosed diagnose(ServiceContext& ctx, const std::optional<std::string>& datase
     check_cost(model::diagnosis_cost(d.data.set, baseline, opt));
     return model::diagnose(d.data.set, baseline, opt);
   });
+  // A serving model the data cannot be compared with leaves assessment.unavailable set.
   d.assessment = guarded([&] { return model::assess(d.data.set, d.serving->model, opt); });
   d.subject = {
       dataset, results, preset, d.serving->version, baseline_name, one_material(d.data.set)};
@@ -277,6 +278,8 @@ Response post_extend(ServiceContext& ctx, const Request& req) {
       why += ", and a refit of the serving model predicts no better by cross-validation (" +
              cv_text(d.assessment.serving.cv_rmse_deg, d.assessment.refit->figures.cv_rmse_deg) +
              "; it must fall by " + std::to_string(static_cast<int>(opt.min_cv_gain * 100)) + " %)";
+    } else if (!d.assessment.unavailable.empty()) {
+      why += ", and the serving model cannot be refit to the data: " + d.assessment.unavailable;
     } else {
       why += ", and the data cannot refit the serving model";
     }

@@ -149,8 +149,11 @@ Json serving() {
               {"model", ref("FittedModel")}});
   return object({{"model_version", integer("the version answering for preset now")},
                  {"preset", one_of_strings(engine::preset_names())},
-                 {"figures", described(figures, "the model as it is on the data (nothing refit)")},
-                 {"refit", nullable(described(refit, "its free parameters refit to the data"))}});
+                 {"figures", nullable(described(figures,
+                                                "the model as it is on the data "
+                                                "(nothing refit); null when unavailable"))},
+                 {"refit", nullable(described(refit, "its free parameters refit to the data"))},
+                 {"unavailable", nullable(string("why it cannot be compared with the data"))}});
 }
 
 Json next_step() {

@@ -321,12 +321,12 @@ class Client:
                     preset (str, one of "paper", "quick", "coarse", "tiny", required): the fidelity
                         whose values every field not given takes; required (no default: a job names
                         what it costs): paper (0.14 m drum, about 25835 particles, at most 3.7e+10
-                        particle-steps: about 62 min on one core at 1e+07 particle-steps/s); quick
+                        particle-steps: about 62 min on one core at 1e7 particle-steps/s); quick
                         (0.14 m drum, about 3895 particles, at most 1e+10 particle-steps: about 17
-                        min on one core at 1e+07 particle-steps/s); coarse (0.14 m drum, about 1014
-                        particles, at most 1.2e+09 particle-steps: about 117 s on one core at 1e+07
+                        min on one core at 1e7 particle-steps/s); coarse (0.14 m drum, about 1014
+                        particles, at most 1.2e+09 particle-steps: about 117 s on one core at 1e7
                         particle-steps/s); tiny (0.08 m drum, about 229 particles, at most 3.5e+07
-                        particle-steps: about 4 s on one core at 1e+07 particle-steps/s)
+                        particle-steps: about 4 s on one core at 1e7 particle-steps/s)
                     psd (list[dict], at most 100 items): particle size distribution: cumulative
                         volume fraction (0-1) at each diameter, both increasing
                     psd_scale (float in (0, 100]): Preset values: paper 5, quick 5, coarse 8, tiny
@@ -822,12 +822,12 @@ class Client:
                     preset (str, one of "paper", "quick", "coarse", "tiny"): the fidelity whose
                         values every field not given takes; required (no default: a job names what
                         it costs): paper (0.14 m drum, about 25835 particles, at most 3.7e+10
-                        particle-steps: about 62 min on one core at 1e+07 particle-steps/s); quick
+                        particle-steps: about 62 min on one core at 1e7 particle-steps/s); quick
                         (0.14 m drum, about 3895 particles, at most 1e+10 particle-steps: about 17
-                        min on one core at 1e+07 particle-steps/s); coarse (0.14 m drum, about 1014
-                        particles, at most 1.2e+09 particle-steps: about 117 s on one core at 1e+07
+                        min on one core at 1e7 particle-steps/s); coarse (0.14 m drum, about 1014
+                        particles, at most 1.2e+09 particle-steps: about 117 s on one core at 1e7
                         particle-steps/s); tiny (0.08 m drum, about 229 particles, at most 3.5e+07
-                        particle-steps: about 4 s on one core at 1e+07 particle-steps/s)
+                        particle-steps: about 4 s on one core at 1e7 particle-steps/s)
                     seed (int in [0, 1000000000000000000], default 1): seed of the design's sampler
                     warm_start (bool, default false): every job warm-starts (see Job.warm_start),
                         and the points are queued as a nearest-neighbour chain so that each can

@@ -10,17 +10,18 @@ using namespace diagnosis_detail;
 
 Assessment assess(const MeasurementSet& set, const Model& serving,
                   const DiagnosisOptions& options) {
+  Assessment out;
   for (const auto& v : extra_variables(serving.form))
     for (const Observation& o : set.rows)
-      if (!variable(o, v))
-        throw MeasurementError("the model needs column '" + v +
-                               "', which the dataset does not have");
+      if (!variable(o, v)) {
+        out.unavailable = "it reads column '" + v + "', which the dataset does not have";
+        return out;
+      }
   const Folds folds = make_folds(set.rows, options);
   FitSetup fixed;
   fixed.form = serving.form;
   fixed.sd_known = set.sd_given;
   fixed.stop = options.stop;
-  Assessment out;
   out.serving = figures_of(serving, fixed, set.rows, set.sd_given, folds);
 
   const double n = static_cast<double>(set.size());

@@ -23,6 +23,9 @@ struct RefitAssessment {
 };
 
 struct Assessment {
+  // Why the model cannot be compared with the data (it reads a column the dataset lacks), or
+  // empty; when set, nothing below is computed.
+  std::string unavailable;
   ErrorFigures serving;    // the model as it is: nothing refit, so its CV RMSE is its RMSE
   double bias_se_deg = 0;  // standard error of serving.bias_deg (stated sds, else the scatter)
   // Empty when the data cannot refit anything (as many rows as free parameters, or the fit
@@ -30,7 +33,6 @@ struct Assessment {
   std::optional<RefitAssessment> refit;
 };
 
-// Throws MeasurementError when a row lacks a variable the model reads.
 Assessment assess(const MeasurementSet& set, const Model& serving,
                   const DiagnosisOptions& options = {});
 

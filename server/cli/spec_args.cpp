@@ -32,12 +32,10 @@ std::string default_bed_cache() {
 void SpecArgs::add_to(CLI::App* cmd, bool positional_spec) {
   if (positional_spec)
     cmd->add_option("spec", spec_file, "SPEC.json: a spec object (fields as in POST /v1/jobs)");
-  std::string names;
-  for (const std::string& n : engine::preset_names()) names += (names.empty() ? "" : ", ") + n;
   cmd->add_option("--preset", preset,
-                  "Base preset: " + names +
-                      " (required unless SPEC.json names one: a run never silently gets a "
-                      "fidelity; `repose run --help` lists what each costs)");
+                  "Base preset, required unless SPEC.json names one (a run never silently gets "
+                  "a fidelity): " +
+                      api::preset_costs_text());
   const engine::DrumSpec d;  // every preset shares these defaults
   auto text = [](double v) {
     std::ostringstream o;

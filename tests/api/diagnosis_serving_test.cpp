@@ -15,6 +15,7 @@
 #include "api/model_routes.hpp"
 #include "model/observation.hpp"
 #include "model/predict.hpp"
+#include "service/model_registry.hpp"
 #include "tests/api/error_body.hpp"
 #include "tests/api/service_fixture.hpp"
 
@@ -157,6 +158,34 @@ TEST_F(DiagnosisServing, AnExtensionAdoptsABetterRefitWhenNoEffectIsSupported) {
   EXPECT_EQ(error_of(twice).at("code"), "no_effect");
   EXPECT_NE(error_of(twice).at("message").get<std::string>().find("predicts no better"),
             std::string::npos);
+}
+
+TEST_F(DiagnosisServing, AServingModelTheDataCannotFeedIsSaidSoNotRefused) {
+  // The paper model extended by a humidity term answers for quick; Table 4 has no humidity.
+  auto active = std::make_shared<service::ActiveModel>(*models_.reference());
+  active->version = 5;
+  active->preset = "quick";
+  model::Term humidity;
+  humidity.coefficient = "k_h";
+  humidity.kind = model::TermKind::kLinear;
+  humidity.x = "humidity_pct";
+  humidity.x0 = 50.0;
+  active->model.form.terms.push_back(humidity);
+  Eigen::VectorXd p(7);
+  p << active->model.params, 0.01;
+  active->model.params = p;
+  active->model.covariance = Eigen::MatrixXd::Zero(7, 7);
+  active->model.fixed.assign(7, false);
+  active->model.at_bound.assign(7, false);
+  models_.install(active);
+  store("table4", kTable4);
+  // Against it the diagnosis cannot run (422), but against a refit baseline it can, and says
+  // why the serving model is not compared.
+  EXPECT_EQ(call("GET", "/v1/diagnosis?dataset=table4&preset=quick").status, 422);
+  const json d = get("/v1/diagnosis?dataset=table4&preset=quick&baseline=refit");
+  EXPECT_TRUE(d["serving"]["figures"].is_null());
+  EXPECT_NE(d["serving"]["unavailable"].get<std::string>().find("humidity_pct"), std::string::npos);
+  EXPECT_EQ(d["next_step"]["action"], "none");
 }
 
 TEST_F(DiagnosisServing, CalibrateReadsAStoredDatasetByName) {
