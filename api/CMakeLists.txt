@@ -5,6 +5,7 @@ add_library(repose_api STATIC
   utf8.cpp
   diagnosis_advice.cpp
   diagnosis_json.cpp
+  diagnosis_params.cpp
   diagnosis_routes.cpp
   measurement_routes.cpp
   stored_dataset.cpp

@@ -153,9 +153,8 @@ std::optional<SpecError> apply_field(const Field& f, const json& v, DrumSpec* s)
 
 // A resolved spec (what spec_to_json writes): every field set, so no preset's values are read.
 bool is_resolved(const json& body) {
-  if (!body.contains("engine_version") || !body.contains("mode") || !body["mode"].is_string())
-    return false;
-  const bool fixed = body["mode"] == mode_names()[0];
+  if (!body.contains("engine_version") || !body.contains("mode")) return false;
+  const bool fixed = body["mode"] == mode_names()[0];  // else auto (or refused later)
   const std::set<std::string>& unused = fixed ? auto_stopping_fields() : fixed_stopping_fields();
   for (const Field& f : fields())
     if (!unused.count(f.name) && !body.contains(f.name)) return false;
@@ -174,11 +173,8 @@ std::optional<SpecError> spec_from_json(const json& body, DrumSpec* out,
   if (!body.is_object()) return SpecError{"", "the spec must be a JSON object", false};
   DrumSpec spec;
   const bool named = body.contains("preset");
-  if (!named && !is_resolved(body)) {
-    SpecError missing{"preset", missing_preset("preset").message()};
-    missing.missing = true;
-    return missing;
-  }
+  if (!named && !is_resolved(body))
+    return SpecError{"preset", missing_preset("preset").message(), false, false, true};
   if (named && !body["preset"].is_string())
     return type_error("preset", "a string, " + one_of_text(engine::preset_names()));
   const std::string preset = named ? body["preset"].get<std::string>() : std::string();
@@ -202,12 +198,6 @@ std::optional<SpecError> spec_from_json(const json& body, DrumSpec* out,
   if (auto err = validate_spec(spec)) return err;
   *out = spec;
   return std::nullopt;
-}
-
-std::optional<SpecError> spec_from_stored_json(json body, const std::string& job_preset,
-                                               DrumSpec* out) {
-  if (body.is_object() && !body.contains("preset")) body["preset"] = job_preset;
-  return spec_from_json(body, out);
 }
 
 json spec_to_json(const DrumSpec& s) {

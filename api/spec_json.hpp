@@ -26,15 +26,10 @@ struct SpecError {
 // Builds a spec from a JSON object: "preset" (one of engine::preset_names()) selects the base,
 // then every other key overrides one DrumSpec field. The preset is required unless the document
 // is a resolved spec (spec_to_json's, every field set). Unknown keys are rejected. Keys
-// listed in `ignored` (e.g. "force" for the job API) are skipped. A document stored before
-// "preset" was required names its job's preset in the job record; parse such a one with
-// spec_from_stored_json.
+// listed in `ignored` (e.g. "force" for the job API) are skipped. (A job's document stored
+// before "preset" was required takes its job row's: server/job_result.hpp.)
 std::optional<SpecError> spec_from_json(const nlohmann::json& body, engine::DrumSpec* out,
                                         std::initializer_list<const char*> ignored = {});
-// A job's stored request document: its own "preset", else `job_preset` (the preset recorded
-// with the job when it was queued).
-std::optional<SpecError> spec_from_stored_json(nlohmann::json body, const std::string& job_preset,
-                                               engine::DrumSpec* out);
 
 // DrumSpec::validate() (every range and invariant of an already built spec, what the CLI flags
 // produce too) as a SpecError: a broken invariant is out_of_range (HTTP 422).

@@ -7,10 +7,17 @@
 
 namespace repose::server {
 
+std::string job_spec_document(const storage::JobRecord& job) {
+  nlohmann::json doc = nlohmann::json::parse(job.request_json, nullptr, false);
+  if (!doc.is_object()) return job.request_json;
+  if (!doc.contains("preset")) doc["preset"] = job.preset;
+  return doc.dump();
+}
+
 std::optional<std::string> parse_job_spec(const storage::JobRecord& job, engine::DrumSpec* spec) {
-  const auto doc = nlohmann::json::parse(job.request_json, nullptr, false);
+  const auto doc = nlohmann::json::parse(job_spec_document(job), nullptr, false);
   if (doc.is_discarded()) return std::string("stored spec is not valid JSON");
-  if (auto error = api::spec_from_stored_json(doc, job.preset, spec)) {
+  if (auto error = api::spec_from_json(doc, spec)) {
     return "invalid spec: " + error->field + ": " + error->message;
   }
   return std::nullopt;

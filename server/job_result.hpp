@@ -11,6 +11,11 @@
 
 namespace repose::server {
 
+// The job's spec document as a run reads it (what `repose run` gets as spec.json): its stored
+// request, with the preset its job row records when the request has none (a job queued before
+// the preset was required, when it defaulted to quick). The stored text when it is no object.
+std::string job_spec_document(const storage::JobRecord& job);
+
 // The job's spec, or the reason it cannot be run ("invalid spec: field: message").
 std::optional<std::string> parse_job_spec(const storage::JobRecord& job, engine::DrumSpec* spec);
 

@@ -123,12 +123,7 @@ bool SlurmExecutor::write_job_files(const storage::JobRecord& job, const std::st
          << "export OMP_NUM_THREADS=" << threads << "\n"
          << "exec " << shell_quote(config_.repose_path) << " run spec.json --threads " << threads
          << warm_args << " --out " << shell_quote(dir) << " --json\n";
-  // `repose run` needs the preset, which a job queued before it was required records only in
-  // its job row.
-  nlohmann::json spec_doc = nlohmann::json::parse(job.request_json, nullptr, false);
-  if (spec_doc.is_object() && !spec_doc.contains("preset")) spec_doc["preset"] = job.preset;
-  const std::string spec_text = spec_doc.is_object() ? spec_doc.dump() : job.request_json;
-  if (!run_dir::write_atomically(dir, "spec.json", spec_text + "\n") ||
+  if (!run_dir::write_atomically(dir, "spec.json", job_spec_document(job) + "\n") ||
       !run_dir::write_atomically(dir, "job.sh", script.str())) {
     *error = "cannot write the job files in " + dir;
     return false;

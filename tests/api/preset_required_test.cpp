@@ -8,6 +8,7 @@
 #include "api/spec_json.hpp"
 #include "api/sweep_routes.hpp"
 #include "engine/drum/spec.hpp"
+#include "server/job_result.hpp"
 #include "tests/api/error_body.hpp"
 #include "tests/api/service_fixture.hpp"
 
@@ -74,14 +75,21 @@ TEST_F(PresetRequired, TheJobSchemaRequiresThePreset) {
 }
 
 TEST(StoredJobSpec, AStoredDocumentWithoutAPresetTakesItsJobsPreset) {
-  // Jobs queued before the preset was required were stored without one, as `quick` jobs.
+  // Jobs queued before the preset was required were stored without one, as `quick` jobs: a
+  // restarted server (and the Slurm executor's spec.json) reads the job row's preset.
+  storage::JobRecord job;
+  job.request_json = R"({"mu_s":0.45})";
+  job.preset = "quick";
+  EXPECT_EQ(json::parse(server::job_spec_document(job)),
+            json({{"mu_s", 0.45}, {"preset", "quick"}}));
   engine::DrumSpec stored, quick;
-  ASSERT_FALSE(spec_from_stored_json(json{{"mu_s", 0.45}}, "quick", &stored));
+  ASSERT_FALSE(server::parse_job_spec(job, &stored));
   ASSERT_TRUE(engine::preset_spec("quick", &quick));
   quick.mu_s = 0.45;
   EXPECT_EQ(spec_hash(stored), spec_hash(quick));
-  // The spec's own preset wins over the job row's.
-  ASSERT_FALSE(spec_from_stored_json(json{{"preset", "tiny"}}, "quick", &stored));
+  // The document's own preset wins over the job row's.
+  job.request_json = R"({"preset":"tiny"})";
+  ASSERT_FALSE(server::parse_job_spec(job, &stored));
   engine::DrumSpec tiny;
   ASSERT_TRUE(engine::preset_spec("tiny", &tiny));
   EXPECT_EQ(spec_hash(stored), spec_hash(tiny));
