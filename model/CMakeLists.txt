@@ -1,6 +1,7 @@
 # repose_model: AoR model forms, chi-square fit, prediction with intervals, inversion, sweep
 # design. Pure numerics on Eigen (JSON conversion via header-only nlohmann); no I/O.
 add_library(repose_model STATIC
+  assessment.cpp
   design.cpp
   diagnosis.cpp
   diagnosis_cost.cpp
@@ -24,5 +25,5 @@ add_library(repose_model STATIC
   reference_models.cpp
 )
 target_include_directories(repose_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(repose_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(repose_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json repose_quantities)
 repose_precompile(repose_model Eigen/Dense nlohmann/json.hpp)

@@ -38,6 +38,7 @@ add_executable(repose
   cli/model_source.cpp
   cli/model_text.cpp
   cli/predict_command.cpp
+  cli/range_check.cpp
   cli/serve_command.cpp
 )
 target_include_directories(repose PRIVATE ${PROJECT_SOURCE_DIR})

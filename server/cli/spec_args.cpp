@@ -32,13 +32,11 @@ std::string default_bed_cache() {
 void SpecArgs::add_to(CLI::App* cmd, bool positional_spec) {
   if (positional_spec)
     cmd->add_option("spec", spec_file, "SPEC.json: a spec object (fields as in POST /v1/jobs)");
-  std::string names;
-  for (const std::string& n : engine::preset_names()) names += (names.empty() ? "" : ", ") + n;
   cmd->add_option("--preset", preset,
-                  "Base preset: " + names + " (default: the spec's, else " +
-                      api::default_preset(api::PresetUse::kJob) + ")");
-  engine::DrumSpec d;  // every preset shares these defaults
-  engine::preset_spec(api::default_preset(api::PresetUse::kJob), &d);
+                  "Base preset, required unless SPEC.json names one (a run never silently gets "
+                  "a fidelity): " +
+                      api::preset_costs_text());
+  const engine::DrumSpec d;  // every preset shares these defaults
   auto text = [](double v) {
     std::ostringstream o;
     o << v;
@@ -91,6 +89,12 @@ std::optional<engine::DrumSpec> SpecArgs::resolve() const {
     body["seed"] = *seed;
   }
   engine::DrumSpec spec;
+  if (auto err = api::spec_from_json(body, &spec); err && err->missing) {
+    std::cerr << "error: --preset is required (or a SPEC.json naming \"preset\", or a resolved "
+                 "spec with every field), one of "
+              << api::preset_costs_text() << "\n";
+    return std::nullopt;
+  }
   if (auto err = api::spec_from_json(body, &spec)) {
     std::cerr << "error: " << (err->field.empty() ? "" : err->field + ": ") << err->message << "\n";
     return std::nullopt;

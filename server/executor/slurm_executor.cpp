@@ -123,7 +123,7 @@ bool SlurmExecutor::write_job_files(const storage::JobRecord& job, const std::st
          << "export OMP_NUM_THREADS=" << threads << "\n"
          << "exec " << shell_quote(config_.repose_path) << " run spec.json --threads " << threads
          << warm_args << " --out " << shell_quote(dir) << " --json\n";
-  if (!run_dir::write_atomically(dir, "spec.json", job.request_json + "\n") ||
+  if (!run_dir::write_atomically(dir, "spec.json", job_spec_document(job) + "\n") ||
       !run_dir::write_atomically(dir, "job.sh", script.str())) {
     *error = "cannot write the job files in " + dir;
     return false;

@@ -74,7 +74,9 @@ bool names(const json& effect, const std::string& v) {
 TEST_F(DiagnosisResults, APresetsResultsAreDiagnosedAndExtendTheModel) {
   EXPECT_EQ(call("GET", "/v1/diagnosis?results=quick").status, 422);  // none stored yet
   store_results(56, 4);
-  const Response d = call("GET", "/v1/diagnosis?results=quick");
+  // Against eq. 3 refit to the results: the refit loop, which would have made such a fit the
+  // serving model (the default baseline), does not run in this fixture.
+  const Response d = call("GET", "/v1/diagnosis?results=quick&baseline=refit");
   ASSERT_EQ(d.status, 200) << d.body;
   const json dj = json::parse(d.body);
   EXPECT_EQ(dj.at("results"), "quick");
@@ -91,7 +93,8 @@ TEST_F(DiagnosisResults, APresetsResultsAreDiagnosedAndExtendTheModel) {
   EXPECT_EQ(call("GET", "/v1/diagnosis?results=quick&dataset=x").status, 400);
   EXPECT_EQ(call("GET", "/v1/diagnosis?results=nope").status, 422);  // not a preset
 
-  const Response e = call("POST", "/v1/model/extend", R"({"results":"quick","preset":"quick"})");
+  const Response e = call("POST", "/v1/model/extend",
+                          R"({"results":"quick","preset":"quick","baseline":"refit"})");
   ASSERT_EQ(e.status, 201) << e.body;
   const json ej = json::parse(e.body);
   EXPECT_TRUE(ej.at("extension_id").is_null());
@@ -110,7 +113,7 @@ TEST_F(DiagnosisResults, APresetsResultsAreDiagnosedAndExtendTheModel) {
   for (double mu_s : {0.06, 0.8}) {
     for (double rpm : {6.0, 28.0}) {
       std::ostringstream q;
-      q << "/v1/predict?preset=quick&diameter_m=0.14&mu_r=0.4&mu_s=" << mu_s << "&rpm=" << rpm;
+      q << "/v1/predict?preset=quick&drum_diameter_m=0.14&mu_r=0.4&mu_s=" << mu_s << "&rpm=" << rpm;
       const Response p = call("GET", q.str());
       ASSERT_EQ(p.status, 200) << p.body;
       const json pj = json::parse(p.body);
@@ -130,8 +133,8 @@ TEST_F(DiagnosisResults, APresetsResultsAreDiagnosedAndExtendTheModel) {
   EXPECT_GT(err_eq3, 2.0 * err_ext);
 
   // The rpm inversion reads the extended form: its answer predicts the target.
-  const Response inv =
-      call("GET", "/v1/predict/rpm?preset=quick&diameter_m=0.14&mu_s=0.06&mu_r=0.4&aor_deg=26");
+  const Response inv = call(
+      "GET", "/v1/predict/rpm?preset=quick&drum_diameter_m=0.14&mu_s=0.06&mu_r=0.4&aor_deg=26");
   ASSERT_EQ(inv.status, 200) << inv.body;
   const json ij = json::parse(inv.body);
   ASSERT_TRUE(ij.at("reachable").get<bool>()) << ij;
@@ -153,8 +156,10 @@ TEST_F(DiagnosisResults, APresetsResultsAreDiagnosedAndExtendTheModel) {
 
 TEST_F(DiagnosisResults, ARefitOnLandingKeepsTheExtendedForm) {
   store_results(48, 5);
-  ASSERT_EQ(call("POST", "/v1/model/extend", R"({"results":"quick","preset":"quick"})").status,
-            201);
+  ASSERT_EQ(
+      call("POST", "/v1/model/extend", R"({"results":"quick","preset":"quick","baseline":"refit"})")
+          .status,
+      201);
   const auto extended = models_.get("quick");
   store_results(40, 6);  // more results land
   service::RefitLoop refits(*store_, models_, 8);
