@@ -61,7 +61,7 @@ def start(args, state):
     skip = log_file.stat().st_size if log_file.exists() else 0  # earlier starts' lines
     log = open(log_file, "a")
     proc = subprocess.Popen([args.repose, "serve", "--db", str(state / "repose.db"), "--port", "0",
-                             "--workers", str(args.workers), "--threads-per-job", "1",
+                             "--workers", str(args.workers), "--threads-per-job", str(args.threads_per_job),
                              "--min-fit-results", str(args.min_fit_results)],
                             stdout=log, stderr=subprocess.STDOUT)
     deadline = time.time() + 60
@@ -81,6 +81,8 @@ def main():
     p.add_argument("--n", type=int, default=48)
     p.add_argument("--seed", type=int, default=16)
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    p.add_argument("--threads-per-job", type=int, default=1,
+                   help="OpenMP threads of each run (results do not depend on it)")
     p.add_argument("--preset", default="quick")
     p.add_argument("--base", default="{}", help="JSON object of spec fields for every job")
     p.add_argument("--replicate", default="", help="MU_S,MU_R,RPM[,RPM...]")
