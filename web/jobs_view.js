@@ -104,12 +104,15 @@ function buildForm(refresh) {
   return form;
 }
 
-// The preset list of the form: every preset the service knows, the one a job without a preset
-// gets (POST /v1/jobs's default) selected.
+// The preset list of the form: every preset the service knows. A job must name its preset (POST
+// /v1/jobs has no default: a run costs seconds to hours by preset), so none is chosen for the
+// user unless the route documents a default.
 function fillPresets(form, presets) {
   const select = form.querySelector('select[name="preset"]');
-  select.replaceChildren(...presetOptions(presets, el));
-  select.value = routeDefault(presets, "POST", "/v1/jobs") || presets.presets[0].name;
+  const fallback = routeDefault(presets, "POST", "/v1/jobs");
+  const placeholder = el("option", { value: "", disabled: true }, "choose a preset");
+  select.replaceChildren(...(fallback ? [] : [placeholder]), ...presetOptions(presets, el));
+  select.value = fallback || "";
 }
 
 // A sweep's line; its ETA shown by the same rule as a job's (it runs until its progress is 1).

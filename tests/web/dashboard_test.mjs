@@ -250,11 +250,15 @@ try {
   check(await count("#jobs-table tbody tr") === 3, "jobs view lists the 3 jobs");
   check(await count("#jobs-table .bar .fill") === 3, "jobs view: a progress bar per job");
   const formPresets = await options('#post-form select[name="preset"]');
-  check(JSON.stringify(formPresets.values) === JSON.stringify(presetNames),
+  // POST /v1/jobs names no default preset (a job must name one): the form chooses none.
+  const jobDefault = routeDefault("POST", "/v1/jobs");
+  const formListed = jobDefault ? formPresets.values : formPresets.values.filter((v) => v !== "");
+  check(JSON.stringify(formListed) === JSON.stringify(presetNames),
     `job form: the presets of GET /v1/presets, coarse included (has ${formPresets.values})`);
-  check(formPresets.selected === routeDefault("POST", "/v1/jobs"),
-    `job form: POST /v1/jobs's default preset selected (${formPresets.selected})`);
-  check(formPresets.texts[presetNames.indexOf("coarse")]?.includes("58 results"), `job form: coarse with its 58 results (${formPresets.texts})`);
+  check(formPresets.selected === (jobDefault || ""),
+    `job form: POST /v1/jobs's default preset selected, none when it has none (${formPresets.selected})`);
+  await page.selectOption('#post-form select[name="preset"]', "tiny");
+  check(formPresets.texts.find((t) => t.startsWith("coarse "))?.includes("58 results"), `job form: coarse with its 58 results (${formPresets.texts})`);
   await page.locator(`#sweeps li[data-sweep="${apiSweep.id}"]`).waitFor({ timeout: 10000 }).catch(() => {});
   check(await count(`#sweeps li[data-sweep="${apiSweep.id}"]`) === 1, `jobs view: sweep ${apiSweep.id}, posted through the API, listed`);
   await page.fill('#post-form input[name="mu_s"]', "-1");
