@@ -296,21 +296,20 @@ class Session : public std::enable_shared_from_this<Session> {
     shared_.metrics.record(method_, pattern, status, seconds);
     if (shared_.log_requests) {
       // "http GET /v1/jobs/1 200 812B 0.410ms": to_chars, not printf (the request hot path).
-      char tail[96];
-      char* p = tail;
-      char* const end = tail + sizeof tail;
-      *p++ = ' ';
-      p = std::to_chars(p, end, status).ptr;
-      *p++ = ' ';
-      p = std::to_chars(p, end, body_bytes).ptr;
-      *p++ = 'B';
-      *p++ = ' ';
-      p = std::to_chars(p, end - 3, seconds * 1e3, std::chars_format::fixed, 3).ptr;
-      *p++ = 'm';
-      *p++ = 's';
       std::string line;
-      line.reserve(6 + method_.size() + target_.size() + (p - tail) + std::strlen(note));
-      line.append("http ").append(method_).append(" ").append(target_).append(tail, p).append(note);
+      line.reserve(48 + method_.size() + target_.size() + std::strlen(note));
+      line.append("http ").append(method_).append(" ").append(target_).append(" ");
+      char number[32];
+      const auto put = [&](auto... value) {
+        const auto [end, ec] = std::to_chars(number, number + sizeof number, value...);
+        line.append(number, ec == std::errc() ? end : number);
+      };
+      put(status);
+      line += ' ';
+      put(body_bytes);
+      line += "B ";
+      put(seconds * 1e3, std::chars_format::fixed, 3);
+      line.append("ms").append(note);
       service::log_request_line(line);
     }
   }

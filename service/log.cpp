@@ -7,6 +7,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
 
 namespace repose::service {
 namespace {
@@ -83,8 +84,7 @@ class Sink {
   // Takes the waiting lines and writes them, releasing `lock` once the write order is held.
   void write_waiting(std::unique_lock<std::mutex> lock) {
     if (buffer_.empty()) return;
-    std::string out;
-    out.swap(buffer_);
+    std::string out = std::exchange(buffer_, std::string());
     std::lock_guard order(write_mutex_);
     lock.unlock();
     write_all(out);
