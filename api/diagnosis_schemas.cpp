@@ -220,6 +220,7 @@ nlohmann::json diagnosis_schemas() {
                                       "aor_sd_deg when given, then every covariate; one value "
                                       "per row")},
                    {"labels", map_of(array(string()), "each text column, one value per row")}})},
+          {"DatasetDeleted", object({{"name", string()}, {"deleted", boolean()}})},
           {"DatasetList",
            object({{"datasets", array(object({{"id", integer()},
                                               {"name", string()},

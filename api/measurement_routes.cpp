@@ -27,14 +27,25 @@ const ParamDoc& name_field() {
                           .pattern = kLabelPattern};
   return p;
 }
+const ParamDoc& replace_param() {
+  static const ParamDoc p{.name = "replace",
+                          .type = ParamType::kBoolean,
+                          .description =
+                              "store the dataset in place of one of the same name (200) instead "
+                              "of refusing it (409); refused still (409) when a stored model "
+                              "extension was found on that dataset",
+                          .fallback = false};
+  return p;
+}
 bool is_csv(const Request& r) {
   return r.content_type.rfind("text/csv", 0) == 0;
 }
 
 Response post_measurements(storage::MeasurementDatasets& store, const Request& req) {
   std::string name, format, body = req.body;
+  const bool replace = param_bool(req, replace_param());
   if (is_csv(req)) {
-    check_query_params(req, {csv_name_param()});
+    check_query_params(req, {csv_name_param(), replace_param()});
     const auto value = param_string(req, csv_name_param());
     if (!value || value->empty())
       throw ApiError(400, "bad_request", "a CSV dataset needs ?name=", "name");
@@ -56,15 +67,30 @@ Response post_measurements(storage::MeasurementDatasets& store, const Request& r
   const json columns = {{"covariates", set.covariates}, {"labels", labels}};
   storage::DatasetRecord rec{
       0, name, format, body, static_cast<std::int64_t>(set.size()), columns.dump(), ""};
-  const auto stored = store.insert(rec);
-  if (!stored)
-    throw ApiError(409, "conflict", "a dataset named '" + name + "' exists already", "name");
-  return json_response(201, {{"id", stored->id},
-                             {"name", stored->name},
-                             {"n", stored->n},
-                             {"covariates", set.covariates},
-                             {"labels", labels},
-                             {"created_at", stored->created_at}});
+  std::optional<storage::DatasetRecord> stored;
+  int status = 201;
+  if (!replace) {
+    stored = store.insert(rec);
+    if (!stored)
+      throw ApiError(409, "conflict",
+                     "a dataset named '" + name + "' exists already (?replace=true replaces it)",
+                     "name");
+  } else {
+    const storage::DatasetChange change = store.replace(&rec);
+    if (change == storage::DatasetChange::kReferenced)
+      throw ApiError(
+          409, "conflict",
+          "dataset '" + name + "' cannot be replaced: a stored model extension was found on it",
+          "name");
+    if (change == storage::DatasetChange::kReplaced) status = 200;
+    stored = rec;
+  }
+  return json_response(status, {{"id", stored->id},
+                                {"name", stored->name},
+                                {"n", stored->n},
+                                {"covariates", set.covariates},
+                                {"labels", labels},
+                                {"created_at", stored->created_at}});
 }
 
 Response list_measurements(storage::MeasurementDatasets& store) {
@@ -109,6 +135,18 @@ Response get_measurement(storage::MeasurementDatasets& store, const std::string&
                              {"labels", labels}});
 }
 
+Response delete_measurement(storage::MeasurementDatasets& store, const std::string& name) {
+  const storage::DatasetChange change = store.remove(name);
+  if (change == storage::DatasetChange::kNotFound)
+    throw ApiError(404, "not_found", "no dataset named '" + name + "'", "name");
+  if (change == storage::DatasetChange::kReferenced)
+    throw ApiError(
+        409, "conflict",
+        "dataset '" + name + "' cannot be deleted: a stored model extension was found on it",
+        "name");
+  return json_response(200, {{"name", name}, {"deleted", true}});
+}
+
 json measurements_body_schema() {
   using namespace schema;
   const Json cell = {{"type", Json::array({"number", "string"})}};
@@ -141,9 +179,11 @@ void add_measurement_routes(Router& router, ServiceContext& context) {
               "/v1/measurements",
               [datasets](const Request& r) { return post_measurements(*datasets, r); },
               {"Store a named measured dataset (text/csv with ?name=, or JSON {name, rows})",
-               {csv_name_param()},
-               "Nothing is stored unless every row is valid; a name is used once (409).",
-               {201, 409},
+               {csv_name_param(), replace_param()},
+               "Nothing is stored unless every row is valid; a name is used once (409) unless "
+               "?replace=true, which replaces the stored dataset (200, same id) unless a model "
+               "extension was found on it (409).",
+               {200, 201, 409},
                {json_content(schema::ref("Dataset"))},
                {json_content(measurements_body_schema()),
                 {"text/csv", schema::string(measurements_csv_format())}}},
@@ -168,6 +208,18 @@ void add_measurement_routes(Router& router, ServiceContext& context) {
                {200, 404},
                {json_content(schema::ref("DatasetRows"))}},
               false});
+  router.add({"DELETE",
+              "/v1/measurements/{name}",
+              [datasets](const Request& r) {
+                return delete_measurement(*datasets, r.path_params.at("name"));
+              },
+              {"Delete a stored dataset",
+               {},
+               "Refused (409) when a stored model extension was found on the dataset: the "
+               "extension's provenance names it.",
+               {200, 404, 409},
+               {json_content(schema::ref("DatasetDeleted"))}},
+              true});
 }
 
 }  // namespace repose::api

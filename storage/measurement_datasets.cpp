@@ -17,7 +17,67 @@ DatasetRecord read_dataset(const Statement& q, bool with_body) {
   return d;
 }
 
+std::optional<std::int64_t> dataset_id(Connection& db, const std::string& name) {
+  Statement q(db.handle(), "SELECT id FROM measurement_datasets WHERE name = ?1");
+  q.bind(1, name);
+  if (!q.step()) return std::nullopt;
+  return q.column_int(0);
+}
+
+bool has_extensions(Connection& db, std::int64_t id) {
+  Statement q(db.handle(), "SELECT 1 FROM model_extensions WHERE dataset_id = ?1 LIMIT 1");
+  q.bind(1, id);
+  return q.step();
+}
+
+void read_created_at(Connection& db, DatasetRecord* d) {
+  Statement t(db.handle(), "SELECT created_at FROM measurement_datasets WHERE id = ?1");
+  t.bind(1, d->id);
+  if (t.step()) d->created_at = t.column_text(0);
+}
+
 }  // namespace
+
+DatasetChange MeasurementDatasets::replace(DatasetRecord* d) {
+  return db_.with([&](Connection& db) {
+    Transaction tx(db);
+    const std::optional<std::int64_t> id = dataset_id(db, d->name);
+    if (!id) {
+      Statement q(db.handle(),
+                  sql_now("INSERT INTO measurement_datasets (name, format, body, n, columns_json, "
+                          "created_at) VALUES (?1, ?2, ?3, ?4, ?5, $NOW)"));
+      q.bind(1, d->name).bind(2, d->format).bind(3, d->body).bind(4, d->n);
+      q.bind(5, d->columns_json);
+      q.run();
+      d->id = db.last_insert_rowid();
+    } else {
+      if (has_extensions(db, *id)) return DatasetChange::kReferenced;
+      Statement q(db.handle(),
+                  sql_now("UPDATE measurement_datasets SET format = ?2, body = ?3, n = ?4, "
+                          "columns_json = ?5, created_at = $NOW WHERE id = ?1"));
+      q.bind(1, *id).bind(2, d->format).bind(3, d->body).bind(4, d->n).bind(5, d->columns_json);
+      q.run();
+      d->id = *id;
+    }
+    tx.commit();
+    read_created_at(db, d);
+    return id ? DatasetChange::kReplaced : DatasetChange::kCreated;
+  });
+}
+
+DatasetChange MeasurementDatasets::remove(const std::string& name) {
+  return db_.with([&](Connection& db) {
+    Transaction tx(db);
+    const std::optional<std::int64_t> id = dataset_id(db, name);
+    if (!id) return DatasetChange::kNotFound;
+    if (has_extensions(db, *id)) return DatasetChange::kReferenced;
+    Statement q(db.handle(), "DELETE FROM measurement_datasets WHERE id = ?1");
+    q.bind(1, *id);
+    q.run();
+    tx.commit();
+    return DatasetChange::kRemoved;
+  });
+}
 
 std::optional<DatasetRecord> MeasurementDatasets::insert(DatasetRecord d) {
   return db_.with([&](Connection& db) -> std::optional<DatasetRecord> {

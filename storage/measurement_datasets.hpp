@@ -34,12 +34,21 @@ struct ExtensionRecord {
   std::string created_at;
 };
 
+// What replace() and remove() did: kReferenced when a stored model extension was found on the
+// dataset (its provenance would lie), kNotFound when remove() finds no dataset of that name.
+enum class DatasetChange { kCreated, kReplaced, kRemoved, kNotFound, kReferenced };
+
 class MeasurementDatasets {
  public:
   explicit MeasurementDatasets(Database& db) : db_(db) {}
 
   // Inserts a dataset; returns nullopt (and stores nothing) when the name is taken.
   std::optional<DatasetRecord> insert(DatasetRecord record);
+  // Stores the dataset under its name, in place of (and keeping the id of) one stored already,
+  // unless a model extension references that one; fills in `record`'s id and created_at.
+  DatasetChange replace(DatasetRecord* record);
+  // Deletes the named dataset unless a model extension references it.
+  DatasetChange remove(const std::string& name);
   std::optional<DatasetRecord> get(const std::string& name);
   std::vector<DatasetRecord> list();  // without bodies, oldest first
 
