@@ -41,6 +41,22 @@ bool is_csv(const Request& r) {
   return r.content_type.rfind("text/csv", 0) == 0;
 }
 
+// The body as a JSON object; a body that is not one is answered with the media types this route
+// takes, since a CSV sent without Content-Type: text/csv is read as JSON.
+json parse_json_body(const std::string& body) {
+  try {
+    return parse_json_object(body);
+  } catch (const ApiError& e) {
+    if (e.code() != "bad_json") throw;
+    throw ApiError(400, "bad_json",
+                   e.message() +
+                       ": POST /v1/measurements takes application/json ({\"name\", \"rows\"}) or "
+                       "text/csv; a CSV dataset needs the header Content-Type: text/csv (and "
+                       "?name=)",
+                   "Content-Type");
+  }
+}
+
 Response post_measurements(storage::MeasurementDatasets& store, const Request& req) {
   std::string name, format, body = req.body;
   const bool replace = param_bool(req, replace_param());
@@ -52,7 +68,7 @@ Response post_measurements(storage::MeasurementDatasets& store, const Request& r
     name = checked_label(*value, "name");
     format = "csv";
   } else {
-    const json j = parse_json_object(req.body);
+    const json j = parse_json_body(req.body);
     check_keys(j, {name_field().name, "rows", default_mu_s_field().name, default_mu_r_field().name,
                    default_diameter_field().name});
     if (!j.contains("name") || !j.at("name").is_string() || j.at("name").get<std::string>().empty())

@@ -1,5 +1,6 @@
 // The measurement dataset routes without sockets: replacing a stored dataset with ?replace=true,
-// and deleting one, both refused while a stored model extension references the dataset.
+// deleting one, both refused while a stored model extension references the dataset, and the
+// answer to a body that is neither JSON nor sent as text/csv.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -94,6 +95,23 @@ TEST_F(MeasurementRoutes, AnExtendedDatasetIsNeitherDeletedNorReplaced) {
   const Response rep = post("/v1/measurements?name=m&replace=true", kThreeRows, "text/csv");
   EXPECT_EQ(rep.status, 409);
   EXPECT_EQ(json::parse(call("GET", "/v1/measurements/m").body)["n"], 2);
+}
+
+TEST_F(MeasurementRoutes, ACsvWithoutItsContentTypeIsToldToSendTextCsv) {
+  // No Content-Type: read as JSON, the route's first media type.
+  const Response r = post("/v1/measurements?name=m", kTwoRows, "");
+  EXPECT_EQ(r.status, 400);
+  const json e = error_of(r);
+  EXPECT_EQ(e["code"], "bad_json");
+  EXPECT_EQ(e["field"], "Content-Type");
+  const std::string m = e["message"];
+  EXPECT_NE(m.find("not valid JSON"), std::string::npos) << m;
+  EXPECT_NE(m.find("application/json"), std::string::npos) << m;
+  EXPECT_NE(m.find("Content-Type: text/csv"), std::string::npos) << m;
+  // A JSON body that is valid JSON but breaks the route's rules keeps its own message.
+  const Response bad = post("/v1/measurements", R"({"rows":[]})", "application/json");
+  EXPECT_EQ(bad.status, 400);
+  EXPECT_EQ(error_of(bad)["field"], "name");
 }
 
 }  // namespace
