@@ -141,6 +141,7 @@ MeasurementSet measurements_from_columns(const MeasurementColumns& c,
       check(quantities::kRpm, (*rpm)[i]);
       o.froude = froude_from_rpm((*rpm)[i], o.drum_diameter_m);
     }
+    if (rpm) o.rpm = (*rpm)[i];
     o.mu_s = mu_s ? (*mu_s)[i] : *defaults.mu_s;
     check(quantities::kMuS, o.mu_s);
     o.mu_r = mu_r ? (*mu_r)[i] : *defaults.mu_r;

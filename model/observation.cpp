@@ -1,5 +1,6 @@
 #include "model/observation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -25,7 +26,13 @@ std::optional<double> variable(const Observation& obs, std::string_view name) {
   if (name == "mu_s") return obs.mu_s;
   if (name == "mu_r") return obs.mu_r;
   if (name == "drum_diameter_m") return obs.drum_diameter_m;
-  if (name == "rpm") return rpm_from_froude(obs.froude, obs.drum_diameter_m);
+  if (name == "rpm") {
+    // The given rpm unless froude or the diameter changed since (a copy moved elsewhere).
+    if (obs.rpm && std::abs(froude_from_rpm(*obs.rpm, obs.drum_diameter_m) - obs.froude) <=
+                       1e-12 * std::max(obs.froude, 1e-12))
+      return *obs.rpm;
+    return rpm_from_froude(obs.froude, obs.drum_diameter_m);
+  }
   const auto it = obs.covariates.find(name);
   if (it == obs.covariates.end()) return std::nullopt;
   return it->second;

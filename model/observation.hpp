@@ -26,11 +26,15 @@ struct Observation {
   double aor_deg = 0.0;  // measured (ignored for queries)
   double sd_deg = 1.0;   // standard deviation of aor_deg; weight 1/sd^2 in the fit
   double drum_diameter_m = kPaperDrumDiameterM;
+  // The speed as measured, when the data gave rpm: variable("rpm") answers it as given (5, not
+  // the 4.999999999999999 of the froude round trip) while it still agrees with froude.
+  std::optional<double> rpm;
   std::map<std::string, double, std::less<>> covariates;
 };
 
 // The value of a named variable of an observation: "froude", "mu_s", "mu_r",
-// "drum_diameter_m", "rpm" (derived), or a covariate. Empty when the name is unknown.
+// "drum_diameter_m", "rpm" (as given, or derived from froude), or a covariate. Empty when the name
+// is unknown.
 std::optional<double> variable(const Observation& obs, std::string_view name);
 
 // True for the names variable() answers without covariates.

@@ -1,6 +1,6 @@
 // The measurement dataset routes without sockets: replacing a stored dataset with ?replace=true,
 // deleting one, both refused while a stored model extension references the dataset, and the
-// answer to a body that is neither JSON nor sent as text/csv.
+// answer to a body that is neither JSON nor sent as text/csv; a stored rpm reads back as given.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -112,6 +112,25 @@ TEST_F(MeasurementRoutes, ACsvWithoutItsContentTypeIsToldToSendTextCsv) {
   const Response bad = post("/v1/measurements", R"({"rows":[]})", "application/json");
   EXPECT_EQ(bad.status, 400);
   EXPECT_EQ(error_of(bad)["field"], "name");
+}
+
+TEST_F(MeasurementRoutes, AStoredRpmReadsBackAsGiven) {
+  // 5 rpm in the 0.14 m drum went through froude and came back as 4.999999999999999.
+  ASSERT_EQ(post("/v1/measurements?name=m",
+                 "rpm,mu_s,mu_r,aor_deg,drum_diameter_m\n5,0.8,0.35,37.3,0.14\n"
+                 "7.3,0.8,0.35,38.1,0.3\n20,0.8,0.35,40.3,0.14\n",
+                 "text/csv")
+                .status,
+            201);
+  const json cols = json::parse(call("GET", "/v1/measurements/m").body).at("columns");
+  EXPECT_EQ(cols["rpm"], json::parse("[5, 7.3, 20]")) << cols["rpm"];
+  // A dataset given in froude alone still reads rpm derived from it.
+  ASSERT_EQ(
+      post("/v1/measurements?name=f", "froude,mu_s,mu_r,aor_deg\n0.1,0.8,0.35,37.3\n", "text/csv")
+          .status,
+      201);
+  const json f = json::parse(call("GET", "/v1/measurements/f").body).at("columns");
+  EXPECT_NEAR(f["rpm"][0].get<double>(), model::rpm_from_froude(0.1, 0.14), 1e-12);
 }
 
 }  // namespace

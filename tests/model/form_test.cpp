@@ -37,6 +37,20 @@ TEST(Froude, ReproducesPaperTable3) {
   EXPECT_NEAR(rpm_from_froude(froude_from_rpm(17.3, 0.3), 0.3), 17.3, 1e-12);
 }
 
+TEST(Froude, AGivenRpmReadsBackAsGivenUntilTheConditionMoves) {
+  Observation o;
+  o.froude = froude_from_rpm(5.0, 0.14);
+  EXPECT_NE(rpm_from_froude(o.froude, 0.14), 5.0);  // the round trip: 4.999999999999999
+  o.rpm = 5.0;
+  EXPECT_EQ(*variable(o, "rpm"), 5.0);
+  // A copy moved to another drum or speed reads the rpm of its own froude.
+  o.drum_diameter_m = 0.5;
+  EXPECT_DOUBLE_EQ(*variable(o, "rpm"), rpm_from_froude(o.froude, 0.5));
+  o.drum_diameter_m = 0.14;
+  o.froude *= 2;
+  EXPECT_DOUBLE_EQ(*variable(o, "rpm"), rpm_from_froude(o.froude, 0.14));
+}
+
 TEST(Form, BaseFormMatchesEquation3ByHand) {
   const Eigen::VectorXd p = paper_coefficients();
   Observation o = sample();
