@@ -23,6 +23,7 @@ add_library(repose_api STATIC
   job_intake.cpp
   job_routes.cpp
   sweep_routes.cpp
+  sweep_cancel.cpp
   sweep_order.cpp
   json_response.cpp
   metrics.cpp

@@ -14,6 +14,7 @@
 #include "api/presets.hpp"
 #include "api/query.hpp"
 #include "api/spec_json.hpp"
+#include "api/sweep_cancel.hpp"
 #include "api/sweep_order.hpp"
 #include "engine/drum/spec.hpp"
 #include "model/design.hpp"
@@ -381,6 +382,7 @@ void add_sweep_routes(Router& router, ServiceContext& ctx) {
                "",
                {200, 404},
                {json_content(schema::ref("Sweep"))}}});
+  add_sweep_cancel_route(router, ctx);
 }
 
 }  // namespace repose::api

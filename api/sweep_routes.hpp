@@ -1,6 +1,7 @@
 // Routes of sweeps, which queue many jobs at once: POST /v1/sweeps (a grid, or a design of n
 // points over a box), GET /v1/sweeps (the newest ones, each with its counts, progress and ETA)
-// and GET /v1/sweeps/{id} (its jobs, per-status counts, progress and ETA).
+// GET /v1/sweeps/{id} (its jobs, per-status counts, progress and ETA) and DELETE /v1/sweeps/{id}
+// (api/sweep_cancel.hpp).
 #pragma once
 
 #include "api/router.hpp"

@@ -470,16 +470,21 @@ class Client:
         """
         return self._call("GET", "/v1/measurements")
 
-    def post_measurements(self, body, *, name=None, content_type='application/json'):
+    def post_measurements(self, body, *, name=None, replace=None, content_type='application/json'):
         """Store a named measured dataset (text/csv with ?name=, or JSON {name, rows}).
 
-        Nothing is stored unless every row is valid; a name is used once (409).
+        Nothing is stored unless every row is valid; a name is used once (409) unless
+        ?replace=true, which replaces the stored dataset (200, same id) unless a model extension
+        was found on it (409).
 
         POST /v1/measurements
 
         Args:
             name (str matching ^[A-Za-z0-9._-]{1,64}$): the dataset's name (CSV bodies; a JSON body
                 names it in its own name field)
+            replace (bool, default false): store the dataset in place of one of the same name (200)
+                instead of refusing it (409); refused still (409) when a stored model extension was
+                found on that dataset
             body: the request body, as
                 application/json (dict): a JSON object
                     drum_diameter_m (float in [0.01, 10], default 0.14): drum diameter of every row
@@ -500,9 +505,28 @@ class Client:
         Raises:
             ApiError: 400, 401, 403, 409, 413, 415, or any other error status
         """
-        query = {"name": name}
+        query = {"name": name, "replace": replace}
         return self._call("POST", "/v1/measurements", query=query, body=body,
                           content_type=content_type)
+
+    def delete_measurement(self, name):
+        """Delete a stored dataset.
+
+        Refused (409) when a stored model extension was found on the dataset: the extension's
+        provenance names it.
+
+        DELETE /v1/measurements/{name}
+
+        Args:
+            name (str, required): the resource's name (an unknown one is a 404)
+
+        Returns:
+            DatasetDeleted (dict): deleted, name
+
+        Raises:
+            ApiError: 401, 403, 404, 409, or any other error status
+        """
+        return self._call("DELETE", f"/v1/measurements/{int(name)}")
 
     def get_measurement(self, name):
         """One stored dataset's rows, column by column, as the model reads them.
@@ -876,6 +900,27 @@ class Client:
             ApiError: 400, 401, 403, 413, 415, 422, or any other error status
         """
         return self._call("POST", "/v1/sweeps", body=body, content_type='application/json')
+
+    def delete_sweep(self, id):
+        """Cancel a sweep's jobs.
+
+        Each of the sweep's jobs as DELETE /v1/jobs/{id} would: queued ones are cancelled at once,
+        running ones stop within 1 s, finished ones are left alone. 200, or 202 while some are
+        stopping. A job the sweep reused from an identical earlier post is cancelled too. The sweep
+        itself stays listed.
+
+        DELETE /v1/sweeps/{id}
+
+        Args:
+            id (int >= 1, required): the resource's id (a positive integer; else 404)
+
+        Returns:
+            JSON (dict): cancelled, counts, finished, id, stopping
+
+        Raises:
+            ApiError: 401, 403, 404, or any other error status
+        """
+        return self._call("DELETE", f"/v1/sweeps/{int(id)}")
 
     def get_sweep(self, id):
         """A sweep, its jobs, their per-status counts, overall progress and ETA.

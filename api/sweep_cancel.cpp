@@ -1,0 +1,74 @@
+#include "api/sweep_cancel.hpp"
+
+#include <string>
+
+#include "api/error.hpp"
+#include "api/json_response.hpp"
+#include "api/json_schema.hpp"
+#include "api/query.hpp"
+
+namespace repose::api {
+namespace {
+
+Response delete_sweep(ServiceContext& ctx, const Request& request) {
+  const std::int64_t id = path_id(request);
+  const auto sweep = ctx.store.sweeps().get(id);
+  if (!sweep) throw ApiError(404, "not_found", "no sweep " + std::to_string(id), "id");
+  std::int64_t cancelled = 0, stopping = 0, finished = 0;
+  for (const std::int64_t job : sweep->job_ids) {
+    switch (ctx.store.jobs().request_cancel(job)) {
+      case storage::JobQueue::CancelOutcome::kCancelled:
+        ++cancelled;
+        break;
+      case storage::JobQueue::CancelOutcome::kRequested:
+        ++stopping;
+        if (ctx.hooks.cancel_running) ctx.hooks.cancel_running(job);
+        break;
+      case storage::JobQueue::CancelOutcome::kAlreadyFinished:
+      case storage::JobQueue::CancelOutcome::kNotFound:
+        ++finished;
+        break;
+    }
+  }
+  nlohmann::json counts = nlohmann::json::object();
+  for (const auto& [s, n] : ctx.store.sweeps().count_jobs_by_status(id))
+    counts[std::string(storage::to_string(s))] = n;
+  return json_response(stopping > 0 ? 202 : 200, {{"id", id},
+                                                  {"cancelled", cancelled},
+                                                  {"stopping", stopping},
+                                                  {"finished", finished},
+                                                  {"counts", counts}});
+}
+
+nlohmann::json cancelled_schema() {
+  using namespace schema;
+  Json counts = map_of(integer(),
+                       "the sweep's jobs per status afterwards (statuses with none "
+                       "are left out)");
+  return object({{"id", integer()},
+                 {"cancelled", integer("queued jobs cancelled at once")},
+                 {"stopping", integer("running jobs asked to stop (each within 1 s)")},
+                 {"finished", integer("jobs already done, failed or cancelled, left as they were")},
+                 {"counts", counts}});
+}
+
+}  // namespace
+
+void add_sweep_cancel_route(Router& router, ServiceContext& ctx) {
+  ServiceContext* c = &ctx;
+  router.add({"DELETE",
+              "/v1/sweeps/{id}",
+              [c](const Request& r) { return delete_sweep(*c, r); },
+              {"Cancel a sweep's jobs",
+               {},
+               "Each of the sweep's jobs as DELETE /v1/jobs/{id} would: queued ones are "
+               "cancelled at once, running ones stop within 1 s, finished ones are left alone. "
+               "200, or 202 while some are stopping. A job the sweep reused from an identical "
+               "earlier post is cancelled too. The sweep itself stays listed.",
+               {200, 202, 404},
+               {json_content(cancelled_schema())}},
+              true,
+              true});  // one write per job: up to kMaxSweepJobs of them
+}
+
+}  // namespace repose::api
