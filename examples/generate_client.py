@@ -21,7 +21,8 @@ HEADER = '''"""Client for the Repose HTTP API {version}, generated from its Open
 examples/generate_client.py: do not edit. Regenerate against a running server with
     python3 examples/generate_client.py --url http://127.0.0.1:8080 > examples/repose_client.py
 Each method returns the decoded JSON answer (text for CSV, HTML and metrics answers) and raises
-ApiError for an error answer. Standard library only; one Client may be shared by threads.
+ApiError for an error answer (ServiceUnreachable, a kind of ApiError, when the service does not
+answer at all). Standard library only; one Client may be shared by threads.
 """
 import json
 import urllib.error
@@ -37,6 +38,19 @@ class ApiError(Exception):
     def __init__(self, status, code, message, field=None):
         super().__init__(f"{{status}} {{code}}: {{message}}")
         self.status, self.code, self.message, self.field = status, code, message, field
+
+
+class ServiceUnreachable(ApiError):
+    """No answer from the service at all: connection refused, host unknown, timed out or dropped.
+    status is None, code "unreachable", and url the request's."""
+
+    def __init__(self, base_url, method, path, reason):
+        reason = getattr(reason, "strerror", None) or str(reason)
+        message = (f"cannot reach the Repose service at {{base_url}} ({{method}} {{path}}): "
+                   f"{{reason}}")
+        Exception.__init__(self, message)
+        self.status, self.code, self.message, self.field = None, "unreachable", message, None
+        self.url = base_url + path
 
 
 class Client:
@@ -77,6 +91,9 @@ class Client:
                 raise ApiError(e.code, "http_error", text or e.reason) from None
             raise ApiError(e.code, error.get("code"), error.get("message"),
                            error.get("field")) from None
+        except (urllib.error.URLError, OSError) as e:  # HTTPError, an answer, is caught above
+            raise ServiceUnreachable(self.base_url, method, path,
+                                     getattr(e, "reason", e)) from None
         return json.loads(text) if kind.startswith("application/json") else text
 '''
 
@@ -217,7 +234,10 @@ def method_source(doc, path, verb, op):
 
     target = path
     for p in path_params:
-        target = target.replace("{" + p["name"] + "}", "{int(" + p["name"] + ")}")
+        # An integer id as an int; a name percent-encoded, so that "a/b" stays one segment.
+        value = (f"int({p['name']})" if p["schema"].get("type") == "integer"
+                 else f"urllib.parse.quote(str({p['name']}), safe='')")
+        target = target.replace("{" + p["name"] + "}", "{" + value + "}")
     call = [f'"{verb.upper()}"', f'f"{target}"' if path_params else f'"{path}"']
     query = [f'"{p["name"]}": {p["name"]}' for p in required + optional]
     query += [f"**({p['name']} or {{}})" for p in maps]

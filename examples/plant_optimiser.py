@@ -11,6 +11,9 @@ client (repose_client.py beside this file, standard library only).
 
 Usage: python3 examples/plant_optimiser.py [--url http://127.0.0.1:8080] [--target-aor 40]
                                            [--mu-s 0.8] [--mu-r 0.35] [--preset paper]
+                                           [--diameter 0.5]
+--diameter is the plant drum's diameter in m (sent as drum_diameter_m; default the preset's
+drum). An unreachable server or an error answer prints one line and exits 1.
 """
 import argparse
 import os
@@ -20,7 +23,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from repose_client import DEFAULT_URL, ApiError, Client  # noqa: E402
 
 
-def candidates(mu_s, mu_r, rpm):
+def candidates(mu_s, mu_r, rpm, diameter=None):
     """Frictions 0.1 (mu_s) and 0.05 (mu_r) either side of the powder's, at 0.8, 1 and 1.2 times
     the speed found, within the service's ranges."""
     out = []
@@ -28,8 +31,11 @@ def candidates(mu_s, mu_r, rpm):
         for r in (mu_r - 0.05, mu_r, mu_r + 0.05):
             for factor in (0.8, 1.0, 1.2):
                 if 0 <= s <= 2 and 0 <= r <= 2:
-                    out.append({"mu_s": round(s, 4), "mu_r": round(r, 4),
-                                "rpm": round(rpm * factor, 6)})
+                    point = {"mu_s": round(s, 4), "mu_r": round(r, 4),
+                             "rpm": round(rpm * factor, 6)}
+                    if diameter is not None:
+                        point["drum_diameter_m"] = diameter
+                    out.append(point)
     return out
 
 
@@ -40,6 +46,8 @@ def main():
     parser.add_argument("--mu-s", type=float, default=0.8, help="the powder's sliding friction")
     parser.add_argument("--mu-r", type=float, default=0.35, help="the powder's rolling friction")
     parser.add_argument("--preset", default="paper", help="the fidelity whose model answers")
+    parser.add_argument("--diameter", type=float, default=None,
+                        help="the plant drum's diameter, m (default: the preset's drum)")
     args = parser.parse_args()
     client = Client(args.url)
 
@@ -48,7 +56,7 @@ def main():
     print(f"model version {version} ({model['form']['name']}, preset {model['preset']})")
 
     speed = client.get_predict_rpm(args.mu_s, args.mu_r, args.target_aor, preset=args.preset,
-                                   model_version=version)
+                                   model_version=version, drum_diameter_m=args.diameter)
     if not speed["reachable"]:
         low, high = speed["aor_range_deg"]
         print(f"target {args.target_aor} deg is not reachable: {speed['message']} "
@@ -59,7 +67,7 @@ def main():
           f"rpm {rpm:.6f} (Fr {speed['froude']:.6f}, drum {speed['drum_diameter_m']} m, "
           f"extrapolation {str(speed['extrapolation']).lower()})")
 
-    points = candidates(args.mu_s, args.mu_r, rpm)
+    points = candidates(args.mu_s, args.mu_r, rpm, args.diameter)
     batch = client.post_predict({"preset": args.preset, "model_version": version,
                                  "points": points})
     assert batch["model_version"] == version

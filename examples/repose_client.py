@@ -2,7 +2,8 @@
 examples/generate_client.py: do not edit. Regenerate against a running server with
     python3 examples/generate_client.py --url http://127.0.0.1:8080 > examples/repose_client.py
 Each method returns the decoded JSON answer (text for CSV, HTML and metrics answers) and raises
-ApiError for an error answer. Standard library only; one Client may be shared by threads.
+ApiError for an error answer (ServiceUnreachable, a kind of ApiError, when the service does not
+answer at all). Standard library only; one Client may be shared by threads.
 """
 import json
 import urllib.error
@@ -18,6 +19,19 @@ class ApiError(Exception):
     def __init__(self, status, code, message, field=None):
         super().__init__(f"{status} {code}: {message}")
         self.status, self.code, self.message, self.field = status, code, message, field
+
+
+class ServiceUnreachable(ApiError):
+    """No answer from the service at all: connection refused, host unknown, timed out or dropped.
+    status is None, code "unreachable", and url the request's."""
+
+    def __init__(self, base_url, method, path, reason):
+        reason = getattr(reason, "strerror", None) or str(reason)
+        message = (f"cannot reach the Repose service at {base_url} ({method} {path}): "
+                   f"{reason}")
+        Exception.__init__(self, message)
+        self.status, self.code, self.message, self.field = None, "unreachable", message, None
+        self.url = base_url + path
 
 
 class Client:
@@ -58,6 +72,9 @@ class Client:
                 raise ApiError(e.code, "http_error", text or e.reason) from None
             raise ApiError(e.code, error.get("code"), error.get("message"),
                            error.get("field")) from None
+        except (urllib.error.URLError, OSError) as e:  # HTTPError, an answer, is caught above
+            raise ServiceUnreachable(self.base_url, method, path,
+                                     getattr(e, "reason", e)) from None
         return json.loads(text) if kind.startswith("application/json") else text
 
     def get_root(self):
@@ -94,7 +111,8 @@ class Client:
         Raises:
             ApiError: 403, 404, or any other error status
         """
-        return self._call("GET", f"/assets/{int(name)}", accept=accept)
+        return self._call("GET", f"/assets/{urllib.parse.quote(str(name), safe='')}",
+                          accept=accept)
 
     def get_metrics(self):
         """Prometheus metrics: jobs by status, queue depth, request counts and latency, engine
@@ -526,7 +544,7 @@ class Client:
         Raises:
             ApiError: 401, 403, 404, 409, or any other error status
         """
-        return self._call("DELETE", f"/v1/measurements/{int(name)}")
+        return self._call("DELETE", f"/v1/measurements/{urllib.parse.quote(str(name), safe='')}")
 
     def get_measurement(self, name):
         """One stored dataset's rows, column by column, as the model reads them.
@@ -544,7 +562,7 @@ class Client:
         Raises:
             ApiError: 403, 404, or any other error status
         """
-        return self._call("GET", f"/v1/measurements/{int(name)}")
+        return self._call("GET", f"/v1/measurements/{urllib.parse.quote(str(name), safe='')}")
 
     def get_model(self, *, preset=None, model_version=None):
         """The model answering predictions for a preset: version, form, coefficients, stderr,
