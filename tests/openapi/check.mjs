@@ -370,6 +370,10 @@ const flat = "rpm,mu_s,mu_r,aor_deg,aor_sd_deg\n5,0.8,0.35,37.25,0.33\n10,0.8,0.
 await call("POST", "/v1/measurements?name=flat", 201, { body: flat, type: "text/csv" });
 await call("POST", "/v1/measurements", 400, { body: flat, type: "text/csv" });
 await call("GET", "/v1/measurements", 200);
+await call("POST", "/v1/measurements?name=flat&replace=true", 200, { body: flat, type: "text/csv" });
+await call("POST", "/v1/measurements?name=scratch", 201, { body: flat, type: "text/csv" });
+await call("DELETE", "/v1/measurements/scratch", 200);
+await call("DELETE", "/v1/measurements/scratch", 404);
 await call("DELETE", "/v1/measurements", 405);
 await call("GET", "/v1/diagnosis?dataset=plant", 200);
 await call("GET", "/v1/diagnosis?dataset=flat&baseline=paper&preset=paper&alpha=0.05", 200);
@@ -392,6 +396,8 @@ const extension = (await call("POST", "/v1/model/extend", 201, extend)).json;
 await call("POST", "/v1/model/extend", 422, json({ dataset: "flat", allow_refit: false }));
 // No effect in Table 4, but a refit of a and b predicts better: adopted as a version of coarse.
 await call("POST", "/v1/model/extend", 201, json({ dataset: "flat", preset: "coarse" }));
+// flat's extension names it: it can be neither deleted nor replaced now.
+await call("DELETE", "/v1/measurements/flat", 409);
 await call("POST", "/v1/model/extend", 404, json({ dataset: "nope" }));
 if (extension) {
   // The extended model reads humidity_pct: the covariate parameter of the predict routes.
@@ -449,6 +455,8 @@ await call("GET", "/v1/jobs?status=done", 200);
 await call("GET", "/v1/results?preset=tiny", 200);
 await call("GET", `/v1/sweeps/${sweep?.id ?? 1}`, 200);
 await call("DELETE", `/v1/jobs/${jobId}`, 409);
+await call("DELETE", `/v1/sweeps/${sweep?.id ?? 1}`, [200, 202]);
+await call("DELETE", "/v1/sweeps/999999", 404);
 
 // --- coverage: every documented operation answered with a 2xx and with an error -------------
 
