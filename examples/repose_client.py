@@ -2,7 +2,8 @@
 examples/generate_client.py: do not edit. Regenerate against a running server with
     python3 examples/generate_client.py --url http://127.0.0.1:8080 > examples/repose_client.py
 Each method returns the decoded JSON answer (text for CSV, HTML and metrics answers) and raises
-ApiError for an error answer. Standard library only; one Client may be shared by threads.
+ApiError for an error answer (ServiceUnreachable, a kind of ApiError, when the service does not
+answer at all). Standard library only; one Client may be shared by threads.
 """
 import json
 import urllib.error
@@ -18,6 +19,19 @@ class ApiError(Exception):
     def __init__(self, status, code, message, field=None):
         super().__init__(f"{status} {code}: {message}")
         self.status, self.code, self.message, self.field = status, code, message, field
+
+
+class ServiceUnreachable(ApiError):
+    """No answer from the service at all: connection refused, host unknown, timed out or dropped.
+    status is None, code "unreachable", and url the request's."""
+
+    def __init__(self, base_url, method, path, reason):
+        reason = getattr(reason, "strerror", None) or str(reason)
+        message = (f"cannot reach the Repose service at {base_url} ({method} {path}): "
+                   f"{reason}")
+        Exception.__init__(self, message)
+        self.status, self.code, self.message, self.field = None, "unreachable", message, None
+        self.url = base_url + path
 
 
 class Client:
@@ -58,6 +72,9 @@ class Client:
                 raise ApiError(e.code, "http_error", text or e.reason) from None
             raise ApiError(e.code, error.get("code"), error.get("message"),
                            error.get("field")) from None
+        except (urllib.error.URLError, OSError) as e:  # HTTPError, an answer, is caught above
+            raise ServiceUnreachable(self.base_url, method, path,
+                                     getattr(e, "reason", e)) from None
         return json.loads(text) if kind.startswith("application/json") else text
 
     def get_root(self):
@@ -94,7 +111,8 @@ class Client:
         Raises:
             ApiError: 403, 404, or any other error status
         """
-        return self._call("GET", f"/assets/{int(name)}", accept=accept)
+        return self._call("GET", f"/assets/{urllib.parse.quote(str(name), safe='')}",
+                          accept=accept)
 
     def get_metrics(self):
         """Prometheus metrics: jobs by status, queue depth, request counts and latency, engine
@@ -470,16 +488,21 @@ class Client:
         """
         return self._call("GET", "/v1/measurements")
 
-    def post_measurements(self, body, *, name=None, content_type='application/json'):
+    def post_measurements(self, body, *, name=None, replace=None, content_type='application/json'):
         """Store a named measured dataset (text/csv with ?name=, or JSON {name, rows}).
 
-        Nothing is stored unless every row is valid; a name is used once (409).
+        Nothing is stored unless every row is valid; a name is used once (409) unless
+        ?replace=true, which replaces the stored dataset (200, same id) unless a model extension
+        was found on it (409).
 
         POST /v1/measurements
 
         Args:
             name (str matching ^[A-Za-z0-9._-]{1,64}$): the dataset's name (CSV bodies; a JSON body
                 names it in its own name field)
+            replace (bool, default false): store the dataset in place of one of the same name (200)
+                instead of refusing it (409); refused still (409) when a stored model extension was
+                found on that dataset
             body: the request body, as
                 application/json (dict): a JSON object
                     drum_diameter_m (float in [0.01, 10], default 0.14): drum diameter of every row
@@ -500,9 +523,28 @@ class Client:
         Raises:
             ApiError: 400, 401, 403, 409, 413, 415, or any other error status
         """
-        query = {"name": name}
+        query = {"name": name, "replace": replace}
         return self._call("POST", "/v1/measurements", query=query, body=body,
                           content_type=content_type)
+
+    def delete_measurement(self, name):
+        """Delete a stored dataset.
+
+        Refused (409) when a stored model extension was found on the dataset: the extension's
+        provenance names it.
+
+        DELETE /v1/measurements/{name}
+
+        Args:
+            name (str, required): the resource's name (an unknown one is a 404)
+
+        Returns:
+            DatasetDeleted (dict): deleted, name
+
+        Raises:
+            ApiError: 401, 403, 404, 409, or any other error status
+        """
+        return self._call("DELETE", f"/v1/measurements/{urllib.parse.quote(str(name), safe='')}")
 
     def get_measurement(self, name):
         """One stored dataset's rows, column by column, as the model reads them.
@@ -520,7 +562,7 @@ class Client:
         Raises:
             ApiError: 403, 404, or any other error status
         """
-        return self._call("GET", f"/v1/measurements/{int(name)}")
+        return self._call("GET", f"/v1/measurements/{urllib.parse.quote(str(name), safe='')}")
 
     def get_model(self, *, preset=None, model_version=None):
         """The model answering predictions for a preset: version, form, coefficients, stderr,
@@ -876,6 +918,27 @@ class Client:
             ApiError: 400, 401, 403, 413, 415, 422, or any other error status
         """
         return self._call("POST", "/v1/sweeps", body=body, content_type='application/json')
+
+    def delete_sweep(self, id):
+        """Cancel a sweep's jobs.
+
+        Each of the sweep's jobs as DELETE /v1/jobs/{id} would: queued ones are cancelled at once,
+        running ones stop within 1 s, finished ones are left alone. 200, or 202 while some are
+        stopping. A job the sweep reused from an identical earlier post is cancelled too. The sweep
+        itself stays listed.
+
+        DELETE /v1/sweeps/{id}
+
+        Args:
+            id (int >= 1, required): the resource's id (a positive integer; else 404)
+
+        Returns:
+            JSON (dict): cancelled, counts, finished, id, stopping
+
+        Raises:
+            ApiError: 401, 403, 404, or any other error status
+        """
+        return self._call("DELETE", f"/v1/sweeps/{int(id)}")
 
     def get_sweep(self, id):
         """A sweep, its jobs, their per-status counts, overall progress and ETA.
