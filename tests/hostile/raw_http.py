@@ -16,12 +16,19 @@ import time
 
 # Targets whose work the server stops when the client ends its side of the connection.
 LONG_RUNNING_TARGETS = (b"/v1/diagnosis", b"/v1/model/extend", b"/v1/results/import")
+# Long-running for one method only: cancelling a sweep (up to 2000 jobs) runs on a compute thread.
+LONG_RUNNING_METHOD_TARGETS = ((b"DELETE", b"/v1/sweeps/"),)
 
 
 def long_running(data):
-    """Whether the request's target is one of LONG_RUNNING_TARGETS."""
+    """Whether the request is answered on a compute thread (the server's long_running routes),
+    where a client that half-closes counts as gone: LONG_RUNNING_TARGETS, whatever the method,
+    and LONG_RUNNING_METHOD_TARGETS."""
     parts = data.split(b" ", 2)
-    return len(parts) > 1 and parts[1].startswith(LONG_RUNNING_TARGETS)
+    if len(parts) < 2:
+        return False
+    return parts[1].startswith(LONG_RUNNING_TARGETS) or any(
+        parts[0] == m and parts[1].startswith(t) for m, t in LONG_RUNNING_METHOD_TARGETS)
 
 
 def http_request(method, target, body=b"", content_type=None, headers=(), host="127.0.0.1"):
