@@ -212,8 +212,15 @@ def main():
                      lambda: slurm.get(f"/v1/jobs/{victim}")["phase"] is not None, 60)
             subprocess.run(["scancel", sid], env=env, check=True)
             t0 = time.monotonic()
-            wait_for("the daemon to notice the scancel",
-                     lambda: slurm.get(f"/v1/jobs/{victim}")["attempts"] == 1, 30)
+            # Noticed at the next squeue poll (0.3-0.5 s on an idle machine). The bound is wide
+            # because slurmd's own kill of the step can take its KillWait under load; the
+            # figure printed below is the measured one.
+            try:
+                wait_for("the daemon to notice the scancel",
+                         lambda: slurm.get(f"/v1/jobs/{victim}")["attempts"] == 1, 90)
+            except AssertionError as e:
+                raise AssertionError(f"{e}; the job: {slurm.get(f'/v1/jobs/{victim}')}; "
+                                     f"squeue: {squeue_ids(env)}") from None
             figures["scancel_noticed_s"] = time.monotonic() - t0
             job = wait_final(slurm, [victim], 300)[0]
             check(job["status"] == "done", f"scancelled job ended {job['status']}: {job['error']}")
