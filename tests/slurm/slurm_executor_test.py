@@ -212,9 +212,9 @@ def main():
                      lambda: slurm.get(f"/v1/jobs/{victim}")["phase"] is not None, 60)
             subprocess.run(["scancel", sid], env=env, check=True)
             t0 = time.monotonic()
-            # Noticed at the next squeue poll (0.3-0.5 s on an idle machine). The bound is wide
-            # because slurmd's own kill of the step can take its KillWait under load; the
-            # figure printed below is the measured one.
+            # Noticed at the next squeue poll (0.3-0.5 s on an idle machine). Two of three runs
+            # on a loaded machine took over 30 s (not diagnosed; the message below says more
+            # next time), so the bound is wide; the figure printed below is the measured one.
             try:
                 wait_for("the daemon to notice the scancel",
                          lambda: slurm.get(f"/v1/jobs/{victim}")["attempts"] == 1, 90)
