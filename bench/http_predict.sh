@@ -107,7 +107,7 @@ rows = [l.split() for l in open(sys.argv[1])]
 n_rps, n_p99 = float(rows[0][-2]), ms(rows[0][-1])
 r_rps, r_p99 = float(rows[1][-2]), ms(rows[1][-1])
 j_p99 = ms(rows[2][-1])
-print(f"repose / nginx: {100 * r_rps / n_rps:.0f} % of the requests/s (target >= 50 %), "
-      f"p99 {r_p99 / n_p99:.1f} x nginx's (target <= 2); with a job on all cores p99 {j_p99:.1f} ms "
-      f"(target < 50 ms)")
+print(f"repose / nginx: {100 * r_rps / n_rps:.0f} % of the requests/s (issue 35's target: >= 100 %), "
+      f"p99 {r_p99 / n_p99:.2f} x nginx's (target: below 1); with a job on all cores p99 "
+      f"{j_p99:.1f} ms")
 PY
