@@ -110,8 +110,8 @@ function buildForm(refresh) {
 function fillPresets(form, presets) {
   const select = form.querySelector('select[name="preset"]');
   const fallback = routeDefault(presets, "POST", "/v1/jobs");
-  const placeholder = el("option", { value: "", disabled: true }, "choose a preset");
-  select.replaceChildren(...(fallback ? [] : [placeholder]), ...presetOptions(presets, el));
+  const unchosen = el("option", { value: "", disabled: true }, "choose a preset");
+  select.replaceChildren(...(fallback ? [] : [unchosen]), ...presetOptions(presets, el));
   select.value = fallback || "";
 }
 
