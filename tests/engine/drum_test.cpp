@@ -116,9 +116,12 @@ TEST_F(TinyDrum, AutoModeProgressRunsToTheSteadyEnd) {
   EXPECT_LT(reports.back().eta_s, 2.0 * total);
 }
 
-// Fixed mode: the ETA from the run's own rate predicts the end; at mid-run it is within 50 %
-// of the time that was really left.
-TEST_F(TinyDrum, FixedModeEtaPredictsTheEnd) {
+// Fixed mode: the fraction is the simulated time over duration_s, and the ETA is the time left
+// at the phase's own rate so far: eta_s * sim_s / (duration_s - sim_s) is the wall time the phase
+// has run. That implied wall time must advance between two reports by exactly what the test's
+// own clock measured between them, however loaded the machine is (a prediction of the wall time
+// really left is not testable: the rate changes when other processes come and go).
+TEST_F(TinyDrum, FixedModeEtaIsTheTimeLeftAtTheRateSoFar) {
   DrumSpec spec = base_;
   spec.mode = AorMode::kFixed;
   spec.duration_s = 2.0;
@@ -126,10 +129,20 @@ TEST_F(TinyDrum, FixedModeEtaPredictsTheEnd) {
   double total = 0;
   const auto reports = rotation_reports(spec, bed_, &total);
   ASSERT_GE(reports.size(), 5u);
+  auto implied_wall = [&](const Report& r) {
+    return r.eta_s * r.sim_s / (spec.duration_s - r.sim_s);
+  };
+  for (const Report& r : reports) {
+    EXPECT_NEAR(r.fraction, r.sim_s / spec.duration_s, 1e-12);
+    EXPECT_LE(implied_wall(r), r.wall_s + 1e-3) << "the phase cannot have run longer than the run";
+  }
+  const Report& first = reports.front();
   const Report& mid = reports[reports.size() / 2];
-  const double left = total - mid.wall_s;
-  EXPECT_NEAR(mid.eta_s, left, 0.5 * left) << "at " << mid.wall_s << " s of " << total;
-  EXPECT_NEAR(mid.fraction, mid.wall_s / total, 0.25);
+  const double measured = mid.wall_s - first.wall_s;
+  // Slack: the microseconds between the reporter's clock read and the callback's, and any
+  // preemption between them.
+  EXPECT_NEAR(implied_wall(mid) - implied_wall(first), measured, 0.02 + 0.02 * measured)
+      << "reports at " << first.wall_s << " and " << mid.wall_s << " s of " << total;
 }
 
 TEST_F(TinyDrum, CancelStopsTheRun) {
