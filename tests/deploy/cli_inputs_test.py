@@ -51,6 +51,23 @@ def main():
             check(a.get("outside_domain") == ["drum_diameter_m"],
                   "predict names what lies outside the domain", new)
 
+        # One exit status per kind of outcome, whatever the subcommand (server/main.cpp): 2 for
+        # refused input, whether CLI11 or the command refused it; 1 for a failed answer.
+        refused = [("predict", "--mu-s", "11", "--mu-r", "0.35", "--rpm", "20"),
+                   ("predict", "--mu-s", "x", "--mu-r", "0.35", "--rpm", "20"),
+                   ("predict", "--mu-r", "0.35", "--rpm", "20"),
+                   ("fit", os.path.join(tmp, "missing.csv")),
+                   ("predict", "--mu-s", "0.8", "--mu-r", "0.35", "--rpm", "20", "--nope"),
+                   ("no-such-command",)]
+        for args in refused:
+            r = run(repose, *args)
+            check(r.returncode == 2, f"refused input {' '.join(args[:3])}... exits 2", r)
+            sub = args[0] if args[0] != "no-such-command" else ""
+            check(r.stderr.startswith(f"repose {sub}".rstrip() + ":"),
+                  f"the message of {' '.join(args[:3])}... starts with 'repose {sub}:'", r)
+        r = run(repose, "calibrate", "--target-aor-deg", "60", "--mu-s", "0.8", "--mu-r", "0.35")
+        check(r.returncode == 1, "an unreachable target AoR exits 1", r)
+
         one = os.path.join(tmp, "one.csv")
         with open(one, "w") as f:
             f.write("rpm,aor_deg,aor_sd_deg\n10,38,0.5\n")
