@@ -1,4 +1,5 @@
-# repose_api: request->response handlers, spec and CSV parsing (no sockets).
+# repose_api: request->response handlers, the schemas of the spec documents, CSV parsing (no
+# sockets).
 add_library(repose_api STATIC
   csv_table.cpp
   cross_site.cpp
@@ -12,8 +13,7 @@ add_library(repose_api STATIC
   measurements_csv.cpp
   results_csv.cpp
   results_dataset.cpp
-  run_result_json.cpp
-  spec_json.cpp
+  spec_schema.cpp
   # HTTP API handlers (service):
   error.cpp
   error_codes.cpp
@@ -50,7 +50,7 @@ add_library(repose_api STATIC
   model_schemas.cpp
   diagnosis_schemas.cpp
 )
-target_link_libraries(repose_api PUBLIC repose_service repose_engine repose_model repose_storage repose_version nlohmann_json::nlohmann_json)
+target_link_libraries(repose_api PUBLIC repose_service repose_spec repose_engine repose_model repose_storage repose_version nlohmann_json::nlohmann_json)
 target_include_directories(repose_api PUBLIC ${PROJECT_SOURCE_DIR})
 repose_precompile(repose_api nlohmann/json.hpp)
 repose_sanitized_at_O0(repose_api)

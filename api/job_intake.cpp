@@ -6,6 +6,7 @@
 #include "api/query.hpp"
 #include "engine/drum/fill.hpp"
 #include "engine/drum/time_step.hpp"
+#include "spec/spec_hash.hpp"
 
 namespace repose::api {
 
@@ -29,7 +30,7 @@ const ParamDoc& warm_start_field() {
   return p;
 }
 
-ApiError spec_error(const SpecError& e, const std::string& where) {
+ApiError spec_error(const spec::SpecError& e, const std::string& where) {
   if (e.missing) return missing_preset(where + e.field);
   if (e.unknown_field) return ApiError(400, "unknown_field", where + e.message, where + e.field);
   if (e.out_of_range) return ApiError(422, "out_of_range", where + e.message, where + e.field);
@@ -42,7 +43,7 @@ storage::NewJob new_job(const nlohmann::json& doc, double max_particle_steps,
   // needs none for its values, must name it.
   if (doc.is_object() && !doc.contains("preset")) throw missing_preset(where + "preset");
   engine::DrumSpec spec;
-  if (auto error = spec_from_json(doc, &spec)) throw spec_error(*error, where);
+  if (auto error = spec::spec_from_json(doc, &spec)) throw spec_error(*error, where);
   if (const double cost = engine::max_particle_steps(spec); cost > max_particle_steps) {
     char text[256];
     std::snprintf(text, sizeof text,
@@ -55,8 +56,8 @@ storage::NewJob new_job(const nlohmann::json& doc, double max_particle_steps,
   }
   storage::NewJob job;
   job.request_json = doc.dump();
-  job.spec_json = spec_to_json(spec).dump();
-  job.spec_hash = spec_hash(spec);
+  job.spec_json = spec::spec_to_json(spec).dump();
+  job.spec_hash = spec::spec_hash(spec);
   job.preset = doc.at("preset").get<std::string>();  // spec_from_json required it
   return job;
 }

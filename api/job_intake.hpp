@@ -10,7 +10,7 @@
 
 #include "api/error.hpp"
 #include "api/param_doc.hpp"
-#include "api/spec_json.hpp"
+#include "spec/spec_json.hpp"
 #include "storage/records.hpp"
 
 namespace repose::api {
@@ -19,7 +19,7 @@ const ParamDoc& force_field();
 const ParamDoc& warm_start_field();
 
 // A rejected spec as the API's error: `where` prefixes the field ("base.", "point 3: ").
-ApiError spec_error(const SpecError& e, const std::string& where);
+ApiError spec_error(const spec::SpecError& e, const std::string& where);
 
 // Validates one spec document (without the flags) and turns it into a job to insert; a spec whose
 // worst-case cost exceeds max_particle_steps is refused (422 too_costly).

@@ -12,7 +12,7 @@
 #include "api/json_schema.hpp"
 #include "api/presets.hpp"
 #include "api/query.hpp"
-#include "api/spec_json.hpp"
+#include "api/spec_schema.hpp"
 #include "model/design.hpp"
 #include "model/observation.hpp"
 

@@ -2,7 +2,7 @@
 
 #include "api/error_codes.hpp"
 #include "api/json_schema.hpp"
-#include "api/spec_json.hpp"
+#include "api/spec_schema.hpp"
 
 namespace repose::api {
 

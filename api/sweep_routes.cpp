@@ -13,7 +13,7 @@
 #include "api/json_schema.hpp"
 #include "api/presets.hpp"
 #include "api/query.hpp"
-#include "api/spec_json.hpp"
+#include "api/spec_schema.hpp"
 #include "api/sweep_cancel.hpp"
 #include "api/sweep_order.hpp"
 #include "engine/drum/spec.hpp"
@@ -181,7 +181,7 @@ Response post_sweep(ServiceContext& ctx, const Request& request) {
       base["preset"].is_string() ? base["preset"].get<std::string>() : std::string();
   // Validate the base alone first, so its errors name base fields.
   engine::DrumSpec base_spec;
-  if (auto error = spec_from_json(base, &base_spec)) throw spec_error(*error, "base.");
+  if (auto error = spec::spec_from_json(base, &base_spec)) throw spec_error(*error, "base.");
   std::vector<engine::FlowPoint> points;
   std::string kind;
   if (body.contains("grid")) {

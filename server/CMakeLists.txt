@@ -5,8 +5,10 @@ add_library(repose_server STATIC
   executor/dispatcher.cpp
   executor/local_executor.cpp
   executor/run_dir.cpp
+  executor/slurm_batch_job.cpp
   executor/slurm_client.cpp
   executor/slurm_executor.cpp
+  executor/slurm_outcome.cpp
   executor/subprocess.cpp
   job_result.cpp
   http_server.cpp
@@ -15,7 +17,7 @@ add_library(repose_server STATIC
   snapshot_keeper.cpp
 )
 target_include_directories(repose_server PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(repose_server PUBLIC repose_api repose_service repose_storage repose_model repose_engine
+target_link_libraries(repose_server PUBLIC repose_api repose_service repose_spec repose_storage repose_model repose_engine
   repose_version Boost::boost Threads::Threads)
 repose_precompile(repose_server nlohmann/json.hpp)
 repose_sanitized_at_O0(repose_server)

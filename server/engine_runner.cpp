@@ -1,14 +1,14 @@
 #include "server/engine_runner.hpp"
 
-#include <cmath>
 #include <memory>
+#include <optional>
 
-#include "api/spec_json.hpp"
-#include "engine/drum/fill_key.hpp"
 #include "engine/drum/run.hpp"
 #include "server/job_result.hpp"
 #include "server/snapshot_keeper.hpp"
 #include "service/log.hpp"
+#include "service/run_job.hpp"
+#include "spec/run_result.hpp"
 #include "storage/bed_cache.hpp"
 #include "storage/flow_store.hpp"
 
@@ -51,55 +51,39 @@ JobRunner make_engine_runner(int threads, std::string engine_version, std::strin
       r.snapshot = snapshots.take_due();
       report(r);
     };
-    const std::string branch = api::branch_key(spec);
     std::optional<storage::FlowStore::Found> warm;
-    if (job.warm_start) warm = flows->nearest(branch, {spec.mu_s, spec.mu_r, spec.rpm});
-    std::optional<engine::SettledBed> bed;
-    if (warm) {
-      control.flow_start = &warm->flow;
-    } else {
-      bed = beds->load(engine::fill_key(spec));
-      if (bed) control.settled_bed = &*bed;
+    service::JobStart start;
+    start.beds = beds.get();
+    if (job.warm_start) {
+      warm = service::nearest_flow(*flows, spec);
+      if (warm) start.warm = &warm->flow;
+      start.flow_out = service::flow_path(*flows, spec, job.id);
     }
-    engine::DrumResult result = engine::run_drum(spec, control);
+    service::JobRun run = service::run_job(spec, start, control);
+    engine::DrumResult& result = run.result;
     out.series.t_s = std::move(result.t_s);
     out.series.aor_deg = std::move(result.aor_deg);
     out.snapshot = snapshots.last();
+    if (run.bed_store_failed) {
+      service::log_line("bed cache: could not store the settled bed " + result.bed.fill_key +
+                        " (disk full or not writable); the next job of this fill settles again");
+    }
     if (result.status == engine::RunStatus::kCancelled) {
       out.kind = JobOutcome::Kind::kCancelled;
       return out;
     }
     if (result.status != engine::RunStatus::kDone) {
-      const std::string why = result.error.empty() ? "no reason given" : result.error;
-      out.error = (result.status == engine::RunStatus::kUnstable ? "unstable run: "
-                                                                  : "invalid run: ") +
-                  why;
+      out.error = service::run_failure(result.status, result.error);
       return out;
     }
-    if (!std::isfinite(result.aor.mean_deg) || !std::isfinite(result.aor.std_deg)) {
-      out.error = "unstable run: the AoR statistics are not finite";
-      return out;
-    }
-    if (job.warm_start && !flows->store(branch, job.id, result.flow_end)) {
+    if (run.flow_store_failed) {
       service::log_line("flow store: could not store the flow of job " + std::to_string(job.id) +
                         " (disk full or not writable); later jobs of its branch start elsewhere");
     }
-    if (!warm && !bed && !beds->store(result.bed)) {
-      service::log_line("bed cache: could not store the settled bed " + result.bed.fill_key +
-                        " (disk full or not writable); the next job of this fill settles again");
-    }
-    RunNumbers numbers;
-    numbers.aor_mean_deg = result.aor.mean_deg;
-    numbers.aor_std_deg = result.aor.std_deg;
-    numbers.aor_sd_deg = result.aor.sem_deg;
-    numbers.steady_from_s = result.aor.from_s;
-    numbers.steady_to_s = result.aor.to_s;
-    numbers.steady = result.aor.steady;
-    numbers.n_particles = static_cast<std::int64_t>(result.n_particles);
-    numbers.wall_time_s = result.wall_time_s + result.settle_wall_time_s;
-    numbers.particle_steps_per_s = result.particle_steps_per_s;
-    if (warm) numbers.warm_start_job_id = warm->job_id;
-    out.result = job_result(job, spec, numbers, engine_version);
+    spec::RunSummary summary = spec::run_summary(result);
+    summary.engine_version = engine_version;
+    if (warm) summary.warm_start_file = warm->path;
+    out.result = job_result(job, spec, summary);
     out.kind = JobOutcome::Kind::kDone;
     return out;
   };

@@ -1,41 +1,32 @@
-// What every executor does with a job at both ends of its run: parse the stored spec with the one
-// spec parser (api::spec_from_json), and turn a finished run's numbers into the result record the
-// store keeps. Pure functions; thread-safe.
+// What every executor does with a job at both ends of its run: read the spec it runs (the one
+// resolved and stored at intake, with the one spec parser, spec::spec_from_json), and turn a
+// finished run's summary into the result record the store keeps. Pure functions; thread-safe.
 #pragma once
 
 #include <optional>
 #include <string>
 
 #include "engine/drum/spec.hpp"
+#include "spec/run_result.hpp"
 #include "storage/records.hpp"
 
 namespace repose::server {
 
-// The job's spec document as a run reads it (what `repose run` gets as spec.json): its stored
-// request, with the preset its job row records when the request has none (a job queued before
-// the preset was required, when it defaulted to quick). The stored text when it is no object.
+// The job's spec document as a run reads it (what `repose run` gets as spec.json): the resolved
+// spec stored at intake (spec_json), so a preset changed between queueing and running does not
+// change what runs. A document stored before one of today's fields existed lacks it, and takes
+// it from its job row's preset. The stored text when it is no object.
 std::string job_spec_document(const storage::JobRecord& job);
 
-// The job's spec, or the reason it cannot be run ("invalid spec: field: message").
+// The job's spec (from job_spec_document), or the reason it cannot be run ("invalid spec: field:
+// message").
 std::optional<std::string> parse_job_spec(const storage::JobRecord& job, engine::DrumSpec* spec);
 
-// The steady-state numbers of a finished run, as the engine reports them (SI, degrees for AoR).
-struct RunNumbers {
-  double aor_mean_deg = 0.0;
-  double aor_std_deg = 0.0;
-  double aor_sd_deg = 0.0;  // standard error of the mean (engine::AorStats::sem_deg)
-  double steady_from_s = 0.0;
-  double steady_to_s = 0.0;
-  bool steady = false;
-  std::int64_t n_particles = 0;
-  double wall_time_s = 0.0;  // rotation plus settling (0 when the bed came from the cache)
-  double particle_steps_per_s = 0.0;
-  std::optional<std::int64_t> warm_start_job_id;  // the job whose flow the run rotated on from
-};
-
-// The result record of `job` (run with `spec`) by engine `engine_version`; the contact law is the
-// one compiled in, whatever the stored spec says.
+// The result record of `job` (run with `spec`) from its run's summary (status done): its
+// numbers, wall time (rotation plus settling), engine version, and the job whose flow it rotated
+// on from (from the flow file's name); the contact law is the one compiled in, whatever the
+// stored spec says.
 storage::ResultRecord job_result(const storage::JobRecord& job, const engine::DrumSpec& spec,
-                                 const RunNumbers& run, const std::string& engine_version);
+                                 const spec::RunSummary& run);
 
 }  // namespace repose::server

@@ -1,5 +1,5 @@
 // FlowStore: the flowing states that finished warm-start jobs ended in, one file per job in a
-// folder per warm-start branch (api::branch_key), so that a later job of the branch can rotate
+// folder per warm-start branch (spec::branch_key), so that a later job of the branch can rotate
 // on from the nearest one (engine::flow_distance) instead of from its bed at rest. Files are
 // written atomically (flow_file.hpp) and a damaged one is skipped. Safe to use from several
 // threads and processes at once.

@@ -1,8 +1,6 @@
 #include "engine/drum/fill_key.hpp"
 
 #include <cstdio>
-#include <initializer_list>
-#include <utility>
 
 #include "engine/drum/time_step.hpp"
 #include "engine/fnv1a.hpp"
@@ -10,12 +8,37 @@
 namespace repose::engine {
 namespace {
 
-// Appends "name=value;" for each pair, the value in %.17g (every bit of it).
-void append(std::string& key, std::initializer_list<std::pair<const char*, double>> fields) {
+// Appends "name=value;", the value in %.17g (every bit of it).
+void append(std::string& key, const std::string& name, double v) {
   char buf[64];
-  for (const auto& [name, v] : fields) {
-    std::snprintf(buf, sizeof buf, "%s=%.17g;", name, v);
-    key += buf;
+  std::snprintf(buf, sizeof buf, "%s=%.17g;", name.c_str(), v);
+  key += buf;
+}
+
+// The fill key's term of a kFill field: its fill_name and value (a flag or an enum as 0 or 1, the
+// PSD as one psd_d and psd_p pair per point of the table the run uses).
+void append_field(std::string& key, const SpecField& f, const DrumSpec& s) {
+  switch (f.kind) {
+    case SpecField::Kind::kBool:
+      append(key, f.fill_name, s.periodic_axial ? 1 : 0);
+      return;
+    case SpecField::Kind::kModulusConvention:
+      append(key, f.fill_name, s.modulus_convention == ModulusConvention::kPhysical ? 1 : 0);
+      return;
+    case SpecField::Kind::kAorMode:
+      append(key, f.fill_name, s.mode == AorMode::kAuto ? 1 : 0);
+      return;
+    case SpecField::Kind::kPsd:
+      for (const PsdPoint& q : s.psd_points()) {
+        append(key, std::string(f.fill_name) + "_d", q.diameter_m);
+        append(key, std::string(f.fill_name) + "_p", q.cumulative_volume);
+      }
+      return;
+    case SpecField::Kind::kNumber:
+    case SpecField::Kind::kInteger:
+    case SpecField::Kind::kFriction:
+      append(key, f.fill_name, f.get(s));
+      return;
   }
 }
 
@@ -23,21 +46,15 @@ void append(std::string& key, std::initializer_list<std::pair<const char*, doubl
 
 std::string fill_key(const DrumSpec& s) {
   std::string key = "fill-v2;";
-  // clang-format off
-  append(key, {{"D", s.drum_diameter_m}, {"L", s.drum_length_m},
-               {"periodic", s.periodic_axial ? 1 : 0}, {"fill", s.fill_fraction},
-               {"bulk", s.bulk_density_kg_m3}, {"phi", s.packing_fraction}});
-  for (const PsdPoint& q : s.psd_points())
-    append(key, {{"psd_d", q.diameter_m}, {"psd_p", q.cumulative_volume}});
-  append(key, {{"scale", s.psd_scale}, {"seed", static_cast<double>(s.seed)},
-               {"E", s.youngs_modulus_pa}, {"G", s.shear_modulus_pa}, {"nu", s.poisson_ratio},
-               {"conv", s.modulus_convention == ModulusConvention::kPhysical ? 1 : 0},
-               {"e", s.restitution}, {"gt", s.tangential_damping}, {"er", s.rolling_damping_kg_s},
-               {"cms", s.cylinder_mu_s}, {"cmr", s.cylinder_mu_r},
-               {"ems", s.end_wall_mu_s}, {"emr", s.end_wall_mu_r},
-               {"sms", s.settle_mu_s}, {"smr", s.settle_mu_r}, {"ser", s.settle_energy_ratio},
-               {"smax", s.settle_max_s}, {"g", s.gravity_m_s2}, {"dt", run_time_step(s)}});
-  // clang-format on
+  bool step_written = false;
+  for (const SpecField& f : spec_fields()) {
+    if (f.role == SpecRole::kFill) {
+      append_field(key, f, s);
+    } else if (f.role == SpecRole::kFillStep && !step_written) {
+      append(key, "dt", run_time_step(s));
+      step_written = true;
+    }
+  }
   return fnv1a_hex(key);
 }
 

@@ -120,8 +120,22 @@ struct DrumSpec {
   std::optional<DrumSpecError> validate() const;
 };
 
-// One field of DrumSpec as parsers and schemas see it (api/spec_json.cpp builds both from this
-// table), with the allowed range validate() checks for the numeric ones.
+// What a DrumSpec field is part of. It decides the keys the field enters: the fill key
+// (fill_key.hpp), the branch key and the spec hash (spec/spec_hash.hpp); every field enters the
+// hash. Stored jobs, cached beds and stored flows are found by these keys.
+enum class SpecRole {
+  kFill,      // shapes the settled bed: in the fill key (as fill_name=value) and the branch key
+  kFillStep,  // shapes the bed through the time step only (dt_s, dt_rayleigh_fraction and
+              // sample_interval_s, of which the step is a whole fraction): the fill key holds
+              // the step the run takes (run_time_step, once, as "dt"); in the branch key
+  kBranch,    // not the bed, but what a flow of the branch was made with: in the branch key only
+  kRun,       // this run only (particle friction, speed, stopping): at its default in the branch
+              // key, so that a flow one run leaves can be rotated on under any other of the branch
+};
+
+// One field of DrumSpec as parsers, schemas and keys see it (spec/spec_json.cpp, api/spec_schema.cpp
+// and the keys are built from this table), with the allowed range validate() checks for the
+// numeric ones and the field's role.
 struct SpecField {
   enum class Kind {
     kNumber,             // double in [lo, hi] (or (lo, hi] when lo_open)
@@ -134,10 +148,13 @@ struct SpecField {
   };
   const char* name;  // the DrumSpec member, also its JSON key
   Kind kind;
+  SpecRole role;
+  const char* fill_name;  // kFill: the field's name in the fill key's text ("D"); else nullptr
   double lo = 0.0, hi = 0.0;
   bool lo_open = false;                        // lo itself is not allowed
   double (*get)(const DrumSpec&) = nullptr;    // numeric kinds: the value, as a double
   void (*set)(DrumSpec&, double v) = nullptr;  // numeric kinds: stores v (already in range)
+  void (*copy)(const DrumSpec& from, DrumSpec& to) = nullptr;  // every kind: to.field = from's
 
   // False for NaN; a friction also takes +infinity.
   bool contains(double v) const;
@@ -147,7 +164,9 @@ struct SpecField {
   DrumSpecError out_of_range(double v) const;
 };
 
-// Every field, in a fixed order (validate() reports the first fault in it).
+// Every field, in a fixed order (validate() reports the first fault in it; the fill key's text
+// follows it). A new DrumSpec field goes here, with its role (tests/engine/spec_roles_test.cpp
+// counts the members).
 const std::vector<SpecField>& spec_fields();
 
 // The named presets: "paper" (full-depth drum as in the study), "quick" (periodic slice of the

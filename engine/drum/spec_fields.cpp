@@ -1,4 +1,5 @@
-// DrumSpec's field table and validate(): the one place the spec's invariants are written.
+// DrumSpec's field table and validate(): the one place the spec's invariants and its fields'
+// roles (what the fill, the branch and the run are) are written.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,23 +13,45 @@ namespace {
 
 using Kind = SpecField::Kind;
 
+// A field's role and its name in the fill key (SpecField::role, fill_name).
+struct Role {
+  SpecRole role;
+  const char* fill_name;
+};
+constexpr Role role_fill(const char* key) {
+  return {SpecRole::kFill, key};
+}
+constexpr Role role_fill_step() {
+  return {SpecRole::kFillStep, nullptr};
+}
+constexpr Role role_branch() {
+  return {SpecRole::kBranch, nullptr};
+}
+constexpr Role role_run() {
+  return {SpecRole::kRun, nullptr};
+}
+
 // clang-format off
-// A double member: its name, kind, range and accessors.
-#define REPOSE_REAL(member, kind, lo, hi, lo_open)                            \
-  SpecField{#member, kind, lo, hi, lo_open,                                   \
+#define REPOSE_COPY(member) [](const DrumSpec& from, DrumSpec& to) { to.member = from.member; }
+// A double member: its name, kind, role (a Role), range and accessors.
+#define REPOSE_REAL(member, kind, r, lo, hi, lo_open)                         \
+  SpecField{#member, kind, (r).role, (r).fill_name, lo, hi, lo_open,          \
             [](const DrumSpec& s) { return s.member; },                       \
-            [](DrumSpec& s, double v) { s.member = v; }}
-#define NUM(member, lo, hi) REPOSE_REAL(member, Kind::kNumber, lo, hi, false)
-#define NUM_OPEN(member, lo, hi) REPOSE_REAL(member, Kind::kNumber, lo, hi, true)
-#define FRICTION(member, hi) REPOSE_REAL(member, Kind::kFriction, 0.0, hi, false)
+            [](DrumSpec& s, double v) { s.member = v; }, REPOSE_COPY(member)}
+#define NUM(member, r, lo, hi) REPOSE_REAL(member, Kind::kNumber, r, lo, hi, false)
+#define NUM_OPEN(member, r, lo, hi) REPOSE_REAL(member, Kind::kNumber, r, lo, hi, true)
+#define FRICTION(member, r, hi) REPOSE_REAL(member, Kind::kFriction, r, 0.0, hi, false)
 // A member carrying a quantity of quantities/input_ranges.hpp, with that quantity's range.
-#define QUANTITY(member, q) REPOSE_REAL(member, Kind::kNumber, q.lo, q.hi, q.lo_open)
+#define QUANTITY(member, r, q) REPOSE_REAL(member, Kind::kNumber, r, q.lo, q.hi, q.lo_open)
 // An integer member, stored from a double already known to be integral and in range.
-#define INTEGER(member, type, lo, hi)                                         \
-  SpecField{#member, Kind::kInteger, lo, hi, false,                           \
+#define INTEGER(member, type, r, lo, hi)                                      \
+  SpecField{#member, Kind::kInteger, (r).role, (r).fill_name, lo, hi, false,  \
             [](const DrumSpec& s) { return static_cast<double>(s.member); },  \
-            [](DrumSpec& s, double v) { s.member = static_cast<type>(v); }}
-#define OTHER(member, kind) SpecField{#member, kind}
+            [](DrumSpec& s, double v) { s.member = static_cast<type>(v); },   \
+            REPOSE_COPY(member)}
+#define OTHER(member, kind, r)                                                \
+  SpecField{#member, kind, (r).role, (r).fill_name, 0.0, 0.0, false,          \
+            nullptr, nullptr, REPOSE_COPY(member)}
 // clang-format on
 
 const double kMaxParticles = static_cast<double>(kMaxParticlesLimit);
@@ -44,56 +67,57 @@ std::string number_text(double v) {
 const std::vector<SpecField>& spec_fields() {
   static const std::vector<SpecField> table = {
       // Geometry.
-      QUANTITY(drum_diameter_m, quantities::kDrumDiameterM),
-      NUM_OPEN(drum_length_m, 0.002, 2.0),
-      OTHER(periodic_axial, Kind::kBool),
+      QUANTITY(drum_diameter_m, role_fill("D"), quantities::kDrumDiameterM),
+      NUM_OPEN(drum_length_m, role_fill("L"), 0.002, 2.0),
+      OTHER(periodic_axial, Kind::kBool, role_fill("periodic")),
       // Fill and particles.
-      NUM_OPEN(fill_fraction, 0.02, 0.85),
-      NUM(bulk_density_kg_m3, 10.0, 20000.0),
-      NUM(packing_fraction, 0.3, 0.74),
-      OTHER(psd, Kind::kPsd),
-      NUM_OPEN(psd_scale, 0.0, 100.0),
-      INTEGER(seed, std::uint64_t, 0, 9007199254740992.0),
-      INTEGER(max_particles, std::int64_t, 1, kMaxParticles),
+      NUM_OPEN(fill_fraction, role_fill("fill"), 0.02, 0.85),
+      NUM(bulk_density_kg_m3, role_fill("bulk"), 10.0, 20000.0),
+      NUM(packing_fraction, role_fill("phi"), 0.3, 0.74),
+      OTHER(psd, Kind::kPsd, role_fill("psd")),
+      NUM_OPEN(psd_scale, role_fill("scale"), 0.0, 100.0),
+      INTEGER(seed, std::uint64_t, role_fill("seed"), 0, 9007199254740992.0),
+      INTEGER(max_particles, std::int64_t, role_branch(), 1, kMaxParticles),
       // Material.
-      NUM(youngs_modulus_pa, 1e3, 1e12),
-      NUM(shear_modulus_pa, 1e3, 1e12),
-      NUM(poisson_ratio, 0.0, 0.499),
-      OTHER(modulus_convention, Kind::kModulusConvention),
-      NUM_OPEN(restitution, 0.0, 1.0),
-      NUM(tangential_damping, 0.0, 10.0),
-      NUM(rolling_damping_kg_s, 0.0, 1e3),
+      NUM(youngs_modulus_pa, role_fill("E"), 1e3, 1e12),
+      NUM(shear_modulus_pa, role_fill("G"), 1e3, 1e12),
+      NUM(poisson_ratio, role_fill("nu"), 0.0, 0.499),
+      OTHER(modulus_convention, Kind::kModulusConvention, role_fill("conv")),
+      NUM_OPEN(restitution, role_fill("e"), 0.0, 1.0),
+      NUM(tangential_damping, role_fill("gt"), 0.0, 10.0),
+      NUM(rolling_damping_kg_s, role_fill("er"), 0.0, 1e3),
       // Friction per kind of contact.
-      QUANTITY(mu_s, quantities::kMuS),
-      QUANTITY(mu_r, quantities::kMuR),
-      FRICTION(cylinder_mu_s, quantities::kFriction.hi),
-      FRICTION(cylinder_mu_r, quantities::kFriction.hi),
-      FRICTION(end_wall_mu_s, quantities::kFriction.hi),
-      FRICTION(end_wall_mu_r, quantities::kFriction.hi),
+      QUANTITY(mu_s, role_run(), quantities::kMuS),
+      QUANTITY(mu_r, role_run(), quantities::kMuR),
+      FRICTION(cylinder_mu_s, role_fill("cms"), quantities::kFriction.hi),
+      FRICTION(cylinder_mu_r, role_fill("cmr"), quantities::kFriction.hi),
+      FRICTION(end_wall_mu_s, role_fill("ems"), quantities::kFriction.hi),
+      FRICTION(end_wall_mu_r, role_fill("emr"), quantities::kFriction.hi),
       // Settling.
-      QUANTITY(settle_mu_s, quantities::kFriction),
-      QUANTITY(settle_mu_r, quantities::kFriction),
-      NUM_OPEN(settle_energy_ratio, 0.0, 1.0),
-      NUM(settle_max_s, 0.05, 60.0),
+      QUANTITY(settle_mu_s, role_fill("sms"), quantities::kFriction),
+      QUANTITY(settle_mu_r, role_fill("smr"), quantities::kFriction),
+      NUM_OPEN(settle_energy_ratio, role_fill("ser"), 0.0, 1.0),
+      NUM(settle_max_s, role_fill("smax"), 0.05, 60.0),
       // Process.
-      QUANTITY(rpm, quantities::kRpm),
-      NUM(gravity_m_s2, 0.1, 100.0),
+      QUANTITY(rpm, role_run(), quantities::kRpm),
+      NUM(gravity_m_s2, role_fill("g"), 0.1, 100.0),
       // Time stepping and AoR sampling.
-      NUM(dt_s, 0.0, 1e-3),
-      NUM_OPEN(dt_rayleigh_fraction, 0.0, 0.5),
-      OTHER(mode, Kind::kAorMode),
-      NUM(duration_s, 0.2, kMaxSimulatedSeconds),
-      NUM(stats_from_s, 0.0, kMaxSimulatedSeconds),
-      NUM(steady_window_s, 0.2, kMaxSimulatedSeconds),
-      NUM(max_duration_s, 0.2, kMaxSimulatedSeconds),
-      NUM(steady_sem_deg, 0.0, 10.0),
-      NUM(steady_window_turns, 0.0, 100.0),
-      NUM(spin_up_s, 0.0, kMaxSimulatedSeconds),
-      NUM(sample_interval_s, 0.01, 1.0),
+      NUM(dt_s, role_fill_step(), 0.0, 1e-3),
+      NUM_OPEN(dt_rayleigh_fraction, role_fill_step(), 0.0, 0.5),
+      OTHER(mode, Kind::kAorMode, role_run()),
+      NUM(duration_s, role_run(), 0.2, kMaxSimulatedSeconds),
+      NUM(stats_from_s, role_run(), 0.0, kMaxSimulatedSeconds),
+      NUM(steady_window_s, role_run(), 0.2, kMaxSimulatedSeconds),
+      NUM(max_duration_s, role_run(), 0.2, kMaxSimulatedSeconds),
+      NUM(steady_sem_deg, role_run(), 0.0, 10.0),
+      NUM(steady_window_turns, role_run(), 0.0, 100.0),
+      NUM(spin_up_s, role_run(), 0.0, kMaxSimulatedSeconds),
+      NUM(sample_interval_s, role_fill_step(), 0.01, 1.0),
   };
   return table;
 }
 
+#undef REPOSE_COPY
 #undef REPOSE_REAL
 #undef NUM
 #undef NUM_OPEN

@@ -1,15 +1,18 @@
-// `repose run`: one drum simulation from a preset or SPEC.json, printed as one JSON object.
+// `repose run`: one drum simulation from a preset or SPEC.json (service::run_job, what a job of
+// `repose serve` runs), printed as one JSON object.
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <thread>
 
-#include "api/run_result_json.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/spec_args.hpp"
 #include "server/cli/vtk_writer.hpp"
 #include "server/executor/run_dir.hpp"
+#include "service/run_job.hpp"
+#include "spec/run_result.hpp"
+#include "storage/bed_cache.hpp"
 #include "storage/flow_file.hpp"
 
 namespace repose::cli {
@@ -57,11 +60,11 @@ int run(const RunArgs& a) {
     settling.phase = "settle";
     server::run_dir::write_progress(a.out_dir, settling);
   }
-  double settle_wall = 0.0;
-  bool cached = false;
   engine::RunControl control;
   control.threads = a.threads;
-  std::optional<engine::SettledBed> bed;
+  service::JobStart start;
+  std::optional<storage::BedCache> beds;
+  if (!a.spec.bed_cache.empty()) start.beds = &beds.emplace(a.spec.bed_cache);
   std::optional<engine::FlowState> flow;
   if (!a.warm_start.empty()) {
     std::string error;
@@ -70,12 +73,9 @@ int run(const RunArgs& a) {
       std::cerr << "error: --warm-start: " << error << "\n";
       return 2;
     }
-    control.flow_start = &*flow;
-  } else {
-    bed = obtain_bed(*spec, a.spec, a.threads, !a.json, &settle_wall, &cached);
-    if (!bed) return 1;
-    control.settled_bed = &*bed;
+    start.warm = &*flow;
   }
+  start.flow_out = a.flow_out;
   bool files_ok = true;
   control.on_progress = [&](const engine::RunProgress& p) {
     if (files) {
@@ -85,6 +85,7 @@ int run(const RunArgs& a) {
       files_ok = server::run_dir::write_progress(a.out_dir, p) && files_ok;
     }
     if (a.json) return;
+    if (p.phase == "settle") return print_settle_progress(p, spec->settle_max_s);
     std::cerr << "rotate: t = " << p.sim_time_s << " of ~"
               << (p.fraction > 0 ? p.sim_time_s / p.fraction : 0.0) << " s, AoR "
               << p.current_aor_deg << " deg" << (p.steady ? " (steady)" : "") << ", eta " << p.eta_s
@@ -99,20 +100,15 @@ int run(const RunArgs& a) {
       vtk_ok = vtk->write(s) && vtk_ok;
     };
   }
-  engine::DrumResult result = engine::run_drum(*spec, control);
-  result.settle_wall_time_s = settle_wall;
-  if (bed && !cached) result.settle_steps = bed->settle_steps;
-  nlohmann::json j = api::run_result_to_json(*spec, result);
-  j["bed_from_cache"] = cached;
-  if (flow) {
-    j["warm_start"] = {{"file", a.warm_start},
-                       {"mu_s", flow->mu_s},
-                       {"mu_r", flow->mu_r},
-                       {"rpm", flow->rpm},
-                       {"rotated_before_s", flow->rotation_time_s}};
-  }
-  if (!a.flow_out.empty() && result.status == engine::RunStatus::kDone &&
-      !storage::write_flow_state(a.flow_out, result.flow_end)) {
+  service::JobRun run = service::run_job(*spec, start, control);
+  const engine::DrumResult& result = run.result;
+  if (!a.json && !start.warm && !result.bed.fill_key.empty())
+    print_bed(result.bed, run.bed_from_cache, result.settle_wall_time_s);
+  if (run.bed_store_failed)
+    std::cerr << "warning: could not write the bed cache in " << a.spec.bed_cache << "\n";
+  nlohmann::json j = spec::run_result_to_json(*spec, result, start.warm, a.warm_start);
+  j["bed_from_cache"] = run.bed_from_cache;
+  if (run.flow_store_failed) {
     std::cerr << "error: could not write --flow-out " << a.flow_out << "\n";
     return 1;
   }
@@ -132,7 +128,7 @@ int run(const RunArgs& a) {
     print_summary(j);
   }
   if (result.status != engine::RunStatus::kDone) {
-    std::cerr << "error: run " << api::run_status_name(result.status) << ": " << result.error
+    std::cerr << "error: run " << spec::run_status_name(result.status) << ": " << result.error
               << "\n";
     return 1;
   }

@@ -6,11 +6,10 @@
 #include <iostream>
 #include <sstream>
 
-#include "api/presets.hpp"
-#include "api/run_result_json.hpp"
-#include "api/spec_json.hpp"
-#include "engine/drum/fill_key.hpp"
-#include "engine/drum/settle.hpp"
+#include "service/run_job.hpp"
+#include "spec/presets.hpp"
+#include "spec/run_result.hpp"
+#include "spec/spec_json.hpp"
 #include "storage/bed_cache.hpp"
 
 namespace repose::cli {
@@ -35,7 +34,7 @@ void SpecArgs::add_to(CLI::App* cmd, bool positional_spec) {
   cmd->add_option("--preset", preset,
                   "Base preset, required unless SPEC.json names one (a run never silently gets "
                   "a fidelity): " +
-                      api::preset_costs_text());
+                      spec::preset_costs_text());
   const engine::DrumSpec d;  // every preset shares these defaults
   auto text = [](double v) {
     std::ostringstream o;
@@ -89,57 +88,58 @@ std::optional<engine::DrumSpec> SpecArgs::resolve() const {
     body["seed"] = *seed;
   }
   engine::DrumSpec spec;
-  if (auto err = api::spec_from_json(body, &spec); err && err->missing) {
+  if (auto err = spec::spec_from_json(body, &spec); err && err->missing) {
     std::cerr << "error: --preset is required (or a SPEC.json naming \"preset\", or a resolved "
                  "spec with every field), one of "
-              << api::preset_costs_text() << "\n";
+              << spec::preset_costs_text() << "\n";
     return std::nullopt;
   }
-  if (auto err = api::spec_from_json(body, &spec)) {
+  if (auto err = spec::spec_from_json(body, &spec)) {
     std::cerr << "error: " << (err->field.empty() ? "" : err->field + ": ") << err->message << "\n";
     return std::nullopt;
   }
   return spec;
 }
 
+void print_settle_progress(const engine::RunProgress& p, double settle_max_s) {
+  std::cerr << "settle: t = " << p.sim_time_s << " of at most " << settle_max_s << " s, "
+            << p.particle_steps_per_s << " particle-steps/s, eta (whole run) " << p.eta_s
+            << " s\n";
+}
+
+void print_bed(const engine::SettledBed& bed, bool from_cache, double settle_wall_s) {
+  if (from_cache)
+    std::cerr << "bed: " << bed.radius_m.size() << " particles from cache " << bed.fill_key
+              << "\n";
+  else
+    std::cerr << "bed: " << bed.radius_m.size() << " particles settled in " << bed.settle_time_s
+              << " s simulated (" << settle_wall_s << " s wall)\n";
+}
+
 std::optional<engine::SettledBed> obtain_bed(const engine::DrumSpec& spec, const SpecArgs& args,
                                              int threads, bool verbose, double* settle_wall_s,
                                              bool* from_cache) {
-  const std::string key = engine::fill_key(spec);
-  *from_cache = false;
-  *settle_wall_s = 0.0;
   std::optional<storage::BedCache> cache;
   if (!args.bed_cache.empty()) cache.emplace(args.bed_cache);
-  if (cache) {
-    if (auto bed = cache->load(key)) {
-      *from_cache = true;
-      if (verbose)
-        std::cerr << "bed: " << bed->radius_m.size() << " particles from cache " << key << "\n";
-      return bed;
-    }
-  }
   engine::RunControl control;
   control.threads = threads;
   if (verbose) {
-    control.on_progress = [&spec](const engine::RunProgress& p) {
-      std::cerr << "settle: t = " << p.sim_time_s << " of at most " << spec.settle_max_s << " s, "
-                << p.particle_steps_per_s << " particle-steps/s, eta (whole run) " << p.eta_s
-                << " s\n";
+    control.on_progress = [settle_max_s = spec.settle_max_s](const engine::RunProgress& p) {
+      print_settle_progress(p, settle_max_s);
     };
   }
-  engine::SettleResult s = engine::settle_bed(spec, control);
-  if (s.status != engine::RunStatus::kDone) {
-    std::cerr << "error: settling failed (" << api::run_status_name(s.status) << "): " << s.error
-              << "\n";
+  service::ObtainedBed got = service::obtain_bed(spec, cache ? &*cache : nullptr, control);
+  *from_cache = got.from_cache;
+  *settle_wall_s = got.settle_wall_time_s;
+  if (got.status != engine::RunStatus::kDone) {
+    std::cerr << "error: settling failed (" << spec::run_status_name(got.status)
+              << "): " << got.error << "\n";
     return std::nullopt;
   }
-  *settle_wall_s = s.wall_time_s;
-  if (verbose)
-    std::cerr << "bed: " << s.bed.radius_m.size() << " particles settled in " << s.bed.settle_time_s
-              << " s simulated (" << s.wall_time_s << " s wall)\n";
-  if (cache && !cache->store(s.bed))
-    std::cerr << "warning: could not write the bed cache in " << cache->directory() << "\n";
-  return s.bed;
+  if (verbose) print_bed(got.bed, got.from_cache, got.settle_wall_time_s);
+  if (got.store_failed)
+    std::cerr << "warning: could not write the bed cache in " << args.bed_cache << "\n";
+  return std::move(got.bed);
 }
 
 }  // namespace repose::cli

@@ -1,6 +1,6 @@
 // Command-line spec assembly shared by `repose run` and `repose bench`: an optional SPEC.json,
-// then --preset and the flag overrides, all validated by api::spec_from_json (the same parser as
-// POST /v1/jobs). Errors are printed naming the field; the caller exits non-zero.
+// then --preset and the flag overrides, all validated by spec::spec_from_json (the same parser as
+// POST /v1/jobs and the executors). Errors are printed naming the field; the caller exits non-zero.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "engine/drum/control.hpp"
 #include "engine/drum/settled_bed.hpp"
 #include "engine/drum/spec.hpp"
 
@@ -30,10 +31,17 @@ struct SpecArgs {
   std::optional<engine::DrumSpec> resolve() const;
 };
 
-// The settled bed for spec: from the cache when present, else settled now (and cached).
-// Prints progress to stderr when verbose. nullopt after printing why it failed.
+// The settled bed for spec (service::obtain_bed): from the cache when present, else settled now
+// (and cached). Prints progress to stderr when verbose. nullopt after printing why it failed.
 std::optional<engine::SettledBed> obtain_bed(const engine::DrumSpec& spec, const SpecArgs& args,
                                              int threads, bool verbose, double* settle_wall_s,
                                              bool* from_cache);
+
+// To stderr: one settling progress line ("settle: t = ... of at most settle_max_s s, ...").
+void print_settle_progress(const engine::RunProgress& p, double settle_max_s);
+
+// To stderr: where the run's bed came from ("bed: N particles from cache KEY" or "... settled in
+// T s simulated (W s wall)").
+void print_bed(const engine::SettledBed& bed, bool from_cache, double settle_wall_s);
 
 }  // namespace repose::cli

@@ -3,7 +3,7 @@
 //   progress.json  {phase, fraction, eta_s, current_aor_deg, steady, sim_time_s,
 //                   particle_steps_per_s}, rewritten while the run goes on;
 //   series.csv     t_s,aor_deg (s, deg; 17 significant digits), rewritten with each progress;
-//   result.json    api::run_result_to_json, written once at the end, last.
+//   result.json    spec::run_result_to_json, written once at the end, last.
 // Every file is replaced atomically (written beside it, then renamed), so a reader sees a whole
 // old or a whole new file. Functions are thread-safe; one writer per directory.
 #pragma once

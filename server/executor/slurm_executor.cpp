@@ -4,15 +4,11 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
-#include "api/spec_json.hpp"
-#include "engine/drum/spec.hpp"
 #include "server/executor/run_dir.hpp"
-#include "server/job_result.hpp"
+#include "server/executor/slurm_outcome.hpp"
 #include "service/log.hpp"
-#include "storage/flow_store.hpp"
 
 namespace repose::server {
 namespace fs = std::filesystem;
@@ -20,56 +16,12 @@ namespace {
 
 constexpr const char* kRefPrefix = "slurm:";
 
-std::string slurm_name(std::int64_t id) {
-  return "repose-job-" + std::to_string(id);
-}
-
-// For a POSIX shell: 'text' with every ' written as '\''.
-std::string shell_quote(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 bool under(const std::string& dir, const std::string& root) {
   const std::string prefix = root.back() == '/' ? root : root + "/";
   return dir.rfind(prefix, 0) == 0;
 }
 
-// The last few lines of the batch job's output file, for a failure's reason.
-std::string output_tail(const std::string& dir, const std::string& slurm_id) {
-  std::ifstream in(fs::path(dir) / ("slurm-" + slurm_id + ".out"));
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty()) lines.push_back(line);
-    if (lines.size() > 3) lines.erase(lines.begin());
-  }
-  std::string tail;
-  for (const std::string& l : lines) tail += (tail.empty() ? "" : " | ") + l;
-  if (tail.size() > 400) tail = "..." + tail.substr(tail.size() - 400);
-  return tail;
-}
-
 }  // namespace
-
-bool parse_time_limits(const std::string& text, std::map<std::string, std::string>* out,
-                       std::string* error) {
-  out->clear();
-  std::istringstream in(text);
-  for (std::string entry; std::getline(in, entry, ',');) {
-    if (entry.empty()) continue;
-    const auto eq = entry.find('=');
-    const std::string preset = entry.substr(0, eq);
-    const auto& names = engine::preset_names();
-    if (eq == std::string::npos || eq + 1 == entry.size() ||
-        std::find(names.begin(), names.end(), preset) == names.end()) {
-      *error = "'" + entry + "' is not PRESET=TIME with PRESET one of the engine's presets";
-      return false;
-    }
-    (*out)[preset] = entry.substr(eq + 1);
-  }
-  return true;
-}
 
 SlurmExecutor::SlurmExecutor(SlurmConfig config, SlurmClient client)
     : config_(std::move(config)), client_(client) {
@@ -86,68 +38,6 @@ SlurmExecutor::~SlurmExecutor() {
   stop();
 }
 
-std::string SlurmExecutor::attempt_dir(const storage::JobRecord& job) const {
-  return (fs::path(config_.workdir) / ("job-" + std::to_string(job.id)) /
-          ("attempt-" + std::to_string(job.attempts)))
-      .string();
-}
-
-bool SlurmExecutor::write_job_files(const storage::JobRecord& job, const std::string& dir,
-                                    std::string* error) {
-  std::error_code ec;
-  fs::remove_all(dir, ec);  // an attempt directory is only ever submitted once
-  fs::create_directories(dir, ec);
-  if (ec) {
-    *error = "cannot create " + dir + ": " + ec.message();
-    return false;
-  }
-  const std::string threads = std::to_string(std::max(1, config_.threads_per_job));
-  // A warm-start job rotates on from the nearest flow of its branch that has landed by now, and
-  // leaves its own there for later jobs (the flows live under the shared work directory).
-  std::string warm_args;
-  if (engine::DrumSpec spec; job.warm_start && !parse_job_spec(job, &spec)) {
-    const storage::FlowStore flows((fs::path(config_.workdir) / "flows").string());
-    const std::string branch = api::branch_key(spec);
-    if (const auto found = flows.nearest(branch, {spec.mu_s, spec.mu_r, spec.rpm}))
-      warm_args += " --warm-start " + shell_quote(found->path);
-    warm_args += " --flow-out " + shell_quote(flows.path_of(branch, job.id));
-  }
-  std::ostringstream script;
-  script << "#!/bin/sh\n"
-         << "# Repose job " << job.id << ", attempt " << job.attempts
-         << ", written by `repose serve --executor slurm`.\n"
-         << "# Slurm starts it in this directory. The run rewrites progress.json and series.csv\n"
-         << "# while it goes and writes result.json last; settled beds are shared under\n"
-         << "# $REPOSE_STATE_DIR/beds.\n"
-         << "export REPOSE_STATE_DIR=" << shell_quote(config_.workdir) << "\n"
-         << "export OMP_NUM_THREADS=" << threads << "\n"
-         << "exec " << shell_quote(config_.repose_path) << " run spec.json --threads " << threads
-         << warm_args << " --out " << shell_quote(dir) << " --json\n";
-  if (!run_dir::write_atomically(dir, "spec.json", job_spec_document(job) + "\n") ||
-      !run_dir::write_atomically(dir, "job.sh", script.str())) {
-    *error = "cannot write the job files in " + dir;
-    return false;
-  }
-  return true;
-}
-
-std::vector<std::string> SlurmExecutor::sbatch_args(const storage::JobRecord& job,
-                                                    const std::string& dir) const {
-  std::vector<std::string> args = {
-      "--job-name=" + slurm_name(job.id),
-      "--cpus-per-task=" + std::to_string(std::max(1, config_.threads_per_job)),
-      "--requeue",
-      "--chdir=" + dir,
-      "--output=" + (fs::path(dir) / "slurm-%j.out").string(),
-  };
-  if (auto it = config_.time_limits.find(job.preset); it != config_.time_limits.end())
-    args.push_back("--time=" + it->second);
-  if (!config_.partition.empty()) args.push_back("--partition=" + config_.partition);
-  if (!config_.account.empty()) args.push_back("--account=" + config_.account);
-  args.insert(args.end(), config_.extra_args.begin(), config_.extra_args.end());
-  return args;
-}
-
 void SlurmExecutor::submit(const storage::JobRecord& job, JobCallbacks callbacks) {
   // Submitted by an earlier daemon that died before recording it: adopt, never submit twice.
   for (const auto& [slurm_id, state] : client_.find_by_name(slurm_name(job.id))) {
@@ -158,11 +48,12 @@ void SlurmExecutor::submit(const storage::JobRecord& job, JobCallbacks callbacks
     track(job, std::move(callbacks), slurm_id, state.work_dir);
     return;
   }
-  const std::string dir = attempt_dir(job);
+  const std::string dir = attempt_dir(config_, job);
   std::string error;
   std::optional<std::string> slurm_id;
-  if (write_job_files(job, dir, &error)) {
-    slurm_id = client_.submit(sbatch_args(job, dir), (fs::path(dir) / "job.sh").string(), &error);
+  if (write_job_files(config_, job, dir, &error)) {
+    slurm_id =
+        client_.submit(sbatch_args(config_, job, dir), (fs::path(dir) / "job.sh").string(), &error);
   }
   if (!slurm_id) {
     callbacks.finished(JobOutcome{JobOutcome::Kind::kLost, {}, {}, error, {}});
@@ -181,7 +72,7 @@ void SlurmExecutor::submit(const storage::JobRecord& job, JobCallbacks callbacks
 bool SlurmExecutor::attach(const storage::JobRecord& job, JobCallbacks callbacks) {
   if (job.executor_ref.rfind(kRefPrefix, 0) != 0) return false;
   const std::string slurm_id = job.executor_ref.substr(std::string(kRefPrefix).size());
-  std::string dir = attempt_dir(job);
+  std::string dir = attempt_dir(config_, job);
   if (auto state = client_.job_state(slurm_id); state && under(state->work_dir, config_.workdir))
     dir = state->work_dir;
   track(job, std::move(callbacks), slurm_id, dir);
@@ -330,71 +221,15 @@ void SlurmExecutor::poll_once() {
       if (auto known = client_.job_state(t->slurm_id)) state = known;
     }
     if (state && !slurm_state_is_final(state->state)) continue;  // requeued meanwhile
-    JobOutcome outcome = conclude(*t, state);
+    JobOutcome outcome =
+        conclude_slurm_job({t->job, t->slurm_id, t->dir, t->cancel_requested}, state,
+                           config_.engine_version);
     {
       std::lock_guard lock(mutex_);
       tracked_.erase(t->job.id);
     }
     t->callbacks.finished(std::move(outcome));
   }
-}
-
-// What a job Slurm has finished with (or forgotten) ended as. result.json decides when present:
-// the run got to the end and said how it went. Without it the run never finished, and Slurm's
-// state says why.
-JobOutcome SlurmExecutor::conclude(Tracked& t, const std::optional<SlurmJobState>& state) const {
-  JobOutcome out;
-  out.series = run_dir::read_series(t.dir).value_or(storage::Series{});
-  if (const auto result = run_dir::read_result(t.dir)) {
-    const std::string status = result->value("status", "");
-    if (status == "done") {
-      engine::DrumSpec spec;
-      if (auto error = parse_job_spec(t.job, &spec)) {
-        out.error = *error;
-        return out;
-      }
-      RunNumbers n;
-      n.aor_mean_deg = result->value("aor_mean_deg", 0.0);
-      n.aor_std_deg = result->value("aor_std_deg", 0.0);
-      n.aor_sd_deg = result->value("aor_sd_deg", 0.0);
-      n.steady_from_s = result->value("steady_from_s", 0.0);
-      n.steady_to_s = result->value("steady_to_s", 0.0);
-      n.steady = result->value("steady", false);
-      n.n_particles = result->value("n_particles", std::int64_t{0});
-      n.wall_time_s = result->value("wall_time_s", 0.0) + result->value("settle_wall_time_s", 0.0);
-      n.particle_steps_per_s = result->value("particle_steps_per_s", 0.0);
-      if (const auto w = result->find("warm_start"); w != result->end() && w->is_object())
-        n.warm_start_job_id = storage::FlowStore::job_of_file(w->value("file", ""));
-      out.result =
-          job_result(t.job, spec, n, result->value("engine_version", config_.engine_version));
-      out.kind = JobOutcome::Kind::kDone;
-      return out;
-    }
-    out.kind = JobOutcome::Kind::kFailed;
-    out.error =
-        "run " + status + (result->contains("error") ? ": " + result->value("error", "") : "");
-    return out;
-  }
-  const std::string tail = output_tail(t.dir, t.slurm_id);
-  if (!state) {
-    out.kind = JobOutcome::Kind::kLost;
-    out.error = "Slurm no longer knows job " + t.slurm_id + " and it left no result.json";
-    return out;
-  }
-  if (state->state == "CANCELLED" && t.cancel_requested) {
-    out.kind = JobOutcome::Kind::kCancelled;
-    return out;
-  }
-  out.kind = JobOutcome::Kind::kLost;
-  out.error = "Slurm job " + t.slurm_id + " ended " + state->state;
-  if (state->state == "CANCELLED") out.error += " outside Repose (scancel)";
-  std::string detail;
-  if (!state->reason.empty() && state->reason != "None") detail += "reason " + state->reason;
-  if (!state->exit_code.empty())
-    detail += (detail.empty() ? "" : ", ") + std::string("exit code ") + state->exit_code;
-  if (!detail.empty()) out.error += " (" + detail + ")";
-  if (!tail.empty()) out.error += "; its output ends: " + tail;
-  return out;
 }
 
 }  // namespace repose::server

@@ -1,12 +1,12 @@
 // SlurmExecutor: the `slurm` Executor. Each submitted job becomes one Slurm batch job (sbatch)
 // that runs `repose run spec.json --out DIR` in its own directory under the work directory, a
-// filesystem the daemon shares with the compute nodes:
+// filesystem the daemon shares with the compute nodes (slurm_batch_job.hpp writes its files):
 //   WORKDIR/job-<id>/attempt-<n>/{spec.json, job.sh, slurm-<slurm id>.out, progress.json,
 //                                 series.csv, result.json}      (run_dir.hpp has the formats)
 // One poll thread follows every unfinished job: it reports progress.json (and the series so far)
 // when it changes, lists the user's jobs with squeue, and concludes a job Slurm no longer lists
-// (or lists in a final state) from its result.json and its final state (scontrol, else sacct):
-// done; failed (the run itself failed); cancelled (through cancel()); lost otherwise (failed,
+// (or lists in a final state) from its result.json and its final state (scontrol, else sacct;
+// slurm_outcome.hpp): done; failed (the run itself failed); cancelled (through cancel()); lost otherwise (failed,
 // timed out, out of memory, node lost, or cancelled outside Repose: the dispatcher runs it
 // again up to its attempts limit). stop() leaves the Slurm jobs running and finishes them
 // kDetached; attach() follows them again after a restart. A job an earlier daemon submitted but
@@ -28,27 +28,10 @@
 #include <vector>
 
 #include "server/executor/executor.hpp"
+#include "server/executor/slurm_batch_job.hpp"
 #include "server/executor/slurm_client.hpp"
 
 namespace repose::server {
-
-struct SlurmConfig {
-  std::string workdir;      // absolute; shared with the compute nodes
-  std::string repose_path;  // the repose binary as the nodes see it (absolute)
-  std::string partition;    // empty: the cluster's default
-  std::string account;      // empty: none
-  std::map<std::string, std::string> time_limits;  // preset -> sbatch --time (absent: none)
-  std::vector<std::string> extra_args;             // more sbatch arguments, as given
-  int threads_per_job = 1;                         // --cpus-per-task and the run's --threads
-  int max_jobs = 64;                               // capacity(): jobs in Slurm at once
-  double poll_s = 2.0;                             // seconds between squeue polls
-  std::string engine_version;                      // stamped on results whose run lacks one
-};
-
-// "tiny=00:30:00,quick=04:00:00" -> {tiny: 00:30:00, quick: 04:00:00}; false with *error naming
-// the bad entry (presets must be engine preset names).
-bool parse_time_limits(const std::string& text, std::map<std::string, std::string>* out,
-                       std::string* error);
 
 class SlurmExecutor final : public Executor {
  public:
@@ -75,15 +58,11 @@ class SlurmExecutor final : public Executor {
     std::string last_progress;      // progress.json as last reported
   };
 
-  std::string attempt_dir(const storage::JobRecord& job) const;
-  bool write_job_files(const storage::JobRecord& job, const std::string& dir, std::string* error);
-  std::vector<std::string> sbatch_args(const storage::JobRecord& job, const std::string& dir) const;
   void track(const storage::JobRecord& job, JobCallbacks callbacks, const std::string& slurm_id,
              const std::string& dir);
   void poll_loop();
   void poll_once();
   void report_progress(Tracked& t);
-  JobOutcome conclude(Tracked& t, const std::optional<SlurmJobState>& state) const;
 
   const SlurmConfig config_;
   const SlurmClient client_;

@@ -17,7 +17,7 @@
 #include "api/preset_routes.hpp"
 #include "api/query.hpp"
 #include "api/result_routes.hpp"
-#include "api/spec_json.hpp"
+#include "spec/spec_json.hpp"
 #include "api/sweep_routes.hpp"
 #include "api/system_routes.hpp"
 #include "engine/drum/spec.hpp"
@@ -215,7 +215,7 @@ TEST_F(OpenApiDocument, TheResolvedSpecSchemaListsWhatSpecToJsonWrites) {
   for (const auto& preset : engine::preset_names()) {
     engine::DrumSpec spec;
     ASSERT_TRUE(engine::preset_spec(preset, &spec));
-    const json written = spec_to_json(spec);
+    const json written = spec::spec_to_json(spec);
     for (const auto& [key, value] : written.items())
       EXPECT_TRUE(schema["properties"].contains(key)) << preset << " " << key;
     for (const auto& key : schema["required"]) EXPECT_TRUE(written.contains(key)) << key;

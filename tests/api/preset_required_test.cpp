@@ -1,14 +1,13 @@
 // Issue 34 item 2: a job or sweep without a preset is refused with the presets and their cost
-// (it was silently queued as a minutes-long `quick` run), nothing is queued, and a job stored
-// before the preset was required still parses with the preset its job row records.
+// (it was silently queued as a minutes-long `quick` run), and nothing is queued. (A job stored
+// before the preset was required runs its stored resolved spec: tests/server/job_spec_test.cpp.)
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "api/job_routes.hpp"
-#include "api/spec_json.hpp"
 #include "api/sweep_routes.hpp"
 #include "engine/drum/spec.hpp"
-#include "server/job_result.hpp"
+#include "spec/spec_json.hpp"
 #include "tests/api/error_body.hpp"
 #include "tests/api/service_fixture.hpp"
 
@@ -46,7 +45,7 @@ TEST_F(PresetRequired, AJobWithoutAPresetIsRefusedListingThePresetsAndTheirCost)
   // A resolved spec needs no preset's values, but a job's preset is its fidelity label.
   engine::DrumSpec quick;
   ASSERT_TRUE(engine::preset_spec("quick", &quick));
-  expect_refused("/v1/jobs", spec_to_json(quick).dump(), "preset");
+  expect_refused("/v1/jobs", spec::spec_to_json(quick).dump(), "preset");
   EXPECT_EQ(store_->jobs().list(std::nullopt, 10, 0).size(), 0u);  // nothing was queued
   const Response ok = call("POST", "/v1/jobs", R"({"preset":"tiny","mu_s":0.5})");
   EXPECT_EQ(ok.status, 202) << ok.body;
@@ -72,32 +71,6 @@ TEST_F(PresetRequired, TheJobSchemaRequiresThePreset) {
     EXPECT_EQ(schema.at("required"), json::array({"preset"}));
     EXPECT_FALSE(schema["properties"]["preset"].contains("default"));
   }
-}
-
-TEST(StoredJobSpec, AStoredDocumentWithoutAPresetTakesItsJobsPreset) {
-  // Jobs queued before the preset was required were stored without one, as `quick` jobs: a
-  // restarted server (and the Slurm executor's spec.json) reads the job row's preset.
-  storage::JobRecord job;
-  job.request_json = R"({"mu_s":0.45})";
-  job.preset = "quick";
-  EXPECT_EQ(json::parse(server::job_spec_document(job)),
-            json({{"mu_s", 0.45}, {"preset", "quick"}}));
-  engine::DrumSpec stored, quick;
-  ASSERT_FALSE(server::parse_job_spec(job, &stored));
-  ASSERT_TRUE(engine::preset_spec("quick", &quick));
-  quick.mu_s = 0.45;
-  EXPECT_EQ(spec_hash(stored), spec_hash(quick));
-  // The document's own preset wins over the job row's.
-  job.request_json = R"({"preset":"tiny"})";
-  ASSERT_FALSE(server::parse_job_spec(job, &stored));
-  engine::DrumSpec tiny;
-  ASSERT_TRUE(engine::preset_spec("tiny", &tiny));
-  EXPECT_EQ(spec_hash(stored), spec_hash(tiny));
-  // Parsed as posted, the same document is refused.
-  const auto error = spec_from_json(json{{"mu_s", 0.45}}, &stored);
-  ASSERT_TRUE(error);
-  EXPECT_TRUE(error->missing);
-  EXPECT_EQ(error->field, "preset");
 }
 
 }  // namespace

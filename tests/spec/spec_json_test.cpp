@@ -1,12 +1,14 @@
-// The one spec parser (CLI and POST /v1/jobs): presets, overrides, "inf", unknown fields, ranges
+// The one spec parser (CLI, POST /v1/jobs and the executors): presets, overrides, "inf", unknown fields, ranges
 // named in the error, and a lossless round trip through spec_to_json.
-#include "api/spec_json.hpp"
+#include "spec/spec_json.hpp"
+
+#include "spec/spec_hash.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-namespace repose::api {
+namespace repose::spec {
 namespace {
 
 using nlohmann::json;
@@ -99,4 +101,4 @@ TEST(SpecJson, RoundTripKeepsEveryFieldAndHash) {
 }
 
 }  // namespace
-}  // namespace repose::api
+}  // namespace repose::spec
