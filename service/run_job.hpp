@@ -41,9 +41,9 @@ ObtainedBed obtain_bed(const engine::DrumSpec& spec, const storage::BedCache* be
 
 // What a job's run starts from and where it leaves its state.
 struct JobStart {
-  const engine::FlowState* warm = nullptr;    // rotate on from this flow; nullptr: from a bed
-  const storage::BedCache* beds = nullptr;    // settled beds by fill key; nullptr: no cache
-  std::string flow_out;                       // write the end flow here (done runs); "": don't
+  const engine::FlowState* warm = nullptr;  // rotate on from this flow; nullptr: from a bed
+  const storage::BedCache* beds = nullptr;  // settled beds by fill key; nullptr: no cache
+  std::string flow_out;                     // write the end flow here (done runs); "": don't
 };
 
 struct JobRun {

@@ -168,10 +168,8 @@ std::optional<SpecError> spec_from_json(const json& body, DrumSpec* out,
     return type_error("preset", "a string, " + preset_choice_text());
   const std::string preset = named ? body["preset"].get<std::string>() : std::string();
   if (named && !engine::preset_spec(preset, &spec))
-    return SpecError{
-        "preset",
-        "preset must be " + preset_choice_text() + " (got \"" + preset + "\")",
-        true};
+    return SpecError{"preset",
+                     "preset must be " + preset_choice_text() + " (got \"" + preset + "\")", true};
   for (auto it = body.begin(); it != body.end(); ++it) {
     const std::string& key = it.key();
     if (key == "preset" || key == "engine_version" || key == "contact_law") continue;

@@ -133,9 +133,9 @@ enum class SpecRole {
               // key, so that a flow one run leaves can be rotated on under any other of the branch
 };
 
-// One field of DrumSpec as parsers, schemas and keys see it (spec/spec_json.cpp, api/spec_schema.cpp
-// and the keys are built from this table), with the allowed range validate() checks for the
-// numeric ones and the field's role.
+// One field of DrumSpec as parsers, schemas and keys see it (spec/spec_json.cpp,
+// api/spec_schema.cpp and the keys are built from this table), with the allowed range validate()
+// checks for the numeric ones and the field's role.
 struct SpecField {
   enum class Kind {
     kNumber,             // double in [lo, hi] (or (lo, hi] when lo_open)

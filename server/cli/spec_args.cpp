@@ -103,14 +103,12 @@ std::optional<engine::DrumSpec> SpecArgs::resolve() const {
 
 void print_settle_progress(const engine::RunProgress& p, double settle_max_s) {
   std::cerr << "settle: t = " << p.sim_time_s << " of at most " << settle_max_s << " s, "
-            << p.particle_steps_per_s << " particle-steps/s, eta (whole run) " << p.eta_s
-            << " s\n";
+            << p.particle_steps_per_s << " particle-steps/s, eta (whole run) " << p.eta_s << " s\n";
 }
 
 void print_bed(const engine::SettledBed& bed, bool from_cache, double settle_wall_s) {
   if (from_cache)
-    std::cerr << "bed: " << bed.radius_m.size() << " particles from cache " << bed.fill_key
-              << "\n";
+    std::cerr << "bed: " << bed.radius_m.size() << " particles from cache " << bed.fill_key << "\n";
   else
     std::cerr << "bed: " << bed.radius_m.size() << " particles settled in " << bed.settle_time_s
               << " s simulated (" << settle_wall_s << " s wall)\n";

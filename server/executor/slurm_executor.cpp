@@ -221,9 +221,8 @@ void SlurmExecutor::poll_once() {
       if (auto known = client_.job_state(t->slurm_id)) state = known;
     }
     if (state && !slurm_state_is_final(state->state)) continue;  // requeued meanwhile
-    JobOutcome outcome =
-        conclude_slurm_job({t->job, t->slurm_id, t->dir, t->cancel_requested}, state,
-                           config_.engine_version);
+    JobOutcome outcome = conclude_slurm_job({t->job, t->slurm_id, t->dir, t->cancel_requested},
+                                            state, config_.engine_version);
     {
       std::lock_guard lock(mutex_);
       tracked_.erase(t->job.id);

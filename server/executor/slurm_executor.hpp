@@ -6,12 +6,12 @@
 // One poll thread follows every unfinished job: it reports progress.json (and the series so far)
 // when it changes, lists the user's jobs with squeue, and concludes a job Slurm no longer lists
 // (or lists in a final state) from its result.json and its final state (scontrol, else sacct;
-// slurm_outcome.hpp): done; failed (the run itself failed); cancelled (through cancel()); lost otherwise (failed,
-// timed out, out of memory, node lost, or cancelled outside Repose: the dispatcher runs it
-// again up to its attempts limit). stop() leaves the Slurm jobs running and finishes them
-// kDetached; attach() follows them again after a restart. A job an earlier daemon submitted but
-// did not record (killed between sbatch and the write) is found by its name, repose-job-<id>,
-// and adopted instead of submitted twice.
+// slurm_outcome.hpp): done; failed (the run itself failed); cancelled (through cancel()); lost
+// otherwise (failed, timed out, out of memory, node lost, or cancelled outside Repose: the
+// dispatcher runs it again up to its attempts limit). stop() leaves the Slurm jobs running and
+// finishes them kDetached; attach() follows them again after a restart. A job an earlier daemon
+// submitted but did not record (killed between sbatch and the write) is found by its name,
+// repose-job-<id>, and adopted instead of submitted twice.
 //
 // Thread-safety: as Executor says. mutex_ guards tracked_, stopping_ and the counters; wake_
 // signals a cancel or stop() to the poll thread. Callbacks run on the poll thread (and on the

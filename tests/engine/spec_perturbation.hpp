@@ -14,10 +14,17 @@ namespace repose::engine::spec_test {
 // The fields of one run alone: at their defaults in the branch key, not in the fill key.
 // (sample_interval_s is none: the time step is a whole fraction of it, and the bed is settled
 // with that step.)
-inline const std::set<std::string> kRunFields = {
-    "mu_s",         "mu_r",           "rpm",         "mode",
-    "duration_s",   "stats_from_s",   "steady_window_s", "max_duration_s",
-    "steady_sem_deg", "steady_window_turns", "spin_up_s"};
+inline const std::set<std::string> kRunFields = {"mu_s",
+                                                 "mu_r",
+                                                 "rpm",
+                                                 "mode",
+                                                 "duration_s",
+                                                 "stats_from_s",
+                                                 "steady_window_s",
+                                                 "max_duration_s",
+                                                 "steady_sem_deg",
+                                                 "steady_window_turns",
+                                                 "spin_up_s"};
 // The fields in the branch key but not the fill key.
 inline const std::set<std::string> kBranchOnlyFields = {"max_particles"};
 

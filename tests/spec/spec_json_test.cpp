@@ -1,5 +1,5 @@
-// The one spec parser (CLI, POST /v1/jobs and the executors): presets, overrides, "inf", unknown fields, ranges
-// named in the error, and a lossless round trip through spec_to_json.
+// The one spec parser (CLI, POST /v1/jobs and the executors): presets, overrides, "inf", unknown
+// fields, ranges named in the error, and a lossless round trip through spec_to_json.
 #include "spec/spec_json.hpp"
 
 #include "spec/spec_hash.hpp"
