@@ -10,20 +10,16 @@
 namespace repose::api {
 namespace {
 
-using engine::DrumSpec;
-using nlohmann::json;
+// The spec's fields, their kinds and ranges: the engine's table (engine::spec_fields()).
 using Field = engine::SpecField;
 using Kind = engine::SpecField::Kind;
+using engine::DrumSpec;
+using nlohmann::json;
 using spec::auto_stopping_fields;
 using spec::convention_names;
 using spec::fixed_stopping_fields;
 using spec::is_real;
 using spec::mode_names;
-
-// The spec's fields, their kinds and ranges: the engine's table (engine/drum/spec.hpp).
-const std::vector<Field>& fields() {
-  return engine::spec_fields();
-}
 
 // "a, b, c".
 std::string joined(const std::set<std::string>& names) {
@@ -129,7 +125,7 @@ json spec_json_schema() {
                       "the fidelity whose values every field not given takes; required (no "
                       "default: a job names what it costs): " +
                           preset_costs_text()}};
-  for (const Field& f : fields()) props[f.name] = field_schema(f);
+  for (const Field& f : engine::spec_fields()) props[f.name] = field_schema(f);
   props["engine_version"] = {{"type", "string"},
                              {"description", "ignored (resolved specs carry it)"}};
   props["contact_law"] = {{"description", "ignored (resolved specs carry it)"}};
@@ -149,7 +145,7 @@ json resolved_spec_json_schema() {
   json required = json::array();
   const std::set<std::string>& fixed_only = fixed_stopping_fields();
   const std::set<std::string>& auto_only = auto_stopping_fields();
-  for (const Field& f : fields()) {
+  for (const Field& f : engine::spec_fields()) {
     props[f.name] = field_schema(f);
     if (!fixed_only.count(f.name) && !auto_only.count(f.name)) required.push_back(f.name);
   }

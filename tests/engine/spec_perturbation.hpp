@@ -1,7 +1,9 @@
 // Test helpers for the field table's roles: the roles each DrumSpec field must have, written
-// down here independently of engine::spec_fields(), and a spec that differs from another in one
-// field only.
+// down here independently of engine::spec_fields(), a preset, and a spec that differs from
+// another in one field only.
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
@@ -27,6 +29,13 @@ inline const std::set<std::string> kRunFields = {"mu_s",
                                                  "spin_up_s"};
 // The fields in the branch key but not the fill key.
 inline const std::set<std::string> kBranchOnlyFields = {"max_particles"};
+
+// The preset `name` (a test failure when there is none).
+inline DrumSpec named_preset(const char* name) {
+  DrumSpec s;
+  EXPECT_TRUE(preset_spec(name, &s)) << name;
+  return s;
+}
 
 // `base` with field f changed (a number by a quarter, an integer by one, a flag or an enum to
 // its other value, the PSD to another table).

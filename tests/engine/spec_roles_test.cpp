@@ -53,8 +53,7 @@ TEST(SpecRoles, TheRolesAreTheWrittenOnes) {
 }
 
 TEST(SpecRoles, TheFillKeyChangesWithTheFillFieldsOnly) {
-  DrumSpec base;
-  ASSERT_TRUE(preset_spec("tiny", &base));
+  const DrumSpec base = spec_test::named_preset("tiny");
   ASSERT_EQ(base.dt_s, 0.0);  // so that dt_rayleigh_fraction sets the step
   const std::string key = fill_key(base);
   for (const SpecField& f : spec_fields()) {

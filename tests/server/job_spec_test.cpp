@@ -15,22 +15,19 @@
 #include "server/executor/slurm_batch_job.hpp"
 #include "server/job_result.hpp"
 #include "spec/spec_json.hpp"
+#include "tests/engine/spec_perturbation.hpp"
 
 namespace repose::server {
 namespace {
 
 using nlohmann::json;
 
-engine::DrumSpec preset(const char* name) {
-  engine::DrumSpec s;
-  EXPECT_TRUE(engine::preset_spec(name, &s));
-  return s;
-}
+using engine::spec_test::named_preset;
 
 // A tiny job as intake stored it when tiny's values were others than today's (or overridden on
 // the way): a short fixed-mode run at 27 rpm. Its request, re-resolved today, is plain tiny.
 storage::JobRecord job_resolved_otherwise() {
-  engine::DrumSpec then = preset("tiny");
+  engine::DrumSpec then = named_preset("tiny");
   then.rpm = 27.0;
   then.mu_s = 0.41;
   then.mode = engine::AorMode::kFixed;
@@ -91,7 +88,7 @@ TEST_F(JobSpec, AJobWhosePresetIsGoneStillRunsItsSpec) {
 
 TEST_F(JobSpec, AStoredSpecLackingALaterFieldTakesItFromItsJobsPreset) {
   // Stored before spin_up_s existed: the field comes from the job row's preset (quick: 5 s).
-  json stored = spec::spec_to_json(preset("quick"));
+  json stored = spec::spec_to_json(named_preset("quick"));
   stored["mu_s"] = 0.45;
   stored.erase("spin_up_s");
   storage::JobRecord job;

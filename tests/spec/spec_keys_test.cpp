@@ -15,15 +15,11 @@
 namespace repose::spec {
 namespace {
 
-engine::DrumSpec preset(const char* name) {
-  engine::DrumSpec s;
-  EXPECT_TRUE(engine::preset_spec(name, &s));
-  return s;
-}
+using engine::spec_test::named_preset;
 
 // A spec that departs from its preset in every kind of field.
 engine::DrumSpec custom() {
-  engine::DrumSpec s = preset("tiny");
+  engine::DrumSpec s = named_preset("tiny");
   s.mu_s = 0.3;
   s.mu_r = 0.12;
   s.rpm = 25.0;
@@ -51,11 +47,14 @@ TEST(SpecKeys, AreTheOnesStoredOnDisk) {
   // The hash covers the engine version (0.1.0 when captured): a new version renames the stored
   // jobs' hashes on purpose, and these anchors with it.
   const Anchor anchors[] = {
-      {"paper", preset("paper"), "b7e8a099c779ec9a", "branch-a42bf604082ad937", "a42bf604082ad937"},
-      {"quick", preset("quick"), "c2cdda903016b94d", "branch-cdaaa9980bab5360", "8993edd95a3334e3"},
-      {"coarse", preset("coarse"), "e25803e709c1f7c7", "branch-c9af9b46eacd1516",
+      {"paper", named_preset("paper"), "b7e8a099c779ec9a", "branch-a42bf604082ad937",
+       "a42bf604082ad937"},
+      {"quick", named_preset("quick"), "c2cdda903016b94d", "branch-cdaaa9980bab5360",
+       "8993edd95a3334e3"},
+      {"coarse", named_preset("coarse"), "e25803e709c1f7c7", "branch-c9af9b46eacd1516",
        "186f280bf6e67a8f"},
-      {"tiny", preset("tiny"), "63b6d62d95ae4bd1", "branch-0527d5e970e27035", "4e74dfe4f0dfe91f"},
+      {"tiny", named_preset("tiny"), "63b6d62d95ae4bd1", "branch-0527d5e970e27035",
+       "4e74dfe4f0dfe91f"},
       {"custom", custom(), "faa0942134c7fbd0", "branch-9a84dbef6867ea01", "d47edb7ed901d81f"},
   };
   for (const Anchor& a : anchors) {
@@ -67,8 +66,8 @@ TEST(SpecKeys, AreTheOnesStoredOnDisk) {
 }
 
 TEST(SpecKeys, TheBranchKeyAndHashChangeAsTheRolesSay) {
-  engine::DrumSpec auto_base = preset("tiny");
-  engine::DrumSpec fixed_base = preset("paper");
+  engine::DrumSpec auto_base = named_preset("tiny");
+  engine::DrumSpec fixed_base = named_preset("paper");
   for (const engine::SpecField& f : engine::spec_fields()) {
     SCOPED_TRACE(f.name);
     const bool run = engine::spec_test::kRunFields.count(f.name) > 0;
