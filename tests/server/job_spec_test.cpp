@@ -7,6 +7,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -114,6 +115,25 @@ TEST_F(JobSpec, TheLocalRunnerRunsTheStoredSpec) {
   EXPECT_EQ(out.result.steady_from_s, 0.1);
   EXPECT_EQ(out.result.steady_to_s, 0.2);
   EXPECT_EQ(out.result.spec_json, job.spec_json);
+}
+
+TEST(JobResult, RecordsTheSummaryOfTheRun) {
+  const storage::JobRecord job = job_resolved_otherwise();
+  engine::DrumSpec spec;
+  ASSERT_FALSE(parse_job_spec(job, &spec));
+  spec::RunSummary run;
+  run.aor_mean_deg = 38.5;
+  run.wall_time_s = 10.0;
+  run.settle_wall_time_s = 2.5;
+  run.engine_version = "9.9.9";
+  run.warm_start_file = "/state/flows/branch-ab/job-12.flow";
+  const storage::ResultRecord r = job_result(job, spec, run);
+  EXPECT_EQ(r.aor_mean_deg, 38.5);
+  EXPECT_EQ(r.wall_time_s, 12.5);  // rotation plus settling
+  EXPECT_EQ(r.engine_version, "9.9.9");
+  EXPECT_EQ(r.warm_start_job_id, std::optional<std::int64_t>(12));
+  EXPECT_EQ(r.rpm, 27.0);
+  EXPECT_EQ(r.preset, "tiny");
 }
 
 }  // namespace

@@ -1,1 +1,1 @@
-target_sources(service_unit_tests PRIVATE spec_json_test.cpp spec_keys_test.cpp)
+target_sources(service_unit_tests PRIVATE run_result_test.cpp spec_json_test.cpp spec_keys_test.cpp)
