@@ -35,6 +35,7 @@ add_executable(repose
   cli/design_command.cpp
   cli/fit_command.cpp
   cli/fit_bridge.cpp
+  cli/model_fetch.cpp
   cli/model_source.cpp
   cli/model_text.cpp
   cli/predict_command.cpp

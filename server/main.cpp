@@ -1,9 +1,9 @@
 // repose: one executable, one subcommand per task (serve, run, bench, fit, predict, ...).
 //
 // Exit status, the same for every subcommand: 0 done; 1 the command ran and its answer is a
-// failure (a run ended unstable, no friction pair reaches the target, a file cannot be written,
-// the service is unreachable); 2 the input was refused (a flag out of its range, a missing or
-// malformed file, an unknown subcommand). Every message goes to stderr as "repose SUB: ...".
+// failure (a run ended unstable, no speed reaches the target AoR, a file cannot be written); 2 the
+// input was refused (a flag out of its range, a missing or malformed file or --model URL, an
+// unknown subcommand). Every message goes to stderr as "repose SUB: ...".
 #include <CLI/CLI.hpp>
 
 #include <exception>

@@ -8,6 +8,7 @@
 
 #include "model/model_json.hpp"
 #include "model/reference_models.hpp"
+#include "server/cli/model_fetch.hpp"
 
 namespace repose::cli {
 
@@ -19,6 +20,15 @@ std::string read_text_file(const std::string& path) {
 
 model::Model load_model(const std::string& name_or_file) {
   if (auto m = model::reference_model(name_or_file)) return *m;
+  if (is_http_url(name_or_file)) {
+    try {
+      return model::model_from_json(nlohmann::json::parse(http_get(name_or_file)));
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error("--model " + name_or_file + ": not a model: " + e.what());
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error("--model " + name_or_file + ": " + e.what());
+    }
+  }
   std::ifstream probe(name_or_file);
   if (!probe) {
     std::string names;

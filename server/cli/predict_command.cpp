@@ -87,7 +87,9 @@ void add_predict_command(CLI::App& app) {
   cmd->add_option("--drum-diameter-m,--diameter-m", a->diameter_m,
                   "drum diameter in m (default 0.14; --diameter-m is a deprecated alias)")
       ->check(in_range(quantities::kDrumDiameterM));
-  cmd->add_option("--model", a->model, "paper (default), paper-table4, or a model JSON file");
+  cmd->add_option("--model", a->model,
+                  "paper (default), paper-table4, a model JSON file, or the service's "
+                  "http://HOST:PORT/v1/model?preset=P");
   cmd->add_option("--covariate", a->covariates,
                   "NAME=VALUE for a covariate an extended model form uses (repeatable)");
   cmd->add_flag("--json", a->json, "print JSON");

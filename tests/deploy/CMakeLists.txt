@@ -12,3 +12,9 @@ add_test(NAME cli_inputs
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_inputs_test.py
                  $<TARGET_FILE:repose>)
 set_tests_properties(cli_inputs PROPERTIES LABELS slow TIMEOUT 120)
+# `repose predict --model URL`: the model a running service fitted, the same answer as its
+# GET /v1/predict (issue 34 item 9).
+add_test(NAME cli_service_model
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_service_model_test.py
+                 $<TARGET_FILE:repose> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_service_model PROPERTIES LABELS slow TIMEOUT 120)
