@@ -4,7 +4,7 @@ tables docs/study.md holds (coefficients with standard errors next to the paper'
 design identifies, chi2/dof with each run's error and with the seed scatter, replicates,
 Table 4, cost), and writes the paper's Fig. 6 and Fig. 7 for the study as SVG.
 
-Usage: study_report.py REPOSE STUDY_CSV [--results-json F --jobs-json F] [--svg-dir DIR]
+Usage: study_report.py REPOSE STUDY_CSV [--results-json F --jobs-json F] [--svg-dir DIR [--svg-prefix P]]
            [--table4 CSV] [--paper-rate PS_PER_S] [--cluster-cores N]
 
 STUDY_CSV is `GET /v1/results?preset=...` as CSV (the `repose fit` format). The JSON files are
@@ -51,7 +51,9 @@ def predict(repose, model_file, ms, mr, rpm):
 
 def read_rows(path):
     with open(path) as f:
-        return [{k: (float(v) if k not in ("source", "preset") else v) for k, v in r.items()}
+        # The identity columns (warm_start, spec_hash, engine_version) stay text.
+        text = ("source", "preset", "warm_start", "spec_hash", "engine_version")
+        return [{k: (float(v) if k not in text else v) for k, v in r.items()}
                 for r in csv.DictReader(f)]
 
 
@@ -218,7 +220,7 @@ def band_curve(repose, model_file, xs, point):
     return mid, lo, hi
 
 
-def figures(repose, model_file, study, rows, svg_dir, rpm=20.0, ms0=0.8, mr0=0.35):
+def figures(repose, model_file, study, rows, svg_dir, prefix, rpm=20.0, ms0=0.8, mr0=0.35):
     """Fig. 6 (AoR against mu_s at mu_r = mr0) and Fig. 7 (against mu_r at mu_s = ms0), both at
     `rpm`. Each run is drawn as a partial residual: its own residual from the fit added to the
     curve at its mu_s (Fig. 6) or mu_r (Fig. 7); runs within 0.1 of the fixed value are filled."""
@@ -248,7 +250,7 @@ def figures(repose, model_file, study, rows, svg_dir, rpm=20.0, ms0=0.8, mr0=0.3
         f.points(*far, "#d62728", f"runs, {fixed_key} further than 0.1 (partial residual)",
                  hollow=True)
         f.points(*near, "#d62728", f"runs within 0.1 of {fixed_key} = {fixed:g}")
-        (Path(svg_dir) / f"study-{name}.svg").write_text(f.svg())
+        (Path(svg_dir) / f"{prefix}-{name}.svg").write_text(f.svg())
 
 
 def main():
@@ -258,6 +260,7 @@ def main():
     p.add_argument("--results-json")
     p.add_argument("--jobs-json")
     p.add_argument("--svg-dir")
+    p.add_argument("--svg-prefix", default="study", help="figure files PREFIX-fig6.svg, -fig7.svg")
     p.add_argument("--table4", default=str(Path(__file__).resolve().parents[2] /
                                            "shared/reference/table4_paper.csv"))
     p.add_argument("--paper-rate", type=float, help="paper preset, particle-steps/s, one thread")
@@ -296,7 +299,7 @@ def main():
             jobs = json.loads(Path(args.jobs_json).read_text())["jobs"]
             cost(results, jobs, args.paper_rate, args.cluster_cores)
         if args.svg_dir:
-            figures(args.repose, model_file, study, rows, args.svg_dir)
+            figures(args.repose, model_file, study, rows, args.svg_dir, args.svg_prefix)
 
 
 if __name__ == "__main__":

@@ -68,6 +68,19 @@ def main():
         r = run(repose, "calibrate", "--target-aor-deg", "60", "--mu-s", "0.8", "--mu-r", "0.35")
         check(r.returncode == 1, "an unreachable target AoR exits 1", r)
 
+        # `fit` says what its chi2/dof means: eq. 3's speed factor through four points on a line
+        # in Fr (chi2 ~ 0 on 2 dof) fits; the same points 1 deg apart with 0.1 deg errors do not.
+        for name, aors, words in (("line.csv", (37.0, 37.9, 39.5, 41.6), "fits within"),
+                                  ("zigzag.csv", (37.0, 39.9, 37.5, 41.6), "misses an effect")):
+            path = os.path.join(tmp, name)
+            with open(path, "w") as f:
+                f.write("rpm,mu_s,mu_r,aor_deg,aor_sd_deg\n")
+                for rpm, aor in zip((5, 10, 20, 30), aors):
+                    f.write(f"{rpm},0.8,0.35,{aor},0.1\n")
+            r = run(repose, "fit", path, "--fix", "c", "d", "e", "f")
+            check(r.returncode == 0 and f"chi2/dof: " in r.stdout and words in r.stdout,
+                  f"fit on {name} explains its chi2/dof with '{words}'", r)
+
         one = os.path.join(tmp, "one.csv")
         with open(one, "w") as f:
             f.write("rpm,aor_deg,aor_sd_deg\n10,38,0.5\n")
