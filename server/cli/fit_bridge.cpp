@@ -52,8 +52,9 @@ nlohmann::json figures_json(const model::ErrorFigures& f) {
 
 void print_curve(const std::vector<model::LearningPoint>& curve, const Results& cheap,
                  const Results& faithful) {
-  std::printf("learning curve: held-out RMSE on the %s runs not used, mean (worst) of the repeats\n",
-              faithful.preset.c_str());
+  std::printf(
+      "learning curve: held-out RMSE on the %s runs not used, mean (worst) of the repeats\n",
+      faithful.preset.c_str());
   std::printf("%6s %8s  %-24s %-24s %s\n", "runs", "repeats",
               ("bridge from " + cheap.preset).c_str(), "eq. 3 alone", "terms beyond the level");
   for (const model::LearningPoint& p : curve)
@@ -66,16 +67,26 @@ void print_curve(const std::vector<model::LearningPoint>& curve, const Results& 
 
 void run_fit_bridge(const BridgeArgs& a) {
   const Results faithful = read_results(a.faithful_file);
-  const Results cheap = read_results(a.cheap_file);
-  model::FitOptions opt;
-  opt.sd_known = cheap.set.sd_given;
-  opt.model_name = "fit:" + cheap.preset;
-  model::Model cheap_fit = model::fit_with_fill_error(model::base_form(), cheap.set.rows, opt);
-  cheap_fit.rests_on = {{cheap.preset, cheap.set.size(), "fit"}};
+  Results cheap;
+  model::Model cheap_fit;
+  if (a.cheap_file.ends_with(".json")) {
+    // A fitted model (repose fit --out, repose diagnose --out, GET /v1/model saved): its form,
+    // extended or not, is the shape.
+    cheap_fit = load_model(a.cheap_file);
+    cheap.preset = cheap_fit.rests_on.empty() ? a.cheap_file : cheap_fit.rests_on.front().preset;
+    if (cheap_fit.rests_on.empty()) cheap_fit.rests_on = {{cheap.preset, cheap_fit.stats.n, "fit"}};
+  } else {
+    cheap = read_results(a.cheap_file);
+    model::FitOptions opt;
+    opt.sd_known = cheap.set.sd_given;
+    opt.model_name = "fit:" + cheap.preset;
+    cheap_fit = model::fit_with_fill_error(model::base_form(), cheap.set.rows, opt);
+    cheap_fit.rests_on = {{cheap.preset, cheap.set.size(), "fit"}};
+  }
 
   if (!a.learning_curve.empty()) {
-    const auto curve = model::bridge_learning_curve(cheap_fit, faithful.set, a.learning_curve,
-                                                    a.repeats, a.seed);
+    const auto curve =
+        model::bridge_learning_curve(cheap_fit, faithful.set, a.learning_curve, a.repeats, a.seed);
     if (a.json) {
       nlohmann::json j = nlohmann::json::array();
       for (const model::LearningPoint& p : curve)

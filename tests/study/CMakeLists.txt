@@ -1,4 +1,5 @@
-# The committed study (docs/data/study.csv) refits to the coefficients docs/study.md reports.
+# The committed studies (docs/data/study-quick.csv, study.csv) refit to the coefficients
+# docs/study.md reports for each.
 find_package(Python3 3.9 COMPONENTS Interpreter REQUIRED)
 add_test(NAME study_csv_refit
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_fit_test.py

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Refits the committed study (docs/data/study.csv) with `repose fit` and checks every coefficient
-and standard error against the table docs/study.md reports, to the digits printed there, and the
-number of runs. Fails if the data, the fit or the page changes without the others.
+"""Refits the committed studies (docs/data/study-quick.csv and docs/data/study.csv) with
+`repose fit` and checks every coefficient and standard error against the table docs/study.md
+reports for each in its own section, to the digits printed there, and the number of runs. Fails
+if the data, the fit or the page changes without the others.
 
 Usage: study_fit_test.py REPOSE SOURCE_DIR"""
 import json
@@ -28,30 +29,56 @@ def reported(page):
     return rows
 
 
-def main():
-    repose, source = sys.argv[1], Path(sys.argv[2])
-    csv_path = source / "docs" / "data" / "study.csv"
-    page = (source / "docs" / "study.md").read_text()
+def section(page, heading):
+    """The text under `heading` (a whole heading line) up to the next heading of its level or
+    above."""
+    lines = page.splitlines()
+    start = lines.index(heading)
+    level = len(heading) - len(heading.lstrip("#"))
+    end = next((i for i in range(start + 1, len(lines))
+                if lines[i].startswith("#") and len(lines[i]) - len(lines[i].lstrip("#")) <= level),
+               len(lines))
+    return "\n".join(lines[start:end])
+
+
+# (the study's CSV, the heading of the section holding its coefficient table)
+STUDIES = (("study-quick.csv", "### The fit against the paper's coefficients"),
+           ("study.csv", "## The `coarse` study: the bridge's cheap half"))
+
+
+def check_study(repose, source, csv_name, heading, failures):
+    csv_path = source / "docs" / "data" / csv_name
+    page = section((source / "docs" / "study.md").read_text(), heading)
     fit = json.loads(subprocess.run([repose, "fit", str(csv_path), "--json"], check=True,
                                     capture_output=True, text=True).stdout)
     rows = reported(page)
-    failures = []
+    where = f"docs/study.md '{heading}'"
     if sorted(rows) != list("abcdef"):
-        failures.append(f"docs/study.md's coefficient table has rows {sorted(rows)}, not a..f")
+        failures.append(f"{where}: the coefficient table has rows {sorted(rows)}, not a..f")
     for name, (value, stderr) in rows.items():
         for label, cell, got in (("value", value, fit["coefficients"][name]),
                                  ("stderr", stderr, fit["stderr"][name])):
             if abs(got - float(cell)) > printed_tolerance(cell) * 1.0001:
-                failures.append(f"{name} {label}: refit gives {got:.6g}, docs/study.md says {cell}")
+                failures.append(f"{csv_name} {name} {label}: refit gives {got:.6g}, {where} "
+                                f"says {cell}")
     runs = sum(1 for _ in open(csv_path)) - 1
     if f"n = {fit['n']}," not in page or fit["n"] != runs:
-        failures.append(f"the refit used n = {fit['n']} of {runs} rows; docs/study.md must say "
-                        f"'n = {fit['n']},'")
+        failures.append(f"{csv_name}: the refit used n = {fit['n']} of {runs} rows; {where} must "
+                        f"say 'n = {fit['n']},'")
+    return fit
+
+
+def main():
+    repose, source = sys.argv[1], Path(sys.argv[2])
+    failures = []
+    fits = [(csv_name, check_study(repose, source, csv_name, heading, failures))
+            for csv_name, heading in STUDIES]
     for f in failures:
         print("FAIL: " + f)
     if not failures:
-        print(f"ok: {fit['n']} runs refit to the coefficients docs/study.md reports "
-              f"(chi2/dof {fit['chi2_dof']:.2f})")
+        for csv_name, fit in fits:
+            print(f"ok: {csv_name}: {fit['n']} runs refit to the coefficients docs/study.md "
+                  f"reports (chi2/dof {fit['chi2_dof']:.2f})")
     return 1 if failures else 0
 
 
