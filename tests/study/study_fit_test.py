@@ -1,14 +1,16 @@
 #!/usr/bin/env python3
 """Refits the committed studies (docs/data/study-quick.csv and docs/data/study.csv) with
 `repose fit` and checks every coefficient and standard error against the table docs/study.md
-reports for each in its own section, to the digits printed there, and the number of runs. Fails
-if the data, the fit or the page changes without the others.
+reports for each in its own section, to the digits printed there, and the number of runs (a
+study still landing runs is stated as the fit of its first n rows). Fails if the data, the fit or
+the page changes without the others.
 
 Usage: study_fit_test.py REPOSE SOURCE_DIR"""
 import json
 import re
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 
@@ -46,10 +48,21 @@ STUDIES = (("study-quick.csv", "### The fit against the paper's coefficients"),
            ("study.csv", "## The `coarse` study: the bridge's cheap half"))
 
 
-def check_study(repose, source, csv_name, heading, failures):
+def check_study(repose, source, csv_name, heading, failures, tmp):
+    """A study that is still landing runs appends them to its CSV: the section states the fit of
+    the first n rows ("n = 62,"), and that is what is refit and compared."""
     csv_path = source / "docs" / "data" / csv_name
     page = section((source / "docs" / "study.md").read_text(), heading)
-    fit = json.loads(subprocess.run([repose, "fit", str(csv_path), "--json"], check=True,
+    stated = re.search(r"n = (\d+),", page)
+    lines = csv_path.read_text().splitlines(keepends=True)
+    n = int(stated[1]) if stated else len(lines) - 1
+    if n > len(lines) - 1:
+        failures.append(f"{csv_name}: docs/study.md states n = {n} but the file has "
+                        f"{len(lines) - 1} rows")
+        n = len(lines) - 1
+    first = Path(tmp) / csv_name
+    first.write_text("".join(lines[:n + 1]))
+    fit = json.loads(subprocess.run([repose, "fit", str(first), "--json"], check=True,
                                     capture_output=True, text=True).stdout)
     rows = reported(page)
     where = f"docs/study.md '{heading}'"
@@ -61,18 +74,18 @@ def check_study(repose, source, csv_name, heading, failures):
             if abs(got - float(cell)) > printed_tolerance(cell) * 1.0001:
                 failures.append(f"{csv_name} {name} {label}: refit gives {got:.6g}, {where} "
                                 f"says {cell}")
-    runs = sum(1 for _ in open(csv_path)) - 1
-    if f"n = {fit['n']}," not in page or fit["n"] != runs:
-        failures.append(f"{csv_name}: the refit used n = {fit['n']} of {runs} rows; {where} must "
-                        f"say 'n = {fit['n']},'")
+    if not stated or fit["n"] != n:
+        failures.append(f"{csv_name}: the refit used n = {fit['n']} rows; {where} must say "
+                        f"'n = {fit['n']},'")
     return fit
 
 
 def main():
     repose, source = sys.argv[1], Path(sys.argv[2])
     failures = []
-    fits = [(csv_name, check_study(repose, source, csv_name, heading, failures))
-            for csv_name, heading in STUDIES]
+    with tempfile.TemporaryDirectory() as tmp:
+        fits = [(csv_name, check_study(repose, source, csv_name, heading, failures, tmp))
+                for csv_name, heading in STUDIES]
     for f in failures:
         print("FAIL: " + f)
     if not failures:
