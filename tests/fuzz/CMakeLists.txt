@@ -24,7 +24,7 @@ endforeach()
 # The router targets build the service as `repose serve` does (server::build_router).
 target_link_libraries(fuzz_http_request PRIVATE repose_server)
 target_link_libraries(fuzz_sweep_body PRIVATE repose_server)
-target_link_libraries(fuzz_spec_json PRIVATE repose_api)
+target_link_libraries(fuzz_spec_json PRIVATE repose_spec)
 target_link_libraries(fuzz_results_csv PRIVATE repose_api)
 target_link_libraries(fuzz_measurements_csv PRIVATE repose_api)
 
