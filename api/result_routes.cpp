@@ -191,7 +191,7 @@ std::string results_to_csv(const std::vector<storage::ResultRecord>& results) {
   for (const auto& r : results) {
     out += r.source + "," + r.preset;
     for (double v :
-         {r.rpm, r.mu_s, r.mu_r, r.aor_mean_deg, storage::fit_sd_deg(r), r.drum_diameter_m})
+         {r.rpm, r.mu_s, r.mu_r, r.aor_mean_deg, model::fit_sd_deg(r.aor_sd_deg, r.aor_std_deg), r.drum_diameter_m})
       append_number(&out, v);
     out += "," + identity_csv_cells(r) + "\n";
   }

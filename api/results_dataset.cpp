@@ -8,11 +8,9 @@ ResultsDataset results_dataset(storage::Store& store, const std::string& preset)
   const std::vector<storage::FitRow> rows = store.results().fit_rows(preset);
   if (rows.empty())
     throw ApiError(422, "out_of_range", "no stored results of preset '" + preset + "' to diagnose");
-  bool sd_given = true;
-  for (const auto& r : rows) sd_given = sd_given && r.sd_deg > 0.0;
   model::MeasurementColumns c;
-  c.numeric_names = {"rpm", "mu_s", "mu_r", "aor_deg", "drum_diameter_m"};
-  if (sd_given) c.numeric_names.push_back("aor_sd_deg");
+  // Every row has its fitting sd (model::fit_sd_deg is never below kMinFitSdDeg).
+  c.numeric_names = {"rpm", "mu_s", "mu_r", "aor_deg", "drum_diameter_m", "aor_sd_deg"};
   c.numeric.assign(c.numeric_names.size(), {});
   ResultsDataset out;
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -22,7 +20,7 @@ ResultsDataset results_dataset(storage::Store& store, const std::string& preset)
     c.numeric[2].push_back(r.mu_r);
     c.numeric[3].push_back(r.aor_mean_deg);
     c.numeric[4].push_back(r.drum_diameter_m);
-    if (sd_given) c.numeric[5].push_back(r.sd_deg);
+    c.numeric[5].push_back(model::fit_sd_deg(r.aor_sd_deg, r.aor_std_deg));
     c.source_line.push_back(i + 1);
     out.result_ids.push_back(r.id);
   }

@@ -64,7 +64,6 @@ class Router {
   void add(Route route);
   // Requires `Authorization: Bearer <token>` on mutating routes (empty token: no auth).
   void set_token(std::string token) { token_ = std::move(token); }
-  bool has_token() const { return !token_.empty(); }
   // Refuses requests a web page could have sent (api/cross_site.hpp): a state-changing one with a
   // foreign Origin always, and any one whose Host names none of `hosts` when `hosts` is not
   // empty (a server on loopback passes its loopback names: DNS rebinding, which reads too).

@@ -16,6 +16,10 @@ double rpm_from_froude(double froude, double drum_diameter_m) {
   return omega * 60.0 / (2.0 * std::numbers::pi);
 }
 
+double fit_sd_deg(std::optional<double> sd_of_mean_deg, double series_std_deg) {
+  return std::max(sd_of_mean_deg.value_or(series_std_deg), kMinFitSdDeg);
+}
+
 bool is_builtin_variable(std::string_view name) {
   return name == "froude" || name == "mu_s" || name == "mu_r" || name == "drum_diameter_m" ||
          name == "rpm";

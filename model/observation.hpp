@@ -19,6 +19,12 @@ inline constexpr double kPaperDrumDiameterM = 0.14;  // the paper's drum
 double froude_from_rpm(double rpm, double drum_diameter_m);
 double rpm_from_froude(double froude, double drum_diameter_m);
 
+// The sd [deg] a simulated result is fitted with (Observation::sd_deg): the error of its mean
+// when known, else (results stored before that existed) the std of its steady series, floored at
+// kMinFitSdDeg so that a flat series does not get infinite weight.
+inline constexpr double kMinFitSdDeg = 0.1;
+double fit_sd_deg(std::optional<double> sd_of_mean_deg, double series_std_deg);
+
 struct Observation {
   double froude = 0.0;
   double mu_s = 0.0;

@@ -4,14 +4,6 @@
 
 namespace repose::storage {
 
-double fit_sd_deg(const ResultRecord& r) {
-  return fit_sd_deg(r.aor_sd_deg, r.aor_std_deg);
-}
-
-double fit_sd_deg(std::optional<double> aor_sd_deg, double aor_std_deg) {
-  return std::max(aor_sd_deg.value_or(aor_std_deg), kMinFitSdDeg);
-}
-
 std::string_view to_string(JobStatus status) {
   switch (status) {
     case JobStatus::kQueued:

@@ -101,13 +101,6 @@ struct ResultRecord {
   std::optional<bool> job_warm_start;
 };
 
-// The error a fit weights result r by [deg]: its aor_sd_deg (the error of its mean), or for rows
-// stored before that existed its series std, floored at kMinFitSdDeg so that a flat series does
-// not get infinite weight.
-inline constexpr double kMinFitSdDeg = 0.1;
-double fit_sd_deg(const ResultRecord& r);
-double fit_sd_deg(std::optional<double> aor_sd_deg, double aor_std_deg);
-
 // One fitted model; the JSON fields hold arrays/objects as text.
 struct ModelVersionRecord {
   std::int64_t id = 0;

@@ -126,8 +126,8 @@ std::vector<FitRow> Results::fit_rows(const std::string& preset) {
     std::vector<FitRow> out;
     while (q.step()) {
       out.push_back({q.column_int(0), q.column_double(1), q.column_double(2), q.column_double(3),
-                     q.column_double(4), q.column_double(5),
-                     fit_sd_deg(q.column_optional_double(6), q.column_double(7))});
+                     q.column_double(4), q.column_double(5), q.column_optional_double(6),
+                     q.column_double(7)});
     }
     return out;
   });

@@ -14,11 +14,14 @@
 
 namespace repose::storage {
 
-// What a fit reads of one result: its id and the numbers its observation is made of (rpm,
-// drum diameter in m, frictions, mean AoR and the sd it is weighted by, fit_sd_deg, in deg).
+// What a fit reads of one result: its id and the stored numbers its observation is made of (rpm,
+// drum diameter in m, frictions, mean AoR, the error of that mean when stored and the series'
+// std, in deg; model::fit_sd_deg decides the sd it is fitted with).
 struct FitRow {
   std::int64_t id = 0;
-  double rpm = 0, drum_diameter_m = 0, mu_s = 0, mu_r = 0, aor_mean_deg = 0, sd_deg = 0;
+  double rpm = 0, drum_diameter_m = 0, mu_s = 0, mu_r = 0, aor_mean_deg = 0;
+  std::optional<double> aor_sd_deg;
+  double aor_std_deg = 0;
 };
 
 class Results {

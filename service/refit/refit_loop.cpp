@@ -173,7 +173,7 @@ bool RefitLoop::refit(const std::string& preset) {
     o.mu_s = r.mu_s;
     o.mu_r = r.mu_r;
     o.aor_deg = r.aor_mean_deg;
-    o.sd_deg = r.sd_deg;
+    o.sd_deg = model::fit_sd_deg(r.aor_sd_deg, r.aor_std_deg);
     o.drum_diameter_m = r.drum_diameter_m;
     data.push_back(o);
     ids.push_back(r.id);

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "model/observation.hpp"
 #include "storage/store.hpp"
 
 namespace repose::storage {
@@ -34,9 +35,15 @@ TEST(ResultError, StoredReadBackAndUsedByTheFit) {
     ASSERT_TRUE(a->aor_sd_deg);
     EXPECT_EQ(*a->aor_sd_deg, 0.18);
     EXPECT_FALSE(b->aor_sd_deg);
-    EXPECT_EQ(fit_sd_deg(*a), 0.18);
-    EXPECT_EQ(fit_sd_deg(*b), 0.65);
-    EXPECT_EQ(fit_sd_deg(*c), kMinFitSdDeg);
+    // The fit reads the stored numbers (fit_rows) and model::fit_sd_deg decides the weight.
+    const auto fit = store.results().fit_rows("quick");
+    ASSERT_EQ(fit.size(), 3u);
+    EXPECT_EQ(fit[0].aor_sd_deg, 0.18);
+    EXPECT_FALSE(fit[1].aor_sd_deg);
+    EXPECT_EQ(fit[1].aor_std_deg, 0.65);
+    EXPECT_EQ(model::fit_sd_deg(fit[0].aor_sd_deg, fit[0].aor_std_deg), 0.18);
+    EXPECT_EQ(model::fit_sd_deg(fit[1].aor_sd_deg, fit[1].aor_std_deg), 0.65);
+    EXPECT_EQ(model::fit_sd_deg(fit[2].aor_sd_deg, fit[2].aor_std_deg), 0.1);  // the floor
   }
   std::filesystem::remove_all(dir);
 }
