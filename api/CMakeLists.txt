@@ -39,6 +39,7 @@ add_library(repose_api STATIC
   result_identity.cpp
   result_routes.cpp
   router.cpp
+  storage_errors.cpp
   system_routes.cpp
   web_assets.cpp
   ${PROJECT_BINARY_DIR}/generated/repose/web_assets_data.cpp

@@ -8,7 +8,7 @@
 #include "api/cross_site.hpp"
 #include "api/error.hpp"
 #include "api/etag.hpp"
-#include "storage/sqlite.hpp"
+#include "api/storage_errors.hpp"
 
 namespace repose::api {
 namespace {
@@ -160,16 +160,8 @@ Response Router::dispatch(Request& request, std::string* pattern) const noexcept
     return response;
   } catch (const ApiError& e) {
     return error_response(e);
-  } catch (const storage::SqliteError& e) {
-    if (e.code() == SQLITE_FULL) {
-      if (error_log_) error_log_(route() + ": " + e.what());
-      return error_response(507, "storage_full",
-                            "the database disk is full; nothing was stored, retry once space is "
-                            "freed");
-    }
-    if (e.code() == SQLITE_BUSY || e.code() == SQLITE_LOCKED) {
-      return error_response(503, "busy", "the database is busy; nothing was stored, retry");
-    }
+  } catch (const storage::StorageError& e) {
+    if (auto answer = storage_error_response(e, route(), error_log_)) return std::move(*answer);
     return internal_error(route(), e.what());
   } catch (const std::exception& e) {
     return internal_error(route(), e.what());

@@ -171,9 +171,8 @@ int migrate(Connection& connection) {
     if (query.step()) version = static_cast<int>(query.column_int(0));
   }
   if (version > static_cast<int>(all.size())) {
-    throw SqliteError("database schema version " + std::to_string(version) +
-                          " is newer than this build knows (" + std::to_string(all.size()) + ")",
-                      SQLITE_MISMATCH);
+    throw StorageError("database schema version " + std::to_string(version) +
+                       " is newer than this build knows (" + std::to_string(all.size()) + ")");
   }
   for (int next = version + 1; next <= static_cast<int>(all.size()); ++next) {
     Transaction tx(connection);

@@ -13,7 +13,7 @@ namespace repose::storage {
 const std::vector<std::string_view>& migrations();
 
 // Applies the migrations the file lacks, each in its own transaction; returns the new version.
-// Throws SqliteError if the file is newer than this build knows.
+// Throws StorageError if the file is newer than this build knows.
 int migrate(Connection& connection);
 
 }  // namespace repose::storage

@@ -4,11 +4,23 @@ namespace repose::storage {
 namespace {
 
 [[noreturn]] void fail(sqlite3* db, std::string_view what) {
-  throw SqliteError(std::string(what) + ": " + (db ? sqlite3_errmsg(db) : "out of memory"),
-                    db ? (sqlite3_errcode(db) & 0xff) : SQLITE_NOMEM);
+  throw_storage_error(std::string(what) + ": " + (db ? sqlite3_errmsg(db) : "out of memory"),
+                      db ? sqlite3_errcode(db) : SQLITE_NOMEM);
 }
 
 }  // namespace
+
+void throw_storage_error(const std::string& message, int code) {
+  switch (code & 0xff) {  // the primary code of an extended one
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED:
+      throw Busy(message);
+    case SQLITE_FULL:
+      throw Full(message);
+    default:
+      throw StorageError(message);
+  }
+}
 
 Statement::Statement(sqlite3* db, std::string_view sql) : db_(db) {
   if (sqlite3_prepare_v2(db, sql.data(), static_cast<int>(sql.size()), &stmt_, nullptr) !=
@@ -117,10 +129,10 @@ Connection::Connection(const std::string& path) {
   const int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX;
   if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string message = std::string("open ") + path + ": " + sqlite3_errmsg(db_);
-    const int code = sqlite3_errcode(db_) & 0xff;
+    const int code = sqlite3_errcode(db_);
     sqlite3_close(db_);
     db_ = nullptr;
-    throw SqliteError(message, code);
+    throw_storage_error(message, code);
   }
   sqlite3_busy_timeout(db_, 5000);
 }
@@ -136,7 +148,7 @@ void Connection::exec(std::string_view sql) {
   if (rc != SQLITE_OK) {
     std::string error = message ? message : "unknown error";
     sqlite3_free(message);
-    throw SqliteError("exec '" + text + "': " + error, rc & 0xff);
+    throw_storage_error("exec '" + text + "': " + error, rc);
   }
 }
 

@@ -1,27 +1,18 @@
 // RAII wrappers over one SQLite connection, its prepared statements and transactions.
 // Not thread-safe: one Connection is used by one thread at a time (Store serialises access).
+// Every failure throws a storage/errors.hpp type.
 #pragma once
 
 #include <sqlite3.h>
 
 #include <cstdint>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 
+#include "storage/errors.hpp"
+
 namespace repose::storage {
-
-// Any SQLite failure; the message carries SQLite's own text and the statement (for logs, not for
-// clients), code() SQLite's primary result code (SQLITE_FULL, SQLITE_BUSY, ...).
-class SqliteError : public std::runtime_error {
- public:
-  SqliteError(const std::string& message, int code) : std::runtime_error(message), code_(code) {}
-  int code() const { return code_; }
-
- private:
-  int code_;
-};
 
 // One prepared statement. Parameters are 1-based, columns 0-based (SQLite's convention).
 class Statement {

@@ -16,7 +16,7 @@
 #include "api/result_routes.hpp"
 #include "api/sweep_routes.hpp"
 #include "api/utf8.hpp"
-#include "storage/sqlite.hpp"
+#include "storage/errors.hpp"
 #include "tests/api/error_body.hpp"
 #include "tests/api/service_fixture.hpp"
 
@@ -89,14 +89,19 @@ Router failing_router(std::vector<std::string>* log) {
   router.add({"GET",
               "/full",
               [](const Request&) -> Response {
-                throw storage::SqliteError("exec 'COMMIT': database or disk is full", SQLITE_FULL);
+                throw storage::Full("exec 'COMMIT': database or disk is full");
               },
               {"", {}, "", {200}}});
   router.add({"GET",
               "/sql",
               [](const Request&) -> Response {
-                throw storage::SqliteError("prepare 'SELECT secret FROM t': no such table: t",
-                                           SQLITE_ERROR);
+                throw storage::StorageError("prepare 'SELECT secret FROM t': no such table: t");
+              },
+              {"", {}, "", {200}}});
+  router.add({"GET",
+              "/busy",
+              [](const Request&) -> Response {
+                throw storage::Busy("step 'INSERT INTO jobs': database is locked");
               },
               {"", {}, "", {200}}});
   router.add({"GET", "/odd", [](const Request&) -> Response { throw 42; }, {"", {}, "", {200}}});
@@ -122,6 +127,15 @@ TEST(Router, InternalFailuresReachTheLogNotTheClient) {
   EXPECT_EQ(b.body.find("secret"), std::string::npos) << b.body;
   ASSERT_FALSE(log.empty());
   EXPECT_NE(log.back().find("no such table"), std::string::npos);
+
+  Request busy = full;
+  busy.path = "/busy";
+  const std::size_t logged = log.size();
+  const Response c = router.dispatch(busy);
+  EXPECT_EQ(c.status, 503);
+  EXPECT_EQ(error_of(c).at("code"), "busy");
+  EXPECT_EQ(c.body.find("INSERT"), std::string::npos) << c.body;
+  EXPECT_EQ(log.size(), logged);  // retryable: no operator needs to see it
 
   Request odd = full;
   odd.path = "/odd";

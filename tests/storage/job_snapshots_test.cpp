@@ -73,7 +73,7 @@ TEST_F(JobSnapshotsTest, RefusesArraysOfDifferentLengths) {
 }
 
 TEST_F(JobSnapshotsTest, BelongsToAnExistingJob) {
-  EXPECT_THROW(store_->snapshots().put(job_ + 100, snapshot(1.0, 3)), SqliteError);
+  EXPECT_THROW(store_->snapshots().put(job_ + 100, snapshot(1.0, 3)), StorageError);
 }
 
 }  // namespace

@@ -70,7 +70,32 @@ TEST_F(StoreTest, RefusesAFileFromANewerSchema) {
     Connection raw(path_);
     raw.exec("PRAGMA user_version = 999");
   }
-  EXPECT_THROW(Store store(path_), SqliteError);
+  EXPECT_THROW(Store store(path_), StorageError);
+}
+
+// SQLite's failures arrive typed (storage/errors.hpp), so that callers never read its codes.
+TEST_F(StoreTest, FailuresAreTypedByWhatACallerCanDo) {
+  Connection holder(path_), other(path_);
+  holder.exec("CREATE TABLE t (x BLOB)");
+  holder.exec("BEGIN IMMEDIATE");
+  sqlite3_busy_timeout(other.handle(), 0);  // fail at once instead of after 5 s
+  EXPECT_THROW(other.exec("BEGIN IMMEDIATE"), Busy);
+  holder.exec("ROLLBACK");
+
+  holder.exec("PRAGMA max_page_count = 4");  // a full disk, as Database::set_size_limit makes it
+  Statement insert(holder.handle(), "INSERT INTO t VALUES (?1)");
+  insert.bind_blob(1, std::string(1 << 16, 'x'));
+  EXPECT_THROW(insert.run(), Full);
+
+  EXPECT_THROW(holder.exec("SELECT * FROM no_such_table"), StorageError);
+  try {
+    holder.exec("SELECT * FROM no_such_table");
+  } catch (const Busy&) {
+    ADD_FAILURE() << "a missing table is no busy database";
+  } catch (const Full&) {
+    ADD_FAILURE() << "a missing table is no full disk";
+  } catch (const StorageError&) {
+  }
 }
 
 TEST_F(StoreTest, DeduplicatesByHashUnlessForced) {
