@@ -79,6 +79,7 @@ configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/repose/versi
 add_library(repose_version INTERFACE)
 target_include_directories(repose_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
 
+add_subdirectory(names)
 add_subdirectory(quantities)
 add_subdirectory(engine)
 add_subdirectory(model)

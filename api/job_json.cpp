@@ -57,7 +57,7 @@ nlohmann::json result_to_json(const storage::ResultRecord& r) {
 nlohmann::json job_to_json(const storage::JobRecord& job,
                            const std::optional<storage::ResultRecord>& result) {
   nlohmann::json j = {{"id", job.id},
-                      {"status", std::string(storage::to_string(job.status))},
+                      {"status", std::string(names::name_of(job.status))},
                       {"preset", job.preset},
                       {"spec_hash", job.spec_hash},
                       {"progress", job.progress},

@@ -21,15 +21,9 @@ namespace {
 
 // --- the parameters and fields the handlers read, and the OpenAPI document lists -------------
 
-std::vector<std::string> status_names() {
-  std::vector<std::string> names;
-  for (const auto s : storage::all_job_statuses()) names.emplace_back(storage::to_string(s));
-  return names;
-}
-
 const ParamDoc& status_param() {
   static const ParamDoc p{
-      .name = "status", .description = "only the jobs in this status", .values = status_names()};
+      .name = "status", .description = "only the jobs in this status", .values = names::all_names<storage::JobStatus>()};
   return p;
 }
 const ParamDoc& job_limit_param() {
@@ -70,7 +64,7 @@ Response list_jobs(ServiceContext& ctx, const Request& request) {
   check_query_params(request, job_list_query());
   std::optional<storage::JobStatus> status;
   if (const auto name = param_string(request, status_param())) {
-    status = storage::parse_job_status(*name);
+    status = names::parse<storage::JobStatus>(*name);
   }
   const std::int64_t limit = param_int(request, job_limit_param());
   const std::int64_t offset = param_int(request, job_offset_param());
@@ -107,7 +101,7 @@ Response get_series(ServiceContext& ctx, const Request& request) {
   }
   nlohmann::json out = series_to_json(series);
   out["job_id"] = job.id;
-  out["status"] = std::string(storage::to_string(job.status));
+  out["status"] = std::string(names::name_of(job.status));
   return json_response(200, out);
 }
 
@@ -115,7 +109,7 @@ Response get_snapshot(ServiceContext& ctx, const Request& request) {
   const auto job = existing_job(ctx, request);
   nlohmann::json out = snapshot_to_json(ctx.store.snapshots().latest(job.id));
   out["job_id"] = job.id;
-  out["status"] = std::string(storage::to_string(job.status));
+  out["status"] = std::string(names::name_of(job.status));
   return json_response(200, out);
 }
 

@@ -10,12 +10,6 @@ namespace {
 
 using namespace schema;
 
-std::vector<std::string> statuses() {
-  std::vector<std::string> names;
-  for (const auto s : storage::all_job_statuses()) names.emplace_back(storage::to_string(s));
-  return names;
-}
-
 Json fraction(const std::string& description) {
   Json s = number(description);
   s["minimum"] = 0;
@@ -35,7 +29,7 @@ Json job() {
                               {"seed", integer()}});
   return object(
       {{"id", integer()},
-       {"status", one_of_strings(statuses())},
+       {"status", one_of_strings(names::all_names<storage::JobStatus>())},
        {"preset", one_of_strings(engine::preset_names())},
        {"spec_hash", string("hash of the resolved spec: identical specs share it")},
        {"progress", fraction("share of the expected run done")},
@@ -120,17 +114,17 @@ Json page(const char* key, const char* item) {
 
 nlohmann::json job_schemas() {
   Json counts = map_of(integer(), "jobs per status (statuses with none are left out)");
-  counts["propertyNames"] = one_of_strings(statuses());
+  counts["propertyNames"] = one_of_strings(names::all_names<storage::JobStatus>());
   return {
       {"Job", job()},
       {"JobList", page("jobs", "Job")},
       {"Series", object({{"t_s", array(number(), "rotation time of each sample, s")},
                          {"aor_deg", array(number(), "instantaneous AoR of each sample")},
                          {"job_id", integer()},
-                         {"status", one_of_strings(statuses())}})},
+                         {"status", one_of_strings(names::all_names<storage::JobStatus>())}})},
       {"Snapshot",
        object({{"job_id", integer()},
-               {"status", one_of_strings(statuses())},
+               {"status", one_of_strings(names::all_names<storage::JobStatus>())},
                {"t_s", nullable(number("rotation time of the state, s; null before the first"))},
                {"drum_diameter_m", nullable(number())},
                {"n_particles", integer()},

@@ -38,7 +38,7 @@ std::string Metrics::render(storage::Store& store, std::size_t running_workers,
   const auto counts = store.jobs().count_by_status();
   out << "# HELP repose_jobs Jobs in the store by status.\n# TYPE repose_jobs gauge\n";
   for (const auto& [status, n] : counts) {
-    out << "repose_jobs{status=\"" << storage::to_string(status) << "\"} " << n << "\n";
+    out << "repose_jobs{status=\"" << names::name_of(status) << "\"} " << n << "\n";
   }
   out << "# HELP repose_queue_depth Jobs waiting for a worker.\n# TYPE repose_queue_depth gauge\n";
   out << "repose_queue_depth " << counts.at(storage::JobStatus::kQueued) << "\n";

@@ -42,7 +42,7 @@ json preset_json(ServiceContext& ctx, const std::string& name, const json& defau
           {"periodic_axial", spec.periodic_axial},
           {"d50_m", d50_m(spec)},
           {"n_particles_estimate", engine::estimated_particles(spec)},
-          {"mode", fixed ? "fixed" : "auto"},
+          {"mode", names::name_of(spec.mode)},
           {"max_rotation_s", fixed ? spec.duration_s : spec.max_duration_s},
           {"max_particle_steps", engine::max_particle_steps(spec)},
           {"n_results", ctx.store.results().count(name)},
@@ -92,7 +92,7 @@ json preset_schemas() {
               {"d50_m", nullable(number("volume-weighted median particle diameter, m"))},
               {"n_particles_estimate", integer("particles its fill asks for (solid volume / mean "
                                                "particle volume)")},
-              {"mode", one_of_strings({"fixed", "auto"},
+              {"mode", one_of_strings(names::all_names<engine::AorMode>(),
                                       "fixed: a set duration; auto: until the AoR is steady")},
               {"max_rotation_s", number("the longest rotation a run takes (duration_s, or "
                                         "max_duration_s in auto mode), s")},

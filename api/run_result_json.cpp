@@ -6,18 +6,8 @@
 
 namespace repose::api {
 
-const char* run_status_name(engine::RunStatus status) {
-  switch (status) {
-    case engine::RunStatus::kDone:
-      return "done";
-    case engine::RunStatus::kCancelled:
-      return "cancelled";
-    case engine::RunStatus::kUnstable:
-      return "unstable";
-    case engine::RunStatus::kInvalid:
-      return "invalid";
-  }
-  return "invalid";
+std::string_view run_status_name(engine::RunStatus status) {
+  return names::name_of(status);
 }
 
 nlohmann::json run_result_to_json(const engine::DrumSpec& spec, const engine::DrumResult& r) {
@@ -42,7 +32,7 @@ nlohmann::json run_result_to_json(const engine::DrumSpec& spec, const engine::Dr
       {"steady_from_s", r.aor.from_s},
       {"steady_to_s", r.aor.to_s},
       {"steady", r.aor.steady},
-      {"mode", spec.mode == engine::AorMode::kFixed ? "fixed" : "auto"},
+      {"mode", names::name_of(spec.mode)},
       {"n_particles", r.n_particles},
       {"steps", r.steps},
       {"settle_steps", r.settle_steps},

@@ -4,13 +4,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include <string_view>
+
 #include "engine/drum/run.hpp"
 #include "engine/drum/spec.hpp"
 
 namespace repose::api {
 
 // Status of a run as a word: "done", "cancelled", "unstable" or "invalid".
-const char* run_status_name(engine::RunStatus status);
+std::string_view run_status_name(engine::RunStatus status);
 
 // aor_mean_deg, aor_std_deg, steady_from_s, steady_to_s, steady, n_particles, steps, dt_s,
 // sim_time_s, wall_time_s, particle_steps_per_s, bulk_density_kg_m3, fill_fraction (realised

@@ -38,12 +38,12 @@ SpecError spec_error_of(const engine::DrumSpecError& e) {
 
 // The strings of the enum fields, in the order of their engine enums.
 const std::vector<std::string>& mode_names() {
-  static const std::vector<std::string> names = {"fixed", "auto"};  // AorMode
-  return names;
+  static const std::vector<std::string> all = names::all_names<engine::AorMode>();
+  return all;
 }
 const std::vector<std::string>& convention_names() {
-  static const std::vector<std::string> names = {"literal", "physical"};  // ModulusConvention
-  return names;
+  static const std::vector<std::string> all = names::all_names<engine::ModulusConvention>();
+  return all;
 }
 
 // The stopping fields of each mode: a resolved spec carries only its own mode's.
@@ -62,13 +62,6 @@ std::string joined(const std::set<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
-}
-
-// Index of `value` in `names`, or -1.
-int index_of(const std::vector<std::string>& names, const std::string& value) {
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == value) return static_cast<int>(i);
-  return -1;
 }
 
 // "\"a\" or \"b\"".
@@ -115,20 +108,20 @@ std::optional<SpecError> apply_field(const Field& f, const json& v, DrumSpec* s)
     case Kind::kAorMode: {
       if (!v.is_string()) return type_error(f.name, quoted_pair(mode_names()));
       const std::string m = v.get<std::string>();
-      const int i = index_of(mode_names(), m);
-      if (i < 0)
+      const std::optional<engine::AorMode> mode = names::parse<engine::AorMode>(m);
+      if (!mode)
         return SpecError{f.name,
                          "mode must be " + quoted_pair(mode_names()) + ", not \"" + m + "\"", true};
-      s->mode = static_cast<engine::AorMode>(i);
+      s->mode = *mode;
       return std::nullopt;
     }
     case Kind::kModulusConvention: {
       if (!v.is_string()) return type_error(f.name, quoted_pair(convention_names()));
-      const int i = index_of(convention_names(), v.get<std::string>());
-      if (i < 0)
+      const auto convention = names::parse<engine::ModulusConvention>(v.get<std::string>());
+      if (!convention)
         return SpecError{f.name, "modulus_convention must be " + quoted_pair(convention_names()),
                          true};
-      s->modulus_convention = static_cast<engine::ModulusConvention>(i);
+      s->modulus_convention = *convention;
       return std::nullopt;
     }
     case Kind::kPsd: {
@@ -214,8 +207,8 @@ json spec_to_json(const DrumSpec& s) {
   j["periodic_axial"] = s.periodic_axial;
   j["seed"] = s.seed;
   j["max_particles"] = s.max_particles;
-  j["mode"] = mode_names().at(static_cast<std::size_t>(s.mode));
-  j["modulus_convention"] = convention_names().at(static_cast<std::size_t>(s.modulus_convention));
+  j["mode"] = names::name_of(s.mode);
+  j["modulus_convention"] = names::name_of(s.modulus_convention);
   json psd = json::array();
   for (const auto& q : s.psd_points())
     psd.push_back({{"diameter_m", q.diameter_m}, {"cumulative_volume", q.cumulative_volume}});

@@ -32,7 +32,7 @@ Response delete_sweep(ServiceContext& ctx, const Request& request) {
   }
   nlohmann::json counts = nlohmann::json::object();
   for (const auto& [s, n] : ctx.store.sweeps().count_jobs_by_status(id))
-    counts[std::string(storage::to_string(s))] = n;
+    counts[std::string(names::name_of(s))] = n;
   return json_response(stopping > 0 ? 202 : 200, {{"id", id},
                                                   {"cancelled", cancelled},
                                                   {"stopping", stopping},

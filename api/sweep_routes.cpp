@@ -241,7 +241,7 @@ Response post_sweep(ServiceContext& ctx, const Request& request) {
 nlohmann::json sweep_standing(ServiceContext& ctx, const storage::SweepRecord& sweep) {
   nlohmann::json counts = nlohmann::json::object();
   for (const auto& [s, n] : ctx.store.sweeps().count_jobs_by_status(sweep.id)) {
-    counts[std::string(storage::to_string(s))] = n;
+    counts[std::string(names::name_of(s))] = n;
   }
   // Overall progress: finished jobs count 1, running ones their own fraction. ETA: the longest
   // running job, then the queued ones at the sweep's mean run time, spread over the workers.

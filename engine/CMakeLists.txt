@@ -27,7 +27,7 @@ add_library(repose_engine STATIC
   spatial_sort.cpp
 )
 target_include_directories(repose_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(repose_engine PUBLIC OpenMP::OpenMP_CXX repose_quantities)
+target_link_libraries(repose_engine PUBLIC OpenMP::OpenMP_CXX repose_names repose_quantities)
 # The contact laws choose values instead of branching so that contact batches vectorise; GCC
 # if-converts them only when floating-point operations may not trap (no effect on results).
 target_compile_options(repose_engine PRIVATE -fno-trapping-math)

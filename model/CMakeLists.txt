@@ -25,5 +25,5 @@ add_library(repose_model STATIC
   reference_models.cpp
 )
 target_include_directories(repose_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(repose_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json repose_quantities)
+target_link_libraries(repose_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json repose_names repose_quantities)
 repose_precompile(repose_model Eigen/Dense nlohmann/json.hpp)

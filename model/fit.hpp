@@ -14,6 +14,7 @@
 #include "model/fitted_model.hpp"
 #include "model/form.hpp"
 #include "model/observation.hpp"
+#include "names/enum_names.hpp"
 
 namespace repose::model {
 
@@ -30,6 +31,14 @@ enum class PriorMode {
   kAuto,    // add the prior only when the data cannot determine the free parameters
   kAlways,  // always add the prior
 };
+
+// The words `repose fit --prior` takes.
+inline constexpr names::EnumName<PriorMode> kPriorModeNames[] = {
+    {PriorMode::kNever, "never"}, {PriorMode::kAuto, "auto"}, {PriorMode::kAlways, "always"}};
+static_assert(names::is_dense(kPriorModeNames));
+constexpr std::span<const names::EnumName<PriorMode>> enum_names(PriorMode) {
+  return kPriorModeNames;
+}
 
 struct FitOptions {
   // Starting values (parameter_count(form) entries); default: default_start(form).

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "model/observation.hpp"
+#include "names/enum_names.hpp"
 
 namespace repose::model {
 
@@ -36,6 +37,24 @@ enum class TermKind {
   // empty): the level difference between presets that scale the particles (bridge.hpp).
   kOffset,
 };
+
+// The names a model document (model_json.hpp) writes the term kinds as.
+inline constexpr names::EnumName<TermKind> kTermKindNames[] = {
+    {TermKind::kLinear, "linear"},
+    {TermKind::kSquare, "square"},
+    {TermKind::kProduct, "product"},
+    {TermKind::kRatio, "ratio"},
+    {TermKind::kHinge, "hinge"},
+    {TermKind::kHingeBelow, "hinge_below"},
+    {TermKind::kHingeProduct, "hinge_product"},
+    {TermKind::kHingeBelowProduct, "hinge_below_product"},
+    {TermKind::kFrictionSlope, "friction_slope"},
+    {TermKind::kOffset, "offset"},
+};
+static_assert(names::is_dense(kTermKindNames));
+constexpr std::span<const names::EnumName<TermKind>> enum_names(TermKind) {
+  return kTermKindNames;
+}
 
 struct Term {
   std::string coefficient;  // the parameter this term adds, e.g. "k_length"

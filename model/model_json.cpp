@@ -9,47 +9,10 @@ namespace {
 
 using nlohmann::json;
 
-const char* kind_name(TermKind k) {
-  switch (k) {
-    case TermKind::kLinear:
-      return "linear";
-    case TermKind::kSquare:
-      return "square";
-    case TermKind::kProduct:
-      return "product";
-    case TermKind::kRatio:
-      return "ratio";
-    case TermKind::kHinge:
-      return "hinge";
-    case TermKind::kHingeBelow:
-      return "hinge_below";
-    case TermKind::kHingeProduct:
-      return "hinge_product";
-    case TermKind::kHingeBelowProduct:
-      return "hinge_below_product";
-    case TermKind::kFrictionSlope:
-      return "friction_slope";
-    case TermKind::kOffset:
-      return "offset";
-  }
-  return "linear";
-}
-
 TermKind kind_from(const std::string& s) {
-  if (s == "linear") return TermKind::kLinear;
-  if (s == "square") return TermKind::kSquare;
-  if (s == "product") return TermKind::kProduct;
-  if (s == "ratio") return TermKind::kRatio;
-  if (s == "hinge") return TermKind::kHinge;
-  if (s == "hinge_below") return TermKind::kHingeBelow;
-  if (s == "hinge_product") return TermKind::kHingeProduct;
-  if (s == "hinge_below_product") return TermKind::kHingeBelowProduct;
-  if (s == "friction_slope") return TermKind::kFrictionSlope;
-  if (s == "offset") return TermKind::kOffset;
-  throw std::invalid_argument("form.terms[].kind: '" + s +
-                              "' is not one of linear, square, product, ratio, hinge, "
-                              "hinge_below, hinge_product, hinge_below_product, friction_slope, "
-                              "offset");
+  if (const auto kind = names::parse<TermKind>(s)) return *kind;
+  throw std::invalid_argument("form.terms[].kind: '" + s + "' is not one of " +
+                              names::joined_names<TermKind>());
 }
 
 json number_or_null(double v) {
@@ -123,7 +86,7 @@ json form_to_json(const Form& form) {
   json terms = json::array();
   for (const Term& t : form.terms) {
     json jt = {
-        {"coefficient", t.coefficient}, {"kind", kind_name(t.kind)}, {"x", t.x}, {"x0", t.x0}};
+        {"coefficient", t.coefficient}, {"kind", names::name_of(t.kind)}, {"x", t.x}, {"x0", t.x0}};
     if (!t.y.empty()) {  // the two-variable kinds
       jt["y"] = t.y;
       jt["y0"] = t.y0;

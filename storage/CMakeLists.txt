@@ -9,12 +9,11 @@ add_library(repose_storage STATIC
   job_queue.cpp
   measurement_datasets.cpp
   model_versions.cpp
-  records.cpp
   results.cpp
   schema.cpp
   sqlite.cpp
   sweeps.cpp
 )
 target_include_directories(repose_storage PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(repose_storage PUBLIC repose_engine SQLite::SQLite3)
+target_link_libraries(repose_storage PUBLIC repose_engine repose_names SQLite::SQLite3)
 repose_sanitized_at_O0(repose_storage)

@@ -27,7 +27,7 @@ class Database {
   int schema_version() const { return schema_version_; }
   const std::string& path() const { return path_; }
   // Caps the file at about `bytes` (PRAGMA max_page_count; never below its current size); 0
-  // lifts the cap. A write past it fails with SQLITE_FULL, exactly as on a full disk.
+  // lifts the cap. A write past it fails with storage::Full, exactly as on a full disk.
   void set_size_limit(std::int64_t bytes);
 
   // Runs fn(Connection&) on the writing connection, holding the write lock, and returns what it

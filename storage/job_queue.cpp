@@ -71,7 +71,7 @@ JobRecord read_job(const Statement& q) {
   j.spec_json = q.column_text(2);
   j.spec_hash = q.column_text(3);
   j.preset = q.column_text(4);
-  j.status = parse_job_status(q.column_text(5)).value_or(JobStatus::kFailed);
+  j.status = names::parse<JobStatus>(q.column_text(5)).value_or(JobStatus::kFailed);
   j.progress = q.column_double(6);
   j.eta_s = q.column_optional_double(7);
   j.phase = q.column_text(8);
@@ -125,7 +125,7 @@ void finish_with_series(Database& database, std::int64_t id, JobStatus to, const
 
 std::string sql_status(JobStatus status) {
   std::string text(1, '\'');
-  text += to_string(status);
+  text += names::name_of(status);
   text += '\'';
   return text;
 }
@@ -171,7 +171,7 @@ std::vector<JobRecord> JobQueue::list(std::optional<JobStatus> status, std::int6
     sql += " ORDER BY id DESC LIMIT ?1 OFFSET ?2";
     Statement q(db.handle(), sql);
     q.bind(1, limit).bind(2, offset);
-    if (status) q.bind(3, to_string(*status));
+    if (status) q.bind(3, names::name_of(*status));
     std::vector<JobRecord> out;
     while (q.step()) out.push_back(read_job(q));
     return out;
@@ -181,10 +181,10 @@ std::vector<JobRecord> JobQueue::list(std::optional<JobStatus> status, std::int6
 std::map<JobStatus, std::int64_t> JobQueue::count_by_status() {
   return db_.read([&](Connection& db) {
     std::map<JobStatus, std::int64_t> out;
-    for (JobStatus s : all_job_statuses()) out[s] = 0;
+    for (JobStatus s : names::all_values<JobStatus>()) out[s] = 0;
     Statement q(db.handle(), "SELECT status, COUNT(*) FROM jobs GROUP BY status");
     while (q.step()) {
-      if (auto s = parse_job_status(q.column_text(0))) out[*s] = q.column_int(1);
+      if (auto s = names::parse<JobStatus>(q.column_text(0))) out[*s] = q.column_int(1);
     }
     return out;
   });

@@ -4,17 +4,26 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "names/enum_names.hpp"
 
 namespace repose::storage {
 
 enum class JobStatus { kQueued, kRunning, kDone, kFailed, kCancelled };
 
-std::string_view to_string(JobStatus status);
-std::optional<JobStatus> parse_job_status(std::string_view text);
-const std::vector<JobStatus>& all_job_statuses();
+// The names the jobs table, the API and the metrics write the statuses as.
+inline constexpr names::EnumName<JobStatus> kJobStatusNames[] = {
+    {JobStatus::kQueued, "queued"}, {JobStatus::kRunning, "running"},
+    {JobStatus::kDone, "done"},     {JobStatus::kFailed, "failed"},
+    {JobStatus::kCancelled, "cancelled"}};
+static_assert(names::is_dense(kJobStatusNames));
+constexpr std::span<const names::EnumName<JobStatus>> enum_names(JobStatus) {
+  return kJobStatusNames;
+}
 
 struct JobRecord {
   std::int64_t id = 0;

@@ -81,13 +81,13 @@ std::int64_t Sweeps::count() {
 std::map<JobStatus, std::int64_t> Sweeps::count_jobs_by_status(std::int64_t sweep_id) {
   return db_.read([&](Connection& db) {
     std::map<JobStatus, std::int64_t> out;
-    for (JobStatus s : all_job_statuses()) out[s] = 0;
+    for (JobStatus s : names::all_values<JobStatus>()) out[s] = 0;
     Statement q(db.handle(),
                 "SELECT j.status, COUNT(*) FROM sweep_jobs s JOIN jobs j ON j.id = s.job_id WHERE "
                 "s.sweep_id = ?1 GROUP BY j.status");
     q.bind(1, sweep_id);
     while (q.step()) {
-      if (auto s = parse_job_status(q.column_text(0))) out[*s] = q.column_int(1);
+      if (auto s = names::parse<JobStatus>(q.column_text(0))) out[*s] = q.column_int(1);
     }
     return out;
   });

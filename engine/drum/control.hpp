@@ -5,12 +5,14 @@
 
 #include <atomic>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "engine/drum/flow_state.hpp"
 #include "engine/drum/settled_bed.hpp"
 #include "engine/vec3.hpp"
+#include "names/enum_names.hpp"
 
 namespace repose::engine {
 
@@ -56,5 +58,15 @@ struct RunControl {
 // kInvalid: the spec cannot be run as given (its PSD table is malformed, it needs more than
 // max_particles, or its particles do not fit); the run's `error` says which.
 enum class RunStatus { kDone, kCancelled, kUnstable, kInvalid };
+
+// The words a run's result document and the CLI write the statuses as.
+inline constexpr names::EnumName<RunStatus> kRunStatusNames[] = {{RunStatus::kDone, "done"},
+                                                                 {RunStatus::kCancelled, "cancelled"},
+                                                                 {RunStatus::kUnstable, "unstable"},
+                                                                 {RunStatus::kInvalid, "invalid"}};
+static_assert(names::is_dense(kRunStatusNames));
+constexpr std::span<const names::EnumName<RunStatus>> enum_names(RunStatus) {
+  return kRunStatusNames;
+}
 
 }  // namespace repose::engine

@@ -7,11 +7,13 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "engine/psd.hpp"
+#include "names/enum_names.hpp"
 
 namespace repose::engine {
 
@@ -27,6 +29,20 @@ enum class ModulusConvention {
   kLiteral,   // E* = E_reduced, G* = G_reduced for every pair (docs/contact-model.md §10 default)
   kPhysical,  // E* = E/(2(1-nu^2)), G* = G/(2(2-nu)) for pairs; rigid-wall values for walls
 };
+
+// The names a spec document writes the two enums' values as.
+inline constexpr names::EnumName<AorMode> kAorModeNames[] = {{AorMode::kFixed, "fixed"},
+                                                             {AorMode::kAuto, "auto"}};
+static_assert(names::is_dense(kAorModeNames));
+constexpr std::span<const names::EnumName<AorMode>> enum_names(AorMode) {
+  return kAorModeNames;
+}
+inline constexpr names::EnumName<ModulusConvention> kModulusConventionNames[] = {
+    {ModulusConvention::kLiteral, "literal"}, {ModulusConvention::kPhysical, "physical"}};
+static_assert(names::is_dense(kModulusConventionNames));
+constexpr std::span<const names::EnumName<ModulusConvention>> enum_names(ModulusConvention) {
+  return kModulusConventionNames;
+}
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 

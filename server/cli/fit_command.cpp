@@ -38,9 +38,7 @@ void run(const FitArgs& a) {
   opt.fixed = a.fixed;
   opt.sd_known = csv.has_sd;
   opt.scale_stderr = !a.no_scale;
-  opt.prior_mode = a.prior == "never"    ? model::PriorMode::kNever
-                   : a.prior == "always" ? model::PriorMode::kAlways
-                                         : model::PriorMode::kAuto;
+  opt.prior_mode = names::parse<model::PriorMode>(a.prior).value_or(model::PriorMode::kAuto);
   const std::size_t free = model::kBaseParams - std::min(a.fixed.size(), model::kBaseParams);
   if (csv.observations.size() <= free) {
     throw std::invalid_argument(
