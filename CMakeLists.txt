@@ -81,6 +81,7 @@ target_include_directories(repose_version INTERFACE ${PROJECT_BINARY_DIR}/genera
 
 add_subdirectory(names)
 add_subdirectory(quantities)
+add_subdirectory(text)
 add_subdirectory(engine)
 add_subdirectory(model)
 add_subdirectory(storage)

@@ -1,16 +1,12 @@
 # repose_api: request->response handlers, spec and CSV parsing (no sockets).
 add_library(repose_api STATIC
-  csv_table.cpp
   cross_site.cpp
-  utf8.cpp
   diagnosis_advice.cpp
   diagnosis_json.cpp
   diagnosis_params.cpp
   diagnosis_routes.cpp
   measurement_routes.cpp
   stored_dataset.cpp
-  measurements_csv.cpp
-  results_csv.cpp
   results_dataset.cpp
   run_result_json.cpp
   spec_json.cpp

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <functional>
 
-#include "api/blank_trim.hpp"
+#include "text/blank_trim.hpp"
 
 namespace repose::api {
 namespace {
@@ -28,7 +28,7 @@ bool etag_matches(std::string_view if_none_match, std::string_view etag) {
   while (start <= if_none_match.size()) {
     std::size_t comma = if_none_match.find(',', start);
     if (comma == std::string_view::npos) comma = if_none_match.size();
-    const std::string_view tag = trim_blanks(if_none_match.substr(start, comma - start));
+    const std::string_view tag = text::trim_blanks(if_none_match.substr(start, comma - start));
     if (tag == "*" || (!tag.empty() && opaque(tag) == opaque(etag))) return true;
     start = comma + 1;
   }

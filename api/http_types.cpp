@@ -1,6 +1,6 @@
 #include "api/http_types.hpp"
 
-#include "api/utf8.hpp"
+#include "text/utf8.hpp"
 
 namespace repose::api {
 namespace {
@@ -30,7 +30,7 @@ bool decode(std::string_view in, std::string* out, bool plus_is_space) {
       *out += in[i];
     }
   }
-  return is_valid_utf8(*out);
+  return text::is_valid_utf8(*out);
 }
 
 }  // namespace

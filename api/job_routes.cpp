@@ -22,8 +22,9 @@ namespace {
 // --- the parameters and fields the handlers read, and the OpenAPI document lists -------------
 
 const ParamDoc& status_param() {
-  static const ParamDoc p{
-      .name = "status", .description = "only the jobs in this status", .values = names::all_names<storage::JobStatus>()};
+  static const ParamDoc p{.name = "status",
+                          .description = "only the jobs in this status",
+                          .values = names::all_names<storage::JobStatus>()};
   return p;
 }
 const ParamDoc& job_limit_param() {

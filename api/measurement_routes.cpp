@@ -1,11 +1,10 @@
-#include <sstream>
-
+#include "api/measurement_routes.hpp"
 #include "api/error.hpp"
 #include "api/json_response.hpp"
 #include "api/json_schema.hpp"
-#include "api/measurement_routes.hpp"
 #include "api/query.hpp"
 #include "api/stored_dataset.hpp"
+#include "model/measurements_csv.hpp"
 
 namespace repose::api {
 namespace {
@@ -176,17 +175,6 @@ json measurements_body_schema() {
   return s;
 }
 
-std::string measurements_csv_format() {
-  std::ostringstream drum;
-  drum << model::MeasurementDefaults{}.drum_diameter_m;
-  return "A header row, then one row per measurement: aor_deg in (0, 90) and rpm or froude (>= "
-         "0; both must agree) required, mu_s and mu_r (>= 0) required, aor_sd_deg (> 0) and "
-         "drum_diameter_m (> 0, default " +
-         drum.str() +
-         ") optional. Every other numeric column is a covariate, every text column "
-         "a label.";
-}
-
 }  // namespace
 
 void add_measurement_routes(Router& router, ServiceContext& context) {
@@ -202,7 +190,7 @@ void add_measurement_routes(Router& router, ServiceContext& context) {
                {200, 201, 409},
                {json_content(schema::ref("Dataset"))},
                {json_content(measurements_body_schema()),
-                {"text/csv", schema::string(measurements_csv_format())}}},
+                {"text/csv", schema::string(model::measurements_csv_format())}}},
               true});
   router.add({"GET",
               "/v1/measurements",

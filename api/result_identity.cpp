@@ -21,7 +21,7 @@ std::string identity_csv_cells(const storage::ResultRecord& r) {
   return out;
 }
 
-RestoredRun restore_run(const std::string& preset, const RowIdentity& identity,
+RestoredRun restore_run(const std::string& preset, const model::RowIdentity& identity,
                         storage::ResultRecord result) {
   RestoredRun out;
   std::int64_t seed = 0;

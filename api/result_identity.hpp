@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "api/results_csv.hpp"
+#include "model/measurements_csv.hpp"
 #include "storage/job_queue.hpp"
 #include "storage/records.hpp"
 
@@ -30,7 +30,7 @@ struct RestoredRun {
 // seed and warm_start) on this server and checks its hash against the row's: only a row whose
 // spec resolves to the same hash here is restored as that job. `result` is the row as a plain
 // imported result; the restored result keeps its figures and takes the row's engine version.
-RestoredRun restore_run(const std::string& preset, const RowIdentity& identity,
+RestoredRun restore_run(const std::string& preset, const model::RowIdentity& identity,
                         storage::ResultRecord result);
 
 }  // namespace repose::api

@@ -11,9 +11,9 @@
 #include "api/presets.hpp"
 #include "api/query.hpp"
 #include "api/result_identity.hpp"
-#include "api/results_csv.hpp"
 #include "engine/contact/model.hpp"
 #include "engine/drum/spec.hpp"
+#include "model/measurements_csv.hpp"
 #include "service/log.hpp"
 
 namespace repose::api {
@@ -113,11 +113,13 @@ Response import_results(ServiceContext& ctx, const Request& request) {
   const std::string source =
       src ? checked_label(*src, source_param().name) : source_param().fallback.get<std::string>();
   const auto started = std::chrono::steady_clock::now();
-  ResultsCsv csv;
+  model::ResultsCsv csv;
   try {
-    csv = parse_results_csv(request.body, ResultsKind::kResults);
-  } catch (const CsvError& e) {
+    csv = model::parse_results_csv(request.body, model::ResultsKind::kResults);
+  } catch (const text::CsvError& e) {
     throw ApiError(400, "bad_csv", e.what(), e.column_name());
+  } catch (const model::MeasurementError& e) {
+    throw ApiError(400, "bad_csv", e.what(), e.column());
   }
   if (csv.observations.size() > static_cast<std::size_t>(kMaxImportRows)) {
     throw ApiError(422, "too_many_rows",
@@ -145,7 +147,7 @@ Response import_results(ServiceContext& ctx, const Request& request) {
     r.contact_law = "external";
     // A row exported with its identity is restored as its done job, when it resolves to the same
     // spec here; else it is imported as a plain result and the answer says why.
-    if (const RowIdentity& id = csv.identities[i]; !id.spec_hash.empty()) {
+    if (const model::RowIdentity& id = csv.identities[i]; !id.spec_hash.empty()) {
       r.contact_law = engine::contact_law_label();
       RestoredRun run = restore_run(preset, id, r);
       if (run.run) {
@@ -190,8 +192,8 @@ std::string results_to_csv(const std::vector<storage::ResultRecord>& results) {
   std::string out = std::string(kResultsCsvHeader) + "," + kIdentityCsvHeader + "\n";
   for (const auto& r : results) {
     out += r.source + "," + r.preset;
-    for (double v :
-         {r.rpm, r.mu_s, r.mu_r, r.aor_mean_deg, model::fit_sd_deg(r.aor_sd_deg, r.aor_std_deg), r.drum_diameter_m})
+    for (double v : {r.rpm, r.mu_s, r.mu_r, r.aor_mean_deg,
+                     model::fit_sd_deg(r.aor_sd_deg, r.aor_std_deg), r.drum_diameter_m})
       append_number(&out, v);
     out += "," + identity_csv_cells(r) + "\n";
   }
@@ -223,7 +225,7 @@ void add_result_routes(Router& router, ServiceContext& ctx) {
                    "none; a refit of the preset follows.",
                {200, 422},
                {{"application/json", schema::ref("ImportReport")}},
-               {{"text/csv", schema::string(results_csv_format())}}},
+               {{"text/csv", schema::string(model::measurements_csv_format())}}},
               true,
               true});
 }

@@ -1,9 +1,8 @@
 #include "api/stored_dataset.hpp"
 
-#include "api/csv_table.hpp"
 #include "api/error.hpp"
-#include "api/measurements_csv.hpp"
 #include "api/query.hpp"
+#include "model/measurements_csv.hpp"
 #include "quantities/input_ranges.hpp"
 
 namespace repose::api {
@@ -83,10 +82,10 @@ const ParamDoc& default_diameter_field() {
 
 model::MeasurementSet parse_dataset(const std::string& format, const std::string& body) {
   try {
-    if (format == "csv") return parse_measurements_csv(body);
+    if (format == "csv") return model::parse_measurements_csv(body);
     json j = parse_json_object(body);
     return measurements_from_json(j);
-  } catch (const CsvError& e) {
+  } catch (const text::CsvError& e) {
     throw ApiError(400, "bad_csv", e.what(), e.column_name());
   } catch (const model::MeasurementError& e) {
     throw ApiError(400, "bad_measurements", e.what());

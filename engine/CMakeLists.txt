@@ -6,6 +6,7 @@ add_library(repose_engine STATIC
   contact/batch.cpp
   contact/model.cpp
   dem_forces.cpp
+  dem_observables.cpp
   dem_state.cpp
   dem_system.cpp
   drum/bed_metrics.cpp
@@ -22,6 +23,7 @@ add_library(repose_engine STATIC
   drum/statistics.cpp
   drum/time_step.cpp
   neighbor_list.cpp
+  neighbor_springs.cpp
   particles.cpp
   psd.cpp
   spatial_sort.cpp

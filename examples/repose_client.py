@@ -511,10 +511,12 @@ class Client:
                     mu_s (float in [0, 10]): sliding friction of every row without a mu_s column
                     name (str matching ^[A-Za-z0-9._-]{1,64}$, required): the dataset's name
                     rows (list[dict], required): the measurements, every row with the same keys
-                text/csv (str): A header row, then one row per measurement: aor_deg in (0, 90) and
-                    rpm or froude (>= 0; both must agree) required, mu_s and mu_r (>= 0) required,
-                    aor_sd_deg (> 0) and drum_diameter_m (> 0, default 0.14) optional. Every other
-                    numeric column is a covariate, every text column a label.
+                text/csv (str): A header row, then one row per observation. Columns: aor_deg (0,
+                    90) and rpm [0.1, 200] or froude [0.0001, 1) required (given both, they must
+                    agree within 0.1 %), mu_s [0, 10] and mu_r [0, 10] required, aor_sd_deg [0.01,
+                    45] and drum_diameter_m [0.01, 10] (default 0.14) optional. Every other numeric
+                    column is a covariate, every text column a label (a results export's seed,
+                    warm_start, spec_hash and engine_version are always text).
             content_type: the body's media type, one of application/json, text/csv
 
         Returns:
@@ -839,11 +841,12 @@ class Client:
             source (str matching ^[A-Za-z0-9._-]{1,64}$, default "external"): where they come from,
                 stored as import:<source>
             body: the request body, as
-                text/csv (str): A header row, then one row per observation. Columns: rpm [0.1, 200]
-                    or froude [0.0001, 1) (one is required; both must agree), mu_s [0, 10], mu_r
-                    [0, 10], aor_deg (0, 90) (all required), aor_sd_deg [0.01, 45] (optional),
-                    drum_diameter_m [0.01, 10] (optional, default 0.14). Every other numeric column
-                    is a covariate; text columns (e.g. source, preset) are ignored.
+                text/csv (str): A header row, then one row per observation. Columns: aor_deg (0,
+                    90) and rpm [0.1, 200] or froude [0.0001, 1) required (given both, they must
+                    agree within 0.1 %), mu_s [0, 10] and mu_r [0, 10] required, aor_sd_deg [0.01,
+                    45] and drum_diameter_m [0.01, 10] (default 0.14) optional. Every other numeric
+                    column is a covariate, every text column a label (a results export's seed,
+                    warm_start, spec_hash and engine_version are always text).
 
         Returns:
             ImportReport (dict): already_present, ids, imported, not_restored, preset,

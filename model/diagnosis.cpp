@@ -155,38 +155,6 @@ void check_rows(const MeasurementSet& set, const Baseline& baseline, const std::
 
 }  // namespace
 
-Baseline refit_baseline() {
-  Baseline b;
-  b.name = "refit";
-  b.model = *reference_model("paper");
-  b.model.name = "refit";
-  b.refit = true;
-  return b;
-}
-
-Baseline fixed_baseline(const Model& model) {
-  Baseline b;
-  b.name = model.name;
-  b.model = model;
-  b.refit = false;
-  return b;
-}
-
-Baseline level_baseline(const Model& model) {
-  Baseline b;
-  b.name = model.name;
-  b.model = model;
-  b.refit = true;
-  b.free = {"a"};
-  return b;
-}
-
-std::vector<std::string> baseline_free_parameters(const MeasurementSet& set,
-                                                  const Baseline& baseline) {
-  if (!baseline.refit) return {};
-  return baseline.free.empty() ? refit_free_parameters(set) : baseline.free;
-}
-
 FixedExtension extend_with_fixed_term(const MeasurementSet& set, const Baseline& baseline,
                                       const Term& term, double coefficient,
                                       const DiagnosisOptions& options) {

@@ -1,11 +1,10 @@
-// Inverse problems on a fitted Model.
+// Inverse problems on a fitted Model: calibrate() here, rpm_for_target() in target_speed.hpp
+// (included, as both are the model's inverses).
 //  calibrate(): from AoR measured at one or more speeds, the locus of (mu_s, mu_r) consistent
 //    with the data within its error (chi2 <= chi2_min + 3.84, one identified combination), the
 //    point at a stated prior mu_s (or the locus point nearest it) with mu_r and its 95 % interval,
 //    and a statement of what the drum can identify: for a speed-separable form only the friction
 //    factor P(mu_s, mu_r), never mu_s and mu_r separately.
-//  rpm_for_target(): the process-side inverse, the rotation speed giving a target AoR for given
-//    frictions, or "unreachable" with the reachable AoR range.
 // Pure functions; thread-safe.
 #pragma once
 
@@ -16,6 +15,7 @@
 
 #include "model/fitted_model.hpp"
 #include "model/observation.hpp"
+#include "model/target_speed.hpp"
 
 namespace repose::model {
 
@@ -64,19 +64,5 @@ struct Calibration {
 // ignored. Throws std::invalid_argument for no measurements, sd <= 0 or non-finite values.
 Calibration calibrate(const Model& model, std::span<const Observation> measured,
                       const CalibrateOptions& options = {});
-
-struct SpeedSolution {
-  bool reachable = false;
-  double rpm = 0.0;     // when reachable
-  double froude = 0.0;  // when reachable
-  Range rpm_range;      // speeds searched (the fitted Fr domain, or 0 < Fr < 1 with extrapolation)
-  Range aor_range_deg;  // AoR reachable over rpm_range at these frictions
-  bool extrapolation = false;  // reachable, but at a point outside the model's fitted domain
-  std::string message;
-};
-
-// `at` gives mu_s, mu_r, drum_diameter_m and any covariates; its froude is ignored.
-SpeedSolution rpm_for_target(const Model& model, const Observation& at, double target_aor_deg,
-                             bool allow_extrapolation = false);
 
 }  // namespace repose::model

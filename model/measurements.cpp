@@ -100,8 +100,9 @@ MeasurementSet measurements_from_columns(const MeasurementColumns& c,
   for (std::size_t j = 0; j < c.numeric.size(); ++j)
     for (std::size_t i = 0; i < n; ++i)
       if (!std::isfinite(c.numeric[j][i]))
-        throw MeasurementError(where(c.numeric_names[j], line(i)) +
-                               ": value is not a finite number");
+        throw MeasurementError(
+            where(c.numeric_names[j], line(i)) + ": value is not a finite number", line(i),
+            c.numeric_names[j]);
 
   MeasurementSet set;
   set.sd_given = sd != nullptr;
@@ -118,12 +119,14 @@ MeasurementSet measurements_from_columns(const MeasurementColumns& c,
     auto check = [&](const quantities::InputRange& q, double v) {
       if (!q.contains(v))
         throw MeasurementError(where(std::string(q.name), line(i)) + ": " +
-                               quantities::out_of_range_message(q.name, v, q));
+                                   quantities::out_of_range_message(q.name, v, q),
+                               line(i), std::string(q.name));
     };
     o.aor_deg = (*aor)[i];
     check(quantities::kAorDeg, o.aor_deg);
     o.drum_diameter_m = diameter ? (*diameter)[i] : defaults.drum_diameter_m;
     check(quantities::kDrumDiameterM, o.drum_diameter_m);
+    if (rpm) check(quantities::kRpm, (*rpm)[i]);
     if (froude) {
       o.froude = (*froude)[i];
       check(quantities::kFroude, o.froude);
@@ -134,11 +137,10 @@ MeasurementSet measurements_from_columns(const MeasurementColumns& c,
           s << where("rpm", line(i)) << ": rpm = " << (*rpm)[i]
             << " disagrees with the froude column (Fr = sqrt(w^2 D / (2 g)) = " << from_rpm
             << ", not " << o.froude << "); give one of them";
-          throw MeasurementError(s.str());
+          throw MeasurementError(s.str(), line(i), "rpm");
         }
       }
     } else {
-      check(quantities::kRpm, (*rpm)[i]);
       o.froude = froude_from_rpm((*rpm)[i], o.drum_diameter_m);
     }
     if (rpm) o.rpm = (*rpm)[i];

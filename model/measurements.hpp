@@ -17,10 +17,18 @@
 namespace repose::model {
 
 // Bad measurement input: the message names the column (and line, when known) and the allowed
-// range.
+// range; line() and column() say the same (0 and "" when not known).
 class MeasurementError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
+  MeasurementError(const std::string& message, std::size_t line, std::string column)
+      : std::invalid_argument(message), line_(line), column_(std::move(column)) {}
+  std::size_t line() const { return line_; }
+  const std::string& column() const { return column_; }
+
+ private:
+  std::size_t line_ = 0;
+  std::string column_;
 };
 
 // Parsed columns of one dataset, column-major. `source_line[i]` is the input line of row i
@@ -60,10 +68,13 @@ std::size_t distinct_count(std::vector<double> v);
 // The model's own columns; every other numeric column is a covariate.
 bool is_model_column(const std::string& name);
 
-// Checks and converts: `aor_deg` and one of `rpm` / `froude` are required; `mu_s`, `mu_r` unless
-// defaulted; optional `aor_sd_deg` (> 0) and `drum_diameter_m` (> 0). Every value must be finite;
-// aor_deg in (0, 90), rpm and froude >= 0, mu_s and mu_r >= 0. When both rpm and froude are given
-// they must agree. Throws MeasurementError naming the column and line.
+// Checks and converts, by the one set of rules of every measured dataset (CSV files and JSON
+// rows alike): `aor_deg` and one of `rpm` / `froude` are required; `mu_s`, `mu_r` unless
+// defaulted; `aor_sd_deg` and `drum_diameter_m` optional. Every value must be finite and in its
+// quantity's range (quantities/input_ranges.hpp: aor_deg (0, 90), rpm [0.1, 200], froude
+// [0.0001, 1), mu_s and mu_r [0, 10], aor_sd_deg [0.01, 45], drum_diameter_m [0.01, 10]). When
+// both rpm and froude are given they must agree within 0.1 % (of Fr, at least of 0.001). Throws
+// MeasurementError naming the column and line.
 MeasurementSet measurements_from_columns(const MeasurementColumns& columns,
                                          const MeasurementDefaults& defaults = {});
 

@@ -10,6 +10,8 @@ add_library(repose_server STATIC
   executor/subprocess.cpp
   job_result.cpp
   http_server.cpp
+  http_session.cpp
+  http_session_compute.cpp
   http_wire.cpp
   service.cpp
   snapshot_keeper.cpp

@@ -7,6 +7,7 @@ add_library(repose_storage STATIC
   flow_store.cpp
   job_snapshots.cpp
   job_queue.cpp
+  job_table.cpp
   measurement_datasets.cpp
   model_versions.cpp
   results.cpp

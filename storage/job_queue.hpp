@@ -1,7 +1,7 @@
 // JobQueue: the simulation jobs, their status machine and their AoR series. A job is queued,
 // claimed by one executor (running), and ends done (with its result, in the same transaction),
 // failed or cancelled; a running job can also go back to queued (graceful stop, crash recovery).
-// Every status change is one row of the transition table in job_queue.cpp; a change a job's
+// Every status change is one row of the transition table in job_table.cpp; a change a job's
 // current status does not allow leaves the row untouched.
 // Thread-safe: writes take the Database write lock, reads a reading connection; claim_next()
 // hands each queued job to exactly one caller.
@@ -95,8 +95,5 @@ class JobQueue {
 // Queues one job (see JobQueue::insert) on a connection whose lock and transaction the caller
 // holds: for a sweep, which creates all its jobs in one transaction.
 JobQueue::Inserted insert_job_row(Connection& db, const NewJob& job, bool force);
-
-// `status` as the SQL text literal the jobs table stores ('queued', ...).
-std::string sql_status(JobStatus status);
 
 }  // namespace repose::storage

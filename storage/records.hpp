@@ -17,8 +17,10 @@ enum class JobStatus { kQueued, kRunning, kDone, kFailed, kCancelled };
 
 // The names the jobs table, the API and the metrics write the statuses as.
 inline constexpr names::EnumName<JobStatus> kJobStatusNames[] = {
-    {JobStatus::kQueued, "queued"}, {JobStatus::kRunning, "running"},
-    {JobStatus::kDone, "done"},     {JobStatus::kFailed, "failed"},
+    {JobStatus::kQueued, "queued"},
+    {JobStatus::kRunning, "running"},
+    {JobStatus::kDone, "done"},
+    {JobStatus::kFailed, "failed"},
     {JobStatus::kCancelled, "cancelled"}};
 static_assert(names::is_dense(kJobStatusNames));
 constexpr std::span<const names::EnumName<JobStatus>> enum_names(JobStatus) {

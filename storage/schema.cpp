@@ -98,7 +98,7 @@ CREATE TABLE measurements (
 );
 )sql",
       // 2 (closed loop, issue 6): named measured datasets with arbitrary columns, kept as the
-      // posted document and re-parsed by api/measurements_csv; model extensions found on them
+      // posted document and re-parsed by model/measurements_csv; model extensions found on them
       // with their before/after figures.
       R"sql(
 CREATE TABLE measurement_datasets (

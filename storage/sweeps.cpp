@@ -1,6 +1,7 @@
 #include "storage/sweeps.hpp"
 
 #include "storage/job_queue.hpp"
+#include "storage/job_table.hpp"
 
 namespace repose::storage {
 

@@ -60,10 +60,11 @@ struct RunControl {
 enum class RunStatus { kDone, kCancelled, kUnstable, kInvalid };
 
 // The words a run's result document and the CLI write the statuses as.
-inline constexpr names::EnumName<RunStatus> kRunStatusNames[] = {{RunStatus::kDone, "done"},
-                                                                 {RunStatus::kCancelled, "cancelled"},
-                                                                 {RunStatus::kUnstable, "unstable"},
-                                                                 {RunStatus::kInvalid, "invalid"}};
+inline constexpr names::EnumName<RunStatus> kRunStatusNames[] = {
+    {RunStatus::kDone, "done"},
+    {RunStatus::kCancelled, "cancelled"},
+    {RunStatus::kUnstable, "unstable"},
+    {RunStatus::kInvalid, "invalid"}};
 static_assert(names::is_dense(kRunStatusNames));
 constexpr std::span<const names::EnumName<RunStatus>> enum_names(RunStatus) {
   return kRunStatusNames;

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/results_csv.hpp"
 #include "model/invert.hpp"
+#include "model/measurements_csv.hpp"
 #include "model/model_json.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/model_source.hpp"
@@ -51,8 +51,8 @@ void run_speed(const CalibrateArgs& a, const model::Model& m) {
 }
 
 void run_locus(const CalibrateArgs& a, const model::Model& m) {
-  const api::ResultsCsv csv =
-      api::parse_results_csv(read_text_file(a.file), api::ResultsKind::kMeasurements);
+  const model::ResultsCsv csv =
+      model::parse_results_csv(read_text_file(a.file), model::ResultsKind::kMeasurements);
   if (!csv.has_sd)
     throw std::invalid_argument(
         "column 'aor_sd_deg' is required: the locus is defined by the measurement errors");

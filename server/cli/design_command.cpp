@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "api/results_csv.hpp"
 #include "model/design.hpp"
 #include "model/fit.hpp"
+#include "model/measurements_csv.hpp"
 #include "model/predict.hpp"
 #include "model/reference_models.hpp"
 #include "server/cli/commands.hpp"
@@ -52,7 +52,7 @@ void run(const DesignArgs& a) {
   // adaptive
   model::Model current;
   if (!a.results.empty()) {
-    const api::ResultsCsv csv = api::parse_results_csv(read_text_file(a.results));
+    const model::ResultsCsv csv = model::parse_results_csv(read_text_file(a.results));
     model::FitOptions opt;
     opt.sd_known = csv.has_sd;
     current = model::fit(model::base_form(), csv.observations, opt);

@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "api/diagnosis_json.hpp"
-#include "api/measurements_csv.hpp"
 #include "model/diagnosis.hpp"
+#include "model/measurements_csv.hpp"
 #include "model/model_json.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/model_source.hpp"
@@ -141,7 +141,7 @@ void run_diagnose(const DiagnoseArgs& a) {
   options.candidates.hinges = !a.no_hinges;
   try {
     baseline = load_baseline(a.baseline);
-    set = api::parse_measurements_csv(
+    set = model::parse_measurements_csv(
         read_text_file(a.file), {.mu_s = a.mu_s, .mu_r = a.mu_r, .drum_diameter_m = a.diameter_m});
     set.name = a.file;
     report = model::diagnose(set, baseline, options);

@@ -6,13 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/csv_table.hpp"
-#include "api/results_csv.hpp"
 #include "model/bridge.hpp"
 #include "model/fill_error.hpp"
+#include "model/measurements_csv.hpp"
 #include "model/model_json.hpp"
 #include "server/cli/model_source.hpp"
 #include "server/cli/model_text.hpp"
+#include "text/csv_table.hpp"
 
 namespace repose::cli {
 namespace {
@@ -26,16 +26,16 @@ struct Results {
 
 Results read_results(const std::string& path) {
   const std::string text = read_text_file(path);
-  const api::ResultsCsv csv = api::parse_results_csv(text);
+  const model::ResultsCsv csv = model::parse_results_csv(text);
   Results r;
   r.set.name = path;
   r.set.rows = csv.observations;
   r.set.sd_given = csv.has_sd;
   r.set.rpm_given = true;
   r.preset = path;
-  const api::CsvTable table = api::CsvTable::parse(
-      text, {{"preset", api::ColumnType::kLabel}, {"spec_hash", api::ColumnType::kLabel}});
-  if (const int c = table.index("preset"); c >= 0 && table.type(c) == api::ColumnType::kLabel) {
+  const text::CsvTable table = text::CsvTable::parse(
+      text, {{"preset", text::ColumnType::kLabel}, {"spec_hash", text::ColumnType::kLabel}});
+  if (const int c = table.index("preset"); c >= 0 && table.type(c) == text::ColumnType::kLabel) {
     r.preset = table.label(0, static_cast<std::size_t>(c));
     for (std::size_t i = 1; i < table.rows(); ++i)
       if (table.label(i, static_cast<std::size_t>(c)) != r.preset) r.preset = path;

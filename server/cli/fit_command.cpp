@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/results_csv.hpp"
 #include "model/fill_error.hpp"
 #include "model/fit.hpp"
+#include "model/measurements_csv.hpp"
 #include "model/model_json.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/fit_bridge.hpp"
@@ -33,7 +33,7 @@ struct FitArgs {
 };
 
 void run(const FitArgs& a) {
-  const api::ResultsCsv csv = api::parse_results_csv(read_text_file(a.file));
+  const model::ResultsCsv csv = model::parse_results_csv(read_text_file(a.file));
   model::FitOptions opt;
   opt.fixed = a.fixed;
   opt.sd_known = csv.has_sd;

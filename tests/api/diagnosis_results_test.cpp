@@ -11,10 +11,10 @@
 #include <sstream>
 
 #include "api/diagnosis_routes.hpp"
-#include "api/measurements_csv.hpp"
 #include "api/model_routes.hpp"
 #include "model/diagnosis.hpp"
 #include "model/fit.hpp"
+#include "model/measurements_csv.hpp"
 #include "model/predict.hpp"
 #include "service/refit/refit_loop.hpp"
 #include "tests/api/service_fixture.hpp"
@@ -180,7 +180,7 @@ TEST(CoarseStudy, TheSpeedFactorDependsOnMuS) {
   std::ifstream in(REPOSE_TEST_DATA_DIR "/coarse_study_58.csv");
   std::stringstream text;
   text << in.rdbuf();
-  const model::MeasurementSet set = parse_measurements_csv(text.str());
+  const model::MeasurementSet set = model::parse_measurements_csv(text.str());
   ASSERT_EQ(set.size(), 58u);
   const model::DiagnosisReport r = model::diagnose(set, model::refit_baseline());
   ASSERT_FALSE(r.effects.empty()) << r.verdict;

@@ -15,10 +15,10 @@
 #include "api/query.hpp"
 #include "api/result_routes.hpp"
 #include "api/sweep_routes.hpp"
-#include "api/utf8.hpp"
 #include "storage/errors.hpp"
 #include "tests/api/error_body.hpp"
 #include "tests/api/service_fixture.hpp"
+#include "text/utf8.hpp"
 
 namespace repose::api {
 namespace {
@@ -26,18 +26,18 @@ namespace {
 using nlohmann::json;
 
 TEST(Utf8, AcceptsWellFormedAndRejectsEveryIllFormedKind) {
-  EXPECT_TRUE(is_valid_utf8(""));
-  EXPECT_TRUE(is_valid_utf8("plain ascii"));
-  EXPECT_TRUE(is_valid_utf8("\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80 \xF4\x8F\xBF\xBF"));
-  EXPECT_EQ(invalid_utf8_offset("ab\xFF"), 2u);            // never a UTF-8 byte
-  EXPECT_EQ(invalid_utf8_offset("\xC0\xAE"), 0u);          // overlong '.'
-  EXPECT_EQ(invalid_utf8_offset("\xE0\x80\xAF"), 0u);      // overlong, 3 bytes
-  EXPECT_EQ(invalid_utf8_offset("x\xED\xA0\x80"), 1u);     // UTF-16 surrogate
-  EXPECT_EQ(invalid_utf8_offset("\xF4\x90\x80\x80"), 0u);  // above U+10FFFF
-  EXPECT_EQ(invalid_utf8_offset("\xE2\x82"), 0u);          // cut short
-  EXPECT_EQ(invalid_utf8_offset("\xC3"), 0u);              // cut short
-  EXPECT_EQ(invalid_utf8_offset("\x80"), 0u);              // lone continuation
-  EXPECT_EQ(invalid_utf8_offset("\xC3\xA9\xC3\x28"), 2u);  // bad continuation
+  EXPECT_TRUE(text::is_valid_utf8(""));
+  EXPECT_TRUE(text::is_valid_utf8("plain ascii"));
+  EXPECT_TRUE(text::is_valid_utf8("\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80 \xF4\x8F\xBF\xBF"));
+  EXPECT_EQ(text::invalid_utf8_offset("ab\xFF"), 2u);            // never a UTF-8 byte
+  EXPECT_EQ(text::invalid_utf8_offset("\xC0\xAE"), 0u);          // overlong '.'
+  EXPECT_EQ(text::invalid_utf8_offset("\xE0\x80\xAF"), 0u);      // overlong, 3 bytes
+  EXPECT_EQ(text::invalid_utf8_offset("x\xED\xA0\x80"), 1u);     // UTF-16 surrogate
+  EXPECT_EQ(text::invalid_utf8_offset("\xF4\x90\x80\x80"), 0u);  // above U+10FFFF
+  EXPECT_EQ(text::invalid_utf8_offset("\xE2\x82"), 0u);          // cut short
+  EXPECT_EQ(text::invalid_utf8_offset("\xC3"), 0u);              // cut short
+  EXPECT_EQ(text::invalid_utf8_offset("\x80"), 0u);              // lone continuation
+  EXPECT_EQ(text::invalid_utf8_offset("\xC3\xA9\xC3\x28"), 2u);  // bad continuation
 }
 
 TEST(ParseTarget, RefusesTargetsThatDecodeToInvalidUtf8) {

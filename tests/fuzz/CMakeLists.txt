@@ -25,8 +25,8 @@ endforeach()
 target_link_libraries(fuzz_http_request PRIVATE repose_server)
 target_link_libraries(fuzz_sweep_body PRIVATE repose_server)
 target_link_libraries(fuzz_spec_json PRIVATE repose_api)
-target_link_libraries(fuzz_results_csv PRIVATE repose_api)
-target_link_libraries(fuzz_measurements_csv PRIVATE repose_api)
+target_link_libraries(fuzz_results_csv PRIVATE repose_model)
+target_link_libraries(fuzz_measurements_csv PRIVATE repose_model)
 
 add_custom_target(fuzz
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzers.sh

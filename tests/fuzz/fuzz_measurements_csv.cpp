@@ -1,4 +1,4 @@
-// libFuzzer target: api::parse_measurements_csv (POST /v1/measurements with text/csv, `repose
+// libFuzzer target: model::parse_measurements_csv (POST /v1/measurements with text/csv, `repose
 // diagnose`) on the bytes as text, with the route's defaults (mu_s and mu_r must be columns) and
 // with both frictions defaulted. CsvError and model::MeasurementError are expected outcomes (their
 // messages must serialise as JSON: they become error bodies); any other exception or a sanitizer
@@ -11,8 +11,9 @@
 #include <string>
 #include <string_view>
 
-#include "api/measurements_csv.hpp"
+#include "model/measurements_csv.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
+#include "text/csv_table.hpp"
 
 using namespace repose;
 
@@ -21,8 +22,8 @@ namespace {
 void check(std::string_view text, const model::MeasurementDefaults& defaults) {
   model::MeasurementSet set;
   try {
-    set = api::parse_measurements_csv(text, defaults);
-  } catch (const api::CsvError& e) {
+    set = model::parse_measurements_csv(text, defaults);
+  } catch (const text::CsvError& e) {
     (void)nlohmann::json{{"message", e.what()}, {"field", e.column_name()}}.dump();
     return;
   } catch (const model::MeasurementError& e) {

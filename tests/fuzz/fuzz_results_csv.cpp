@@ -1,7 +1,7 @@
-// libFuzzer target: api::parse_results_csv (POST /v1/results/import, `repose fit`, `repose
-// calibrate`) on the bytes as text, for both ResultsKind values. CsvError is an expected outcome
-// (its message must serialise as JSON: it becomes an error body); any other exception or a
-// sanitizer report is a crash. What it accepts must hold its documented ranges.
+// libFuzzer target: model::parse_results_csv (POST /v1/results/import, `repose fit`, `repose
+// calibrate`) on the bytes as text, for both ResultsKind values. CsvError and MeasurementError are
+// expected outcomes (their messages must serialise as JSON: they become error bodies); any other
+// exception or a sanitizer report is a crash. What it accepts must hold its documented ranges.
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -10,19 +10,23 @@
 #include <string>
 #include <string_view>
 
-#include "api/results_csv.hpp"
+#include "model/measurements_csv.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
+#include "text/csv_table.hpp"
 
 using namespace repose;
 
 namespace {
 
-void check(std::string_view text, api::ResultsKind kind) {
-  api::ResultsCsv csv;
+void check(std::string_view text, model::ResultsKind kind) {
+  model::ResultsCsv csv;
   try {
-    csv = api::parse_results_csv(text, kind);
-  } catch (const api::CsvError& e) {
+    csv = model::parse_results_csv(text, kind);
+  } catch (const text::CsvError& e) {
     (void)nlohmann::json{{"message", e.what()}, {"field", e.column_name()}}.dump();
+    return;
+  } catch (const model::MeasurementError& e) {
+    (void)nlohmann::json{{"message", e.what()}, {"field", e.column()}}.dump();
     return;
   }
   if (csv.observations.empty()) fuzz::fail("accepted without observations");
@@ -40,7 +44,7 @@ void check(std::string_view text, api::ResultsKind kind) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  check(text, api::ResultsKind::kResults);
-  check(text, api::ResultsKind::kMeasurements);
+  check(text, model::ResultsKind::kResults);
+  check(text, model::ResultsKind::kMeasurements);
   return 0;
 }

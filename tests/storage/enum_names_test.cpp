@@ -18,10 +18,14 @@ namespace repose {
 namespace {
 
 enum class EnumNamesLetter { kA, kB, kC };
-constexpr names::EnumName<EnumNamesLetter> kLettersMissingB[] = {{EnumNamesLetter::kA, "a"}, {EnumNamesLetter::kC, "c"}};
-constexpr names::EnumName<EnumNamesLetter> kLettersATwice[] = {{EnumNamesLetter::kA, "a"}, {EnumNamesLetter::kA, "b"}, {EnumNamesLetter::kC, "c"}};
-constexpr names::EnumName<EnumNamesLetter> kLettersSameName[] = {{EnumNamesLetter::kA, "a"}, {EnumNamesLetter::kB, "a"}, {EnumNamesLetter::kC, "c"}};
-constexpr names::EnumName<EnumNamesLetter> kLettersDense[] = {{EnumNamesLetter::kA, "a"}, {EnumNamesLetter::kB, "b"}, {EnumNamesLetter::kC, "c"}};
+constexpr names::EnumName<EnumNamesLetter> kLettersMissingB[] = {{EnumNamesLetter::kA, "a"},
+                                                                 {EnumNamesLetter::kC, "c"}};
+constexpr names::EnumName<EnumNamesLetter> kLettersATwice[] = {
+    {EnumNamesLetter::kA, "a"}, {EnumNamesLetter::kA, "b"}, {EnumNamesLetter::kC, "c"}};
+constexpr names::EnumName<EnumNamesLetter> kLettersSameName[] = {
+    {EnumNamesLetter::kA, "a"}, {EnumNamesLetter::kB, "a"}, {EnumNamesLetter::kC, "c"}};
+constexpr names::EnumName<EnumNamesLetter> kLettersDense[] = {
+    {EnumNamesLetter::kA, "a"}, {EnumNamesLetter::kB, "b"}, {EnumNamesLetter::kC, "c"}};
 static_assert(!names::is_dense(kLettersMissingB));
 static_assert(!names::is_dense(kLettersATwice));
 static_assert(!names::is_dense(kLettersSameName));

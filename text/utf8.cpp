@@ -1,6 +1,6 @@
-#include "api/utf8.hpp"
+#include "text/utf8.hpp"
 
-namespace repose::api {
+namespace repose::text {
 
 std::size_t invalid_utf8_offset(std::string_view text) {
   const auto* s = reinterpret_cast<const unsigned char*>(text.data());
@@ -37,4 +37,4 @@ std::size_t invalid_utf8_offset(std::string_view text) {
   return std::string_view::npos;
 }
 
-}  // namespace repose::api
+}  // namespace repose::text

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-namespace repose::api {
+namespace repose::text {
 
 enum class ColumnType { kNumber, kLabel };
 
@@ -58,4 +58,4 @@ class CsvTable {
   std::vector<std::vector<std::string>> labels_;  // per column (empty for number columns)
 };
 
-}  // namespace repose::api
+}  // namespace repose::text

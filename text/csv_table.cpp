@@ -1,13 +1,13 @@
-#include "api/csv_table.hpp"
+#include "text/csv_table.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 
-#include "api/blank_trim.hpp"
-#include "api/utf8.hpp"
+#include "text/blank_trim.hpp"
+#include "text/utf8.hpp"
 
-namespace repose::api {
+namespace repose::text {
 namespace {
 
 std::string where(std::size_t line, std::size_t column, const std::string& name) {
@@ -183,4 +183,4 @@ const std::string& CsvTable::label(std::size_t row, std::size_t column) const {
   return labels_[column].at(row);
 }
 
-}  // namespace repose::api
+}  // namespace repose::text

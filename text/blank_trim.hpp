@@ -4,7 +4,7 @@
 
 #include <string_view>
 
-namespace repose::api {
+namespace repose::text {
 
 inline std::string_view trim_blanks(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -12,4 +12,4 @@ inline std::string_view trim_blanks(std::string_view s) {
   return s;
 }
 
-}  // namespace repose::api
+}  // namespace repose::text

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <string_view>
 
-namespace repose::api {
+namespace repose::text {
 
 // Byte offset of the first byte that does not start or continue a well-formed UTF-8 sequence
 // (RFC 3629: no overlong forms, no surrogates, nothing above U+10FFFF), or npos when all are.
@@ -15,4 +15,4 @@ inline bool is_valid_utf8(std::string_view text) {
   return invalid_utf8_offset(text) == std::string_view::npos;
 }
 
-}  // namespace repose::api
+}  // namespace repose::text
