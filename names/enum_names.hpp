@@ -24,7 +24,9 @@ struct EnumName {
 };
 
 // True when the table lists each value 0, 1, 2, ... in order, with distinct non-empty names: then
-// name_of() indexes it, and a value left out or listed twice fails the static_assert beside it.
+// name_of() indexes it, and a value listed twice or left out before the last fails the
+// static_assert beside the table (a last value left out is caught by the table's test, which
+// spells out every name: tests/storage/enum_names_test.cpp).
 template <class E, std::size_t N>
 constexpr bool is_dense(const EnumName<E> (&table)[N]) {
   for (std::size_t i = 0; i < N; ++i) {

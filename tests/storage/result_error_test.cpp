@@ -31,7 +31,7 @@ TEST(ResultError, StoredReadBackAndUsedByTheFit) {
     store.results().insert(r);
     const auto rows = store.results().list("quick", 10, 0);  // oldest first
     ASSERT_EQ(rows.size(), 3u);
-    const ResultRecord *a = &rows[0], *b = &rows[1], *c = &rows[2];
+    const ResultRecord *a = &rows[0], *b = &rows[1];
     ASSERT_TRUE(a->aor_sd_deg);
     EXPECT_EQ(*a->aor_sd_deg, 0.18);
     EXPECT_FALSE(b->aor_sd_deg);
@@ -43,6 +43,7 @@ TEST(ResultError, StoredReadBackAndUsedByTheFit) {
     EXPECT_EQ(fit[1].aor_std_deg, 0.65);
     EXPECT_EQ(model::fit_sd_deg(fit[0].aor_sd_deg, fit[0].aor_std_deg), 0.18);
     EXPECT_EQ(model::fit_sd_deg(fit[1].aor_sd_deg, fit[1].aor_std_deg), 0.65);
+    EXPECT_EQ(fit[2].aor_std_deg, 0.0);
     EXPECT_EQ(model::fit_sd_deg(fit[2].aor_sd_deg, fit[2].aor_std_deg), 0.1);  // the floor
   }
   std::filesystem::remove_all(dir);
