@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
-"""Refits the committed study (docs/data/study.csv) with `repose fit` and checks every coefficient
-and standard error against the table docs/study.md reports, to the digits printed there, and the
-number of runs. Fails if the data, the fit or the page changes without the others.
+"""Refits the committed studies (docs/data/study-quick.csv and docs/data/study.csv) with
+`repose fit` and checks every coefficient and standard error against the table docs/study.md
+reports for each in its own section, to the digits printed there, and the number of runs (a
+study still landing runs is stated as the fit of its first n rows). Fails if the data, the fit or
+the page changes without the others.
 
 Usage: study_fit_test.py REPOSE SOURCE_DIR"""
 import json
 import re
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 
@@ -28,30 +31,67 @@ def reported(page):
     return rows
 
 
-def main():
-    repose, source = sys.argv[1], Path(sys.argv[2])
-    csv_path = source / "docs" / "data" / "study.csv"
-    page = (source / "docs" / "study.md").read_text()
-    fit = json.loads(subprocess.run([repose, "fit", str(csv_path), "--json"], check=True,
+def section(page, heading):
+    """The text under `heading` (a whole heading line) up to the next heading of its level or
+    above."""
+    lines = page.splitlines()
+    start = lines.index(heading)
+    level = len(heading) - len(heading.lstrip("#"))
+    end = next((i for i in range(start + 1, len(lines))
+                if lines[i].startswith("#") and len(lines[i]) - len(lines[i].lstrip("#")) <= level),
+               len(lines))
+    return "\n".join(lines[start:end])
+
+
+# (the study's CSV, the heading of the section holding its coefficient table)
+STUDIES = (("study-quick.csv", "### The fit against the paper's coefficients"),
+           ("study.csv", "## The `coarse` study: the bridge's cheap half"))
+
+
+def check_study(repose, source, csv_name, heading, failures, tmp):
+    """A study that is still landing runs appends them to its CSV: the section states the fit of
+    the first n rows ("n = 62,"), and that is what is refit and compared."""
+    csv_path = source / "docs" / "data" / csv_name
+    page = section((source / "docs" / "study.md").read_text(), heading)
+    stated = re.search(r"n = (\d+),", page)
+    lines = csv_path.read_text().splitlines(keepends=True)
+    n = int(stated[1]) if stated else len(lines) - 1
+    if n > len(lines) - 1:
+        failures.append(f"{csv_name}: docs/study.md states n = {n} but the file has "
+                        f"{len(lines) - 1} rows")
+        n = len(lines) - 1
+    first = Path(tmp) / csv_name
+    first.write_text("".join(lines[:n + 1]))
+    fit = json.loads(subprocess.run([repose, "fit", str(first), "--json"], check=True,
                                     capture_output=True, text=True).stdout)
     rows = reported(page)
-    failures = []
+    where = f"docs/study.md '{heading}'"
     if sorted(rows) != list("abcdef"):
-        failures.append(f"docs/study.md's coefficient table has rows {sorted(rows)}, not a..f")
+        failures.append(f"{where}: the coefficient table has rows {sorted(rows)}, not a..f")
     for name, (value, stderr) in rows.items():
         for label, cell, got in (("value", value, fit["coefficients"][name]),
                                  ("stderr", stderr, fit["stderr"][name])):
             if abs(got - float(cell)) > printed_tolerance(cell) * 1.0001:
-                failures.append(f"{name} {label}: refit gives {got:.6g}, docs/study.md says {cell}")
-    runs = sum(1 for _ in open(csv_path)) - 1
-    if f"n = {fit['n']}," not in page or fit["n"] != runs:
-        failures.append(f"the refit used n = {fit['n']} of {runs} rows; docs/study.md must say "
+                failures.append(f"{csv_name} {name} {label}: refit gives {got:.6g}, {where} "
+                                f"says {cell}")
+    if not stated or fit["n"] != n:
+        failures.append(f"{csv_name}: the refit used n = {fit['n']} rows; {where} must say "
                         f"'n = {fit['n']},'")
+    return fit
+
+
+def main():
+    repose, source = sys.argv[1], Path(sys.argv[2])
+    failures = []
+    with tempfile.TemporaryDirectory() as tmp:
+        fits = [(csv_name, check_study(repose, source, csv_name, heading, failures, tmp))
+                for csv_name, heading in STUDIES]
     for f in failures:
         print("FAIL: " + f)
     if not failures:
-        print(f"ok: {fit['n']} runs refit to the coefficients docs/study.md reports "
-              f"(chi2/dof {fit['chi2_dof']:.2f})")
+        for csv_name, fit in fits:
+            print(f"ok: {csv_name}: {fit['n']} runs refit to the coefficients docs/study.md "
+                  f"reports (chi2/dof {fit['chi2_dof']:.2f})")
     return 1 if failures else 0
 
 
