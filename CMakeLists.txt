@@ -79,7 +79,9 @@ configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/repose/versi
 add_library(repose_version INTERFACE)
 target_include_directories(repose_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
 
+add_subdirectory(names)
 add_subdirectory(quantities)
+add_subdirectory(text)
 add_subdirectory(engine)
 add_subdirectory(model)
 add_subdirectory(storage)

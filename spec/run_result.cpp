@@ -11,10 +11,6 @@ namespace {
 
 using Json = nlohmann::json;
 
-constexpr engine::RunStatus kStatuses[] = {engine::RunStatus::kDone, engine::RunStatus::kCancelled,
-                                           engine::RunStatus::kUnstable,
-                                           engine::RunStatus::kInvalid};
-
 // The real-valued fields of RunSummary, by their key in the document (writer and reader alike).
 constexpr std::pair<const char*, double RunSummary::*> kReals[] = {
     {"aor_mean_deg", &RunSummary::aor_mean_deg},
@@ -60,18 +56,8 @@ Json requested_percentiles(const engine::DrumSpec& spec) {
 
 }  // namespace
 
-const char* run_status_name(engine::RunStatus status) {
-  switch (status) {
-    case engine::RunStatus::kDone:
-      return "done";
-    case engine::RunStatus::kCancelled:
-      return "cancelled";
-    case engine::RunStatus::kUnstable:
-      return "unstable";
-    case engine::RunStatus::kInvalid:
-      return "invalid";
-  }
-  return "invalid";
+std::string_view run_status_name(engine::RunStatus status) {
+  return names::name_of(status);
 }
 
 RunSummary run_summary(const engine::DrumResult& r) {
@@ -96,7 +82,7 @@ Json run_result_to_json(const engine::DrumSpec& spec, const engine::DrumResult& 
                         const engine::FlowState* warm, const std::string& warm_file) {
   Json j = {
       {"aor_tau_s", r.aor.tau_s},
-      {"mode", mode_names().at(static_cast<std::size_t>(spec.mode))},
+      {"mode", names::name_of(spec.mode)},
       {"steps", r.steps},
       {"settle_steps", r.settle_steps},
       {"dt_s", r.dt_s},
@@ -128,16 +114,11 @@ Json run_result_to_json(const engine::DrumSpec& spec, const engine::DrumResult& 
 
 std::optional<RunSummary> run_summary_from_json(const Json& doc) {
   if (!doc.is_object() || !doc.contains(kStatus) || !doc[kStatus].is_string()) return std::nullopt;
+  const std::optional<engine::RunStatus> status =
+      names::parse<engine::RunStatus>(doc[kStatus].get<std::string>());
+  if (!status) return std::nullopt;
   RunSummary s;
-  const std::string status = doc[kStatus].get<std::string>();
-  bool known = false;
-  for (engine::RunStatus candidate : kStatuses) {
-    if (status == run_status_name(candidate)) {
-      s.status = candidate;
-      known = true;
-    }
-  }
-  if (!known) return std::nullopt;
+  s.status = *status;
   s.error = doc.value(kError, "");
   for (const auto& [key, member] : kReals) s.*member = doc.value(key, 0.0);
   s.steady = doc.value(kSteady, false);

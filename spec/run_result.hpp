@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "engine/drum/flow_state.hpp"
 #include "engine/drum/run.hpp"
@@ -19,7 +20,7 @@
 namespace repose::spec {
 
 // Status of a run as a word: "done", "cancelled", "unstable" or "invalid".
-const char* run_status_name(engine::RunStatus status);
+std::string_view run_status_name(engine::RunStatus status);
 
 // What a job records of a finished run.
 struct RunSummary {

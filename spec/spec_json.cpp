@@ -28,13 +28,6 @@ SpecError spec_error_of(const engine::DrumSpecError& e) {
   return {e.field, e.message, true};
 }
 
-// Index of `value` in `names`, or -1.
-int index_of(const std::vector<std::string>& names, const std::string& value) {
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == value) return static_cast<int>(i);
-  return -1;
-}
-
 // "\"a\" or \"b\"".
 std::string quoted_pair(const std::vector<std::string>& names) {
   return "\"" + names[0] + "\" or \"" + names[1] + "\"";
@@ -79,20 +72,20 @@ std::optional<SpecError> apply_field(const Field& f, const json& v, DrumSpec* s)
     case Kind::kAorMode: {
       if (!v.is_string()) return type_error(f.name, quoted_pair(mode_names()));
       const std::string m = v.get<std::string>();
-      const int i = index_of(mode_names(), m);
-      if (i < 0)
+      const std::optional<engine::AorMode> mode = names::parse<engine::AorMode>(m);
+      if (!mode)
         return SpecError{f.name,
                          "mode must be " + quoted_pair(mode_names()) + ", not \"" + m + "\"", true};
-      s->mode = static_cast<engine::AorMode>(i);
+      s->mode = *mode;
       return std::nullopt;
     }
     case Kind::kModulusConvention: {
       if (!v.is_string()) return type_error(f.name, quoted_pair(convention_names()));
-      const int i = index_of(convention_names(), v.get<std::string>());
-      if (i < 0)
+      const auto convention = names::parse<engine::ModulusConvention>(v.get<std::string>());
+      if (!convention)
         return SpecError{f.name, "modulus_convention must be " + quoted_pair(convention_names()),
                          true};
-      s->modulus_convention = static_cast<engine::ModulusConvention>(i);
+      s->modulus_convention = *convention;
       return std::nullopt;
     }
     case Kind::kPsd: {
@@ -128,13 +121,13 @@ bool is_resolved(const json& body) {
 }  // namespace
 
 const std::vector<std::string>& mode_names() {
-  static const std::vector<std::string> names = {"fixed", "auto"};  // AorMode
-  return names;
+  static const std::vector<std::string> all = names::all_names<engine::AorMode>();
+  return all;
 }
 
 const std::vector<std::string>& convention_names() {
-  static const std::vector<std::string> names = {"literal", "physical"};  // ModulusConvention
-  return names;
+  static const std::vector<std::string> all = names::all_names<engine::ModulusConvention>();
+  return all;
 }
 
 const std::set<std::string>& fixed_stopping_fields() {
@@ -201,8 +194,8 @@ json spec_to_json(const DrumSpec& s) {
   j["periodic_axial"] = s.periodic_axial;
   j["seed"] = s.seed;
   j["max_particles"] = s.max_particles;
-  j["mode"] = mode_names().at(static_cast<std::size_t>(s.mode));
-  j["modulus_convention"] = convention_names().at(static_cast<std::size_t>(s.modulus_convention));
+  j["mode"] = names::name_of(s.mode);
+  j["modulus_convention"] = names::name_of(s.modulus_convention);
   json psd = json::array();
   for (const auto& q : s.psd_points())
     psd.push_back({{"diameter_m", q.diameter_m}, {"cumulative_volume", q.cumulative_volume}});
