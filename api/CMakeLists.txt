@@ -17,6 +17,7 @@ add_library(repose_api STATIC
   # HTTP API handlers (service):
   error.cpp
   error_codes.cpp
+  service_error.cpp
   etag.cpp
   http_types.cpp
   job_json.cpp

@@ -63,9 +63,9 @@ std::vector<model::Observation> listed_measurements(const nlohmann::json& list, 
 
 // The rows of a stored dataset, each in its own drum, with the model's covariates (400 naming
 // the first one a row lacks).
-std::vector<model::Observation> dataset_measurements(ServiceContext& ctx, const std::string& name,
+std::vector<model::Observation> dataset_measurements(service::App& app, const std::string& name,
                                                      const std::vector<std::string>& covariates) {
-  const StoredDataset l = load_dataset(ctx.store.datasets(), name);
+  const StoredDataset l = load_dataset(app.store.datasets(), name);
   if (l.set.size() > kMaxBatchPoints) {
     throw ApiError(422, "out_of_range",
                    "dataset " + name + " has " + std::to_string(l.set.size()) +
@@ -94,11 +94,11 @@ nlohmann::json locus_point_json(const model::LocusPoint& p) {
           {"chi2", p.chi2}};
 }
 
-Response post_calibrate(ServiceContext& ctx, const Request& request) {
+Response post_calibrate(service::App& app, const Request& request) {
   const nlohmann::json body = parse_json_object(request.body);
   check_keys(body, {preset_param().name, version_param().name, "measurements",
                     calibrate_dataset_field().name, diameter_param().name, prior_field().name});
-  const auto [active, preset] = body_model(ctx, body);
+  const auto [active, preset] = body_model(app, body);
   model::CalibrateOptions options;
   options.prior_mu_s =
       json_optional_double(body, prior_field()).value_or(prior_field().fallback.get<double>());
@@ -118,7 +118,7 @@ Response post_calibrate(ServiceContext& ctx, const Request& request) {
                      "their own (its drum_diameter_m column or default)",
                      diameter_param().name);
     }
-    measured = dataset_measurements(ctx, *dataset, covariates);
+    measured = dataset_measurements(app, *dataset, covariates);
   } else {
     const double d = json_optional_double(body, diameter_param()).value_or(preset_diameter(preset));
     measured = listed_measurements(body.at("measurements"), d, covariates);
@@ -165,8 +165,8 @@ nlohmann::json calibrate_body_schema() {
 
 }  // namespace
 
-void add_calibrate_route(Router& router, ServiceContext& ctx) {
-  ServiceContext* c = &ctx;
+void add_calibrate_route(Router& router, service::App& app) {
+  service::App* c = &app;
   router.add({"POST",
               "/v1/calibrate",
               [c](const Request& r) { return post_calibrate(*c, r); },

@@ -37,20 +37,20 @@ struct DiagnosisData {
   std::vector<std::int64_t> result_ids;    // the stored results read
 };
 
-DiagnosisData diagnosis_data(ServiceContext& ctx, const std::optional<std::string>& dataset,
+DiagnosisData diagnosis_data(service::App& app, const std::optional<std::string>& dataset,
                              const std::optional<std::string>& results) {
   if (dataset.has_value() == results.has_value())
     throw ApiError(400, "bad_request", "give exactly one of dataset and results",
                    dataset ? "results" : "dataset");
   DiagnosisData d;
   if (dataset) {
-    StoredDataset l = load_dataset(ctx.store.datasets(), *dataset);
+    StoredDataset l = load_dataset(app.store.datasets(), *dataset);
     d.set = std::move(l.set);
     d.name = l.record.name;
     d.dataset_id = l.record.id;
     return d;
   }
-  ResultsDataset r = results_dataset(ctx.store, *results);
+  ResultsDataset r = results_dataset(app.store, *results);
   d.set = std::move(r.set);
   d.name = d.set.name;
   d.results = results;
@@ -115,14 +115,14 @@ bool one_material(const model::MeasurementSet& set) {
 
 // Reads the data, refuses a diagnosis that is too costly before any fit, and runs it; it stops
 // when req.stop is requested.
-Diagnosed diagnose(ServiceContext& ctx, const std::optional<std::string>& dataset,
+Diagnosed diagnose(service::App& app, const std::optional<std::string>& dataset,
                    const std::optional<std::string>& results, const std::string& preset,
                    const std::string& baseline_name, model::DiagnosisOptions opt,
                    const Request& req) {
   Diagnosed d;
-  d.serving = ctx.models.get(preset);
+  d.serving = app.models.get(preset);
   const model::Baseline baseline = baseline_of(baseline_name, *d.serving);
-  d.data = diagnosis_data(ctx, dataset, results);
+  d.data = diagnosis_data(app, dataset, results);
   opt.stop = req.stop;
   d.options = opt;
   d.report = guarded([&] {
@@ -157,7 +157,7 @@ model::DiagnosisOptions options_of(Read read_alpha, bool exclude_outliers) {
   return opt;
 }
 
-Response get_diagnosis(ServiceContext& ctx, const Request& req) {
+Response get_diagnosis(service::App& app, const Request& req) {
   check_query_params(req, diagnosis_fields());
   const std::string preset = param_string(req, diagnosis_preset_param())
                                  .value_or(diagnosis_preset_param().fallback.get<std::string>());
@@ -165,7 +165,7 @@ Response get_diagnosis(ServiceContext& ctx, const Request& req) {
       param_string(req, baseline_param()).value_or(baseline_param().fallback.get<std::string>());
   const auto opt = options_of([&] { return param_optional_double(req, alpha_param()); },
                               param_bool(req, exclude_outliers_param()));
-  const Diagnosed d = diagnose(ctx, param_string(req, dataset_param()),
+  const Diagnosed d = diagnose(app, param_string(req, dataset_param()),
                                param_string(req, results_param()), preset, baseline, opt, req);
   return json_response(200, diagnosis_answer(d));
 }
@@ -176,7 +176,7 @@ std::string cv_text(double from, double to) {
   return text;
 }
 
-Response post_extend(ServiceContext& ctx, const Request& req) {
+Response post_extend(service::App& app, const Request& req) {
   const json body = parse_json_object(req.body);
   std::set<std::string> names = {allow_refit_field().name};
   for (const ParamDoc& f : diagnosis_fields()) names.insert(f.name);
@@ -189,7 +189,7 @@ Response post_extend(ServiceContext& ctx, const Request& req) {
   const auto opt = options_of([&] { return json_optional_double(body, alpha_param()); },
                               json_bool(body, exclude_outliers_param()));
   const Diagnosed d =
-      diagnose(ctx, json_optional_string(body, dataset_param()),
+      diagnose(app, json_optional_string(body, dataset_param()),
                json_optional_string(body, results_param()), preset, baseline, opt, req);
   const model::DiagnosisReport& rep = d.report;
   const DiagnosisData& l = d.data;
@@ -243,7 +243,7 @@ Response post_extend(ServiceContext& ctx, const Request& req) {
     adopted.provenance = "closed loop on the " + std::to_string(rep.n) + " stored results of " +
                          *l.results + ": " + ext.term;
   const service::Published published =
-      service::publish_model(ctx.store, ctx.models, adopted,
+      service::publish_model(app.store, app.models, adopted,
                              {preset, static_cast<std::int64_t>(l.set.size()), l.result_ids,
                               l.dataset_id ? &ext : nullptr});
   json answer = {{"model_version", published.version.id},
@@ -292,8 +292,8 @@ json extend_body_schema() {
 
 }  // namespace
 
-void add_diagnosis_routes(Router& router, ServiceContext& context) {
-  ServiceContext* c = &context;
+void add_diagnosis_routes(Router& router, service::App& context) {
+  service::App* c = &context;
   add_measurement_routes(router, context);
   router.add({"GET",
               "/v1/diagnosis",

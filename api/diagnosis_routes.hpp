@@ -7,10 +7,10 @@
 #pragma once
 
 #include "api/router.hpp"
-#include "api/service_context.hpp"
+#include "service/app.hpp"
 
 namespace repose::api {
 
-void add_diagnosis_routes(Router& router, ServiceContext& context);
+void add_diagnosis_routes(Router& router, service::App& context);
 
 }  // namespace repose::api

@@ -45,20 +45,20 @@ const std::vector<ParamDoc>& job_list_query() {
   return q;
 }
 
-storage::JobRecord existing_job(ServiceContext& ctx, const Request& request) {
-  auto job = ctx.store.jobs().get(path_id(request));
+storage::JobRecord existing_job(service::App& app, const Request& request) {
+  auto job = app.store.jobs().get(path_id(request));
   if (!job) throw ApiError(404, "not_found", "no job " + request.path_params.at("id"), "id");
   return *job;
 }
 
-Response post_job(ServiceContext& ctx, const Request& request) {
+Response post_job(service::App& app, const Request& request) {
   nlohmann::json body = parse_json_object(request.body);
   const bool force = take_flag(&body, force_field());
   const bool warm_start = take_flag(&body, warm_start_field());
-  storage::NewJob job = new_job(body, ctx.max_job_particle_steps);
+  storage::NewJob job = new_job(body, app.max_job_particle_steps);
   job.warm_start = warm_start;
-  const auto inserted = ctx.store.jobs().insert(job, force);
-  if (inserted.created && ctx.hooks.job_queued) ctx.hooks.job_queued();
+  const auto inserted = app.store.jobs().insert(job, force);
+  if (inserted.created && app.hooks.job_queued) app.hooks.job_queued();
   nlohmann::json out = job_to_json(inserted.job, std::nullopt);
   out["created"] = inserted.created;
   Response r = json_response(inserted.created ? 202 : 200, out);
@@ -66,7 +66,7 @@ Response post_job(ServiceContext& ctx, const Request& request) {
   return r;
 }
 
-Response list_jobs(ServiceContext& ctx, const Request& request) {
+Response list_jobs(service::App& app, const Request& request) {
   check_query_params(request, job_list_query());
   std::optional<storage::JobStatus> status;
   if (const auto name = param_string(request, status_param())) {
@@ -75,12 +75,12 @@ Response list_jobs(ServiceContext& ctx, const Request& request) {
   const std::int64_t limit = param_int(request, job_limit_param());
   const std::int64_t offset = param_int(request, job_offset_param());
   nlohmann::json jobs = nlohmann::json::array();
-  for (const auto& job : ctx.store.jobs().list(status, limit, offset)) {
+  for (const auto& job : app.store.jobs().list(status, limit, offset)) {
     std::optional<storage::ResultRecord> result;
-    if (job.status == storage::JobStatus::kDone) result = ctx.store.results().for_job(job.id);
+    if (job.status == storage::JobStatus::kDone) result = app.store.results().for_job(job.id);
     jobs.push_back(job_to_json(job, result));
   }
-  const auto counts = ctx.store.jobs().count_by_status();
+  const auto counts = app.store.jobs().count_by_status();
   std::int64_t total = 0;
   for (const auto& [s, n] : counts) {
     if (!status || s == *status) total += n;
@@ -89,16 +89,16 @@ Response list_jobs(ServiceContext& ctx, const Request& request) {
                        {{"jobs", jobs}, {"total", total}, {"limit", limit}, {"offset", offset}});
 }
 
-Response get_job(ServiceContext& ctx, const Request& request) {
-  const auto job = existing_job(ctx, request);
+Response get_job(service::App& app, const Request& request) {
+  const auto job = existing_job(app, request);
   std::optional<storage::ResultRecord> result;
-  if (job.status == storage::JobStatus::kDone) result = ctx.store.results().for_job(job.id);
+  if (job.status == storage::JobStatus::kDone) result = app.store.results().for_job(job.id);
   return json_response(200, job_to_json(job, result));
 }
 
-Response get_series(ServiceContext& ctx, const Request& request) {
-  const auto job = existing_job(ctx, request);
-  const auto series = ctx.store.jobs().series(job.id);
+Response get_series(service::App& app, const Request& request) {
+  const auto job = existing_job(app, request);
+  const auto series = app.store.jobs().series(job.id);
   if (wants_csv(request.accept)) {
     Response r;
     r.content_type = "text/csv";
@@ -111,28 +111,28 @@ Response get_series(ServiceContext& ctx, const Request& request) {
   return json_response(200, out);
 }
 
-Response get_snapshot(ServiceContext& ctx, const Request& request) {
-  const auto job = existing_job(ctx, request);
-  nlohmann::json out = snapshot_to_json(ctx.store.snapshots().latest(job.id));
+Response get_snapshot(service::App& app, const Request& request) {
+  const auto job = existing_job(app, request);
+  nlohmann::json out = snapshot_to_json(app.store.snapshots().latest(job.id));
   out["job_id"] = job.id;
   out["status"] = std::string(storage::to_string(job.status));
   return json_response(200, out);
 }
 
-Response delete_job(ServiceContext& ctx, const Request& request) {
+Response delete_job(service::App& app, const Request& request) {
   const std::int64_t id = path_id(request);
-  switch (ctx.store.jobs().request_cancel(id)) {
+  switch (app.store.jobs().request_cancel(id)) {
     case storage::JobQueue::CancelOutcome::kNotFound:
       throw ApiError(404, "not_found", "no job " + std::to_string(id), "id");
     case storage::JobQueue::CancelOutcome::kAlreadyFinished:
       throw ApiError(409, "conflict", "job " + std::to_string(id) + " has already finished", "id");
     case storage::JobQueue::CancelOutcome::kRequested:
-      if (ctx.hooks.cancel_running) ctx.hooks.cancel_running(id);
-      return json_response(202, job_to_json(*ctx.store.jobs().get(id), std::nullopt));
+      if (app.hooks.cancel_running) app.hooks.cancel_running(id);
+      return json_response(202, job_to_json(*app.store.jobs().get(id), std::nullopt));
     case storage::JobQueue::CancelOutcome::kCancelled:
       break;
   }
-  return json_response(200, job_to_json(*ctx.store.jobs().get(id), std::nullopt));
+  return json_response(200, job_to_json(*app.store.jobs().get(id), std::nullopt));
 }
 
 // --- request body schemas, from the fields above and the spec's field table -----------------
@@ -147,8 +147,8 @@ nlohmann::json job_body_schema() {
 
 }  // namespace
 
-void add_job_routes(Router& router, ServiceContext& ctx) {
-  ServiceContext* c = &ctx;
+void add_job_routes(Router& router, service::App& app) {
+  service::App* c = &app;
   const Content job = json_content(schema::ref("Job"));
   router.add({"POST",
               "/v1/jobs",

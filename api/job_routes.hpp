@@ -3,13 +3,13 @@
 #pragma once
 
 #include "api/router.hpp"
-#include "api/service_context.hpp"
+#include "service/app.hpp"
 
 namespace repose::api {
 
 // Most jobs one listing page returns.
 inline constexpr std::int64_t kMaxPageSize = 1000;
 
-void add_job_routes(Router& router, ServiceContext& context);
+void add_job_routes(Router& router, service::App& context);
 
 }  // namespace repose::api

@@ -189,7 +189,7 @@ std::string measurements_csv_format() {
 
 }  // namespace
 
-void add_measurement_routes(Router& router, ServiceContext& context) {
+void add_measurement_routes(Router& router, service::App& context) {
   storage::MeasurementDatasets* datasets = &context.store.datasets();
   router.add({"POST",
               "/v1/measurements",

@@ -145,14 +145,14 @@ const ParamDoc& sd_field() {
   return p;
 }
 
-Answering answering(ServiceContext& ctx, std::optional<std::string> preset,
+Answering answering(service::App& app, std::optional<std::string> preset,
                     std::optional<std::int64_t> version) {
   const std::string fallback = preset_param().fallback.get<std::string>();
   if (!version) {
     const std::string p = preset.value_or(fallback);
-    return {ctx.models.get(p), p};
+    return {app.models.get(p), p};
   }
-  auto active = ctx.models.version(*version, ctx.store);
+  auto active = app.models.version(*version, app.store);
   if (!active) {
     throw ApiError(404, "not_found",
                    "no model version " + std::to_string(*version) + " (see /v1/model/versions)",
@@ -168,13 +168,13 @@ Answering answering(ServiceContext& ctx, std::optional<std::string> preset,
   return {active, active->preset};
 }
 
-Answering query_model(ServiceContext& ctx, const Request& request) {
-  return answering(ctx, param_string(request, preset_param()),
+Answering query_model(service::App& app, const Request& request) {
+  return answering(app, param_string(request, preset_param()),
                    param_optional_int(request, version_param()));
 }
 
-Answering body_model(ServiceContext& ctx, const nlohmann::json& body) {
-  return answering(ctx, json_optional_string(body, preset_param()),
+Answering body_model(service::App& app, const nlohmann::json& body) {
+  return answering(app, json_optional_string(body, preset_param()),
                    json_optional_int(body, version_param()));
 }
 

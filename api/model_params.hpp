@@ -14,7 +14,7 @@
 
 #include "api/http_types.hpp"
 #include "api/param_doc.hpp"
-#include "api/service_context.hpp"
+#include "service/app.hpp"
 #include "model/observation.hpp"
 
 namespace repose::api {
@@ -48,10 +48,10 @@ struct Answering {
   std::shared_ptr<const service::ActiveModel> active;
   std::string preset;
 };
-Answering answering(ServiceContext& ctx, std::optional<std::string> preset,
+Answering answering(service::App& app, std::optional<std::string> preset,
                     std::optional<std::int64_t> version);
-Answering query_model(ServiceContext& ctx, const Request& request);
-Answering body_model(ServiceContext& ctx, const nlohmann::json& body);
+Answering query_model(service::App& app, const Request& request);
+Answering body_model(service::App& app, const nlohmann::json& body);
 
 model::Observation query_point(double mu_s, double mu_r, double rpm, double diameter_m);
 // The covariates the model's extra terms read (e.g. humidity_pct), beyond the built-in variables:

@@ -41,9 +41,9 @@ nlohmann::json version_facts(const service::ActiveModel& m) {
       {"fitted_at", m.fitted_at.empty() ? nlohmann::json(nullptr) : nlohmann::json(m.fitted_at)}};
 }
 
-Response get_model(ServiceContext& ctx, const Request& request) {
+Response get_model(service::App& app, const Request& request) {
   check_query_params(request, model_query());
-  const auto [active, preset] = query_model(ctx, request);
+  const auto [active, preset] = query_model(app, request);
   nlohmann::json j = model::model_to_json(active->model);
   const nlohmann::json facts = version_facts(*active);
   j["version"] = facts["version"];
@@ -56,12 +56,12 @@ Response get_model(ServiceContext& ctx, const Request& request) {
   return json_response(200, j);
 }
 
-Response get_model_versions(ServiceContext& ctx, const Request& request) {
+Response get_model_versions(service::App& app, const Request& request) {
   check_query_params(request, {versions_preset_param()});
   const std::string preset = param_string(request, versions_preset_param()).value_or("");
   nlohmann::json versions = nlohmann::json::array();
-  versions.push_back(version_facts(*ctx.models.reference()));
-  for (const auto& v : ctx.store.model_versions().list(preset)) {
+  versions.push_back(version_facts(*app.models.reference()));
+  for (const auto& v : app.store.model_versions().list(preset)) {
     const nlohmann::json chi2 = std::isfinite(v.chi2_dof) ? nlohmann::json(v.chi2_dof) : nullptr;
     nlohmann::json model_name = nullptr;
     if (auto stored = nlohmann::json::parse(v.model_json, nullptr, false); stored.is_object())
@@ -83,8 +83,8 @@ Response get_model_versions(ServiceContext& ctx, const Request& request) {
 
 }  // namespace
 
-void add_model_routes(Router& router, ServiceContext& ctx) {
-  ServiceContext* c = &ctx;
+void add_model_routes(Router& router, service::App& app) {
+  service::App* c = &app;
   router.add({"GET",
               "/v1/model",
               [c](const Request& r) { return get_model(*c, r); },
@@ -106,8 +106,8 @@ void add_model_routes(Router& router, ServiceContext& ctx) {
                "",
                {200, 422},
                {json_content(schema::ref("ModelVersions"))}}});
-  add_predict_routes(router, ctx);
-  add_calibrate_route(router, ctx);
+  add_predict_routes(router, app);
+  add_calibrate_route(router, app);
 }
 
 }  // namespace repose::api

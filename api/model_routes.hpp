@@ -8,15 +8,15 @@
 #include <cstddef>
 
 #include "api/router.hpp"
-#include "api/service_context.hpp"
+#include "service/app.hpp"
 
 namespace repose::api {
 
 // Most points one batch prediction or calibration may carry.
 inline constexpr std::size_t kMaxBatchPoints = 10000;
 
-void add_model_routes(Router& router, ServiceContext& context);  // every route above
-void add_predict_routes(Router& router, ServiceContext& context);
-void add_calibrate_route(Router& router, ServiceContext& context);
+void add_model_routes(Router& router, service::App& context);  // every route above
+void add_predict_routes(Router& router, service::App& context);
+void add_calibrate_route(Router& router, service::App& context);
 
 }  // namespace repose::api

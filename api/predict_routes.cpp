@@ -17,8 +17,8 @@
 namespace repose::api {
 namespace {
 
-Response get_predict(ServiceContext& ctx, const Request& request) {
-  const auto [active, preset] = query_model(ctx, request);
+Response get_predict(service::App& app, const Request& request) {
+  const auto [active, preset] = query_model(app, request);
   const auto covariates = covariate_names(active->model);
   check_query_params(request, predict_query(), covariates);
   const double mu_s = param_double(request, mu_s_param());
@@ -75,10 +75,10 @@ void append_error(std::string* out, const ApiError& e) {
   out->append(json_text(nlohmann::json{{"error", error}}));
 }
 
-Response post_predict(ServiceContext& ctx, const Request& request) {
+Response post_predict(service::App& app, const Request& request) {
   const nlohmann::json body = parse_json_object(request.body);
   check_keys(body, {preset_param().name, version_param().name, "points"});
-  const auto [active, preset] = body_model(ctx, body);
+  const auto [active, preset] = body_model(app, body);
   auto it = body.find("points");
   if (it == body.end() || !it->is_array()) {
     throw ApiError(400, "bad_request", "points must be an array of {mu_s, mu_r, rpm}", "points");
@@ -133,8 +133,8 @@ double rounded(double v) {
   return std::strtod(text, nullptr);
 }
 
-Response get_predict_rpm(ServiceContext& ctx, const Request& request) {
-  const auto [active, preset] = query_model(ctx, request);
+Response get_predict_rpm(service::App& app, const Request& request) {
+  const auto [active, preset] = query_model(app, request);
   const auto covariates = covariate_names(active->model);
   check_query_params(request, predict_rpm_query(), covariates);
   const double mu_s = param_double(request, mu_s_param());
@@ -176,8 +176,8 @@ nlohmann::json predict_body_schema() {
 
 }  // namespace
 
-void add_predict_routes(Router& router, ServiceContext& ctx) {
-  ServiceContext* c = &ctx;
+void add_predict_routes(Router& router, service::App& app) {
+  service::App* c = &app;
   const std::string pinning =
       "model_version pins the answer to one stored version (0: the paper model), so a search "
       "sees one model while refits land; without it the preset's current model answers. Numbers "

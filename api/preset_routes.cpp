@@ -27,7 +27,7 @@ json d50_m(const engine::DrumSpec& spec) {
   return d.back();
 }
 
-json preset_json(ServiceContext& ctx, const std::string& name, const json& defaults) {
+json preset_json(service::App& app, const std::string& name, const json& defaults) {
   engine::DrumSpec spec;
   engine::preset_spec(name, &spec);
   const bool fixed = spec.mode == engine::AorMode::kFixed;
@@ -45,15 +45,15 @@ json preset_json(ServiceContext& ctx, const std::string& name, const json& defau
           {"mode", fixed ? "fixed" : "auto"},
           {"max_rotation_s", fixed ? spec.duration_s : spec.max_duration_s},
           {"max_particle_steps", engine::max_particle_steps(spec)},
-          {"n_results", ctx.store.results().count(name)},
+          {"n_results", app.store.results().count(name)},
           {"default_for", default_for}};
 }
 
-Response get_presets(ServiceContext& ctx, const Router& router) {
+Response get_presets(service::App& app, const Router& router) {
   const json defaults = preset_route_defaults(router);
   json presets = json::array();
   for (const std::string& name : engine::preset_names())
-    presets.push_back(preset_json(ctx, name, defaults));
+    presets.push_back(preset_json(app, name, defaults));
   return json_response(200, {{"presets", presets}, {"route_defaults", defaults}});
 }
 
@@ -114,8 +114,8 @@ json preset_schemas() {
                                     "default: the preset a request without one gets")}})}};
 }
 
-void add_preset_routes(Router& router, ServiceContext& ctx) {
-  ServiceContext* c = &ctx;
+void add_preset_routes(Router& router, service::App& app) {
+  service::App* c = &app;
   const Router* table = &router;
   router.add({"GET",
               "/v1/presets",

@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include "api/router.hpp"
-#include "api/service_context.hpp"
+#include "service/app.hpp"
 
 namespace repose::api {
 
-void add_preset_routes(Router& router, ServiceContext& context);
+void add_preset_routes(Router& router, service::App& context);
 
 // The route defaults of `router`: [{"method", "path", "in": "query"|"body", "preset"}], in the
 // router's order (what GET /v1/presets lists as route_defaults).

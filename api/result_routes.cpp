@@ -84,14 +84,14 @@ const std::vector<ParamDoc>& import_query() {
   return q;
 }
 
-Response get_results(ServiceContext& ctx, const Request& request) {
+Response get_results(service::App& app, const Request& request) {
   check_query_params(request, result_list_query());
   const std::string preset = param_string(request, list_preset_param()).value_or("");
   const std::int64_t limit = param_int(request, result_limit_param());
   const std::int64_t offset = param_int(request, result_offset_param());
   bool csv = wants_csv(request.accept);
   if (const auto format = param_string(request, format_param())) csv = *format == "csv";
-  const auto results = ctx.store.results().list(preset, limit, offset);
+  const auto results = app.store.results().list(preset, limit, offset);
   Response r;
   if (csv) {
     r.content_type = "text/csv";
@@ -101,12 +101,12 @@ Response get_results(ServiceContext& ctx, const Request& request) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& result : results) list.push_back(result_to_json(result));
   return json_response(200, {{"results", list},
-                             {"total", ctx.store.results().count(preset)},
+                             {"total", app.store.results().count(preset)},
                              {"limit", limit},
                              {"offset", offset}});
 }
 
-Response import_results(ServiceContext& ctx, const Request& request) {
+Response import_results(service::App& app, const Request& request) {
   check_query_params(request, import_query());
   const std::string preset = *param_string(request, import_preset_param());
   const auto src = param_string(request, source_param());
@@ -163,7 +163,7 @@ Response import_results(ServiceContext& ctx, const Request& request) {
   std::vector<storage::JobQueue::Restored> all = std::move(restored);
   const std::size_t n_restorable = all.size();
   for (auto& r : records) all.push_back({std::nullopt, std::move(r)});
-  const auto stored = ctx.store.jobs().restore_done(all);
+  const auto stored = app.store.jobs().restore_done(all);
   std::vector<std::int64_t> ids;
   std::size_t restored_jobs = 0, already_present = 0;
   for (std::size_t i = 0; i < stored.size(); ++i) {
@@ -174,7 +174,7 @@ Response import_results(ServiceContext& ctx, const Request& request) {
   std::snprintf(timing, sizeof timing, " rows parsed in %.1f ms, stored in %.1f ms", parse_ms,
                 ms_since(storing));
   service::log_line("import " + preset + ": " + std::to_string(ids.size()) + timing);
-  if (ctx.hooks.results_landed && !ids.empty()) ctx.hooks.results_landed(preset);
+  if (app.hooks.results_landed && !ids.empty()) app.hooks.results_landed(preset);
   return json_response(200, {{"imported", ids.size()},
                              {"ids", ids},
                              {"preset", preset},
@@ -198,8 +198,8 @@ std::string results_to_csv(const std::vector<storage::ResultRecord>& results) {
   return out;
 }
 
-void add_result_routes(Router& router, ServiceContext& ctx) {
-  ServiceContext* c = &ctx;
+void add_result_routes(Router& router, service::App& app) {
+  service::App* c = &app;
   const std::string columns = std::string(kResultsCsvHeader);
   router.add({"GET",
               "/v1/results",

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "api/router.hpp"
-#include "api/service_context.hpp"
+#include "service/app.hpp"
 
 namespace repose::api {
 
@@ -16,7 +16,7 @@ namespace repose::api {
 // at most about 130 000 of the shortest rows; 100 000 store in well under a second.
 inline constexpr std::int64_t kMaxImportRows = 100000;
 
-void add_result_routes(Router& router, ServiceContext& context);
+void add_result_routes(Router& router, service::App& context);
 
 // The results as CSV readable by `repose fit` (rpm, mu_s, mu_r, aor_deg, aor_sd_deg,
 // drum_diameter_m; source and preset as labels).

@@ -8,6 +8,7 @@
 #include "api/cross_site.hpp"
 #include "api/error.hpp"
 #include "api/etag.hpp"
+#include "api/service_error.hpp"
 #include "storage/sqlite.hpp"
 
 namespace repose::api {
@@ -160,6 +161,8 @@ Response Router::dispatch(Request& request, std::string* pattern) const noexcept
     return response;
   } catch (const ApiError& e) {
     return error_response(e);
+  } catch (const service::Error& e) {
+    return error_response(api_error(e));
   } catch (const storage::SqliteError& e) {
     if (e.code() == SQLITE_FULL) {
       if (error_log_) error_log_(route() + ": " + e.what());

@@ -10,19 +10,19 @@
 namespace repose::api {
 namespace {
 
-Response delete_sweep(ServiceContext& ctx, const Request& request) {
+Response delete_sweep(service::App& app, const Request& request) {
   const std::int64_t id = path_id(request);
-  const auto sweep = ctx.store.sweeps().get(id);
+  const auto sweep = app.store.sweeps().get(id);
   if (!sweep) throw ApiError(404, "not_found", "no sweep " + std::to_string(id), "id");
   std::int64_t cancelled = 0, stopping = 0, finished = 0;
   for (const std::int64_t job : sweep->job_ids) {
-    switch (ctx.store.jobs().request_cancel(job)) {
+    switch (app.store.jobs().request_cancel(job)) {
       case storage::JobQueue::CancelOutcome::kCancelled:
         ++cancelled;
         break;
       case storage::JobQueue::CancelOutcome::kRequested:
         ++stopping;
-        if (ctx.hooks.cancel_running) ctx.hooks.cancel_running(job);
+        if (app.hooks.cancel_running) app.hooks.cancel_running(job);
         break;
       case storage::JobQueue::CancelOutcome::kAlreadyFinished:
       case storage::JobQueue::CancelOutcome::kNotFound:
@@ -31,7 +31,7 @@ Response delete_sweep(ServiceContext& ctx, const Request& request) {
     }
   }
   nlohmann::json counts = nlohmann::json::object();
-  for (const auto& [s, n] : ctx.store.sweeps().count_jobs_by_status(id))
+  for (const auto& [s, n] : app.store.sweeps().count_jobs_by_status(id))
     counts[std::string(storage::to_string(s))] = n;
   return json_response(stopping > 0 ? 202 : 200, {{"id", id},
                                                   {"cancelled", cancelled},
@@ -54,8 +54,8 @@ nlohmann::json cancelled_schema() {
 
 }  // namespace
 
-void add_sweep_cancel_route(Router& router, ServiceContext& ctx) {
-  ServiceContext* c = &ctx;
+void add_sweep_cancel_route(Router& router, service::App& app) {
+  service::App* c = &app;
   router.add({"DELETE",
               "/v1/sweeps/{id}",
               [c](const Request& r) { return delete_sweep(*c, r); },

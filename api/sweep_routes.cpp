@@ -119,7 +119,7 @@ std::vector<engine::FlowPoint> listed_points(const nlohmann::json& body) {
   return points;
 }
 
-std::vector<engine::FlowPoint> design_points(ServiceContext& ctx, const nlohmann::json& body,
+std::vector<engine::FlowPoint> design_points(service::App& app, const nlohmann::json& body,
                                              const std::string& preset, double drum_diameter_m) {
   check_keys(body, {"preset", "base", "design", "n", "seed", "box", "force"});
   const std::string kind = body["design"].is_string() ? body["design"].get<std::string>() : "";
@@ -151,7 +151,7 @@ std::vector<engine::FlowPoint> design_points(ServiceContext& ctx, const nlohmann
     } else if (kind == "lhs") {
       obs = model::latin_hypercube(count, box, seed);
     } else if (kind == "adaptive") {
-      const auto active = ctx.models.get(preset);
+      const auto active = app.models.get(preset);
       const auto candidates = model::sobol_design(1024, box, seed);
       obs = model::adaptive_next(active->model, candidates, count, 0.34);
     } else {
@@ -166,7 +166,7 @@ std::vector<engine::FlowPoint> design_points(ServiceContext& ctx, const nlohmann
   return points;
 }
 
-Response post_sweep(ServiceContext& ctx, const Request& request) {
+Response post_sweep(service::App& app, const Request& request) {
   nlohmann::json body = parse_json_object(request.body);
   const bool force = take_flag(&body, force_field());
   const bool warm_start = take_flag(&body, warm_start_field());
@@ -205,7 +205,7 @@ Response post_sweep(ServiceContext& ctx, const Request& request) {
     points = listed_points(body);
     kind = "points";
   } else if (body.contains("design")) {
-    points = design_points(ctx, body, preset, base_spec.drum_diameter_m);
+    points = design_points(app, body, preset, base_spec.drum_diameter_m);
     kind = body["design"].get<std::string>();
   } else {
     throw ApiError(400, "bad_request", "a sweep needs one of grid, design or points", "grid");
@@ -220,14 +220,14 @@ Response post_sweep(ServiceContext& ctx, const Request& request) {
     doc["mu_s"] = points[i].mu_s;
     doc["mu_r"] = points[i].mu_r;
     doc["rpm"] = points[i].rpm;
-    jobs.push_back(new_job(doc, ctx.max_job_particle_steps, "point " + std::to_string(i) + ": "));
+    jobs.push_back(new_job(doc, app.max_job_particle_steps, "point " + std::to_string(i) + ": "));
     jobs.back().warm_start = warm_start;
   }
   nlohmann::json request_doc = body;
   request_doc["force"] = force;
   request_doc["warm_start"] = warm_start;
-  const auto sweep = ctx.store.sweeps().create(kind, request_doc.dump(), jobs, force);
-  if (ctx.hooks.job_queued) ctx.hooks.job_queued();
+  const auto sweep = app.store.sweeps().create(kind, request_doc.dump(), jobs, force);
+  if (app.hooks.job_queued) app.hooks.job_queued();
   Response r = json_response(202, {{"id", sweep.id},
                                    {"kind", sweep.kind},
                                    {"created_at", sweep.created_at},
@@ -238,21 +238,21 @@ Response post_sweep(ServiceContext& ctx, const Request& request) {
 
 // A sweep's standing: its per-status counts, overall progress and ETA (GET /v1/sweeps/{id} and
 // each item of GET /v1/sweeps).
-nlohmann::json sweep_standing(ServiceContext& ctx, const storage::SweepRecord& sweep) {
+nlohmann::json sweep_standing(service::App& app, const storage::SweepRecord& sweep) {
   nlohmann::json counts = nlohmann::json::object();
-  for (const auto& [s, n] : ctx.store.sweeps().count_jobs_by_status(sweep.id)) {
+  for (const auto& [s, n] : app.store.sweeps().count_jobs_by_status(sweep.id)) {
     counts[std::string(storage::to_string(s))] = n;
   }
   // Overall progress: finished jobs count 1, running ones their own fraction. ETA: the longest
   // running job, then the queued ones at the sweep's mean run time, spread over the workers.
-  const auto p = ctx.store.sweeps().progress(sweep.id);
+  const auto p = app.store.sweeps().progress(sweep.id);
   const double progress =
       p.total > 0 ? (static_cast<double>(p.finished) + p.running_progress) / p.total : 1.0;
   nlohmann::json eta = nullptr;
   if (p.queued == 0 && p.running == 0) {
     eta = 0.0;
   } else if (p.mean_job_wall_s) {
-    const int workers = std::max(1, ctx.workers);
+    const int workers = std::max(1, app.workers);
     eta = p.running_max_eta_s.value_or(0.0) +
           std::ceil(static_cast<double>(p.queued) / workers) * *p.mean_job_wall_s;
   } else if (p.queued == 0 && p.running_max_eta_s) {
@@ -263,11 +263,11 @@ nlohmann::json sweep_standing(ServiceContext& ctx, const storage::SweepRecord& s
           {"eta_s", eta}};
 }
 
-Response get_sweep(ServiceContext& ctx, const Request& request) {
+Response get_sweep(service::App& app, const Request& request) {
   const std::int64_t id = path_id(request);
-  const auto sweep = ctx.store.sweeps().get(id);
+  const auto sweep = app.store.sweeps().get(id);
   if (!sweep) throw ApiError(404, "not_found", "no sweep " + std::to_string(id), "id");
-  nlohmann::json out = sweep_standing(ctx, *sweep);
+  nlohmann::json out = sweep_standing(app, *sweep);
   out["job_ids"] = sweep->job_ids;
   out["request"] = nlohmann::json::parse(sweep->request_json, nullptr, false);
   return json_response(200, out);
@@ -278,14 +278,14 @@ const ParamDoc& sweep_limit_param() {
   return p;
 }
 
-Response list_sweeps(ServiceContext& ctx, const Request& request) {
+Response list_sweeps(service::App& app, const Request& request) {
   check_query_params(request, {sweep_limit_param()});
   const std::int64_t limit = param_int(request, sweep_limit_param());
   nlohmann::json sweeps = nlohmann::json::array();
-  for (const auto& sweep : ctx.store.sweeps().list_newest(limit))
-    sweeps.push_back(sweep_standing(ctx, sweep));
+  for (const auto& sweep : app.store.sweeps().list_newest(limit))
+    sweeps.push_back(sweep_standing(app, sweep));
   return json_response(
-      200, {{"sweeps", sweeps}, {"total", ctx.store.sweeps().count()}, {"limit", limit}});
+      200, {{"sweeps", sweeps}, {"total", app.store.sweeps().count()}, {"limit", limit}});
 }
 
 // --- the request body schema, from the fields above and the spec's field table -------------
@@ -347,8 +347,8 @@ nlohmann::json sweep_body_schema() {
 
 }  // namespace
 
-void add_sweep_routes(Router& router, ServiceContext& ctx) {
-  ServiceContext* c = &ctx;
+void add_sweep_routes(Router& router, service::App& app) {
+  service::App* c = &app;
   router.add({"POST",
               "/v1/sweeps",
               [c](const Request& r) { return post_sweep(*c, r); },
@@ -382,7 +382,7 @@ void add_sweep_routes(Router& router, ServiceContext& ctx) {
                "",
                {200, 404},
                {json_content(schema::ref("Sweep"))}}});
-  add_sweep_cancel_route(router, ctx);
+  add_sweep_cancel_route(router, app);
 }
 
 }  // namespace repose::api

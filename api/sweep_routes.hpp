@@ -5,7 +5,7 @@
 #pragma once
 
 #include "api/router.hpp"
-#include "api/service_context.hpp"
+#include "service/app.hpp"
 
 namespace repose::api {
 
@@ -14,6 +14,6 @@ inline constexpr std::int64_t kMaxSweepJobs = 2000;
 // Most sweeps one GET /v1/sweeps answer lists.
 inline constexpr std::int64_t kMaxSweepListSize = 100;
 
-void add_sweep_routes(Router& router, ServiceContext& context);
+void add_sweep_routes(Router& router, service::App& context);
 
 }  // namespace repose::api

@@ -10,19 +10,19 @@
 namespace repose::api {
 namespace {
 
-std::string executor_kind(ServiceContext& ctx) {
-  return ctx.hooks.executor_status ? ctx.hooks.executor_status().kind : "none";
+std::string executor_kind(service::App& app) {
+  return app.hooks.executor_status ? app.hooks.executor_status().kind : "none";
 }
 
-nlohmann::json executor_json(ServiceContext& ctx) {
-  if (!ctx.hooks.executor_status) {
+nlohmann::json executor_json(service::App& app) {
+  if (!app.hooks.executor_status) {
     return {{"kind", "none"},
             {"config", nlohmann::json::object()},
             {"submitted", 0},
             {"running", 0},
             {"pending", 0}};
   }
-  const service::ExecutorStatus s = ctx.hooks.executor_status();
+  const service::ExecutorStatus s = app.hooks.executor_status();
   nlohmann::json config = nlohmann::json::object();
   for (const auto& [name, value] : s.config) config[name] = value;
   return {{"kind", s.kind},
@@ -52,8 +52,9 @@ std::string asset_names() {
 
 }  // namespace
 
-void add_system_routes(Router& router, ServiceContext& ctx) {
-  ServiceContext* c = &ctx;
+void add_system_routes(Router& router, service::App& app, Metrics& metrics) {
+  service::App* c = &app;
+  Metrics* m = &metrics;
   router.add({"GET",
               "/",
               [](const Request&) { return asset_response(*find_web_asset("index.html")); },
@@ -110,13 +111,13 @@ void add_system_routes(Router& router, ServiceContext& ctx) {
                {{"application/json", schema::ref("Executor")}}}});
   router.add({"GET",
               "/metrics",
-              [c](const Request&) {
+              [c, m](const Request&) {
                 Response r;
                 r.content_type = "text/plain; version=0.0.4";
                 std::optional<service::ExecutorStatus> executor;
                 if (c->hooks.executor_status) executor = c->hooks.executor_status();
                 r.body =
-                    c->metrics.render(c->store, c->hooks.busy_workers ? c->hooks.busy_workers() : 0,
+                    m->render(c->store, c->hooks.busy_workers ? c->hooks.busy_workers() : 0,
                                       executor ? &*executor : nullptr);
                 return r;
               },

@@ -3,11 +3,13 @@
 // other route.
 #pragma once
 
+#include "api/metrics.hpp"
 #include "api/router.hpp"
-#include "api/service_context.hpp"
+#include "service/app.hpp"
 
 namespace repose::api {
 
-void add_system_routes(Router& router, ServiceContext& context);
+// `metrics` answers GET /metrics (the requests the HTTP server counted).
+void add_system_routes(Router& router, service::App& app, Metrics& metrics);
 
 }  // namespace repose::api

@@ -11,7 +11,7 @@ add_library(repose_server STATIC
   job_result.cpp
   http_server.cpp
   http_wire.cpp
-  service.cpp
+  daemon.cpp
   snapshot_keeper.cpp
 )
 target_include_directories(repose_server PUBLIC ${PROJECT_SOURCE_DIR})

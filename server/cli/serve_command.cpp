@@ -1,6 +1,6 @@
 // repose serve: the HTTP daemon (job queue, workers, refit on landing, predictions).
 #include "server/cli/commands.hpp"
-#include "server/service.hpp"
+#include "server/daemon.hpp"
 
 namespace repose::cli {
 

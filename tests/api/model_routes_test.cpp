@@ -27,7 +27,7 @@ class ModelRoutes : public ServiceFixture {
   void SetUp() override {
     ServiceFixture::SetUp();
     add_model_routes(router_, *context_);
-    add_system_routes(router_, *context_);
+    add_system_routes(router_, *context_, metrics_);
   }
 };
 

@@ -39,7 +39,7 @@ class OpenApiDocument : public ServiceFixture {
     add_model_routes(router_, *context_);
     add_diagnosis_routes(router_, *context_);
     add_preset_routes(router_, *context_);
-    add_system_routes(router_, *context_);
+    add_system_routes(router_, *context_, metrics_);
     doc_ = openapi_document(router_, "test-version");
   }
   json error_of(const Response& r) {

@@ -35,7 +35,7 @@ class PresetRoutes : public ServiceFixture {
     add_model_routes(router_, *context_);
     add_diagnosis_routes(router_, *context_);
     add_preset_routes(router_, *context_);
-    add_system_routes(router_, *context_);
+    add_system_routes(router_, *context_, metrics_);
   }
   json presets() {
     const Response r = call("GET", "/v1/presets");

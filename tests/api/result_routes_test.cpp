@@ -93,9 +93,9 @@ TEST_F(ResultRoutes, AnExportWithItsIdentityRestoresItsRunsAsDoneJobsElsewhere) 
 
   // Into a fresh database: a done job with the run's figures, bit for bit.
   storage::Store other((dir_ / "other.db").string());
-  ServiceContext ctx{other, models_, metrics_, {}, "test-version"};
+  service::App app{other, models_, {}, "test-version"};
   Router router;
-  add_result_routes(router, ctx);
+  add_result_routes(router, app);
   auto import_into_other = [&](const std::string& body) {
     Request r;
     r.method = "POST";

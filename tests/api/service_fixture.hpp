@@ -1,4 +1,5 @@
-// A temporary store plus the shared handler context, for route tests without sockets.
+// A temporary store plus the application the handlers share (service::App), for route tests
+// without sockets.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -6,8 +7,9 @@
 #include <filesystem>
 #include <memory>
 
+#include "api/metrics.hpp"
 #include "api/router.hpp"
-#include "api/service_context.hpp"
+#include "service/app.hpp"
 
 namespace repose::api {
 
@@ -21,8 +23,8 @@ class ServiceFixture : public ::testing::Test {
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
     store_ = std::make_unique<storage::Store>((dir_ / "t.db").string());
-    context_ = std::make_unique<ServiceContext>(
-        ServiceContext{*store_, models_, metrics_, {}, "test-version"});
+    context_ = std::make_unique<service::App>(
+        service::App{*store_, models_, {}, "test-version"});
   }
   void TearDown() override {
     context_.reset();
@@ -44,7 +46,7 @@ class ServiceFixture : public ::testing::Test {
   std::unique_ptr<storage::Store> store_;
   service::ModelRegistry models_;
   Metrics metrics_;
-  std::unique_ptr<ServiceContext> context_;
+  std::unique_ptr<service::App> context_;
   Router router_;
 };
 

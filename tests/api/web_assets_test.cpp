@@ -19,7 +19,7 @@ class WebAssets : public ServiceFixture {
  protected:
   void SetUp() override {
     ServiceFixture::SetUp();
-    add_system_routes(router_, *context_);
+    add_system_routes(router_, *context_, metrics_);
   }
 };
 

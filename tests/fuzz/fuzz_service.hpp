@@ -1,5 +1,5 @@
 // What the fuzz targets that go through the router share: the service as `repose serve` builds
-// it (server/service.cpp run_serve), without sockets, workers or refits. A real storage::Store on
+// it (server/daemon.cpp run_serve), without sockets, workers or refits. A real storage::Store on
 // a SQLite file in a private scratch directory ($REPOSE_FUZZ_TMPDIR, else /dev/shm when it exists,
 // so a commit costs no fsync, else the system temp directory), the model registry, the metrics,
 // and every route of server::build_router with empty hooks: a queued job is never run.
@@ -40,8 +40,8 @@
 #include "api/metrics.hpp"
 #include "service/model_registry.hpp"
 #include "api/router.hpp"
-#include "api/service_context.hpp"
-#include "server/service.hpp"
+#include "service/app.hpp"
+#include "server/daemon.hpp"
 #include "storage/store.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
 
@@ -59,15 +59,15 @@ inline std::filesystem::path scratch_root() {
 // measurement store its diagnosis routes hold before the main store closes.
 struct Service {
   explicit Service(const std::string& db_path)
-      : store(db_path), context{store, models, metrics, {}, "fuzz"} {
-    server::build_router(router, context);
+      : store(db_path), app{store, models, {}, "fuzz"} {
+    server::build_router(router, app, metrics);
     router.set_allowed_hosts(api::loopback_host_names("127.0.0.1"));  // as serve on loopback
     router.set_error_log([this](const std::string& line) { last_error = line; });
   }
   storage::Store store;
   service::ModelRegistry models;
   api::Metrics metrics;
-  api::ServiceContext context;
+  service::App app;
   api::Router router;
   std::string last_error;  // the router's last internal-error log line
 };

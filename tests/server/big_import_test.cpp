@@ -15,7 +15,7 @@
 
 #include "api/result_routes.hpp"
 #include "server/http_server.hpp"
-#include "server/service.hpp"
+#include "server/daemon.hpp"
 #include "tests/server/http_client.hpp"
 #include "tests/server/store_fixture.hpp"
 
@@ -50,7 +50,7 @@ class BigImport : public StoreFixture {
  protected:
   void SetUp() override {
     StoreFixture::SetUp();
-    build_router(router_, *context_);
+    build_router(router_, *context_, metrics_);
     server_.start("127.0.0.1", 0, 1);
   }
   void TearDown() override {

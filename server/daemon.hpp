@@ -8,8 +8,9 @@
 #include <cstdint>
 #include <string>
 
+#include "api/metrics.hpp"
 #include "api/router.hpp"
-#include "api/service_context.hpp"
+#include "service/app.hpp"
 
 namespace repose::server {
 
@@ -25,7 +26,7 @@ struct ServeOptions {
   // Presets bridged from a cheaper one's fit (service/refit/refit_loop.hpp), FAITHFUL=CHEAP,...
   std::string bridges = "quick=coarse";
   bool log_requests = true;
-  double max_job_particle_steps = api::kDefaultMaxJobParticleSteps;
+  double max_job_particle_steps = service::kDefaultMaxJobParticleSteps;
   std::string executor = "local";  // local | slurm
   // --executor slurm (server/executor/slurm_executor.hpp): empty workdir is <db folder>/slurm,
   // empty repose path is this binary's own path.
@@ -39,8 +40,8 @@ struct ServeOptions {
   double slurm_poll_s = 2.0;
 };
 
-// Every route of the service (jobs, sweeps, results, model, predict, system).
-void build_router(api::Router& router, api::ServiceContext& context);
+// Every route of the HTTP API (jobs, sweeps, results, model, predict, system) over `app`.
+void build_router(api::Router& router, service::App& app, api::Metrics& metrics);
 
 // Returns the process exit code; prints why to stderr on failure.
 int run_serve(ServeOptions options);

@@ -1,4 +1,4 @@
-#include "server/service.hpp"
+#include "server/daemon.hpp"
 
 #include <pthread.h>
 #include <signal.h>
@@ -92,15 +92,14 @@ std::unique_ptr<Executor> make_executor(const ServeOptions& o,
 
 }  // namespace
 
-void build_router(api::Router& router, api::ServiceContext& context) {
-  api::add_job_routes(router, context);
-  api::add_sweep_routes(router, context);
-  api::add_result_routes(router, context);
-  api::add_model_routes(router, context);
-  api::add_diagnosis_routes(router, context);
-  api::add_preset_routes(router, context);
-  // Routes of other issues go here.
-  api::add_system_routes(router, context);
+void build_router(api::Router& router, service::App& app, api::Metrics& metrics) {
+  api::add_job_routes(router, app);
+  api::add_sweep_routes(router, app);
+  api::add_result_routes(router, app);
+  api::add_model_routes(router, app);
+  api::add_diagnosis_routes(router, app);
+  api::add_preset_routes(router, app);
+  api::add_system_routes(router, app, metrics);  // last: its OpenAPI document lists every route
 }
 
 int run_serve(ServeOptions o) {
@@ -169,16 +168,16 @@ int run_serve(ServeOptions o) {
         [&refits](const storage::ResultRecord& r) { refits.schedule(r.preset); },
         [&metrics](double pss) { metrics.set_particle_steps_per_s(pss); });
 
-    api::ServiceContext context{store, models, metrics, {}, kVersion};
-    context.max_job_particle_steps = o.max_job_particle_steps;
-    context.workers = o.workers;
-    context.hooks.job_queued = [&jobs] { jobs.notify(); };
-    context.hooks.cancel_running = [&jobs](std::int64_t id) { jobs.cancel(id); };
-    context.hooks.results_landed = [&refits](const std::string& p) { refits.schedule(p); };
-    context.hooks.busy_workers = [&jobs] { return jobs.busy(); };
-    context.hooks.executor_status = [&jobs] { return jobs.executor_status(); };
+    service::App app{store, models, {}, kVersion};
+    app.max_job_particle_steps = o.max_job_particle_steps;
+    app.workers = o.workers;
+    app.hooks.job_queued = [&jobs] { jobs.notify(); };
+    app.hooks.cancel_running = [&jobs](std::int64_t id) { jobs.cancel(id); };
+    app.hooks.results_landed = [&refits](const std::string& p) { refits.schedule(p); };
+    app.hooks.busy_workers = [&jobs] { return jobs.busy(); };
+    app.hooks.executor_status = [&jobs] { return jobs.executor_status(); };
     api::Router router;
-    build_router(router, context);
+    build_router(router, app, metrics);
     router.set_token(token);
     // On loopback a state-changing request must name a loopback host: any other Host is a web
     // page whose domain was rebound to this address (api/cross_site.hpp).

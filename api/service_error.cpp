@@ -1,0 +1,26 @@
+#include "api/service_error.hpp"
+
+#include "api/presets.hpp"
+
+namespace repose::api {
+
+ApiError api_error(const service::Error& e) {
+  using service::ErrorKind;
+  switch (e.kind()) {
+    case ErrorKind::kMalformed:
+      return ApiError(400, "bad_request", e.message(), e.field());
+    case ErrorKind::kOutOfRange:
+      return ApiError(422, "out_of_range", e.message(), e.field());
+    case ErrorKind::kTooCostly:
+      return ApiError(422, "too_costly", e.message(), e.field());
+    case ErrorKind::kMissingPreset:
+      return missing_preset(e.field());
+    case ErrorKind::kNotFound:
+      return ApiError(404, "not_found", e.message(), e.field());
+    case ErrorKind::kConflict:
+      return ApiError(409, "conflict", e.message(), e.field());
+  }
+  return ApiError(500, "internal", e.message(), e.field());
+}
+
+}  // namespace repose::api
