@@ -25,7 +25,7 @@ add_library(repose_api STATIC
   job_routes.cpp
   sweep_routes.cpp
   sweep_cancel.cpp
-  sweep_order.cpp
+  sweep_fields.cpp
   json_response.cpp
   metrics.cpp
   model_params.cpp

@@ -1,11 +1,8 @@
 #include "api/job_intake.hpp"
 
-#include <cstdio>
-
 #include "api/presets.hpp"
 #include "api/query.hpp"
-#include "engine/drum/fill.hpp"
-#include "engine/drum/time_step.hpp"
+#include "service/jobs.hpp"
 
 namespace repose::api {
 
@@ -43,17 +40,8 @@ storage::NewJob new_job(const nlohmann::json& doc, double max_particle_steps,
   if (doc.is_object() && !doc.contains("preset")) throw missing_preset(where + "preset");
   engine::DrumSpec spec;
   if (auto error = spec_from_json(doc, &spec)) throw spec_error(*error, where);
-  if (const double cost = engine::max_particle_steps(spec); cost > max_particle_steps) {
-    char text[256];
-    std::snprintf(text, sizeof text,
-                  "this run may cost up to %.3g particle-steps (%lld particles), more than this "
-                  "server's limit of %.3g per job: shorten duration_s/max_duration_s or use fewer "
-                  "particles",
-                  cost, static_cast<long long>(engine::estimated_particles(spec)),
-                  max_particle_steps);
-    throw ApiError(422, "too_costly", where + text, where + "duration_s");
-  }
-  storage::NewJob job;
+  service::check_cost(spec, max_particle_steps, where);
+  service::NewJob job;
   job.request_json = doc.dump();
   job.spec_json = spec_to_json(spec).dump();
   job.spec_hash = spec_hash(spec);

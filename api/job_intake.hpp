@@ -11,7 +11,7 @@
 #include "api/error.hpp"
 #include "api/param_doc.hpp"
 #include "api/spec_json.hpp"
-#include "storage/records.hpp"
+#include "service/jobs.hpp"
 
 namespace repose::api {
 
@@ -22,8 +22,8 @@ const ParamDoc& warm_start_field();
 ApiError spec_error(const SpecError& e, const std::string& where);
 
 // Validates one spec document (without the flags) and turns it into a job to insert; a spec whose
-// worst-case cost exceeds max_particle_steps is refused (422 too_costly).
-storage::NewJob new_job(const nlohmann::json& doc, double max_particle_steps,
+// worst-case cost exceeds max_particle_steps is refused (service::check_cost: 422 too_costly).
+service::NewJob new_job(const nlohmann::json& doc, double max_particle_steps,
                         const std::string& where = {});
 
 // Takes the boolean `flag` (force_field(), warm_start_field()) out of the body (400 unless a

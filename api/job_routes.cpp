@@ -13,8 +13,7 @@
 #include "api/presets.hpp"
 #include "api/query.hpp"
 #include "api/spec_json.hpp"
-#include "model/design.hpp"
-#include "model/observation.hpp"
+#include "service/jobs.hpp"
 
 namespace repose::api {
 namespace {
@@ -45,60 +44,49 @@ const std::vector<ParamDoc>& job_list_query() {
   return q;
 }
 
-storage::JobRecord existing_job(service::App& app, const Request& request) {
-  auto job = app.store.jobs().get(path_id(request));
-  if (!job) throw ApiError(404, "not_found", "no job " + request.path_params.at("id"), "id");
-  return *job;
+service::JobView existing_job(service::App& app, const Request& request) {
+  auto view = service::find_job(app, path_id(request));
+  if (!view) throw ApiError(404, "not_found", "no job " + request.path_params.at("id"), "id");
+  return *view;
 }
 
 Response post_job(service::App& app, const Request& request) {
   nlohmann::json body = parse_json_object(request.body);
   const bool force = take_flag(&body, force_field());
   const bool warm_start = take_flag(&body, warm_start_field());
-  storage::NewJob job = new_job(body, app.max_job_particle_steps);
+  service::NewJob job = new_job(body, app.max_job_particle_steps);
   job.warm_start = warm_start;
-  const auto inserted = app.store.jobs().insert(job, force);
-  if (inserted.created && app.hooks.job_queued) app.hooks.job_queued();
-  nlohmann::json out = job_to_json(inserted.job, std::nullopt);
-  out["created"] = inserted.created;
-  Response r = json_response(inserted.created ? 202 : 200, out);
-  if (inserted.created) r.location = "/v1/jobs/" + std::to_string(inserted.job.id);
+  const auto submitted = service::submit_job(app, job, force);
+  nlohmann::json out = job_to_json(submitted.job, std::nullopt);
+  out["created"] = submitted.created;
+  Response r = json_response(submitted.created ? 202 : 200, out);
+  if (submitted.created) r.location = "/v1/jobs/" + std::to_string(submitted.job.id);
   return r;
 }
 
 Response list_jobs(service::App& app, const Request& request) {
   check_query_params(request, job_list_query());
-  std::optional<storage::JobStatus> status;
+  std::optional<service::JobStatus> status;
   if (const auto name = param_string(request, status_param())) {
     status = storage::parse_job_status(*name);
   }
   const std::int64_t limit = param_int(request, job_limit_param());
   const std::int64_t offset = param_int(request, job_offset_param());
+  const service::JobPage page = service::list_jobs(app, status, limit, offset);
   nlohmann::json jobs = nlohmann::json::array();
-  for (const auto& job : app.store.jobs().list(status, limit, offset)) {
-    std::optional<storage::ResultRecord> result;
-    if (job.status == storage::JobStatus::kDone) result = app.store.results().for_job(job.id);
-    jobs.push_back(job_to_json(job, result));
-  }
-  const auto counts = app.store.jobs().count_by_status();
-  std::int64_t total = 0;
-  for (const auto& [s, n] : counts) {
-    if (!status || s == *status) total += n;
-  }
-  return json_response(200,
-                       {{"jobs", jobs}, {"total", total}, {"limit", limit}, {"offset", offset}});
+  for (const auto& view : page.jobs) jobs.push_back(job_to_json(view.job, view.result));
+  return json_response(
+      200, {{"jobs", jobs}, {"total", page.total}, {"limit", limit}, {"offset", offset}});
 }
 
 Response get_job(service::App& app, const Request& request) {
-  const auto job = existing_job(app, request);
-  std::optional<storage::ResultRecord> result;
-  if (job.status == storage::JobStatus::kDone) result = app.store.results().for_job(job.id);
-  return json_response(200, job_to_json(job, result));
+  const auto view = existing_job(app, request);
+  return json_response(200, job_to_json(view.job, view.result));
 }
 
 Response get_series(service::App& app, const Request& request) {
-  const auto job = existing_job(app, request);
-  const auto series = app.store.jobs().series(job.id);
+  const auto job = existing_job(app, request).job;
+  const auto series = service::job_series(app, job.id);
   if (wants_csv(request.accept)) {
     Response r;
     r.content_type = "text/csv";
@@ -112,27 +100,16 @@ Response get_series(service::App& app, const Request& request) {
 }
 
 Response get_snapshot(service::App& app, const Request& request) {
-  const auto job = existing_job(app, request);
-  nlohmann::json out = snapshot_to_json(app.store.snapshots().latest(job.id));
+  const auto job = existing_job(app, request).job;
+  nlohmann::json out = snapshot_to_json(service::job_snapshot(app, job.id));
   out["job_id"] = job.id;
   out["status"] = std::string(storage::to_string(job.status));
   return json_response(200, out);
 }
 
 Response delete_job(service::App& app, const Request& request) {
-  const std::int64_t id = path_id(request);
-  switch (app.store.jobs().request_cancel(id)) {
-    case storage::JobQueue::CancelOutcome::kNotFound:
-      throw ApiError(404, "not_found", "no job " + std::to_string(id), "id");
-    case storage::JobQueue::CancelOutcome::kAlreadyFinished:
-      throw ApiError(409, "conflict", "job " + std::to_string(id) + " has already finished", "id");
-    case storage::JobQueue::CancelOutcome::kRequested:
-      if (app.hooks.cancel_running) app.hooks.cancel_running(id);
-      return json_response(202, job_to_json(*app.store.jobs().get(id), std::nullopt));
-    case storage::JobQueue::CancelOutcome::kCancelled:
-      break;
-  }
-  return json_response(200, job_to_json(*app.store.jobs().get(id), std::nullopt));
+  const service::Cancelled c = service::cancel_job(app, path_id(request));
+  return json_response(c.stopping ? 202 : 200, job_to_json(c.job, std::nullopt));
 }
 
 // --- request body schemas, from the fields above and the spec's field table -----------------

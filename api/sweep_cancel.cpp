@@ -2,42 +2,24 @@
 
 #include <string>
 
-#include "api/error.hpp"
 #include "api/json_response.hpp"
 #include "api/json_schema.hpp"
 #include "api/query.hpp"
+#include "service/sweeps.hpp"
 
 namespace repose::api {
 namespace {
 
 Response delete_sweep(service::App& app, const Request& request) {
   const std::int64_t id = path_id(request);
-  const auto sweep = app.store.sweeps().get(id);
-  if (!sweep) throw ApiError(404, "not_found", "no sweep " + std::to_string(id), "id");
-  std::int64_t cancelled = 0, stopping = 0, finished = 0;
-  for (const std::int64_t job : sweep->job_ids) {
-    switch (app.store.jobs().request_cancel(job)) {
-      case storage::JobQueue::CancelOutcome::kCancelled:
-        ++cancelled;
-        break;
-      case storage::JobQueue::CancelOutcome::kRequested:
-        ++stopping;
-        if (app.hooks.cancel_running) app.hooks.cancel_running(job);
-        break;
-      case storage::JobQueue::CancelOutcome::kAlreadyFinished:
-      case storage::JobQueue::CancelOutcome::kNotFound:
-        ++finished;
-        break;
-    }
-  }
+  const service::SweepCancelled c = service::cancel_sweep(app, id);
   nlohmann::json counts = nlohmann::json::object();
-  for (const auto& [s, n] : app.store.sweeps().count_jobs_by_status(id))
-    counts[std::string(storage::to_string(s))] = n;
-  return json_response(stopping > 0 ? 202 : 200, {{"id", id},
-                                                  {"cancelled", cancelled},
-                                                  {"stopping", stopping},
-                                                  {"finished", finished},
-                                                  {"counts", counts}});
+  for (const auto& [s, n] : c.counts) counts[std::string(storage::to_string(s))] = n;
+  return json_response(c.stopping > 0 ? 202 : 200, {{"id", id},
+                                                    {"cancelled", c.cancelled},
+                                                    {"stopping", c.stopping},
+                                                    {"finished", c.finished},
+                                                    {"counts", counts}});
 }
 
 nlohmann::json cancelled_schema() {
@@ -68,7 +50,7 @@ void add_sweep_cancel_route(Router& router, service::App& app) {
                {200, 202, 404},
                {json_content(cancelled_schema())}},
               true,
-              true});  // one write per job: up to kMaxSweepJobs of them
+              true});  // one write per job: up to service::kMaxSweepJobs of them
 }
 
 }  // namespace repose::api

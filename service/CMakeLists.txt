@@ -1,9 +1,13 @@
-# repose_service: the use cases between the HTTP API and the libraries: the models that answer
+# repose_service: the application layer, the use cases between the adapters (the HTTP API, the
+# CLI) and the libraries: the jobs and sweeps (jobs.hpp, sweeps.hpp), the models that answer
 # predictions, publishing a model version, the refit loop, and the closed loop's engine-backed
 # tracing. No HTTP here; the API and the CLI call it, never the reverse.
 add_library(repose_service STATIC
   log.cpp
+  jobs.cpp
   model_registry.cpp
+  sweep_order.cpp
+  sweeps.cpp
   refit/publish.cpp
   refit/refit_loop.cpp
   thread_priority.cpp

@@ -1,6 +1,5 @@
 // Job and sweep routes without sockets: what a dashboard or an integrator polls.
 #include "api/job_routes.hpp"
-#include "api/sweep_order.hpp"
 #include "api/sweep_routes.hpp"
 
 #include <gtest/gtest.h>
@@ -120,17 +119,6 @@ TEST_F(JobRoutes, AJobAsksForAWarmStartWithABoolean) {
   finish_next(40.0, 1.0);
   const json done = json::parse(call("GET", "/v1/jobs/1").body);
   EXPECT_TRUE(done["result"]["warm_start_job_id"].is_null());
-}
-
-TEST(BranchOrder, ChainsEachPointToTheNearestNotYetTaken) {
-  // On a line in mu_s: from the first point, always the nearest remaining one.
-  const std::vector<engine::FlowPoint> line = {
-      {0.5, 0.1, 20}, {0.1, 0.1, 20}, {0.6, 0.1, 20}, {0.9, 0.1, 20}, {0.45, 0.1, 20}};
-  EXPECT_EQ(branch_order(line), (std::vector<std::size_t>{0, 4, 2, 3, 1}));
-  // Speed counts in units of 25 rpm: 5 rpm away (0.2) is nearer than 0.3 in mu_r.
-  const std::vector<engine::FlowPoint> mixed = {{0.5, 0.5, 20}, {0.5, 0.8, 20}, {0.5, 0.5, 25}};
-  EXPECT_EQ(branch_order(mixed), (std::vector<std::size_t>{0, 2, 1}));
-  EXPECT_TRUE(branch_order({}).empty());
 }
 
 TEST_F(JobRoutes, AWarmSweepQueuesItsPointsAsAChain) {

@@ -1,2 +1,3 @@
 target_sources(service_unit_tests PRIVATE refit_loop_test.cpp)
 target_sources(slow_tests PRIVATE trace_test.cpp)
+target_sources(service_unit_tests PRIVATE jobs_test.cpp sweeps_test.cpp)

@@ -9,10 +9,10 @@
 
 #include "engine/drum/flow_state.hpp"
 
-namespace repose::api {
+namespace repose::service {
 
 // A permutation of the points' indices: the first point, then each time the nearest point not
 // yet taken (ties: the lower index). Quadratic in the number of points.
 std::vector<std::size_t> branch_order(std::span<const engine::FlowPoint> points);
 
-}  // namespace repose::api
+}  // namespace repose::service

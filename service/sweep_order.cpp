@@ -1,8 +1,8 @@
-#include "api/sweep_order.hpp"
+#include "service/sweep_order.hpp"
 
 #include <limits>
 
-namespace repose::api {
+namespace repose::service {
 
 std::vector<std::size_t> branch_order(std::span<const engine::FlowPoint> points) {
   std::vector<std::size_t> order;
@@ -29,4 +29,4 @@ std::vector<std::size_t> branch_order(std::span<const engine::FlowPoint> points)
   return order;
 }
 
-}  // namespace repose::api
+}  // namespace repose::service
