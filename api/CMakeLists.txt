@@ -36,6 +36,7 @@ add_library(repose_api STATIC
   presets.cpp
   preset_routes.cpp
   query.cpp
+  json_body.cpp
   param_doc.cpp
   result_identity.cpp
   result_routes.cpp

@@ -3,6 +3,7 @@
 #include "api/presets.hpp"
 #include "model/diagnosis.hpp"
 #include "model/reference_models.hpp"
+#include "quantities/input_ranges.hpp"
 
 namespace repose::api {
 
@@ -56,12 +57,11 @@ const ParamDoc& diagnosis_preset_param() {
   return p;
 }
 const ParamDoc& alpha_param() {
-  static const ParamDoc p{.name = "alpha",
-                          .type = ParamType::kNumber,
-                          .description = "family-wise false-discovery probability",
-                          .min = 1e-9,
-                          .max = 0.5,
-                          .fallback = model::DiagnosisOptions{}.alpha};
+  static const ParamDoc p = [] {
+    ParamDoc d = quantity_param(quantities::kAlpha, false);
+    d.fallback = model::DiagnosisOptions{}.alpha;
+    return d;
+  }();
   return p;
 }
 const ParamDoc& exclude_outliers_param() {

@@ -124,15 +124,13 @@ const std::vector<ParamDoc>& predict_rpm_query() {
 }
 
 const ParamDoc& prior_field() {
-  static const model::CalibrateOptions defaults;
-  static const ParamDoc p{.name = "prior_mu_s",
-                          .type = ParamType::kNumber,
-                          .description =
-                              "the sliding friction to choose on the locus, inside the searched "
-                              "mu_s range (as `repose calibrate --prior-mu-s`)",
-                          .min = defaults.mu_s_range.lo,
-                          .max = defaults.mu_s_range.hi,
-                          .fallback = defaults.prior_mu_s};
+  static const ParamDoc p = [] {
+    ParamDoc d = quantity_param(quantities::kPriorMuS, false,
+                                "the sliding friction to choose on the locus, inside the searched "
+                                "mu_s range (as `repose calibrate --prior-mu-s`)");
+    d.fallback = model::CalibrateOptions{}.prior_mu_s;
+    return d;
+  }();
   return p;
 }
 const ParamDoc& sd_field() {
@@ -145,37 +143,16 @@ const ParamDoc& sd_field() {
   return p;
 }
 
-Answering answering(service::App& app, std::optional<std::string> preset,
-                    std::optional<std::int64_t> version) {
-  const std::string fallback = preset_param().fallback.get<std::string>();
-  if (!version) {
-    const std::string p = preset.value_or(fallback);
-    return {app.models.get(p), p};
-  }
-  auto active = app.models.version(*version, app.store);
-  if (!active) {
-    throw ApiError(404, "not_found",
-                   "no model version " + std::to_string(*version) + " (see /v1/model/versions)",
-                   "model_version");
-  }
-  if (*version == 0) return {active, preset.value_or(fallback)};
-  if (preset && *preset != active->preset) {
-    throw ApiError(422, "out_of_range",
-                   "model_version " + std::to_string(*version) + " is a fit of preset " +
-                       active->preset + ", not " + *preset,
-                   "model_version");
-  }
-  return {active, active->preset};
+service::Answering query_model(service::App& app, const Request& request) {
+  return service::answering_model(app, param_string(request, preset_param()),
+                                  param_optional_int(request, version_param()),
+                                  preset_param().fallback.get<std::string>());
 }
 
-Answering query_model(service::App& app, const Request& request) {
-  return answering(app, param_string(request, preset_param()),
-                   param_optional_int(request, version_param()));
-}
-
-Answering body_model(service::App& app, const nlohmann::json& body) {
-  return answering(app, json_optional_string(body, preset_param()),
-                   json_optional_int(body, version_param()));
+service::Answering body_model(service::App& app, const nlohmann::json& body) {
+  return service::answering_model(app, json_optional_string(body, preset_param()),
+                                  json_optional_int(body, version_param()),
+                                  preset_param().fallback.get<std::string>());
 }
 
 model::Observation query_point(double mu_s, double mu_r, double rpm, double diameter_m) {

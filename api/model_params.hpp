@@ -15,6 +15,7 @@
 #include "api/http_types.hpp"
 #include "api/param_doc.hpp"
 #include "service/app.hpp"
+#include "service/predict.hpp"
 #include "model/observation.hpp"
 
 namespace repose::api {
@@ -42,16 +43,10 @@ const std::vector<ParamDoc>& predict_rpm_query();
 const ParamDoc& prior_field();
 const ParamDoc& sd_field();
 
-// The model a request is answered with: a pinned version (model_version, 0 = the paper model),
-// else the preset's current one. A pinned fit belongs to one preset; naming another is a 422.
-struct Answering {
-  std::shared_ptr<const service::ActiveModel> active;
-  std::string preset;
-};
-Answering answering(service::App& app, std::optional<std::string> preset,
-                    std::optional<std::int64_t> version);
-Answering query_model(service::App& app, const Request& request);
-Answering body_model(service::App& app, const nlohmann::json& body);
+// The model a request is answered with (service::answering_model), from the preset and
+// model_version of the query or the body.
+service::Answering query_model(service::App& app, const Request& request);
+service::Answering body_model(service::App& app, const nlohmann::json& body);
 
 model::Observation query_point(double mu_s, double mu_r, double rpm, double diameter_m);
 // The covariates the model's extra terms read (e.g. humidity_pct), beyond the built-in variables:

@@ -11,6 +11,8 @@
 #include "api/model_routes.hpp"
 #include "api/prediction_text.hpp"
 #include "api/query.hpp"
+#include "api/service_error.hpp"
+#include "service/predict.hpp"
 #include "model/invert.hpp"
 #include "model/predict.hpp"
 
@@ -28,10 +30,7 @@ Response get_predict(service::App& app, const Request& request) {
       param_optional_double(request, diameter_param()).value_or(preset_diameter(preset));
   auto q = query_point(mu_s, mu_r, rpm, d);
   read_query_covariates(request, covariates, &q);
-  model::Prediction p = model::predict(active->model, q);
-  if (const std::string why = model::physical_check(&p, q.froude); !why.empty()) {
-    throw ApiError(422, "not_physical", why, "rpm");
-  }
+  const model::Prediction p = service::predict_point(active->model, q, "rpm");
   Response r;
   r.body = prediction_body(p, q, active->version, preset);
   return r;
@@ -105,15 +104,16 @@ Response post_predict(service::App& app, const Request& request) {
     if (i) predictions.push_back(',');
     BatchPoint& b = points[i];
     if (!b.error) {
-      model::Prediction p = model::predict(active->model, b.query);
-      if (const std::string why = model::physical_check(&p, b.query.froude); !why.empty()) {
-        const std::string field = "points[" + std::to_string(i) + "].rpm";
-        b.error = ApiError(422, "not_physical", field + ": " + why, field);
-      } else {
+      const std::string field = "points[" + std::to_string(i) + "].rpm";
+      try {
+        const model::Prediction p =
+            service::predict_point(active->model, b.query, field, field + ": ");
         predictions.push_back('{');
         append_prediction_keys(&predictions, p, b.query);
         predictions.push_back('}');
         continue;
+      } catch (const service::Error& e) {
+        b.error = api_error(e);
       }
     }
     ++failed;

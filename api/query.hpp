@@ -12,6 +12,7 @@
 #include <string>
 
 #include "api/http_types.hpp"
+#include "api/json_body.hpp"  // parse_json_object: the body whose fields the getters read
 #include "api/param_doc.hpp"
 
 namespace repose::api {
@@ -37,12 +38,6 @@ bool param_bool(const Request& request, const ParamDoc& p);  // missing: p.fallb
 void check_query_params(const Request& request, const std::vector<ParamDoc>& params,
                         const std::vector<std::string>& extra = {});
 
-// Nesting depth allowed in any JSON body (objects and arrays); the deepest valid spec needs 3.
-inline constexpr int kMaxJsonDepth = 32;
-
-// Parses the body as a JSON object: 400 on malformed JSON, a non-object, or nesting deeper than
-// kMaxJsonDepth (checked on the raw text before parsing, so no deep tree is ever built).
-nlohmann::json parse_json_object(const std::string& body);
 // Rejects (400) any key of `object` not in `allowed`; `where` prefixes the field name.
 void check_keys(const nlohmann::json& object, const std::set<std::string>& allowed,
                 const std::string& where = {});

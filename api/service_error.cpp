@@ -13,6 +13,8 @@ ApiError api_error(const service::Error& e) {
       return ApiError(422, "out_of_range", e.message(), e.field());
     case ErrorKind::kTooCostly:
       return ApiError(422, "too_costly", e.message(), e.field());
+    case ErrorKind::kNotPhysical:
+      return ApiError(422, "not_physical", e.message(), e.field());
     case ErrorKind::kMissingPreset:
       return missing_preset(e.field());
     case ErrorKind::kNotFound:

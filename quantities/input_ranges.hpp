@@ -1,8 +1,8 @@
 // The allowed range of every physical quantity a caller may give Repose: one entry per quantity,
-// read by the job spec's field table (engine/drum/spec_fields.cpp), the prediction, calibration
-// and sweep routes (api/), the results import and measured datasets, the command line
-// (server/cli/) and, through those, the OpenAPI document, so each quantity has one range
-// everywhere. Also the one wording of a range error. Units are in the names: SI inside, with rpm
+// read by the job spec's field table (engine/drum/spec_fields.cpp), the prediction, calibration,
+// sweep and diagnosis routes (api/), the results import and measured datasets, the command line
+// (server/cli/: predict, calibrate, design, diagnose) and, through those, the OpenAPI document,
+// so each quantity has one range everywhere. Also the one wording of a range error. Units are in the names: SI inside, with rpm
 // and degrees as the units people give (the API edge's). Plain constexpr data and pure functions;
 // thread-safe. No HTTP or engine code, so anything may include it.
 #pragma once
@@ -47,6 +47,15 @@ inline constexpr InputRange kAorDeg{"aor_deg", 0.0,  90.0,
 // would weigh 1e4 times one known to 1 deg and swamp a fit.
 inline constexpr InputRange kAorSdDeg{"aor_sd_deg", 0.01,  45.0,
                                       false,        false, "standard deviation of an AoR, deg"};
+
+// The sliding friction a calibration reads mu_r at on its locus (prior_mu_s, --prior-mu-s):
+// inside the mu_s range the calibration searches (model::CalibrateOptions, the paper's range).
+inline constexpr InputRange kPriorMuS{"prior_mu_s", 0.05, 1.0, false, false,
+                                      "sliding friction chosen on the calibration locus"};
+// A diagnosis's family-wise false-discovery probability (alpha, --alpha), Bonferroni over every
+// test of every step.
+inline constexpr InputRange kAlpha{"alpha", 1e-9, 0.5, false, false,
+                                   "family-wise false-discovery probability"};
 
 // The interval as text for bounds that are not a quantity's (an integer parameter's, say).
 std::string range_text(double lo, double hi, bool lo_open = false, bool hi_open = false);

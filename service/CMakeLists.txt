@@ -6,6 +6,7 @@ add_library(repose_service STATIC
   log.cpp
   jobs.cpp
   model_registry.cpp
+  predict.cpp
   sweep_order.cpp
   sweeps.cpp
   refit/publish.cpp

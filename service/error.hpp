@@ -12,6 +12,7 @@ enum class ErrorKind {
   kMalformed,      // the input is not of the form asked for (a missing field, a wrong type)
   kOutOfRange,     // a value outside its documented range, or an unknown choice
   kTooCostly,      // a job whose worst-case cost exceeds the server's limit
+  kNotPhysical,    // a point where the model's answer is not physical (e.g. AoR outside 0..90)
   kMissingPreset,  // no preset named where one is required
   kNotFound,       // no such job, sweep, result, dataset or model version
   kConflict,       // the request contradicts the state (e.g. cancel a finished job)

@@ -94,10 +94,9 @@ void add_calibrate_command(CLI::App& app) {
       "Invert the model: (mu_s, mu_r) consistent with measured AoR (CSV: rpm or froude, aor_deg, "
       "aor_sd_deg), or the rpm for a target AoR (--target-aor-deg)");
   cmd->add_option("measured", a->file, "measurements CSV");
-  const model::Range box = model::CalibrateOptions{}.mu_s_range;  // as POST /v1/calibrate
   cmd->add_option("--prior-mu-s", a->prior_mu_s,
                   "mu_s to read mu_r at, inside the searched mu_s range (default 0.8)")
-      ->check(CLI::Range(box.lo, box.hi));
+      ->check(in_range(quantities::kPriorMuS));
   cmd->add_option("--model", a->model, "paper (default), paper-table4, or a model JSON file");
   cmd->add_option("--target-aor-deg", a->target_aor_deg, "target AoR in deg: solve for the rpm")
       ->check(in_range(quantities::kAorDeg));

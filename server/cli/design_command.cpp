@@ -12,6 +12,7 @@
 #include "model/reference_models.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/model_source.hpp"
+#include "server/cli/range_check.hpp"
 
 namespace repose::cli {
 namespace {
@@ -83,16 +84,17 @@ void add_design_command(CLI::App& app) {
       ->check(CLI::Range(1, 1000000));
   cmd->add_option("--noise-sd-deg", a->noise_sd_deg, "adaptive: expected sd of a new result")
       ->check(CLI::Range(1e-6, 90.0));
-  cmd->add_option("--rpm-min", a->box.rpm_lo, "box: lowest rpm (default 5)")
-      ->check(CLI::Range(1e-6, 200.0));
+  // The box's ranges are those of POST /v1/sweeps's box (quantities/input_ranges.hpp).
+  using namespace quantities;
+  cmd->add_option("--rpm-min", a->box.rpm_lo, "box: lowest rpm (default 5)")->check(in_range(kRpm));
   cmd->add_option("--rpm-max", a->box.rpm_hi, "box: highest rpm (default 30)")
-      ->check(CLI::Range(1e-6, 200.0));
-  cmd->add_option("--mu-s-min", a->box.mu_s_lo, "box (default 0.05)")->check(CLI::Range(0.0, 10.0));
-  cmd->add_option("--mu-s-max", a->box.mu_s_hi, "box (default 1)")->check(CLI::Range(0.0, 10.0));
-  cmd->add_option("--mu-r-min", a->box.mu_r_lo, "box (default 0.05)")->check(CLI::Range(0.0, 10.0));
-  cmd->add_option("--mu-r-max", a->box.mu_r_hi, "box (default 1)")->check(CLI::Range(0.0, 10.0));
+      ->check(in_range(kRpm));
+  cmd->add_option("--mu-s-min", a->box.mu_s_lo, "box (default 0.05)")->check(in_range(kMuS));
+  cmd->add_option("--mu-s-max", a->box.mu_s_hi, "box (default 1)")->check(in_range(kMuS));
+  cmd->add_option("--mu-r-min", a->box.mu_r_lo, "box (default 0.05)")->check(in_range(kMuR));
+  cmd->add_option("--mu-r-max", a->box.mu_r_hi, "box (default 1)")->check(in_range(kMuR));
   cmd->add_option("--diameter-m", a->box.drum_diameter_m, "drum diameter in m (default 0.14)")
-      ->check(CLI::Range(1e-9, 10.0));
+      ->check(in_range(kDrumDiameterM));
   cmd->callback([a] {
     try {
       run(*a);

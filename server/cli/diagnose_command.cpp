@@ -208,7 +208,7 @@ void add_diagnose_command(CLI::App& app) {
   cmd->add_option("--alpha", args->options.alpha,
                   "family-wise false-discovery probability (Bonferroni over every test of "
                   "every step)")
-      ->check(CLI::Range(1e-9, 0.5));
+      ->check(in_range(quantities::kAlpha));
   cmd->add_option("--min-cv-gain", args->options.min_cv_gain,
                   "relative drop of the cross-validated RMSE an effect must bring")
       ->check(CLI::Range(0.0, 0.99));
