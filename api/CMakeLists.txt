@@ -11,7 +11,6 @@ add_library(repose_api STATIC
   stored_dataset.cpp
   measurements_csv.cpp
   results_csv.cpp
-  results_dataset.cpp
   run_result_json.cpp
   spec_json.cpp
   # HTTP API handlers (service):

@@ -65,7 +65,7 @@ std::vector<model::Observation> listed_measurements(const nlohmann::json& list, 
 // the first one a row lacks).
 std::vector<model::Observation> dataset_measurements(service::App& app, const std::string& name,
                                                      const std::vector<std::string>& covariates) {
-  const StoredDataset l = load_dataset(app.store.datasets(), name);
+  const StoredDataset l = load_dataset(app, name);
   if (l.set.size() > kMaxBatchPoints) {
     throw ApiError(422, "out_of_range",
                    "dataset " + name + " has " + std::to_string(l.set.size()) +

@@ -17,7 +17,7 @@ const ParamDoc& dataset_param() {
                           .description = "a stored dataset's name (this or results is required)"};
   return p;
 }
-// A preset's stored simulation results as the data (api/results_dataset.hpp).
+// A preset's stored simulation results as the data (service/results_dataset.hpp).
 const ParamDoc& results_param() {
   static const ParamDoc p = [] {
     ParamDoc d = preset_param_doc(

@@ -13,7 +13,7 @@
 #include "api/json_schema.hpp"
 #include "api/measurement_routes.hpp"
 #include "api/query.hpp"
-#include "api/results_dataset.hpp"
+#include "service/results_dataset.hpp"
 #include "api/stored_dataset.hpp"
 #include "engine/drum/spec.hpp"
 #include "model/assessment.hpp"
@@ -44,13 +44,13 @@ DiagnosisData diagnosis_data(service::App& app, const std::optional<std::string>
                    dataset ? "results" : "dataset");
   DiagnosisData d;
   if (dataset) {
-    StoredDataset l = load_dataset(app.store.datasets(), *dataset);
+    StoredDataset l = load_dataset(app, *dataset);
     d.set = std::move(l.set);
     d.name = l.record.name;
     d.dataset_id = l.record.id;
     return d;
   }
-  ResultsDataset r = results_dataset(app.store, *results);
+  service::ResultsDataset r = service::results_dataset(app.store, *results);
   d.set = std::move(r.set);
   d.name = d.set.name;
   d.results = results;

@@ -57,7 +57,7 @@ json parse_json_body(const std::string& body) {
   }
 }
 
-Response post_measurements(storage::MeasurementDatasets& store, const Request& req) {
+Response post_measurements(service::App& app, const Request& req) {
   std::string name, format, body = req.body;
   const bool replace = param_bool(req, replace_param());
   if (is_csv(req)) {
@@ -81,37 +81,20 @@ Response post_measurements(storage::MeasurementDatasets& store, const Request& r
   json labels = json::array();
   for (const auto& [label, values] : set.labels) labels.push_back(label);
   const json columns = {{"covariates", set.covariates}, {"labels", labels}};
-  storage::DatasetRecord rec{
+  service::DatasetRecord rec{
       0, name, format, body, static_cast<std::int64_t>(set.size()), columns.dump(), ""};
-  std::optional<storage::DatasetRecord> stored;
-  int status = 201;
-  if (!replace) {
-    stored = store.insert(rec);
-    if (!stored)
-      throw ApiError(409, "conflict",
-                     "a dataset named '" + name + "' exists already (?replace=true replaces it)",
-                     "name");
-  } else {
-    const storage::DatasetChange change = store.replace(&rec);
-    if (change == storage::DatasetChange::kReferenced)
-      throw ApiError(
-          409, "conflict",
-          "dataset '" + name + "' cannot be replaced: a stored model extension was found on it",
-          "name");
-    if (change == storage::DatasetChange::kReplaced) status = 200;
-    stored = rec;
-  }
-  return json_response(status, {{"id", stored->id},
-                                {"name", stored->name},
-                                {"n", stored->n},
-                                {"covariates", set.covariates},
-                                {"labels", labels},
-                                {"created_at", stored->created_at}});
+  const service::StoredRecord stored = service::store_dataset(app, std::move(rec), replace);
+  return json_response(stored.replaced ? 200 : 201, {{"id", stored.record.id},
+                                                     {"name", stored.record.name},
+                                                     {"n", stored.record.n},
+                                                     {"covariates", set.covariates},
+                                                     {"labels", labels},
+                                                     {"created_at", stored.record.created_at}});
 }
 
-Response list_measurements(storage::MeasurementDatasets& store) {
+Response list_measurements(service::App& app) {
   json out = json::array();
-  for (const auto& d : store.list())
+  for (const auto& d : service::list_datasets(app))
     out.push_back({{"id", d.id},
                    {"name", d.name},
                    {"format", d.format},
@@ -123,8 +106,8 @@ Response list_measurements(storage::MeasurementDatasets& store) {
 
 // One dataset's rows as the model reads them, column by column: aor_deg, froude, rpm, mu_s, mu_r,
 // drum_diameter_m, aor_sd_deg (when given), every covariate, and the label columns.
-Response get_measurement(storage::MeasurementDatasets& store, const std::string& name) {
-  const StoredDataset l = load_dataset(store, name, "name");
+Response get_measurement(service::App& app, const std::string& name) {
+  const StoredDataset l = load_dataset(app, name, "name");
   std::vector<std::string> variables = {"aor_deg", "froude", "rpm",
                                         "mu_s",    "mu_r",   "drum_diameter_m"};
   if (l.set.sd_given) variables.push_back("aor_sd_deg");
@@ -151,15 +134,8 @@ Response get_measurement(storage::MeasurementDatasets& store, const std::string&
                              {"labels", labels}});
 }
 
-Response delete_measurement(storage::MeasurementDatasets& store, const std::string& name) {
-  const storage::DatasetChange change = store.remove(name);
-  if (change == storage::DatasetChange::kNotFound)
-    throw ApiError(404, "not_found", "no dataset named '" + name + "'", "name");
-  if (change == storage::DatasetChange::kReferenced)
-    throw ApiError(
-        409, "conflict",
-        "dataset '" + name + "' cannot be deleted: a stored model extension was found on it",
-        "name");
+Response delete_measurement(service::App& app, const std::string& name) {
+  service::delete_dataset(app, name);
   return json_response(200, {{"name", name}, {"deleted", true}});
 }
 
@@ -190,10 +166,10 @@ std::string measurements_csv_format() {
 }  // namespace
 
 void add_measurement_routes(Router& router, service::App& context) {
-  storage::MeasurementDatasets* datasets = &context.store.datasets();
+  service::App* c = &context;
   router.add({"POST",
               "/v1/measurements",
-              [datasets](const Request& r) { return post_measurements(*datasets, r); },
+              [c](const Request& r) { return post_measurements(*c, r); },
               {"Store a named measured dataset (text/csv with ?name=, or JSON {name, rows})",
                {csv_name_param(), replace_param()},
                "Nothing is stored unless every row is valid; a name is used once (409) unless "
@@ -206,7 +182,7 @@ void add_measurement_routes(Router& router, service::App& context) {
               true});
   router.add({"GET",
               "/v1/measurements",
-              [datasets](const Request&) { return list_measurements(*datasets); },
+              [c](const Request&) { return list_measurements(*c); },
               {"List the stored measured datasets",
                {},
                "",
@@ -215,8 +191,8 @@ void add_measurement_routes(Router& router, service::App& context) {
               false});
   router.add({"GET",
               "/v1/measurements/{name}",
-              [datasets](const Request& r) {
-                return get_measurement(*datasets, r.path_params.at("name"));
+              [c](const Request& r) {
+                return get_measurement(*c, r.path_params.at("name"));
               },
               {"One stored dataset's rows, column by column, as the model reads them",
                {},
@@ -226,8 +202,8 @@ void add_measurement_routes(Router& router, service::App& context) {
               false});
   router.add({"DELETE",
               "/v1/measurements/{name}",
-              [datasets](const Request& r) {
-                return delete_measurement(*datasets, r.path_params.at("name"));
+              [c](const Request& r) {
+                return delete_measurement(*c, r.path_params.at("name"));
               },
               {"Delete a stored dataset",
                {},

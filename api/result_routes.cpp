@@ -15,6 +15,7 @@
 #include "engine/contact/model.hpp"
 #include "engine/drum/spec.hpp"
 #include "service/log.hpp"
+#include "service/results.hpp"
 
 namespace repose::api {
 namespace {
@@ -91,19 +92,17 @@ Response get_results(service::App& app, const Request& request) {
   const std::int64_t offset = param_int(request, result_offset_param());
   bool csv = wants_csv(request.accept);
   if (const auto format = param_string(request, format_param())) csv = *format == "csv";
-  const auto results = app.store.results().list(preset, limit, offset);
+  const service::ResultPage page = service::list_results(app, preset, limit, offset);
   Response r;
   if (csv) {
     r.content_type = "text/csv";
-    r.body = results_to_csv(results);
+    r.body = results_to_csv(page.results);
     return r;
   }
   nlohmann::json list = nlohmann::json::array();
-  for (const auto& result : results) list.push_back(result_to_json(result));
-  return json_response(200, {{"results", list},
-                             {"total", app.store.results().count(preset)},
-                             {"limit", limit},
-                             {"offset", offset}});
+  for (const auto& result : page.results) list.push_back(result_to_json(result));
+  return json_response(
+      200, {{"results", list}, {"total", page.total}, {"limit", limit}, {"offset", offset}});
 }
 
 Response import_results(service::App& app, const Request& request) {
@@ -125,12 +124,12 @@ Response import_results(service::App& app, const Request& request) {
                        std::to_string(kMaxImportRows) + " (split the file)");
   }
   const double parse_ms = ms_since(started);
-  std::vector<storage::ResultRecord> records;
-  std::vector<storage::JobQueue::Restored> restored;
+  std::vector<service::ResultRecord> records;
+  std::vector<service::RestoredRun> restored;
   nlohmann::json not_restored = nlohmann::json::array();
   for (std::size_t i = 0; i < csv.observations.size(); ++i) {
     const model::Observation& o = csv.observations[i];
-    storage::ResultRecord r;
+    service::ResultRecord r;
     r.source = "import:" + source;
     r.preset = preset;
     r.mu_s = o.mu_s;
@@ -160,27 +159,18 @@ Response import_results(service::App& app, const Request& request) {
   }
   // One transaction: every row or none.
   const auto storing = std::chrono::steady_clock::now();
-  std::vector<storage::JobQueue::Restored> all = std::move(restored);
-  const std::size_t n_restorable = all.size();
-  for (auto& r : records) all.push_back({std::nullopt, std::move(r)});
-  const auto stored = app.store.jobs().restore_done(all);
-  std::vector<std::int64_t> ids;
-  std::size_t restored_jobs = 0, already_present = 0;
-  for (std::size_t i = 0; i < stored.size(); ++i) {
-    if (stored[i]) ids.push_back(*stored[i]);
-    if (i < n_restorable) (stored[i] ? restored_jobs : already_present) += 1;
-  }
+  const service::Imported stored =
+      service::import_results(app, preset, std::move(restored), std::move(records));
   char timing[96];
   std::snprintf(timing, sizeof timing, " rows parsed in %.1f ms, stored in %.1f ms", parse_ms,
                 ms_since(storing));
-  service::log_line("import " + preset + ": " + std::to_string(ids.size()) + timing);
-  if (app.hooks.results_landed && !ids.empty()) app.hooks.results_landed(preset);
-  return json_response(200, {{"imported", ids.size()},
-                             {"ids", ids},
+  service::log_line("import " + preset + ": " + std::to_string(stored.ids.size()) + timing);
+  return json_response(200, {{"imported", stored.ids.size()},
+                             {"ids", stored.ids},
                              {"preset", preset},
                              {"source", "import:" + source},
-                             {"restored_jobs", restored_jobs},
-                             {"already_present", already_present},
+                             {"restored_jobs", stored.restored_jobs},
+                             {"already_present", stored.already_present},
                              {"not_restored", not_restored}});
 }
 

@@ -93,9 +93,8 @@ model::MeasurementSet parse_dataset(const std::string& format, const std::string
   }
 }
 
-StoredDataset load_dataset(storage::MeasurementDatasets& store, const std::string& name,
-                           const char* field) {
-  auto rec = store.get(name);
+StoredDataset load_dataset(service::App& app, const std::string& name, const char* field) {
+  auto rec = service::find_dataset(app, name);
   if (!rec) throw ApiError(404, "not_found", "no dataset named '" + name + "'", field);
   StoredDataset l{*rec, parse_dataset(rec->format, rec->body)};
   l.set.name = name;

@@ -8,7 +8,7 @@
 
 #include "api/param_doc.hpp"
 #include "model/measurements.hpp"
-#include "storage/measurement_datasets.hpp"
+#include "service/datasets.hpp"
 
 namespace repose::api {
 
@@ -22,13 +22,13 @@ const ParamDoc& default_diameter_field();
 model::MeasurementSet parse_dataset(const std::string& format, const std::string& body);
 
 struct StoredDataset {
-  storage::DatasetRecord record;
+  service::DatasetRecord record;
   model::MeasurementSet set;  // named as the record
 };
 
 // The stored dataset `name`, parsed; 404 naming `field` (what names the dataset in the request:
 // the `dataset` parameter, or a path's {name}) when there is none.
-StoredDataset load_dataset(storage::MeasurementDatasets& store, const std::string& name,
+StoredDataset load_dataset(service::App& app, const std::string& name,
                            const char* field = "dataset");
 
 }  // namespace repose::api

@@ -4,9 +4,12 @@
 # tracing. No HTTP here; the API and the CLI call it, never the reverse.
 add_library(repose_service STATIC
   log.cpp
+  datasets.cpp
   jobs.cpp
   model_registry.cpp
   predict.cpp
+  results.cpp
+  results_dataset.cpp
   sweep_order.cpp
   sweeps.cpp
   refit/publish.cpp

@@ -12,15 +12,15 @@
 #include "model/measurements.hpp"
 #include "storage/store.hpp"
 
-namespace repose::api {
+namespace repose::service {
 
 struct ResultsDataset {
   model::MeasurementSet set;
   std::vector<std::int64_t> result_ids;  // the stored results, in the set's row order
 };
 
-// Throws ApiError 422 when the preset has no stored results (the value is valid; the store has
-// nothing to diagnose).
+// Throws Error kOutOfRange when the preset has no stored results (the value is valid; the store
+// has nothing to diagnose).
 ResultsDataset results_dataset(storage::Store& store, const std::string& preset);
 
-}  // namespace repose::api
+}  // namespace repose::service

@@ -1,13 +1,13 @@
-#include "api/results_dataset.hpp"
+#include "service/results_dataset.hpp"
 
-#include "api/error.hpp"
+#include "service/error.hpp"
 
-namespace repose::api {
+namespace repose::service {
 
 ResultsDataset results_dataset(storage::Store& store, const std::string& preset) {
   const std::vector<storage::FitRow> rows = store.results().fit_rows(preset);
   if (rows.empty())
-    throw ApiError(422, "out_of_range", "no stored results of preset '" + preset + "' to diagnose");
+    throw Error(ErrorKind::kOutOfRange, "no stored results of preset '" + preset + "' to diagnose");
   bool sd_given = true;
   for (const auto& r : rows) sd_given = sd_given && r.sd_deg > 0.0;
   model::MeasurementColumns c;
@@ -29,10 +29,10 @@ ResultsDataset results_dataset(storage::Store& store, const std::string& preset)
   try {
     out.set = model::measurements_from_columns(c);
   } catch (const model::MeasurementError& e) {
-    throw ApiError(422, "out_of_range", e.what());
+    throw Error(ErrorKind::kOutOfRange, e.what());
   }
   out.set.name = "results:" + preset;
   return out;
 }
 
-}  // namespace repose::api
+}  // namespace repose::service

@@ -1,0 +1,28 @@
+#include "service/results.hpp"
+
+namespace repose::service {
+
+ResultPage list_results(App& app, const std::string& preset, std::int64_t limit,
+                        std::int64_t offset) {
+  ResultPage page;
+  page.results = app.store.results().list(preset, limit, offset);
+  page.total = app.store.results().count(preset);
+  return page;
+}
+
+Imported import_results(App& app, const std::string& preset, std::vector<RestoredRun> restorable,
+                        std::vector<ResultRecord> plain) {
+  std::vector<RestoredRun> all = std::move(restorable);
+  const std::size_t n_restorable = all.size();
+  for (auto& r : plain) all.push_back({std::nullopt, std::move(r)});
+  const auto stored = app.store.jobs().restore_done(all);
+  Imported out;
+  for (std::size_t i = 0; i < stored.size(); ++i) {
+    if (stored[i]) out.ids.push_back(*stored[i]);
+    if (i < n_restorable) (stored[i] ? out.restored_jobs : out.already_present) += 1;
+  }
+  if (app.hooks.results_landed && !out.ids.empty()) app.hooks.results_landed(preset);
+  return out;
+}
+
+}  // namespace repose::service
