@@ -3,15 +3,11 @@
 #include "api/presets.hpp"
 #include "model/diagnosis.hpp"
 #include "model/reference_models.hpp"
+#include "service/diagnose.hpp"
 #include "quantities/input_ranges.hpp"
 
 namespace repose::api {
 
-std::vector<std::string> baseline_names() {
-  std::vector<std::string> names = {"current", "refit"};
-  for (const auto& n : model::reference_model_names()) names.push_back(n);
-  return names;
-}
 const ParamDoc& dataset_param() {
   static const ParamDoc p{.name = "dataset",
                           .description = "a stored dataset's name (this or results is required)"};
@@ -37,7 +33,7 @@ const ParamDoc& baseline_param() {
                               "(the base form refit to the data), or a reference model held "
                               "fixed. Every answer also compares the data with the serving "
                               "model (serving) whatever the baseline",
-                          .values = baseline_names(),
+                          .values = service::baseline_names(),
                           .fallback = "current"};
   return p;
 }

@@ -12,7 +12,6 @@
 
 namespace repose::api {
 
-std::vector<std::string> baseline_names();  // current, refit, then the reference models
 const ParamDoc& dataset_param();
 const ParamDoc& results_param();
 const ParamDoc& baseline_param();

@@ -6,21 +6,20 @@
 
 #include "api/diagnosis_advice.hpp"
 #include "api/diagnosis_json.hpp"
-#include "api/diagnosis_limits.hpp"
 #include "api/diagnosis_params.hpp"
 #include "api/error.hpp"
 #include "api/json_response.hpp"
 #include "api/json_schema.hpp"
 #include "api/measurement_routes.hpp"
 #include "api/query.hpp"
-#include "service/results_dataset.hpp"
 #include "api/stored_dataset.hpp"
 #include "engine/drum/spec.hpp"
 #include "model/assessment.hpp"
 #include "model/diagnosis.hpp"
-#include "model/diagnosis_cost.hpp"
 #include "model/model_json.hpp"
 #include "model/reference_models.hpp"
+#include "service/diagnose.hpp"
+#include "service/diagnosis_limits.hpp"
 #include "service/refit/publish.hpp"
 
 namespace repose::api {
@@ -28,83 +27,26 @@ namespace {
 
 using nlohmann::json;
 
-// What a diagnosis reads: a stored dataset or a preset's stored results, exactly one of them.
-struct DiagnosisData {
-  model::MeasurementSet set;
-  std::string name;                        // the dataset's name, or "results:PRESET"
-  std::optional<std::string> results;      // the preset whose results these are
-  std::optional<std::int64_t> dataset_id;  // a stored dataset's id
-  std::vector<std::int64_t> result_ids;    // the stored results read
-};
+using service::DiagnosisData;
 
+// The data of a diagnosis: a stored dataset (parsed here) or a preset's stored results, exactly
+// one of them.
 DiagnosisData diagnosis_data(service::App& app, const std::optional<std::string>& dataset,
                              const std::optional<std::string>& results) {
   if (dataset.has_value() == results.has_value())
     throw ApiError(400, "bad_request", "give exactly one of dataset and results",
                    dataset ? "results" : "dataset");
+  if (!dataset) return service::results_data(app, *results);
+  StoredDataset l = load_dataset(app, *dataset);
   DiagnosisData d;
-  if (dataset) {
-    StoredDataset l = load_dataset(app, *dataset);
-    d.set = std::move(l.set);
-    d.name = l.record.name;
-    d.dataset_id = l.record.id;
-    return d;
-  }
-  service::ResultsDataset r = service::results_dataset(app.store, *results);
-  d.set = std::move(r.set);
-  d.name = d.set.name;
-  d.results = results;
-  d.result_ids = std::move(r.result_ids);
+  d.set = std::move(l.set);
+  d.name = l.record.name;
+  d.dataset_id = l.record.id;
   return d;
 }
 
-// refit, paper, paper-table4, or current (the model the preset answers predictions with now).
-model::Baseline baseline_of(const std::string& name, const service::ActiveModel& serving) {
-  if (name == "refit") return model::refit_baseline();
-  if (name == "current") {
-    model::Baseline b = model::fixed_baseline(serving.model);
-    b.name = "current";
-    return b;
-  }
-  if (auto m = model::reference_model(name)) return model::fixed_baseline(*m);
-  throw ApiError(422, "out_of_range", "baseline must be " + one_of_text(baseline_names()),
-                 "baseline");
-}
-
-// 422 too_costly naming both limits when the diagnosis would exceed either (api/diagnosis_limits).
-void check_cost(const model::DiagnosisCost& cost) {
-  if (cost.tests <= kMaxDiagnosisTests && cost.row_fits() <= kMaxDiagnosisRowFits) return;
-  throw ApiError(422, "too_costly",
-                 "this diagnosis would fit " + std::to_string(cost.tests) + " candidate tests to " +
-                     std::to_string(cost.rows) + " rows, about " + std::to_string(cost.row_fits()) +
-                     " row-fits (rows x (tests + rows)) per step; this server's limits are " +
-                     std::to_string(kMaxDiagnosisTests) + " tests and " +
-                     std::to_string(kMaxDiagnosisRowFits) +
-                     " row-fits: store a dataset with fewer covariate columns or rows",
-                 "dataset");
-}
-
-// Turns the model library's refusals into the API's: bad data 422, a stop 503 cancelled.
-template <typename Work>
-auto guarded(Work work) {
-  try {
-    return work();
-  } catch (const model::MeasurementError& e) {
-    throw ApiError(422, "out_of_range", e.what(), "dataset");
-  } catch (const model::DiagnosisStopped&) {
-    throw ApiError(503, "cancelled",
-                   "the diagnosis was stopped before it finished: its client went away or the "
-                   "server is stopping; nothing was stored, retry");
-  }
-}
-
-// One diagnosis as asked, with the comparison with the serving model.
-struct Diagnosed {
-  DiagnosisData data;
-  std::shared_ptr<const service::ActiveModel> serving;  // the preset's answering model, once
-  model::DiagnosisOptions options;
-  model::DiagnosisReport report;
-  model::Assessment assessment;
+// One diagnosis as asked, with what the advice needs to know of it.
+struct Diagnosed : service::Diagnosis {
   DiagnosisSubject subject;
 };
 
@@ -113,24 +55,16 @@ bool one_material(const model::MeasurementSet& set) {
          model::distinct_count(set.values("mu_r")) == 1;
 }
 
-// Reads the data, refuses a diagnosis that is too costly before any fit, and runs it; it stops
-// when req.stop is requested.
+// Runs the use case (service::diagnose) on the data asked for; it stops when req.stop is
+// requested.
 Diagnosed diagnose(service::App& app, const std::optional<std::string>& dataset,
                    const std::optional<std::string>& results, const std::string& preset,
                    const std::string& baseline_name, model::DiagnosisOptions opt,
                    const Request& req) {
-  Diagnosed d;
-  d.serving = app.models.get(preset);
-  const model::Baseline baseline = baseline_of(baseline_name, *d.serving);
-  d.data = diagnosis_data(app, dataset, results);
   opt.stop = req.stop;
-  d.options = opt;
-  d.report = guarded([&] {
-    check_cost(model::diagnosis_cost(d.data.set, baseline, opt));
-    return model::diagnose(d.data.set, baseline, opt);
-  });
-  // A serving model the data cannot be compared with leaves assessment.unavailable set.
-  d.assessment = guarded([&] { return model::assess(d.data.set, d.serving->model, opt); });
+  Diagnosed d{service::diagnose(app, preset, baseline_name, opt,
+                                [&] { return diagnosis_data(app, dataset, results); }),
+              {}};
   d.subject = {
       dataset, results, preset, d.serving->version, baseline_name, one_material(d.data.set)};
   return d;
@@ -276,8 +210,8 @@ Response post_extend(service::App& app, const Request& req) {
 std::string diagnosis_cost_text() {
   return "Refused with 422 too_costly (field dataset) before any fit when the dataset would need "
          "more than " +
-         std::to_string(kMaxDiagnosisTests) + " candidate tests or " +
-         std::to_string(kMaxDiagnosisRowFits) +
+         std::to_string(service::kMaxDiagnosisTests) + " candidate tests or " +
+         std::to_string(service::kMaxDiagnosisRowFits) +
          " row-fits (rows x (tests + rows)). Stops when its client closes the connection; "
          "answers 503 cancelled when the server stops first.";
 }

@@ -5,7 +5,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "api/diagnosis_limits.hpp"
+#include "service/diagnosis_limits.hpp"
 #include "api/job_routes.hpp"
 #include "api/model_routes.hpp"
 #include "api/openapi_schemas.hpp"
@@ -162,8 +162,8 @@ std::string limits_text() {
          std::to_string(kMaxJsonDepth) + " levels (400), at most " +
          std::to_string(kMaxBatchPoints) + " points per batch prediction or calibration, " +
          std::to_string(kMaxSweepJobs) + " jobs per sweep, " + std::to_string(kMaxPageSize) +
-         " jobs per page, and a diagnosis of at most " + std::to_string(kMaxDiagnosisTests) +
-         " candidate tests and " + std::to_string(kMaxDiagnosisRowFits) +
+         " jobs per page, and a diagnosis of at most " + std::to_string(service::kMaxDiagnosisTests) +
+         " candidate tests and " + std::to_string(service::kMaxDiagnosisRowFits) +
          " row-fits (rows x (tests + rows); 422 too_costly beyond). Paths, query parameters and "
          "CSV bodies must be valid UTF-8.";
 }
@@ -181,8 +181,8 @@ json info_of(const std::string& version) {
             {"max_batch_points", kMaxBatchPoints},
             {"max_sweep_jobs", kMaxSweepJobs},
             {"max_page_size", kMaxPageSize},
-            {"max_diagnosis_tests", kMaxDiagnosisTests},
-            {"max_diagnosis_row_fits", kMaxDiagnosisRowFits}}}};
+            {"max_diagnosis_tests", service::kMaxDiagnosisTests},
+            {"max_diagnosis_row_fits", service::kMaxDiagnosisRowFits}}}};
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 add_library(repose_service STATIC
   log.cpp
   datasets.cpp
+  diagnose.cpp
   jobs.cpp
   model_registry.cpp
   predict.cpp

@@ -16,6 +16,7 @@ enum class ErrorKind {
   kMissingPreset,  // no preset named where one is required
   kNotFound,       // no such job, sweep, result, dataset or model version
   kConflict,       // the request contradicts the state (e.g. cancel a finished job)
+  kCancelled,      // stopped before it finished (its client went away, the server is stopping)
 };
 
 class Error : public std::runtime_error {

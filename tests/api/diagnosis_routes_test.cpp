@@ -16,7 +16,7 @@
 #include <stop_token>
 #include <tuple>
 
-#include "api/diagnosis_limits.hpp"
+#include "service/diagnosis_limits.hpp"
 #include "api/diagnosis_routes.hpp"
 #include "api/model_routes.hpp"
 #include "model/observation.hpp"
@@ -286,8 +286,8 @@ TEST_F(DiagnosisRoutes, AWideDiagnosisIsRefusedBeforeAnyFitNamingTheLimit) {
   EXPECT_EQ(err.at("field"), "dataset");
   const std::string message = err.at("message");
   EXPECT_NE(message.find("11099 candidate tests to 40 rows"), std::string::npos) << message;
-  EXPECT_NE(message.find(std::to_string(kMaxDiagnosisTests) + " tests"), std::string::npos);
-  EXPECT_NE(message.find(std::to_string(kMaxDiagnosisRowFits) + " row-fits"), std::string::npos);
+  EXPECT_NE(message.find(std::to_string(service::kMaxDiagnosisTests) + " tests"), std::string::npos);
+  EXPECT_NE(message.find(std::to_string(service::kMaxDiagnosisRowFits) + " row-fits"), std::string::npos);
 
   const Response e = call("POST", "/v1/model/extend", R"({"dataset":"wide","baseline":"refit"})");
   EXPECT_EQ(e.status, 422) << e.body;

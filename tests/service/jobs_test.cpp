@@ -7,21 +7,10 @@
 #include "engine/drum/time_step.hpp"
 #include "service/error.hpp"
 #include "tests/api/service_fixture.hpp"
+#include "tests/service/refusal.hpp"
 
 namespace repose::service {
 namespace {
-
-// The kind of the Error `f` throws (fails the test when it throws none).
-template <class F>
-Error refusal(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no service::Error";
-  return Error(ErrorKind::kMalformed, "none");
-}
 
 class Jobs : public api::ServiceFixture {
  protected:

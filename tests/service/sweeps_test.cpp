@@ -7,19 +7,10 @@
 #include "service/error.hpp"
 #include "service/sweep_order.hpp"
 #include "tests/api/service_fixture.hpp"
+#include "tests/service/refusal.hpp"
 
 namespace repose::service {
 namespace {
-
-ErrorKind kind_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.kind();
-  }
-  ADD_FAILURE() << "no service::Error";
-  return ErrorKind::kMalformed;
-}
 
 TEST(BranchOrder, ChainsEachPointToTheNearestNotYetTaken) {
   // On a line in mu_s: from the first point, always the nearest remaining one.
