@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "storage/records.hpp"
+#include "service/jobs.hpp"  // the job and result records
 
 namespace repose::api {
 

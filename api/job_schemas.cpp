@@ -3,7 +3,7 @@
 #include "api/json_schema.hpp"
 #include "api/openapi_schemas.hpp"
 #include "engine/drum/spec.hpp"
-#include "storage/records.hpp"
+#include "service/jobs.hpp"  // the job and result records
 
 namespace repose::api {
 namespace {

@@ -10,8 +10,8 @@
 #include <string>
 #include <tuple>
 
+#include "service/app.hpp"  // the store whose job counts it renders
 #include "service/executor_status.hpp"
-#include "storage/store.hpp"
 
 namespace repose::api {
 

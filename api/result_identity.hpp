@@ -8,8 +8,7 @@
 #include <string>
 
 #include "api/results_csv.hpp"
-#include "storage/job_queue.hpp"
-#include "storage/records.hpp"
+#include "service/results.hpp"  // the result and restored-run records
 
 namespace repose::api {
 

@@ -20,9 +20,6 @@ class DataCases : public api::ServiceFixture {
   static ResultRecord result(double aor_deg) {
     ResultRecord r;
     r.preset = "tiny";
-    r.rpm = 10;
-    r.mu_s = 0.5;
-    r.mu_r = 0.1;
     r.aor_mean_deg = aor_deg;
     r.engine_version = "import:test";
     r.contact_law = "external";
