@@ -9,7 +9,7 @@
 #include "api/model_routes.hpp"
 #include "api/query.hpp"
 #include "api/stored_dataset.hpp"
-#include "model/invert.hpp"
+#include "service/calibrate.hpp"
 
 namespace repose::api {
 namespace {
@@ -61,31 +61,6 @@ std::vector<model::Observation> listed_measurements(const nlohmann::json& list, 
   return measured;
 }
 
-// The rows of a stored dataset, each in its own drum, with the model's covariates (400 naming
-// the first one a row lacks).
-std::vector<model::Observation> dataset_measurements(service::App& app, const std::string& name,
-                                                     const std::vector<std::string>& covariates) {
-  const StoredDataset l = load_dataset(app, name);
-  if (l.set.size() > kMaxBatchPoints) {
-    throw ApiError(422, "out_of_range",
-                   "dataset " + name + " has " + std::to_string(l.set.size()) +
-                       " rows; a calibration reads at most " + std::to_string(kMaxBatchPoints),
-                   "dataset");
-  }
-  std::vector<model::Observation> measured = l.set.rows;
-  for (model::Observation& o : measured) {
-    if (!l.set.sd_given) o.sd_deg = sd_field().fallback.get<double>();
-    for (const auto& c : covariates) {
-      if (!model::variable(o, c)) {
-        throw ApiError(400, "bad_request",
-                       "the model's terms read " + c + ", which dataset " + name + " lacks",
-                       "dataset");
-      }
-    }
-  }
-  return measured;
-}
-
 nlohmann::json locus_point_json(const model::LocusPoint& p) {
   return {{"mu_s", p.mu_s},
           {"mu_r", p.mu_r},
@@ -98,9 +73,9 @@ Response post_calibrate(service::App& app, const Request& request) {
   const nlohmann::json body = parse_json_object(request.body);
   check_keys(body, {preset_param().name, version_param().name, "measurements",
                     calibrate_dataset_field().name, diameter_param().name, prior_field().name});
-  const auto [active, preset] = body_model(app, body);
-  model::CalibrateOptions options;
-  options.prior_mu_s =
+  const service::Answering answering = body_model(app, body);
+  const auto& [active, preset] = answering;
+  const double prior_mu_s =
       json_optional_double(body, prior_field()).value_or(prior_field().fallback.get<double>());
   const auto dataset = json_optional_string(body, calibrate_dataset_field());
   const bool listed = body.contains("measurements");
@@ -118,12 +93,13 @@ Response post_calibrate(service::App& app, const Request& request) {
                      "their own (its drum_diameter_m column or default)",
                      diameter_param().name);
     }
-    measured = dataset_measurements(app, *dataset, covariates);
+    measured = service::dataset_measurements(load_dataset(app, *dataset).set, covariates,
+                                             sd_field().fallback.get<double>(), kMaxBatchPoints);
   } else {
     const double d = json_optional_double(body, diameter_param()).value_or(preset_diameter(preset));
     measured = listed_measurements(body.at("measurements"), d, covariates);
   }
-  const auto c = model::calibrate(active->model, measured, options);
+  const auto c = service::calibrate(answering, measured, prior_mu_s);
   nlohmann::json locus = nlohmann::json::array();
   for (const auto& p : c.locus) locus.push_back(locus_point_json(p));
   nlohmann::json out = {{"model_version", active->version},

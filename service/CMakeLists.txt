@@ -4,6 +4,7 @@
 # tracing. No HTTP here; the API and the CLI call it, never the reverse.
 add_library(repose_service STATIC
   log.cpp
+  calibrate.cpp
   datasets.cpp
   diagnose.cpp
   jobs.cpp
