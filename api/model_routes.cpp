@@ -5,6 +5,7 @@
 #include "api/json_response.hpp"
 #include "api/json_schema.hpp"
 #include "api/model_params.hpp"
+#include "service/predict.hpp"
 #include "api/query.hpp"
 #include "model/model_json.hpp"
 
@@ -61,7 +62,7 @@ Response get_model_versions(service::App& app, const Request& request) {
   const std::string preset = param_string(request, versions_preset_param()).value_or("");
   nlohmann::json versions = nlohmann::json::array();
   versions.push_back(version_facts(*app.models.reference()));
-  for (const auto& v : app.store.model_versions().list(preset)) {
+  for (const auto& v : service::model_versions(app, preset)) {
     const nlohmann::json chi2 = std::isfinite(v.chi2_dof) ? nlohmann::json(v.chi2_dof) : nullptr;
     nlohmann::json model_name = nullptr;
     if (auto stored = nlohmann::json::parse(v.model_json, nullptr, false); stored.is_object())

@@ -9,6 +9,7 @@
 #include "engine/drum/fill.hpp"
 #include "engine/drum/spec.hpp"
 #include "engine/drum/time_step.hpp"
+#include "service/results.hpp"
 
 namespace repose::api {
 namespace {
@@ -45,7 +46,7 @@ json preset_json(service::App& app, const std::string& name, const json& default
           {"mode", fixed ? "fixed" : "auto"},
           {"max_rotation_s", fixed ? spec.duration_s : spec.max_duration_s},
           {"max_particle_steps", engine::max_particle_steps(spec)},
-          {"n_results", app.store.results().count(name)},
+          {"n_results", service::count_results(app, name)},
           {"default_for", default_for}};
 }
 

@@ -26,6 +26,10 @@ Answering answering_model(App& app, const std::optional<std::string>& preset,
   return {active, active->preset};
 }
 
+std::vector<storage::ModelVersionRecord> model_versions(App& app, const std::string& preset) {
+  return app.store.model_versions().list(preset);
+}
+
 model::Prediction predict_point(const model::Model& m, const model::Observation& q,
                                 const std::string& field, const std::string& where) {
   model::Prediction p = model::predict(m, q);

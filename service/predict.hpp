@@ -7,10 +7,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "model/observation.hpp"
 #include "model/predict.hpp"
 #include "service/app.hpp"
+#include "storage/records.hpp"
 
 namespace repose::service {
 
@@ -25,6 +27,9 @@ struct Answering {
 // kOutOfRange when a pinned fit is of another preset than the one named.
 Answering answering_model(App& app, const std::optional<std::string>& preset,
                           std::optional<std::int64_t> version, const std::string& fallback);
+
+// The stored model versions of `preset` (every preset's when empty), oldest first.
+std::vector<storage::ModelVersionRecord> model_versions(App& app, const std::string& preset);
 
 // The model's prediction at q; kNotPhysical naming `field` (the message prefixed by `where`)
 // when it is not physical there (model::physical_check).

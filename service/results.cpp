@@ -6,8 +6,12 @@ ResultPage list_results(App& app, const std::string& preset, std::int64_t limit,
                         std::int64_t offset) {
   ResultPage page;
   page.results = app.store.results().list(preset, limit, offset);
-  page.total = app.store.results().count(preset);
+  page.total = count_results(app, preset);
   return page;
+}
+
+std::int64_t count_results(App& app, const std::string& preset) {
+  return app.store.results().count(preset);
 }
 
 Imported import_results(App& app, const std::string& preset, std::vector<RestoredRun> restorable,

@@ -26,6 +26,9 @@ struct ResultPage {
 ResultPage list_results(App& app, const std::string& preset, std::int64_t limit,
                         std::int64_t offset);
 
+// How many results of `preset` (of all presets when empty) are stored.
+std::int64_t count_results(App& app, const std::string& preset);
+
 // What an import stored: the new result ids, how many of the `restorable` runs came back as done
 // jobs and how many were already there (skipped).
 struct Imported {
