@@ -1,16 +1,12 @@
 # repose_api: request->response handlers, spec and CSV parsing (no sockets).
 add_library(repose_api STATIC
-  csv_table.cpp
   cross_site.cpp
-  utf8.cpp
   diagnosis_advice.cpp
   diagnosis_json.cpp
   diagnosis_params.cpp
   diagnosis_routes.cpp
   measurement_routes.cpp
   stored_dataset.cpp
-  measurements_csv.cpp
-  results_csv.cpp
   run_result_json.cpp
   spec_json.cpp
   # HTTP API handlers (service):
@@ -40,6 +36,7 @@ add_library(repose_api STATIC
   result_identity.cpp
   result_routes.cpp
   router.cpp
+  storage_errors.cpp
   system_routes.cpp
   web_assets.cpp
   ${PROJECT_BINARY_DIR}/generated/repose/web_assets_data.cpp

@@ -14,7 +14,7 @@ Response delete_sweep(service::App& app, const Request& request) {
   const std::int64_t id = path_id(request);
   const service::SweepCancelled c = service::cancel_sweep(app, id);
   nlohmann::json counts = nlohmann::json::object();
-  for (const auto& [s, n] : c.counts) counts[std::string(storage::to_string(s))] = n;
+  for (const auto& [s, n] : c.counts) counts[std::string(names::name_of(s))] = n;
   return json_response(c.stopping > 0 ? 202 : 200, {{"id", id},
                                                     {"cancelled", c.cancelled},
                                                     {"stopping", c.stopping},

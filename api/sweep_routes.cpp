@@ -153,7 +153,7 @@ Response post_sweep(service::App& app, const Request& request) {
 // A sweep's standing as GET /v1/sweeps/{id} and each item of GET /v1/sweeps answer it.
 nlohmann::json standing_json(const service::SweepStanding& s) {
   nlohmann::json counts = nlohmann::json::object();
-  for (const auto& [status, n] : s.counts) counts[std::string(storage::to_string(status))] = n;
+  for (const auto& [status, n] : s.counts) counts[std::string(names::name_of(status))] = n;
   nlohmann::json eta = nullptr;
   if (s.eta_s) eta = *s.eta_s;
   return {{"id", s.sweep.id}, {"kind", s.sweep.kind}, {"created_at", s.sweep.created_at},

@@ -1,8 +1,8 @@
 // A preset's stored simulation results as a measured dataset, so that the closed loop can
 // diagnose the model against the simulations themselves (GET /v1/diagnosis?results=PRESET,
 // POST /v1/model/extend {"results": PRESET}). Columns: rpm, mu_s, mu_r, aor_deg (the steady
-// mean), drum_diameter_m, and aor_sd_deg when every result states an sd > 0. Reads on a reading
-// connection; thread-safe as the Store is.
+// mean), drum_diameter_m, and aor_sd_deg (each result's fitting sd, model::fit_sd_deg). Reads on a
+// reading connection; thread-safe as the Store is.
 #pragma once
 
 #include <cstdint>

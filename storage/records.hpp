@@ -4,17 +4,28 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "names/enum_names.hpp"
 
 namespace repose::storage {
 
 enum class JobStatus { kQueued, kRunning, kDone, kFailed, kCancelled };
 
-std::string_view to_string(JobStatus status);
-std::optional<JobStatus> parse_job_status(std::string_view text);
-const std::vector<JobStatus>& all_job_statuses();
+// The names the jobs table, the API and the metrics write the statuses as.
+inline constexpr names::EnumName<JobStatus> kJobStatusNames[] = {
+    {JobStatus::kQueued, "queued"},
+    {JobStatus::kRunning, "running"},
+    {JobStatus::kDone, "done"},
+    {JobStatus::kFailed, "failed"},
+    {JobStatus::kCancelled, "cancelled"}};
+static_assert(names::is_dense(kJobStatusNames));
+constexpr std::span<const names::EnumName<JobStatus>> enum_names(JobStatus) {
+  return kJobStatusNames;
+}
 
 struct JobRecord {
   std::int64_t id = 0;
@@ -100,13 +111,6 @@ struct ResultRecord {
   std::optional<std::int64_t> seed;
   std::optional<bool> job_warm_start;
 };
-
-// The error a fit weights result r by [deg]: its aor_sd_deg (the error of its mean), or for rows
-// stored before that existed its series std, floored at kMinFitSdDeg so that a flat series does
-// not get infinite weight.
-inline constexpr double kMinFitSdDeg = 0.1;
-double fit_sd_deg(const ResultRecord& r);
-double fit_sd_deg(std::optional<double> aor_sd_deg, double aor_std_deg);
 
 // One fitted model; the JSON fields hold arrays/objects as text.
 struct ModelVersionRecord {
