@@ -7,12 +7,12 @@ add_library(repose_api STATIC
   diagnosis_routes.cpp
   measurement_routes.cpp
   stored_dataset.cpp
-  results_dataset.cpp
   run_result_json.cpp
   spec_json.cpp
   # HTTP API handlers (service):
   error.cpp
   error_codes.cpp
+  service_error.cpp
   etag.cpp
   http_types.cpp
   job_json.cpp
@@ -20,7 +20,7 @@ add_library(repose_api STATIC
   job_routes.cpp
   sweep_routes.cpp
   sweep_cancel.cpp
-  sweep_order.cpp
+  sweep_fields.cpp
   json_response.cpp
   metrics.cpp
   model_params.cpp
@@ -31,6 +31,7 @@ add_library(repose_api STATIC
   presets.cpp
   preset_routes.cpp
   query.cpp
+  json_body.cpp
   param_doc.cpp
   result_identity.cpp
   result_routes.cpp

@@ -3,20 +3,17 @@
 #include "api/presets.hpp"
 #include "model/diagnosis.hpp"
 #include "model/reference_models.hpp"
+#include "service/diagnose.hpp"
+#include "quantities/input_ranges.hpp"
 
 namespace repose::api {
 
-std::vector<std::string> baseline_names() {
-  std::vector<std::string> names = {"current", "refit"};
-  for (const auto& n : model::reference_model_names()) names.push_back(n);
-  return names;
-}
 const ParamDoc& dataset_param() {
   static const ParamDoc p{.name = "dataset",
                           .description = "a stored dataset's name (this or results is required)"};
   return p;
 }
-// A preset's stored simulation results as the data (api/results_dataset.hpp).
+// A preset's stored simulation results as the data (service/results_dataset.hpp).
 const ParamDoc& results_param() {
   static const ParamDoc p = [] {
     ParamDoc d = preset_param_doc(
@@ -36,7 +33,7 @@ const ParamDoc& baseline_param() {
                               "(the base form refit to the data), or a reference model held "
                               "fixed. Every answer also compares the data with the serving "
                               "model (serving) whatever the baseline",
-                          .values = baseline_names(),
+                          .values = service::baseline_names(),
                           .fallback = "current"};
   return p;
 }
@@ -56,12 +53,11 @@ const ParamDoc& diagnosis_preset_param() {
   return p;
 }
 const ParamDoc& alpha_param() {
-  static const ParamDoc p{.name = "alpha",
-                          .type = ParamType::kNumber,
-                          .description = "family-wise false-discovery probability",
-                          .min = 1e-9,
-                          .max = 0.5,
-                          .fallback = model::DiagnosisOptions{}.alpha};
+  static const ParamDoc p = [] {
+    ParamDoc d = quantity_param(quantities::kAlpha, false);
+    d.fallback = model::DiagnosisOptions{}.alpha;
+    return d;
+  }();
   return p;
 }
 const ParamDoc& exclude_outliers_param() {

@@ -8,8 +8,7 @@
 #include <string>
 
 #include "model/measurements_csv.hpp"
-#include "storage/job_queue.hpp"
-#include "storage/records.hpp"
+#include "service/results.hpp"  // the result and restored-run records
 
 namespace repose::api {
 
