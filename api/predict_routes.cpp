@@ -11,14 +11,16 @@
 #include "api/model_routes.hpp"
 #include "api/prediction_text.hpp"
 #include "api/query.hpp"
+#include "api/service_error.hpp"
+#include "service/predict.hpp"
 #include "model/invert.hpp"
 #include "model/predict.hpp"
 
 namespace repose::api {
 namespace {
 
-Response get_predict(ServiceContext& ctx, const Request& request) {
-  const auto [active, preset] = query_model(ctx, request);
+Response get_predict(service::App& app, const Request& request) {
+  const auto [active, preset] = query_model(app, request);
   const auto covariates = covariate_names(active->model);
   check_query_params(request, predict_query(), covariates);
   const double mu_s = param_double(request, mu_s_param());
@@ -28,10 +30,7 @@ Response get_predict(ServiceContext& ctx, const Request& request) {
       param_optional_double(request, diameter_param()).value_or(preset_diameter(preset));
   auto q = query_point(mu_s, mu_r, rpm, d);
   read_query_covariates(request, covariates, &q);
-  model::Prediction p = model::predict(active->model, q);
-  if (const std::string why = model::physical_check(&p, q.froude); !why.empty()) {
-    throw ApiError(422, "not_physical", why, "rpm");
-  }
+  const model::Prediction p = service::predict_point(active->model, q, "rpm");
   Response r;
   r.body = prediction_body(p, q, active->version, preset);
   return r;
@@ -75,10 +74,10 @@ void append_error(std::string* out, const ApiError& e) {
   out->append(json_text(nlohmann::json{{"error", error}}));
 }
 
-Response post_predict(ServiceContext& ctx, const Request& request) {
+Response post_predict(service::App& app, const Request& request) {
   const nlohmann::json body = parse_json_object(request.body);
   check_keys(body, {preset_param().name, version_param().name, "points"});
-  const auto [active, preset] = body_model(ctx, body);
+  const auto [active, preset] = body_model(app, body);
   auto it = body.find("points");
   if (it == body.end() || !it->is_array()) {
     throw ApiError(400, "bad_request", "points must be an array of {mu_s, mu_r, rpm}", "points");
@@ -105,15 +104,16 @@ Response post_predict(ServiceContext& ctx, const Request& request) {
     if (i) predictions.push_back(',');
     BatchPoint& b = points[i];
     if (!b.error) {
-      model::Prediction p = model::predict(active->model, b.query);
-      if (const std::string why = model::physical_check(&p, b.query.froude); !why.empty()) {
-        const std::string field = "points[" + std::to_string(i) + "].rpm";
-        b.error = ApiError(422, "not_physical", field + ": " + why, field);
-      } else {
+      const std::string field = "points[" + std::to_string(i) + "].rpm";
+      try {
+        const model::Prediction p =
+            service::predict_point(active->model, b.query, field, field + ": ");
         predictions.push_back('{');
         append_prediction_keys(&predictions, p, b.query);
         predictions.push_back('}');
         continue;
+      } catch (const service::Error& e) {
+        b.error = api_error(e);
       }
     }
     ++failed;
@@ -133,8 +133,8 @@ double rounded(double v) {
   return std::strtod(text, nullptr);
 }
 
-Response get_predict_rpm(ServiceContext& ctx, const Request& request) {
-  const auto [active, preset] = query_model(ctx, request);
+Response get_predict_rpm(service::App& app, const Request& request) {
+  const auto [active, preset] = query_model(app, request);
   const auto covariates = covariate_names(active->model);
   check_query_params(request, predict_rpm_query(), covariates);
   const double mu_s = param_double(request, mu_s_param());
@@ -176,8 +176,8 @@ nlohmann::json predict_body_schema() {
 
 }  // namespace
 
-void add_predict_routes(Router& router, ServiceContext& ctx) {
-  ServiceContext* c = &ctx;
+void add_predict_routes(Router& router, service::App& app) {
+  service::App* c = &app;
   const std::string pinning =
       "model_version pins the answer to one stored version (0: the paper model), so a search "
       "sees one model while refits land; without it the preset's current model answers. Numbers "

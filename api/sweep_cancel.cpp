@@ -2,42 +2,24 @@
 
 #include <string>
 
-#include "api/error.hpp"
 #include "api/json_response.hpp"
 #include "api/json_schema.hpp"
 #include "api/query.hpp"
+#include "service/sweeps.hpp"
 
 namespace repose::api {
 namespace {
 
-Response delete_sweep(ServiceContext& ctx, const Request& request) {
+Response delete_sweep(service::App& app, const Request& request) {
   const std::int64_t id = path_id(request);
-  const auto sweep = ctx.store.sweeps().get(id);
-  if (!sweep) throw ApiError(404, "not_found", "no sweep " + std::to_string(id), "id");
-  std::int64_t cancelled = 0, stopping = 0, finished = 0;
-  for (const std::int64_t job : sweep->job_ids) {
-    switch (ctx.store.jobs().request_cancel(job)) {
-      case storage::JobQueue::CancelOutcome::kCancelled:
-        ++cancelled;
-        break;
-      case storage::JobQueue::CancelOutcome::kRequested:
-        ++stopping;
-        if (ctx.hooks.cancel_running) ctx.hooks.cancel_running(job);
-        break;
-      case storage::JobQueue::CancelOutcome::kAlreadyFinished:
-      case storage::JobQueue::CancelOutcome::kNotFound:
-        ++finished;
-        break;
-    }
-  }
+  const service::SweepCancelled c = service::cancel_sweep(app, id);
   nlohmann::json counts = nlohmann::json::object();
-  for (const auto& [s, n] : ctx.store.sweeps().count_jobs_by_status(id))
-    counts[std::string(names::name_of(s))] = n;
-  return json_response(stopping > 0 ? 202 : 200, {{"id", id},
-                                                  {"cancelled", cancelled},
-                                                  {"stopping", stopping},
-                                                  {"finished", finished},
-                                                  {"counts", counts}});
+  for (const auto& [s, n] : c.counts) counts[std::string(names::name_of(s))] = n;
+  return json_response(c.stopping > 0 ? 202 : 200, {{"id", id},
+                                                    {"cancelled", c.cancelled},
+                                                    {"stopping", c.stopping},
+                                                    {"finished", c.finished},
+                                                    {"counts", counts}});
 }
 
 nlohmann::json cancelled_schema() {
@@ -54,8 +36,8 @@ nlohmann::json cancelled_schema() {
 
 }  // namespace
 
-void add_sweep_cancel_route(Router& router, ServiceContext& ctx) {
-  ServiceContext* c = &ctx;
+void add_sweep_cancel_route(Router& router, service::App& app) {
+  service::App* c = &app;
   router.add({"DELETE",
               "/v1/sweeps/{id}",
               [c](const Request& r) { return delete_sweep(*c, r); },
@@ -68,7 +50,7 @@ void add_sweep_cancel_route(Router& router, ServiceContext& ctx) {
                {200, 202, 404},
                {json_content(cancelled_schema())}},
               true,
-              true});  // one write per job: up to kMaxSweepJobs of them
+              true});  // one write per job: up to service::kMaxSweepJobs of them
 }
 
 }  // namespace repose::api

@@ -15,7 +15,7 @@ add_library(repose_server STATIC
   http_session.cpp
   http_session_compute.cpp
   http_wire.cpp
-  service.cpp
+  daemon.cpp
   snapshot_keeper.cpp
 )
 target_include_directories(repose_server PUBLIC ${PROJECT_SOURCE_DIR})

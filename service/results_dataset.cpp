@@ -1,13 +1,13 @@
-#include "api/results_dataset.hpp"
+#include "service/results_dataset.hpp"
 
-#include "api/error.hpp"
+#include "service/error.hpp"
 
-namespace repose::api {
+namespace repose::service {
 
 ResultsDataset results_dataset(storage::Store& store, const std::string& preset) {
   const std::vector<storage::FitRow> rows = store.results().fit_rows(preset);
   if (rows.empty())
-    throw ApiError(422, "out_of_range", "no stored results of preset '" + preset + "' to diagnose");
+    throw Error(ErrorKind::kOutOfRange, "no stored results of preset '" + preset + "' to diagnose");
   model::MeasurementColumns c;
   // Every row has its fitting sd (model::fit_sd_deg is never below kMinFitSdDeg).
   c.numeric_names = {"rpm", "mu_s", "mu_r", "aor_deg", "drum_diameter_m", "aor_sd_deg"};
@@ -27,10 +27,10 @@ ResultsDataset results_dataset(storage::Store& store, const std::string& preset)
   try {
     out.set = model::measurements_from_columns(c);
   } catch (const model::MeasurementError& e) {
-    throw ApiError(422, "out_of_range", e.what());
+    throw Error(ErrorKind::kOutOfRange, e.what());
   }
   out.set.name = "results:" + preset;
   return out;
 }
 
-}  // namespace repose::api
+}  // namespace repose::service
