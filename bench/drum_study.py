@@ -137,12 +137,35 @@ def main():
                     f"({time.time() - t0:.0f} s this start)")
             (state / "progress.txt").write_text(line + "\n")
             if s["counts"].get("queued", 0) == 0 and s["counts"].get("running", 0) == 0:
+                # The refit runs after the last result lands, on its own thread: wait for the
+                # model that rests on every result before writing the final model.json.
+                model = settled_model(port, args.preset, len(csv.strip().split("\n")) - 1)
+                (state / "model.json").write_text(json.dumps(model, indent=2) + "\n")
                 print("drum study: " + line)
                 break
             time.sleep(10)
     finally:
         proc.terminate()
         proc.wait(60)
+
+
+def settled_model(port, preset, n_results, timeout=300):
+    """GET /v1/model for the preset once it rests on n_results runs (the refit that follows the
+    last landing has finished); after `timeout` seconds, the model as it is, with a warning."""
+    def rests_on_all(model):  # a fit of the preset's runs, or a bridge corrected on them
+        return model.get("n") == n_results or any(
+            b.get("preset") == preset and b.get("runs") == n_results
+            for b in model.get("rests_on", []))
+
+    deadline = time.time() + timeout
+    while True:
+        model = get(port, f"/v1/model?preset={preset}")
+        if rests_on_all(model) or time.time() > deadline:
+            if not rests_on_all(model):
+                print(f"drum study: warning: the model rests on {model.get('n')} of {n_results} "
+                      "results", flush=True)
+            return model
+        time.sleep(0.2)
 
 
 def post_plan(port, args, state):
