@@ -2,7 +2,6 @@
 add_library(repose_api STATIC
   cross_site.cpp
   diagnosis_advice.cpp
-  diagnosis_json.cpp
   diagnosis_params.cpp
   diagnosis_routes.cpp
   measurement_routes.cpp

@@ -3,13 +3,14 @@
 #include <cmath>
 #include <cstdio>
 
-#include "api/diagnosis_json.hpp"
+#include "service/closed_loop/diagnosis_json.hpp"
 #include "model/model_json.hpp"
 
 namespace repose::api {
 namespace {
 
 using nlohmann::json;
+using service::error_figures_to_json;
 
 std::string num(double v, const char* format = "%.3g") {
   char text[32];

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "api/diagnosis_advice.hpp"
-#include "api/diagnosis_json.hpp"
+#include "service/closed_loop/diagnosis_json.hpp"
 #include "api/diagnosis_params.hpp"
 #include "api/error.hpp"
 #include "api/json_response.hpp"
@@ -26,6 +26,8 @@ namespace repose::api {
 namespace {
 
 using nlohmann::json;
+using service::diagnosis_to_json;
+using service::error_figures_to_json;
 
 using service::DiagnosisData;
 

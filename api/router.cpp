@@ -163,7 +163,7 @@ Response Router::dispatch(Request& request, std::string* pattern) const noexcept
     return error_response(e);
   } catch (const service::Error& e) {
     return error_response(api_error(e));
-  } catch (const storage::StorageError& e) {
+  } catch (const service::StorageError& e) {
     if (auto answer = storage_error_response(e, route(), error_log_)) return std::move(*answer);
     return internal_error(route(), e.what());
   } catch (const std::exception& e) {

@@ -17,6 +17,7 @@ add_library(repose_service STATIC
   refit/publish.cpp
   refit/refit_loop.cpp
   thread_priority.cpp
+  closed_loop/diagnosis_json.cpp
   closed_loop/trace.cpp
 )
 target_include_directories(repose_service PUBLIC ${PROJECT_SOURCE_DIR})

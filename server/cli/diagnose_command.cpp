@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/diagnosis_json.hpp"
+#include "service/closed_loop/diagnosis_json.hpp"
 #include "model/diagnosis.hpp"
 #include "model/measurements_csv.hpp"
 #include "model/model_json.hpp"
@@ -149,7 +149,7 @@ void run_diagnose(const DiagnoseArgs& a) {
     std::cerr << "repose diagnose: " << a.file << ": " << e.what() << "\n";
     throw CLI::RuntimeError(2);
   }
-  nlohmann::json j = api::diagnosis_to_json(report, options);
+  nlohmann::json j = service::diagnosis_to_json(report, options);
   std::optional<service::SimulatedEffect> simulated;
   if (a.simulate) {
     try {
@@ -162,7 +162,7 @@ void run_diagnose(const DiagnoseArgs& a) {
       std::cerr << "repose diagnose --simulate: " << e.what() << "\n";
       throw CLI::RuntimeError(2);
     }
-    j["simulation"] = api::simulated_effect_to_json(*simulated);
+    j["simulation"] = service::simulated_effect_to_json(*simulated);
   }
   if (!a.out.empty()) {
     std::ofstream out(a.out);

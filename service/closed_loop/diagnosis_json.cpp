@@ -1,11 +1,11 @@
-#include "api/diagnosis_json.hpp"
+#include "service/closed_loop/diagnosis_json.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "model/model_json.hpp"
 
-namespace repose::api {
+namespace repose::service {
 namespace {
 
 using nlohmann::json;
@@ -187,4 +187,4 @@ json diagnosis_to_json(const model::DiagnosisReport& r, const model::DiagnosisOp
   return j;
 }
 
-}  // namespace repose::api
+}  // namespace repose::service

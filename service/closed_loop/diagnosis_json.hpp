@@ -11,7 +11,7 @@
 #include "model/diagnosis.hpp"
 #include "service/closed_loop/trace.hpp"
 
-namespace repose::api {
+namespace repose::service {
 
 nlohmann::json error_figures_to_json(const model::ErrorFigures& e);
 nlohmann::json diagnosis_to_json(const model::DiagnosisReport& report,
@@ -19,6 +19,6 @@ nlohmann::json diagnosis_to_json(const model::DiagnosisReport& report,
 // {"variable","preset","term","coefficient","stderr","plant_value","relative_effect",
 //  "relative_effect_stderr","runs":[..],"measured":{figures of the baseline with the simulated
 //  term, not refit to the measurements}}
-nlohmann::json simulated_effect_to_json(const service::SimulatedEffect& effect);
+nlohmann::json simulated_effect_to_json(const SimulatedEffect& effect);
 
-}  // namespace repose::api
+}  // namespace repose::service
