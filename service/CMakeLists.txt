@@ -19,6 +19,7 @@ add_library(repose_service STATIC
   refit/refit_loop.cpp
   run_job.cpp
   thread_priority.cpp
+  closed_loop/diagnosis_json.cpp
   closed_loop/trace.cpp
 )
 target_include_directories(repose_service PUBLIC ${PROJECT_SOURCE_DIR})
