@@ -10,7 +10,7 @@ add_library(repose_server STATIC
   executor/slurm_executor.cpp
   executor/slurm_outcome.cpp
   executor/subprocess.cpp
-  job_result.cpp
+  executor/job_result.cpp
   http_server.cpp
   http_session.cpp
   http_session_compute.cpp

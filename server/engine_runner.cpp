@@ -4,7 +4,7 @@
 #include <optional>
 
 #include "engine/drum/run.hpp"
-#include "server/job_result.hpp"
+#include "server/executor/job_result.hpp"
 #include "server/snapshot_keeper.hpp"
 #include "service/log.hpp"
 #include "service/run_job.hpp"

@@ -6,7 +6,7 @@
 
 #include "engine/drum/spec.hpp"
 #include "server/executor/run_dir.hpp"
-#include "server/job_result.hpp"
+#include "server/executor/job_result.hpp"
 #include "service/run_job.hpp"
 #include "storage/flow_store.hpp"
 

@@ -14,7 +14,7 @@
 #include "engine/drum/spec.hpp"
 #include "server/engine_runner.hpp"
 #include "server/executor/slurm_batch_job.hpp"
-#include "server/job_result.hpp"
+#include "server/executor/job_result.hpp"
 #include "spec/spec_json.hpp"
 #include "tests/engine/spec_perturbation.hpp"
 

@@ -1,4 +1,4 @@
-#include "server/job_result.hpp"
+#include "server/executor/job_result.hpp"
 
 #include <nlohmann/json.hpp>
 
