@@ -2,6 +2,7 @@
 // consistent with AoR measured at one or more speeds, the point at the prior mu_s, and what the
 // drum can identify. `repose calibrate --target-aor-deg X --mu-s X --mu-r X`: the rpm that gives
 // a target AoR, or "unreachable" with the reachable range.
+#include <iomanip>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -45,7 +46,11 @@ void run_speed(const CalibrateArgs& a, const model::Model& m) {
               << " deg at mu_s " << at.mu_s << ", mu_r " << at.mu_r << " (model " << m.name
               << ")\n";
   } else {
-    std::cout << s.message << "\n";
+    // A failed answer (exit 1): said on stderr in the CLI's one style, with what is reachable.
+    std::cerr << std::setprecision(4) << "repose calibrate: no speed gives " << *a.target_aor_deg
+              << " deg at mu_s " << at.mu_s << ", mu_r " << at.mu_r << ": the model (" << m.name
+              << ") gives " << s.aor_range_deg.lo << " to " << s.aor_range_deg.hi << " deg for "
+              << s.rpm_range.lo << " to " << s.rpm_range.hi << " rpm\n";
   }
   if (!s.reachable) throw CLI::RuntimeError(1);
 }

@@ -67,6 +67,8 @@ def main():
                   f"the message of {' '.join(args[:3])}... starts with 'repose {sub}:'", r)
         r = run(repose, "calibrate", "--target-aor-deg", "60", "--mu-s", "0.8", "--mu-r", "0.35")
         check(r.returncode == 1, "an unreachable target AoR exits 1", r)
+        check(r.stderr.startswith("repose calibrate: no speed gives 60 deg at mu_s 0.8, mu_r 0.35")
+              and " rpm" in r.stderr, "an unreachable target says what is reachable", r)
 
         # `fit` says what its chi2/dof means: eq. 3's speed factor through four points on a line
         # in Fr (chi2 ~ 0 on 2 dof) fits; the same points 1 deg apart with 0.1 deg errors do not.
