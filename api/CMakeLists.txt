@@ -1,6 +1,7 @@
 # repose_api: request->response handlers and the schemas of the spec documents (no sockets).
 add_library(repose_api STATIC
   cross_site.cpp
+  page_cursor.cpp
   diagnosis_advice.cpp
   diagnosis_params.cpp
   diagnosis_routes.cpp

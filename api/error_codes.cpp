@@ -25,6 +25,8 @@ const std::vector<ErrorCode>& error_codes() {
       {"no_effect", 422,
        "an extension with nothing to adopt: no effect supported and no refit that predicts "
        "better"},
+      {"idempotency_key_reused", 422,
+       "an Idempotency-Key sent again with another request than the one it first came with"},
       {"internal", 500, "an unexpected failure, logged under the reference in the message"},
       {"busy", 503, "the database is busy; nothing was stored, retry"},
       {"cancelled", 503, "long work stopped: its client left or the server is stopping"},

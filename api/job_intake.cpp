@@ -1,9 +1,7 @@
 #include "api/job_intake.hpp"
 
-#include "api/presets.hpp"
+#include "api/error.hpp"
 #include "api/query.hpp"
-#include "service/jobs.hpp"
-#include "spec/spec_hash.hpp"
 
 namespace repose::api {
 
@@ -27,27 +25,16 @@ const ParamDoc& warm_start_field() {
   return p;
 }
 
-ApiError spec_error(const spec::SpecError& e, const std::string& where) {
-  if (e.missing) return missing_preset(where + e.field);
-  if (e.unknown_field) return ApiError(400, "unknown_field", where + e.message, where + e.field);
-  if (e.out_of_range) return ApiError(422, "out_of_range", where + e.message, where + e.field);
-  return ApiError(400, "invalid_spec", where + e.message, where + e.field);
-}
-
-storage::NewJob new_job(const nlohmann::json& doc, double max_particle_steps,
-                        const std::string& where) {
-  // A job's preset is its fidelity label (fits never mix them), so even a resolved spec, which
-  // needs none for its values, must name it.
-  if (doc.is_object() && !doc.contains("preset")) throw missing_preset(where + "preset");
-  engine::DrumSpec spec;
-  if (auto error = spec::spec_from_json(doc, &spec)) throw spec_error(*error, where);
-  service::check_cost(spec, max_particle_steps, where);
-  service::NewJob job;
-  job.request_json = doc.dump();
-  job.spec_json = spec::spec_to_json(spec).dump();
-  job.spec_hash = spec::spec_hash(spec);
-  job.preset = doc.at("preset").get<std::string>();  // spec_from_json required it
-  return job;
+const ParamDoc& label_field() {
+  static const ParamDoc p{
+      .name = "label",
+      .type = ParamType::kString,
+      .description = "a campaign's name for the job (1-64 characters of A-Z a-z 0-9 . _ -), "
+                     "returned with it and matched by GET /v1/jobs?label=; not part of the "
+                     "job's identity: a post answered with an identical job keeps that job's own "
+                     "label",
+      .pattern = kLabelPattern};
+  return p;
 }
 
 bool take_flag(nlohmann::json* body, const ParamDoc& flag) {
@@ -59,6 +46,49 @@ bool take_flag(nlohmann::json* body, const ParamDoc& flag) {
     body->erase(flag.name);
   }
   return value;
+}
+
+std::string take_label(nlohmann::json* body) {
+  auto it = body->find("label");
+  if (it == body->end()) return {};
+  if (!it->is_string()) throw ApiError(400, "bad_request", "label must be a string", "label");
+  std::string label = checked_label(it->get<std::string>(), "label");
+  body->erase("label");
+  return label;
+}
+
+std::optional<service::IdempotencyKey> idempotency_key(const Request& request,
+                                                       const std::string& scope,
+                                                       const nlohmann::json& body) {
+  if (!request.idempotency_key) return std::nullopt;
+  const std::string& key = *request.idempotency_key;
+  bool ok = !key.empty() && key.size() <= kMaxIdempotencyKeyChars;
+  for (const char c : key) ok = ok && c > ' ' && c <= '~';
+  if (!ok) {
+    throw ApiError(400, "bad_request",
+                   "Idempotency-Key must be 1-" + std::to_string(kMaxIdempotencyKeyChars) +
+                       " visible ASCII characters (a UUID, say)",
+                   "Idempotency-Key");
+  }
+  return service::IdempotencyKey{scope, key, body.dump()};
+}
+
+const std::string& idempotency_key_doc() {
+  static const std::string doc =
+      "An Idempotency-Key header (1-" + std::to_string(kMaxIdempotencyKeyChars) +
+      " visible ASCII characters, e.g. a UUID) makes a retry safe: the same key with the same "
+      "body (force included) answers 200 with what its first post created (same id, "
+      "\"replayed\": true) and queues nothing; the same key with another body is 422 "
+      "idempotency_key_reused. Keys are stored with the work they created and kept 24 h.";
+  return doc;
+}
+
+const ParamDoc& idempotency_key_header() {
+  static const ParamDoc p{.name = "Idempotency-Key",
+                          .description = "makes a retry safe: the same key with the same body "
+                                         "answers what its first post created (kept 24 h)",
+                          .pattern = "^[!-~]{1,128}$"};
+  return p;
 }
 
 }  // namespace repose::api

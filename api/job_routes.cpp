@@ -10,9 +10,11 @@
 #include "api/job_json.hpp"
 #include "api/json_response.hpp"
 #include "api/json_schema.hpp"
+#include "api/page_cursor.hpp"
 #include "api/presets.hpp"
 #include "api/query.hpp"
 #include "api/spec_schema.hpp"
+#include "service/job_intake.hpp"
 #include "service/jobs.hpp"
 
 namespace repose::api {
@@ -34,9 +36,35 @@ const ParamDoc& job_offset_param() {
   static const ParamDoc p = page_offset_param("jobs to skip (newest first)");
   return p;
 }
+const ParamDoc& label_param() {
+  static const ParamDoc p{.name = "label",
+                          .description = "only the jobs posted with this label",
+                          .pattern = kLabelPattern};
+  return p;
+}
+const ParamDoc& job_cursor_param() {
+  static const ParamDoc p = page_cursor_param("older jobs");
+  return p;
+}
 const std::vector<ParamDoc>& job_list_query() {
-  static const std::vector<ParamDoc> q = {status_param(), job_limit_param(), job_offset_param()};
+  static const std::vector<ParamDoc> q = {status_param(), label_param(), job_limit_param(),
+                                          job_offset_param(), job_cursor_param()};
   return q;
+}
+const ParamDoc& wait_param() {
+  static const ParamDoc p{
+      .name = "wait_s",
+      .type = ParamType::kNumber,
+      .description = "long-poll: answer when the job has ended (done, failed or cancelled) or "
+                     "after this many seconds, whichever comes first; no thread is held meanwhile",
+      .min = 0,
+      .max = kMaxWaitS};
+  return p;
+}
+
+bool ended(service::JobStatus s) {
+  return s == service::JobStatus::kDone || s == service::JobStatus::kFailed ||
+         s == service::JobStatus::kCancelled;
 }
 
 service::JobView existing_job(service::App& app, const Request& request) {
@@ -47,13 +75,17 @@ service::JobView existing_job(service::App& app, const Request& request) {
 
 Response post_job(service::App& app, const Request& request) {
   nlohmann::json body = parse_json_object(request.body);
+  const auto key = idempotency_key(request, "jobs", body);
   const bool force = take_flag(&body, force_field());
   const bool warm_start = take_flag(&body, warm_start_field());
-  service::NewJob job = new_job(body, app.max_job_particle_steps);
+  const std::string label = take_label(&body);
+  service::NewJob job = service::new_job(body, app.max_job_particle_steps);
   job.warm_start = warm_start;
-  const auto submitted = service::submit_job(app, job, force);
+  job.label = label;
+  const auto submitted = service::submit_job(app, job, force, key ? &*key : nullptr);
   nlohmann::json out = job_to_json(submitted.job, std::nullopt);
   out["created"] = submitted.created;
+  if (key) out["replayed"] = submitted.replayed;
   Response r = json_response(submitted.created ? 202 : 200, out);
   if (submitted.created) r.location = "/v1/jobs/" + std::to_string(submitted.job.id);
   return r;
@@ -65,17 +97,37 @@ Response list_jobs(service::App& app, const Request& request) {
   if (const auto name = param_string(request, status_param())) {
     status = names::parse<storage::JobStatus>(*name);
   }
-  const std::int64_t limit = param_int(request, job_limit_param());
-  const std::int64_t offset = param_int(request, job_offset_param());
-  const service::JobPage page = service::list_jobs(app, status, limit, offset);
+  service::JobQuery query;
+  query.status = status;
+  query.label = param_string(request, label_param()).value_or("");
+  if (!query.label.empty()) query.label = checked_label(query.label, "label");
+  query.limit = param_int(request, job_limit_param());
+  query.offset = param_int(request, job_offset_param());
+  query.before_id = param_cursor(request, job_cursor_param());
+  const service::JobPage page = service::list_jobs(app, query);
   nlohmann::json jobs = nlohmann::json::array();
   for (const auto& view : page.jobs) jobs.push_back(job_to_json(view.job, view.result));
-  return json_response(
-      200, {{"jobs", jobs}, {"total", page.total}, {"limit", limit}, {"offset", offset}});
+  return json_response(200, {{"jobs", jobs},
+                             {"total", page.total},
+                             {"limit", query.limit},
+                             {"offset", query.offset},
+                             {"next_cursor", next_cursor_json(page.next_before_id)}});
 }
 
 Response get_job(service::App& app, const Request& request) {
+  check_query_params(request, {wait_param()});
   const auto view = existing_job(app, request);
+  if (const auto wait_s = param_optional_double(request, wait_param()); wait_s && !ended(view.job.status)) {
+    const auto now = std::chrono::steady_clock::now();
+    const auto deadline = request.wait_deadline.value_or(
+        now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                  std::chrono::duration<double>(*wait_s)));
+    if (now < deadline) {
+      Response later;
+      later.wait_until = deadline;
+      return later;
+    }
+  }
   return json_response(200, job_to_json(view.job, view.result));
 }
 
@@ -113,6 +165,7 @@ nlohmann::json job_body_schema() {
   nlohmann::json s = spec_json_schema();
   s["properties"][force_field().name] = param_schema(force_field());
   s["properties"][warm_start_field().name] = param_schema(warm_start_field());
+  s["properties"][label_field().name] = param_schema(label_field());
   s["required"] = {"preset"};
   return s;
 }
@@ -132,25 +185,31 @@ void add_job_routes(Router& router, service::App& app) {
                "when an identical resolved spec "
                "was posted before (\"force\": true queues it again). A run that may cost more "
                "particle-steps than the server's --max-job-particle-steps is refused (422 "
-               "too_costly).",
+               "too_costly). " +
+                   idempotency_key_doc(),
                {200, 202, 422},
                {job},
-               {json_content(job_body_schema())}},
+               {json_content(job_body_schema())},
+               {idempotency_key_header()}},
               true});
   router.add({"GET",
               "/v1/jobs",
               [c](const Request& r) { return list_jobs(*c, r); },
               {"List jobs, newest first, with the total count",
                job_list_query(),
-               "",
+               "Pages by cursor (next_cursor, null on the last page: pages do not shift as jobs "
+               "arrive) or by offset; total counts the jobs matching status and label.",
                {200, 422},
                {json_content(schema::ref("JobList"))}}});
   router.add({"GET",
               "/v1/jobs/{id}",
               [c](const Request& r) { return get_job(*c, r); },
               {"One job: status, progress, eta_s, result when done, error when failed",
-               {},
-               "",
+               {wait_param()},
+               "With wait_s, a long-poll: the answer comes when the job ends or after wait_s "
+               "seconds (at most " + std::to_string(static_cast<int>(kMaxWaitS)) +
+                   ", below the server's 60 s timeouts), whichever is first; a client may ask "
+                   "again at once.",
                {200, 404},
                {job}}});
   router.add({"GET",

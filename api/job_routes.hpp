@@ -9,6 +9,9 @@ namespace repose::api {
 
 // Most jobs one listing page returns.
 inline constexpr std::int64_t kMaxPageSize = 1000;
+// Longest long-poll (GET /v1/jobs/{id}?wait_s=), well below the server's 60 s timeouts
+// (server/http_session.hpp kIdleTimeout).
+inline constexpr double kMaxWaitS = 30;
 
 void add_job_routes(Router& router, service::App& context);
 

@@ -44,6 +44,8 @@ Json job() {
         boolean("rotates on from the flowing state of the nearest finished warm-start job of "
                 "its branch (result.warm_start_job_id), when there is one")},
        {"cancel_requested", boolean()},
+       {"label", nullable(string("the campaign label it was posted with (the first post's, when "
+                                 "an identical job answered a later one)"))},
        {"error", nullable(string("why the job failed"))},
        {"created_at", timestamp()},
        {"started_at", nullable(timestamp())},
@@ -52,8 +54,10 @@ Json job() {
        {"spec", ref("ResolvedSpec")},
        {"inputs", described(inputs, "the spec values that tell the jobs of a sweep apart")},
        {"result", described(ref("Result"), "when done")},
-       {"created", boolean("POST /v1/jobs only: false when an identical job existed")}},
-      {"result", "created"});
+       {"created", boolean("POST /v1/jobs only: false when an identical job existed")},
+       {"replayed", boolean("POST /v1/jobs with an Idempotency-Key only: true when the key's "
+                            "first post answered this job")}},
+      {"result", "created", "replayed"});
 }
 
 Json result() {
@@ -107,7 +111,9 @@ Json page(const char* key, const char* item) {
   return object({{key, array(ref(item))},
                  {"total", integer("matching items in all")},
                  {"limit", integer()},
-                 {"offset", integer()}});
+                 {"offset", integer()},
+                 {"next_cursor", nullable(string("the cursor of the next page (pass it as "
+                                                 "cursor); null on the last page"))}});
 }
 
 }  // namespace
@@ -136,7 +142,10 @@ nlohmann::json job_schemas() {
       {"SweepCreated", object({{"id", integer()},
                                {"kind", string("grid, or the design's name")},
                                {"created_at", timestamp()},
-                               {"job_ids", ids("its jobs (existing identical jobs are reused)")}})},
+                               {"job_ids", ids("its jobs (existing identical jobs are reused)")},
+                               {"replayed", boolean("with an Idempotency-Key only: true when "
+                                                    "the key's first post created this sweep")}},
+                              {"replayed"})},
       {"Sweep", sweep(counts, true)},
       {"SweepList", object({{"sweeps", array(sweep(counts, false), "newest first")},
                             {"total", integer("sweeps stored in all")},

@@ -110,6 +110,15 @@ json parameters_of(const Route& route) {
     }
     params.push_back(param);
   }
+  for (const ParamDoc& p : route.doc.headers) {
+    ParamDoc undescribed = p;
+    undescribed.description.clear();
+    params.push_back({{"name", p.name},
+                      {"in", "header"},
+                      {"required", p.required},
+                      {"description", p.description},
+                      {"schema", param_schema(undescribed)}});
+  }
   return params;
 }
 

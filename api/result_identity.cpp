@@ -3,7 +3,7 @@
 #include <charconv>
 #include <limits>
 
-#include "api/job_intake.hpp"
+#include "service/job_intake.hpp"
 #include "engine/fnv1a.hpp"
 #include "repose/version.hpp"
 
@@ -47,8 +47,8 @@ RestoredRun restore_run(const std::string& preset, const model::RowIdentity& ide
                               {"seed", seed}};
   storage::NewJob job;
   try {
-    job = new_job(doc, std::numeric_limits<double>::infinity());
-  } catch (const ApiError& e) {
+    job = service::new_job(doc, std::numeric_limits<double>::infinity());
+  } catch (const service::Error& e) {
     out.why_not = "its spec is not valid here: " + e.message();
     return out;
   }

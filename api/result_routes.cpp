@@ -8,6 +8,7 @@
 #include "api/job_json.hpp"
 #include "api/json_response.hpp"
 #include "api/json_schema.hpp"
+#include "api/page_cursor.hpp"
 #include "api/presets.hpp"
 #include "api/query.hpp"
 #include "api/result_identity.hpp"
@@ -54,6 +55,10 @@ const ParamDoc& result_offset_param() {
   static const ParamDoc p = page_offset_param("results to skip (oldest first)");
   return p;
 }
+const ParamDoc& result_cursor_param() {
+  static const ParamDoc p = page_cursor_param("newer results");
+  return p;
+}
 const ParamDoc& format_param() {
   static const ParamDoc p{.name = "format",
                           .description =
@@ -64,7 +69,8 @@ const ParamDoc& format_param() {
 }
 const std::vector<ParamDoc>& result_list_query() {
   static const std::vector<ParamDoc> q = {list_preset_param(), result_limit_param(),
-                                          result_offset_param(), format_param()};
+                                          result_offset_param(), result_cursor_param(),
+                                          format_param()};
   return q;
 }
 
@@ -92,7 +98,8 @@ Response get_results(service::App& app, const Request& request) {
   const std::int64_t offset = param_int(request, result_offset_param());
   bool csv = wants_csv(request.accept);
   if (const auto format = param_string(request, format_param())) csv = *format == "csv";
-  const service::ResultPage page = service::list_results(app, preset, limit, offset);
+  const auto after_id = param_cursor(request, result_cursor_param());
+  const service::ResultPage page = service::list_results(app, preset, limit, offset, after_id);
   Response r;
   if (csv) {
     r.content_type = "text/csv";
@@ -101,8 +108,11 @@ Response get_results(service::App& app, const Request& request) {
   }
   nlohmann::json list = nlohmann::json::array();
   for (const auto& result : page.results) list.push_back(result_to_json(result));
-  return json_response(
-      200, {{"results", list}, {"total", page.total}, {"limit", limit}, {"offset", offset}});
+  return json_response(200, {{"results", list},
+                             {"total", page.total},
+                             {"limit", limit},
+                             {"offset", offset},
+                             {"next_cursor", next_cursor_json(page.next_after_id)}});
 }
 
 Response import_results(service::App& app, const Request& request) {
@@ -198,7 +208,8 @@ void add_result_routes(Router& router, service::App& app) {
               [c](const Request& r) { return get_results(*c, r); },
               {"Steady-state results, oldest first (CSV with Accept: text/csv or format=csv)",
                result_list_query(),
-               "",
+               "Pages by cursor (the JSON answer's next_cursor, null on the last page: pages do "
+               "not shift as results arrive) or by offset.",
                {200, 422},
                {{"application/json", schema::ref("ResultList")},
                 {"text/csv", schema::string("header " + columns +

@@ -157,7 +157,8 @@ Response Router::dispatch(Request& request, std::string* pattern) const noexcept
   const auto route = [found] { return found->method + " " + found->pattern; };
   try {
     Response response = found->handler(request);
-    if (request.method == "GET" && response.status == 200) revalidate(request, response);
+    if (request.method == "GET" && response.status == 200 && !response.wait_until)
+      revalidate(request, response);
     return response;
   } catch (const ApiError& e) {
     return error_response(e);

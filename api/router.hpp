@@ -37,6 +37,7 @@ struct RouteDoc {
   std::vector<int> responses{};     // the 2xx statuses and the errors particular to this route
   std::vector<Content> produces{};  // the 2xx body per media type (Accept picks among several)
   std::vector<Content> body{};      // the request body per accepted media type; empty: none
+  std::vector<ParamDoc> headers{};  // request headers the handler reads (Idempotency-Key)
 };
 
 using Handler = std::function<Response(const Request&)>;

@@ -9,6 +9,12 @@ ApiError api_error(const service::Error& e) {
   switch (e.kind()) {
     case ErrorKind::kMalformed:
       return ApiError(400, "bad_request", e.message(), e.field());
+    case ErrorKind::kUnknownField:
+      return ApiError(400, "unknown_field", e.message(), e.field());
+    case ErrorKind::kInvalidSpec:
+      return ApiError(400, "invalid_spec", e.message(), e.field());
+    case ErrorKind::kKeyReused:
+      return ApiError(422, "idempotency_key_reused", e.message(), e.field());
     case ErrorKind::kOutOfRange:
       return ApiError(422, "out_of_range", e.message(), e.field());
     case ErrorKind::kTooCostly:

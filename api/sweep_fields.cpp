@@ -79,6 +79,8 @@ nlohmann::json sweep_body_schema() {
          described(param_schema(warm_start_field()),
                    "every job warm-starts (see Job.warm_start), and the points are queued as a "
                    "nearest-neighbour chain so that each can branch from one before it")},
+        {label_field().name,
+         described(param_schema(label_field()), "given to every job of the sweep")},
         {"grid", grid},
         {"points", points},
         {"design", one_of_strings(service::design_kinds(), "a design drawn over `box`")},

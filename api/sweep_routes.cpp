@@ -12,6 +12,7 @@
 #include "api/sweep_cancel.hpp"
 #include "api/sweep_fields.hpp"
 #include "engine/drum/spec.hpp"
+#include "service/job_intake.hpp"
 #include "service/sweeps.hpp"
 
 namespace repose::api {
@@ -94,8 +95,10 @@ std::vector<engine::FlowPoint> design_points(service::App& app, const nlohmann::
 
 Response post_sweep(service::App& app, const Request& request) {
   nlohmann::json body = parse_json_object(request.body);
+  const auto key = idempotency_key(request, "sweeps", body);
   const bool force = take_flag(&body, force_field());
   const bool warm_start = take_flag(&body, warm_start_field());
+  const std::string label = take_label(&body);
   nlohmann::json base = nlohmann::json::object();
   if (auto it = body.find("base"); it != body.end()) {
     if (!it->is_object()) throw ApiError(400, "bad_request", "base must be an object", "base");
@@ -107,7 +110,7 @@ Response post_sweep(service::App& app, const Request& request) {
       base["preset"].is_string() ? base["preset"].get<std::string>() : std::string();
   // Validate the base alone first, so its errors name base fields.
   engine::DrumSpec base_spec;
-  if (auto error = spec::spec_from_json(base, &base_spec)) throw spec_error(*error, "base.");
+  if (auto error = spec::spec_from_json(base, &base_spec)) throw service::spec_refusal(*error, "base.");
   std::vector<engine::FlowPoint> points;
   std::string kind;
   if (body.contains("grid")) {
@@ -135,17 +138,23 @@ Response post_sweep(service::App& app, const Request& request) {
     doc["mu_s"] = points[i].mu_s;
     doc["mu_r"] = points[i].mu_r;
     doc["rpm"] = points[i].rpm;
-    jobs.push_back(new_job(doc, app.max_job_particle_steps, "point " + std::to_string(i) + ": "));
+    jobs.push_back(service::new_job(doc, app.max_job_particle_steps, "point " + std::to_string(i) + ": "));
     jobs.back().warm_start = warm_start;
+    jobs.back().label = label;
   }
   nlohmann::json request_doc = body;
   request_doc["force"] = force;
   request_doc["warm_start"] = warm_start;
-  const auto sweep = service::create_sweep(app, kind, request_doc.dump(), jobs, force);
-  Response r = json_response(202, {{"id", sweep.id},
-                                   {"kind", sweep.kind},
-                                   {"created_at", sweep.created_at},
-                                   {"job_ids", sweep.job_ids}});
+  if (!label.empty()) request_doc["label"] = label;
+  const auto created = service::create_sweep(app, kind, request_doc.dump(), jobs, force,
+                                             key ? &*key : nullptr);
+  const service::SweepRecord& sweep = created.sweep;
+  nlohmann::json out = {{"id", sweep.id},
+                        {"kind", sweep.kind},
+                        {"created_at", sweep.created_at},
+                        {"job_ids", sweep.job_ids}};
+  if (key) out["replayed"] = created.replayed;
+  Response r = json_response(created.replayed ? 200 : 202, out);
   r.location = "/v1/sweeps/" + std::to_string(sweep.id);
   return r;
 }
@@ -198,10 +207,12 @@ void add_sweep_routes(Router& router, service::App& app) {
                "spec with that point. With warm_start, each job rotates on from the nearest "
                "finished warm-start flow of its branch and the points are queued as a chain. At "
                "most " +
-                   std::to_string(kMaxSweepJobs) + " jobs.",
-               {202, 422},
+                   std::to_string(kMaxSweepJobs) + " jobs. A label is given to each of its "
+                   "jobs (GET /v1/jobs?label=). " + idempotency_key_doc(),
+               {200, 202, 422},
                {json_content(schema::ref("SweepCreated"))},
-               {json_content(sweep_body_schema())}},
+               {json_content(sweep_body_schema())},
+               {idempotency_key_header()}},
               true});
   router.add({"GET",
               "/v1/sweeps",

@@ -62,7 +62,8 @@ class Client:
         self.token = token
         self.timeout = timeout
 
-    def _call(self, method, path, query=None, body=None, content_type=None, accept=None):
+    def _call(self, method, path, query=None, body=None, content_type=None, accept=None,
+              headers=None):
         pairs = []
         for name, value in (query or {{}}).items():
             if value is None:
@@ -71,7 +72,8 @@ class Client:
                           else str(value)))
         url = self.base_url + path + ("?" + urllib.parse.urlencode(pairs) if pairs else "")
         data = None
-        headers = {{"Accept": accept or "application/json"}}
+        headers = dict({{"Accept": accept or "application/json"}},
+                       **{{k: v for k, v in (headers or {{}}).items() if v is not None}})
         if body is not None:
             content_type = content_type or "application/json"
             data = (json.dumps(body) if content_type == "application/json" else body).encode()
@@ -185,6 +187,8 @@ def method_source(doc, path, verb, op):
     path_params = [p for p in params if p["in"] == "path"]
     required = [p for p in params if p["in"] == "query" and p["required"]]
     optional = [p for p in params if p["in"] == "query" and not p["required"]]
+    header_params = [dict(p, name=snake(p["name"].replace("-", "")), header=p["name"])
+                     for p in params if p["in"] == "header"]
     maps = [p for p in optional if p.get("explode") and p["schema"].get("type") == "object"]
     optional = [p for p in optional if p not in maps]
     body = op.get("requestBody", {}).get("content", {})
@@ -194,7 +198,8 @@ def method_source(doc, path, verb, op):
     args = ["self"] + [p["name"] for p in path_params] + [p["name"] for p in required]
     if body:
         args.append("body")
-    keywords = [f"{p['name']}=None" for p in optional] + [f"{p['name']}=None" for p in maps]
+    keywords = [f"{p['name']}=None" for p in optional + header_params]
+    keywords += [f"{p['name']}=None" for p in maps]
     if len(body) > 1:
         keywords.append(f"content_type={list(body)[0]!r}")
     if len(produces) > 1:
@@ -206,7 +211,7 @@ def method_source(doc, path, verb, op):
         doc_lines += [""] + wrap(op["description"], "", hang="")
     doc_lines += ["", f"{verb.upper()} {path}"]
     arg_lines = []
-    for p in path_params + required + optional + maps:
+    for p in path_params + required + optional + header_params + maps:
         mark = ", required" if p.get("required") else ""
         text = f"{p['name']} ({describe(p['schema'])}{mark}): {p.get('description', '')}"
         arg_lines += wrap(text, "    ")
@@ -247,6 +252,9 @@ def method_source(doc, path, verb, op):
                     else f"content_type={list(body)[0]!r}")
     if len(produces) > 1:
         call.append("accept=accept")
+    if header_params:
+        call.append("headers={" + ", ".join(f'"{p["header"]}": {p["name"]}'
+                                            for p in header_params) + "}")
 
     out = wrap_list(f"    def {snake(op['operationId'])}(", signature, "):")
     out.append('        """' + doc_lines[0])

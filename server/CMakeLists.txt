@@ -14,6 +14,7 @@ add_library(repose_server STATIC
   http_server.cpp
   http_session.cpp
   http_session_compute.cpp
+  http_session_wait.cpp
   http_wire.cpp
   daemon.cpp
   snapshot_keeper.cpp

@@ -147,6 +147,9 @@ int run_serve(ServeOptions o) {
     std::unique_ptr<Executor> executor = make_executor(o, state_dir);
     if (!executor) return 2;
     storage::Store store(o.db_path);
+    // A job's end wakes the long-polls waiting for it (GET /v1/jobs/{id}?wait_s=).
+    service::JobEvents job_events;
+    store.jobs().set_on_finished([&job_events](std::int64_t) { job_events.notify(); });
     const bool placed_jobs_go_on = o.executor == "slurm";
     const auto recovery =
         store.jobs().recover_interrupted(Dispatcher::kMaxAttempts, placed_jobs_go_on);
@@ -186,6 +189,7 @@ int run_serve(ServeOptions o) {
     router.set_error_log([](const std::string& line) { service::log_line(line); });
 
     HttpServer http(router, metrics, o.log_requests);
+    http.set_job_events(&job_events);
     http.start(o.host, o.port, o.io_threads);
     refits.start();
     jobs.start();

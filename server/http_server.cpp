@@ -186,6 +186,10 @@ void HttpServer::start(const std::string& host, std::uint16_t port, int threads)
   }
 }
 
+void HttpServer::set_job_events(service::JobEvents* events) {
+  impl_->shared.job_events = events;
+}
+
 std::uint16_t HttpServer::port() const {
   return impl_->listener ? impl_->listener->port() : 0;
 }

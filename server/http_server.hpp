@@ -5,7 +5,9 @@
 // CPU; a results import: a long write) are answered on a pool of compute threads at background
 // priority, so io threads only parse, route and write, and get a core first. Their
 // api::Request::stop is requested when the client closes its connection (a half-close counts) or
-// the server stops, and work whose client left before it started never runs.
+// the server stops, and work whose client left before it started never runs. A long-poll (a
+// handler's api::Response::wait_until) holds no thread: it is asked again when `job_events`
+// says a job ended, at its deadline, or when the server stops.
 // Runs its own io and compute threads; start() and stop() from one controlling thread.
 #pragma once
 
@@ -15,6 +17,7 @@
 
 #include "api/metrics.hpp"
 #include "api/router.hpp"
+#include "service/job_events.hpp"
 
 namespace repose::server {
 
@@ -31,6 +34,8 @@ class HttpServer {
   // threads. Throws on failure.
   void start(const std::string& host, std::uint16_t port, int threads);
   std::uint16_t port() const;
+  // Where waiting long-polls hear that a job ended (before start(); it must outlive the server).
+  void set_job_events(service::JobEvents* events);
   // Stops accepting, closes idle connections, stops long-running work (running: 503 cancelled
   // within one fit; queued: answered so without starting), waits (up to 10 s) until every request
   // being answered has had its answer written, then stops the io context and joins its threads.

@@ -46,6 +46,10 @@ void Session::run() {
 
 void Session::stop() {
   net::dispatch(stream_.get_executor(), [self = shared_from_this()] {
+    if (self->waiting_) {  // a long-poll answers now, with what stands
+      self->waiting_->request.wait_deadline = std::chrono::steady_clock::now();
+      return self->wake();
+    }
     if (self->busy_) return;
     beast::error_code ec;
     const bool arriving = self->buffer_.size() > 0 ||
@@ -124,9 +128,14 @@ void Session::handle(http::request<http::string_body>&& req) {
     request.if_none_match = joined_lines(req, http::field::if_none_match);
     request.host = std::string(req[http::field::host]);
     request.origin = std::string(req[http::field::origin]);
+    if (const auto key = req.find("Idempotency-Key"); key != req.end())
+      request.idempotency_key = std::string(key->value());
     if (const api::Route* route = shared_.router.long_running_route(request))
       return compute(std::move(request), req, route->pattern);
     response = shared_.router.dispatch(request, &pattern);
+    if (response.wait_until)
+      return wait(std::move(request), *response.wait_until, pattern, req.version(),
+                  req.keep_alive());
   }
   send(std::move(response), req.version(), req.keep_alive(), pattern);
 }

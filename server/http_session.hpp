@@ -23,6 +23,7 @@
 
 #include "api/metrics.hpp"
 #include "api/router.hpp"
+#include "service/job_events.hpp"
 
 namespace repose::server::http_detail {
 
@@ -51,6 +52,8 @@ struct Shared {
   // Requested by stop(): long-running work, running or queued, stops (each request's own
   // stop_source follows it through a std::stop_callback).
   std::stop_source shutdown;
+  // Tells waiting long-polls (Session::wait) that a job ended; none: they wait for their deadline.
+  service::JobEvents* job_events = nullptr;
   std::mutex mutex;
   std::unordered_map<const Session*, std::weak_ptr<Session>> sessions;
 };
@@ -82,6 +85,15 @@ class Session : public std::enable_shared_from_this<Session> {
   // request not started then is answered 503 cancelled.
   void compute(api::Request&& request, const http::request<http::string_body>& req,
                const std::string& pattern);
+
+  // A long-poll (api::Response::wait_until): no thread is held; the request is asked again on the
+  // strand when a job ends (Shared::job_events), at its deadline, or at once when the server
+  // stops, until it answers. A watch read notices the client hanging up: the wait ends there
+  // (logged 499), its listener and timer with it (http_session_wait.cpp).
+  void wait(api::Request&& request, std::chrono::steady_clock::time_point until,
+            const std::string& pattern, unsigned version, bool keep_alive);
+  void wake();
+  void end_wait();
 
   // Reads what the client sends while its answer is computed (kept for the next request), to
   // notice it hanging up.
@@ -129,6 +141,16 @@ class Session : public std::enable_shared_from_this<Session> {
   bool watching_ = false;
   bool gone_ = false;
   std::optional<Answer> answer_;
+  // The long-poll being waited for (strand-only): its request and how it is to be answered.
+  struct Waiting {
+    api::Request request;
+    std::string pattern;
+    unsigned version;
+    bool keep_alive;
+  };
+  std::optional<Waiting> waiting_;
+  std::uint64_t listener_ = 0;  // in shared_.job_events while waiting
+  net::steady_timer wait_timer_{stream_.get_executor()};
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
   std::string wire_;  // the answer being written (server/http_wire.hpp)

@@ -58,6 +58,7 @@ void Session::on_watch(beast::error_code ec, std::size_t n) {
   // The client closed (a half-close counts: it can send nothing more) or reset the connection.
   gone_ = true;
   stop_.request_stop();
+  if (waiting_) wake();  // a long-poll ends here
 }
 
 void Session::on_computed(std::optional<api::Response>&& response, const std::string& pattern,

@@ -9,6 +9,8 @@ add_library(repose_service STATIC
   datasets.cpp
   diagnose.cpp
   jobs.cpp
+  job_intake.cpp
+  job_events.cpp
   model_registry.cpp
   predict.cpp
   results.cpp

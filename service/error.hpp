@@ -10,6 +10,8 @@ namespace repose::service {
 
 enum class ErrorKind {
   kMalformed,      // the input is not of the form asked for (a missing field, a wrong type)
+  kUnknownField,   // a field the input may not have
+  kInvalidSpec,    // a job spec field of the wrong type
   kOutOfRange,     // a value outside its documented range, or an unknown choice
   kTooCostly,      // a job whose worst-case cost exceeds the server's limit
   kNotPhysical,    // a point where the model's answer is not physical (e.g. AoR outside 0..90)
@@ -17,6 +19,7 @@ enum class ErrorKind {
   kNotFound,       // no such job, sweep, result, dataset or model version
   kConflict,       // the request contradicts the state (e.g. cancel a finished job)
   kCancelled,      // stopped before it finished (its client went away, the server is stopping)
+  kKeyReused,      // an idempotency key sent again with another request than its first
 };
 
 class Error : public std::runtime_error {

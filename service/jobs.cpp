@@ -21,10 +21,19 @@ void check_cost(const engine::DrumSpec& spec, double max_particle_steps, const s
   throw Error(ErrorKind::kTooCostly, where + text, where + "duration_s");
 }
 
-Submitted submit_job(App& app, const NewJob& job, bool force) {
-  const auto inserted = app.store.jobs().insert(job, force);
+Error key_reused(const IdempotencyKey& key) {
+  return Error(ErrorKind::kKeyReused,
+               "Idempotency-Key '" + key.key + "' came with another request before (keys are "
+               "kept " + std::to_string(storage::kIdempotencyKeepHours) +
+                   " h): a retry sends the same request, a new request a new key",
+               "Idempotency-Key");
+}
+
+Submitted submit_job(App& app, const NewJob& job, bool force, const IdempotencyKey* key) {
+  const auto inserted = app.store.jobs().insert(job, force, key);
+  if (inserted.key == storage::KeyMatch::kOther) throw key_reused(*key);
   if (inserted.created && app.hooks.job_queued) app.hooks.job_queued();
-  return {inserted.job, inserted.created};
+  return {inserted.job, inserted.created, inserted.key == storage::KeyMatch::kSame};
 }
 
 namespace {
@@ -43,15 +52,26 @@ std::optional<JobView> find_job(App& app, std::int64_t id) {
   return view_of(app, *job);
 }
 
+JobPage list_jobs(App& app, const JobQuery& query) {
+  JobPage page;
+  JobQuery one_more = query;  // one beyond the page says whether another page follows
+  one_more.limit = query.limit + 1;
+  std::vector<JobRecord> jobs = app.store.jobs().list(one_more);
+  const bool more = static_cast<std::int64_t>(jobs.size()) > query.limit;
+  if (more) jobs.pop_back();
+  for (const auto& job : jobs) page.jobs.push_back(view_of(app, job));
+  if (more && !jobs.empty()) page.next_before_id = jobs.back().id;
+  page.total = app.store.jobs().count(query);
+  return page;
+}
+
 JobPage list_jobs(App& app, std::optional<JobStatus> status, std::int64_t limit,
                   std::int64_t offset) {
-  JobPage page;
-  for (const auto& job : app.store.jobs().list(status, limit, offset))
-    page.jobs.push_back(view_of(app, job));
-  for (const auto& [s, n] : app.store.jobs().count_by_status()) {
-    if (!status || s == *status) page.total += n;
-  }
-  return page;
+  JobQuery query;
+  query.status = status;
+  query.limit = limit;
+  query.offset = offset;
+  return list_jobs(app, query);
 }
 
 Series job_series(App& app, std::int64_t id) {

@@ -12,10 +12,13 @@
 
 #include "engine/drum/spec.hpp"
 #include "service/app.hpp"
+#include "service/error.hpp"
 #include "storage/records.hpp"
 
 namespace repose::service {
 
+using storage::IdempotencyKey;  // a client's key of a post, and the request it came with
+using storage::JobQuery;        // which jobs a listing wants (status, label, page or cursor)
 using storage::JobRecord;
 using storage::JobSnapshot;
 using storage::JobStatus;
@@ -29,12 +32,18 @@ void check_cost(const engine::DrumSpec& spec, double max_particle_steps,
                 const std::string& where = {});
 
 // Queues `job`, or finds the identical one posted before (unless `force`); wakes the workers
-// when a job was created.
+// when a job was created. With `key`: a key seen (in the kept 24 h) with the same request answers
+// with its job again (replayed), one seen with another request is refused (kKeyReused).
 struct Submitted {
   JobRecord job;
   bool created = false;
+  bool replayed = false;
 };
-Submitted submit_job(App& app, const NewJob& job, bool force);
+Submitted submit_job(App& app, const NewJob& job, bool force,
+                     const IdempotencyKey* key = nullptr);
+
+// The refusal of a key seen with another request (kKeyReused, field "Idempotency-Key").
+Error key_reused(const IdempotencyKey& key);
 
 // A job with its result once done.
 struct JobView {
@@ -44,10 +53,13 @@ struct JobView {
 std::optional<JobView> find_job(App& app, std::int64_t id);
 
 // One page of jobs, newest first (only `status` when given), and how many there are in all.
+// next_before_id: the cursor of the next page (the last job's id), none when this one is the last.
 struct JobPage {
   std::vector<JobView> jobs;
   std::int64_t total = 0;
+  std::optional<std::int64_t> next_before_id;
 };
+JobPage list_jobs(App& app, const JobQuery& query);
 JobPage list_jobs(App& app, std::optional<JobStatus> status, std::int64_t limit,
                   std::int64_t offset);
 

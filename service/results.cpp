@@ -3,9 +3,14 @@
 namespace repose::service {
 
 ResultPage list_results(App& app, const std::string& preset, std::int64_t limit,
-                        std::int64_t offset) {
+                        std::int64_t offset, std::optional<std::int64_t> after_id) {
   ResultPage page;
-  page.results = app.store.results().list(preset, limit, offset);
+  // One beyond the page says whether another page follows.
+  page.results = app.store.results().list(preset, limit + 1, offset, after_id);
+  if (static_cast<std::int64_t>(page.results.size()) > limit) {
+    page.results.pop_back();
+    if (!page.results.empty()) page.next_after_id = page.results.back().id;
+  }
   page.total = count_results(app, preset);
   return page;
 }

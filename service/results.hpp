@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,13 +19,16 @@ namespace repose::service {
 using storage::ResultRecord;
 using RestoredRun = storage::JobQueue::Restored;  // a done job and its result, or a plain result
 
-// One page of results (of `preset`, or of all when empty) and how many there are in all.
+// One page of results (of `preset`, or of all when empty), oldest first, after skipping `offset`
+// or only those newer than result `after_id` (a cursor), and how many there are in all.
+// next_after_id: the cursor of the next page (the last result's id), none when this is the last.
 struct ResultPage {
   std::vector<ResultRecord> results;
   std::int64_t total = 0;
+  std::optional<std::int64_t> next_after_id;
 };
 ResultPage list_results(App& app, const std::string& preset, std::int64_t limit,
-                        std::int64_t offset);
+                        std::int64_t offset, std::optional<std::int64_t> after_id = std::nullopt);
 
 // How many results of `preset` (of all presets when empty) are stored.
 std::int64_t count_results(App& app, const std::string& preset);

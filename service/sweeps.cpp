@@ -73,9 +73,17 @@ std::vector<std::size_t> queue_order(const std::vector<engine::FlowPoint>& point
 
 SweepRecord create_sweep(App& app, const std::string& kind, const std::string& request_json,
                          const std::vector<NewJob>& jobs, bool force) {
-  const auto sweep = app.store.sweeps().create(kind, request_json, jobs, force);
-  if (app.hooks.job_queued) app.hooks.job_queued();
-  return sweep;
+  return create_sweep(app, kind, request_json, jobs, force, nullptr).sweep;
+}
+
+SweepCreated create_sweep(App& app, const std::string& kind, const std::string& request_json,
+                          const std::vector<NewJob>& jobs, bool force,
+                          const IdempotencyKey* key) {
+  const auto created = app.store.sweeps().create(kind, request_json, jobs, force, key);
+  if (created.key == storage::KeyMatch::kOther) throw key_reused(*key);
+  const bool replayed = created.key == storage::KeyMatch::kSame;
+  if (!replayed && app.hooks.job_queued) app.hooks.job_queued();
+  return {created.sweep, replayed};
 }
 
 SweepStanding sweep_standing(App& app, const SweepRecord& sweep) {

@@ -51,6 +51,15 @@ std::vector<std::size_t> queue_order(const std::vector<engine::FlowPoint>& point
 // `force`), then wakes the workers.
 SweepRecord create_sweep(App& app, const std::string& kind, const std::string& request_json,
                          const std::vector<NewJob>& jobs, bool force);
+// As create_sweep, with an idempotency key (as submit_job's): the key's sweep again when it came
+// with the same request (replayed), kKeyReused when with another.
+struct SweepCreated {
+  SweepRecord sweep;
+  bool replayed = false;
+};
+SweepCreated create_sweep(App& app, const std::string& kind, const std::string& request_json,
+                          const std::vector<NewJob>& jobs, bool force,
+                          const IdempotencyKey* key);
 
 // Where a sweep's jobs stand. progress: finished jobs count 1, running ones their own fraction.
 // eta_s: the longest running job, then the queued ones at the sweep's mean run time spread over

@@ -5,8 +5,11 @@ add_library(repose_storage STATIC
   database.cpp
   flow_file.cpp
   flow_store.cpp
+  idempotency.cpp
   job_snapshots.cpp
+  job_listing.cpp
   job_queue.cpp
+  job_restore.cpp
   job_table.cpp
   measurement_datasets.cpp
   model_versions.cpp

@@ -45,18 +45,34 @@ JobQueue::Inserted insert_job_row(Connection& db, const NewJob& job, bool force)
   }
   Statement ins(db.handle(),
                 sql_now("INSERT INTO jobs (request_json, spec_json, spec_hash, preset, warm_start, "
-                        "status, created_at, updated_at) VALUES (?1, ?2, ?3, ?4, ?5, " +
+                        "label, status, created_at, updated_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, " +
                         sql_status(JobStatus::kQueued) + ", $NOW, $NOW)"));
   ins.bind(1, job.request_json).bind(2, job.spec_json).bind(3, job.spec_hash).bind(4, job.preset);
   ins.bind(5, job.warm_start ? 1 : 0);
+  if (job.label.empty()) {
+    ins.bind_null(6);
+  } else {
+    ins.bind(6, job.label);
+  }
   ins.run();
   return {*get_job_row(db, db.last_insert_rowid()), true};
 }
 
-JobQueue::Inserted JobQueue::insert(const NewJob& job, bool force) {
+JobQueue::Inserted JobQueue::insert(const NewJob& job, bool force, const IdempotencyKey* key) {
   return db_.with([&](Connection& db) {
     Transaction tx(db);
+    if (key) {
+      const KeyFound found = find_key(db, *key);
+      if (found.match == KeyMatch::kSame) {
+        Inserted again{get_job_row(db, found.target_id).value_or(JobRecord{}), false,
+                       KeyMatch::kSame};
+        tx.commit();  // the keys forgotten
+        return again;
+      }
+      if (found.match == KeyMatch::kOther) return Inserted{JobRecord{}, false, KeyMatch::kOther};
+    }
     Inserted out = insert_job_row(db, job, force);
+    if (key) remember_key(db, *key, out.job.id);
     tx.commit();
     return out;
   });
@@ -64,33 +80,6 @@ JobQueue::Inserted JobQueue::insert(const NewJob& job, bool force) {
 
 std::optional<JobRecord> JobQueue::get(std::int64_t id) {
   return db_.read([&](Connection& db) { return get_job_row(db, id); });
-}
-
-std::vector<JobRecord> JobQueue::list(std::optional<JobStatus> status, std::int64_t limit,
-                                      std::int64_t offset) {
-  return db_.read([&](Connection& db) {
-    std::string sql = std::string("SELECT ") + kJobColumns + " FROM jobs";
-    if (status) sql += " WHERE status = ?3";
-    sql += " ORDER BY id DESC LIMIT ?1 OFFSET ?2";
-    Statement q(db.handle(), sql);
-    q.bind(1, limit).bind(2, offset);
-    if (status) q.bind(3, names::name_of(*status));
-    std::vector<JobRecord> out;
-    while (q.step()) out.push_back(read_job(q));
-    return out;
-  });
-}
-
-std::map<JobStatus, std::int64_t> JobQueue::count_by_status() {
-  return db_.read([&](Connection& db) {
-    std::map<JobStatus, std::int64_t> out;
-    for (JobStatus s : names::all_values<JobStatus>()) out[s] = 0;
-    Statement q(db.handle(), "SELECT status, COUNT(*) FROM jobs GROUP BY status");
-    while (q.step()) {
-      if (auto s = names::parse<JobStatus>(q.column_text(0))) out[*s] = q.column_int(1);
-    }
-    return out;
-  });
 }
 
 std::optional<JobRecord> JobQueue::claim_next() {
@@ -139,7 +128,7 @@ void JobQueue::set_executor_ref(std::int64_t id, const std::string& ref) {
 
 bool JobQueue::retry_or_fail(std::int64_t id, const std::string& reason, int max_attempts,
                              const Series& series) {
-  return db_.with([&](Connection& db) {
+  const bool retried = db_.with([&](Connection& db) {
     Transaction tx(db);
     auto job = get_job_row(db, id);
     if (!job || job->status != JobStatus::kRunning) return false;
@@ -155,6 +144,8 @@ bool JobQueue::retry_or_fail(std::int64_t id, const std::string& reason, int max
     tx.commit();
     return retry;
   });
+  if (!retried) finished(id);
+  return retried;
 }
 
 bool JobQueue::cancel_requested(std::int64_t id) {
@@ -166,7 +157,7 @@ bool JobQueue::cancel_requested(std::int64_t id) {
 }
 
 std::int64_t JobQueue::complete(std::int64_t id, ResultRecord result, const Series& series) {
-  return db_.with([&](Connection& db) {
+  const std::int64_t out = db_.with([&](Connection& db) {
     Transaction tx(db);
     result.job_id = id;
     write_series_rows(db, id, series);
@@ -175,41 +166,22 @@ std::int64_t JobQueue::complete(std::int64_t id, ResultRecord result, const Seri
     tx.commit();
     return result_id;
   });
-}
-
-std::vector<std::optional<std::int64_t>> JobQueue::restore_done(const std::vector<Restored>& runs) {
-  return db_.with([&](Connection& db) {
-    Transaction tx(db);
-    ResultInserter inserter(db);
-    std::vector<std::optional<std::int64_t>> ids;
-    ids.reserve(runs.size());
-    for (const Restored& run : runs) {
-      if (!run.job) {
-        ids.emplace_back(inserter.insert(run.result));
-        continue;
-      }
-      const Inserted job = insert_job_row(db, *run.job, false);
-      if (!job.created) {
-        ids.emplace_back(std::nullopt);
-        continue;
-      }
-      ResultRecord result = run.result;
-      result.job_id = job.job.id;
-      ids.emplace_back(inserter.insert(result));
-      move_job(db, job.job.id, JobStatus::kRunning);  // along the table's edges: queued, running,
-      move_job(db, job.job.id, JobStatus::kDone);     // done
-    }
-    tx.commit();
-    return ids;
-  });
+  finished(id);
+  return out;
 }
 
 void JobQueue::fail(std::int64_t id, const std::string& reason, const Series& series) {
   finish_with_series(db_, id, JobStatus::kFailed, series, ", error = ?2", &reason);
+  finished(id);
 }
 
 void JobQueue::mark_cancelled(std::int64_t id, const Series& series) {
   finish_with_series(db_, id, JobStatus::kCancelled, series);
+  finished(id);
+}
+
+void JobQueue::finished(std::int64_t id) const {
+  if (on_finished_) on_finished_(id);
 }
 
 void JobQueue::requeue(std::int64_t id) {
@@ -217,7 +189,7 @@ void JobQueue::requeue(std::int64_t id) {
 }
 
 JobQueue::CancelOutcome JobQueue::request_cancel(std::int64_t id) {
-  return db_.with([&](Connection& db) {
+  const CancelOutcome outcome = db_.with([&](Connection& db) {
     Transaction tx(db);
     auto job = get_job_row(db, id);
     if (!job) return CancelOutcome::kNotFound;
@@ -235,6 +207,8 @@ JobQueue::CancelOutcome JobQueue::request_cancel(std::int64_t id) {
     tx.commit();
     return outcome;
   });
+  if (outcome == CancelOutcome::kCancelled) finished(id);
+  return outcome;
 }
 
 JobQueue::Recovery JobQueue::recover_interrupted(int max_attempts, bool keep_placed) {

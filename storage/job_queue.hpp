@@ -8,12 +8,14 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "storage/database.hpp"
+#include "storage/idempotency.hpp"
 #include "storage/records.hpp"
 
 namespace repose::storage {
@@ -22,18 +24,27 @@ class JobQueue {
  public:
   explicit JobQueue(Database& db) : db_(db) {}
 
+  // Called with a job's id (on the writing thread, after the commit) whenever it ends: done,
+  // failed or cancelled. Set before the queue is shared; the long-poll of GET /v1/jobs/{id}.
+  void set_on_finished(std::function<void(std::int64_t)> f) { on_finished_ = std::move(f); }
+
   struct Inserted {
     JobRecord job;
     bool created = false;  // false: an identical spec (same hash) already had this job
+    KeyMatch key = KeyMatch::kNew;  // kSame: the key's job, again; kOther: nothing done
   };
   // Queues a job, unless force is false and a job of the same identity exists, which is returned
   // instead: the same spec hash and the same warm_start, not failed or cancelled, and no cancel
-  // requested (a dying job is not an answer).
-  Inserted insert(const NewJob& job, bool force);
+  // requested (a dying job is not an answer). With `key`, in the same transaction: a key seen
+  // with the same request answers with its job again, one seen with another request does nothing.
+  Inserted insert(const NewJob& job, bool force, const IdempotencyKey* key = nullptr);
   std::optional<JobRecord> get(std::int64_t id);
-  // Newest first; status filter optional.
+  // Newest first; status filter optional (job_listing.cpp).
   std::vector<JobRecord> list(std::optional<JobStatus> status, std::int64_t limit,
                               std::int64_t offset);
+  std::vector<JobRecord> list(const JobQuery& query);
+  // The jobs matching query's status and label (not its cursor or page).
+  std::int64_t count(const JobQuery& query);
   std::map<JobStatus, std::int64_t> count_by_status();
 
   // Atomically moves the oldest queued job to running and returns it.
@@ -89,7 +100,10 @@ class JobQueue {
   std::vector<std::optional<std::int64_t>> restore_done(const std::vector<Restored>& runs);
 
  private:
+  void finished(std::int64_t id) const;
+
   Database& db_;
+  std::function<void(std::int64_t)> on_finished_;
 };
 
 // Queues one job (see JobQueue::insert) on a connection whose lock and transaction the caller

@@ -89,6 +89,7 @@ JobRecord read_job(const Statement& q) {
   j.updated_at = q.column_text(17);
   j.executor_ref = q.column_text(18);
   j.warm_start = q.column_int(19) != 0;
+  j.label = q.column_text(20);
   return j;
 }
 

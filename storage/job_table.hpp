@@ -29,7 +29,7 @@ inline constexpr const char* kJobColumns =
     "id, request_json, spec_json, spec_hash, preset, status, progress, eta_s, phase, "
     "current_aor_deg, steady, "
     "attempts, error, cancel_requested, created_at, started_at, finished_at, updated_at, "
-    "executor_ref, warm_start";
+    "executor_ref, warm_start, label";
 
 JobRecord read_job(const Statement& q);
 std::optional<JobRecord> get_job_row(Connection& db, std::int64_t id);

@@ -45,6 +45,7 @@ struct JobRecord {
   std::string created_at, started_at, finished_at, updated_at;
   std::string executor_ref;  // where it runs outside this process (a Slurm job id), else empty
   bool warm_start = false;   // branch from the nearest finished flow of its spec's branch
+  std::string label{};       // the campaign it was posted for, or empty
 };
 
 // What a new job needs; the store fills in the rest.
@@ -54,6 +55,18 @@ struct NewJob {
   std::string spec_hash;
   std::string preset;
   bool warm_start = false;
+  std::string label{};  // the campaign it is posted for, or empty; not part of its identity
+};
+
+// Which jobs a listing wants, newest first: a status, a label (empty: any), at most `limit`,
+// after skipping `offset` or only those older than job `before_id` (a cursor: a page that does
+// not shift as jobs arrive).
+struct JobQuery {
+  std::optional<JobStatus> status;
+  std::string label;
+  std::int64_t limit = 100;
+  std::int64_t offset = 0;
+  std::optional<std::int64_t> before_id;
 };
 
 // A running job's latest progress report.

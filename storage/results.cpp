@@ -93,14 +93,17 @@ std::optional<ResultRecord> Results::for_job(std::int64_t job_id) {
 }
 
 std::vector<ResultRecord> Results::list(const std::string& preset, std::int64_t limit,
-                                        std::int64_t offset) {
+                                        std::int64_t offset,
+                                        std::optional<std::int64_t> after_id) {
   return db_.read([&](Connection& db) {
-    std::string sql = std::string("SELECT ") + kResultColumns + " FROM results";
-    if (!preset.empty()) sql += " WHERE preset = ?3";
+    std::string sql = std::string("SELECT ") + kResultColumns + " FROM results WHERE 1";
+    if (!preset.empty()) sql += " AND preset = ?3";
+    if (after_id) sql += " AND id > ?4";
     sql += " ORDER BY id LIMIT ?1 OFFSET ?2";
     Statement q(db.handle(), sql);
     q.bind(1, limit).bind(2, offset);
     if (!preset.empty()) q.bind(3, preset);
+    if (after_id) q.bind(4, *after_id);
     std::vector<ResultRecord> out;
     while (q.step()) out.push_back(read_result(q));
     return out;

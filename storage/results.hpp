@@ -32,9 +32,11 @@ class Results {
   // All or none, in one transaction with one prepared statement (100 000 rows: well under 1 s).
   std::vector<std::int64_t> insert_all(const std::vector<ResultRecord>& results);
   std::optional<ResultRecord> for_job(std::int64_t job_id);
-  // Oldest first; preset filter optional (empty string: all).
+  // Oldest first; preset filter optional (empty string: all); with after_id only the results
+  // newer than it (a cursor).
   std::vector<ResultRecord> list(const std::string& preset, std::int64_t limit,
-                                 std::int64_t offset);
+                                 std::int64_t offset,
+                                 std::optional<std::int64_t> after_id = std::nullopt);
   std::int64_t count(const std::string& preset);
   // Every result of a preset, oldest first, as the refit reads them: only the columns a fit needs
   // (200 000 rows in a fraction of a second; writes go on meanwhile).

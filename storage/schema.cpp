@@ -159,6 +159,21 @@ CREATE TABLE job_snapshots (
 ALTER TABLE jobs ADD COLUMN warm_start INTEGER NOT NULL DEFAULT 0;
 ALTER TABLE results ADD COLUMN warm_start_job_id INTEGER REFERENCES jobs(id);
 )sql",
+      // 8 (issue 34): a job's campaign label (NULL: none), and the idempotency keys of POST
+      // /v1/jobs and POST /v1/sweeps: the request each first came with (its canonical JSON) and
+      // the job or sweep it answered with, kept 24 h (storage/idempotency.hpp).
+      R"sql(
+ALTER TABLE jobs ADD COLUMN label TEXT;
+CREATE INDEX jobs_label ON jobs(label, id);
+CREATE TABLE idempotency_keys (
+  scope      TEXT NOT NULL,                -- jobs | sweeps
+  key        TEXT NOT NULL,                -- the Idempotency-Key header
+  request    TEXT NOT NULL,                -- the request it came with, canonical JSON
+  target_id  INTEGER NOT NULL,             -- the job or sweep it answered with
+  created_at TEXT NOT NULL,
+  PRIMARY KEY (scope, key)
+) WITHOUT ROWID;
+)sql",
   };
   return kMigrations;
 }

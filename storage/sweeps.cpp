@@ -4,11 +4,46 @@
 #include "storage/job_table.hpp"
 
 namespace repose::storage {
+namespace {
+
+// Sweep `id` with its job ids, on a connection the caller holds.
+std::optional<SweepRecord> get_sweep_row(Connection& db, std::int64_t id) {
+  Statement q(db.handle(), "SELECT id, kind, request_json, created_at FROM sweeps WHERE id = ?1");
+  q.bind(1, id);
+  if (!q.step()) return std::nullopt;
+  SweepRecord s;
+  s.id = q.column_int(0);
+  s.kind = q.column_text(1);
+  s.request_json = q.column_text(2);
+  s.created_at = q.column_text(3);
+  Statement j(db.handle(), "SELECT job_id FROM sweep_jobs WHERE sweep_id = ?1 ORDER BY job_id");
+  j.bind(1, id);
+  while (j.step()) s.job_ids.push_back(j.column_int(0));
+  return s;
+}
+
+}  // namespace
 
 SweepRecord Sweeps::create(const std::string& kind, const std::string& request_json,
                            const std::vector<NewJob>& jobs, bool force) {
+  return create(kind, request_json, jobs, force, nullptr).sweep;
+}
+
+Sweeps::Created Sweeps::create(const std::string& kind, const std::string& request_json,
+                               const std::vector<NewJob>& jobs, bool force,
+                               const IdempotencyKey* key) {
   return db_.with([&](Connection& db) {
     Transaction tx(db);
+    if (key) {
+      const KeyFound found = find_key(db, *key);
+      if (found.match != KeyMatch::kNew) {
+        Created seen{{}, found.match};
+        if (found.match == KeyMatch::kSame)
+          seen.sweep = get_sweep_row(db, found.target_id).value_or(SweepRecord{});
+        tx.commit();  // the keys forgotten
+        return seen;
+      }
+    }
     Statement q(db.handle(), sql_now("INSERT INTO sweeps (kind, request_json, created_at) VALUES "
                                      "(?1, ?2, $NOW)"));
     q.bind(1, kind).bind(2, request_json);
@@ -31,27 +66,14 @@ SweepRecord Sweeps::create(const std::string& kind, const std::string& request_j
       t.bind(1, sweep.id);
       if (t.step()) sweep.created_at = t.column_text(0);
     }
+    if (key) remember_key(db, *key, sweep.id);
     tx.commit();
-    return sweep;
+    return Created{sweep, KeyMatch::kNew};
   });
 }
 
 std::optional<SweepRecord> Sweeps::get(std::int64_t id) {
-  return db_.read([&](Connection& db) -> std::optional<SweepRecord> {
-    Statement q(db.handle(),
-                "SELECT id, kind, request_json, created_at FROM sweeps WHERE id = ?1");
-    q.bind(1, id);
-    if (!q.step()) return std::nullopt;
-    SweepRecord s;
-    s.id = q.column_int(0);
-    s.kind = q.column_text(1);
-    s.request_json = q.column_text(2);
-    s.created_at = q.column_text(3);
-    Statement j(db.handle(), "SELECT job_id FROM sweep_jobs WHERE sweep_id = ?1 ORDER BY job_id");
-    j.bind(1, id);
-    while (j.step()) s.job_ids.push_back(j.column_int(0));
-    return s;
-  });
+  return db_.read([&](Connection& db) { return get_sweep_row(db, id); });
 }
 
 std::vector<SweepRecord> Sweeps::list_newest(std::int64_t limit) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "storage/database.hpp"
+#include "storage/idempotency.hpp"
 #include "storage/records.hpp"
 
 namespace repose::storage {
@@ -22,6 +23,15 @@ class Sweeps {
   // as in JobQueue::insert unless force).
   SweepRecord create(const std::string& kind, const std::string& request_json,
                      const std::vector<NewJob>& jobs, bool force);
+  // As create, with an idempotency key checked and remembered in the same transaction: a key
+  // seen with the same request answers with its sweep again (key kSame), one seen with another
+  // request creates nothing (kOther, sweep empty).
+  struct Created {
+    SweepRecord sweep;
+    KeyMatch key = KeyMatch::kNew;
+  };
+  Created create(const std::string& kind, const std::string& request_json,
+                 const std::vector<NewJob>& jobs, bool force, const IdempotencyKey* key);
   std::optional<SweepRecord> get(std::int64_t id);
   // The newest `limit` sweeps, newest first, without their job_ids (get() reads those).
   std::vector<SweepRecord> list_newest(std::int64_t limit);

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "api/job_intake.hpp"
+#include "service/job_intake.hpp"
 #include "engine/contact/model.hpp"
 #include "repose/version.hpp"
 #include "service_fixture.hpp"
@@ -64,7 +64,7 @@ TEST_F(ResultRoutes, AnExportWithItsIdentityRestoresItsRunsAsDoneJobsElsewhere) 
                               {"mu_r", 0.1},
                               {"rpm", 15.123456789012345},
                               {"seed", 3}};
-  const storage::NewJob job = new_job(doc, 1e30);
+  const storage::NewJob job = service::new_job(doc, 1e30);
   const auto id = store_->jobs().insert(job, false).job.id;
   ASSERT_TRUE(store_->jobs().claim_next());
   storage::ResultRecord run;
@@ -106,7 +106,7 @@ TEST_F(ResultRoutes, AnExportWithItsIdentityRestoresItsRunsAsDoneJobsElsewhere) 
   const auto restored = import_into_other(csv);
   EXPECT_EQ(restored["restored_jobs"], 1) << restored;
   EXPECT_EQ(restored["imported"], 1);
-  const auto posted_again = other.jobs().insert(new_job(doc, 1e30), false);
+  const auto posted_again = other.jobs().insert(service::new_job(doc, 1e30), false);
   EXPECT_FALSE(posted_again.created);
   EXPECT_EQ(posted_again.job.status, storage::JobStatus::kDone);
   const auto result = other.results().for_job(posted_again.job.id);
@@ -116,7 +116,7 @@ TEST_F(ResultRoutes, AnExportWithItsIdentityRestoresItsRunsAsDoneJobsElsewhere) 
   EXPECT_EQ(result->mu_s, run.mu_s);
   EXPECT_EQ(result->aor_sd_deg, run.aor_sd_deg);
   EXPECT_EQ(result->engine_version, kVersion);
-  storage::NewJob warm = new_job(doc, 1e30);
+  storage::NewJob warm = service::new_job(doc, 1e30);
   warm.warm_start = true;
   EXPECT_TRUE(other.jobs().insert(warm, false).created);
 

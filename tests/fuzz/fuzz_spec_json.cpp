@@ -36,7 +36,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (doc.is_discarded()) return 0;
   engine::DrumSpec spec;
   if (auto error = spec::spec_from_json(doc, &spec)) {
-    // As new_job turns it into an error body; throws (a crash) if it is not valid UTF-8.
+    // As service::new_job turns it into a refusal, then an error body; throws (a crash) if it is not valid UTF-8.
     (void)nlohmann::json{{"field", error->field}, {"message", error->message}}.dump();
     return 0;
   }

@@ -1,3 +1,3 @@
 target_sources(service_unit_tests PRIVATE
   flow_file_test.cpp job_snapshots_test.cpp placed_jobs_test.cpp result_error_test.cpp
-  store_test.cpp enum_names_test.cpp)
+  store_test.cpp enum_names_test.cpp idempotency_test.cpp)
