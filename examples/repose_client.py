@@ -43,7 +43,8 @@ class Client:
         self.token = token
         self.timeout = timeout
 
-    def _call(self, method, path, query=None, body=None, content_type=None, accept=None):
+    def _call(self, method, path, query=None, body=None, content_type=None, accept=None,
+              headers=None):
         pairs = []
         for name, value in (query or {}).items():
             if value is None:
@@ -52,7 +53,8 @@ class Client:
                           else str(value)))
         url = self.base_url + path + ("?" + urllib.parse.urlencode(pairs) if pairs else "")
         data = None
-        headers = {"Accept": accept or "application/json"}
+        headers = dict({"Accept": accept or "application/json"},
+                       **{k: v for k, v in (headers or {}).items() if v is not None})
         if body is not None:
             content_type = content_type or "application/json"
             data = (json.dumps(body) if content_type == "application/json" else body).encode()
@@ -255,37 +257,56 @@ class Client:
         """
         return self._call("GET", "/v1/health")
 
-    def get_jobs(self, *, status=None, limit=None, offset=None):
+    def get_jobs(self, *, status=None, label=None, limit=None, offset=None, cursor=None):
         """List jobs, newest first, with the total count.
+
+        Pages by cursor (next_cursor, null on the last page: pages do not shift as jobs arrive) or
+        by offset; total counts the jobs matching status and label.
 
         GET /v1/jobs
 
         Args:
             status (str, one of "queued", "running", "done", "failed", "cancelled"): only the jobs
                 in this status
+            label (str matching ^[A-Za-z0-9._-]{1,64}$): only the jobs posted with this label
             limit (int in [1, 1000], default 100): page size
             offset (int in [0, 9007199254740992], default 0): jobs to skip (newest first)
+            cursor (str matching ^[1-9][0-9]{0,17}$): the next_cursor of the previous page: this
+                page goes on with the older jobs after it, whatever arrived meanwhile (opaque; not
+                with offset)
 
         Returns:
-            JobList (dict): jobs, limit, offset, total
+            JobList (dict): jobs, limit, next_cursor, offset, total
 
         Raises:
             ApiError: 400, 403, 422, or any other error status
         """
-        query = {"status": status, "limit": limit, "offset": offset}
+        query = {
+            "status": status,
+            "label": label,
+            "limit": limit,
+            "offset": offset,
+            "cursor": cursor,
+        }
         return self._call("GET", "/v1/jobs", query=query)
 
-    def post_jobs(self, body):
+    def post_jobs(self, body, *, idempotency_key=None):
         """Queue a drum run: a preset plus spec overrides.
 
         preset is required (400 bad_request listing every preset with its cost): a job never
         silently gets a fidelity. 202 with the new job; 200 with the existing job when an identical
         resolved spec was posted before ("force": true queues it again). A run that may cost more
-        particle-steps than the server's --max-job-particle-steps is refused (422 too_costly).
+        particle-steps than the server's --max-job-particle-steps is refused (422 too_costly). An
+        Idempotency-Key header (1-128 visible ASCII characters, e.g. a UUID) makes a retry safe:
+        the same key with the same body (force included) answers 200 with what its first post
+        created (same id, "replayed": true) and queues nothing; the same key with another body is
+        422 idempotency_key_reused. Keys are stored with the work they created and kept 24 h.
 
         POST /v1/jobs
 
         Args:
+            idempotency_key (str matching ^[!-~]{1,128}$): makes a retry safe: the same key with
+                the same body answers what its first post created (kept 24 h)
             body: the request body, as
                 application/json (dict): A preset plus overrides of its fields. Also checked:
                     stats_from_s below duration_s (fixed mode), steady_window_s below
@@ -318,6 +339,10 @@ class Client:
                         before
                     gravity_m_s2 (float in [0.1, 100]): Preset values: paper 9.81, quick 9.81,
                         coarse 9.81, tiny 9.81
+                    label (str matching ^[A-Za-z0-9._-]{1,64}$): a campaign's name for the job
+                        (1-64 characters of A-Z a-z 0-9 . _ -), returned with it and matched by GET
+                        /v1/jobs?label=; not part of the job's identity: a post answered with an
+                        identical job keeps that job's own label
                     max_duration_s (float in [0.2, 600]): Preset values: paper 60, quick 60, coarse
                         40, tiny 5
                     max_particles (int in [1, 300000])
@@ -390,13 +415,15 @@ class Client:
 
         Returns:
             Job (dict): attempts, cancel_requested, created, created_at, current_aor_deg, error,
-                eta_s, executor_ref, finished_at, id, inputs, phase, preset, progress, result,
-                spec, spec_hash, started_at, status, steady, updated_at, warm_start
+                eta_s, executor_ref, finished_at, id, inputs, label, phase, preset, progress,
+                replayed, result, spec, spec_hash, started_at, status, steady, updated_at,
+                warm_start
 
         Raises:
             ApiError: 400, 401, 403, 413, 415, 422, or any other error status
         """
-        return self._call("POST", "/v1/jobs", body=body, content_type='application/json')
+        return self._call("POST", "/v1/jobs", body=body, content_type='application/json',
+                          headers={"Idempotency-Key": idempotency_key})
 
     def delete_job(self, id):
         """Cancel a job.
@@ -411,31 +438,41 @@ class Client:
 
         Returns:
             Job (dict): attempts, cancel_requested, created, created_at, current_aor_deg, error,
-                eta_s, executor_ref, finished_at, id, inputs, phase, preset, progress, result,
-                spec, spec_hash, started_at, status, steady, updated_at, warm_start
+                eta_s, executor_ref, finished_at, id, inputs, label, phase, preset, progress,
+                replayed, result, spec, spec_hash, started_at, status, steady, updated_at,
+                warm_start
 
         Raises:
             ApiError: 401, 403, 404, 409, or any other error status
         """
         return self._call("DELETE", f"/v1/jobs/{int(id)}")
 
-    def get_job(self, id):
+    def get_job(self, id, *, wait_s=None):
         """One job: status, progress, eta_s, result when done, error when failed.
+
+        With wait_s, a long-poll: the answer comes when the job ends or after wait_s seconds (at
+        most 30, below the server's 60 s timeouts), whichever is first; a client may ask again at
+        once.
 
         GET /v1/jobs/{id}
 
         Args:
             id (int >= 1, required): the resource's id (a positive integer; else 404)
+            wait_s (float in [0, 30]): long-poll: answer when the job has ended (done, failed or
+                cancelled) or after this many seconds, whichever comes first; no thread is held
+                meanwhile
 
         Returns:
             Job (dict): attempts, cancel_requested, created, created_at, current_aor_deg, error,
-                eta_s, executor_ref, finished_at, id, inputs, phase, preset, progress, result,
-                spec, spec_hash, started_at, status, steady, updated_at, warm_start
+                eta_s, executor_ref, finished_at, id, inputs, label, phase, preset, progress,
+                replayed, result, spec, spec_hash, started_at, status, steady, updated_at,
+                warm_start
 
         Raises:
-            ApiError: 403, 404, or any other error status
+            ApiError: 400, 403, 404, or any other error status
         """
-        return self._call("GET", f"/v1/jobs/{int(id)}")
+        query = {"wait_s": wait_s}
+        return self._call("GET", f"/v1/jobs/{int(id)}", query=query)
 
     def get_job_series(self, id, *, accept='application/json'):
         """AoR time series of a job (JSON, or CSV with Accept: text/csv).
@@ -802,9 +839,12 @@ class Client:
         """
         return self._call("GET", "/v1/presets")
 
-    def get_results(self, *, preset=None, limit=None, offset=None, format=None,
+    def get_results(self, *, preset=None, limit=None, offset=None, cursor=None, format=None,
                     accept='application/json'):
         """Steady-state results, oldest first (CSV with Accept: text/csv or format=csv).
+
+        Pages by cursor (the JSON answer's next_cursor, null on the last page: pages do not shift
+        as results arrive) or by offset.
 
         GET /v1/results
 
@@ -813,17 +853,26 @@ class Client:
                 fidelity
             limit (int in [1, 100000], default 1000): page size
             offset (int in [0, 9007199254740992], default 0): results to skip (oldest first)
+            cursor (str matching ^[1-9][0-9]{0,17}$): the next_cursor of the previous page: this
+                page goes on with the newer results after it, whatever arrived meanwhile (opaque;
+                not with offset)
             format (str, one of "csv", "json"): the body's format (default: JSON, or CSV when
                 Accept names text/csv)
             accept: the answer's media type, one of application/json, text/csv
 
         Returns:
-            ResultList (dict): limit, offset, results, total; text/csv text (str)
+            ResultList (dict): limit, next_cursor, offset, results, total; text/csv text (str)
 
         Raises:
             ApiError: 400, 403, 422, or any other error status
         """
-        query = {"preset": preset, "limit": limit, "offset": offset, "format": format}
+        query = {
+            "preset": preset,
+            "limit": limit,
+            "offset": offset,
+            "cursor": cursor,
+            "format": format,
+        }
         return self._call("GET", "/v1/results", query=query, accept=accept)
 
     def post_results_import(self, preset, body, *, source=None):
@@ -877,18 +926,25 @@ class Client:
         query = {"limit": limit}
         return self._call("GET", "/v1/sweeps", query=query)
 
-    def post_sweeps(self, body):
+    def post_sweeps(self, body, *, idempotency_key=None):
         """Queue a sweep of jobs.
 
         A grid (every combination of mu_s x mu_r x rpm), a design (paper-grid, sobol, lhs,
         adaptive) of n points over a box, or a list of points (a design made elsewhere, or a
         study's plan posted again); each job is the preset and base spec with that point. With
         warm_start, each job rotates on from the nearest finished warm-start flow of its branch and
-        the points are queued as a chain. At most 2000 jobs.
+        the points are queued as a chain. At most 2000 jobs. A label is given to each of its jobs
+        (GET /v1/jobs?label=). An Idempotency-Key header (1-128 visible ASCII characters, e.g. a
+        UUID) makes a retry safe: the same key with the same body (force included) answers 200 with
+        what its first post created (same id, "replayed": true) and queues nothing; the same key
+        with another body is 422 idempotency_key_reused. Keys are stored with the work they created
+        and kept 24 h.
 
         POST /v1/sweeps
 
         Args:
+            idempotency_key (str matching ^[!-~]{1,128}$): makes a retry safe: the same key with
+                the same body answers what its first post created (kept 24 h)
             body: the request body, as
                 application/json (dict): a JSON object
                     base (dict): spec fields every job of the sweep shares
@@ -898,6 +954,7 @@ class Client:
                     force (bool, default false): queue even when an identical spec was posted
                         before
                     grid (dict): every combination becomes a job, at most 2000 in all
+                    label (str matching ^[A-Za-z0-9._-]{1,64}$): given to every job of the sweep
                     n (int in [1, 2000]): points to draw (not for paper-grid)
                     points (list[dict]): each point becomes a job, in this order; at most 2000
                     preset (str, one of "paper", "quick", "coarse", "tiny"): the fidelity whose
@@ -915,12 +972,13 @@ class Client:
                         branch from one before it
 
         Returns:
-            SweepCreated (dict): created_at, id, job_ids, kind
+            SweepCreated (dict): created_at, id, job_ids, kind, replayed
 
         Raises:
             ApiError: 400, 401, 403, 413, 415, 422, or any other error status
         """
-        return self._call("POST", "/v1/sweeps", body=body, content_type='application/json')
+        return self._call("POST", "/v1/sweeps", body=body, content_type='application/json',
+                          headers={"Idempotency-Key": idempotency_key})
 
     def delete_sweep(self, id):
         """Cancel a sweep's jobs.
