@@ -61,11 +61,6 @@ std::string serving_text(const DiagnosisSubject& s, const model::Assessment& a) 
 
 }  // namespace
 
-bool refit_is_better(const model::Assessment& a, const model::DiagnosisOptions& opt) {
-  return a.refit && std::isfinite(a.refit->figures.cv_rmse_deg) &&
-         a.refit->cv_gain >= opt.min_cv_gain;
-}
-
 json serving_json(const DiagnosisSubject& subject, const model::Assessment& a) {
   if (!a.unavailable.empty()) {
     return {{"model_version", subject.serving_version},
@@ -136,7 +131,7 @@ json next_step_json(const DiagnosisSubject& s, const model::DiagnosisReport& rep
                            "another baseline (baseline=refit)."},
             {"request", nullptr}};
   }
-  const bool better = refit_is_better(a, opt);
+  const bool better = model::refit_is_better(a, opt);
   const model::RefitAssessment* r = a.refit ? &*a.refit : nullptr;
   std::string refit_text;
   if (better) {

@@ -43,8 +43,4 @@ nlohmann::json serving_json(const DiagnosisSubject& subject, const model::Assess
 nlohmann::json next_step_json(const DiagnosisSubject& subject, const model::DiagnosisReport& rep,
                               const model::Assessment& a, const model::DiagnosisOptions& opt);
 
-// True when POST /v1/model/extend adopts the refit: no effect accepted, and the refit predicts
-// better by cross-validation by at least opt.min_cv_gain.
-bool refit_is_better(const model::Assessment& a, const model::DiagnosisOptions& opt);
-
 }  // namespace repose::api

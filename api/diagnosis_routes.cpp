@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "api/diagnosis_advice.hpp"
-#include "service/closed_loop/diagnosis_json.hpp"
 #include "api/diagnosis_params.hpp"
 #include "api/error.hpp"
 #include "api/json_response.hpp"
@@ -18,9 +17,10 @@
 #include "model/diagnosis.hpp"
 #include "model/model_json.hpp"
 #include "model/reference_models.hpp"
+#include "service/closed_loop/diagnosis_json.hpp"
 #include "service/diagnose.hpp"
 #include "service/diagnosis_limits.hpp"
-#include "service/refit/publish.hpp"
+#include "service/extend.hpp"
 
 namespace repose::api {
 namespace {
@@ -106,12 +106,6 @@ Response get_diagnosis(service::App& app, const Request& req) {
   return json_response(200, diagnosis_answer(d));
 }
 
-std::string cv_text(double from, double to) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.3g -> %.3g deg", from, to);
-  return text;
-}
-
 Response post_extend(service::App& app, const Request& req) {
   const json body = parse_json_object(req.body);
   std::set<std::string> names = {allow_refit_field().name};
@@ -127,82 +121,31 @@ Response post_extend(service::App& app, const Request& req) {
   const Diagnosed d =
       diagnose(app, json_optional_string(body, dataset_param()),
                json_optional_string(body, results_param()), preset, baseline, opt, req);
-  const model::DiagnosisReport& rep = d.report;
-  const DiagnosisData& l = d.data;
   const json diag = diagnosis_answer(d);
-  const bool effects = !rep.effects.empty();
-  const bool refit = !effects && allow_refit && refit_is_better(d.assessment, d.options);
-  if (!effects && !refit) {
-    std::string why = "nothing to adopt: no effect is clearly supported (" + rep.verdict + ")";
-    if (!allow_refit) {
-      why += ", and allow_refit is false";
-    } else if (d.assessment.refit) {
-      why += ", and a refit of the serving model predicts no better by cross-validation (" +
-             cv_text(d.assessment.serving.cv_rmse_deg, d.assessment.refit->figures.cv_rmse_deg) +
-             "; it must fall by " + std::to_string(static_cast<int>(opt.min_cv_gain * 100)) + " %)";
-    } else if (!d.assessment.unavailable.empty()) {
-      why += ", and the serving model cannot be refit to the data: " + d.assessment.unavailable;
-    } else {
-      why += ", and the data cannot refit the serving model";
-    }
-    throw ApiError(422, "no_effect", why, "dataset");
-  }
-
-  // A stored dataset's extension is recorded with it; one fitted to the preset's own results is
-  // a model version whose provenance says so (model_extensions rows name a dataset).
-  storage::ExtensionRecord ext;
-  ext.dataset_id = l.dataset_id.value_or(0);
-  ext.baseline = effects ? rep.baseline : "current";
-  model::Model adopted;
-  json before, after;
-  if (effects) {
-    for (const auto& e : rep.effects) ext.term += (ext.term.empty() ? "" : "+") + e.candidate.term;
-    adopted = rep.after_model;
-    before = diag.at("before");
-    after = diag.at("after");
-  } else {
-    const model::RefitAssessment& r = *d.assessment.refit;
-    for (const auto& p : r.free) ext.term += (ext.term.empty() ? "refit(" : ",") + p;
-    ext.term += ")";
-    adopted = r.model;
-    before = error_figures_to_json(d.assessment.serving);
-    after = error_figures_to_json(r.figures);
-    adopted.provenance = ext.term + " of version " + std::to_string(d.serving->version) +
-                         " (preset " + preset + ") to " + l.name + " (" +
-                         std::to_string(l.set.size()) + " rows): cross-validated RMSE " +
-                         cv_text(d.assessment.serving.cv_rmse_deg, r.figures.cv_rmse_deg);
-  }
-  ext.before_json = before.dump();
-  ext.after_json = after.dump();
-  ext.diagnosis_json = diag.dump();
-  if (l.results && effects)
-    adopted.provenance = "closed loop on the " + std::to_string(rep.n) + " stored results of " +
-                         *l.results + ": " + ext.term;
-  const service::Published published =
-      service::publish_model(app.store, app.models, adopted,
-                             {preset, static_cast<std::int64_t>(l.set.size()), l.result_ids,
-                              l.dataset_id ? &ext : nullptr});
-  json answer = {{"model_version", published.version.id},
-                 {"extension_id", l.dataset_id ? json(published.extension.id) : json(nullptr)},
+  const service::Adoption a = service::adopt(app, d, preset, allow_refit, diag);
+  const service::DiagnosisData& l = d.data;
+  const bool effects = a.adopted == service::Adopted::kEffects;
+  json answer = {{"model_version", a.published.version.id},
+                 {"extension_id", l.dataset_id ? json(a.published.extension.id) : json(nullptr)},
                  {"preset", preset},
                  {"dataset", l.name},
-                 {"baseline", rep.baseline},
+                 {"baseline", d.report.baseline},
                  {"adopted", effects ? "effects" : "refit"},
                  {"effect", diag.at("effect")},
                  {"effects", diag.at("effects")},
-                 {"before", before},
-                 {"after", after},
+                 {"before", a.before},
+                 {"after", a.after},
                  {"remaining", diag.at("remaining")},
                  {"outliers", diag.at("outliers")},
                  {"excluded_rows", diag.at("excluded_rows")},
                  {"serving", diag.at("serving")},
-                 {"model", model::model_to_json(adopted)}};
+                 {"model", model::model_to_json(a.model)}};
   if (!effects) {
     answer["note"] =
         "a refit of the base parameters carries no term, so the preset's next refit to "
         "simulation results (when results land) fits the base form to those results again and "
         "replaces it: adopt it again then, or pin model_version " +
-        std::to_string(published.version.id);
+        std::to_string(a.published.version.id);
   }
   if (l.results) answer["results"] = *l.results;
   return json_response(201, answer);

@@ -21,6 +21,8 @@ ApiError api_error(const service::Error& e) {
       return ApiError(404, "not_found", e.message(), e.field());
     case ErrorKind::kConflict:
       return ApiError(409, "conflict", e.message(), e.field());
+    case ErrorKind::kNoEffect:
+      return ApiError(422, "no_effect", e.message(), e.field());
     case ErrorKind::kCancelled:
       return ApiError(503, "cancelled", e.message(), e.field());
   }

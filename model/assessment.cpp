@@ -58,4 +58,9 @@ Assessment assess(const MeasurementSet& set, const Model& serving,
   return out;
 }
 
+bool refit_is_better(const Assessment& a, const DiagnosisOptions& options) {
+  return a.refit && std::isfinite(a.refit->figures.cv_rmse_deg) &&
+         a.refit->cv_gain >= options.min_cv_gain;
+}
+
 }  // namespace repose::model

@@ -36,4 +36,9 @@ struct Assessment {
 Assessment assess(const MeasurementSet& set, const Model& serving,
                   const DiagnosisOptions& options = {});
 
+// True when the refit of `a` is worth adopting: it exists and predicts better by
+// cross-validation by at least options.min_cv_gain (the closed loop adopts it when no effect was
+// accepted).
+bool refit_is_better(const Assessment& a, const DiagnosisOptions& options);
+
 }  // namespace repose::model

@@ -20,6 +20,7 @@ add_library(repose_service STATIC
   run_job.cpp
   thread_priority.cpp
   closed_loop/diagnosis_json.cpp
+  extend.cpp
   closed_loop/trace.cpp
 )
 target_include_directories(repose_service PUBLIC ${PROJECT_SOURCE_DIR})

@@ -16,6 +16,7 @@ enum class ErrorKind {
   kMissingPreset,  // no preset named where one is required
   kNotFound,       // no such job, sweep, result, dataset or model version
   kConflict,       // the request contradicts the state (e.g. cancel a finished job)
+  kNoEffect,       // the closed loop has nothing to adopt (no effect, no better refit)
   kCancelled,      // stopped before it finished (its client went away, the server is stopping)
 };
 
