@@ -17,10 +17,10 @@ CREATE TABLE sweeps (
 );
 CREATE TABLE jobs (
   id               INTEGER PRIMARY KEY,
-  request_json     TEXT NOT NULL,          -- the spec as posted (what the worker parses)
-  spec_json        TEXT NOT NULL,          -- full resolved spec (api::spec_to_json)
-  spec_hash        TEXT NOT NULL,          -- api::spec_hash, for de-duplication
-  preset           TEXT NOT NULL,          -- fidelity: paper | quick | tiny
+  request_json     TEXT NOT NULL,          -- the spec as posted (kept as sent; runs use spec_json)
+  spec_json        TEXT NOT NULL,          -- full resolved spec (spec::spec_to_json)
+  spec_hash        TEXT NOT NULL,          -- spec::spec_hash, for de-duplication
+  preset           TEXT NOT NULL,          -- fidelity: a preset name (spec/presets.hpp)
   status           TEXT NOT NULL CHECK (status IN ('queued','running','done','failed','cancelled')),
   progress         REAL NOT NULL DEFAULT 0, -- 0..1
   eta_s            REAL,

@@ -10,6 +10,7 @@
 #include "model/fill_error.hpp"
 #include "model/measurements_csv.hpp"
 #include "model/model_json.hpp"
+#include "service/closed_loop/diagnosis_json.hpp"
 #include "server/cli/model_source.hpp"
 #include "server/cli/model_text.hpp"
 #include "text/csv_table.hpp"
@@ -41,13 +42,6 @@ Results read_results(const std::string& path) {
       if (table.label(i, static_cast<std::size_t>(c)) != r.preset) r.preset = path;
   }
   return r;
-}
-
-nlohmann::json figures_json(const model::ErrorFigures& f) {
-  return {{"rmse_deg", f.rmse_deg},
-          {"cv_rmse_deg", std::isfinite(f.cv_rmse_deg) ? nlohmann::json(f.cv_rmse_deg) : nullptr},
-          {"cv_method", f.cv_method},
-          {"n_free", f.n_free}};
 }
 
 void print_curve(const std::vector<model::LearningPoint>& curve, const Results& cheap,
@@ -113,8 +107,8 @@ void run_fit_bridge(const BridgeArgs& a) {
   }
   if (a.json) {
     j["selection"] = {{"verdict", b.selection.verdict},
-                      {"bridge", figures_json(b.selection.after)},
-                      {"direct", figures_json(b.direct)},
+                      {"bridge", service::error_figures_to_json(b.selection.after)},
+                      {"direct", service::error_figures_to_json(b.direct)},
                       {"preferred", b.preferred ? "bridge" : "direct"},
                       {"level", b.level},
                       {"scale_cv_rmse_deg", b.scale_cv_rmse_deg},

@@ -80,12 +80,34 @@ def check_study(repose, source, csv_name, heading, failures, tmp):
     return fit
 
 
+def check_bridge_figures(repose, source, failures):
+    """`repose fit --bridge-from --json` names a fit's error figures as `repose diagnose --json`
+    does (one name per quantity: cv_rmse_deg, free_parameters, ...), and its cross-validated RMSE
+    is the one docs/study.md states for the bridge from eq. 3 on all the `quick` runs."""
+    data = source / "docs" / "data"
+    out = lambda *args: json.loads(subprocess.run([repose, *args, "--json"], check=True,
+                                                  capture_output=True, text=True).stdout)
+    bridge = out("fit", str(data / "study-quick.csv"), "--bridge-from", str(data / "study.csv"))
+    diagnosis = out("diagnose", str(data / "study.csv"))
+    for side in ("bridge", "direct"):
+        if sorted(bridge["selection"][side]) != sorted(diagnosis["before"]):
+            failures.append(f"fit --bridge-from: selection.{side} has keys "
+                            f"{sorted(bridge['selection'][side])}, diagnose's figures "
+                            f"{sorted(diagnosis['before'])}")
+    stated = re.search(r"from eq\. 3 ([0-9.]+) deg \(a shift", (source / "docs" / "study.md").read_text())
+    cv = bridge["selection"]["bridge"]["cv_rmse_deg"]
+    if not stated or abs(cv - float(stated[1])) > printed_tolerance(stated[1]) * 1.0001:
+        failures.append(f"fit --bridge-from: bridge cv_rmse_deg {cv:.4f}, docs/study.md says "
+                        f"{stated[1] if stated else 'nothing'}")
+
+
 def main():
     repose, source = sys.argv[1], Path(sys.argv[2])
     failures = []
     with tempfile.TemporaryDirectory() as tmp:
         fits = [(csv_name, check_study(repose, source, csv_name, heading, failures, tmp))
                 for csv_name, heading in STUDIES]
+    check_bridge_figures(repose, source, failures)
     for f in failures:
         print("FAIL: " + f)
     if not failures:
