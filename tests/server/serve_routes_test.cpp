@@ -88,6 +88,28 @@ TEST_F(ServeTest, EveryErrorCode) {
   for (int i = 0; i < 5; ++i) EXPECT_EQ(keep.request("GET", "/v1/health").status, 200);
 }
 
+// The Idempotency-Key header as a client sends it over HTTP (issue 34 item 8): the retry of a
+// forced post answers the first job, another body with the key is refused, and the label and
+// the campaign filter come back over the wire.
+TEST_F(ServeTest, AnIdempotencyKeyMakesARetriedPostSafe) {
+  start();
+  const std::map<std::string, std::string> keyed = {{"Content-Type", "application/json"},
+                                                    {"Idempotency-Key", "9b2e-retry"}};
+  const std::string body = R"({"preset":"tiny","mu_s":0.4,"force":true,"label":"kiln-7"})";
+  const auto first = call("POST", "/v1/jobs", body, keyed);
+  ASSERT_EQ(first.status, 202) << first.body;
+  const auto again = call("POST", "/v1/jobs", body, keyed);
+  EXPECT_EQ(again.status, 200) << again.body;
+  EXPECT_EQ(json::parse(again.body).at("id"), json::parse(first.body).at("id"));
+  EXPECT_TRUE(json::parse(again.body).at("replayed").get<bool>());
+  const auto other = call("POST", "/v1/jobs", R"({"preset":"tiny","mu_s":0.6})", keyed);
+  EXPECT_EQ(other.status, 422);
+  EXPECT_EQ(json::parse(other.body).at("error").at("code"), "idempotency_key_reused");
+  const json campaign = get_json("/v1/jobs?label=kiln-7");
+  EXPECT_EQ(campaign.at("total"), 1);
+  EXPECT_EQ(campaign.at("jobs").at(0).at("label"), "kiln-7");
+}
+
 TEST_F(ServeTest, TokenIsRequiredOnMutatingRequests) {
   { std::ofstream(dir_ / "token") << "abc123\n"; }
   start({"--workers", "1", "--threads-per-job", "1", "--token-file", (dir_ / "token").string()});
