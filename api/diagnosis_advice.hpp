@@ -26,7 +26,7 @@ struct DiagnosisSubject {
   bool one_material = false;  // every row has the same mu_s and mu_r (calibrate can apply)
 };
 
-// {"model_version", "preset", "figures": {rmse_deg, cv_rmse_deg, bias_deg, bias_se_deg, chi2,
+// {"model_version", "preset", "figures": {rmse_deg, loo_rmse_deg, bias_deg, bias_se_deg, chi2,
 //  ...}, "refit": null or {"free_parameters", "figures", "cv_gain", "f_p_value", "model"}}
 nlohmann::json serving_json(const DiagnosisSubject& subject, const model::Assessment& a);
 

@@ -19,7 +19,7 @@ Json names(const std::string& description = {}) {
 
 Json error_figures() {
   return object({{"rmse_deg", stat()},
-                 {"cv_rmse_deg", stat("cross-validated RMSE")},
+                 {"loo_rmse_deg", stat("cross-validated RMSE")},
                  {"cv_method", string("loo or k-fold(K)")},
                  {"chi2", stat()},
                  {"chi2_dof", stat()},
@@ -60,7 +60,7 @@ Json effect() {
        {"x0", x0()},
        {"coefficients", map_of(stat(), "as refit in the final model, with every later effect")},
        {"stderr", map_of(stat())},
-       {"cv_rmse_deg", stat("cross-validated RMSE once it was added")},
+       {"loo_rmse_deg", stat("cross-validated RMSE once it was added")},
        {"evidence", ref("Evidence")}});
 }
 
@@ -84,7 +84,7 @@ Json step() {
   return object({{"step", integer()},
                  {"tests", integer("tests spent at this step")},
                  {"tests_total", integer("the Bonferroni count so far")},
-                 {"start_cv_rmse_deg", stat("the model the step starts from")},
+                 {"start_loo_rmse_deg", stat("the model the step starts from")},
                  {"accepted", nullable(string("the term accepted, or null"))},
                  {"candidates", array(ref("Candidate"), "the ten best")}});
 }
@@ -94,7 +94,7 @@ Json candidate() {
                  {"variables", names()},
                  {"fitted", boolean()},
                  {"cross_validated", boolean("false: F-test p >= alpha, not cross-validated")},
-                 {"cv_rmse_deg", stat()},
+                 {"loo_rmse_deg", stat()},
                  {"rmse_deg", stat()},
                  {"chi2_dof", stat()},
                  {"coefficient", string()},

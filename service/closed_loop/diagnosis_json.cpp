@@ -44,7 +44,7 @@ json candidate_json(const model::CandidateResult& c) {
             {"variables", c.candidate.variables},
             {"fitted", c.fitted},
             {"cross_validated", c.cross_validated},
-            {"cv_rmse_deg", finite_or_null(c.figures.cv_rmse_deg)},
+            {"loo_rmse_deg", finite_or_null(c.figures.cv_rmse_deg)},
             {"rmse_deg", c.figures.rmse_deg},
             {"chi2_dof", opt_number(c.figures.chi2_dof)},
             {"coefficient", c.coefficient},
@@ -70,7 +70,7 @@ json effect_json(const model::CandidateResult& c, std::size_t step, const model:
           {"x0", x0_json(c.candidate)},
           {"coefficients", coeffs},
           {"stderr", errs},
-          {"cv_rmse_deg", finite_or_null(c.figures.cv_rmse_deg)},
+          {"loo_rmse_deg", finite_or_null(c.figures.cv_rmse_deg)},
           {"evidence", evidence_json(c)}};
 }
 
@@ -95,7 +95,7 @@ json steps_json(const model::DiagnosisReport& r) {
         {{"step", i + 1},
          {"tests", s.tests},
          {"tests_total", s.tests_total},
-         {"start_cv_rmse_deg", s.start.cv_rmse_deg},
+         {"start_loo_rmse_deg", s.start.cv_rmse_deg},
          {"accepted", s.accepted ? json(s.candidates[*s.accepted].candidate.term) : json(nullptr)},
          {"candidates", best}});
   }
@@ -106,7 +106,7 @@ json steps_json(const model::DiagnosisReport& r) {
 
 json error_figures_to_json(const model::ErrorFigures& e) {
   return {{"rmse_deg", e.rmse_deg},
-          {"cv_rmse_deg", e.cv_rmse_deg},
+          {"loo_rmse_deg", e.cv_rmse_deg},
           {"cv_method", e.cv_method},
           {"chi2", e.chi2},
           {"chi2_dof", opt_number(e.chi2_dof)},

@@ -2,7 +2,7 @@
 // --json` prints and GET /v1/diagnosis answers. Keys tools rely on: n, baseline, before, effects
 // (in the order accepted), effect (the first, null when none is accepted), after (with every
 // effect), remaining {chi2_dof, p_value, verdict}, outliers [{row, residual_deg, z}],
-// candidates (the first step's); before/after carry rmse_deg, cv_rmse_deg (the cross-validated
+// candidates (the first step's); before/after carry rmse_deg, loo_rmse_deg (the cross-validated
 // RMSE; cv_method says leave-one-out or k-fold), chi2_dof, bias_deg. Stateless; thread-safe.
 #pragma once
 

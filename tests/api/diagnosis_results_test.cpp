@@ -87,8 +87,8 @@ TEST_F(DiagnosisResults, APresetsResultsAreDiagnosedAndExtendTheModel) {
   EXPECT_EQ(dj.at("result_ids").get<std::vector<std::int64_t>>(), stored);
   ASSERT_FALSE(dj.at("effect").is_null()) << dj.at("verdict");
   EXPECT_TRUE(names(dj["effect"], "froude") && names(dj["effect"], "mu_s")) << dj["effect"];
-  EXPECT_LT(dj["after"]["cv_rmse_deg"].get<double>(),
-            0.5 * dj["before"]["cv_rmse_deg"].get<double>());
+  EXPECT_LT(dj["after"]["loo_rmse_deg"].get<double>(),
+            0.5 * dj["before"]["loo_rmse_deg"].get<double>());
   EXPECT_EQ(call("GET", "/v1/diagnosis").status, 400);
   EXPECT_EQ(call("GET", "/v1/diagnosis?results=quick&dataset=x").status, 400);
   EXPECT_EQ(call("GET", "/v1/diagnosis?results=nope").status, 422);  // not a preset

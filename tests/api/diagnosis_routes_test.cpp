@@ -181,8 +181,8 @@ TEST_F(DiagnosisRoutes, DiagnosisAndExtension) {
   const json dj = json::parse(d.body);
   ASSERT_FALSE(dj.at("effect").is_null()) << dj.at("verdict");
   EXPECT_EQ(dj["effect"]["variables"], json::array({"humidity_pct"}));
-  EXPECT_LT(dj["after"]["cv_rmse_deg"].get<double>(),
-            0.75 * dj["before"]["cv_rmse_deg"].get<double>());
+  EXPECT_LT(dj["after"]["loo_rmse_deg"].get<double>(),
+            0.75 * dj["before"]["loo_rmse_deg"].get<double>());
   EXPECT_EQ(call("GET", "/v1/diagnosis?dataset=nope").status, 404);
   EXPECT_EQ(call("GET", "/v1/diagnosis?dataset=plant&baseline=magic").status, 422);
 
@@ -199,7 +199,7 @@ TEST_F(DiagnosisRoutes, DiagnosisAndExtension) {
   const auto ext = datasets.list_extensions(datasets.get("plant")->id);
   ASSERT_EQ(ext.size(), 1u);
   EXPECT_EQ(ext[0].term, "linear(humidity_pct)");
-  EXPECT_EQ(json::parse(ext[0].before_json).at("cv_rmse_deg"), dj["before"]["cv_rmse_deg"]);
+  EXPECT_EQ(json::parse(ext[0].before_json).at("loo_rmse_deg"), dj["before"]["loo_rmse_deg"]);
 }
 
 TEST_F(DiagnosisRoutes, CalibrationWithACovariateModelReadsTheCovariate) {

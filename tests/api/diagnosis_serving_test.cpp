@@ -68,7 +68,7 @@ TEST_F(DiagnosisServing, ByDefaultTheDiagnosisComparesWithTheModelThatAnswers) {
   EXPECT_EQ(refit["serving"]["figures"]["bias_deg"], d["before"]["bias_deg"]);
   const json& r = d["serving"]["refit"];
   EXPECT_EQ(r.at("free_parameters"), json::array({"a", "b"}));
-  EXPECT_NEAR(r["figures"]["cv_rmse_deg"].get<double>(), 0.41, 0.01);
+  EXPECT_NEAR(r["figures"]["loo_rmse_deg"].get<double>(), 0.41, 0.01);
 }
 
 TEST_F(DiagnosisServing, TheVerdictComesWithAPlainNextStep) {
@@ -138,8 +138,8 @@ TEST_F(DiagnosisServing, AnExtensionAdoptsABetterRefitWhenNoEffectIsSupported) {
   const json j = json::parse(e.body);
   EXPECT_EQ(j.at("adopted"), "refit");
   EXPECT_TRUE(j.at("effects").empty());
-  EXPECT_LT(j["after"]["cv_rmse_deg"].get<double>(),
-            0.95 * j["before"]["cv_rmse_deg"].get<double>());
+  EXPECT_LT(j["after"]["loo_rmse_deg"].get<double>(),
+            0.95 * j["before"]["loo_rmse_deg"].get<double>());
   EXPECT_NE(j.at("note").get<std::string>().find("next refit"), std::string::npos);
   const auto active = models_.get("paper");
   EXPECT_EQ(active->version, j.at("model_version").get<std::int64_t>());

@@ -82,7 +82,7 @@ def check_study(repose, source, csv_name, heading, failures, tmp):
 
 def check_bridge_figures(repose, source, failures):
     """`repose fit --bridge-from --json` names a fit's error figures as `repose diagnose --json`
-    does (one name per quantity: cv_rmse_deg, free_parameters, ...), and its cross-validated RMSE
+    does (one name per quantity: loo_rmse_deg, free_parameters, ...), and its cross-validated RMSE
     is the one docs/study.md states for the bridge from eq. 3 on all the `quick` runs."""
     data = source / "docs" / "data"
     out = lambda *args: json.loads(subprocess.run([repose, *args, "--json"], check=True,
@@ -95,9 +95,9 @@ def check_bridge_figures(repose, source, failures):
                             f"{sorted(bridge['selection'][side])}, diagnose's figures "
                             f"{sorted(diagnosis['before'])}")
     stated = re.search(r"from eq\. 3 ([0-9.]+) deg \(a shift", (source / "docs" / "study.md").read_text())
-    cv = bridge["selection"]["bridge"]["cv_rmse_deg"]
+    cv = bridge["selection"]["bridge"]["loo_rmse_deg"]
     if not stated or abs(cv - float(stated[1])) > printed_tolerance(stated[1]) * 1.0001:
-        failures.append(f"fit --bridge-from: bridge cv_rmse_deg {cv:.4f}, docs/study.md says "
+        failures.append(f"fit --bridge-from: bridge loo_rmse_deg {cv:.4f}, docs/study.md says "
                         f"{stated[1] if stated else 'nothing'}")
 
 
