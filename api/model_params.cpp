@@ -63,6 +63,13 @@ const ParamDoc& diameter_param() {
   }();
   return p;
 }
+const ParamDoc& particle_d50_param() {
+  static const ParamDoc p = quantity_param(
+      quantities::kParticleD50M, false,
+      "the powder's volume median particle diameter d50, m: when given, scale_up compares the "
+      "drum-to-particle ratio D/d50 with the model's runs'");
+  return p;
+}
 const ParamDoc& preset_param() {
   static const ParamDoc p =
       preset_param_doc("the fidelity whose current model answers", PresetUse::kModel);
@@ -111,9 +118,9 @@ const std::vector<ParamDoc>& model_query() {
   return q;
 }
 const std::vector<ParamDoc>& predict_query() {
-  static const std::vector<ParamDoc> q = {mu_s_param(),      mu_r_param(),   rpm_param(),
-                                          diameter_param(),  preset_param(), version_param(),
-                                          covariates_param()};
+  static const std::vector<ParamDoc> q = {
+      mu_s_param(),   mu_r_param(),    rpm_param(),      diameter_param(),
+      particle_d50_param(), preset_param(), version_param(), covariates_param()};
   return q;
 }
 const std::vector<ParamDoc>& predict_rpm_query() {

@@ -31,6 +31,7 @@ const ParamDoc& mu_r_param();
 const ParamDoc& rpm_param();
 const ParamDoc& aor_param();
 const ParamDoc& diameter_param();  // drum_diameter_m, default the preset's drum
+const ParamDoc& particle_d50_param();  // particle_d50_m, optional: the D/d50 of a scale-up
 const ParamDoc& preset_param();
 const ParamDoc& version_param();
 const ParamDoc& extrapolate_param();

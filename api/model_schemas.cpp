@@ -123,6 +123,22 @@ Json versions() {
   return object({{"versions", array({{"oneOf", {reference, fitted}}})}});
 }
 
+// What a prediction at another drum or particle size rests on (service/scale_up.hpp).
+Json scale_up() {
+  return described(
+      object({{"basis", one_of_strings({"froude_similarity"})},
+              {"extrapolated", array(one_of_strings({"drum_diameter_m", "d_over_d50"}),
+                                     "the scaled quantities outside the model's runs")},
+              {"model_drum_diameter_m", number("the model's drum nearest the query's, m")},
+              {"diameter_ratio", number("D / model_drum_diameter_m")},
+              {"model_drum_rpm", number("the speed with the same Fr in the model's drum, rpm")},
+              {"model_d_over_d50", number("the model's runs' drum-to-particle ratio D/d50")},
+              {"d_over_d50", nullable(number("D / particle_d50_m, when that is given"))},
+              {"warning", nullable(string("what the prediction assumes, in words"))}}),
+      "null when the drum is the model's and no particle_d50_m is given; else eq. 3 read at "
+      "the query's Fr (Froude similarity) and how far the drum and D/d50 lie from the runs'");
+}
+
 std::vector<std::pair<std::string, Json>> prediction_fields() {
   return {{"aor_deg", number("predicted mean dynamic AoR, deg")},
           {"ci95_deg", range("95 % interval of the mean")},
@@ -133,7 +149,8 @@ std::vector<std::pair<std::string, Json>> prediction_fields() {
           {"extrapolation", boolean("outside the model's fitted domain")},
           {"outside_domain", array(string(),
                                    "the inputs outside the fitted domain (froude, mu_s, mu_r, "
-                                   "drum_diameter_m or a covariate): why extrapolation is set")}};
+                                   "drum_diameter_m or a covariate): why extrapolation is set")},
+          {"scale_up", nullable(scale_up())}};
 }
 
 Json prediction() {

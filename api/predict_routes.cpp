@@ -13,6 +13,7 @@
 #include "api/query.hpp"
 #include "api/service_error.hpp"
 #include "service/predict.hpp"
+#include "service/scale_up.hpp"
 #include "model/invert.hpp"
 #include "model/predict.hpp"
 
@@ -31,14 +32,18 @@ Response get_predict(service::App& app, const Request& request) {
   auto q = query_point(mu_s, mu_r, rpm, d);
   read_query_covariates(request, covariates, &q);
   const model::Prediction p = service::predict_point(active->model, q, "rpm");
+  const auto scale =
+      service::scale_up(service::scale_up_basis(active->model, active->preset), q,
+                        param_optional_double(request, particle_d50_param()));
   Response r;
-  r.body = prediction_body(p, q, active->version, preset);
+  r.body = prediction_body(p, q, active->version, preset, scale);
   return r;
 }
 
 // One point of a batch: the query, or why it cannot be predicted.
 struct BatchPoint {
   model::Observation query;
+  std::optional<double> particle_d50_m;
   std::optional<ApiError> error;
 };
 
@@ -58,6 +63,7 @@ BatchPoint batch_point(const nlohmann::json& p, std::size_t i, const std::set<st
     out.query = query_point(json_double(p, mu_s_param(), where),
                             json_double(p, mu_r_param(), where), json_double(p, rpm_param(), where),
                             json_optional_double(p, diameter_param(), where).value_or(default_d));
+    out.particle_d50_m = json_optional_double(p, particle_d50_param(), where);
     const ParamDoc& range = covariates_param();
     for (const auto& name : covariates) {
       out.query.covariates[name] = json_double(p, name, *range.min, *range.max, where);
@@ -90,13 +96,15 @@ Response post_predict(service::App& app, const Request& request) {
   const double default_d = preset_diameter(preset);
   const auto covariates = covariate_names(active->model);
   std::set<std::string> allowed(covariates.begin(), covariates.end());
-  for (const ParamDoc* f : {&mu_s_param(), &mu_r_param(), &rpm_param(), &diameter_param()})
+  for (const ParamDoc* f :
+       {&mu_s_param(), &mu_r_param(), &rpm_param(), &diameter_param(), &particle_d50_param()})
     allowed.insert(f->name);
   std::vector<BatchPoint> points;
   points.reserve(it->size());
   for (std::size_t i = 0; i < it->size(); ++i)
     points.push_back(batch_point((*it)[i], i, allowed, covariates, default_d));
 
+  const service::ScaleUpBasis basis = service::scale_up_basis(active->model, active->preset);
   std::string predictions;
   predictions.reserve(points.size() * 300);
   std::size_t failed = 0;
@@ -109,7 +117,8 @@ Response post_predict(service::App& app, const Request& request) {
         const model::Prediction p =
             service::predict_point(active->model, b.query, field, field + ": ");
         predictions.push_back('{');
-        append_prediction_keys(&predictions, p, b.query);
+        append_prediction_keys(&predictions, p, b.query,
+                               service::scale_up(basis, b.query, b.particle_d50_m));
         predictions.push_back('}');
         continue;
       } catch (const service::Error& e) {
@@ -162,7 +171,8 @@ Response get_predict_rpm(service::App& app, const Request& request) {
 
 nlohmann::json predict_body_schema() {
   using namespace schema;
-  Json point = fields_schema({mu_s_param(), mu_r_param(), rpm_param(), diameter_param()});
+  Json point = fields_schema({mu_s_param(), mu_r_param(), rpm_param(), diameter_param(),
+                              particle_d50_param()});
   point["additionalProperties"] =
       described(param_schema(covariates_param())["additionalProperties"],
                 "a covariate the model's extra terms read");

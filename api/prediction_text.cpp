@@ -23,6 +23,48 @@ void append_pair(std::string* out, const std::array<double, 2>& v) {
   out->push_back(']');
 }
 
+// "scale_up":null, or {basis, extrapolated, model_drum_diameter_m, diameter_ratio,
+// model_drum_rpm, model_d_over_d50, d_over_d50, warning}.
+void append_scale_up(std::string* out, const std::optional<service::ScaleUp>& s) {
+  append_key(out, "scale_up");
+  if (!s) {
+    out->append("null");
+    return;
+  }
+  out->append("{\"basis\":\"froude_similarity\",\"extrapolated\":[");
+  if (s->drum_outside) out->append("\"drum_diameter_m\"");
+  if (s->d_over_d50_outside) out->append(s->drum_outside ? ",\"d_over_d50\"" : "\"d_over_d50\"");
+  out->append("],");
+  append_key(out, "model_drum_diameter_m");
+  append_number(out, s->model_drum_diameter_m);
+  out->push_back(',');
+  append_key(out, "diameter_ratio");
+  append_number(out, s->diameter_ratio);
+  out->push_back(',');
+  append_key(out, "model_drum_rpm");
+  append_number(out, s->model_drum_rpm);
+  out->push_back(',');
+  append_key(out, "model_d_over_d50");
+  append_number(out, s->model_d_over_d50);
+  out->push_back(',');
+  append_key(out, "d_over_d50");
+  if (s->d_over_d50)
+    append_number(out, *s->d_over_d50);
+  else
+    out->append("null");
+  out->push_back(',');
+  append_key(out, "warning");
+  const char* warning = service::scale_up_warning(*s);
+  if (*warning) {
+    out->push_back('"');
+    out->append(warning);  // plain ASCII without quotes or backslashes
+    out->push_back('"');
+  } else {
+    out->append("null");
+  }
+  out->push_back('}');
+}
+
 }  // namespace
 
 void append_number(std::string* out, double v) {
@@ -36,7 +78,8 @@ void append_number(std::string* out, double v) {
 }
 
 void append_prediction_keys(std::string* out, const model::Prediction& p,
-                            const model::Observation& q) {
+                            const model::Observation& q,
+                            const std::optional<service::ScaleUp>& scale) {
   append_key(out, "aor_deg");
   append_number(out, p.aor_deg);
   out->push_back(',');
@@ -65,14 +108,17 @@ void append_prediction_keys(std::string* out, const model::Prediction& p,
     out->append(json_text(p.outside_domain[i]));  // a covariate's name is a dataset's column
   }
   out->push_back(']');
+  out->push_back(',');
+  append_scale_up(out, scale);
 }
 
 std::string prediction_body(const model::Prediction& p, const model::Observation& q,
-                            std::int64_t version, const std::string& preset) {
+                            std::int64_t version, const std::string& preset,
+                            const std::optional<service::ScaleUp>& scale) {
   std::string out;
-  out.reserve(320);
+  out.reserve(scale ? 800 : 340);
   out.push_back('{');
-  append_prediction_keys(&out, p, q);
+  append_prediction_keys(&out, p, q, scale);
   out.append(",\"model_version\":");
   out.append(std::to_string(version));
   out.append(",\"preset\":\"");

@@ -6,10 +6,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "model/observation.hpp"
 #include "model/predict.hpp"
+#include "service/scale_up.hpp"
 
 namespace repose::api {
 
@@ -17,12 +19,15 @@ namespace repose::api {
 void append_number(std::string* out, double v);
 
 // Appends the keys of one prediction at query q, without braces: aor_deg, ci95_deg, pi95_deg,
-// se_mean_deg, froude, drum_diameter_m, extrapolation, outside_domain.
+// se_mean_deg, froude, drum_diameter_m, extrapolation, outside_domain, scale_up (null, or what
+// a prediction at another drum or particle size rests on: service/scale_up.hpp).
 void append_prediction_keys(std::string* out, const model::Prediction& p,
-                            const model::Observation& q);
+                            const model::Observation& q,
+                            const std::optional<service::ScaleUp>& scale = std::nullopt);
 
 // The body of GET /v1/predict: the keys above plus model_version and preset.
 std::string prediction_body(const model::Prediction& p, const model::Observation& q,
-                            std::int64_t version, const std::string& preset);
+                            std::int64_t version, const std::string& preset,
+                            const std::optional<service::ScaleUp>& scale = std::nullopt);
 
 }  // namespace repose::api

@@ -661,8 +661,8 @@ class Client:
         query = {"preset": preset}
         return self._call("GET", "/v1/model/versions", query=query)
 
-    def get_predict(self, mu_s, mu_r, rpm, *, drum_diameter_m=None, preset=None,
-                    model_version=None, covariates=None):
+    def get_predict(self, mu_s, mu_r, rpm, *, drum_diameter_m=None, particle_d50_m=None,
+                    preset=None, model_version=None, covariates=None):
         """Predicted dynamic AoR with its 95 % intervals (mean and new observation).
 
         model_version pins the answer to one stored version (0: the paper model), so a search sees
@@ -679,6 +679,9 @@ class Client:
             rpm (float in [0.1, 200], required): drum speed, rpm
             drum_diameter_m (float in [0.01, 10]): drum diameter, m; default the preset's drum
                 (paper 0.14, quick 0.14, coarse 0.14, tiny 0.08)
+            particle_d50_m (float in [1e-06, 0.1]): the powder's volume median particle diameter
+                d50, m: when given, scale_up compares the drum-to-particle ratio D/d50 with the
+                model's runs'
             preset (str, one of "paper", "quick", "coarse", "tiny", default "paper"): the fidelity
                 whose current model answers
             model_version (int in [0, 9007199254740992]): answer with this stored version (0: the
@@ -689,7 +692,7 @@ class Client:
 
         Returns:
             Prediction (dict): aor_deg, ci95_deg, drum_diameter_m, extrapolation, froude,
-                model_version, outside_domain, pi95_deg, preset, se_mean_deg
+                model_version, outside_domain, pi95_deg, preset, scale_up, se_mean_deg
 
         Raises:
             ApiError: 400, 403, 404, 422, or any other error status
@@ -699,6 +702,7 @@ class Client:
             "mu_r": mu_r,
             "rpm": rpm,
             "drum_diameter_m": drum_diameter_m,
+            "particle_d50_m": particle_d50_m,
             "preset": preset,
             "model_version": model_version,
             **(covariates or {}),

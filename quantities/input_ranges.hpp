@@ -40,6 +40,10 @@ inline constexpr InputRange kFroude{"froude", 1e-4, 1.0, false, true, "Froude nu
 // Inner drum diameter, m: a 1 cm laboratory drum up to a 10 m plant drum.
 inline constexpr InputRange kDrumDiameterM{"drum_diameter_m", 0.01, 10.0, false, false,
                                            "drum diameter, m"};
+// A powder's volume median particle diameter d50, m (1 um to 10 cm): with a drum diameter, the
+// drum-to-particle ratio D/d50 a scale-up prediction compares with the model's runs.
+inline constexpr InputRange kParticleD50M{"particle_d50_m", 1e-6, 0.1, false, false,
+                                          "volume median particle diameter d50, m"};
 // A dynamic angle of repose, measured or targeted, deg.
 inline constexpr InputRange kAorDeg{"aor_deg", 0.0,  90.0,
                                     true,      true, "dynamic angle of repose, deg"};

@@ -32,6 +32,7 @@ add_executable(repose
   main.cpp
   cli/bench_command.cpp
   cli/run_command.cpp
+  cli/run_summary_text.cpp
   cli/spec_args.cpp
   cli/vtk_writer.cpp
   cli/diagnose_command.cpp

@@ -11,6 +11,7 @@ add_library(repose_service STATIC
   jobs.cpp
   model_registry.cpp
   predict.cpp
+  scale_up.cpp
   results.cpp
   results_dataset.cpp
   sweep_order.cpp

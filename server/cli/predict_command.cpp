@@ -2,6 +2,7 @@
 // [--json]`: the AoR with a 95 % interval for the mean (ci95_deg) and for a new observation
 // (pi95_deg), and whether the query extrapolates beyond the model's fitted domain.
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "server/cli/commands.hpp"
 #include "server/cli/model_source.hpp"
 #include "server/cli/range_check.hpp"
+#include "service/scale_up.hpp"
 
 namespace repose::cli {
 namespace {
@@ -19,6 +21,7 @@ namespace {
 struct PredictArgs {
   double mu_s = 0, mu_r = 0, rpm = 0;
   double diameter_m = model::kPaperDrumDiameterM;
+  std::optional<double> particle_d50_m;
   std::string model = "paper";
   std::vector<std::string> covariates;
   bool json = false;
@@ -48,6 +51,9 @@ void run(const PredictArgs& a) {
   if (const std::string why = model::physical_check(&p, q.froude); !why.empty()) {
     throw std::invalid_argument("no prediction: " + why);
   }
+  // The model's runs are the paper preset's (a fitted model's file does not say whose particles
+  // it was fitted to).
+  const auto scale = service::scale_up(service::scale_up_basis(m, "paper"), q, a.particle_d50_m);
   if (a.json) {
     nlohmann::json j = model::prediction_to_json(p);
     j["model"] = m.name;
@@ -59,6 +65,22 @@ void run(const PredictArgs& a) {
     j["intervals"] =
         "ci95_deg: mean AoR (delta method); pi95_deg: a new observation (adds residual scatter " +
         std::to_string(m.residual_sd_deg) + " deg)";
+    j["scale_up"] = nullptr;
+    if (scale) {
+      nlohmann::json extrapolated = nlohmann::json::array();
+      if (scale->drum_outside) extrapolated.push_back("drum_diameter_m");
+      if (scale->d_over_d50_outside) extrapolated.push_back("d_over_d50");
+      const char* warning = service::scale_up_warning(*scale);
+      j["scale_up"] = {
+          {"basis", "froude_similarity"},
+          {"extrapolated", extrapolated},
+          {"model_drum_diameter_m", scale->model_drum_diameter_m},
+          {"diameter_ratio", scale->diameter_ratio},
+          {"model_drum_rpm", scale->model_drum_rpm},
+          {"model_d_over_d50", scale->model_d_over_d50},
+          {"d_over_d50", scale->d_over_d50 ? nlohmann::json(*scale->d_over_d50) : nullptr},
+          {"warning", *warning ? nlohmann::json(warning) : nullptr}};
+    }
     std::cout << j.dump(2) << "\n";
     return;
   }
@@ -66,7 +88,21 @@ void run(const PredictArgs& a) {
   std::cout << "AoR " << p.aor_deg << " deg (model " << m.name << ", Fr " << q.froude << ")\n"
             << "  95% CI of the mean   [" << p.ci95_deg[0] << ", " << p.ci95_deg[1] << "] deg\n"
             << "  95% PI new result    [" << p.pi95_deg[0] << ", " << p.pi95_deg[1] << "] deg\n";
-  if (p.extrapolation) std::cout << "  extrapolation: the query lies outside the fitted domain\n";
+  if (p.extrapolation) {
+    std::cout << "  extrapolation: outside the fitted domain in";
+    for (const std::string& v : p.outside_domain) std::cout << " " << v;
+    std::cout << "\n";
+  }
+  if (scale) {
+    std::cout << "  scale-up: Froude similarity, as at " << scale->model_drum_rpm << " rpm in the "
+              << scale->model_drum_diameter_m << " m drum of the model's runs (D x "
+              << scale->diameter_ratio << "); D/d50 " << scale->model_d_over_d50
+              << " in the runs";
+    if (scale->d_over_d50) std::cout << ", " << *scale->d_over_d50 << " here";
+    std::cout << "\n";
+    if (const char* w = service::scale_up_warning(*scale); *w)
+      std::cout << "  warning: " << w << "\n";
+  }
 }
 
 }  // namespace
@@ -87,6 +123,10 @@ void add_predict_command(CLI::App& app) {
   cmd->add_option("--drum-diameter-m,--diameter-m", a->diameter_m,
                   "drum diameter in m (default 0.14; --diameter-m is a deprecated alias)")
       ->check(in_range(quantities::kDrumDiameterM));
+  cmd->add_option("--particle-d50-m", a->particle_d50_m,
+                  "the powder's volume median particle diameter in m: the scale-up compares "
+                  "D/d50 with the model's runs'")
+      ->check(in_range(quantities::kParticleD50M));
   cmd->add_option("--model", a->model,
                   "paper (default), paper-table4, a model JSON file, or the service's "
                   "http://HOST:PORT/v1/model?preset=P");

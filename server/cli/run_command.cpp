@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "server/cli/commands.hpp"
+#include "server/cli/run_summary_text.hpp"
 #include "server/cli/spec_args.hpp"
 #include "server/cli/vtk_writer.hpp"
 #include "server/executor/run_dir.hpp"
@@ -27,16 +28,6 @@ struct RunArgs {
   std::string warm_start;  // flow-state file to rotate on from
   std::string flow_out;    // where to write the flowing state the run ends in
 };
-
-void print_summary(const nlohmann::json& j) {
-  std::cout << "AoR " << j["aor_mean_deg"].get<double>() << " +- " << j["aor_std_deg"].get<double>()
-            << " deg over " << j["steady_from_s"].get<double>() << "-"
-            << j["steady_to_s"].get<double>() << " s ("
-            << (j["steady"].get<bool>() ? "steady" : "NOT steady") << "), " << j["n_particles"]
-            << " particles, " << j["steps"] << " steps of " << j["dt_s"] << " s, "
-            << j["particle_steps_per_s"].get<double>() << " particle-steps/s, bulk density "
-            << j["bulk_density_kg_m3"].get<double>() << " kg/m^3\n";
-}
 
 int run(const RunArgs& a) {
   auto spec = a.spec.resolve();
@@ -125,7 +116,7 @@ int run(const RunArgs& a) {
   if (a.json) {
     std::cout << j.dump(2) << '\n';
   } else {
-    print_summary(j);
+    std::cout << run_summary_text(j);
   }
   if (result.status != engine::RunStatus::kDone) {
     std::cerr << "error: run " << spec::run_status_name(result.status) << ": " << result.error

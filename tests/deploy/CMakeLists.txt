@@ -18,3 +18,10 @@ add_test(NAME cli_service_model
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_service_model_test.py
                  $<TARGET_FILE:repose> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_service_model PROPERTIES LABELS slow TIMEOUT 120)
+# docs/walkthrough.md as printed (measure -> upload -> diagnose -> calibrate -> adopt -> predict
+# for the plant) against a fresh server, its answers checked against independent expectations
+# (issue 34).
+add_test(NAME docs_walkthrough
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/walkthrough_test.py
+                 $<TARGET_FILE:repose>)
+set_tests_properties(docs_walkthrough PROPERTIES LABELS slow TIMEOUT 300)

@@ -3,9 +3,11 @@
 and their cost (it ran a 9-minute quick job), the CLI's ranges and range messages are the
 API's (quantities/input_ranges.hpp: mu_s up to 10, was 2 in `repose predict`), the drum is
 --drum-diameter-m (--diameter-m kept as a deprecated alias), and a calibration from one
-measurement warns that nothing tests it. Usage: cli_inputs_test.py path/to/repose"""
+measurement warns that nothing tests it, and `repose run` prints its numbers to a few digits
+with units and labels its spread (the series' std beside the mean's standard error). Usage: cli_inputs_test.py path/to/repose"""
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -33,6 +35,43 @@ def main():
             check(f"{preset} (" in r.stderr, f"run lists preset {preset} with its cost", r)
         check("particle-steps" in r.stderr, "run states each preset's cost", r)
 
+        # `repose run`'s summary: "76680 steps of 3.912363067292645e-05 s" and "37.92 +- 2.7"
+        # (the series' std, read as an uncertainty) before. Now each number to a few digits with
+        # its unit, the spread labelled, and the standard error beside it; the printed numbers
+        # are result.json's, and the standard error is the autocorrelated series' (about
+        # window / tau independent samples: std / sem = sqrt(n_eff)).
+        out = os.path.join(tmp, "run")
+        r = run(repose, "run", "--preset", "tiny", "--mu-s", "0.5", "--mu-r", "0.1", "--rpm", "20",
+                "--out", out, "--bed-cache", os.path.join(tmp, "beds"))
+        check(r.returncode == 0, "repose run --preset tiny", r)
+        if r.returncode == 0:
+            res = json.load(open(os.path.join(out, "result.json")))
+            text = r.stdout
+            check("+-" not in text, "no bare +- in the run summary", r)
+            check(f"AoR {res['aor_mean_deg']:.2f} deg, the mean over "
+                  f"{res['steady_from_s']:.2f}-{res['steady_to_s']:.2f} s" in text,
+                  "the mean AoR to 0.01 deg over its window", r)
+            m = re.search(r"std of the series ([\d.]+) deg, standard error of the mean ([\d.]+) deg"
+                          r" \(autocorrelation time ([\d.]+) s, about (\d+) independent samples\)",
+                          text)
+            check(m is not None, "the spread is labelled: std of the series, standard error", r)
+            if m:
+                std, sem, tau, n_eff = (float(g) for g in m.groups())
+                check(abs(std - res["aor_std_deg"]) <= 0.051 * max(1, std)
+                      and abs(sem - res["aor_sd_deg"]) <= 0.051 * max(0.1, sem),
+                      f"printed std {std} and sem {sem} are result.json's to 2 digits", r)
+                check(sem < std, "the mean's standard error is below the series' spread", r)
+                window = res["steady_to_s"] - res["steady_from_s"]
+                check(abs(n_eff - window / res["aor_tau_s"]) <= 0.2 * window / res["aor_tau_s"],
+                      f"about window / tau = {window / res['aor_tau_s']:.0f} independent samples "
+                      f"(printed {n_eff:.0f})", r)
+            dt_us = res["dt_s"] * 1e6
+            check(f"{res['steps']} rotation steps of {dt_us:.3g} us" in text,
+                  "the time step in us to 3 digits", r)
+            check(str(res["dt_s"]) not in text, "no 16-digit time step", r)
+            check(f"{res['n_particles']} particles" in text and "kg/m^3" in text
+                  and "particle-steps/s" in text, "particles, throughput, density with units", r)
+
         r = run(repose, "predict", "--mu-s", "5", "--mu-r", "0.35", "--rpm", "20", "--json")
         check(r.returncode == 0, "predict takes mu_s 5 (the API's range [0, 10])", r)
         r = run(repose, "predict", "--mu-s", "11", "--mu-r", "0.35", "--rpm", "20")
@@ -50,6 +89,22 @@ def main():
                   "--diameter-m means --drum-diameter-m")
             check(a.get("outside_domain") == ["drum_diameter_m"],
                   "predict names what lies outside the domain", new)
+            # Issue 34 item 7: what the 0.2 m prediction rests on (docs/scale-up.md): the 0.14 m
+            # drum at the speed with the same Fr, 20 sqrt(0.2 / 0.14) rpm.
+            s = a.get("scale_up") or {}
+            check(s.get("basis") == "froude_similarity"
+                  and s.get("extrapolated") == ["drum_diameter_m"]
+                  and abs(s.get("model_drum_rpm", 0) - 20 * (0.2 / 0.14) ** 0.5) < 1e-9,
+                  "predict --json says the scale-up rests on Froude similarity", new)
+        r = run(repose, "predict", "--mu-s", "0.8", "--mu-r", "0.35", "--rpm", "10",
+                "--drum-diameter-m", "0.5", "--particle-d50-m", "0.0009")
+        check(r.returncode == 0 and "scale-up: Froude similarity" in r.stdout
+              and "D/d50 30.95 in the runs, 555.6 here" in r.stdout
+              and "warning: extrapolated in drum_diameter_m and in d_over_d50" in r.stdout,
+              "predict prints the scale-up and its warning", r)
+        r = run(repose, "predict", "--mu-s", "0.8", "--mu-r", "0.35", "--rpm", "20", "--json")
+        check(r.returncode == 0 and json.loads(r.stdout).get("scale_up", 0) is None,
+              "the model's own drum scales nothing", r)
 
         # One exit status per kind of outcome, whatever the subcommand (server/main.cpp): 2 for
         # refused input, whether CLI11 or the command refused it; 1 for a failed answer.
