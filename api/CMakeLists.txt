@@ -60,6 +60,7 @@ set(REPOSE_WEB_FILES
   api.js
   plots.js
   presets.js
+  ranges.js
   eta.js
   jobs_view.js
   job_view.js

@@ -5,6 +5,7 @@
 import { get, post, del } from "./api.js";
 import { el, fmt, showFormError } from "./plots.js";
 import { loadPresets, presetOptions, routeDefault } from "./presets.js";
+import { showRanges, specRanges } from "./ranges.js";
 import { EtaTracker } from "./eta.js";
 
 const kPage = 100;
@@ -141,6 +142,7 @@ export function jobsView(root, timing) {
     if (!presets) {
       presets = await loadPresets();
       fillPresets(form, presets);
+      showRanges(form, await specRanges());
     }
     const { data, changed } = await get(`/v1/jobs?limit=${kPage}`);
     if (changed) {

@@ -6,6 +6,7 @@
 import { get, getData, post } from "./api.js";
 import { Plot, show, el, fmt, showFormError, kCentredAxis as kAxis, kAxisMargins as kMargins } from "./plots.js";
 import { loadPresets, presetOptions, routeDefault } from "./presets.js";
+import { predictRanges, showRanges } from "./ranges.js";
 
 const kGrid = 36;
 
@@ -132,25 +133,31 @@ function predictForm() {
   const field = (name, label, value) => el("label", {}, label, " ", el("input", { name, value, size: 6 }),
     el("span", { class: "field-error", "data-field": name }));
   const form = el("form", { id: "predict-form" }, field("mu_s", "mu_s [-]", "0.8"), field("mu_r", "mu_r [-]", "0.35"),
-    field("rpm", "speed [rpm]", "20"), el("button", { type: "submit" }, "predict"),
+    field("rpm", "speed [rpm]", "20"), field("drum_diameter_m", "drum [m]", ""), field("particle_d50_m", "d50 [m]", ""),
+    el("button", { type: "submit" }, "predict"),
     el("span", { class: "field-error", "data-field": "_form" }), el("div", { id: "prediction" }));
   form.addEventListener("submit", async (ev) => {
     ev.preventDefault();
     showFormError(form, null);
-    const q = new URLSearchParams(new FormData(form));
+    // Empty optional fields are left out: the drum is then the preset's, and no D/d50 is compared.
+    const q = new URLSearchParams([...new FormData(form)].filter(([, v]) => v !== ""));
     q.set("preset", document.getElementById("model-preset").value);
     const out = document.getElementById("prediction");
     try {
       const p = await getData(`/v1/predict?${q}`);
       out.textContent = `AoR ${fmt(p.aor_deg, 4)} deg; 95 % interval of the mean [${p.ci95_deg.map((v) => fmt(v, 4)).join(", ")}] deg, ` +
         `of a new run [${p.pi95_deg.map((v) => fmt(v, 4)).join(", ")}] deg; Fr ${fmt(p.froude)}; model version ${p.model_version}` +
-        (p.extrapolation ? " — EXTRAPOLATION: outside the fitted domain" : " — inside the fitted domain");
+        (p.extrapolation ? ` — EXTRAPOLATION: outside the fitted domain in ${p.outside_domain.join(", ")}` : " — inside the fitted domain") +
+        (p.scale_up ? `; scale-up by Froude similarity: as ${fmt(p.scale_up.model_drum_rpm, 3)} rpm in the model's ${p.scale_up.model_drum_diameter_m} m drum, ` +
+          `D/d50 ${fmt(p.scale_up.model_d_over_d50, 3)} in its runs${p.scale_up.d_over_d50 !== null ? `, ${fmt(p.scale_up.d_over_d50, 3)} here` : ""}` +
+          (p.scale_up.warning ? ` (${p.scale_up.warning})` : "") : "");
       out.className = p.extrapolation ? "extrapolation" : "";
     } catch (e) {
       out.textContent = "";
       showFormError(form, e);
     }
   });
+  predictRanges().then((ranges) => showRanges(form, ranges)).catch((e) => console.warn(`ranges: ${e.message}`));
   return form;
 }
 

@@ -261,12 +261,31 @@ try {
   check(formPresets.texts.find((t) => t.startsWith("coarse "))?.includes("58 results"), `job form: coarse with its 58 results (${formPresets.texts})`);
   await page.locator(`#sweeps li[data-sweep="${apiSweep.id}"]`).waitFor({ timeout: 10000 }).catch(() => {});
   check(await count(`#sweeps li[data-sweep="${apiSweep.id}"]`) === 1, `jobs view: sweep ${apiSweep.id}, posted through the API, listed`);
+  // Issue 34: the form's ranges are the service's (GET /openapi.json, generated from the one range
+  // table), shown beside each input; the range a refusal names is the one shown.
+  const openapiDoc = await api("GET", "/openapi.json");
+  const interval = (q) => `${q.exclusiveMinimum !== undefined ? "(" : "["}${q.exclusiveMinimum ?? q.minimum}, ` +
+    `${q.exclusiveMaximum ?? q.maximum}${q.exclusiveMaximum !== undefined ? ")" : "]"}`;
+  // The shown interval's ends and brackets against the schema's numbers.
+  const sameInterval = (shown, q) => {
+    const m = /^([[(])([^,]+), ([^\])]+)([\])])$/.exec(shown || "");
+    return !!m && (m[1] === "(") === (q.exclusiveMinimum !== undefined) && (m[4] === ")") === (q.exclusiveMaximum !== undefined) &&
+      Number(m[2]) === (q.exclusiveMinimum ?? q.minimum) && Number(m[3]) === (q.exclusiveMaximum ?? q.maximum);
+  };
+  const specProps = openapiDoc.components.schemas.Spec.properties;
+  await page.locator('#post-form .range-hint').first().waitFor({ timeout: 10000 });
+  for (const name of ["mu_s", "mu_r", "rpm"]) {
+    const shown = await page.textContent(`#post-form label:has(input[name="${name}"]) .range-hint`);
+    check(sameInterval(shown, specProps[name]), `job form: ${name}'s range ${shown} is the API's ${interval(specProps[name])}`);
+  }
   await page.fill('#post-form input[name="mu_s"]', "-1");
   expectedRefusals++;
   await page.click('#post-form button[type="submit"]');
   const fieldError = page.locator('#post-form .field-error[data-field="mu_s"]');
   await fieldError.filter({ hasText: /mu_s/ }).waitFor({ timeout: 10000 });
   console.log(`bad mu_s shows beside the field: "${await fieldError.textContent()}"`);
+  const muSHint = await page.textContent('#post-form label:has(input[name="mu_s"]) .range-hint');
+  check((await fieldError.textContent()).includes(muSHint), `job form: the refusal names the range shown (${muSHint})`);
   await shot("jobs-form-error");
   await page.selectOption('#post-form select[name="kind"]', "sweep");
   await page.selectOption('#post-form select[name="preset"]', "tiny");
@@ -384,6 +403,24 @@ try {
   check(await count("#coefficients tr") === 7, "model view: six coefficients with standard errors");
   check(await count("#versions tr.version") >= 2, "model view: the version history");
   checkLabels(await axisText("#view"), ["mu_s [-]", "mu_r [-]", "AoR [deg]", "predicted AoR [deg]"], "model view");
+  const predictParams = Object.fromEntries(openapiDoc.paths["/v1/predict"].get.parameters.map((q) => [q.name, q.schema]));
+  await page.locator('#predict-form .range-hint').first().waitFor({ timeout: 10000 });
+  for (const name of ["mu_s", "mu_r", "rpm", "drum_diameter_m", "particle_d50_m"]) {
+    const shown = await page.textContent(`#predict-form label:has(input[name="${name}"]) .range-hint`).catch(() => null);
+    check(sameInterval(shown, predictParams[name]), `predict form: ${name}'s range ${shown} is GET /v1/predict's ${interval(predictParams[name])}`);
+  }
+  // A plant drum: the answer says it is a scale-up by Froude similarity (docs/scale-up.md).
+  await page.fill('#predict-form input[name="drum_diameter_m"]', "0.5");
+  await page.click('#predict-form button[type="submit"]');
+  await page.locator("#prediction").filter({ hasText: "Froude similarity" }).waitFor({ timeout: 10000 });
+  const plantAnswer = await api("GET", `/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20&drum_diameter_m=0.5&preset=${await page.inputValue("#model-preset")}`);
+  check((await page.textContent("#prediction")).includes(`as ${plantAnswer.scale_up.model_drum_rpm.toPrecision(3)} rpm in the model's`),
+    `predict form: the model drum's speed of the scale-up (${plantAnswer.scale_up.model_drum_rpm})`);
+  // Each range is worded as the service's refusals word it ("[1e-06, 0.1]", not "[0.000001, 0.1]").
+  const d50Refusal = await fetch(`${base}/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20&particle_d50_m=1`).then((r) => r.json());
+  const d50Hint = await page.textContent('#predict-form label:has(input[name="particle_d50_m"]) .range-hint');
+  check(d50Refusal.error.message.endsWith(d50Hint), `predict form: d50's range ${d50Hint} as the refusal words it (${d50Refusal.error.message})`);
+  await page.fill('#predict-form input[name="drum_diameter_m"]', "");
   await page.fill('#predict-form input[name="rpm"]', "0");
   expectedRefusals++;
   await page.click('#predict-form button[type="submit"]');
