@@ -13,7 +13,8 @@ Usage: python3 examples/plant_optimiser.py [--url http://127.0.0.1:8080] [--targ
                                            [--mu-s 0.8] [--mu-r 0.35] [--preset paper]
                                            [--diameter 0.5]
 --diameter is the plant drum's diameter in m (sent as drum_diameter_m; default the preset's
-drum). An unreachable server or an error answer prints one line and exits 1.
+drum); at another drum than the model's the last line says what the prediction rests on (the
+answer's scale_up: Froude similarity, the model drum's speed with the same Fr; docs/scale-up.md). An unreachable server or an error answer prints one line and exits 1.
 """
 import argparse
 import os
@@ -88,6 +89,11 @@ def main():
     best, answer = min(predicted, key=lambda pa: abs(pa[1]["aor_deg"] - args.target_aor))
     print(f"closest to {args.target_aor:.4f} deg: mu_s {best['mu_s']:.4f} mu_r {best['mu_r']:.4f} "
           f"rpm {best['rpm']:.6f}, AoR {answer['aor_deg']:.6f} deg")
+    scale = answer.get("scale_up")
+    if scale:  # another drum than the model's: say what the prediction rests on
+        print(f"scale-up: Froude similarity, as {scale['model_drum_rpm']:.4f} rpm in the model's "
+              f"{scale['model_drum_diameter_m']} m drum (D x {scale['diameter_ratio']:.3g}); "
+              f"{scale['warning'] or 'nothing extrapolated'}")
     return 0
 
 

@@ -97,6 +97,16 @@ def check_example(url, failures, d=None):
         want = eq3(float(s), float(r), float(speed), d)
         if abs(float(aor) - want) > 2e-6:
             failures.append(f"mu_s {s} mu_r {r} rpm {speed}: AoR {aor}, eq. 3 gives {want:.6f}")
+    # At another drum than the model's 0.14 m, the example says the prediction is a Froude
+    # scale-up, naming the model drum's speed with the same Fr: rpm sqrt(D / 0.14).
+    best = re.search(r"closest to \S+ deg: mu_s \S+ mu_r \S+ rpm (\S+),", out)
+    scale = re.search(r"scale-up: Froude similarity, as (\S+) rpm in the model's 0.14 m drum", out)
+    if d != 0.14 and not (best and scale and
+                          abs(float(scale.group(1)) - float(best.group(1)) * math.sqrt(d / 0.14))
+                          < 1e-3):
+        failures.append(f"the {d} m example does not say it scales the 0.14 m drum by Fr")
+    if d == 0.14 and "scale-up:" in out:
+        failures.append("the model's own drum printed a scale-up")
     print(f"plant example ({d} m drum): rpm and {len(rows)} AoRs agree with eq. 3")
 
 
