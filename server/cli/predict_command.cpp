@@ -1,6 +1,7 @@
-// `repose predict --mu-s X --mu-r X --rpm X [--drum-diameter-m D] [--model paper|paper-table4|FILE]
-// [--json]`: the AoR with a 95 % interval for the mean (ci95_deg) and for a new observation
-// (pi95_deg), and whether the query extrapolates beyond the model's fitted domain.
+// `repose predict --mu-s X --mu-r X --rpm X [--drum-diameter-m D] [--particle-d50-m d]
+// [--model paper|paper-table4|FILE] [--json]`: the AoR with a 95 % interval for the mean
+// (ci95_deg) and for a new observation (pi95_deg), whether the query extrapolates beyond the
+// model's fitted domain, and at another drum what the prediction rests on (service/scale_up.hpp).
 #include <iostream>
 #include <optional>
 #include <string>
