@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "api/model_routes.hpp"
 #include "tests/api/error_body.hpp"
@@ -77,6 +78,15 @@ TEST_F(ScaleUp, AParticleSizeComparesTheDrumToParticleRatio) {
                              "&particle_d50_m=" + std::to_string(d50));
   EXPECT_EQ(geometric.at("scale_up").at("extrapolated"), json::array({"drum_diameter_m"}))
       << geometric;
+  // A d50 is rarely known to better than a few per cent: within 2 % of the runs' ratio is theirs.
+  for (const auto& [factor, flagged] : {std::pair{1.01, false}, std::pair{0.99, false},
+                                        std::pair{1.05, true}, std::pair{0.95, true}}) {
+    const json p = get("/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20&particle_d50_m=" +
+                       std::to_string(kPaperD50M * factor));
+    EXPECT_EQ(p.at("scale_up").at("extrapolated"),
+              flagged ? json::array({"d_over_d50"}) : json::array())
+        << factor;
+  }
   // A plant drum with the real powder: both.
   const json plant = get("/v1/predict?mu_s=0.8&mu_r=0.35&rpm=10&drum_diameter_m=3"
                          "&particle_d50_m=0.0009");
