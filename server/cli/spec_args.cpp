@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "server/cli/range_check.hpp"
 #include "service/run_job.hpp"
 #include "spec/presets.hpp"
 #include "spec/run_result.hpp"
@@ -41,13 +42,17 @@ void SpecArgs::add_to(CLI::App* cmd, bool positional_spec) {
     o << v;
     return o.str();
   };
+  // The ranges of the API and the job spec (quantities/input_ranges.hpp), printed by --help.
   cmd->add_option(
-      "--mu-s", mu_s,
-      "Particle sliding friction mu_s (default: the spec's, else " + text(d.mu_s) + ")");
+         "--mu-s", mu_s,
+         "Particle sliding friction mu_s (default: the spec's, else " + text(d.mu_s) + ")")
+      ->check(in_range(quantities::kMuS));
   cmd->add_option("--mu-r", mu_r,
                   "Particle rolling friction mu_r, lever arm R* (default: the spec's, else " +
-                      text(d.mu_r) + ")");
-  cmd->add_option("--rpm", rpm, "Drum speed [rpm] (default: the spec's, else " + text(d.rpm) + ")");
+                      text(d.mu_r) + ")")
+      ->check(in_range(quantities::kMuR));
+  cmd->add_option("--rpm", rpm, "Drum speed [rpm] (default: the spec's, else " + text(d.rpm) + ")")
+      ->check(in_range(quantities::kRpm));
   cmd->add_option("--seed", seed,
                   "Seed of the fill, sizes and positions (default: the spec's, else " +
                       std::to_string(d.seed) + ")");

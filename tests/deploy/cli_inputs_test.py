@@ -72,6 +72,15 @@ def main():
             check(f"{res['n_particles']} particles" in text and "kg/m^3" in text
                   and "particle-steps/s" in text, "particles, throughput, density with units", r)
 
+        # run's (and bench's) spec flags read the same table: --help prints the range, a value
+        # outside is refused with the API's wording before anything runs.
+        r = run(repose, "run", "--help")
+        check("--mu-s FLOAT:[0, 10]" in r.stdout and "--rpm FLOAT:[0.1, 200]" in r.stdout,
+              "run --help prints the ranges of the one table", r)
+        r = run(repose, "run", "--preset", "tiny", "--rpm", "300")
+        check(r.returncode == 2 and "rpm = 300 is outside the allowed range [0.1, 200]" in r.stderr,
+              "run refuses rpm 300 as the API does", r)
+
         r = run(repose, "predict", "--mu-s", "5", "--mu-r", "0.35", "--rpm", "20", "--json")
         check(r.returncode == 0, "predict takes mu_s 5 (the API's range [0, 10])", r)
         r = run(repose, "predict", "--mu-s", "11", "--mu-r", "0.35", "--rpm", "20")
