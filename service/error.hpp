@@ -10,6 +10,8 @@ namespace repose::service {
 
 enum class ErrorKind {
   kMalformed,      // the input is not of the form asked for (a missing field, a wrong type)
+  kUnknownField,   // a field the input may not have
+  kInvalidSpec,    // a job spec field of the wrong type
   kOutOfRange,     // a value outside its documented range, or an unknown choice
   kTooCostly,      // a job whose worst-case cost exceeds the server's limit
   kNotPhysical,    // a point where the model's answer is not physical (e.g. AoR outside 0..90)
@@ -18,6 +20,7 @@ enum class ErrorKind {
   kConflict,       // the request contradicts the state (e.g. cancel a finished job)
   kNoEffect,       // the closed loop has nothing to adopt (no effect, no better refit)
   kCancelled,      // stopped before it finished (its client went away, the server is stopping)
+  kKeyReused,      // an idempotency key sent again with another request than its first
 };
 
 class Error : public std::runtime_error {
