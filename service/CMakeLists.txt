@@ -13,6 +13,7 @@ add_library(repose_service STATIC
   job_events.cpp
   model_registry.cpp
   predict.cpp
+  scale_up.cpp
   results.cpp
   results_dataset.cpp
   sweep_order.cpp
