@@ -37,19 +37,66 @@ struct PairPassArrays {
   double inv_period;  // its inverse [1/m]
 };
 
-// The pairs whose first member is in the block [i0, i1): each touching one goes to a batch,
-// which is resolved several contacts at a time when full. The first member's share is summed
-// into f, t in slot order (only this block owns those particles), and so is the second
-// member's when it lies in the block; else it goes to the slot's transposed entry. Slots not in
-// contact write only a batch row, which the next one overwrites, unless the contact has just
-// broken.
-template <bool kPeriodic>
-void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
-  const Vec3* const x = a.x;
+// Resolves the batch's first `size` contacts (rows with their slot and offset filled in by
+// pair_block) and adds their shares: the first member's into f, t in slot order (only this
+// block owns those particles), and so is the second member's when it lies in the block [.., i1);
+// else it goes to the slot's transposed entry. Out of line: inlined into the slot loop, its
+// pointers and temporaries pushed the loop's own into stack slots reloaded at every slot.
+[[gnu::noinline]] void flush_batch(const PairPassArrays& a, ContactBatch& batch, int size,
+                                   std::size_t i1) {
   const Vec3* const v = a.v;
   const Vec3* const w = a.w;
   const double* const r = a.r;
   const double* const m = a.m;
+  Vec3* const f = a.f;
+  Vec3* const t = a.t;
+  ContactHistory* const hist = a.hist;
+  PairShare* const share = a.share;
+  const std::uint32_t* const partner = a.partner;
+  const std::uint32_t* const entry = a.entry;
+  const std::uint32_t* const first = a.first;
+  for (int c = 0; c < size; ++c) {
+    const std::uint32_t k = batch.slot[c];
+    const std::uint32_t i = first[k], j = partner[k];
+    batch.rp[c] = r[i], batch.ri[c] = r[j];
+    batch.mp[c] = m[i], batch.mi[c] = m[j];
+    const Vec3 dv = v[i] - v[j];
+    batch.vx[c] = dv.x, batch.vy[c] = dv.y, batch.vz[c] = dv.z;
+    batch.wpx[c] = w[i].x, batch.wpy[c] = w[i].y, batch.wpz[c] = w[i].z;
+    batch.wix[c] = w[j].x, batch.wiy[c] = w[j].y, batch.wiz[c] = w[j].z;
+    const ContactHistory& h = hist[k];
+    batch.sx[c] = h.xi.x, batch.sy[c] = h.xi.y, batch.sz[c] = h.xi.z;
+    batch.rx[c] = h.xi_r.x, batch.ry[c] = h.xi_r.y, batch.rz[c] = h.xi_r.z;
+  }
+  batch.size = size;
+  resolve_batch(a.params, a.dt, batch);
+  for (int c = 0; c < size; ++c) {
+    const std::uint32_t k = batch.slot[c];
+    const std::uint32_t i = first[k], j = partner[k];
+    const Vec3 fc{batch.fx[c], batch.fy[c], batch.fz[c]};
+    const Vec3 tc{batch.tix[c], batch.tiy[c], batch.tiz[c]};
+    f[i] += fc;
+    t[i] += Vec3{batch.tpx[c], batch.tpy[c], batch.tpz[c]};
+    if (j < i1) {
+      f[j] -= fc;
+      t[j] += tc;
+    } else {
+      PairShare& s = share[entry[k]];
+      s.force = -fc;
+      s.torque = tc;
+    }
+    hist[k].xi = Vec3{batch.sx[c], batch.sy[c], batch.sz[c]};
+    hist[k].xi_r = Vec3{batch.rx[c], batch.ry[c], batch.rz[c]};
+  }
+}
+
+// The pairs whose first member is in the block [i0, i1): each touching one goes to a batch,
+// which flush_batch resolves several contacts at a time when full. Slots not in contact write
+// only a batch row, which the next one overwrites, unless the contact has just broken.
+template <bool kPeriodic>
+void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
+  const Vec3* const x = a.x;
+  const double* const r = a.r;
   Vec3* const f = a.f;
   Vec3* const t = a.t;
   ContactHistory* const hist = a.hist;
@@ -59,45 +106,10 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
   const std::uint32_t* const partner = a.partner;
   const std::uint32_t* const entry = a.entry;
   const std::uint32_t* const first = a.first;
-  const ContactParams pp = a.params;
-  const double dt = a.dt, period = a.period, inv_period = a.inv_period;
+  const double period = a.period, inv_period = a.inv_period;
 
   ContactBatch batch;
   int size = 0;
-  auto flush = [&]() __attribute__((always_inline)) {
-    for (int c = 0; c < size; ++c) {
-      const std::uint32_t i = batch.particle[c], j = batch.partner[c], k = batch.slot[c];
-      batch.rp[c] = r[i], batch.ri[c] = r[j];
-      batch.mp[c] = m[i], batch.mi[c] = m[j];
-      const Vec3 dv = v[i] - v[j];
-      batch.vx[c] = dv.x, batch.vy[c] = dv.y, batch.vz[c] = dv.z;
-      batch.wpx[c] = w[i].x, batch.wpy[c] = w[i].y, batch.wpz[c] = w[i].z;
-      batch.wix[c] = w[j].x, batch.wiy[c] = w[j].y, batch.wiz[c] = w[j].z;
-      const ContactHistory& h = hist[k];
-      batch.sx[c] = h.xi.x, batch.sy[c] = h.xi.y, batch.sz[c] = h.xi.z;
-      batch.rx[c] = h.xi_r.x, batch.ry[c] = h.xi_r.y, batch.rz[c] = h.xi_r.z;
-    }
-    batch.size = size;
-    resolve_batch(pp, dt, batch);
-    for (int c = 0; c < size; ++c) {
-      const std::uint32_t i = batch.particle[c], j = batch.partner[c], k = batch.slot[c];
-      const Vec3 fc{batch.fx[c], batch.fy[c], batch.fz[c]};
-      const Vec3 tc{batch.tix[c], batch.tiy[c], batch.tiz[c]};
-      f[i] += fc;
-      t[i] += Vec3{batch.tpx[c], batch.tpy[c], batch.tpz[c]};
-      if (j < i1) {
-        f[j] -= fc;
-        t[j] += tc;
-      } else {
-        PairShare& s = share[entry[k]];
-        s.force = -fc;
-        s.torque = tc;
-      }
-      hist[k].xi = Vec3{batch.sx[c], batch.sy[c], batch.sz[c]};
-      hist[k].xi_r = Vec3{batch.rx[c], batch.ry[c], batch.rz[c]};
-    }
-    size = 0;
-  };
   std::fill(f + i0, f + i1, Vec3{});
   std::fill(t + i0, t + i1, Vec3{});
   // One loop over the block's slots, each with its first member: a loop per particle would
@@ -120,19 +132,21 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
         share[entry[k]] = PairShare{};
       }
     }
-    // Every slot is written to the next batch row; only a touching one advances the row, so
-    // the contact test does not branch.
-    batch.particle[size] = i;
-    batch.partner[size] = j;
+    // Every slot is written to the next batch row (its slot and offset; the flush finds its
+    // members from the slot); only a touching one advances the row, so the contact test does
+    // not branch.
     batch.slot[size] = k;
     batch.dx[size] = d.x, batch.dy[size] = d.y, batch.dz[size] = d.z;
     // The flush reads a touching slot's springs and writes its share, which lies far from the
     // slots around it (transposed order): start both now, for every slot.
     __builtin_prefetch(&hist[k]), __builtin_prefetch(&share[entry[k]], 1);
     size += in;
-    if (size == ContactBatch::kCapacity) flush();
+    if (size == ContactBatch::kCapacity) [[unlikely]] {
+      flush_batch(a, batch, size, i1);
+      size = 0;
+    }
   }
-  flush();
+  flush_batch(a, batch, size, i1);
 }
 
 }  // namespace
