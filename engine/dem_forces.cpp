@@ -29,13 +29,18 @@ struct PairPassArrays {
   std::uint8_t* touching;
   const std::uint32_t* begin;
   const std::uint32_t* partner;
-  const std::uint32_t* entry;
+  const std::uint32_t* share_offset;  // per slot: its transposed entry's byte offset in share
   const std::uint32_t* first;  // NeighborList::first_members()
   ContactParams params;
   double dt;
   double period;      // axial period [m] when kPeriodic
   double inv_period;  // its inverse [1/m]
 };
+
+// Slot k's transposed share, from its byte offset (a slot's one load and no multiply by 48).
+inline PairShare& share_at(PairShare* share, std::uint32_t offset) {
+  return *reinterpret_cast<PairShare*>(reinterpret_cast<char*>(share) + offset);
+}
 
 // Resolves the batch's first `size` contacts (rows with their slot and offset filled in by
 // pair_block) and adds their shares: the first member's into f, t in slot order (only this
@@ -53,7 +58,7 @@ struct PairPassArrays {
   ContactHistory* const hist = a.hist;
   PairShare* const share = a.share;
   const std::uint32_t* const partner = a.partner;
-  const std::uint32_t* const entry = a.entry;
+  const std::uint32_t* const share_offset = a.share_offset;
   const std::uint32_t* const first = a.first;
   for (int c = 0; c < size; ++c) {
     const std::uint32_t k = batch.slot[c];
@@ -81,7 +86,7 @@ struct PairPassArrays {
       f[j] -= fc;
       t[j] += tc;
     } else {
-      PairShare& s = share[entry[k]];
+      PairShare& s = share_at(share, share_offset[k]);
       s.force = -fc;
       s.torque = tc;
     }
@@ -104,24 +109,25 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
   std::uint8_t* const touching = a.touching;
   const std::uint32_t* const begin = a.begin;
   const std::uint32_t* const partner = a.partner;
-  const std::uint32_t* const entry = a.entry;
+  const std::uint32_t* const share_offset = a.share_offset;
   const std::uint32_t* const first = a.first;
   const double period = a.period, inv_period = a.inv_period;
 
   ContactBatch batch;
-  int size = 0;
+  std::size_t size = 0;  // 64-bit, as the index of every row store
   std::fill(f + i0, f + i1, Vec3{});
   std::fill(t + i0, t + i1, Vec3{});
   // One loop over the block's slots, each with its first member: a loop per particle would
   // mispredict its exit at nearly every particle (about five slots each, varying).
-  const std::uint32_t k_end = begin[i1];
-  for (std::uint32_t k = begin[i0]; k < k_end; ++k) {
+  // A 64-bit slot index: with a 32-bit one every array of the loop got its own pointer to step.
+  const std::size_t k_end = begin[i1];
+  for (std::size_t k = begin[i0]; k < k_end; ++k) {
     const std::uint32_t i = first[k], j = partner[k];
     const Vec3 xi = x[i];
     const double ri = r[i];
     Vec3 d = xi - x[j];
     if constexpr (kPeriodic) d.y = nearest_image(d.y, period, inv_period);
-    int in = spheres_touch(d, ri, r[j]) ? 1 : 0;
+    std::size_t in = spheres_touch(d, ri, r[j]) ? 1 : 0;
     // Opaque to the optimiser: without this it turns the test into a jump on the comparison,
     // which mispredicts on about a third of the slots.
     asm("" : "+r"(in));
@@ -129,24 +135,24 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
       touching[k] = static_cast<std::uint8_t>(in);
       if (in == 0) {
         hist[k] = ContactHistory{};
-        share[entry[k]] = PairShare{};
+        share_at(share, share_offset[k]) = PairShare{};
       }
     }
     // Every slot is written to the next batch row (its slot and offset; the flush finds its
     // members from the slot); only a touching one advances the row, so the contact test does
     // not branch.
-    batch.slot[size] = k;
+    batch.slot[size] = static_cast<std::uint32_t>(k);
     batch.dx[size] = d.x, batch.dy[size] = d.y, batch.dz[size] = d.z;
     // The flush reads a touching slot's springs and writes its share, which lies far from the
     // slots around it (transposed order): start both now, for every slot.
-    __builtin_prefetch(&hist[k]), __builtin_prefetch(&share[entry[k]], 1);
+    __builtin_prefetch(&hist[k]), __builtin_prefetch(&share_at(share, share_offset[k]), 1);
     size += in;
     if (size == ContactBatch::kCapacity) [[unlikely]] {
-      flush_batch(a, batch, size, i1);
+      flush_batch(a, batch, static_cast<int>(size), i1);
       size = 0;
     }
   }
-  flush_batch(a, batch, size, i1);
+  flush_batch(a, batch, static_cast<int>(size), i1);
 }
 
 }  // namespace
@@ -205,7 +211,7 @@ void DemSystem::pair_pass_block(std::size_t blk) {
   a.hist = list_.history().data();
   a.share = second_share_.data();
   a.touching = touching_.data();
-  a.begin = list_.begins(), a.partner = list_.partners(), a.entry = list_.transposed_entries();
+  a.begin = list_.begins(), a.partner = list_.partners(), a.share_offset = share_offset_.data();
   a.first = list_.first_members();
   a.params = table_.particle;
   a.dt = dt_;

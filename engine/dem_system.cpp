@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
+#include <stdexcept>
 
 #include "engine/contact/geometry.hpp"
 #include "engine/spatial_sort.hpp"
@@ -146,8 +148,17 @@ void DemSystem::rebuild() {
   const std::size_t slots = list_.pairs();
   touching_.resize(slots);
   std::uint8_t* const touching = touching_.data();
+  // The pair pass finds a slot's share by its byte offset, in 32 bits.
+  if ((list_.transposed_size() + 1) * sizeof(PairShare) > UINT32_MAX)
+    throw std::length_error("DemSystem: too many neighbour pairs across force blocks");
+  share_offset_.resize(slots);
+  std::uint32_t* const share_offset = share_offset_.data();
+  const std::uint32_t* const entry = list_.transposed_entries();
 #pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::size_t k = 0; k < slots; ++k) touching[k] = has_spring(hist[k]) ? 1 : 0;
+  for (std::size_t k = 0; k < slots; ++k) {
+    touching[k] = has_spring(hist[k]) ? 1 : 0;
+    share_offset[k] = static_cast<std::uint32_t>(entry[k] * sizeof(PairShare));
+  }
   second_share_.assign(list_.transposed_size() + 1, PairShare{});
   find_share_sources();
   find_wall_candidates();

@@ -130,6 +130,7 @@ class DemSystem {
   std::vector<Vec3> x_at_build_;
   std::vector<std::uint8_t> touching_;               // per slot: in contact at the last evaluation
   std::vector<PairShare> second_share_;              // per transposed entry, and a spare
+  std::vector<std::uint32_t> share_offset_;  // per slot: its entry's byte offset in second_share_
   std::vector<WallHistory> wall_history_;            // per particle
   std::vector<std::uint8_t> wall_touch_;             // per particle: bit 1 << Wall when touching it
   std::vector<std::uint32_t> wall_candidates_;       // ascending particle indices
