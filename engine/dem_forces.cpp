@@ -3,6 +3,9 @@
 // contacts (batched per kind of wall), gravity and the closing half-kick.
 #include <algorithm>
 #include <utility>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "engine/block_schedule.hpp"
 #include "engine/contact/batch.hpp"
@@ -42,6 +45,37 @@ inline PairShare& share_at(PairShare* share, std::uint32_t offset) {
   return *reinterpret_cast<PairShare*>(reinterpret_cast<char*>(share) + offset);
 }
 
+// Batch rows from the particles' and springs' records, two neighbouring doubles (x and y of a
+// Vec3, z of one and x of the next) per 16-byte load: the same values, in fewer instructions
+// than one load and store per double.
+inline void copy2(const double* src, double* lo, double* hi, int c) {
+#if defined(__SSE2__)
+  __m128d q = _mm_loadu_pd(src);
+  asm("" : "+x"(q));  // one load: else GCC splits it back into two
+  _mm_storel_pd(lo + c, q), _mm_storeh_pd(hi + c, q);
+#else
+  lo[c] = src[0], hi[c] = src[1];
+#endif
+}
+inline void sub2(const double* a, const double* b, double* lo, double* hi, int c) {
+#if defined(__SSE2__)
+  const __m128d q = _mm_sub_pd(_mm_loadu_pd(a), _mm_loadu_pd(b));
+  _mm_storel_pd(lo + c, q), _mm_storeh_pd(hi + c, q);
+#else
+  lo[c] = a[0] - b[0], hi[c] = a[1] - b[1];
+#endif
+}
+static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(ContactHistory) == 2 * sizeof(Vec3),
+              "a spring record is six doubles in a row");
+// And back: two batch columns at row c into two neighbouring doubles of a record.
+inline void put2(const double* lo, const double* hi, int c, double* dst) {
+#if defined(__SSE2__)
+  _mm_storeu_pd(dst, _mm_loadh_pd(_mm_load_sd(lo + c), hi + c));
+#else
+  dst[0] = lo[c], dst[1] = hi[c];
+#endif
+}
+
 // Resolves the batch's first `size` contacts (rows with their slot and offset filled in by
 // pair_block) and adds their shares: the first member's into f, t in slot order (only this
 // block owns those particles), and so is the second member's when it lies in the block [.., i1);
@@ -65,13 +99,16 @@ inline PairShare& share_at(PairShare* share, std::uint32_t offset) {
     const std::uint32_t i = first[k], j = partner[k];
     batch.rp[c] = r[i], batch.ri[c] = r[j];
     batch.mp[c] = m[i], batch.mi[c] = m[j];
-    const Vec3 dv = v[i] - v[j];
-    batch.vx[c] = dv.x, batch.vy[c] = dv.y, batch.vz[c] = dv.z;
-    batch.wpx[c] = w[i].x, batch.wpy[c] = w[i].y, batch.wpz[c] = w[i].z;
-    batch.wix[c] = w[j].x, batch.wiy[c] = w[j].y, batch.wiz[c] = w[j].z;
-    const ContactHistory& h = hist[k];
-    batch.sx[c] = h.xi.x, batch.sy[c] = h.xi.y, batch.sz[c] = h.xi.z;
-    batch.rx[c] = h.xi_r.x, batch.ry[c] = h.xi_r.y, batch.rz[c] = h.xi_r.z;
+    sub2(&v[i].x, &v[j].x, batch.vx, batch.vy, c);
+    batch.vz[c] = v[i].z - v[j].z;
+    copy2(&w[i].x, batch.wpx, batch.wpy, c);
+    batch.wpz[c] = w[i].z;
+    copy2(&w[j].x, batch.wix, batch.wiy, c);
+    batch.wiz[c] = w[j].z;
+    const ContactHistory& h = hist[k];  // xi then xi_r: six doubles in a row
+    copy2(&h.xi.x, batch.sx, batch.sy, c);
+    copy2(&h.xi.z, batch.sz, batch.rx, c);
+    copy2(&h.xi_r.y, batch.ry, batch.rz, c);
   }
   batch.size = size;
   resolve_batch(a.params, a.dt, batch);
@@ -90,8 +127,10 @@ inline PairShare& share_at(PairShare* share, std::uint32_t offset) {
       s.force = -fc;
       s.torque = tc;
     }
-    hist[k].xi = Vec3{batch.sx[c], batch.sy[c], batch.sz[c]};
-    hist[k].xi_r = Vec3{batch.rx[c], batch.ry[c], batch.rz[c]};
+    ContactHistory& h = hist[k];
+    put2(batch.sx, batch.sy, c, &h.xi.x);
+    put2(batch.sz, batch.rx, c, &h.xi.z);
+    put2(batch.ry, batch.rz, c, &h.xi_r.y);
   }
 }
 
