@@ -76,7 +76,7 @@ inline void put2(const double* lo, const double* hi, int c, double* dst) {
 #endif
 }
 
-// Resolves the batch's first `size` contacts (rows with their slot and offset filled in by
+// Resolves the batch's first `size` contacts (rows with their slot and offset d filled in by
 // pair_block) and adds their shares: the first member's into f, t in slot order (only this
 // block owns those particles), and so is the second member's when it lies in the block [.., i1);
 // else it goes to the slot's transposed entry. Out of line: inlined into the slot loop, its
@@ -105,10 +105,10 @@ inline void put2(const double* lo, const double* hi, int c, double* dst) {
     batch.wpz[c] = w[i].z;
     copy2(&w[j].x, batch.wix, batch.wiy, c);
     batch.wiz[c] = w[j].z;
-    const ContactHistory& h = hist[k];  // xi then xi_r: six doubles in a row
-    copy2(&h.xi.x, batch.sx, batch.sy, c);
-    copy2(&h.xi.z, batch.sz, batch.rx, c);
-    copy2(&h.xi_r.y, batch.ry, batch.rz, c);
+    const double* const h = &hist[k].xi.x;  // xi then xi_r: six doubles in a row
+    copy2(h, batch.sx, batch.sy, c);
+    copy2(h + 2, batch.sz, batch.rx, c);
+    copy2(h + 4, batch.ry, batch.rz, c);
   }
   batch.size = size;
   resolve_batch(a.params, a.dt, batch);
@@ -127,10 +127,10 @@ inline void put2(const double* lo, const double* hi, int c, double* dst) {
       s.force = -fc;
       s.torque = tc;
     }
-    ContactHistory& h = hist[k];
-    put2(batch.sx, batch.sy, c, &h.xi.x);
-    put2(batch.sz, batch.rx, c, &h.xi.z);
-    put2(batch.ry, batch.rz, c, &h.xi_r.y);
+    double* const h = &hist[k].xi.x;
+    put2(batch.sx, batch.sy, c, h);
+    put2(batch.sz, batch.rx, c, h + 2);
+    put2(batch.ry, batch.rz, c, h + 4);
   }
 }
 
@@ -177,8 +177,8 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
         share_at(share, share_offset[k]) = PairShare{};
       }
     }
-    // Every slot is written to the next batch row (its slot and offset; the flush finds its
-    // members from the slot); only a touching one advances the row, so the contact test does
+    // Every slot is written to the next batch row (its slot and d; the flush finds its members
+    // from the slot); only a touching one advances the row, so the contact test does
     // not branch.
     batch.slot[size] = static_cast<std::uint32_t>(k);
     batch.dx[size] = d.x, batch.dy[size] = d.y, batch.dz[size] = d.z;

@@ -29,8 +29,8 @@ struct ContactBatch {
   double fx[kCapacity], fy[kCapacity], fz[kCapacity];
   double tpx[kCapacity], tpy[kCapacity], tpz[kCapacity];
   double tix[kCapacity], tiy[kCapacity], tiz[kCapacity];
-  // Bookkeeping for the caller: first and second member and list slot of each contact.
-  std::uint32_t particle[kCapacity], partner[kCapacity], slot[kCapacity];
+  // Bookkeeping for the caller: the list slot of each contact (its members are the list's).
+  std::uint32_t slot[kCapacity];
 };
 
 // Resolves contacts [0, b.size) of b with the particle-particle parameters p. Each contact's
