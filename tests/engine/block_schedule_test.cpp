@@ -112,15 +112,23 @@ TEST(BlockSchedule, ChainedPassesRunEveryBlockOnceAfterTheBlocksItNeeds) {
 
 TEST(BlockSchedule, ASecondPassBlockStartsWhileAnotherThreadFinishesTheFirstPass) {
   constexpr std::size_t kBlocks = 20;
+  std::atomic<bool> last_started{false};
   std::atomic<bool> last_done{false};
   std::atomic<int> started_before{0};
   BlockSchedule schedule(2);
   // Thread 0 owns every first-pass block; the thief takes the last, which is slow, from the
-  // back. The second-pass blocks before it need only their own first-pass block.
+  // back. The second-pass blocks before it need only their own first-pass block. The first block
+  // waits (at most 5 s) until the last has begun, so that on a loaded host, where the thief may
+  // not run for a while, thread 0 cannot reach the last block itself first.
   auto all_to_thread0 = [](std::size_t part, std::size_t) { return part == 0 ? 0 : kBlocks; };
   schedule.run_chained(
       kBlocks, all_to_thread0,
       [&](std::size_t b) {
+        if (b == 0) {
+          for (int waited = 0; !last_started.load() && waited < 5000; ++waited)
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        if (b + 1 == kBlocks) last_started.store(true);
         std::this_thread::sleep_for(std::chrono::milliseconds(b + 1 == kBlocks ? 200 : 5));
         if (b + 1 == kBlocks) last_done.store(true);
       },
