@@ -3,6 +3,9 @@
 // contacts (batched per kind of wall), gravity and the closing half-kick.
 #include <algorithm>
 #include <utility>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "engine/block_schedule.hpp"
 #include "engine/contact/batch.hpp"
@@ -29,7 +32,7 @@ struct PairPassArrays {
   std::uint8_t* touching;
   const std::uint32_t* begin;
   const std::uint32_t* partner;
-  const std::uint32_t* entry;
+  const std::uint32_t* share_offset;  // per slot: its transposed entry's byte offset in share
   const std::uint32_t* first;  // NeighborList::first_members()
   ContactParams params;
   double dt;
@@ -37,15 +40,49 @@ struct PairPassArrays {
   double inv_period;  // its inverse [1/m]
 };
 
-// The pairs whose first member is in the block [i0, i1): each touching one goes to a batch,
-// which is resolved several contacts at a time when full. The first member's share is summed
-// into f, t in slot order (only this block owns those particles), and so is the second
-// member's when it lies in the block; else it goes to the slot's transposed entry. Slots not in
-// contact write only a batch row, which the next one overwrites, unless the contact has just
-// broken.
-template <bool kPeriodic>
-void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
-  const Vec3* const x = a.x;
+// Slot k's transposed share, from its byte offset (a slot's one load and no multiply by 48).
+inline PairShare& share_at(PairShare* share, std::uint32_t offset) {
+  return *reinterpret_cast<PairShare*>(reinterpret_cast<char*>(share) + offset);
+}
+
+// Batch rows from the particles' and springs' records, two neighbouring doubles (x and y of a
+// Vec3, z of one and x of the next) per 16-byte load: the same values, in fewer instructions
+// than one load and store per double.
+inline void copy2(const double* src, double* lo, double* hi, int c) {
+#if defined(__SSE2__)
+  __m128d q = _mm_loadu_pd(src);
+  asm("" : "+x"(q));  // one load: else GCC splits it back into two
+  _mm_storel_pd(lo + c, q), _mm_storeh_pd(hi + c, q);
+#else
+  lo[c] = src[0], hi[c] = src[1];
+#endif
+}
+inline void sub2(const double* a, const double* b, double* lo, double* hi, int c) {
+#if defined(__SSE2__)
+  const __m128d q = _mm_sub_pd(_mm_loadu_pd(a), _mm_loadu_pd(b));
+  _mm_storel_pd(lo + c, q), _mm_storeh_pd(hi + c, q);
+#else
+  lo[c] = a[0] - b[0], hi[c] = a[1] - b[1];
+#endif
+}
+static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(ContactHistory) == 2 * sizeof(Vec3),
+              "a spring record is six doubles in a row");
+// And back: two batch columns at row c into two neighbouring doubles of a record.
+inline void put2(const double* lo, const double* hi, int c, double* dst) {
+#if defined(__SSE2__)
+  _mm_storeu_pd(dst, _mm_loadh_pd(_mm_load_sd(lo + c), hi + c));
+#else
+  dst[0] = lo[c], dst[1] = hi[c];
+#endif
+}
+
+// Resolves the batch's first `size` contacts (rows with their slot and offset d filled in by
+// pair_block) and adds their shares: the first member's into f, t in slot order (only this
+// block owns those particles), and so is the second member's when it lies in the block [.., i1);
+// else it goes to the slot's transposed entry. Out of line: inlined into the slot loop, its
+// pointers and temporaries pushed the loop's own into stack slots reloaded at every slot.
+[[gnu::noinline]] void flush_batch(const PairPassArrays& a, ContactBatch& batch, int size,
+                                   std::size_t i1) {
   const Vec3* const v = a.v;
   const Vec3* const w = a.w;
   const double* const r = a.r;
@@ -54,62 +91,82 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
   Vec3* const t = a.t;
   ContactHistory* const hist = a.hist;
   PairShare* const share = a.share;
+  const std::uint32_t* const partner = a.partner;
+  const std::uint32_t* const share_offset = a.share_offset;
+  const std::uint32_t* const first = a.first;
+  for (int c = 0; c < size; ++c) {
+    const std::uint32_t k = batch.slot[c];
+    const std::uint32_t i = first[k], j = partner[k];
+    batch.rp[c] = r[i], batch.ri[c] = r[j];
+    batch.mp[c] = m[i], batch.mi[c] = m[j];
+    sub2(&v[i].x, &v[j].x, batch.vx, batch.vy, c);
+    batch.vz[c] = v[i].z - v[j].z;
+    copy2(&w[i].x, batch.wpx, batch.wpy, c);
+    batch.wpz[c] = w[i].z;
+    copy2(&w[j].x, batch.wix, batch.wiy, c);
+    batch.wiz[c] = w[j].z;
+    const double* const h = &hist[k].xi.x;  // xi then xi_r: six doubles in a row
+    copy2(h, batch.sx, batch.sy, c);
+    copy2(h + 2, batch.sz, batch.rx, c);
+    copy2(h + 4, batch.ry, batch.rz, c);
+  }
+  batch.size = size;
+  resolve_batch(a.params, a.dt, batch);
+  for (int c = 0; c < size; ++c) {
+    const std::uint32_t k = batch.slot[c];
+    const std::uint32_t i = first[k], j = partner[k];
+    const Vec3 fc{batch.fx[c], batch.fy[c], batch.fz[c]};
+    const Vec3 tc{batch.tix[c], batch.tiy[c], batch.tiz[c]};
+    f[i] += fc;
+    t[i] += Vec3{batch.tpx[c], batch.tpy[c], batch.tpz[c]};
+    if (j < i1) {
+      f[j] -= fc;
+      t[j] += tc;
+    } else {
+      PairShare& s = share_at(share, share_offset[k]);
+      s.force = -fc;
+      s.torque = tc;
+    }
+    double* const h = &hist[k].xi.x;
+    put2(batch.sx, batch.sy, c, h);
+    put2(batch.sz, batch.rx, c, h + 2);
+    put2(batch.ry, batch.rz, c, h + 4);
+  }
+}
+
+// The pairs whose first member is in the block [i0, i1): each touching one goes to a batch,
+// which flush_batch resolves several contacts at a time when full. Slots not in contact write
+// only a batch row, which the next one overwrites, unless the contact has just broken.
+template <bool kPeriodic>
+void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
+  const Vec3* const x = a.x;
+  const double* const r = a.r;
+  Vec3* const f = a.f;
+  Vec3* const t = a.t;
+  ContactHistory* const hist = a.hist;
+  PairShare* const share = a.share;
   std::uint8_t* const touching = a.touching;
   const std::uint32_t* const begin = a.begin;
   const std::uint32_t* const partner = a.partner;
-  const std::uint32_t* const entry = a.entry;
+  const std::uint32_t* const share_offset = a.share_offset;
   const std::uint32_t* const first = a.first;
-  const ContactParams pp = a.params;
-  const double dt = a.dt, period = a.period, inv_period = a.inv_period;
+  const double period = a.period, inv_period = a.inv_period;
 
   ContactBatch batch;
-  int size = 0;
-  auto flush = [&]() __attribute__((always_inline)) {
-    for (int c = 0; c < size; ++c) {
-      const std::uint32_t i = batch.particle[c], j = batch.partner[c], k = batch.slot[c];
-      batch.rp[c] = r[i], batch.ri[c] = r[j];
-      batch.mp[c] = m[i], batch.mi[c] = m[j];
-      const Vec3 dv = v[i] - v[j];
-      batch.vx[c] = dv.x, batch.vy[c] = dv.y, batch.vz[c] = dv.z;
-      batch.wpx[c] = w[i].x, batch.wpy[c] = w[i].y, batch.wpz[c] = w[i].z;
-      batch.wix[c] = w[j].x, batch.wiy[c] = w[j].y, batch.wiz[c] = w[j].z;
-      const ContactHistory& h = hist[k];
-      batch.sx[c] = h.xi.x, batch.sy[c] = h.xi.y, batch.sz[c] = h.xi.z;
-      batch.rx[c] = h.xi_r.x, batch.ry[c] = h.xi_r.y, batch.rz[c] = h.xi_r.z;
-    }
-    batch.size = size;
-    resolve_batch(pp, dt, batch);
-    for (int c = 0; c < size; ++c) {
-      const std::uint32_t i = batch.particle[c], j = batch.partner[c], k = batch.slot[c];
-      const Vec3 fc{batch.fx[c], batch.fy[c], batch.fz[c]};
-      const Vec3 tc{batch.tix[c], batch.tiy[c], batch.tiz[c]};
-      f[i] += fc;
-      t[i] += Vec3{batch.tpx[c], batch.tpy[c], batch.tpz[c]};
-      if (j < i1) {
-        f[j] -= fc;
-        t[j] += tc;
-      } else {
-        PairShare& s = share[entry[k]];
-        s.force = -fc;
-        s.torque = tc;
-      }
-      hist[k].xi = Vec3{batch.sx[c], batch.sy[c], batch.sz[c]};
-      hist[k].xi_r = Vec3{batch.rx[c], batch.ry[c], batch.rz[c]};
-    }
-    size = 0;
-  };
+  std::size_t size = 0;  // 64-bit, as the index of every row store
   std::fill(f + i0, f + i1, Vec3{});
   std::fill(t + i0, t + i1, Vec3{});
   // One loop over the block's slots, each with its first member: a loop per particle would
   // mispredict its exit at nearly every particle (about five slots each, varying).
-  const std::uint32_t k_end = begin[i1];
-  for (std::uint32_t k = begin[i0]; k < k_end; ++k) {
+  // A 64-bit slot index: with a 32-bit one every array of the loop got its own pointer to step.
+  const std::size_t k_end = begin[i1];
+  for (std::size_t k = begin[i0]; k < k_end; ++k) {
     const std::uint32_t i = first[k], j = partner[k];
     const Vec3 xi = x[i];
     const double ri = r[i];
     Vec3 d = xi - x[j];
     if constexpr (kPeriodic) d.y = nearest_image(d.y, period, inv_period);
-    int in = spheres_touch(d, ri, r[j]) ? 1 : 0;
+    std::size_t in = spheres_touch(d, ri, r[j]) ? 1 : 0;
     // Opaque to the optimiser: without this it turns the test into a jump on the comparison,
     // which mispredicts on about a third of the slots.
     asm("" : "+r"(in));
@@ -117,22 +174,24 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
       touching[k] = static_cast<std::uint8_t>(in);
       if (in == 0) {
         hist[k] = ContactHistory{};
-        share[entry[k]] = PairShare{};
+        share_at(share, share_offset[k]) = PairShare{};
       }
     }
-    // Every slot is written to the next batch row; only a touching one advances the row, so
-    // the contact test does not branch.
-    batch.particle[size] = i;
-    batch.partner[size] = j;
-    batch.slot[size] = k;
+    // Every slot is written to the next batch row (its slot and d; the flush finds its members
+    // from the slot); only a touching one advances the row, so the contact test does
+    // not branch.
+    batch.slot[size] = static_cast<std::uint32_t>(k);
     batch.dx[size] = d.x, batch.dy[size] = d.y, batch.dz[size] = d.z;
     // The flush reads a touching slot's springs and writes its share, which lies far from the
     // slots around it (transposed order): start both now, for every slot.
-    __builtin_prefetch(&hist[k]), __builtin_prefetch(&share[entry[k]], 1);
+    __builtin_prefetch(&hist[k]), __builtin_prefetch(&share_at(share, share_offset[k]), 1);
     size += in;
-    if (size == ContactBatch::kCapacity) flush();
+    if (size == ContactBatch::kCapacity) [[unlikely]] {
+      flush_batch(a, batch, static_cast<int>(size), i1);
+      size = 0;
+    }
   }
-  flush();
+  flush_batch(a, batch, static_cast<int>(size), i1);
 }
 
 }  // namespace
@@ -191,7 +250,7 @@ void DemSystem::pair_pass_block(std::size_t blk) {
   a.hist = list_.history().data();
   a.share = second_share_.data();
   a.touching = touching_.data();
-  a.begin = list_.begins(), a.partner = list_.partners(), a.entry = list_.transposed_entries();
+  a.begin = list_.begins(), a.partner = list_.partners(), a.share_offset = share_offset_.data();
   a.first = list_.first_members();
   a.params = table_.particle;
   a.dt = dt_;
