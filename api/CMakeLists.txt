@@ -23,6 +23,8 @@ add_library(repose_api STATIC
   metrics.cpp
   model_params.cpp
   model_routes.cpp
+  batch_points.cpp
+  predict_batch.cpp
   predict_routes.cpp
   prediction_text.cpp
   calibrate_route.cpp

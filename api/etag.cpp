@@ -1,6 +1,6 @@
 #include "api/etag.hpp"
 
-#include <cstdio>
+#include <cstdint>
 #include <functional>
 
 #include "text/blank_trim.hpp"
@@ -18,8 +18,10 @@ std::string_view opaque(std::string_view tag) {
 std::string body_etag(std::string_view content_type, std::string_view body) {
   const std::size_t h = std::hash<std::string_view>{}(body) ^
                         (std::hash<std::string_view>{}(content_type)*0x9e3779b97f4a7c15ull);
-  char tag[24];
-  std::snprintf(tag, sizeof tag, "\"%016llx\"", static_cast<unsigned long long>(h));
+  // "\"%016llx\"" without printf (every GET answer is tagged on the request's path).
+  std::string tag(18, '"');
+  std::uint64_t v = h;
+  for (std::size_t i = 16; i > 0; --i, v >>= 4) tag[i] = "0123456789abcdef"[v & 0xf];
   return tag;
 }
 

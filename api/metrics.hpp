@@ -1,6 +1,9 @@
 // Metrics: request counts per route and status, a request-latency histogram, and engine
 // throughput, rendered as Prometheus text together with the store's job counts.
-// Thread-safe: record() is called by every server thread.
+// Thread-safe: record() is called by every server thread. Each thread counts into its own shard
+// (its own lock, never contended by the other io threads; the key is looked up without
+// allocating), and render() adds the shards up, so recording costs no shared lock on a request's
+// path.
 #pragma once
 
 #include <array>
@@ -8,6 +11,7 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <tuple>
 
 #include "service/app.hpp"  // the store whose job counts it renders
@@ -22,7 +26,7 @@ class Metrics {
 
   // Counts one answered request. `route` is the matched pattern (a closed set); a method that is
   // not one of HTTP's registered methods is counted as "other", so no label grows without bound.
-  void record(const std::string& method, const std::string& route, int status, double seconds);
+  void record(std::string_view method, std::string_view route, int status, double seconds);
   void set_particle_steps_per_s(double value) { particle_steps_per_s_.store(value); }
   void add_refit() { refits_.fetch_add(1); }
 
@@ -31,11 +35,16 @@ class Metrics {
                      const service::ExecutorStatus* executor = nullptr) const;
 
  private:
-  mutable std::mutex mutex_;
-  std::map<std::tuple<std::string, std::string, int>, std::uint64_t> requests_;
-  std::array<std::uint64_t, kLatencyBucketsS.size()> buckets_{};
-  std::uint64_t latency_count_ = 0;
-  double latency_sum_s_ = 0.0;
+  // One thread's counts (threads share a shard only past kShards threads).
+  struct alignas(64) Shard {
+    mutable std::mutex mutex;
+    std::map<std::tuple<std::string, std::string, int>, std::uint64_t, std::less<>> requests;
+    std::array<std::uint64_t, kLatencyBucketsS.size()> buckets{};
+    std::uint64_t latency_count = 0;
+    double latency_sum_s = 0.0;
+  };
+  static constexpr std::size_t kShards = 8;
+  std::array<Shard, kShards> shards_;
   std::atomic<double> particle_steps_per_s_{0.0};
   std::atomic<std::uint64_t> refits_{0};
 };

@@ -9,6 +9,7 @@
 #include "api/json_schema.hpp"
 #include "api/model_params.hpp"
 #include "api/model_routes.hpp"
+#include "api/predict_batch.hpp"
 #include "api/prediction_text.hpp"
 #include "api/query.hpp"
 #include "api/service_error.hpp"
@@ -33,96 +34,6 @@ Response get_predict(service::App& app, const Request& request) {
   const model::Prediction p = service::predict_point(active->model, q, "rpm");
   Response r;
   r.body = prediction_body(p, q, active->version, preset);
-  return r;
-}
-
-// One point of a batch: the query, or why it cannot be predicted.
-struct BatchPoint {
-  model::Observation query;
-  std::optional<ApiError> error;
-};
-
-// Reads points[i]. The shape of the batch (an object with only known keys) is the request's:
-// a point that breaks it fails the whole request. Its values are the point's own: a missing,
-// non-numeric or out-of-range value fails that point alone.
-BatchPoint batch_point(const nlohmann::json& p, std::size_t i, const std::set<std::string>& allowed,
-                       const std::vector<std::string>& covariates, double default_d) {
-  const std::string where = "points[" + std::to_string(i) + "].";
-  if (!p.is_object()) {
-    throw ApiError(400, "bad_request", "points[" + std::to_string(i) + "] must be an object",
-                   "points[" + std::to_string(i) + "]");
-  }
-  check_keys(p, allowed, where);
-  BatchPoint out;
-  try {
-    out.query = query_point(json_double(p, mu_s_param(), where),
-                            json_double(p, mu_r_param(), where), json_double(p, rpm_param(), where),
-                            json_optional_double(p, diameter_param(), where).value_or(default_d));
-    const ParamDoc& range = covariates_param();
-    for (const auto& name : covariates) {
-      out.query.covariates[name] = json_double(p, name, *range.min, *range.max, where);
-    }
-  } catch (const ApiError& e) {
-    out.error = e;
-  }
-  return out;
-}
-
-void append_error(std::string* out, const ApiError& e) {
-  nlohmann::json error = {{"code", e.code()}, {"message", e.message()}};
-  error["field"] = e.field().empty() ? nlohmann::json(nullptr) : nlohmann::json(e.field());
-  out->append(json_text(nlohmann::json{{"error", error}}));
-}
-
-Response post_predict(service::App& app, const Request& request) {
-  const nlohmann::json body = parse_json_object(request.body);
-  check_keys(body, {preset_param().name, version_param().name, "points"});
-  const auto [active, preset] = body_model(app, body);
-  auto it = body.find("points");
-  if (it == body.end() || !it->is_array()) {
-    throw ApiError(400, "bad_request", "points must be an array of {mu_s, mu_r, rpm}", "points");
-  }
-  if (it->size() > kMaxBatchPoints) {
-    throw ApiError(422, "out_of_range",
-                   "points may hold at most " + std::to_string(kMaxBatchPoints) + " entries",
-                   "points");
-  }
-  const double default_d = preset_diameter(preset);
-  const auto covariates = covariate_names(active->model);
-  std::set<std::string> allowed(covariates.begin(), covariates.end());
-  for (const ParamDoc* f : {&mu_s_param(), &mu_r_param(), &rpm_param(), &diameter_param()})
-    allowed.insert(f->name);
-  std::vector<BatchPoint> points;
-  points.reserve(it->size());
-  for (std::size_t i = 0; i < it->size(); ++i)
-    points.push_back(batch_point((*it)[i], i, allowed, covariates, default_d));
-
-  std::string predictions;
-  predictions.reserve(points.size() * 300);
-  std::size_t failed = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (i) predictions.push_back(',');
-    BatchPoint& b = points[i];
-    if (!b.error) {
-      const std::string field = "points[" + std::to_string(i) + "].rpm";
-      try {
-        const model::Prediction p =
-            service::predict_point(active->model, b.query, field, field + ": ");
-        predictions.push_back('{');
-        append_prediction_keys(&predictions, p, b.query);
-        predictions.push_back('}');
-        continue;
-      } catch (const service::Error& e) {
-        b.error = api_error(e);
-      }
-    }
-    ++failed;
-    append_error(&predictions, *b.error);
-  }
-  Response r;
-  r.body = "{\"model_version\":" + std::to_string(active->version) + ",\"preset\":\"" + preset +
-           "\",\"n\":" + std::to_string(points.size()) + ",\"n_failed\":" + std::to_string(failed) +
-           ",\"predictions\":[" + predictions + "]}";
   return r;
 }
 
@@ -174,6 +85,17 @@ nlohmann::json predict_body_schema() {
   return s;
 }
 
+std::string ndjson_body_format() {
+  return "one point per line, as a JSON object {mu_s, mu_r, rpm[, drum_diameter_m][, "
+         "covariates]} (the JSON batch's points[i]); at most " +
+         std::to_string(kMaxNdjsonPoints) + " lines";
+}
+
+std::string ndjson_answer_format() {
+  return "one line per point, in order: the prediction (the JSON batch's predictions[i]) or "
+         "{\"error\": {code, message, field}}; then {model_version, preset, n, n_failed}";
+}
+
 }  // namespace
 
 void add_predict_routes(Router& router, service::App& app) {
@@ -197,7 +119,7 @@ void add_predict_routes(Router& router, service::App& app) {
        "/v1/predict",
        [c](const Request& r) { return post_predict(*c, r); },
        {"Batch prediction, answered point by point, in order, by one model version",
-        {},
+        {preset_param(), version_param()},
         pinning + " At most " + std::to_string(kMaxBatchPoints) +
             " points. A point whose values cannot be predicted (a value missing, not a number "
             "or out of range: 400 bad_request or 422 out_of_range; Fr >= 1: 422 not_physical) "
@@ -205,10 +127,19 @@ void add_predict_routes(Router& router, service::App& app) {
             "points[i].x, and the others their predictions: the answer is 200 with n_failed "
             "counting them. A request malformed as a whole (not an object, points not an array "
             "or too long, a point not an object or with an unknown key, an unknown preset or "
-            "version) is refused whole with its 400, 404 or 422.",
+            "version) is refused whole with its 400, 404 or 422. Larger batches come as " +
+            kNdjsonMediaType + ": one point object per line (blank lines skipped), at most " +
+            std::to_string(kMaxNdjsonPoints) + " points and " +
+            std::to_string(kMaxNdjsonBodyBytes) +
+            " bytes, preset and model_version in the query (a JSON body ignores the query); "
+            "the answer is NDJSON too: line i is what predictions[i] of the JSON answer would "
+            "be, and a last line {model_version, preset, n, n_failed}. A line that is not a "
+            "JSON object refuses the batch (400 bad_json, field points[i]).",
         {200, 404, 422},
-        {json_content(schema::ref("BatchPrediction"))},
-        {json_content(predict_body_schema())}}});
+        {json_content(schema::ref("BatchPrediction")),
+         {kNdjsonMediaType, schema::string(ndjson_answer_format())}},
+        {json_content(predict_body_schema()),
+         {kNdjsonMediaType, schema::string(ndjson_body_format()), kMaxNdjsonBodyBytes}}}});
   router.add({"GET",
               "/v1/predict/rpm",
               [c](const Request& r) { return get_predict_rpm(*c, r); },

@@ -165,6 +165,17 @@ bool param_bool(const Request& request, const ParamDoc& p) {
 
 void check_query_params(const Request& request, const std::vector<ParamDoc>& params,
                         const std::vector<std::string>& extra) {
+  // Every request's path: compare in place; only a request with an unknown name builds the set.
+  const auto known = [&](const std::string& key) {
+    for (const ParamDoc& p : params)
+      if (p.type != ParamType::kNumberMap && p.name == key) return true;
+    for (const std::string& name : extra)
+      if (name == key) return true;
+    return false;
+  };
+  bool all_known = true;
+  for (const auto& [key, value] : request.query) all_known = all_known && known(key);
+  if (all_known) return;
   std::set<std::string> names(extra.begin(), extra.end());
   for (const ParamDoc& p : params)
     if (p.type != ParamType::kNumberMap) names.insert(p.name);  // its keys come in `extra`

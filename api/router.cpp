@@ -1,6 +1,7 @@
 #include "api/router.hpp"
 
 #include <array>
+#include <cctype>
 #include <atomic>
 #include <exception>
 #include <stdexcept>
@@ -90,6 +91,33 @@ void revalidate(const Request& request, Response& response) {
 void Router::add(Route route) {
   patterns_.push_back(compile(route.pattern));
   routes_.push_back(std::move(route));
+}
+
+std::size_t Router::body_limit(std::string_view method, std::string_view target,
+                               std::string_view content_type,
+                               std::size_t fallback) const noexcept {
+  const PathParts path = split_path(target.substr(0, target.find('?')));
+  std::string_view type = content_type.substr(0, content_type.find(';'));
+  while (!type.empty() && (type.front() == ' ' || type.front() == '\t')) type.remove_prefix(1);
+  while (!type.empty() && (type.back() == ' ' || type.back() == '\t')) type.remove_suffix(1);
+  const auto same = [](std::string_view a, std::string_view b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (std::tolower(static_cast<unsigned char>(a[i])) !=
+          std::tolower(static_cast<unsigned char>(b[i])))
+        return false;
+    return true;
+  };
+  for (std::size_t i = 0; i < routes_.size(); ++i) {
+    const Route& route = routes_[i];
+    if (route.method != method || !matches(patterns_[i], path)) continue;
+    for (const Content& c : route.doc.body) {
+      if (type.empty() || same(c.media_type, type))
+        return c.max_body_bytes ? c.max_body_bytes : fallback;
+    }
+    return fallback;
+  }
+  return fallback;
 }
 
 const Route* Router::long_running_route(const Request& request) const noexcept try {

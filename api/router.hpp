@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -21,6 +22,8 @@ namespace repose::api {
 struct Content {
   std::string media_type;
   nlohmann::json schema;
+  // A request body of this media type may be this long (bytes); 0: the server's limit (1 MiB).
+  std::size_t max_body_bytes = 0;
 };
 
 // An application/json body whose content follows `schema`.
@@ -80,6 +83,13 @@ class Router {
   // unexpected failures (SQL text, file names) go to the error log, never to the client. Never
   // throws. *pattern receives the matched pattern (for metrics), or "unmatched".
   Response dispatch(Request& request, std::string* pattern = nullptr) const noexcept;
+
+  // The body limit of a request, from its request line and Content-Type alone (the server asks
+  // before reading the body): the matched route's max_body_bytes for that media type (a request
+  // without Content-Type: the route's first), or `fallback` (no such route, or 0 there).
+  // Allocates nothing; safe from many threads.
+  std::size_t body_limit(std::string_view method, std::string_view target,
+                         std::string_view content_type, std::size_t fallback) const noexcept;
 
   // The long_running route this request names, or nullptr (none matches, or it is not long).
   const Route* long_running_route(const Request& request) const noexcept;

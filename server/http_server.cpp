@@ -1,7 +1,7 @@
 #include "server/http_server.hpp"
 
+#include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/post.hpp>
-#include <boost/asio/strand.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -23,6 +23,7 @@ namespace net = boost::asio;
 using tcp = net::ip::tcp;
 using http_detail::Session;
 using http_detail::Shared;
+using http_detail::Socket;
 
 constexpr auto kStopTimeout = std::chrono::seconds(10);  // for answers in flight at stop()
 constexpr auto kListenerStopTimeout = std::chrono::seconds(5);
@@ -47,11 +48,14 @@ std::size_t connection_cap() {
   return std::min(kMaxConnections, usable);
 }
 
-// Accepts connections and starts one Session per connection, each on its own strand.
+// Accepts connections (on the first io_context) and starts one Session per connection, on the
+// io_contexts in turn: each io thread runs one io_context, so a session's handlers run on one
+// thread, without a strand, and no lock is shared between io threads on a request's path.
 class Listener : public std::enable_shared_from_this<Listener> {
  public:
-  Listener(net::io_context& ioc, const tcp::endpoint& endpoint, Shared& shared)
-      : ioc_(ioc), acceptor_(net::make_strand(ioc)), shared_(shared) {
+  Listener(std::vector<std::unique_ptr<net::io_context>>& iocs, const tcp::endpoint& endpoint,
+           Shared& shared)
+      : iocs_(iocs), acceptor_(iocs.front()->get_executor()), shared_(shared) {
     acceptor_.open(endpoint.protocol());
     acceptor_.set_option(net::socket_base::reuse_address(true));
     acceptor_.bind(endpoint);
@@ -72,7 +76,7 @@ class Listener : public std::enable_shared_from_this<Listener> {
       beast::error_code ec;
       self->acceptor_.non_blocking(true, ec);
       while (!ec) {
-        tcp::socket socket(net::make_strand(self->ioc_));
+        Socket socket(self->next_executor());
         self->acceptor_.accept(socket, ec);
         if (!ec) self->start_session(std::move(socket));
       }
@@ -85,11 +89,16 @@ class Listener : public std::enable_shared_from_this<Listener> {
  private:
   void do_accept() {
     if (!acceptor_.is_open()) return;
-    acceptor_.async_accept(net::make_strand(ioc_),
+    acceptor_.async_accept(next_executor(),
                            beast::bind_front_handler(&Listener::on_accept, shared_from_this()));
   }
 
-  void on_accept(beast::error_code ec, tcp::socket socket) {
+  // The io_context of the next session: each in turn (called on the acceptor's thread only).
+  http_detail::Executor next_executor() {
+    return iocs_[next_++ % iocs_.size()]->get_executor();
+  }
+
+  void on_accept(beast::error_code ec, Socket socket) {
     if (!ec) {
       // Also once stop() has closed the acceptor: a connection accepted just before is answered
       // like any other (its request may be on its way); dropping the socket would reset it.
@@ -104,7 +113,7 @@ class Listener : public std::enable_shared_from_this<Listener> {
     backoff_.async_wait([self = shared_from_this()](beast::error_code) { self->do_accept(); });
   }
 
-  void start_session(tcp::socket socket) {
+  void start_session(Socket socket) {
     const std::size_t open = open_sessions();
     if (open >= connection_cap_) close_idle_sessions();
     if (open >= connection_cap_ + kConnectionsOverCap) return refuse(std::move(socket));
@@ -133,7 +142,7 @@ class Listener : public std::enable_shared_from_this<Listener> {
   }
 
   // Far over the cap: a short 503 without reading the request, then the connection is closed.
-  static void refuse(tcp::socket socket) {
+  static void refuse(Socket socket) {
     static const std::string answer = [] {
       const std::string body =
           "{\"error\":{\"code\":\"busy\",\"field\":null,\"message\":\"too many open "
@@ -149,7 +158,8 @@ class Listener : public std::enable_shared_from_this<Listener> {
     socket.close(ec);
   }
 
-  net::io_context& ioc_;
+  std::vector<std::unique_ptr<net::io_context>>& iocs_;
+  std::size_t next_ = 0;
   tcp::acceptor acceptor_;
   Shared& shared_;
   net::steady_timer backoff_{acceptor_.get_executor()};
@@ -160,9 +170,11 @@ class Listener : public std::enable_shared_from_this<Listener> {
 
 struct HttpServer::Impl {
   Impl(const api::Router& router, api::Metrics& metrics, bool log_requests)
-      : shared{router, metrics, log_requests} {}
+      : shared{router, metrics, log_requests, kMaxBodyBytes} {}
   Shared shared;
-  std::optional<net::io_context> ioc;
+  std::vector<std::unique_ptr<net::io_context>> iocs;  // one per io thread
+  // Keep every io thread running while its io_context has no connection yet.
+  std::vector<net::executor_work_guard<net::io_context::executor_type>> keep_running;
   std::shared_ptr<Listener> listener;
   std::vector<std::thread> threads;
 };
@@ -176,13 +188,17 @@ HttpServer::~HttpServer() {
 
 void HttpServer::start(const std::string& host, std::uint16_t port, int threads) {
   threads = std::max(1, threads);
-  impl_->ioc.emplace(threads);
+  impl_->shared.largest_body = Shared::largest_body_of(impl_->shared.router, kMaxBodyBytes);
+  for (int i = 0; i < threads; ++i)
+    impl_->iocs.push_back(std::make_unique<net::io_context>(1));  // one thread runs each
+  for (auto& ioc : impl_->iocs) impl_->keep_running.push_back(net::make_work_guard(*ioc));
   impl_->shared.compute.emplace(threads);
   const tcp::endpoint endpoint(net::ip::make_address(host), port);
-  impl_->listener = std::make_shared<Listener>(*impl_->ioc, endpoint, impl_->shared);
+  impl_->listener = std::make_shared<Listener>(impl_->iocs, endpoint, impl_->shared);
   impl_->listener->run();
   for (int i = 0; i < threads; ++i) {
-    impl_->threads.emplace_back([this] { impl_->ioc->run(); });
+    net::io_context* ioc = impl_->iocs[static_cast<std::size_t>(i)].get();
+    impl_->threads.emplace_back([ioc] { ioc->run(); });
   }
 }
 
@@ -191,7 +207,7 @@ std::uint16_t HttpServer::port() const {
 }
 
 void HttpServer::stop() {
-  if (!impl_->ioc) return;
+  if (impl_->iocs.empty()) return;
   // Drain: no new connections; idle ones closed after a short grace; requests being answered,
   // or arriving on connections already made, get their answer.
   impl_->shared.stopping = true;
@@ -214,13 +230,14 @@ void HttpServer::stop() {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  impl_->ioc->stop();
+  impl_->keep_running.clear();
+  for (auto& ioc : impl_->iocs) ioc->stop();
   for (auto& t : impl_->threads) t.join();
   impl_->threads.clear();
   impl_->shared.compute->join();
   impl_->shared.compute.reset();
   impl_->listener.reset();
-  impl_->ioc.reset();
+  impl_->iocs.clear();
 }
 
 }  // namespace repose::server

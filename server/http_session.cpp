@@ -3,6 +3,7 @@
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/write.hpp>
 
+#include <array>
 #include <charconv>
 #include <cstring>
 
@@ -59,9 +60,25 @@ void Session::do_read() {
   busy_ = false;
   if (shared_.stopping) close_unless_busy_after(kStopGrace);
   parser_.emplace();
-  parser_->body_limit(kMaxBodyBytes);
+  parser_->body_limit(shared_.largest_body);  // the route's own limit once the header is read
   parser_->header_limit(16 * 1024);
   stream_.expires_after(kIdleTimeout);
+  http::async_read_header(stream_, buffer_, *parser_,
+                          beast::bind_front_handler(&Session::on_header, shared_from_this()));
+}
+
+std::size_t Session::route_body_limit() const {
+  const auto& h = parser_->get();
+  const auto view = [](beast::string_view v) { return std::string_view(v.data(), v.size()); };
+  return shared_.router.body_limit(view(h.method_string()), view(h.target()),
+                                   view(h[http::field::content_type]), kMaxBodyBytes);
+}
+
+void Session::on_header(beast::error_code ec, std::size_t n) {
+  if (ec || parser_->is_done()) return on_read(ec, n);  // a request without a body: read whole
+  const std::size_t limit = route_body_limit();
+  if (parser_->content_length().value_or(0) > limit) return on_read(http::error::body_limit, n);
+  parser_->body_limit(limit);  // a chunked body counts against it as it comes
   http::async_read(stream_, buffer_, *parser_,
                    beast::bind_front_handler(&Session::on_read, shared_from_this()));
 }
@@ -73,7 +90,7 @@ void Session::on_read(beast::error_code ec, std::size_t) {
     const bool body = ec == http::error::body_limit;
     api::Response r = api::error_response(
         413, "too_large",
-        body ? "the request body exceeds " + std::to_string(kMaxBodyBytes) + " bytes"
+        body ? "the request body exceeds " + std::to_string(route_body_limit()) + " bytes"
              : "the request header exceeds 16384 bytes");
     const auto& header = parser_->get();
     started_ = std::chrono::steady_clock::now();
@@ -131,7 +148,7 @@ void Session::handle(http::request<http::string_body>&& req) {
   send(std::move(response), req.version(), req.keep_alive(), pattern);
 }
 
-void Session::record(int status, std::size_t body_bytes, const std::string& pattern,
+void Session::record(int status, std::size_t body_bytes, std::string_view pattern,
                      const char* note) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
@@ -157,16 +174,27 @@ void Session::record(int status, std::size_t body_bytes, const std::string& patt
 }
 
 void Session::send(api::Response&& response, unsigned version, bool keep_alive,
-                   const std::string& pattern) {
+                   std::string_view pattern) {
   // Once stopping, every answer closes its connection (and says so).
   keep_alive = keep_alive && !shared_.stopping;
-  wire_ = wire_response(response, version, keep_alive, head_);  // one buffer, one write
+  wire_ = wire_header(response, version, keep_alive);
   record(response.status, response.body.size(), pattern);
-  net::async_write(stream_, net::buffer(wire_),
+  if (head_) response.body.clear();
+  // A small body joins the header (one buffer); a large one is written from where the handler
+  // built it (a second buffer of the same write), never copied.
+  if (response.body.size() <= kInlineBodyBytes) {
+    wire_.append(response.body);
+    body_.clear();
+  } else {
+    body_ = std::move(response.body);
+  }
+  const std::array<net::const_buffer, 2> buffers{net::buffer(wire_), net::buffer(body_)};
+  net::async_write(stream_, buffers,
                    beast::bind_front_handler(&Session::on_write, shared_from_this(), !keep_alive));
 }
 
 void Session::on_write(bool close, beast::error_code ec, std::size_t) {
+  if (body_.capacity() > kInlineBodyBytes) std::string().swap(body_);  // a big answer's memory
   if (ec) return;
   if (close) return drain();
   do_read();

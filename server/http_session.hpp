@@ -1,8 +1,10 @@
 // One HTTP connection of the HttpServer (http_server.hpp) and what every connection shares with
 // the listener. Internal to the server: http_server.cpp creates the sessions; a Session reads one
 // request at a time, routes it (long-running routes on the compute pool), writes the answer, logs
-// one line and records metrics. A Session runs on its own strand; Shared is shared by the
-// listener, every session and HttpServer::stop() under its mutex.
+// one line and records metrics. A Session runs on the one thread of the io_context it was
+// accepted onto (the server runs one io_context per io thread, so a session's handlers never run
+// concurrently and need no strand); Shared is shared by the listener, every session and
+// HttpServer::stop() under its mutex.
 #pragma once
 
 #include <boost/asio/ip/tcp.hpp>
@@ -11,6 +13,7 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <memory>
@@ -18,6 +21,7 @@
 #include <optional>
 #include <stop_token>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -30,6 +34,12 @@ namespace beast = boost::beast;
 namespace http = beast::http;
 namespace net = boost::asio;
 using tcp = net::ip::tcp;
+// A session's executor: its io_context's own (one thread each), not type-erased.
+using Executor = net::io_context::executor_type;
+using Stream = beast::basic_stream<tcp, Executor>;
+using Socket = Stream::socket_type;
+using Timer = net::basic_waitable_timer<std::chrono::steady_clock,
+                                        net::wait_traits<std::chrono::steady_clock>, Executor>;
 
 // How long a connection waits for a request, and an answer's write for the client.
 inline constexpr auto kIdleTimeout = std::chrono::seconds(60);
@@ -39,11 +49,19 @@ class Session;
 // What the listener and every session share. The registry lets stop() reach open sessions (see
 // Session::stop for what each then does).
 struct Shared {
-  Shared(const api::Router& r, api::Metrics& m, bool log)
-      : router(r), metrics(m), log_requests(log) {}
+  Shared(const api::Router& r, api::Metrics& m, bool log, std::size_t default_body)
+      : router(r), metrics(m), log_requests(log), largest_body(largest_body_of(r, default_body)) {}
+  // The longest body any route takes (the limit while a request's header is read).
+  static std::size_t largest_body_of(const api::Router& r, std::size_t default_body) {
+    std::size_t most = default_body;
+    for (const api::Route& route : r.routes())
+      for (const api::Content& c : route.doc.body) most = std::max(most, c.max_body_bytes);
+    return most;
+  }
   const api::Router& router;
   api::Metrics& metrics;
   bool log_requests;
+  std::size_t largest_body;
   // Runs the routes that take seconds of CPU or a long write (Route::long_running), so no io
   // thread is held; its threads run at background priority (service/thread_priority.hpp).
   std::optional<net::thread_pool> compute;
@@ -60,7 +78,7 @@ struct Shared {
 // destroyed (and the socket closed) when no operation is pending any more.
 class Session : public std::enable_shared_from_this<Session> {
  public:
-  Session(tcp::socket&& socket, Shared& shared) : stream_(std::move(socket)), shared_(shared) {}
+  Session(Socket&& socket, Shared& shared) : stream_(std::move(socket)), shared_(shared) {}
   ~Session();
   void run();
 
@@ -70,11 +88,14 @@ class Session : public std::enable_shared_from_this<Session> {
   void stop();
 
  private:
+  // Reads the header first, then the body up to its route's limit (Router::body_limit).
   void do_read();
+  void on_header(beast::error_code ec, std::size_t n);
   void on_read(beast::error_code ec, std::size_t);
+  std::size_t route_body_limit() const;  // of the request whose header is read
   void handle(http::request<http::string_body>&& req);
 
-  // Answers on a compute thread, then writes the answer from the session's strand. The session
+  // Answers on a compute thread, then writes the answer from the session's thread. The session
   // stays busy meanwhile, so stop() waits for the answer; the work guard keeps the io threads
   // running until it is written. Meanwhile a read stays pending on the socket (watch()): when
   // the client closes or resets the connection, the request's stop token is requested, so the
@@ -94,10 +115,9 @@ class Session : public std::enable_shared_from_this<Session> {
   void send_answer();
 
   // One line in the log and the metrics per answer (status 499: the client hung up first).
-  void record(int status, std::size_t body_bytes, const std::string& pattern,
+  void record(int status, std::size_t body_bytes, std::string_view pattern,
               const char* note = "");
-  void send(api::Response&& response, unsigned version, bool keep_alive,
-            const std::string& pattern);
+  void send(api::Response&& response, unsigned version, bool keep_alive, std::string_view pattern);
 
   // An answer that promised keep-alive is followed by a read even when the server began stopping
   // meanwhile: the client may already have sent its next request (do_read gives it kStopGrace).
@@ -118,12 +138,12 @@ class Session : public std::enable_shared_from_this<Session> {
     bool keep_alive;
   };
 
-  beast::tcp_stream stream_;
-  net::steady_timer grace_{stream_.get_executor()};  // closes an idle connection when stopping
+  Stream stream_;
+  Timer grace_{stream_.get_executor()};  // closes an idle connection when stopping
   Shared& shared_;
-  bool busy_ = false;  // between a complete read and the end of its answer (strand-only)
-  bool head_ = false;  // the request being answered is a HEAD (strand-only)
-  // While a long-running answer is computed (strand-only): its stop source, whether the watch
+  bool busy_ = false;  // between a complete read and the end of its answer (its thread only)
+  bool head_ = false;  // the request being answered is a HEAD (its thread only)
+  // While a long-running answer is computed (its thread only): its stop source, whether the watch
   // read is pending, whether the client hung up, and the answer once computed.
   std::stop_source stop_;
   bool watching_ = false;
@@ -131,7 +151,8 @@ class Session : public std::enable_shared_from_this<Session> {
   std::optional<Answer> answer_;
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
-  std::string wire_;  // the answer being written (server/http_wire.hpp)
+  std::string wire_;  // the answer's header (and small body) being written (server/http_wire.hpp)
+  std::string body_;  // a large answer's body being written
   std::vector<char> scratch_;
   std::chrono::steady_clock::time_point started_;
   std::string method_, target_;

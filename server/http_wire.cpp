@@ -14,10 +14,17 @@ void header(std::string* out, std::string_view name, std::string_view value) {
 }  // namespace
 
 std::string wire_response(const api::Response& r, unsigned version, bool keep_alive, bool head) {
+  std::string out = wire_header(r, version, keep_alive);
+  if (!head) out.append(r.body);
+  return out;
+}
+
+std::string wire_header(const api::Response& r, unsigned version, bool keep_alive) {
   namespace http = boost::beast::http;
   const auto reason = http::obsolete_reason(static_cast<http::status>(r.status));
   std::string out;
-  out.reserve(256 + r.etag.size() + r.location.size() + r.allow.size() + r.body.size());
+  out.reserve(256 + r.etag.size() + r.location.size() + r.allow.size() +
+              (r.body.size() <= kInlineBodyBytes ? r.body.size() : 0));
   out.append(version == 10 ? "HTTP/1.0 " : "HTTP/1.1 ");
   char number[24];
   out.append(number, std::to_chars(number, number + sizeof number, r.status).ptr);
@@ -34,7 +41,6 @@ std::string wire_response(const api::Response& r, unsigned version, bool keep_al
   const char* end = std::to_chars(number, number + sizeof number, r.body.size()).ptr;
   header(&out, "Content-Length", std::string_view(number, static_cast<std::size_t>(end - number)));
   out.append("\r\n");
-  if (!head) out.append(r.body);
   return out;
 }
 

@@ -17,4 +17,12 @@ namespace repose::server {
 std::string wire_response(const api::Response& response, unsigned version, bool keep_alive,
                           bool head);
 
+// The status line and headers of wire_response (everything before the body), for a write that
+// sends the body from where it lies (a second buffer of the same write: no copy of the answer).
+// wire_header(r, ...) + r.body == wire_response(r, ..., false).
+// It reserves room for a body of at most kInlineBodyBytes, which the session appends (one
+// buffer); a larger body goes out as the write's second buffer.
+inline constexpr std::size_t kInlineBodyBytes = 4096;
+std::string wire_header(const api::Response& response, unsigned version, bool keep_alive);
+
 }  // namespace repose::server
