@@ -25,6 +25,7 @@ add_library(repose_api STATIC
   model_routes.cpp
   batch_points.cpp
   predict_batch.cpp
+  predict_cache.cpp
   predict_routes.cpp
   prediction_text.cpp
   calibrate_route.cpp

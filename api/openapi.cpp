@@ -9,6 +9,7 @@
 #include "api/job_routes.hpp"
 #include "api/model_routes.hpp"
 #include "api/openapi_schemas.hpp"
+#include "api/predict_batch.hpp"
 #include "api/query.hpp"
 #include "api/sweep_routes.hpp"
 
@@ -160,7 +161,9 @@ std::string limits_text() {
   return "Limits: a request body of at most " + std::to_string(kDocumentedMaxBodyBytes) +
          " bytes (413 beyond), headers of at most 16 KiB, JSON nesting of at most " +
          std::to_string(kMaxJsonDepth) + " levels (400), at most " +
-         std::to_string(kMaxBatchPoints) + " points per batch prediction or calibration, " +
+         std::to_string(kMaxBatchPoints) + " points per batch prediction or calibration (" +
+         std::to_string(kMaxNdjsonPoints) + " and " + std::to_string(kMaxNdjsonBodyBytes) +
+         " bytes for an NDJSON batch prediction), " +
          std::to_string(kMaxSweepJobs) + " jobs per sweep, " + std::to_string(kMaxPageSize) +
          " jobs per page, and a diagnosis of at most " + std::to_string(service::kMaxDiagnosisTests) +
          " candidate tests and " + std::to_string(service::kMaxDiagnosisRowFits) +
@@ -179,6 +182,8 @@ json info_of(const std::string& version) {
            {{"max_body_bytes", kDocumentedMaxBodyBytes},
             {"max_json_depth", kMaxJsonDepth},
             {"max_batch_points", kMaxBatchPoints},
+            {"max_ndjson_batch_points", kMaxNdjsonPoints},
+            {"max_ndjson_body_bytes", kMaxNdjsonBodyBytes},
             {"max_sweep_jobs", kMaxSweepJobs},
             {"max_page_size", kMaxPageSize},
             {"max_diagnosis_tests", service::kMaxDiagnosisTests},

@@ -124,6 +124,12 @@ std::string summary_keys(std::int64_t version, const std::string& preset, std::s
 }
 
 Response post_json(service::App& app, const Request& request) {
+  // The query may name the model too (as for NDJSON); its errors name the parameter.
+  std::optional<service::Answering> from_query;
+  if (!request.query.empty()) {
+    check_query_params(request, {preset_param(), version_param()});
+    from_query = query_model(app, request);
+  }
   std::optional<RawBatch> scanned = scan_json_batch(request.body, kMaxBatchPoints);
   nlohmann::json body;
   nlohmann::json model_fields = nlohmann::json::object();  // what body_model reads
@@ -134,7 +140,13 @@ Response post_json(service::App& app, const Request& request) {
     body = parse_json_object(request.body);
     check_keys(body, {preset_param().name, version_param().name, "points"});
   }
-  const auto [active, preset] = body_model(app, scanned ? model_fields : body);
+  const bool body_names_model =
+      scanned ? scanned->preset || scanned->model_version
+              : body.contains(preset_param().name) || body.contains(version_param().name);
+  // The body's own preset and model_version win over the query's.
+  const auto [active, preset] = from_query && !body_names_model
+                                    ? *from_query
+                                    : body_model(app, scanned ? model_fields : body);
   const BatchModel b = batch_model(active->model, preset);
   std::vector<BatchPoint> points;
   if (scanned) {

@@ -10,6 +10,7 @@
 #include "api/model_params.hpp"
 #include "api/model_routes.hpp"
 #include "api/predict_batch.hpp"
+#include "api/predict_cache.hpp"
 #include "api/prediction_text.hpp"
 #include "api/query.hpp"
 #include "api/service_error.hpp"
@@ -22,6 +23,8 @@ namespace {
 
 Response get_predict(service::App& app, const Request& request) {
   const auto [active, preset] = query_model(app, request);
+  std::string key = normalized_query(request);
+  if (std::optional<Response> cached = cached_prediction(key, active)) return std::move(*cached);
   const auto covariates = covariate_names(active->model);
   check_query_params(request, predict_query(), covariates);
   const double mu_s = param_double(request, mu_s_param());
@@ -34,6 +37,7 @@ Response get_predict(service::App& app, const Request& request) {
   const model::Prediction p = service::predict_point(active->model, q, "rpm");
   Response r;
   r.body = prediction_body(p, q, active->version, preset);
+  remember_prediction(std::move(key), active, r);
   return r;
 }
 
@@ -131,7 +135,8 @@ void add_predict_routes(Router& router, service::App& app) {
             kNdjsonMediaType + ": one point object per line (blank lines skipped), at most " +
             std::to_string(kMaxNdjsonPoints) + " points and " +
             std::to_string(kMaxNdjsonBodyBytes) +
-            " bytes, preset and model_version in the query (a JSON body ignores the query); "
+            " bytes, preset and model_version in the query (a JSON body may name them in the query "
+            "too; its own win); "
             "the answer is NDJSON too: line i is what predictions[i] of the JSON answer would "
             "be, and a last line {model_version, preset, n, n_failed}. A line that is not a "
             "JSON object refuses the batch (400 bad_json, field points[i]).",

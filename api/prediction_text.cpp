@@ -2,29 +2,12 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "api/json_response.hpp"
 
 namespace repose::api {
-namespace {
-
-// Appends "key": (keys here are plain ASCII names that need no escaping).
-void append_key(std::string* out, const char* key) {
-  out->push_back('"');
-  out->append(key);
-  out->append("\":");
-}
-
-void append_pair(std::string* out, const std::array<double, 2>& v) {
-  out->push_back('[');
-  append_number(out, v[0]);
-  out->push_back(',');
-  append_number(out, v[1]);
-  out->push_back(']');
-}
-
-}  // namespace
-
 void append_number(std::string* out, double v) {
   if (!std::isfinite(v)) {
     out->append("null");
@@ -35,36 +18,75 @@ void append_number(std::string* out, double v) {
   out->append(buffer, ec == std::errc() ? end : buffer);
 }
 
+namespace {
+
+// The writer behind append_prediction_keys: straight into a buffer the caller made large enough
+// (kKeysBound plus the outside_domain names), literals as fixed-size copies. A batch writes
+// 10 000 of these: no per-key capacity check or strlen.
+constexpr std::size_t kNumberBound = 32;  // to_chars of a double needs at most 24
+constexpr std::size_t kKeysBound = 160 + 9 * kNumberBound;
+
+template <std::size_t N>
+char* put(char* p, const char (&literal)[N]) {
+  std::memcpy(p, literal, N - 1);
+  return p + N - 1;
+}
+
+char* put_number(char* p, double v) {
+  if (!std::isfinite(v)) return put(p, "null");
+  const auto [end, ec] = std::to_chars(p, p + kNumberBound, v);
+  return ec == std::errc() ? end : p;
+}
+
+char* put_pair(char* p, const std::array<double, 2>& v) {
+  *p++ = '[';
+  p = put_number(p, v[0]);
+  *p++ = ',';
+  p = put_number(p, v[1]);
+  *p++ = ']';
+  return p;
+}
+
+}  // namespace
+
 void append_prediction_keys(std::string* out, const model::Prediction& p,
                             const model::Observation& q) {
-  append_key(out, "aor_deg");
-  append_number(out, p.aor_deg);
-  out->push_back(',');
-  append_key(out, "ci95_deg");
-  append_pair(out, p.ci95_deg);
-  out->push_back(',');
-  append_key(out, "pi95_deg");
-  append_pair(out, p.pi95_deg);
-  out->push_back(',');
-  append_key(out, "se_mean_deg");
-  append_number(out, p.se_mean_deg);
-  out->push_back(',');
-  append_key(out, "froude");
-  append_number(out, q.froude);
-  out->push_back(',');
-  append_key(out, "drum_diameter_m");
-  append_number(out, q.drum_diameter_m);
-  out->push_back(',');
-  append_key(out, "extrapolation");
-  out->append(p.extrapolation ? "true" : "false");
-  out->push_back(',');
-  append_key(out, "outside_domain");
-  out->push_back('[');
-  for (std::size_t i = 0; i < p.outside_domain.size(); ++i) {
-    if (i) out->push_back(',');
-    out->append(json_text(p.outside_domain[i]));  // a covariate's name is a dataset's column
+  std::vector<std::string> names;  // a covariate's name is a dataset's column: escaped
+  std::size_t names_bytes = 0;
+  for (const std::string& name : p.outside_domain) {
+    names.push_back(json_text(name));
+    names_bytes += names.back().size() + 1;
   }
-  out->push_back(']');
+  // Written on the stack, then appended in one copy (resizing the string first would clear it).
+  char stack[kKeysBound + 512];
+  std::vector<char> heap;
+  char* start = stack;
+  if (names_bytes > 512) {
+    heap.resize(kKeysBound + names_bytes);
+    start = heap.data();
+  }
+  char* w = start;
+  w = put(w, "\"aor_deg\":");
+  w = put_number(w, p.aor_deg);
+  w = put(w, ",\"ci95_deg\":");
+  w = put_pair(w, p.ci95_deg);
+  w = put(w, ",\"pi95_deg\":");
+  w = put_pair(w, p.pi95_deg);
+  w = put(w, ",\"se_mean_deg\":");
+  w = put_number(w, p.se_mean_deg);
+  w = put(w, ",\"froude\":");
+  w = put_number(w, q.froude);
+  w = put(w, ",\"drum_diameter_m\":");
+  w = put_number(w, q.drum_diameter_m);
+  w = p.extrapolation ? put(w, ",\"extrapolation\":true") : put(w, ",\"extrapolation\":false");
+  w = put(w, ",\"outside_domain\":[");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i) *w++ = ',';
+    std::memcpy(w, names[i].data(), names[i].size());
+    w += names[i].size();
+  }
+  *w++ = ']';
+  out->append(start, static_cast<std::size_t>(w - start));
 }
 
 std::string prediction_body(const model::Prediction& p, const model::Observation& q,

@@ -7,6 +7,8 @@
 # Tools: deploy/setup.sh --bench (wrk, nginx-light). Needs a built `repose` (deploy/build.sh).
 # Usage: bench/http_predict.sh [path/to/repose]
 #   env: DURATION=10s CONNECTIONS="64 256" ROUNDS=2 THREADS=2
+#        BASELINE=path/to/other/repose: that binary too, each of its runs after an nginx run of
+#        its own (nginx, repose, nginx, baseline in every round), without the job part
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repose="${1:-${REPOSE_BIN:-./build/release/server/repose}}"
@@ -43,6 +45,18 @@ done
 [[ -n "${port:-}" ]] || { echo "bench: repose serve did not start:" >&2; cat "$work/serve.log" >&2; exit 1; }
 query="/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20"
 curl -sf "http://127.0.0.1:$port$query" >"$work/predict.json"
+if [[ -n "${BASELINE:-}" ]]; then
+  "$BASELINE" serve --db "$work/baseline.db" --host 127.0.0.1 --port 0 --workers 1 \
+    2>"$work/baseline.log" &
+  pids+=($!)
+  for _ in $(seq 200); do
+    base_port=$(sed -n 's/.*listening on http:\/\/127\.0\.0\.1:\([0-9]*\).*/\1/p' "$work/baseline.log")
+    [[ -n "$base_port" ]] && break
+    sleep 0.05
+  done
+  cmp -s <(curl -sf "http://127.0.0.1:$base_port$query") "$work/predict.json" ||
+    { echo "bench: the baseline answers another body" >&2; exit 1; }
+fi
 
 # nginx serving the identical body as a static file (access log off: the ceiling).
 nginx_port=$(free_port)
@@ -89,6 +103,10 @@ for c in $connections; do
   for _ in $(seq "$rounds"); do
     run_wrk "nginx static file" "$c" "http://127.0.0.1:$nginx_port/v1/predict"
     run_wrk "repose GET /v1/predict" "$c" "http://127.0.0.1:$port$query"
+    if [[ -n "${BASELINE:-}" ]]; then
+      run_wrk "nginx static file" "$c" "http://127.0.0.1:$nginx_port/v1/predict"
+      run_wrk "baseline GET /v1/predict" "$c" "http://127.0.0.1:$base_port$query"
+    fi
   done
 done
 
@@ -123,7 +141,7 @@ rows = [l.strip().split("|") for l in open(sys.argv[1])]
 # Each repose run against the nginx run just before it (same connections, same minute).
 for i in range(1, len(rows)):
     label, c, rps, p99 = rows[i]
-    if not label.startswith("repose"): continue
+    if not label.startswith(("repose", "baseline")): continue
     n_label, n_c, n_rps, n_p99 = rows[i - 1]
     assert n_label.startswith("nginx") and n_c == c
     r = float(rps) / float(n_rps)

@@ -53,7 +53,7 @@ PY
 # The server's time of its latest POST /v1/predict (log lines reach the file within 50 ms).
 server_ms() {
   sleep 0.2
-  grep 'http POST /v1/predict 200' "$work/$1.log" | tail -1 | sed 's/.* \([0-9.]*\)ms$/\1/'
+  grep -E 'http POST /v1/predict[^ ]* 200' "$work/$1.log" | tail -1 | sed 's/.* \([0-9.]*\)ms$/\1/'
 }
 median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
 
@@ -87,8 +87,8 @@ printf '  this     %-28s server %8.2f ms   curl %8.2f ms   (issue 35 target: ser
 python3 - "$port_new" "$work/batch10k.json" "$runs" <<'PY'
 import json, statistics, sys, time
 sys.path.insert(0, "examples")
-from repose_client import ReposeClient
-client = ReposeClient(f"http://127.0.0.1:{sys.argv[1]}")
+from repose_client import Client
+client = Client(f"http://127.0.0.1:{sys.argv[1]}")
 body = json.load(open(sys.argv[2]))
 times = []
 for _ in range(int(sys.argv[3])):
@@ -119,8 +119,8 @@ printf '  curl: server %s ms, wall %.0f ms; peak memory grew %.1f MB for a %.1f 
 python3 - "$port_big" "$work/batch100k.ndjson" <<'PY'
 import sys, time
 sys.path.insert(0, "examples")
-from repose_client import ReposeClient
-client = ReposeClient(f"http://127.0.0.1:{sys.argv[1]}", timeout=60)
+from repose_client import Client
+client = Client(f"http://127.0.0.1:{sys.argv[1]}", timeout=60)
 body = open(sys.argv[2]).read()
 t = time.perf_counter()
 answer = client.post_predict(body, content_type="application/x-ndjson", model_version=0)

@@ -705,7 +705,8 @@ class Client:
         }
         return self._call("GET", "/v1/predict", query=query)
 
-    def post_predict(self, body):
+    def post_predict(self, body, *, preset=None, model_version=None,
+                     content_type='application/json', accept='application/json'):
         """Batch prediction, answered point by point, in order, by one model version.
 
         model_version pins the answer to one stored version (0: the paper model), so a search sees
@@ -716,11 +717,20 @@ class Client:
         message, field}} in its place, field naming it as points[i].x, and the others their
         predictions: the answer is 200 with n_failed counting them. A request malformed as a whole
         (not an object, points not an array or too long, a point not an object or with an unknown
-        key, an unknown preset or version) is refused whole with its 400, 404 or 422.
+        key, an unknown preset or version) is refused whole with its 400, 404 or 422. Larger
+        batches come as application/x-ndjson: one point object per line (blank lines skipped), at
+        most 100000 points and 8388608 bytes, preset and model_version in the query (a JSON body
+        ignores the query); the answer is NDJSON too: line i is what predictions[i] of the JSON
+        answer would be, and a last line {model_version, preset, n, n_failed}. A line that is not a
+        JSON object refuses the batch (400 bad_json, field points[i]).
 
         POST /v1/predict
 
         Args:
+            preset (str, one of "paper", "quick", "coarse", "tiny", default "paper"): the fidelity
+                whose current model answers
+            model_version (int in [0, 9007199254740992]): answer with this stored version (0: the
+                paper model) instead of the preset's current one; 404 when unknown
             body: the request body, as
                 application/json (dict): a JSON object
                     model_version (int in [0, 9007199254740992]): answer with this stored version
@@ -729,14 +739,22 @@ class Client:
                         answered in order
                     preset (str, one of "paper", "quick", "coarse", "tiny", default "paper"): the
                         fidelity whose current model answers
+                application/x-ndjson (str): one point per line, as a JSON object {mu_s, mu_r, rpm[,
+                    drum_diameter_m][, covariates]} (the JSON batch's points[i]); at most 100000
+                    lines
+            content_type: the body's media type, one of application/json, application/x-ndjson
+            accept: the answer's media type, one of application/json, application/x-ndjson
 
         Returns:
-            BatchPrediction (dict): model_version, n, n_failed, predictions, preset
+            BatchPrediction (dict): model_version, n, n_failed, predictions, preset;
+                application/x-ndjson text (str)
 
         Raises:
             ApiError: 400, 403, 404, 413, 415, 422, or any other error status
         """
-        return self._call("POST", "/v1/predict", body=body, content_type='application/json')
+        query = {"preset": preset, "model_version": model_version}
+        return self._call("POST", "/v1/predict", query=query, body=body, content_type=content_type,
+                          accept=accept)
 
     def get_predict_rpm(self, mu_s, mu_r, aor_deg, *, drum_diameter_m=None, extrapolate=None,
                         preset=None, model_version=None, covariates=None):

@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include "server/http_session.hpp"
@@ -166,6 +167,20 @@ class Listener : public std::enable_shared_from_this<Listener> {
   const std::size_t connection_cap_ = connection_cap();
 };
 
+// A large answer (a 10 000-point batch is 2.6 MB, an NDJSON one up to 30 MB) would otherwise get
+// fresh pages from the kernel every time: glibc gives a freed block of that size back (an io
+// thread's arena shrinks with madvise), and faulting the next one in took a quarter of such a
+// request's time. Blocks up to 32 MiB come from the heap, and up to 64 MiB freed stays with the
+// process for the next answer. Process-wide, set once.
+void keep_freed_memory() {
+  static const bool once = [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 64 << 20);
+    return true;
+  }();
+  (void)once;
+}
+
 }  // namespace
 
 struct HttpServer::Impl {
@@ -188,6 +203,7 @@ HttpServer::~HttpServer() {
 
 void HttpServer::start(const std::string& host, std::uint16_t port, int threads) {
   threads = std::max(1, threads);
+  keep_freed_memory();
   impl_->shared.largest_body = Shared::largest_body_of(impl_->shared.router, kMaxBodyBytes);
   for (int i = 0; i < threads; ++i)
     impl_->iocs.push_back(std::make_unique<net::io_context>(1));  // one thread runs each

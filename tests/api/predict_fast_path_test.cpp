@@ -128,13 +128,17 @@ TEST_F(PredictFastPath, ErrorsOfTheWholeBatchAreTheGeneralPathsOnes) {
   // What the scanner does not read is answered by the general path, with its errors.
   for (const char* body : {R"({"points":[{"mu_s":0.8,"mu_r":0.35,"rpm":20,"colour":1}]})",
                            R"({"points":5})", R"({"points":[5]})", R"({"preset":"huge","points":[]})",
-                           R"({"model_version":99,"points":[]})", R"({"points":[{"mu_s":1,"mu_s":2}]})"}) {
+                           R"({"model_version":99,"points":[]})"}) {
     const Response r = post(body);
     EXPECT_GE(r.status, 400) << body;
     EXPECT_TRUE(error_of(r).contains("code")) << r.body;
   }
   EXPECT_EQ(post(R"({"preset":"huge","points":[]})").status, 422);
   EXPECT_EQ(post(R"({"model_version":99,"points":[]})").status, 404);
+  // A repeated key: nlohmann::json keeps the last one, and so the answer does.
+  const std::string twice = R"({"points":[{"mu_s":0.1,"mu_r":0.35,"rpm":20,"mu_s":0.8}]})";
+  ASSERT_FALSE(scan_json_batch(twice, 10));
+  EXPECT_EQ(post(twice).body, post(R"({"points":[{"mu_s":0.8,"mu_r":0.35,"rpm":20}]})").body);
 }
 
 TEST_F(PredictFastPath, NdjsonLinesAnswerAsTheJsonBatchsPredictions) {
@@ -194,6 +198,23 @@ TEST_F(PredictFastPath, NdjsonRefusesABadLineAnUnknownQueryAndMoreThanItsLimit) 
   const Response over = post(many + line, kNdjsonMediaType);
   EXPECT_EQ(over.status, 422);
   EXPECT_EQ(error_of(over).at("field"), "points");
+}
+
+TEST_F(PredictFastPath, AJsonBatchTakesTheModelFromTheQueryUnlessItNamesOne) {
+  const std::string points = R"("points":[{"mu_s":0.8,"mu_r":0.35,"rpm":20}])";
+  EXPECT_EQ(json::parse(post("{" + points + "}", "application/json", "?preset=tiny").body)
+                .at("preset"),
+            "tiny");
+  EXPECT_EQ(json::parse(post(R"({"preset":"quick",)" + points + "}", "application/json",
+                             "?preset=tiny")
+                            .body)
+                .at("preset"),
+            "quick");
+  EXPECT_EQ(error_of(post("{" + points + "}", "application/json", "?colour=1")).at("field"),
+            "colour");
+  EXPECT_EQ(error_of(post("{" + points + "}", "application/json", "?model_version=-1"))
+                .at("field"),
+            "model_version");
 }
 
 TEST_F(PredictFastPath, TheBodyLimitFollowsTheMediaType) {

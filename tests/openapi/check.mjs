@@ -326,6 +326,11 @@ const points = [
 ];
 await call("POST", "/v1/predict", 200, json({ points }));
 await call("POST", "/v1/predict", 200, json({ preset: "quick", model_version: 0, points }));
+// The NDJSON batch (issue 35): one point a line in, one answer a line out, the query naming the model.
+const ndjson = { body: points.map((p) => JSON.stringify(p)).join("\n") + "\n", type: "application/x-ndjson" };
+await call("POST", "/v1/predict?preset=quick&model_version=0", 200, ndjson);
+await call("POST", "/v1/predict", 400, { body: "[1]\n", type: "application/x-ndjson" });
+if (!(limits.max_ndjson_batch_points >= 100000)) fail("x-limits: max_ndjson_batch_points below 100 000");
 const tooMany = { points: Array(limits.max_batch_points + 1).fill(points[0]) };
 await call("POST", "/v1/predict", 422, json(tooMany));
 rejects("POST", "/v1/predict", tooMany);
