@@ -26,7 +26,7 @@ struct DiagnosisSubject {
   bool one_material = false;  // every row has the same mu_s and mu_r (calibrate can apply)
 };
 
-// {"model_version", "preset", "figures": {rmse_deg, loo_rmse_deg, bias_deg, bias_se_deg, chi2,
+// {"model_version", "preset", "figures": {rmse_deg, cv_rmse_deg, bias_deg, bias_se_deg, chi2,
 //  ...}, "refit": null or {"free_parameters", "figures", "cv_gain", "f_p_value", "model"}}
 nlohmann::json serving_json(const DiagnosisSubject& subject, const model::Assessment& a);
 
@@ -42,9 +42,5 @@ nlohmann::json serving_json(const DiagnosisSubject& subject, const model::Assess
 // that predicts better, which POST /v1/model/extend adopts when asked).
 nlohmann::json next_step_json(const DiagnosisSubject& subject, const model::DiagnosisReport& rep,
                               const model::Assessment& a, const model::DiagnosisOptions& opt);
-
-// True when POST /v1/model/extend adopts the refit: no effect accepted, and the refit predicts
-// better by cross-validation by at least opt.min_cv_gain.
-bool refit_is_better(const model::Assessment& a, const model::DiagnosisOptions& opt);
 
 }  // namespace repose::api
