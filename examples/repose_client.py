@@ -720,9 +720,10 @@ class Client:
         key, an unknown preset or version) is refused whole with its 400, 404 or 422. Larger
         batches come as application/x-ndjson: one point object per line (blank lines skipped), at
         most 100000 points and 8388608 bytes, preset and model_version in the query (a JSON body
-        ignores the query); the answer is NDJSON too: line i is what predictions[i] of the JSON
-        answer would be, and a last line {model_version, preset, n, n_failed}. A line that is not a
-        JSON object refuses the batch (400 bad_json, field points[i]).
+        may name them in the query too; its own win); the answer is NDJSON too: line i is what
+        predictions[i] of the JSON answer would be, and a last line {model_version, preset, n,
+        n_failed}. A line that is not a JSON object refuses the batch (400 bad_json, field
+        points[i]).
 
         POST /v1/predict
 
