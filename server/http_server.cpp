@@ -1,7 +1,7 @@
 #include "server/http_server.hpp"
 
-#include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/post.hpp>
+#include <boost/asio/strand.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -49,14 +49,14 @@ std::size_t connection_cap() {
   return std::min(kMaxConnections, usable);
 }
 
-// Accepts connections (on the first io_context) and starts one Session per connection, on the
-// io_contexts in turn: each io thread runs one io_context, so a session's handlers run on one
-// thread, without a strand, and no lock is shared between io threads on a request's path.
+// Accepts connections and starts one Session per connection, each on its own strand. Every io
+// thread runs the one io_context, so a session whose thread is preempted (a loaded machine) is
+// taken up by another. One io_context per thread (no strand) ran fewer instructions but had a p99
+// above nginx's at 64 connections on a loaded machine (docs/wire-speed.md).
 class Listener : public std::enable_shared_from_this<Listener> {
  public:
-  Listener(std::vector<std::unique_ptr<net::io_context>>& iocs, const tcp::endpoint& endpoint,
-           Shared& shared)
-      : iocs_(iocs), acceptor_(iocs.front()->get_executor()), shared_(shared) {
+  Listener(net::io_context& ioc, const tcp::endpoint& endpoint, Shared& shared)
+      : ioc_(ioc), acceptor_(net::make_strand(ioc)), shared_(shared) {
     acceptor_.open(endpoint.protocol());
     acceptor_.set_option(net::socket_base::reuse_address(true));
     acceptor_.bind(endpoint);
@@ -94,10 +94,8 @@ class Listener : public std::enable_shared_from_this<Listener> {
                            beast::bind_front_handler(&Listener::on_accept, shared_from_this()));
   }
 
-  // The io_context of the next session: each in turn (called on the acceptor's thread only).
-  http_detail::Executor next_executor() {
-    return iocs_[next_++ % iocs_.size()]->get_executor();
-  }
+  // The next session's strand.
+  http_detail::Executor next_executor() { return net::make_strand(ioc_.get_executor()); }
 
   void on_accept(beast::error_code ec, Socket socket) {
     if (!ec) {
@@ -159,8 +157,7 @@ class Listener : public std::enable_shared_from_this<Listener> {
     socket.close(ec);
   }
 
-  std::vector<std::unique_ptr<net::io_context>>& iocs_;
-  std::size_t next_ = 0;
+  net::io_context& ioc_;
   tcp::acceptor acceptor_;
   Shared& shared_;
   net::steady_timer backoff_{acceptor_.get_executor()};
@@ -187,9 +184,7 @@ struct HttpServer::Impl {
   Impl(const api::Router& router, api::Metrics& metrics, bool log_requests)
       : shared{router, metrics, log_requests, kMaxBodyBytes} {}
   Shared shared;
-  std::vector<std::unique_ptr<net::io_context>> iocs;  // one per io thread
-  // Keep every io thread running while its io_context has no connection yet.
-  std::vector<net::executor_work_guard<net::io_context::executor_type>> keep_running;
+  std::optional<net::io_context> ioc;
   std::shared_ptr<Listener> listener;
   std::vector<std::thread> threads;
 };
@@ -205,16 +200,13 @@ void HttpServer::start(const std::string& host, std::uint16_t port, int threads)
   threads = std::max(1, threads);
   keep_freed_memory();
   impl_->shared.largest_body = Shared::largest_body_of(impl_->shared.router, kMaxBodyBytes);
-  for (int i = 0; i < threads; ++i)
-    impl_->iocs.push_back(std::make_unique<net::io_context>(1));  // one thread runs each
-  for (auto& ioc : impl_->iocs) impl_->keep_running.push_back(net::make_work_guard(*ioc));
+  impl_->ioc.emplace(threads);
   impl_->shared.compute.emplace(threads);
   const tcp::endpoint endpoint(net::ip::make_address(host), port);
-  impl_->listener = std::make_shared<Listener>(impl_->iocs, endpoint, impl_->shared);
+  impl_->listener = std::make_shared<Listener>(*impl_->ioc, endpoint, impl_->shared);
   impl_->listener->run();
   for (int i = 0; i < threads; ++i) {
-    net::io_context* ioc = impl_->iocs[static_cast<std::size_t>(i)].get();
-    impl_->threads.emplace_back([ioc] { ioc->run(); });
+    impl_->threads.emplace_back([this] { impl_->ioc->run(); });
   }
 }
 
@@ -223,7 +215,7 @@ std::uint16_t HttpServer::port() const {
 }
 
 void HttpServer::stop() {
-  if (impl_->iocs.empty()) return;
+  if (!impl_->ioc) return;
   // Drain: no new connections; idle ones closed after a short grace; requests being answered,
   // or arriving on connections already made, get their answer.
   impl_->shared.stopping = true;
@@ -246,14 +238,13 @@ void HttpServer::stop() {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  impl_->keep_running.clear();
-  for (auto& ioc : impl_->iocs) ioc->stop();
+  impl_->ioc->stop();
   for (auto& t : impl_->threads) t.join();
   impl_->threads.clear();
   impl_->shared.compute->join();
   impl_->shared.compute.reset();
   impl_->listener.reset();
-  impl_->iocs.clear();
+  impl_->ioc.reset();
 }
 
 }  // namespace repose::server

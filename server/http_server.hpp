@@ -27,8 +27,8 @@ class HttpServer {
   HttpServer(const HttpServer&) = delete;
   HttpServer& operator=(const HttpServer&) = delete;
 
-  // Binds host:port (port 0: any free port) and starts `threads` io threads (each running its own
-  // io_context; connections are dealt to them in turn) and as many compute threads. Also tells
+  // Binds host:port (port 0: any free port) and starts `threads` io threads (running one
+  // io_context, each connection on its own strand) and as many compute threads. Also tells
   // glibc, process-wide, to keep freed blocks of up to 64 MiB for reuse (large answers are not
   // faulted in anew each time). Throws on failure.
   void start(const std::string& host, std::uint16_t port, int threads);

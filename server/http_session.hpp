@@ -1,14 +1,14 @@
 // One HTTP connection of the HttpServer (http_server.hpp) and what every connection shares with
 // the listener. Internal to the server: http_server.cpp creates the sessions; a Session reads one
 // request at a time, routes it (long-running routes on the compute pool), writes the answer, logs
-// one line and records metrics. A Session runs on the one thread of the io_context it was
-// accepted onto (the server runs one io_context per io thread, so a session's handlers never run
-// concurrently and need no strand); Shared is shared by the listener, every session and
-// HttpServer::stop() under its mutex.
+// one line and records metrics. A Session runs on its own strand of the server's io_context (any
+// io thread may run its next handler, never two at once); Shared is shared by the listener,
+// every session and HttpServer::stop() under its mutex.
 #pragma once
 
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/steady_timer.hpp>
+#include <boost/asio/strand.hpp>
 #include <boost/asio/thread_pool.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
@@ -34,8 +34,8 @@ namespace beast = boost::beast;
 namespace http = beast::http;
 namespace net = boost::asio;
 using tcp = net::ip::tcp;
-// A session's executor: its io_context's own (one thread each), not type-erased.
-using Executor = net::io_context::executor_type;
+// A session's executor: a strand of the io_context's executor, not type-erased.
+using Executor = net::strand<net::io_context::executor_type>;
 using Stream = beast::basic_stream<tcp, Executor>;
 using Socket = Stream::socket_type;
 using Timer = net::basic_waitable_timer<std::chrono::steady_clock,
@@ -95,7 +95,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::size_t route_body_limit() const;  // of the request whose header is read
   void handle(http::request<http::string_body>&& req);
 
-  // Answers on a compute thread, then writes the answer from the session's thread. The session
+  // Answers on a compute thread, then writes the answer from the session's strand. The session
   // stays busy meanwhile, so stop() waits for the answer; the work guard keeps the io threads
   // running until it is written. Meanwhile a read stays pending on the socket (watch()): when
   // the client closes or resets the connection, the request's stop token is requested, so the
@@ -141,9 +141,9 @@ class Session : public std::enable_shared_from_this<Session> {
   Stream stream_;
   Timer grace_{stream_.get_executor()};  // closes an idle connection when stopping
   Shared& shared_;
-  bool busy_ = false;  // between a complete read and the end of its answer (its thread only)
-  bool head_ = false;  // the request being answered is a HEAD (its thread only)
-  // While a long-running answer is computed (its thread only): its stop source, whether the watch
+  bool busy_ = false;  // between a complete read and the end of its answer (strand-only)
+  bool head_ = false;  // the request being answered is a HEAD (strand-only)
+  // While a long-running answer is computed (strand-only): its stop source, whether the watch
   // read is pending, whether the client hung up, and the answer once computed.
   std::stop_source stop_;
   bool watching_ = false;

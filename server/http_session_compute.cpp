@@ -1,5 +1,5 @@
 // The long-running answers of a Session (http_session.hpp): computed on the compute pool while
-// a read watches for the client hanging up, then written from the session's thread. The rest of
+// a read watches for the client hanging up, then written from the session's strand. The rest of
 // the request path, which every answer takes, is in http_session.cpp.
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/post.hpp>
