@@ -47,6 +47,10 @@ void Session::run() {
 
 void Session::stop() {
   net::dispatch(stream_.get_executor(), [self = shared_from_this()] {
+    if (self->waiting_) {  // a long-poll answers now, with what stands
+      self->waiting_->request.wait_deadline = std::chrono::steady_clock::now();
+      return self->wake();
+    }
     if (self->busy_) return;
     beast::error_code ec;
     const bool arriving = self->buffer_.size() > 0 ||
@@ -141,36 +145,16 @@ void Session::handle(http::request<http::string_body>&& req) {
     request.if_none_match = joined_lines(req, http::field::if_none_match);
     request.host = std::string(req[http::field::host]);
     request.origin = std::string(req[http::field::origin]);
+    if (const auto key = req.find("Idempotency-Key"); key != req.end())
+      request.idempotency_key = std::string(key->value());
     if (const api::Route* route = shared_.router.long_running_route(request))
       return compute(std::move(request), req, route->pattern);
     response = shared_.router.dispatch(request, &pattern);
+    if (response.wait_until)
+      return wait(std::move(request), *response.wait_until, pattern, req.version(),
+                  req.keep_alive());
   }
   send(std::move(response), req.version(), req.keep_alive(), pattern);
-}
-
-void Session::record(int status, std::size_t body_bytes, std::string_view pattern,
-                     const char* note) {
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-  shared_.metrics.record(method_, pattern, status, seconds);
-  if (shared_.log_requests) {
-    // "http GET /v1/jobs/1 200 812B 0.410ms": to_chars, not printf (the request hot path).
-    std::string line;
-    line.reserve(48 + method_.size() + target_.size() + std::strlen(note));
-    line.append("http ").append(method_).append(" ").append(target_).append(" ");
-    char number[32];
-    const auto put = [&](auto... value) {
-      const auto [end, ec] = std::to_chars(number, number + sizeof number, value...);
-      line.append(number, ec == std::errc() ? end : number);
-    };
-    put(status);
-    line += ' ';
-    put(body_bytes);
-    line += "B ";
-    put(seconds * 1e3, std::chars_format::fixed, 3);
-    line.append("ms").append(note);
-    service::log_request_line(line);
-  }
 }
 
 void Session::send(api::Response&& response, unsigned version, bool keep_alive,
