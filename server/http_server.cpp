@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include "server/http_session.hpp"
@@ -23,6 +24,7 @@ namespace net = boost::asio;
 using tcp = net::ip::tcp;
 using http_detail::Session;
 using http_detail::Shared;
+using http_detail::Socket;
 
 constexpr auto kStopTimeout = std::chrono::seconds(10);  // for answers in flight at stop()
 constexpr auto kListenerStopTimeout = std::chrono::seconds(5);
@@ -47,7 +49,10 @@ std::size_t connection_cap() {
   return std::min(kMaxConnections, usable);
 }
 
-// Accepts connections and starts one Session per connection, each on its own strand.
+// Accepts connections and starts one Session per connection, each on its own strand. Every io
+// thread runs the one io_context, so a session whose thread is preempted (a loaded machine) is
+// taken up by another. One io_context per thread (no strand) ran fewer instructions but had a p99
+// above nginx's at 64 connections on a loaded machine (docs/wire-speed.md).
 class Listener : public std::enable_shared_from_this<Listener> {
  public:
   Listener(net::io_context& ioc, const tcp::endpoint& endpoint, Shared& shared)
@@ -72,7 +77,7 @@ class Listener : public std::enable_shared_from_this<Listener> {
       beast::error_code ec;
       self->acceptor_.non_blocking(true, ec);
       while (!ec) {
-        tcp::socket socket(net::make_strand(self->ioc_));
+        Socket socket(self->next_executor());
         self->acceptor_.accept(socket, ec);
         if (!ec) self->start_session(std::move(socket));
       }
@@ -85,11 +90,14 @@ class Listener : public std::enable_shared_from_this<Listener> {
  private:
   void do_accept() {
     if (!acceptor_.is_open()) return;
-    acceptor_.async_accept(net::make_strand(ioc_),
+    acceptor_.async_accept(next_executor(),
                            beast::bind_front_handler(&Listener::on_accept, shared_from_this()));
   }
 
-  void on_accept(beast::error_code ec, tcp::socket socket) {
+  // The next session's strand.
+  http_detail::Executor next_executor() { return net::make_strand(ioc_.get_executor()); }
+
+  void on_accept(beast::error_code ec, Socket socket) {
     if (!ec) {
       // Also once stop() has closed the acceptor: a connection accepted just before is answered
       // like any other (its request may be on its way); dropping the socket would reset it.
@@ -104,7 +112,7 @@ class Listener : public std::enable_shared_from_this<Listener> {
     backoff_.async_wait([self = shared_from_this()](beast::error_code) { self->do_accept(); });
   }
 
-  void start_session(tcp::socket socket) {
+  void start_session(Socket socket) {
     const std::size_t open = open_sessions();
     if (open >= connection_cap_) close_idle_sessions();
     if (open >= connection_cap_ + kConnectionsOverCap) return refuse(std::move(socket));
@@ -133,7 +141,7 @@ class Listener : public std::enable_shared_from_this<Listener> {
   }
 
   // Far over the cap: a short 503 without reading the request, then the connection is closed.
-  static void refuse(tcp::socket socket) {
+  static void refuse(Socket socket) {
     static const std::string answer = [] {
       const std::string body =
           "{\"error\":{\"code\":\"busy\",\"field\":null,\"message\":\"too many open "
@@ -156,11 +164,25 @@ class Listener : public std::enable_shared_from_this<Listener> {
   const std::size_t connection_cap_ = connection_cap();
 };
 
+// A large answer (a 10 000-point batch is 2.6 MB, an NDJSON one up to 30 MB) would otherwise get
+// fresh pages from the kernel every time: glibc gives a freed block of that size back (an io
+// thread's arena shrinks with madvise), and faulting the next one in took a quarter of such a
+// request's time. Blocks up to 32 MiB come from the heap, and up to 64 MiB freed stays with the
+// process for the next answer. Process-wide, set once.
+void keep_freed_memory() {
+  static const bool once = [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 64 << 20);
+    return true;
+  }();
+  (void)once;
+}
+
 }  // namespace
 
 struct HttpServer::Impl {
   Impl(const api::Router& router, api::Metrics& metrics, bool log_requests)
-      : shared{router, metrics, log_requests} {}
+      : shared{router, metrics, log_requests, kMaxBodyBytes} {}
   Shared shared;
   std::optional<net::io_context> ioc;
   std::shared_ptr<Listener> listener;
@@ -176,6 +198,8 @@ HttpServer::~HttpServer() {
 
 void HttpServer::start(const std::string& host, std::uint16_t port, int threads) {
   threads = std::max(1, threads);
+  keep_freed_memory();
+  impl_->shared.largest_body = Shared::largest_body_of(impl_->shared.router, kMaxBodyBytes);
   impl_->ioc.emplace(threads);
   impl_->shared.compute.emplace(threads);
   const tcp::endpoint endpoint(net::ip::make_address(host), port);
