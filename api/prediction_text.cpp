@@ -17,6 +17,13 @@ void append_key(std::string* out, const char* key) {
   out->append("\":");
 }
 
+// Appends "key":v, with v as append_number writes it.
+void append_field(std::string* out, const char* key, double v) {
+  append_key(out, key);
+  append_number(out, v);
+  out->push_back(',');
+}
+
 // "scale_up":null, or {basis, extrapolated, model_drum_diameter_m, diameter_ratio,
 // model_drum_rpm, model_d_over_d50, d_over_d50, warning}.
 void append_scale_up(std::string* out, const std::optional<service::ScaleUp>& s) {
@@ -29,24 +36,12 @@ void append_scale_up(std::string* out, const std::optional<service::ScaleUp>& s)
   if (s->drum_outside) out->append("\"drum_diameter_m\"");
   if (s->d_over_d50_outside) out->append(s->drum_outside ? ",\"d_over_d50\"" : "\"d_over_d50\"");
   out->append("],");
-  append_key(out, "model_drum_diameter_m");
-  append_number(out, s->model_drum_diameter_m);
-  out->push_back(',');
-  append_key(out, "diameter_ratio");
-  append_number(out, s->diameter_ratio);
-  out->push_back(',');
-  append_key(out, "model_drum_rpm");
-  append_number(out, s->model_drum_rpm);
-  out->push_back(',');
-  append_key(out, "model_d_over_d50");
-  append_number(out, s->model_d_over_d50);
-  out->push_back(',');
-  append_key(out, "d_over_d50");
-  if (s->d_over_d50)
-    append_number(out, *s->d_over_d50);
-  else
-    out->append("null");
-  out->push_back(',');
+  append_field(out, "model_drum_diameter_m", s->model_drum_diameter_m);
+  append_field(out, "diameter_ratio", s->diameter_ratio);
+  append_field(out, "model_drum_rpm", s->model_drum_rpm);
+  append_field(out, "model_d_over_d50", s->model_d_over_d50);
+  // Unknown without a particle size: NaN, which append_number writes as null.
+  append_field(out, "d_over_d50", s->d_over_d50.value_or(std::nan("")));
   append_key(out, "warning");
   const char* warning = service::scale_up_warning(*s);
   if (*warning) {
