@@ -21,39 +21,19 @@ for tool in wrk nginx curl; do
 done
 [[ -x "$repose" ]] || { echo "bench: $repose not built; run deploy/build.sh release --target repose" >&2; exit 1; }
 
-work="$(mktemp -d)"
+source bench/serve_process.sh
 chmod 755 "$work"  # nginx workers run as an unprivileged user when started as root
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
 
 free_port() { python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])'; }
 
 # The service, logging one line per request to a file as in production.
-"$repose" serve --db "$work/repose.db" --host 127.0.0.1 --port 0 --workers 1 \
-  --threads-per-job "$(nproc)" 2>"$work/serve.log" &
-pids+=($!)
-for _ in $(seq 200); do
-  port=$(sed -n 's/.*listening on http:\/\/127\.0\.0\.1:\([0-9]*\).*/\1/p' "$work/serve.log")
-  [[ -n "$port" ]] && break
-  sleep 0.05
-done
-[[ -n "${port:-}" ]] || { echo "bench: repose serve did not start:" >&2; cat "$work/serve.log" >&2; exit 1; }
+start_serve repose "$repose" --threads-per-job "$(nproc)"
+port=$port_repose
 query="/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20"
 curl -sf "http://127.0.0.1:$port$query" >"$work/predict.json"
 if [[ -n "${BASELINE:-}" ]]; then
-  "$BASELINE" serve --db "$work/baseline.db" --host 127.0.0.1 --port 0 --workers 1 \
-    2>"$work/baseline.log" &
-  pids+=($!)
-  for _ in $(seq 200); do
-    base_port=$(sed -n 's/.*listening on http:\/\/127\.0\.0\.1:\([0-9]*\).*/\1/p' "$work/baseline.log")
-    [[ -n "$base_port" ]] && break
-    sleep 0.05
-  done
+  start_serve baseline "$BASELINE"
+  base_port=$port_baseline
   cmp -s <(curl -sf "http://127.0.0.1:$base_port$query") "$work/predict.json" ||
     { echo "bench: the baseline answers another body" >&2; exit 1; }
 fi
@@ -127,7 +107,7 @@ done
 status=$(curl -sf "http://127.0.0.1:$port/v1/jobs/$job" | python3 -c 'import json,sys; print(json.load(sys.stdin)["status"])')
 echo "(the job was $status at the end of the runs)"
 curl -sf -X DELETE "http://127.0.0.1:$port/v1/jobs/$job" >/dev/null || true
-logged=$(grep -c 'http GET /v1/predict' "$work/serve.log" || true)
+logged=$(grep -c 'http GET /v1/predict' "$work/repose.log" || true)
 metric=$(curl -sf "http://127.0.0.1:$port/metrics" | grep 'repose_http_requests_total{method="GET",route="/v1/predict",status="200"}' | awk '{print $2}')
 echo "log lines of GET /v1/predict: $logged; /metrics counts $metric"
 

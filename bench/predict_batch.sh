@@ -12,28 +12,7 @@ cd "$(dirname "$0")/.."
 repose="${1:-./build/release/server/repose}"
 baseline="${2:-}"
 runs="${RUNS:-5}"
-work="$(mktemp -d)"
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
-
-start() {  # name binary -> sets port_<name>, pid_<name>
-  "$2" serve --db "$work/$1.db" --host 127.0.0.1 --port 0 --workers 1 2>"$work/$1.log" &
-  local pid=$! port=""
-  pids+=("$pid")
-  for _ in $(seq 200); do
-    port=$(sed -n 's/.*listening on http:\/\/127\.0\.0\.1:\([0-9]*\).*/\1/p' "$work/$1.log")
-    [[ -n "$port" ]] && break
-    sleep 0.05
-  done
-  [[ -n "$port" ]] || { echo "bench: $2 did not start" >&2; cat "$work/$1.log" >&2; exit 1; }
-  printf -v "port_$1" '%s' "$port"
-  printf -v "pid_$1" '%s' "$pid"
-}
+source bench/serve_process.sh
 
 python3 - "$work" <<'PY'
 import json, random, sys
@@ -68,8 +47,8 @@ batch10k() {  # name -> "server_ms curl_ms" medians over $runs
   echo "$(printf '%s\n' "${s[@]}" | median) $(printf '%s\n' "${c[@]}" | median)"
 }
 
-start new "$repose"
-[[ -n "$baseline" ]] && start old "$baseline"
+start_serve new "$repose"
+[[ -n "$baseline" ]] && start_serve old "$baseline"
 size10k=$(curl -sf -H 'Content-Type: application/json' --data-binary @"$work/batch10k.json" \
   "http://127.0.0.1:$port_new/v1/predict" | wc -c)
 echo "bench: $(nproc) cores (load average $(cut -d' ' -f1-3 /proc/loadavg)); $runs runs each, medians"
@@ -100,7 +79,7 @@ PY
 
 # 100 000 points as NDJSON on a fresh server: peak resident memory before and after.
 kill "$pid_new"; wait "$pid_new" 2>/dev/null || true
-start big "$repose"
+start_serve big "$repose"
 curl -sf "http://127.0.0.1:$port_big/v1/predict?mu_s=0.8&mu_r=0.35&rpm=20" >/dev/null
 hwm() { awk '/VmHWM/ {print $2}' "/proc/$pid_big/status"; }
 before=$(hwm)
