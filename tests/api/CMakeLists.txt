@@ -1,12 +1,16 @@
 target_sources(service_unit_tests PRIVATE
-  cross_site_test.cpp diagnosis_results_test.cpp diagnosis_routes_test.cpp hostile_input_test.cpp job_routes_test.cpp
-  model_bridge_test.cpp model_routes_test.cpp openapi_test.cpp preset_routes_test.cpp result_routes_test.cpp
+  cross_site_test.cpp diagnosis_results_test.cpp diagnosis_routes_test.cpp model_bridge_test.cpp
+  model_routes_test.cpp openapi_test.cpp preset_routes_test.cpp result_routes_test.cpp
   router_test.cpp web_assets_test.cpp preset_required_test.cpp predict_batch_test.cpp
-  predict_fast_path_test.cpp predict_cache_test.cpp metrics_shards_test.cpp
-  model_metadata_test.cpp input_ranges_test.cpp diagnosis_serving_test.cpp measurement_routes_test.cpp
-  sweep_cancel_test.cpp measured_csv_paths_test.cpp predict_scale_up_test.cpp
-  job_campaign_test.cpp)
+  predict_fast_path_test.cpp model_metadata_test.cpp input_ranges_test.cpp
+  diagnosis_serving_test.cpp measurement_routes_test.cpp sweep_cancel_test.cpp
+  measured_csv_paths_test.cpp predict_scale_up_test.cpp)
+target_sources(concurrency_tests PRIVATE
+  hostile_input_test.cpp job_routes_test.cpp job_campaign_test.cpp metrics_shards_test.cpp
+  predict_cache_test.cpp)
 # The coarse study's results (a copy of docs/data/study.csv as of issue 32) for
-# diagnosis_results_test.cpp.
-target_compile_definitions(service_unit_tests PRIVATE
-  REPOSE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# diagnosis_results_test.cpp. Defined for concurrency_tests too: it reuses service_unit_tests'
+# precompiled header, which needs the same flags.
+foreach(t service_unit_tests concurrency_tests)
+  target_compile_definitions(${t} PRIVATE REPOSE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+endforeach()
