@@ -1,13 +1,13 @@
 # Five GoogleTest executables, so that a build compiles few test precompiled headers and links few
 # test programs (there were fourteen, one per folder and label; their headers alone were 9 % of a
 # release build's CPU).
-# Each folder below adds its test files to them. Tests are labelled "unit" (fast, also run under
-# AddressSanitizer + UBSan) or "slow" (real drums and servers, Release only); the concurrent ones
-# are also labelled "concurrency" (what the ThreadSanitizer build compiles and runs).
-# repose_test(NAME LABELS label... LIBS lib... [PCH_FROM target]): PCH_FROM reuses another test
+# Each folder below adds its test files to them. Tests are labelled "unit" or "concurrency" (fast,
+# also run under AddressSanitizer + UBSan; the concurrency ones under ThreadSanitizer too) or
+# "slow" (real drums and servers, Release only).
+# repose_test(NAME LABEL label LIBS lib... [PCH_FROM target]): PCH_FROM reuses another test
 # program's precompiled header (same flags) instead of compiling one more.
 function(repose_test name)
-  cmake_parse_arguments(T "" "PCH_FROM" "LABELS;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "LABEL;PCH_FROM" "LIBS" ${ARGN})
   add_executable(${name})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
@@ -16,26 +16,39 @@ function(repose_test name)
   else()
     repose_precompile(${name} gtest/gtest.h nlohmann/json.hpp)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
-  if("unit" IN_LIST T_LABELS)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+  if(T_LABEL MATCHES "^(unit|concurrency)$")
     add_dependencies(unit_tests ${name})
   endif()
+endfunction()
+
+# repose_harness_at_O1(TARGET): in optimised builds, compile TARGET's own files (set-up and checks
+# of the store, the HTTP mapping, the server and the real binary; the code under test is the
+# libraries', at -O3) at -O1, which costs 0.6x the compile time of -O3 (docs/build.md). Not for the
+# engine and model tests, which instantiate the header-inline numerics they check.
+function(repose_harness_at_O1 target)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
 endfunction()
 
 # `unit_tests` builds only the fast tests (what the AddressSanitizer run needs).
 add_custom_target(unit_tests)
 
-repose_test(engine_unit_tests LABELS unit LIBS repose_engine)
-repose_test(model_unit_tests LABELS unit LIBS repose_model)
-# The store, the refit, the HTTP mapping and the server.
-repose_test(service_unit_tests LABELS unit LIBS repose_server)
-repose_sanitized_at_O0(service_unit_tests)
-# Their concurrent part (queues, workers, the HTTP server's threads, the store under writers):
-# what the ThreadSanitizer build compiles and runs, so that it compiles 15 test files, not 51.
-repose_test(concurrency_tests LABELS unit concurrency LIBS repose_server PCH_FROM service_unit_tests)
+repose_test(engine_unit_tests LABEL unit LIBS repose_engine)
+repose_test(model_unit_tests LABEL unit LIBS repose_model)
+# The concurrent tests (queues, workers, the HTTP server's threads, the store under writers): what
+# the ThreadSanitizer build compiles and runs, so that it compiles 15 test files, not 51.
+repose_test(concurrency_tests LABEL concurrency LIBS repose_server)
 repose_sanitized_at_O0(concurrency_tests)
+repose_harness_at_O1(concurrency_tests)
+# The rest of the store, the refit, the HTTP mapping and the server. It reuses the concurrent
+# tests' precompiled header (the same flags; REUSE_FROM makes it depend on that whole target,
+# which is why the reuse goes this way and not the other).
+repose_test(service_unit_tests LABEL unit LIBS repose_server PCH_FROM concurrency_tests)
+repose_sanitized_at_O0(service_unit_tests)
+repose_harness_at_O1(service_unit_tests)
 # Real drums, the false-discovery study and the real `repose serve` binary over HTTP.
-repose_test(slow_tests LABELS slow LIBS repose_service SQLite::SQLite3 nlohmann_json::nlohmann_json)
+repose_test(slow_tests LABEL slow LIBS repose_service SQLite::SQLite3 nlohmann_json::nlohmann_json)
+repose_harness_at_O1(slow_tests)
 add_dependencies(slow_tests repose)
 
 add_subdirectory(engine)
