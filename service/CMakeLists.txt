@@ -29,5 +29,5 @@ add_library(repose_service STATIC
 target_include_directories(repose_service PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(repose_service PUBLIC repose_spec repose_engine repose_model repose_storage
   nlohmann_json::nlohmann_json Threads::Threads)
-repose_precompile(repose_service nlohmann/json.hpp)
+repose_precompile(repose_service nlohmann/json.hpp Eigen/Dense)
 repose_sanitized_at_O0(repose_service)

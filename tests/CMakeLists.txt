@@ -4,17 +4,18 @@
 # Each folder below adds its test files to them. Tests are labelled "unit" or "concurrency" (fast,
 # also run under AddressSanitizer + UBSan; the concurrency ones under ThreadSanitizer too) or
 # "slow" (real drums and servers, Release only).
-# repose_test(NAME LABEL label LIBS lib... [PCH_FROM target]): PCH_FROM reuses another test
-# program's precompiled header (same flags) instead of compiling one more.
+# repose_test(NAME LABEL label LIBS lib... [PCH header...] [PCH_FROM target]): PCH adds headers to
+# the precompiled GoogleTest and nlohmann/json; PCH_FROM reuses another test program's precompiled
+# header (same flags) instead of compiling one more.
 function(repose_test name)
-  cmake_parse_arguments(T "" "LABEL;PCH_FROM" "LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "LABEL;PCH_FROM" "LIBS;PCH" ${ARGN})
   add_executable(${name})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   if(T_PCH_FROM AND REPOSE_PCH)
     target_precompile_headers(${name} REUSE_FROM ${T_PCH_FROM})
   else()
-    repose_precompile(${name} gtest/gtest.h nlohmann/json.hpp)
+    repose_precompile(${name} gtest/gtest.h nlohmann/json.hpp ${T_PCH})
   endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
   if(T_LABEL MATCHES "^(unit|concurrency)$")
@@ -34,10 +35,10 @@ endfunction()
 add_custom_target(unit_tests)
 
 repose_test(engine_unit_tests LABEL unit LIBS repose_engine)
-repose_test(model_unit_tests LABEL unit LIBS repose_model)
+repose_test(model_unit_tests LABEL unit LIBS repose_model PCH Eigen/Dense)
 # The concurrent tests (queues, workers, the HTTP server's threads, the store under writers): what
 # the ThreadSanitizer build compiles and runs, so that it compiles 15 test files, not 51.
-repose_test(concurrency_tests LABEL concurrency LIBS repose_server)
+repose_test(concurrency_tests LABEL concurrency LIBS repose_server PCH Eigen/Dense)
 repose_sanitized_at_O0(concurrency_tests)
 repose_harness_at_O1(concurrency_tests)
 # The rest of the store, the refit, the HTTP mapping and the server. It reuses the concurrent
@@ -47,7 +48,8 @@ repose_test(service_unit_tests LABEL unit LIBS repose_server PCH_FROM concurrenc
 repose_sanitized_at_O0(service_unit_tests)
 repose_harness_at_O1(service_unit_tests)
 # Real drums, the false-discovery study and the real `repose serve` binary over HTTP.
-repose_test(slow_tests LABEL slow LIBS repose_service SQLite::SQLite3 nlohmann_json::nlohmann_json)
+repose_test(slow_tests LABEL slow LIBS repose_service SQLite::SQLite3 nlohmann_json::nlohmann_json
+            PCH Eigen/Dense)
 repose_harness_at_O1(slow_tests)
 add_dependencies(slow_tests repose)
 
