@@ -54,10 +54,10 @@ tests() {
   stages+=("$name|$(( $(date +%s) - start ))|${counts:-none}")
 }
 
-# sanitizer_build NAME PRESET TARGET: builds TARGET of PRESET at nice 19, its output to a log, its
+# sanitizer_build PRESET TARGET: builds TARGET of PRESET at nice 19, its output to a log, its
 # seconds and exit status to files (run in the background, awaited by await_build).
 sanitizer_build() {
-  local name=$1 preset=$2 target=$3 start rc=0
+  local preset=$1 target=$2 start rc=0
   start=$(date +%s)
   nice -n 19 ./deploy/build.sh "$preset" --target "$target" >"$logs/$preset-build.log" 2>&1 || rc=$?
   echo "$(( $(date +%s) - start ))" >"$logs/$preset-build.secs"
@@ -82,8 +82,8 @@ stage "release build" ./deploy/build.sh release
 if [[ "${REPOSE_SKIP_ASAN:-0}" != "1" || "${REPOSE_SKIP_TSAN:-0}" != "1" ]]; then
   set -m  # the builds get a process group of their own, which the exit trap stops
   {
-    [[ "${REPOSE_SKIP_ASAN:-0}" == "1" ]] || sanitizer_build "ASan+UBSan build" asan unit_tests
-    [[ "${REPOSE_SKIP_TSAN:-0}" == "1" ]] || sanitizer_build "TSan build" tsan concurrency_tests
+    [[ "${REPOSE_SKIP_ASAN:-0}" == "1" ]] || sanitizer_build asan unit_tests
+    [[ "${REPOSE_SKIP_TSAN:-0}" == "1" ]] || sanitizer_build tsan concurrency_tests
   } &
   builds_pid=$!
   set +m
