@@ -2,7 +2,8 @@
 """Refits the committed studies (docs/data/study-quick.csv and docs/data/study.csv) with
 `repose fit` and checks every coefficient and standard error against the table docs/study.md
 reports for each in its own section, to the digits printed there, and the number of runs (a
-study still landing runs is stated as the fit of its first n rows). Fails if the data, the fit or
+study still landing runs is stated as the fit of its first n rows); and recomputes the bridge's
+learning-curve table from the committed runs. Fails if the data, the fit or
 the page changes without the others.
 
 Usage: study_fit_test.py REPOSE SOURCE_DIR"""
@@ -101,12 +102,62 @@ def check_bridge_figures(repose, source, failures):
                         f"{stated[1] if stated else 'nothing'}")
 
 
+def learning_curve(repose, results, shape):
+    """{runs: (bridge mean, bridge worst, alone mean, alone worst)} of `repose fit RESULTS
+    --bridge-from SHAPE --learning-curve 4,8,16,32 --repeats 40` (its text table)."""
+    out = subprocess.run([repose, "fit", str(results), "--bridge-from", str(shape),
+                          "--learning-curve", "4,8,16,32", "--repeats", "40"], check=True,
+                         capture_output=True, text=True).stdout
+    row = re.compile(r"^\s*(\d+)\s+40\s+([0-9.]+) \(\s*([0-9.]+)\) deg\s+([0-9.]+) \(\s*([0-9.]+)\) deg")
+    return {int(m[1]): tuple(float(x) for x in m.groups()[1:])
+            for m in map(row.match, out.splitlines()) if m}
+
+
+def check_learning_curve(repose, source, failures, tmp):
+    """The bridge's learning-curve table in docs/study.md, recomputed from the committed runs: the
+    four cheap shapes (eq. 3 and its closed-loop extension, on the 58 `coarse` runs and on those
+    plus the 16 interior ones, joined as the page's recipe joins them) and eq. 3 alone."""
+    data = source / "docs" / "data"
+    joined = Path(tmp) / "coarse-74.csv"
+    interior = (data / "study-coarse-interior.csv").read_text().splitlines()[1:]
+    joined.write_text((data / "study.csv").read_text() +
+                      "".join(",".join(line.split(",")[:8]) + "\n" for line in interior))
+    shapes = []
+    for csv_path, name in ((data / "study.csv", "58"), (joined, "74")):
+        extended = Path(tmp) / f"coarse-{name}-extended.json"
+        subprocess.run([repose, "diagnose", str(csv_path), "--out", str(extended)], check=True,
+                       capture_output=True)
+        shapes.append((f"eq. 3, {name} runs", csv_path))
+        shapes.append((f"extended, {name} runs", extended))
+    page = (source / "docs" / "study.md").read_text()
+    header = "| `quick` runs | bridge from `coarse` eq. 3, 58 runs |"
+    if header not in page:
+        failures.append("docs/study.md: no learning-curve table headed " + header)
+        return
+    lines = page[page.index(header):].splitlines()[2:6]
+    cell = re.compile(r"\**([0-9.]+)\** \(([0-9.]+)\)")
+    table = {int(l.split("|")[1]): [tuple(map(float, c)) for c in cell.findall(l)] for l in lines}
+    order = ["eq. 3, 58 runs", "extended, 58 runs", "eq. 3, 74 runs", "extended, 74 runs"]
+    for label, shape in shapes:
+        curve = learning_curve(repose, data / "study-quick.csv", shape)
+        column = order.index(label)
+        for runs, stated in table.items():
+            got = curve.get(runs)
+            cells = [(stated[column], got[0:2] if got else None),
+                     (stated[4], got[2:4] if got else None)]
+            for (mean, worst), computed in cells:
+                if computed is None or abs(computed[0] - mean) > 0.0005 or abs(computed[1] - worst) > 0.0005:
+                    failures.append(f"learning curve, bridge from {label}, {runs} runs: computed "
+                                    f"{computed}, docs/study.md says ({mean}, {worst})")
+
+
 def main():
     repose, source = sys.argv[1], Path(sys.argv[2])
     failures = []
     with tempfile.TemporaryDirectory() as tmp:
         fits = [(csv_name, check_study(repose, source, csv_name, heading, failures, tmp))
                 for csv_name, heading in STUDIES]
+        check_learning_curve(repose, source, failures, tmp)
     check_bridge_figures(repose, source, failures)
     for f in failures:
         print("FAIL: " + f)
