@@ -1,6 +1,6 @@
 # The committed studies (docs/data/study-quick.csv, study.csv) refit to the coefficients
 # docs/study.md reports for each, and the bridge's learning curve recomputed from them and
-# study-coarse-interior.csv.
+# study-coarse-interior.csv, and the `paper` runs of docs/data/table4-paper.csv against Table 4.
 find_package(Python3 3.9 COMPONENTS Interpreter REQUIRED)
 add_test(NAME study_csv_refit
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_fit_test.py

@@ -3,8 +3,9 @@
 `repose fit` and checks every coefficient and standard error against the table docs/study.md
 reports for each in its own section, to the digits printed there, and the number of runs (a
 study still landing runs is stated as the fit of its first n rows); and recomputes the bridge's
-learning-curve table from the committed runs. Fails if the data, the fit or
-the page changes without the others.
+learning-curve table from the committed runs; and checks the `paper` runs at Table 4's four
+speeds against the paper's table and docs/validation.md. Fails if the data, the fit or the page
+changes without the others.
 
 Usage: study_fit_test.py REPOSE SOURCE_DIR"""
 import json
@@ -151,6 +152,35 @@ def check_learning_curve(repose, source, failures, tmp):
                                     f"{computed}, docs/study.md says ({mean}, {worst})")
 
 
+# Table 4 of the paper (../shared/seed/paper.txt), the simulation column at mu_s 0.8, mu_r 0.35:
+# rpm -> AoR [deg].
+TABLE4_SIMULATION = {5: 36.95, 10: 37.33, 20: 39.12, 30: 41.43}
+
+
+def check_table4_paper(source, failures):
+    """docs/data/table4-paper.csv (issue 31 item 5) holds one `paper` run at each of Table 4's four
+    speeds, each within 1 deg of the paper's simulation column, and docs/validation.md's table
+    prints each run's angle and its difference from the paper to the digit."""
+    rows = {}
+    for line in (source / "docs" / "data" / "table4-paper.csv").read_text().splitlines()[1:]:
+        cells = line.split(",")
+        rows[round(float(cells[2]))] = (cells[1], float(cells[5]))
+    page = (source / "docs" / "validation.md").read_text()
+    for rpm, expected in TABLE4_SIMULATION.items():
+        if rpm not in rows or rows[rpm][0] != "paper":
+            failures.append(f"table4-paper.csv: no `paper` run at {rpm} rpm")
+            continue
+        aor = rows[rpm][1]
+        if abs(aor - expected) >= 1.0:
+            failures.append(f"table4-paper.csv: {aor:.2f} deg at {rpm} rpm, not within 1 deg of "
+                            f"Table 4's {expected}")
+        row = f"| {rpm} | **{aor:.2f}** |"
+        diff = f"| **{aor - expected:+.2f}** |"
+        line = next((l for l in page.splitlines() if l.startswith(row)), None)
+        if line is None or diff not in line:
+            failures.append(f"docs/validation.md: no row '{row} ... {diff}' for table4-paper.csv")
+
+
 def main():
     repose, source = sys.argv[1], Path(sys.argv[2])
     failures = []
@@ -159,6 +189,7 @@ def main():
                 for csv_name, heading in STUDIES]
         check_learning_curve(repose, source, failures, tmp)
     check_bridge_figures(repose, source, failures)
+    check_table4_paper(source, failures)
     for f in failures:
         print("FAIL: " + f)
     if not failures:
