@@ -52,7 +52,8 @@ add_library(repose_api STATIC
 )
 target_link_libraries(repose_api PUBLIC repose_service repose_spec repose_engine repose_model repose_storage repose_version nlohmann_json::nlohmann_json)
 target_include_directories(repose_api PUBLIC ${PROJECT_SOURCE_DIR})
-repose_precompile(repose_api nlohmann/json.hpp Eigen/Dense)
+# The use cases' precompiled header (nlohmann/json, Eigen; the same flags), one fewer to compile.
+repose_precompile_reuse(repose_api repose_service)
 repose_sanitized_at_O0(repose_api)
 
 # The dashboard (web/): its files embedded in the binary as byte arrays at build time, served at

@@ -12,3 +12,13 @@ function(repose_precompile target)
     target_precompile_headers(${target} PRIVATE ${ARGN})
   endif()
 endfunction()
+
+# repose_precompile_reuse(TARGET FROM): TARGET's files use FROM's precompiled header instead of
+# compiling their own: for targets with the same headers and the same flags (optimisation level,
+# -fopenmp, defines), where GCC accepts the other target's .gch (-Winvalid-pch says when it does
+# not). TARGET then builds after FROM, which it depends on anyway.
+function(repose_precompile_reuse target from)
+  if(REPOSE_PCH)
+    target_precompile_headers(${target} REUSE_FROM ${from})
+  endif()
+endfunction()

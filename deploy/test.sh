@@ -44,13 +44,31 @@ stage() {
   stages+=("$name|$(( $(date +%s) - start ))|")
 }
 
-# tests NAME PRESET: runs one CTest preset and records its seconds and its pass count.
+# shard_counts DIR: "TESTS PROCESSES" summed over the GoogleTest shards' reports in DIR
+# (the sanitizer builds run each test program as a few shard processes; tests/CMakeLists.txt).
+shard_counts() {
+  python3 - "$1" <<'PY'
+import json, pathlib, sys
+reports = [json.loads(p.read_text()) for p in pathlib.Path(sys.argv[1]).glob("*.json")]
+print(sum(r["tests"] for r in reports), len(reports))
+PY
+}
+
+# tests NAME PRESET: runs one CTest preset and records its seconds and its pass count (with the
+# sanitizers' shards counted as the GoogleTest tests they ran).
 tests() {
-  local name=$1 preset=$2 start log counts
+  local name=$1 preset=$2 start log counts reports ran failed tests procs
   start=$(date +%s)
   log="$logs/$preset.log"
+  reports="build/$preset/gtest-reports"
+  rm -rf "$reports"
   ctest --preset "$preset" -j "$(nproc)" 2>&1 | tee "$log"
   counts=$(sed -n 's/^[0-9]*% tests passed, \([0-9]*\) tests failed out of \([0-9]*\)$/\2 run, \1 failed/p' "$log")
+  if [[ -n "$counts" && -d "$reports" ]]; then
+    read -r ran _ failed _ <<<"$counts"
+    read -r tests procs < <(shard_counts "$reports")
+    counts="$(( ran - procs + tests )) run ($tests of them in $procs GoogleTest shard processes), $failed failed"
+  fi
   stages+=("$name|$(( $(date +%s) - start ))|${counts:-none}")
 }
 

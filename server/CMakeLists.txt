@@ -23,7 +23,8 @@ add_library(repose_server STATIC
 target_include_directories(repose_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(repose_server PUBLIC repose_api repose_service repose_spec repose_storage repose_model repose_engine
   repose_version Boost::boost Threads::Threads)
-repose_precompile(repose_server nlohmann/json.hpp Eigen/Dense)
+# The use cases' precompiled header (nlohmann/json, Eigen; the same flags), one fewer to compile.
+repose_precompile_reuse(repose_server repose_service)
 repose_sanitized_at_O0(repose_server)
 # Compiled on its own in unity builds: included into a batch, GCC takes it for a header and warns
 # that HttpServer::Impl holds its file-local (anonymous-namespace) types (-Wsubobject-linkage).

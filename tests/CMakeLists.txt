@@ -4,6 +4,23 @@
 # Each folder below adds its test files to them. Tests are labelled "unit" or "concurrency" (fast,
 # also run under AddressSanitizer + UBSan; the concurrency ones under ThreadSanitizer too) or
 # "slow" (real drums and servers, Release only).
+# Under the sanitizers a test program runs as REPOSE_TEST_SHARDS processes, each a GoogleTest shard of its
+# tests (GTEST_TOTAL_SHARDS / GTEST_SHARD_INDEX), not as one process per test: an instrumented
+# program takes about 0.1 s to start, which was a third of the ASan stage's CPU (docs/build.md).
+# Every test still runs; each shard writes its report to gtest-reports/, where deploy/test.sh
+# counts them. Release builds keep one CTest test per GoogleTest test.
+set(REPOSE_TEST_SHARDS 4 CACHE STRING "Processes per test program in the sanitizer builds")
+function(repose_test_shards name label)
+  math(EXPR last "${REPOSE_TEST_SHARDS} - 1")
+  foreach(k RANGE ${last})
+    add_test(NAME ${name}.shard${k}
+             COMMAND ${name} --gtest_brief=1
+                     --gtest_output=json:${CMAKE_BINARY_DIR}/gtest-reports/${name}.shard${k}.json)
+    set_tests_properties(${name}.shard${k} PROPERTIES LABELS ${label} TIMEOUT 900 ENVIRONMENT
+                         "GTEST_TOTAL_SHARDS=${REPOSE_TEST_SHARDS};GTEST_SHARD_INDEX=${k}")
+  endforeach()
+endfunction()
+
 # repose_test(NAME LABEL label LIBS lib... [PCH header...] [PCH_FROM target]): PCH adds headers to
 # the precompiled GoogleTest and nlohmann/json; PCH_FROM reuses another test program's precompiled
 # header (same flags) instead of compiling one more.
@@ -17,7 +34,11 @@ function(repose_test name)
   else()
     repose_precompile(${name} gtest/gtest.h nlohmann/json.hpp ${T_PCH})
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+  if(REPOSE_SANITIZE OR REPOSE_TSAN)
+    repose_test_shards(${name} ${T_LABEL})
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+  endif()
   if(T_LABEL MATCHES "^(unit|concurrency)$")
     add_dependencies(unit_tests ${name})
   endif()
@@ -48,8 +69,11 @@ repose_test(service_unit_tests LABEL unit LIBS repose_server PCH_FROM concurrenc
 repose_sanitized_at_O0(service_unit_tests)
 repose_harness_at_O1(service_unit_tests)
 # Real drums, the false-discovery study and the real `repose serve` binary over HTTP.
-repose_test(slow_tests LABEL slow LIBS repose_service SQLite::SQLite3 nlohmann_json::nlohmann_json
-            PCH Eigen/Dense)
+# It reuses the concurrent tests' precompiled header too (GoogleTest, nlohmann/json, Eigen; -O1 in
+# release, the only build that compiles it), so it links what they link: the same libraries give
+# the same defines, which GCC checks before it takes a .gch.
+repose_test(slow_tests LABEL slow LIBS repose_server SQLite::SQLite3 nlohmann_json::nlohmann_json
+            PCH_FROM concurrency_tests)
 repose_harness_at_O1(slow_tests)
 add_dependencies(slow_tests repose)
 
