@@ -139,7 +139,8 @@ def main():
             if s["counts"].get("queued", 0) == 0 and s["counts"].get("running", 0) == 0:
                 # The refit runs after the last result lands, on its own thread: wait for the
                 # model that rests on every result before writing the final model.json.
-                model = settled_model(port, args.preset, len(csv.strip().split("\n")) - 1)
+                model = settled_model(port, args.preset, len(csv.strip().split("\n")) - 1,
+                                      args.min_fit_results)
                 (state / "model.json").write_text(json.dumps(model, indent=2) + "\n")
                 print("drum study: " + line)
                 break
@@ -149,9 +150,15 @@ def main():
         proc.wait(60)
 
 
-def settled_model(port, preset, n_results, timeout=300):
+def settled_model(port, preset, n_results, min_fit_results, timeout=300):
     """GET /v1/model for the preset once it rests on n_results runs (the refit that follows the
-    last landing has finished); after `timeout` seconds, the model as it is, with a warning."""
+    last landing has finished); after `timeout` seconds, the model as it is, with a warning. With
+    fewer runs than the daemon's --min-fit-results only a bridge is refit: any other model is
+    returned as it is, at once."""
+    if n_results < min_fit_results:
+        model = get(port, f"/v1/model?preset={preset}")
+        if not str(model.get("model", "")).startswith("bridge:"):
+            return model
     def rests_on_all(model):  # a fit of the preset's runs, or a bridge corrected on them
         return model.get("n") == n_results or any(
             b.get("preset") == preset and b.get("runs") == n_results
