@@ -57,23 +57,31 @@ add_custom_target(unit_tests)
 
 repose_test(engine_unit_tests LABEL unit LIBS repose_engine)
 repose_test(model_unit_tests LABEL unit LIBS repose_model PCH Eigen/Dense)
+# The precompiled header (GoogleTest, nlohmann/json, Eigen) of the three test programs below that
+# link the server, held by a target of its own: REUSE_FROM makes a program wait for the whole
+# target it reuses from, and a program held the header before, so the next one's compiles waited
+# for that program's compiles and link (40 s of one idle core at the end of the ASan build).
+# It has their flags (the same libraries, the harness's optimisation level, the test data define),
+# which GCC checks before it takes a .gch.
+add_library(server_test_pch OBJECT server_test_pch.cpp)
+target_include_directories(server_test_pch PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(server_test_pch PRIVATE repose_server GTest::gtest)
+repose_precompile(server_test_pch gtest/gtest.h nlohmann/json.hpp Eigen/Dense)
+repose_sanitized_at_O0(server_test_pch)
+repose_harness_at_O1(server_test_pch)
 # The concurrent tests (queues, workers, the HTTP server's threads, the store under writers): what
 # the ThreadSanitizer build compiles and runs, so that it compiles 15 test files, not 51.
-repose_test(concurrency_tests LABEL concurrency LIBS repose_server PCH Eigen/Dense)
+repose_test(concurrency_tests LABEL concurrency LIBS repose_server PCH_FROM server_test_pch)
 repose_sanitized_at_O0(concurrency_tests)
 repose_harness_at_O1(concurrency_tests)
-# The rest of the store, the refit, the HTTP mapping and the server. It reuses the concurrent
-# tests' precompiled header (the same flags; REUSE_FROM makes it depend on that whole target,
-# which is why the reuse goes this way and not the other).
-repose_test(service_unit_tests LABEL unit LIBS repose_server PCH_FROM concurrency_tests)
+# The rest of the store, the refit, the HTTP mapping and the server.
+repose_test(service_unit_tests LABEL unit LIBS repose_server PCH_FROM server_test_pch)
 repose_sanitized_at_O0(service_unit_tests)
 repose_harness_at_O1(service_unit_tests)
-# Real drums, the false-discovery study and the real `repose serve` binary over HTTP.
-# It reuses the concurrent tests' precompiled header too (GoogleTest, nlohmann/json, Eigen; -O1 in
-# release, the only build that compiles it), so it links what they link: the same libraries give
-# the same defines, which GCC checks before it takes a .gch.
+# Real drums, the false-discovery study and the real `repose serve` binary over HTTP (built only
+# in release, at the harness's -O1 as the two above).
 repose_test(slow_tests LABEL slow LIBS repose_server SQLite::SQLite3 nlohmann_json::nlohmann_json
-            PCH_FROM concurrency_tests)
+            PCH_FROM server_test_pch)
 repose_harness_at_O1(slow_tests)
 add_dependencies(slow_tests repose)
 

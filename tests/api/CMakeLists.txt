@@ -9,8 +9,8 @@ target_sources(concurrency_tests PRIVATE
   hostile_input_test.cpp job_routes_test.cpp job_campaign_test.cpp metrics_shards_test.cpp
   predict_cache_test.cpp)
 # The coarse study's results (a copy of docs/data/study.csv as of issue 32) for
-# diagnosis_results_test.cpp. Defined for concurrency_tests and slow_tests too: the three share one
-# precompiled header, which needs the same flags.
-foreach(t service_unit_tests concurrency_tests slow_tests)
+# diagnosis_results_test.cpp. Defined for the other programs that share its precompiled header
+# (tests/CMakeLists.txt, server_test_pch) too: GCC takes a .gch only with the same defines.
+foreach(t service_unit_tests concurrency_tests slow_tests server_test_pch)
   target_compile_definitions(${t} PRIVATE REPOSE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 endforeach()
