@@ -5,7 +5,8 @@
   1. a sweep of 8 tiny jobs runs to done through Slurm, with results, series and a refit, and
      each AoR equals the same spec run by `repose serve --executor local` (bit for bit);
   2. a job scancel'ed behind the daemon's back is noticed and run again (attempts 1, done);
-  3. a job cancelled through the API leaves squeue within 5 s and ends cancelled;
+  3. a job cancelled through the API (a `coarse` one, which cannot finish first) leaves squeue
+     within 5 s and ends cancelled;
   4. a warm-start job posted after another of its branch has landed rotates on from that one's
      flow (--warm-start in its job script, warm_start_job_id in its result);
   5. the daemon is killed with SIGKILL while jobs run in Slurm and started again: no job is
@@ -229,7 +230,9 @@ def main():
                   f"{figures['scancel_noticed_s']:.1f} s, job {victim} run again and done")
 
             # 3. Cancel through the API.
-            doomed = post_job(slurm, {"preset": "tiny", "mu_s": 0.5, "mu_r": 0.3, "rpm": 20})
+            # A `coarse` job (minutes), not a tiny one (seconds): a tiny run seen RUNNING can land
+            # its result before the cancel reaches it, and a finished run is kept as done.
+            doomed = post_job(slurm, {"preset": "coarse", "mu_s": 0.5, "mu_r": 0.3, "rpm": 20})
             sid = wait_running_in_slurm(slurm, env, doomed)
             t0 = time.monotonic()
             status, _ = slurm.request("DELETE", f"/v1/jobs/{doomed}")
