@@ -4,9 +4,9 @@
 # Each folder below adds its test files to them. Tests are labelled "unit" or "concurrency" (fast,
 # also run under AddressSanitizer + UBSan; the concurrency ones under ThreadSanitizer too) or
 # "slow" (real drums and servers, Release only).
-# Under the sanitizers a test program runs as REPOSE_TEST_SHARDS processes, each a GoogleTest shard of its
-# tests (GTEST_TOTAL_SHARDS / GTEST_SHARD_INDEX), not as one process per test: an instrumented
-# program takes about 0.1 s to start, which was a third of the ASan stage's CPU (docs/build.md).
+# Under the sanitizers a test program runs as REPOSE_TEST_SHARDS processes, each a GoogleTest shard
+# of its tests (GTEST_TOTAL_SHARDS / GTEST_SHARD_INDEX), not as one process per test: an
+# instrumented program takes about 0.1 s to start, a third of the ASan stage's CPU (docs/build.md).
 # Every test still runs; each shard writes its report to gtest-reports/, where deploy/test.sh
 # counts them. Release builds keep one CTest test per GoogleTest test.
 set(REPOSE_TEST_SHARDS 4 CACHE STRING "Processes per test program in the sanitizer builds")
@@ -29,8 +29,8 @@ function(repose_test name)
   add_executable(${name})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
-  if(T_PCH_FROM AND REPOSE_PCH)
-    target_precompile_headers(${name} REUSE_FROM ${T_PCH_FROM})
+  if(T_PCH_FROM)
+    repose_precompile_reuse(${name} ${T_PCH_FROM})
   else()
     repose_precompile(${name} gtest/gtest.h nlohmann/json.hpp ${T_PCH})
   endif()

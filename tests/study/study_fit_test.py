@@ -8,6 +8,7 @@ speeds against the paper's table and docs/validation.md. Fails if the data, the 
 changes without the others.
 
 Usage: study_fit_test.py REPOSE SOURCE_DIR"""
+import csv
 import json
 import re
 import subprocess
@@ -138,18 +139,19 @@ def check_learning_curve(repose, source, failures, tmp):
     lines = page[page.index(header):].splitlines()[2:6]
     cell = re.compile(r"\**([0-9.]+)\** \(([0-9.]+)\)")
     table = {int(l.split("|")[1]): [tuple(map(float, c)) for c in cell.findall(l)] for l in lines}
-    order = ["eq. 3, 58 runs", "extended, 58 runs", "eq. 3, 74 runs", "extended, 74 runs"]
-    for label, shape in shapes:
+    def compare(what, runs, stated, computed):
+        if computed is None or any(abs(c - s) > 0.0005 for c, s in zip(computed, stated)):
+            failures.append(f"learning curve, {what}, {runs} runs: computed {computed}, "
+                            f"docs/study.md says {stated}")
+
+    # The page's columns: the four shapes in this order, then eq. 3 alone (the same from each).
+    for column, (label, shape) in enumerate(shapes):
         curve = learning_curve(repose, data / "study-quick.csv", shape)
-        column = order.index(label)
         for runs, stated in table.items():
             got = curve.get(runs)
-            cells = [(stated[column], got[0:2] if got else None),
-                     (stated[4], got[2:4] if got else None)]
-            for (mean, worst), computed in cells:
-                if computed is None or abs(computed[0] - mean) > 0.0005 or abs(computed[1] - worst) > 0.0005:
-                    failures.append(f"learning curve, bridge from {label}, {runs} runs: computed "
-                                    f"{computed}, docs/study.md says ({mean}, {worst})")
+            compare(f"bridge from {label}", runs, stated[column], got and got[0:2])
+            if column == 0:
+                compare("eq. 3 alone", runs, stated[4], got and got[2:4])
 
 
 # Table 4 of the paper (../shared/seed/paper.txt), the simulation column at mu_s 0.8, mu_r 0.35:
@@ -161,10 +163,8 @@ def check_table4_paper(source, failures):
     """docs/data/table4-paper.csv (issue 31 item 5) holds one `paper` run at each of Table 4's four
     speeds, each within 1 deg of the paper's simulation column, and docs/validation.md's table
     prints each run's angle and its difference from the paper to the digit."""
-    rows = {}
-    for line in (source / "docs" / "data" / "table4-paper.csv").read_text().splitlines()[1:]:
-        cells = line.split(",")
-        rows[round(float(cells[2]))] = (cells[1], float(cells[5]))
+    with open(source / "docs" / "data" / "table4-paper.csv", newline="") as f:
+        rows = {round(float(r["rpm"])): (r["preset"], float(r["aor_deg"])) for r in csv.DictReader(f)}
     page = (source / "docs" / "validation.md").read_text()
     for rpm, expected in TABLE4_SIMULATION.items():
         if rpm not in rows or rows[rpm][0] != "paper":
