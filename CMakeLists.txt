@@ -51,9 +51,10 @@ if(REPOSE_TSAN)
   if(REPOSE_SANITIZE)
     message(FATAL_ERROR "REPOSE_TSAN and REPOSE_SANITIZE cannot be combined")
   endif()
-  # -Wno-tsan: Boost.Asio's std::atomic_thread_fence is not modelled by TSan; that can only add
-  # false reports, and the tests run clean without them.
-  add_compile_options(-O1 -fsanitize=thread -fno-omit-frame-pointer -Wno-tsan)
+  # -Wno-tsan (GCC's warning): Boost.Asio's std::atomic_thread_fence is not modelled by TSan;
+  # that can only add false reports, and the tests run clean without them.
+  add_compile_options(-O1 -fsanitize=thread -fno-omit-frame-pointer
+                      $<$<CXX_COMPILER_ID:GNU>:-Wno-tsan>)
   add_link_options(-fsanitize=thread)
 endif()
 

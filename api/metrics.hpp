@@ -35,10 +35,23 @@ class Metrics {
                      const service::ExecutorStatus* executor = nullptr) const;
 
  private:
+  // Orders the (method, route, status) keys, and finds a stored key from string views without
+  // building strings: tuples of strings and of views do not compare with each other.
+  struct RequestKeyLess {
+    using is_transparent = void;
+    template <class A, class B>
+    bool operator()(const A& a, const B& b) const {
+      return view(a) < view(b);
+    }
+    template <class K>
+    static std::tuple<std::string_view, std::string_view, int> view(const K& k) {
+      return {std::get<0>(k), std::get<1>(k), std::get<2>(k)};
+    }
+  };
   // One thread's counts (threads share a shard only past kShards threads).
   struct alignas(64) Shard {
     mutable std::mutex mutex;
-    std::map<std::tuple<std::string, std::string, int>, std::uint64_t, std::less<>> requests;
+    std::map<std::tuple<std::string, std::string, int>, std::uint64_t, RequestKeyLess> requests;
     std::array<std::uint64_t, kLatencyBucketsS.size()> buckets{};
     std::uint64_t latency_count = 0;
     double latency_sum_s = 0.0;

@@ -4,7 +4,7 @@
 # prints one line per target: how long it ran, executions, exec/s, coverage (cov: of libFuzzer's
 # last line), and "clean" or the crash file. Inputs saved under tests/fuzz/crashes/ are replayed
 # first. Exits non-zero on any crash.
-# Tools: deploy/setup.sh --fuzz (Debian's clang with libFuzzer); builds the `fuzz` preset in
+# Tools: deploy/setup.sh (Debian's clang with libFuzzer); builds the `fuzz` preset in
 # build/fuzz (only the fuzz targets and the libraries they link).
 # Usage: bench/fuzz.sh [SECONDS_PER_TARGET]   (default 60)
 #   env: TARGETS="http_request spec_json ..." (default all), JOBS=2 (build parallelism),
@@ -15,7 +15,7 @@ seconds="${1:-60}"
 [[ $seconds =~ ^[0-9]+$ && $seconds -gt 0 ]] || { echo "usage: bench/fuzz.sh [SECONDS_PER_TARGET]" >&2; exit 2; }
 read -r -a targets <<<"${TARGETS:-http_request spec_json sweep_body results_csv measurements_csv}"
 
-./deploy/setup.sh --fuzz
+./deploy/setup.sh
 cmake --preset fuzz >/dev/null
 build_targets=()
 for t in "${targets[@]}"; do build_targets+=("fuzz_$t"); done

@@ -2,8 +2,6 @@
 # Installs, only when missing, the Debian packages Repose needs to build, test and run.
 # Idempotent: a machine that has them all is left untouched and apt-get is never called.
 # Usage: deploy/setup.sh [--bench]   (--bench adds the tools bench/ scripts use: wrk, nginx-light)
-#        deploy/setup.sh --fuzz      (--fuzz adds clang with libFuzzer and its OpenMP runtime, for
-#                                     the fuzz preset and bench/fuzz.sh)
 set -euo pipefail
 
 # ninja-build: the generator of every CMake preset; ccache: the compiler cache (cmake/compiler_cache.cmake).
@@ -13,6 +11,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   curl
 )
+# clang with its sanitizer runtimes and its OpenMP runtime: the asan and tsan presets compile with
+# it (it compiles them in about half of GCC's time, docs/build.md), and the fuzz preset needs it
+# for libFuzzer. Release builds stay on GCC.
+packages+=(clang libclang-rt-14-dev libomp-dev)
 # Node.js and npm run the OpenAPI contract test (tests/openapi) and the dashboard's browser test
 # (tests/web); any node and npm on PATH will do. The browser test drives Debian's chromium
 # (/usr/bin/chromium) with playwright-core, which CTest installs by `npm ci` into the build folder.
@@ -22,9 +24,6 @@ fi
 packages+=(chromium)
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(wrk nginx-light linux-perf valgrind hyperfine)
-fi
-if [[ "${1:-}" == "--fuzz" ]]; then
-  packages+=(clang libclang-rt-14-dev libomp-dev)
 fi
 
 missing=()

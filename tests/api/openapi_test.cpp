@@ -253,7 +253,8 @@ TEST_F(OpenApiDocument, QueryParametersAreRefusedJustOutsideTheirDocumentedSchem
                               ? text_of(s["exclusiveMinimum"].get<double>() + 1.0)
                               : std::string("plant");
       }
-      auto target = [&](const std::string& name, const json& value) {
+      // A structured binding cannot be captured before C++20's P1091 (clang 16).
+      auto target = [&, &path = path](const std::string& name, const json& value) {
         std::string t = path + "?";
         auto q = base;
         q[name] = text_of(value);
