@@ -3,9 +3,6 @@
 // contacts (batched per kind of wall), gravity and the closing half-kick.
 #include <algorithm>
 #include <utility>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "engine/block_schedule.hpp"
 #include "engine/contact/batch.hpp"
@@ -21,10 +18,8 @@ namespace {
 // may alias anything reached through memory).
 struct PairPassArrays {
   const Vec3* x;
-  const Vec3* v;
-  const Vec3* w;
   const double* r;
-  const double* m;
+  const PairMember* member;  // v, w, r and m of each particle, for the batches' gather
   Vec3* f;
   Vec3* t;
   ContactHistory* hist;
@@ -45,37 +40,6 @@ inline PairShare& share_at(PairShare* share, std::uint32_t offset) {
   return *reinterpret_cast<PairShare*>(reinterpret_cast<char*>(share) + offset);
 }
 
-// Batch rows from the particles' and springs' records, two neighbouring doubles (x and y of a
-// Vec3, z of one and x of the next) per 16-byte load: the same values, in fewer instructions
-// than one load and store per double.
-inline void copy2(const double* src, double* lo, double* hi, int c) {
-#if defined(__SSE2__)
-  __m128d q = _mm_loadu_pd(src);
-  asm("" : "+x"(q));  // one load: else GCC splits it back into two
-  _mm_storel_pd(lo + c, q), _mm_storeh_pd(hi + c, q);
-#else
-  lo[c] = src[0], hi[c] = src[1];
-#endif
-}
-inline void sub2(const double* a, const double* b, double* lo, double* hi, int c) {
-#if defined(__SSE2__)
-  const __m128d q = _mm_sub_pd(_mm_loadu_pd(a), _mm_loadu_pd(b));
-  _mm_storel_pd(lo + c, q), _mm_storeh_pd(hi + c, q);
-#else
-  lo[c] = a[0] - b[0], hi[c] = a[1] - b[1];
-#endif
-}
-static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(ContactHistory) == 2 * sizeof(Vec3),
-              "a spring record is six doubles in a row");
-// And back: two batch columns at row c into two neighbouring doubles of a record.
-inline void put2(const double* lo, const double* hi, int c, double* dst) {
-#if defined(__SSE2__)
-  _mm_storeu_pd(dst, _mm_loadh_pd(_mm_load_sd(lo + c), hi + c));
-#else
-  dst[0] = lo[c], dst[1] = hi[c];
-#endif
-}
-
 // Resolves the batch's first `size` contacts (rows with their slot and offset d filled in by
 // pair_block) and adds their shares: the first member's into f, t in slot order (only this
 // block owns those particles), and so is the second member's when it lies in the block [.., i1);
@@ -83,35 +47,13 @@ inline void put2(const double* lo, const double* hi, int c, double* dst) {
 // pointers and temporaries pushed the loop's own into stack slots reloaded at every slot.
 [[gnu::noinline]] void flush_batch(const PairPassArrays& a, ContactBatch& batch, int size,
                                    std::size_t i1) {
-  const Vec3* const v = a.v;
-  const Vec3* const w = a.w;
-  const double* const r = a.r;
-  const double* const m = a.m;
   Vec3* const f = a.f;
   Vec3* const t = a.t;
-  ContactHistory* const hist = a.hist;
   PairShare* const share = a.share;
   const std::uint32_t* const partner = a.partner;
   const std::uint32_t* const share_offset = a.share_offset;
   const std::uint32_t* const first = a.first;
-  for (int c = 0; c < size; ++c) {
-    const std::uint32_t k = batch.slot[c];
-    const std::uint32_t i = first[k], j = partner[k];
-    batch.rp[c] = r[i], batch.ri[c] = r[j];
-    batch.mp[c] = m[i], batch.mi[c] = m[j];
-    sub2(&v[i].x, &v[j].x, batch.vx, batch.vy, c);
-    batch.vz[c] = v[i].z - v[j].z;
-    copy2(&w[i].x, batch.wpx, batch.wpy, c);
-    batch.wpz[c] = w[i].z;
-    copy2(&w[j].x, batch.wix, batch.wiy, c);
-    batch.wiz[c] = w[j].z;
-    const double* const h = &hist[k].xi.x;  // xi then xi_r: six doubles in a row
-    copy2(h, batch.sx, batch.sy, c);
-    copy2(h + 2, batch.sz, batch.rx, c);
-    copy2(h + 4, batch.ry, batch.rz, c);
-  }
-  batch.size = size;
-  resolve_batch(a.params, a.dt, batch);
+  resolve_slots(a.params, a.dt, PairSources{a.member, first, partner, a.hist}, size, batch);
   for (int c = 0; c < size; ++c) {
     const std::uint32_t k = batch.slot[c];
     const std::uint32_t i = first[k], j = partner[k];
@@ -127,10 +69,6 @@ inline void put2(const double* lo, const double* hi, int c, double* dst) {
       s.force = -fc;
       s.torque = tc;
     }
-    double* const h = &hist[k].xi.x;
-    put2(batch.sx, batch.sy, c, h);
-    put2(batch.sz, batch.rx, c, h + 2);
-    put2(batch.ry, batch.rz, c, h + 4);
   }
 }
 
@@ -244,8 +182,8 @@ void DemSystem::compute_forces(double kick_h) {
 void DemSystem::pair_pass_block(std::size_t blk) {
   const std::size_t n = p_.size();
   PairPassArrays a;
-  a.x = p_.x.data(), a.v = p_.v.data(), a.w = p_.w.data();
-  a.r = p_.r.data(), a.m = p_.m.data();
+  a.x = p_.x.data(), a.r = p_.r.data();
+  a.member = members_.data();
   a.f = p_.f.data(), a.t = p_.t.data();
   a.hist = list_.history().data();
   a.share = second_share_.data();

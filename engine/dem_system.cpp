@@ -140,6 +140,7 @@ void DemSystem::rebuild() {
   if (sort_every_ > 0 && rebuilds_ % sort_every_ == 0) sort_spatially();
   list_.build(p_.x, p_.r, grid_box(), skin_, threads_, kPairPassBlock);
   x_at_build_ = p_.x;
+  pack_members();
   // A slot with a carried spring was touching at the last evaluation (a touching contact with
   // zero springs has nothing to clear). Second-member shares are zero except behind a contact,
   // so the gather reads them without a flag; the spare entry past them takes the writes of
@@ -163,6 +164,12 @@ void DemSystem::rebuild() {
   find_share_sources();
   find_wall_candidates();
   ++rebuilds_;
+}
+
+void DemSystem::pack_members() {
+  const std::size_t n = p_.size();
+  members_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) members_[i] = PairMember{p_.v[i], p_.w[i], p_.r[i], p_.m[i]};
 }
 
 void DemSystem::find_share_sources() {
@@ -213,6 +220,7 @@ void DemSystem::step() {
   const double* inv_m = p_.inv_m.data();
   const double* inv_i = p_.inv_i.data();
   const Vec3* x0 = x_at_build_.data();
+  PairMember* member = members_.data();
   // A pair outside the list was at least r_i + r_j + skin apart at the build, so it can touch
   // only once |dx_i| + |dx_j| > skin: the two largest displacements since the build decide.
   TopTwo top;
@@ -221,6 +229,7 @@ void DemSystem::step() {
   for (std::size_t i = 0; i < n; ++i) {
     v[i] += (h * inv_m[i]) * f[i];
     w[i] += (h * inv_i[i]) * t[i];
+    member[i].v = v[i], member[i].w = w[i];
     x[i] += dt_ * v[i];
     top.add(norm2(x[i] - x0[i]));
   }

@@ -83,6 +83,7 @@ class DemSystem {
  private:
   Vec3 pair_offset(Vec3 xi, Vec3 xj) const;  // xi - xj, minimum image when periodic
   void rebuild();
+  void pack_members();  // members_ from p_, whole
   void sort_spatially();
   // Forces and torques of the current state; then, if kick_h > 0, v and w advanced by kick_h [s]
   // under them (the closing half-kick, fused into the last sweep over the particles).
@@ -126,6 +127,10 @@ class DemSystem {
   std::int64_t rebuilds_ = 0;
 
   Particles p_;
+  // Per particle, v, w, r and m in one record for the pair batches (PairMember): packed whole at
+  // every rebuild (which may renumber the particles), and v, w at every step's first half-kick,
+  // so the force pass reads them as of that kick.
+  std::vector<PairMember> members_;
   NeighborList list_;
   std::vector<Vec3> x_at_build_;
   std::vector<std::uint8_t> touching_;               // per slot: in contact at the last evaluation

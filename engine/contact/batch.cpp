@@ -9,6 +9,13 @@ void resolve_batch_portable(const ContactParams& p, double dt, ContactBatch& b) 
   resolve_batch_lanes(p, dt, b);
 }
 
+void resolve_slots_portable(const ContactParams& p, double dt, const PairSources& src, int size,
+                            ContactBatch& b) {
+  gather_slots_lanes(src, size, b);
+  resolve_batch_lanes(p, dt, b);
+  store_springs_lanes(b, src.springs);
+}
+
 void resolve_wall_batch_portable(const ContactParams& p, double dt, double omega, WallBatch& b) {
   resolve_wall_batch_lanes(p, dt, omega, b);
 }
@@ -30,6 +37,17 @@ void resolve_batch(const ContactParams& p, double dt, ContactBatch& b) {
   }
 #endif
   resolve_batch_portable(p, dt, b);
+}
+
+void resolve_slots(const ContactParams& p, double dt, const PairSources& src, int size,
+                   ContactBatch& b) {
+#ifdef REPOSE_AVX512_KERNEL
+  if (avx512_kernel_available()) {
+    resolve_slots_avx512(p, dt, src, size, b);
+    return;
+  }
+#endif
+  resolve_slots_portable(p, dt, src, size, b);
 }
 
 void resolve_wall_batch(const ContactParams& p, double dt, double omega, WallBatch& b) {

@@ -38,6 +38,32 @@ struct ContactBatch {
 // overwritten.
 void resolve_batch(const ContactParams& p, double dt, ContactBatch& b);
 
+// What a particle-particle contact reads of each member, one 64-byte record per particle, so that
+// a batch loads a member as one cache line: velocity [m/s], angular velocity [rad/s], radius [m],
+// mass [kg]. DemSystem keeps one per particle beside its Particles.
+struct alignas(64) PairMember {
+  Vec3 v;
+  Vec3 w;
+  double r;
+  double m;
+};
+static_assert(sizeof(PairMember) == 64, "a member's record is one cache line");
+
+// Where a batch of neighbour-list slots finds its inputs: each particle's record, and per slot
+// its first and second member and its springs (read, and written back advanced).
+struct PairSources {
+  const PairMember* member;
+  const std::uint32_t* first;
+  const std::uint32_t* partner;
+  ContactHistory* springs;
+};
+
+// Resolves the slots b.slot[0, size) with the offsets b.dx, b.dy, b.dz that the caller filled
+// (x_first - x_second [m]): fills b's other inputs from src, resolves them as resolve_batch does
+// (the same bits), and stores the advanced springs back at their slots. b.size becomes size.
+void resolve_slots(const ContactParams& p, double dt, const PairSources& src, int size,
+                   ContactBatch& b);
+
 // Contacts of particles P with a kinematic wall I rotating about +y at omega (the cylinder or an
 // end plate), whose normal and overlap the caller found with geometry.hpp.
 struct WallBatch {

@@ -62,6 +62,33 @@ void repeat_last_lane(double* const (&inputs)[N], int size) {
   }
 }
 
+// resolve_slots' gather, one member and spring at a time: rows [0, size) of b from src, and
+// b.size = size.
+inline void gather_slots_lanes(const PairSources& src, int size, ContactBatch& b) {
+  for (int c = 0; c < size; ++c) {
+    const std::uint32_t k = b.slot[c];
+    const PairMember& p = src.member[src.first[k]];
+    const PairMember& i = src.member[src.partner[k]];
+    const ContactHistory& h = src.springs[k];
+    b.rp[c] = p.r, b.ri[c] = i.r, b.mp[c] = p.m, b.mi[c] = i.m;
+    b.vx[c] = p.v.x - i.v.x, b.vy[c] = p.v.y - i.v.y, b.vz[c] = p.v.z - i.v.z;
+    b.wpx[c] = p.w.x, b.wpy[c] = p.w.y, b.wpz[c] = p.w.z;
+    b.wix[c] = i.w.x, b.wiy[c] = i.w.y, b.wiz[c] = i.w.z;
+    b.sx[c] = h.xi.x, b.sy[c] = h.xi.y, b.sz[c] = h.xi.z;
+    b.rx[c] = h.xi_r.x, b.ry[c] = h.xi_r.y, b.rz[c] = h.xi_r.z;
+  }
+  b.size = size;
+}
+
+// And back: the springs of rows [0, b.size) to their slots.
+inline void store_springs_lanes(const ContactBatch& b, ContactHistory* springs) {
+  for (int c = 0; c < b.size; ++c) {
+    ContactHistory& h = springs[b.slot[c]];
+    h.xi = Vec3{b.sx[c], b.sy[c], b.sz[c]};
+    h.xi_r = Vec3{b.rx[c], b.ry[c], b.rz[c]};
+  }
+}
+
 [[gnu::flatten]] inline void resolve_wall_batch_lanes(const ContactParams& params, double dt,
                                                       double omega, WallBatch& b) {
   const ContactParams p = params;  // a local copy: the batch's stores cannot alias it

@@ -4,7 +4,7 @@
 # crash CPUs without AVX-512. Usage: avx512_exports_check.sh path/to/librepose_engine.a
 set -euo pipefail
 symbols=$(nm -g --defined-only -A -C "$1" | grep 'batch_avx512\.cpp\.o' || true)
-loops='resolve_(wall_)?batch_avx512'
+loops='resolve_(wall_batch|batch|slots)_avx512'
 grep -Eq "$loops" <<<"$symbols" || { echo "no AVX-512 loop in $1"; exit 1; }
 extra=$(grep -Ev "$loops" <<<"$symbols" || true)
 if [[ -n "$extra" ]]; then
@@ -12,4 +12,4 @@ if [[ -n "$extra" ]]; then
   echo "$extra"
   exit 1
 fi
-echo "ok: the AVX-512 object exports only resolve_batch_avx512 and resolve_wall_batch_avx512"
+echo "ok: the AVX-512 object exports only resolve_batch_avx512, resolve_slots_avx512 and resolve_wall_batch_avx512"

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <vector>
 
 #include "engine/contact/batch_kernels.hpp"
 #include "engine/contact/geometry.hpp"
@@ -139,6 +140,93 @@ TEST(ContactBatch, Avx512LoopAgreesBitForBitWithThePortableOne) {
     resolve_batch_portable(p, 2.4e-5, a);
     resolve_batch_avx512(p, 2.4e-5, b);
     EXPECT_EQ(std::memcmp(&a, &b, sizeof(ContactBatch)), 0) << "size " << size;
+  }
+#else
+  GTEST_SKIP() << "this build has no AVX-512 loop (not x86-64, not optimised, or sanitized)";
+#endif
+}
+
+// The inputs of resolve_slots: the members and springs behind a random batch's rows, laid out
+// as a neighbour list holds them (slot c + 3 of `slots`; particle 2c is the first member, 2c + 1
+// the second; the velocity difference is carried by the first member).
+struct SlotFixture {
+  std::vector<PairMember> members;
+  std::vector<std::uint32_t> first, partner;
+  std::vector<ContactHistory> springs;
+  ContactBatch rows;  // slot and offset filled, the rest as the pair pass leaves it: stale
+  PairSources sources() { return {members.data(), first.data(), partner.data(), springs.data()}; }
+};
+
+SlotFixture slot_fixture(const ContactBatch& in, int slots) {
+  SlotFixture s;
+  const int n = in.size;
+  s.members.resize(2 * static_cast<std::size_t>(n));
+  s.first.assign(static_cast<std::size_t>(slots), 0);
+  s.partner.assign(static_cast<std::size_t>(slots), 1);
+  s.springs.assign(static_cast<std::size_t>(slots), ContactHistory{{1.0, 2.0, 3.0}, {4.0, 5.0, 6.0}});
+  std::memset(static_cast<void*>(&s.rows), 0x5a, sizeof s.rows);  // stale rows: resolve_slots must overwrite them
+  for (int c = 0; c < n; ++c) {
+    const std::size_t k = static_cast<std::size_t>(c) + 3;
+    const Vec3 wi{in.wix[c], in.wiy[c], in.wiz[c]};
+    s.members[2 * c] = {Vec3{in.vx[c], in.vy[c], in.vz[c]}, Vec3{in.wpx[c], in.wpy[c], in.wpz[c]},
+                        in.rp[c], in.mp[c]};
+    s.members[2 * c + 1] = {Vec3{}, wi, in.ri[c], in.mi[c]};
+    s.first[k] = static_cast<std::uint32_t>(2 * c);
+    s.partner[k] = static_cast<std::uint32_t>(2 * c + 1);
+    s.springs[k] = {{in.sx[c], in.sy[c], in.sz[c]}, {in.rx[c], in.ry[c], in.rz[c]}};
+    s.rows.slot[c] = static_cast<std::uint32_t>(k);
+    s.rows.dx[c] = in.dx[c], s.rows.dy[c] = in.dy[c], s.rows.dz[c] = in.dz[c];
+  }
+  return s;
+}
+
+// The outputs of rows [0, size): force, both torques (15 doubles per row, row by row).
+std::vector<double> outputs(const ContactBatch& b) {
+  std::vector<double> o;
+  for (int c = 0; c < b.size; ++c)
+    o.insert(o.end(), {b.fx[c], b.fy[c], b.fz[c], b.tpx[c], b.tpy[c], b.tpz[c], b.tix[c],
+                       b.tiy[c], b.tiz[c]});
+  return o;
+}
+
+// resolve_slots reads each row's members and springs where the list keeps them, gives the bits
+// resolve_batch gives for the same inputs, and writes the advanced springs back to those slots
+// and nowhere else; every size, so partial groups of eight lanes too.
+TEST(ContactBatch, ResolvingSlotsGathersTheirInputsAndStoresTheirSprings) {
+  const ContactParams p = paper_like_params();
+  for (int size : {1, 3, 8, 13, 61, ContactBatch::kCapacity}) {
+    ContactBatch want = random_batch(size, 23 + static_cast<unsigned>(size));
+    SlotFixture s = slot_fixture(want, size + 5);
+    resolve_batch(p, 2.4e-5, want);
+    resolve_slots(p, 2.4e-5, s.sources(), size, s.rows);
+    ASSERT_EQ(s.rows.size, size);
+    EXPECT_EQ(outputs(s.rows), outputs(want)) << "size " << size;
+    for (int k = 0; k < size + 5; ++k) {
+      const ContactHistory& h = s.springs[static_cast<std::size_t>(k)];
+      const int c = k - 3;
+      const ContactHistory expected =
+          c >= 0 && c < size ? ContactHistory{{want.sx[c], want.sy[c], want.sz[c]},
+                                              {want.rx[c], want.ry[c], want.rz[c]}}
+                             : ContactHistory{{1.0, 2.0, 3.0}, {4.0, 5.0, 6.0}};
+      EXPECT_EQ(std::memcmp(&h, &expected, sizeof h), 0) << "slot " << k << " of size " << size;
+    }
+  }
+}
+
+TEST(ContactBatch, Avx512SlotsAgreeBitForBitWithThePortableOnes) {
+#ifdef REPOSE_AVX512_KERNEL
+  if (!avx512_kernel_available()) GTEST_SKIP() << "this CPU has no x86-64-v4";
+  const ContactParams p = paper_like_params();
+  for (int size : {ContactBatch::kCapacity, 61, 9, 3}) {
+    const ContactBatch in = random_batch(size, 31 + static_cast<unsigned>(size));
+    SlotFixture a = slot_fixture(in, size + 5), b = slot_fixture(in, size + 5);
+    resolve_slots_portable(p, 2.4e-5, a.sources(), size, a.rows);
+    resolve_slots_avx512(p, 2.4e-5, b.sources(), size, b.rows);
+    EXPECT_EQ(outputs(a.rows), outputs(b.rows)) << "size " << size;
+    EXPECT_EQ(std::memcmp(a.springs.data(), b.springs.data(),
+                          a.springs.size() * sizeof(ContactHistory)),
+              0)
+        << "size " << size;
   }
 #else
   GTEST_SKIP() << "this build has no AVX-512 loop (not x86-64, not optimised, or sanitized)";
