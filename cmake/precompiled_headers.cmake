@@ -2,7 +2,17 @@
 # cost seconds each to parse (nlohmann/json, GoogleTest, Eigen, CLI11): each target parses them
 # once instead of once per file or unity batch. REPOSE_PCH=OFF with CMAKE_UNITY_BUILD=OFF builds
 # every file on its own, which checks that each file includes what it uses.
-option(REPOSE_PCH "Precompile the heavy third-party headers of each target" ON)
+# Off by default under clang (the asan and tsan presets): there they save nothing (the ASan
+# unit_tests target took 106 s with them and 108 s without, cold at -j2), and they cost the
+# compiler cache its hits: clang's precompile and its users carry the header's absolute path
+# behind -Xclang, which ccache does not rewrite relative to CCACHE_BASEDIR, and each .pch holds a
+# timestamp, so even a rebuild in the same folder missed 17 of 22 compiles (docs/build.md).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(repose_pch_default OFF)
+else()
+  set(repose_pch_default ON)
+endif()
+option(REPOSE_PCH "Precompile the heavy third-party headers of each target" ${repose_pch_default})
 
 # repose_precompile(TARGET HEADER...): precompile these <headers> for TARGET's own files.
 function(repose_precompile target)
