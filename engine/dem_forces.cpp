@@ -120,9 +120,10 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
     // not branch.
     batch.slot[size] = static_cast<std::uint32_t>(k);
     batch.dx[size] = d.x, batch.dy[size] = d.y, batch.dz[size] = d.z;
-    // The flush reads a touching slot's springs and writes its share, which lies far from the
-    // slots around it (transposed order): start both now, for every slot.
-    __builtin_prefetch(&hist[k]), __builtin_prefetch(&share_at(share, share_offset[k]), 1);
+    // The flush reads a touching slot's springs: start the load now, for every slot. (Not its
+    // share, which the flush writes only when the pair reaches another block: without that
+    // prefetch's load per slot, +1 % on one and on two threads.)
+    __builtin_prefetch(&hist[k]);
     size += in;
     if (size == ContactBatch::kCapacity) [[unlikely]] {
       flush_batch(a, batch, static_cast<int>(size), i1);

@@ -12,14 +12,13 @@ namespace {
 
 // Transposes the 8 x 8 doubles of rows a[0..7] in place: a[c] becomes column c.
 inline void transpose8(__m512d (&a)[8]) {
-  // Each step a two-source permute (GCC 12's unpacklo/hi intrinsics warn of an undefined
-  // operand): pairs of rows interleaved, then pairs of pairs, then halves.
+  // Pairs of rows interleaved within 128-bit lanes (vshufpd: GCC 12's unpacklo/hi intrinsics
+  // warn of an undefined operand, and a two-source permute there was 2 % slower), then pairs of
+  // pairs and then halves by two-source permutes (vshuff64x2 there: 2 % slower, and it warns).
   __m512d t[8], u[8];
-  const __m512i even = _mm512_setr_epi64(0, 8, 2, 10, 4, 12, 6, 14);
-  const __m512i odd = _mm512_setr_epi64(1, 9, 3, 11, 5, 13, 7, 15);
   for (int q = 0; q < 4; ++q) {
-    t[2 * q] = _mm512_permutex2var_pd(a[2 * q], even, a[2 * q + 1]);
-    t[2 * q + 1] = _mm512_permutex2var_pd(a[2 * q], odd, a[2 * q + 1]);
+    t[2 * q] = _mm512_shuffle_pd(a[2 * q], a[2 * q + 1], 0x00);
+    t[2 * q + 1] = _mm512_shuffle_pd(a[2 * q], a[2 * q + 1], 0xff);
   }
   const __m512i lo = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
   const __m512i hi = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
