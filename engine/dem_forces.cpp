@@ -41,7 +41,8 @@ inline PairShare& share_at(PairShare* share, std::uint32_t offset) {
 }
 
 // Resolves the batch's first `size` contacts (rows with their slot and offset d filled in by
-// pair_block) and adds their shares: the first member's into f, t in slot order (only this
+// pair_block; resolve_slots reads their members' records and springs and writes the springs
+// back) and adds their shares: the first member's into f, t in slot order (only this
 // block owns those particles), and so is the second member's when it lies in the block [.., i1);
 // else it goes to the slot's transposed entry. Out of line: inlined into the slot loop, its
 // pointers and temporaries pushed the loop's own into stack slots reloaded at every slot.
