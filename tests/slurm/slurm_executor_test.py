@@ -210,10 +210,13 @@ def main():
             victim = post_job(slurm, {"preset": "coarse", "mu_s": 0.45, "mu_r": 0.1, "rpm": 20})
             sid = wait_running_in_slurm(slurm, env, victim)
             # Slurm shows RUNNING from the allocation on; a cancel while slurmd is still
-            # launching the batch step can miss the run. Cancel once the run has reported
-            # progress, so the cancel meets the run itself.
-            wait_for("the victim to report progress",
-                     lambda: slurm.get(f"/v1/jobs/{victim}")["phase"] is not None, 120)
+            # launching the batch step misses the run, which then ends done (seen in CI: a
+            # scancel 31 ms after the launch). Cancel once the run itself has reported: the
+            # daemon sets phase "fill" when it submits, and only the run's own progress.json
+            # says "settle" or "rotate".
+            wait_for("the victim's run to report progress",
+                     lambda: slurm.get(f"/v1/jobs/{victim}")["phase"] in ("settle", "rotate"),
+                     120)
             subprocess.run(["scancel", sid], env=env, check=True)
             t0 = time.monotonic()
             # Noticed at the next squeue poll (0.3-0.5 s on an idle machine); the bound is wide
