@@ -180,7 +180,7 @@ SlotFixture slot_fixture(const ContactBatch& in, int slots) {
   return s;
 }
 
-// The outputs of rows [0, size): force, both torques (15 doubles per row, row by row).
+// The outputs of rows [0, size): force, both torques (9 doubles per row, row by row).
 std::vector<double> outputs(const ContactBatch& b) {
   std::vector<double> o;
   for (int c = 0; c < b.size; ++c)

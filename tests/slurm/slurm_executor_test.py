@@ -202,8 +202,8 @@ def main():
                   f"{model['version']}")
 
             # 2. scancel behind the daemon's back: noticed, submitted again and running again;
-            # 3. then cancelled through the API. A `coarse` job (minutes of wall time), not a
-            # tiny one (seconds): a tiny victim could finish before a cancel reached it (seen on
+            # 3. then cancelled through the API. A `coarse` job (20 s of wall time or more), not
+            # a tiny one (seconds): a tiny victim could finish before a cancel reached it (seen on
             # a loaded machine, where it then ended done with its result, which is right), and
             # a finished run is kept as done. That its second run completes is the other drills'
             # part (the sweep, the restart): here it is cancelled once it runs.
