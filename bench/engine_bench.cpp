@@ -1,7 +1,11 @@
-// Google Benchmark of the DEM inner loop: one contact through the three sub-models, and whole
-// steps of a settled tiny drum. Reports particle-steps per second as a counter.
+// Google Benchmark of the DEM inner loop: one contact through the three sub-models, a full
+// batch of pair contacts through the SIMD loop (the pair pass's contact maths, on its own), and
+// whole steps of a settled tiny drum. Reports contacts or particle-steps per second as counters.
 #include <benchmark/benchmark.h>
 
+#include <random>
+
+#include "engine/contact/batch.hpp"
 #include "engine/contact/laws.hpp"
 #include "engine/drum/fill.hpp"
 #include "engine/drum/settle.hpp"
@@ -36,6 +40,41 @@ void BM_MindlinAndRolling(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MindlinAndRolling);
+
+// A full batch of touching pairs of the paper's sizes (radii 1.2-3.4 mm, overlaps up to 3 % of
+// the contact distance), random velocities, spins and springs; resolved again and again, so the
+// springs settle into the mix of sticking and sliding the laws give them.
+void BM_ContactBatch(benchmark::State& state) {
+  ContactParams p;
+  p.e_star = 1.12e6;
+  p.g_star = 2.0e5;
+  p.gamma_n = damping_ratio_from_restitution(0.5);
+  p.gamma_t = p.gamma_n;
+  p.mu_s = 0.5;
+  p.mu_r = 0.2;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> sym(-1.0, 1.0), radius(1.2e-3, 3.4e-3);
+  ContactBatch b;
+  b.size = ContactBatch::kCapacity;
+  for (int c = 0; c < b.size; ++c) {
+    b.rp[c] = radius(rng), b.ri[c] = radius(rng);
+    b.mp[c] = 2500.0 * b.rp[c] * b.rp[c] * b.rp[c], b.mi[c] = 2500.0 * b.ri[c] * b.ri[c] * b.ri[c];
+    const Vec3 dir{sym(rng), sym(rng), sym(rng)};
+    const Vec3 d = ((b.rp[c] + b.ri[c]) * (0.97 + 0.03 * std::fabs(sym(rng))) / norm(dir)) * dir;
+    b.dx[c] = d.x, b.dy[c] = d.y, b.dz[c] = d.z;
+    b.vx[c] = 0.1 * sym(rng), b.vy[c] = 0.1 * sym(rng), b.vz[c] = 0.1 * sym(rng);
+    b.wpx[c] = 30 * sym(rng), b.wpy[c] = 30 * sym(rng), b.wpz[c] = 30 * sym(rng);
+    b.wix[c] = 30 * sym(rng), b.wiy[c] = 30 * sym(rng), b.wiz[c] = 30 * sym(rng);
+    b.sx[c] = b.sy[c] = b.sz[c] = b.rx[c] = b.ry[c] = b.rz[c] = 0.0;
+  }
+  for (auto _ : state) {
+    resolve_batch(p, 2.4456e-5, b);
+    benchmark::DoNotOptimize(b.fx[0]);
+  }
+  state.counters["contacts_per_s"] =
+      benchmark::Counter(static_cast<double>(b.size) * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ContactBatch);
 
 void BM_TinyDrumStep(benchmark::State& state) {
   static const SettledBed bed = [] {

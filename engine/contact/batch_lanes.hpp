@@ -45,15 +45,16 @@ void repeat_last_lane(double* const (&inputs)[N], int size) {
   for (int c = 0; c < size; ++c) {
     const Vec3 wp{b.wpx[c], b.wpy[c], b.wpz[c]};
     const Vec3 wi{b.wix[c], b.wiy[c], b.wiz[c]};
-    Vec3 arm_p, arm_i;
+    PairLevers levers;
     const ContactInput in =
         pair_contact(Vec3{b.dx[c], b.dy[c], b.dz[c]}, b.rp[c], b.ri[c], b.mp[c], b.mi[c],
-                     Vec3{b.vx[c], b.vy[c], b.vz[c]}, wp, wi, arm_p, arm_i);
+                     Vec3{b.vx[c], b.vy[c], b.vz[c]}, wp, wi, levers);
     Vec3 xi{b.sx[c], b.sy[c], b.sz[c]};
     Vec3 xi_r{b.rx[c], b.ry[c], b.rz[c]};
     const ContactOutput o = resolve_contact(p, in, dt, xi, xi_r);
-    const Vec3 tp = torque_on_first(arm_p, o);
-    const Vec3 ti = torque_on_second(arm_i, o);
+    const Vec3 arm_cross = cross(in.n, o.tangential);
+    const Vec3 tp = torque_on_first(levers, arm_cross, o);
+    const Vec3 ti = torque_on_second(levers, arm_cross, o);
     b.sx[c] = xi.x, b.sy[c] = xi.y, b.sz[c] = xi.z;
     b.rx[c] = xi_r.x, b.ry[c] = xi_r.y, b.rz[c] = xi_r.z;
     b.fx[c] = o.force.x, b.fy[c] = o.force.y, b.fz[c] = o.force.z;

@@ -41,13 +41,19 @@ inline PairGeometry pair_geometry(Vec3 d, double rp, double ri) {
   return {(1.0 / dist) * d, rs - dist, rp * ri / rs};
 }
 
+// The lever arms of a pair contact: from x_P to the contact point (mid-overlap) -p n, from x_I
+// +i n [m]. Scalars, so that torques take one cross product with n for both members.
+struct PairLevers {
+  double p;  // r_P - delta / 2
+  double i;  // r_I - delta / 2
+};
+
 // The ContactInput of a touching pair with masses mp, mi [kg], relative velocity dv = v_P - v_I
-// [m/s] and spins wp, wi [rad/s]; arm_p and arm_i are set to the lever arms from x_P and from x_I
-// to the contact point (mid-overlap) [m].
+// [m/s] and spins wp, wi [rad/s]; levers is set to the pair's lever arms.
 // (pair_geometry's three quotients, 1 / |d|, 1 / (r_P + r_I) and 1 / (m_P + m_I), come from one
-// division: the loops over contacts are bound by the divider.)
+// division: each operation counts in the loops over contacts.)
 inline ContactInput pair_contact(Vec3 d, double rp, double ri, double mp, double mi, Vec3 dv,
-                                 Vec3 wp, Vec3 wi, Vec3& arm_p, Vec3& arm_i) {
+                                 Vec3 wp, Vec3 wi, PairLevers& levers) {
   const double rs = rp + ri, ms = mp + mi;
   const double dist = std::sqrt(norm2(d));
   const double inv = 1.0 / (dist * rs * ms);
@@ -56,19 +62,21 @@ inline ContactInput pair_contact(Vec3 d, double rp, double ri, double mp, double
   in.delta = rs - dist;
   in.r_eff = rp * ri * (dist * ms * inv);
   in.m_eff = mp * mi * (dist * rs * inv);
-  arm_p = -(rp - 0.5 * in.delta) * in.n;
-  arm_i = (ri - 0.5 * in.delta) * in.n;
-  in.u = dv + cross(wp, arm_p) - cross(wi, arm_i);
+  levers.p = rp - 0.5 * in.delta;
+  levers.i = ri - 0.5 * in.delta;
+  // w_P x arm_P - w_I x arm_I with arm_P = -p n, arm_I = i n: n x (p w_P + i w_I).
+  in.u = dv + cross(in.n, levers.p * wp + levers.i * wi);
   in.dw = wp - wi;
   return in;
 }
 
-// Torques [N m] of a resolved pair contact on P and on I, from their lever arms.
-inline Vec3 torque_on_first(Vec3 arm_p, const ContactOutput& o) {
-  return cross(arm_p, o.tangential) + o.rolling;
+// Torques [N m] of a resolved pair contact on P and on I: arm x F_t plus or minus the rolling
+// torque, with both arms along n (c = n x F_t).
+inline Vec3 torque_on_first(const PairLevers& levers, Vec3 c, const ContactOutput& o) {
+  return o.rolling - levers.p * c;
 }
-inline Vec3 torque_on_second(Vec3 arm_i, const ContactOutput& o) {
-  return -cross(arm_i, o.tangential) - o.rolling;
+inline Vec3 torque_on_second(const PairLevers& levers, Vec3 c, const ContactOutput& o) {
+  return -(levers.i * c) - o.rolling;
 }
 
 // ---- Walls: P a particle at x of radius r, I a kinematic wall (infinite mass, radius of

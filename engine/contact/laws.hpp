@@ -56,13 +56,17 @@ inline double coulomb_cap(double mu, bool no_slip) {
 }
 
 // Rotates a history spring onto the tangent plane of n, keeping its length (objectivity).
-// A spring of at most 1e-10 m is left as is; one along n becomes zero.
+// A spring of at most 1e-10 m is left as is; one along n becomes zero. The choices are made on
+// the scalars (the part along n removed, the length restored), not on vectors: a loop over
+// contacts is bound by its count of vector operations.
 inline Vec3 project_to_tangent_plane(Vec3 spring, Vec3 n) {
   const double len2 = norm2(spring);
-  const Vec3 t = spring - dot(spring, n) * n;
+  const bool tiny = len2 <= 1e-20;
+  const double along = tiny ? 0.0 : dot(spring, n);
+  const Vec3 t = spring - along * n;
   const double t2 = norm2(t);
-  const Vec3 rotated = std::sqrt(len2 / t2) * t;
-  return select(len2 <= 1e-20, spring, select(t2 <= 0.0, Vec3{}, rotated));
+  const double restore = tiny ? 1.0 : (t2 <= 0.0 ? 0.0 : std::sqrt(len2 / t2));
+  return restore * t;
 }
 
 // Mindlin "no-slip" tangential force [N] (Di Renzo & Di Maio), total-spring form.
@@ -75,17 +79,17 @@ inline Vec3 mindlin_tangential_force(const ContactParams& p, double kt0, double 
   const double limit = coulomb_cap(p.mu_s, p.sliding_no_slip) * normal_abs;  // +inf: no slip
   const bool active = limit > 0.0;
   const Vec3 advanced = project_to_tangent_plane(xi, n) + dt * u_t;
-  const double kt = mindlin_spring_stiffness(kt0);
-  const Vec3 fe = -kt * advanced;
+  const Vec3 fe = (-mindlin_spring_stiffness(kt0)) * advanced;
   const double fe2 = norm2(fe);
   const bool stick = fe2 < limit * limit;
-  const Vec3 f_stick = fe - (p.gamma_t * std::sqrt(8.0 * p.g_star) * ms_root) * u_t;
-  // Sliding, the spring shrinks to the cap: xi = -F_slip / kt, which is `advanced` scaled as F.
+  // Sticking: F = F_e - damping u_t and xi = advanced. Sliding: F = F_e scaled to the cap, and
+  // xi = -F / kt, which is `advanced` scaled the same. Inactive: F = 0, xi untouched.
   const double cap = limit / std::sqrt(fe2);
-  const Vec3 f_slip = cap * fe;
-  const Vec3 xi_slip = cap * advanced;
-  xi = select(active, select(stick, advanced, xi_slip), xi);
-  return select(active, select(stick, f_stick, f_slip), Vec3{});
+  const double scale = stick ? 1.0 : cap;
+  const double damping = p.gamma_t * std::sqrt(8.0 * p.g_star) * ms_root;
+  const Vec3 spring = scale * advanced;
+  xi = select(active, spring, xi);
+  return (active ? scale : 0.0) * fe - ((active && stick) ? damping : 0.0) * u_t;
 }
 
 // Rolling resistance torque on P [N m]: linear spring-dashpot-slider with lever arm R*.
@@ -96,15 +100,17 @@ inline Vec3 rolling_torque(const ContactParams& p, double kr, double normal_abs,
                            Vec3 n, Vec3 dw, double dt, Vec3& xi_r) {
   const double limit = coulomb_cap(p.mu_r, p.rolling_no_slip) * normal_abs;  // +inf: no slip
   const bool active = limit > 0.0;
-  const Vec3 v_r = -r_eff * cross(n, dw);
+  const Vec3 v_r = r_eff * cross(dw, n);
   const Vec3 advanced = project_to_tangent_plane(xi_r, n) + dt * v_r;
-  const Vec3 fr = -kr * advanced - p.eta_r * v_r;
+  const Vec3 fr = (-kr) * advanced - p.eta_r * v_r;
   const double f2 = norm2(fr);
   const bool slip = f2 > limit * limit;
-  const Vec3 fr_slip = (limit / std::sqrt(f2)) * fr;
-  const Vec3 xi_slip = (-1.0 / kr) * (fr_slip + p.eta_r * v_r);
-  xi_r = select(active, select(slip, xi_slip, advanced), xi_r);
-  return select(active, r_eff * cross(n, select(slip, fr_slip, fr)), Vec3{});
+  // Slipping, F_r is scaled to the cap and xi_r = -(F_r + eta_r v_r) / k_r, which is
+  // `advanced` + (1 - cap) F_r / k_r for the unscaled F_r.
+  const double cap = limit / std::sqrt(f2);
+  const double give = slip ? (1.0 - cap) / kr : 0.0;
+  xi_r = select(active, advanced + give * fr, xi_r);
+  return (active ? r_eff * (slip ? cap : 1.0) : 0.0) * cross(n, fr);
 }
 
 // Rayleigh time [s] of a sphere of radius r [m]: pi r sqrt(rho/G) / (0.1631 nu + 0.8766),
