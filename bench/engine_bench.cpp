@@ -42,16 +42,13 @@ void BM_MindlinAndRolling(benchmark::State& state) {
 BENCHMARK(BM_MindlinAndRolling);
 
 // A full batch of touching pairs of the paper's sizes (radii 1.2-3.4 mm, overlaps up to 3 % of
-// the contact distance), random velocities, spins and springs; resolved again and again, so the
-// springs settle into the mix of sticking and sliding the laws give them.
+// the contact distance) with the paper drum's particle-particle parameters, random velocities
+// and spins; resolved again and again, so the springs settle into the mix of sticking and
+// sliding the laws give them.
 void BM_ContactBatch(benchmark::State& state) {
-  ContactParams p;
-  p.e_star = 1.12e6;
-  p.g_star = 2.0e5;
-  p.gamma_n = damping_ratio_from_restitution(0.5);
-  p.gamma_t = p.gamma_n;
-  p.mu_s = 0.5;
-  p.mu_r = 0.2;
+  DrumSpec spec;
+  preset_spec("paper", &spec);
+  const ContactParams p = contact_table(spec, 0.5, 0.2).particle;
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> sym(-1.0, 1.0), radius(1.2e-3, 3.4e-3);
   ContactBatch b;
