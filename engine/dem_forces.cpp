@@ -137,14 +137,15 @@ void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
 }  // namespace
 
 void DemSystem::compute_forces(double kick_h) {
-  // The pair pass in blocks of kPairPassBlock first members, then the second-member pass in
+  // The pair pass in blocks of pair_block_ first members, then the second-member pass in
   // blocks of kSecondPassBlock particles, in one parallel region: a second-pass block starts as
   // soon as the pair blocks that write its particles' forces and shares (and read their
   // velocities, which it kicks) are done, so no thread waits at the end of the pair pass for
   // another's last block. Every block depends only on its index, never on the thread that runs
   // it, so results are bit-identical for any thread count.
   const std::size_t n = p_.size();
-  const std::size_t pair_blocks = (n + kPairPassBlock - 1) / kPairPassBlock;
+  const std::size_t block = pair_block_;
+  const std::size_t pair_blocks = (n + block - 1) / block;
   const std::uint32_t* const begin = list_.begins();
   const double slots = static_cast<double>(list_.pairs());
   // Each thread's share of the pair blocks holds its share of the slots (their work: equal runs
@@ -156,7 +157,7 @@ void DemSystem::compute_forces(double kick_h) {
     std::size_t lo = 0, hi = pair_blocks;
     while (lo < hi) {
       const std::size_t mid = (lo + hi) / 2;
-      if (static_cast<double>(begin[mid * kPairPassBlock]) < target) {
+      if (static_cast<double>(begin[mid * block]) < target) {
         lo = mid + 1;
       } else {
         hi = mid;
@@ -165,15 +166,15 @@ void DemSystem::compute_forces(double kick_h) {
     return lo;
   };
   // The second pass's shares cover the same particles as the pair pass's.
-  static_assert(kPairPassBlock % kSecondPassBlock == 0);
-  constexpr std::size_t kPer = kPairPassBlock / kSecondPassBlock;
+  static_assert(1024 % kSecondPassBlock == 0);  // pair blocks are powers of two >= 1024
+  const std::size_t per = block / kSecondPassBlock;
   const std::size_t second_blocks = (n + kSecondPassBlock - 1) / kSecondPassBlock;
   auto second_share_begin = [&](std::size_t part, std::size_t nt) {
-    return std::min(second_blocks, pair_share_begin(part, nt) * kPer);
+    return std::min(second_blocks, pair_share_begin(part, nt) * per);
   };
   const std::uint32_t* const source = share_source_.data();
-  auto needs = [source](std::size_t blk) {
-    return std::pair<std::size_t, std::size_t>{source[blk], blk / kPer};
+  auto needs = [source, per](std::size_t blk) {
+    return std::pair<std::size_t, std::size_t>{source[blk], blk / per};
   };
   schedule_.run_chained(
       pair_blocks, pair_share_begin, [this](std::size_t blk) { pair_pass_block(blk); },
@@ -195,7 +196,7 @@ void DemSystem::pair_pass_block(std::size_t blk) {
   a.params = table_.particle;
   a.dt = dt_;
   a.period = walls_.length_m, a.inv_period = inv_length_;
-  const std::size_t i0 = blk * kPairPassBlock, i1 = std::min(n, i0 + kPairPassBlock);
+  const std::size_t i0 = blk * pair_block_, i1 = std::min(n, i0 + pair_block_);
   if (walls_.periodic_axial) {
     pair_block<true>(a, i0, i1);
   } else {

@@ -138,7 +138,8 @@ void DemSystem::rebuild() {
     for (Vec3& x : p_.x) x.y -= len * std::floor(x.y / len + 0.5);
   }
   if (sort_every_ > 0 && rebuilds_ % sort_every_ == 0) sort_spatially();
-  list_.build(p_.x, p_.r, grid_box(), skin_, threads_, kPairPassBlock);
+  pair_block_ = pair_block_size(p_.size());
+  list_.build(p_.x, p_.r, grid_box(), skin_, threads_, pair_block_);
   x_at_build_ = p_.x;
   pack_members();
   // A slot with a carried spring was touching at the last evaluation (a touching contact with
@@ -177,12 +178,12 @@ void DemSystem::find_share_sources() {
   const std::size_t blocks = (n + kSecondPassBlock - 1) / kSecondPassBlock;
   share_source_.resize(blocks);
   for (std::size_t b = 0; b < blocks; ++b)
-    share_source_[b] = static_cast<std::uint32_t>(b * kSecondPassBlock / kPairPassBlock);
+    share_source_[b] = static_cast<std::uint32_t>(b * kSecondPassBlock / pair_block_);
   // A pair writes (and reads) its second member's block from its first member's pair block.
   const std::uint32_t* const first = list_.first_members();
   const std::uint32_t* const partner = list_.partners();
   for (std::size_t k = 0, slots = list_.pairs(); k < slots; ++k) {
-    const std::uint32_t src = static_cast<std::uint32_t>(first[k] / kPairPassBlock);
+    const std::uint32_t src = static_cast<std::uint32_t>(first[k] / pair_block_);
     std::uint32_t& lowest = share_source_[partner[k] / kSecondPassBlock];
     lowest = std::min(lowest, src);
   }

@@ -27,10 +27,18 @@ struct PairShare {
   Vec3 torque;
 };
 
-// Particles per block of the pair pass. A block's pairs are resolved by one thread, in slot
-// order, which adds both members' shares when both lie in the block; the fixed blocks, not the
-// threads, set the order of every sum.
-inline constexpr std::size_t kPairPassBlock = 1024;
+// Particles per block of the pair pass, for a system of n particles. A block's pairs are
+// resolved by one thread, in slot order, which adds both members' shares when both lie in the
+// block; the blocks, set by n and never by the threads, set the order of every sum. Larger blocks
+// leave fewer pairs across blocks (whose second members' shares take the transposed pass): 4096,
+// halved down to 1024 until there are at least six blocks, so that threads stay balanced. (Paper
+// drum, 25 860 particles: 4096 against 1024, +5-7 % on one thread and +6-8 % on two; 8192 lost
+// a quarter on two threads.)
+inline std::size_t pair_block_size(std::size_t n) {
+  std::size_t block = 4096;
+  while (block > 1024 && n < 6 * block) block /= 2;
+  return block;
+}
 
 // Particles per block of the second-member pass: at most one cylinder and two plate contacts
 // each, so a block's contacts of one kind of wall fit one WallBatch.
@@ -88,7 +96,7 @@ class DemSystem {
   // Forces and torques of the current state; then, if kick_h > 0, v and w advanced by kick_h [s]
   // under them (the closing half-kick, fused into the last sweep over the particles).
   void compute_forces(double kick_h);
-  // The pair pass's block blk (kPairPassBlock first members) and the second-member pass's
+  // The pair pass's block blk (pair_block_ first members) and the second-member pass's
   // (kSecondPassBlock particles, closing with the half-kick of kick_h when > 0).
   void pair_pass_block(std::size_t blk);
   void second_pass_block(std::size_t blk, double kick_h);
@@ -131,6 +139,7 @@ class DemSystem {
   // every rebuild (which may renumber the particles), and v, w at every step's first half-kick,
   // so the force pass reads them as of that kick.
   std::vector<PairMember> members_;
+  std::size_t pair_block_ = pair_block_size(0);  // the pair pass's block, set at each rebuild
   NeighborList list_;
   std::vector<Vec3> x_at_build_;
   std::vector<std::uint8_t> touching_;               // per slot: in contact at the last evaluation
