@@ -40,7 +40,7 @@ DrumWalls walls_of(const DrumSpec& s, double omega) {
 }
 
 double skin_of(const SizeDistribution& psd) {
-  return 1.3 * psd.min_radius();
+  return 1.1 * psd.min_radius();
 }
 
 ContactTable settling_contact_table(const DrumSpec& s) {

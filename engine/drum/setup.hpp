@@ -27,9 +27,10 @@ ContactTable settling_contact_table(const DrumSpec& spec);
 
 DrumWalls walls_of(const DrumSpec& spec, double omega);
 
-// Verlet skin [m]: 1.3 x the smallest radius. Measured on the quick drum, 0.5 R_min rebuilt
+// Verlet skin [m]: 1.1 x the smallest radius. Measured on the quick drum, 0.5 R_min rebuilt
 // every ~20 steps and ran ~20 % slower; on the flowing paper drum (after 0.5 s of rotation,
-// a rebuild every ~30 steps at 1 R_min) 1.3 R_min ran 2-3 % faster than 1 and than 1.6.
+// a rebuild every ~35 steps) 1.1 R_min ran 2-3 % faster than 1.3 on one and two threads, and
+// than 1.0 (with pair-pass blocks of 4096; with blocks of 1024, 1.3 had been the fastest).
 double skin_of(const SizeDistribution& psd);
 
 // Neighbour-list rebuilds between spatial re-sorts of a drum's particles (DemSystem): a flowing
