@@ -28,9 +28,9 @@ endif()
 # -fno-math-errno only drops the errno write of sqrt, so sqrt compiles to one instruction.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -fno-math-errno -DNDEBUG")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -fno-math-errno -g -DNDEBUG")
-# An AVX-512 build of the contact batches, chosen at run time where the CPU has it
-# (engine/contact/batch.cpp). Only in optimised builds, where the contact laws are inlined into
-# it; a test checks that its object exports nothing else.
+# An AVX-512 build of the contact batches and of the pair walk, chosen at run time where the CPU
+# has it (engine/contact/batch.cpp, engine/pair_walk.cpp). Only in optimised builds, where the
+# contact laws are inlined into it; a test checks that its objects export nothing else.
 set(REPOSE_AVX512_KERNEL OFF)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT REPOSE_SANITIZE AND NOT REPOSE_TSAN
    AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")

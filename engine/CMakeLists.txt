@@ -7,6 +7,7 @@ add_library(repose_engine STATIC
   contact/model.cpp
   dem_forces.cpp
   dem_observables.cpp
+  dem_rebuild.cpp
   dem_state.cpp
   dem_system.cpp
   drum/bed_metrics.cpp
@@ -24,6 +25,7 @@ add_library(repose_engine STATIC
   drum/time_step.cpp
   neighbor_list.cpp
   neighbor_springs.cpp
+  pair_walk.cpp
   particles.cpp
   psd.cpp
   spatial_sort.cpp
@@ -34,9 +36,9 @@ target_link_libraries(repose_engine PUBLIC OpenMP::OpenMP_CXX repose_names repos
 # if-converts them only when floating-point operations may not trap (no effect on results).
 target_compile_options(repose_engine PRIVATE -fno-trapping-math)
 if(REPOSE_AVX512_KERNEL)
-  target_sources(repose_engine PRIVATE contact/batch_avx512.cpp)
-  # Its own target flags, so never merged into a unity batch (CMAKE_UNITY_BUILD).
-  set_source_files_properties(contact/batch_avx512.cpp PROPERTIES
+  target_sources(repose_engine PRIVATE contact/batch_avx512.cpp pair_walk_avx512.cpp)
+  # Their own target flags, so never merged into a unity batch (CMAKE_UNITY_BUILD).
+  set_source_files_properties(contact/batch_avx512.cpp pair_walk_avx512.cpp PROPERTIES
     COMPILE_OPTIONS "-march=x86-64-v4;-mprefer-vector-width=512"
     SKIP_UNITY_BUILD_INCLUSION ON)
   target_compile_definitions(repose_engine PUBLIC REPOSE_AVX512_KERNEL)

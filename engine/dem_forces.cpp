@@ -1,6 +1,7 @@
-// DemSystem's force evaluation: the pair pass (particle-particle contacts gathered into batches
-// for engine/contact/batch.hpp), then per block of particles the second-member shares, the wall
-// contacts (batched per kind of wall), gravity and the closing half-kick.
+// DemSystem's force evaluation: the pair pass (the walk of engine/pair_walk.hpp finds the
+// touching pairs, resolved in batches by engine/contact/batch.hpp), then per block of particles
+// the second-member shares, the wall contacts (batched per kind of wall), gravity and the
+// closing half-kick.
 #include <algorithm>
 #include <utility>
 
@@ -8,31 +9,26 @@
 #include "engine/contact/batch.hpp"
 #include "engine/contact/geometry.hpp"
 #include "engine/dem_system.hpp"
+#include "engine/pair_walk.hpp"
 
 namespace repose::engine {
 
 namespace {
 
-// Everything the pair pass reads and writes, as raw pointers copied into locals by pair_block,
-// so that the compiler keeps them in registers (stores through the byte-sized touching flags
-// may alias anything reached through memory).
+// What a pair block's flush reads and writes besides its batch, as raw pointers copied into
+// locals by flush_batch, so that the compiler keeps them in registers.
 struct PairPassArrays {
-  const Vec3* x;
-  const double* r;
   const PairMember* member;  // v, w, r and m of each particle, for the batches' gather
   Vec3* f;
   Vec3* t;
   ContactHistory* hist;
   PairShare* share;
-  std::uint8_t* touching;
-  const std::uint32_t* begin;
   const std::uint32_t* partner;
   const std::uint32_t* share_offset;  // per slot: its transposed entry's byte offset in share
-  const std::uint32_t* first;  // NeighborList::first_members()
+  const std::uint32_t* first;         // NeighborList::first_members()
   ContactParams params;
   double dt;
-  double period;      // axial period [m] when kPeriodic
-  double inv_period;  // its inverse [1/m]
+  std::size_t i1;  // the block's end: a second member before it is the block's own
 };
 
 // Slot k's transposed share, from its byte offset (a slot's one load and no multiply by 48).
@@ -40,20 +36,21 @@ inline PairShare& share_at(PairShare* share, std::uint32_t offset) {
   return *reinterpret_cast<PairShare*>(reinterpret_cast<char*>(share) + offset);
 }
 
-// Resolves the batch's first `size` contacts (rows with their slot and offset d filled in by
-// pair_block; resolve_slots reads their members' records and springs and writes the springs
-// back) and adds their shares: the first member's into f, t in slot order (only this
-// block owns those particles), and so is the second member's when it lies in the block [.., i1);
-// else it goes to the slot's transposed entry. Out of line: inlined into the slot loop, its
-// pointers and temporaries pushed the loop's own into stack slots reloaded at every slot.
-[[gnu::noinline]] void flush_batch(const PairPassArrays& a, ContactBatch& batch, int size,
-                                   std::size_t i1) {
+// The pair walk's flush (engine/pair_walk.hpp): resolves the batch's first `size` contacts
+// (rows with their slot and offset d; resolve_slots reads their members' records and springs
+// and writes the springs back) and adds their shares: the first member's into f, t in slot
+// order (only this block owns those particles), and so is the second member's when it lies in
+// the block [.., i1); else it goes to the slot's transposed entry. Out of line: inlined into the
+// slot loop, its pointers and temporaries pushed the loop's own into stack slots.
+[[gnu::noinline]] void flush_batch(void* context, ContactBatch& batch, int size) {
+  const PairPassArrays& a = *static_cast<const PairPassArrays*>(context);
   Vec3* const f = a.f;
   Vec3* const t = a.t;
   PairShare* const share = a.share;
   const std::uint32_t* const partner = a.partner;
   const std::uint32_t* const share_offset = a.share_offset;
   const std::uint32_t* const first = a.first;
+  const std::size_t i1 = a.i1;
   resolve_slots(a.params, a.dt, PairSources{a.member, first, partner, a.hist}, size, batch);
   for (int c = 0; c < size; ++c) {
     const std::uint32_t k = batch.slot[c];
@@ -71,67 +68,6 @@ inline PairShare& share_at(PairShare* share, std::uint32_t offset) {
       s.torque = tc;
     }
   }
-}
-
-// The pairs whose first member is in the block [i0, i1): each touching one goes to a batch,
-// which flush_batch resolves several contacts at a time when full. Slots not in contact write
-// only a batch row, which the next one overwrites, unless the contact has just broken.
-template <bool kPeriodic>
-void pair_block(const PairPassArrays& a, std::size_t i0, std::size_t i1) {
-  const Vec3* const x = a.x;
-  const double* const r = a.r;
-  Vec3* const f = a.f;
-  Vec3* const t = a.t;
-  ContactHistory* const hist = a.hist;
-  PairShare* const share = a.share;
-  std::uint8_t* const touching = a.touching;
-  const std::uint32_t* const begin = a.begin;
-  const std::uint32_t* const partner = a.partner;
-  const std::uint32_t* const share_offset = a.share_offset;
-  const std::uint32_t* const first = a.first;
-  const double period = a.period, inv_period = a.inv_period;
-
-  ContactBatch batch;
-  std::size_t size = 0;  // 64-bit, as the index of every row store
-  std::fill(f + i0, f + i1, Vec3{});
-  std::fill(t + i0, t + i1, Vec3{});
-  // One loop over the block's slots, each with its first member: a loop per particle would
-  // mispredict its exit at nearly every particle (about five slots each, varying).
-  // A 64-bit slot index: with a 32-bit one every array of the loop got its own pointer to step.
-  const std::size_t k_end = begin[i1];
-  for (std::size_t k = begin[i0]; k < k_end; ++k) {
-    const std::uint32_t i = first[k], j = partner[k];
-    const Vec3 xi = x[i];
-    const double ri = r[i];
-    Vec3 d = xi - x[j];
-    if constexpr (kPeriodic) d.y = nearest_image(d.y, period, inv_period);
-    std::size_t in = spheres_touch(d, ri, r[j]) ? 1 : 0;
-    // Opaque to the optimiser: without this it turns the test into a jump on the comparison,
-    // which mispredicts on about a third of the slots.
-    asm("" : "+r"(in));
-    if (in != touching[k]) [[unlikely]] {  // contact made or broken
-      touching[k] = static_cast<std::uint8_t>(in);
-      if (in == 0) {
-        hist[k] = ContactHistory{};
-        share_at(share, share_offset[k]) = PairShare{};
-      }
-    }
-    // Every slot is written to the next batch row (its slot and d; the flush finds its members
-    // from the slot); only a touching one advances the row, so the contact test does
-    // not branch.
-    batch.slot[size] = static_cast<std::uint32_t>(k);
-    batch.dx[size] = d.x, batch.dy[size] = d.y, batch.dz[size] = d.z;
-    // The flush reads a touching slot's springs: start the load now, for every slot. (Not its
-    // share, which the flush writes only when the pair reaches another block: without that
-    // prefetch's load per slot, +1 % on one and on two threads.)
-    __builtin_prefetch(&hist[k]);
-    size += in;
-    if (size == ContactBatch::kCapacity) [[unlikely]] {
-      flush_batch(a, batch, static_cast<int>(size), i1);
-      size = 0;
-    }
-  }
-  flush_batch(a, batch, static_cast<int>(size), i1);
 }
 
 }  // namespace
@@ -183,25 +119,33 @@ void DemSystem::compute_forces(double kick_h) {
 }
 
 void DemSystem::pair_pass_block(std::size_t blk) {
+  // The block's pairs (those whose first member is in [i0, i1)): the walk tests each slot and
+  // hands the touching ones to flush_batch, a batch at a time.
   const std::size_t n = p_.size();
+  const std::size_t i0 = blk * pair_block_, i1 = std::min(n, i0 + pair_block_);
   PairPassArrays a;
-  a.x = p_.x.data(), a.r = p_.r.data();
   a.member = members_.data();
   a.f = p_.f.data(), a.t = p_.t.data();
   a.hist = list_.history().data();
   a.share = second_share_.data();
-  a.touching = touching_.data();
-  a.begin = list_.begins(), a.partner = list_.partners(), a.share_offset = share_offset_.data();
+  a.partner = list_.partners(), a.share_offset = share_offset_.data();
   a.first = list_.first_members();
   a.params = table_.particle;
   a.dt = dt_;
-  a.period = walls_.length_m, a.inv_period = inv_length_;
-  const std::size_t i0 = blk * pair_block_, i1 = std::min(n, i0 + pair_block_);
-  if (walls_.periodic_axial) {
-    pair_block<true>(a, i0, i1);
-  } else {
-    pair_block<false>(a, i0, i1);
-  }
+  a.i1 = i1;
+  PairWalkArrays walk;
+  walk.x = p_.x.data(), walk.r = p_.r.data();
+  walk.reach = reach_.data();
+  walk.first = a.first, walk.partner = a.partner;
+  walk.touching = touching_.data();
+  walk.springs = a.hist;
+  walk.share = a.share, walk.share_offset = a.share_offset;
+  walk.periodic = walls_.periodic_axial;
+  walk.period = walls_.length_m, walk.inv_period = inv_length_;
+  std::fill(a.f + i0, a.f + i1, Vec3{});
+  std::fill(a.t + i0, a.t + i1, Vec3{});
+  ContactBatch batch;
+  walk_pairs(walk, list_.begin(i0), list_.begin(i1), batch, flush_batch, &a);
 }
 
 void DemSystem::second_pass_block(std::size_t blk, double kick_h) {

@@ -1,13 +1,10 @@
 #include "engine/dem_system.hpp"
 
-#include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <cstdint>
-#include <stdexcept>
+#include <type_traits>
 
 #include "engine/contact/geometry.hpp"
-#include "engine/spatial_sort.hpp"
 
 namespace repose::engine {
 namespace {
@@ -28,6 +25,7 @@ struct TopTwo {
     add(o.second);
   }
 };
+#pragma omp declare reduction(top_two:TopTwo : omp_out.merge(omp_in))
 
 }  // namespace
 
@@ -48,26 +46,6 @@ void DemSystem::add_particle(Vec3 x, double radius, double density, Vec3 v, Vec3
   p_.add(x, radius, density, v, w);
   wall_history_.push_back({});
   wall_touch_.push_back(0);
-}
-
-CellGridBox DemSystem::grid_box() const {
-  // The particles' bounding box (cells beyond it would stay empty); the full period in y when
-  // periodic, so that cells wrap.
-  CellGridBox box;
-  box.lo = {1e300, 1e300, 1e300};
-  box.hi = {-1e300, -1e300, -1e300};
-  for (const Vec3& x : p_.x) {
-    box.lo = {std::min(box.lo.x, x.x), std::min(box.lo.y, x.y), std::min(box.lo.z, x.z)};
-    box.hi = {std::max(box.hi.x, x.x), std::max(box.hi.y, x.y), std::max(box.hi.z, x.z)};
-  }
-  if (p_.x.empty()) box.lo = box.hi = Vec3{};
-  box.hi = box.hi + Vec3{1e-9, 1e-9, 1e-9};
-  box.periodic_y = walls_.periodic_axial;
-  if (box.periodic_y) {
-    box.lo.y = -0.5 * walls_.length_m;
-    box.hi.y = 0.5 * walls_.length_m;
-  }
-  return box;
 }
 
 void DemSystem::initialise() {
@@ -104,112 +82,6 @@ void DemSystem::restore(const DemState& s, double density) {
   rebuild();  // carries the springs (and the forces, with the particles) into the new list
 }
 
-void DemSystem::sort_spatially() {
-  const std::size_t n = p_.size();
-  if (n == 0) return;
-  const CellGridBox box = grid_box();
-  double r_max = 0.0;
-  for (double r : p_.r) r_max = std::max(r_max, r);
-  // Cells in order of the longest axis first, so that one layer of cells across it holds as few
-  // particles as possible: a particle's neighbours then lie within about a layer of it in memory.
-  CellOrder order;
-  order.lo = box.lo;
-  order.cell = 2.0 * r_max + skin_;
-  const double extent[3] = {box.hi.x - box.lo.x, box.hi.y - box.lo.y, box.hi.z - box.lo.z};
-  order.axis = {0, 1, 2};
-  std::stable_sort(order.axis.begin(), order.axis.end(),
-                   [&](int a, int b) { return extent[a] > extent[b]; });
-  auto cells = [&](double e) { return std::max(1.0, std::floor(e / order.cell)); };
-  order.cells = {1e9, cells(extent[order.axis[1]]), cells(extent[order.axis[2]])};
-  order.radix = {order.cells[1], order.cells[2]};
-  const std::vector<std::uint32_t> old_of_new = cell_order(p_.x, order);
-  std::vector<std::uint32_t> new_of_old(n);
-  for (std::size_t k = 0; k < n; ++k) new_of_old[old_of_new[k]] = static_cast<std::uint32_t>(k);
-
-  p_.permute(old_of_new);
-  reorder(wall_history_, old_of_new);
-  reorder(wall_touch_, old_of_new);
-  list_.renumber(new_of_old);
-}
-
-void DemSystem::rebuild() {
-  if (walls_.periodic_axial) {
-    const double len = walls_.length_m;
-    for (Vec3& x : p_.x) x.y -= len * std::floor(x.y / len + 0.5);
-  }
-  if (sort_every_ > 0 && rebuilds_ % sort_every_ == 0) sort_spatially();
-  pair_block_ = pair_block_size(p_.size());
-  list_.build(p_.x, p_.r, grid_box(), skin_, threads_, pair_block_);
-  x_at_build_ = p_.x;
-  pack_members();
-  // A slot with a carried spring was touching at the last evaluation (a touching contact with
-  // zero springs has nothing to clear). Second-member shares are zero except behind a contact,
-  // so the gather reads them without a flag; the spare entry past them takes the writes of
-  // the slots within a block.
-  const ContactHistory* const hist = list_.history().data();
-  const std::size_t slots = list_.pairs();
-  touching_.resize(slots);
-  std::uint8_t* const touching = touching_.data();
-  // The pair pass finds a slot's share by its byte offset, in 32 bits.
-  if ((list_.transposed_size() + 1) * sizeof(PairShare) > UINT32_MAX)
-    throw std::length_error("DemSystem: too many neighbour pairs across force blocks");
-  share_offset_.resize(slots);
-  std::uint32_t* const share_offset = share_offset_.data();
-  const std::uint32_t* const entry = list_.transposed_entries();
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::size_t k = 0; k < slots; ++k) {
-    touching[k] = has_spring(hist[k]) ? 1 : 0;
-    share_offset[k] = static_cast<std::uint32_t>(entry[k] * sizeof(PairShare));
-  }
-  second_share_.assign(list_.transposed_size() + 1, PairShare{});
-  find_share_sources();
-  find_wall_candidates();
-  ++rebuilds_;
-}
-
-void DemSystem::pack_members() {
-  const std::size_t n = p_.size();
-  members_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) members_[i] = PairMember{p_.v[i], p_.w[i], p_.r[i], p_.m[i]};
-}
-
-void DemSystem::find_share_sources() {
-  const std::size_t n = p_.size();
-  const std::size_t blocks = (n + kSecondPassBlock - 1) / kSecondPassBlock;
-  share_source_.resize(blocks);
-  for (std::size_t b = 0; b < blocks; ++b)
-    share_source_[b] = static_cast<std::uint32_t>(b * kSecondPassBlock / pair_block_);
-  // A pair writes (and reads) its second member's block from its first member's pair block.
-  const std::uint32_t* const first = list_.first_members();
-  const std::uint32_t* const partner = list_.partners();
-  for (std::size_t k = 0, slots = list_.pairs(); k < slots; ++k) {
-    const std::uint32_t src = static_cast<std::uint32_t>(first[k] / pair_block_);
-    std::uint32_t& lowest = share_source_[partner[k] / kSecondPassBlock];
-    lowest = std::min(lowest, src);
-  }
-}
-
-void DemSystem::find_wall_candidates() {
-  const std::size_t n = p_.size();
-  // Within a skin of touching: rho > R - skin - r, or |y| > L/2 - skin - r.
-  const double reach = walls_.radius_m - skin_;
-  const double half = 0.5 * walls_.length_m - skin_;
-  const std::size_t blocks = (n + kSecondPassBlock - 1) / kSecondPassBlock;
-  wall_candidates_.clear();
-  wall_candidate_begin_.assign(blocks + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 x = p_.x[i];
-    const double r = p_.r[i];
-    const bool cylinder = walls_.cylinder && may_touch_cylinder(x, r, reach);
-    const bool plates = !walls_.periodic_axial && std::fabs(x.y) > half - r;
-    if (cylinder || plates || wall_touch_[i] != 0) {
-      wall_candidates_.push_back(static_cast<std::uint32_t>(i));
-      ++wall_candidate_begin_[i / kSecondPassBlock + 1];
-    }
-  }
-  for (std::size_t b = 0; b < blocks; ++b) wall_candidate_begin_[b + 1] += wall_candidate_begin_[b];
-}
-
 void DemSystem::step() {
   const std::size_t n = p_.size();
   const double h = 0.5 * dt_;
@@ -222,18 +94,27 @@ void DemSystem::step() {
   const double* inv_i = p_.inv_i.data();
   const Vec3* x0 = x_at_build_.data();
   PairMember* member = members_.data();
+  PairReach* reach = reach_.data();
+  const double* r = p_.r.data();
+  const double dt = dt_;
+  const int threads = threads_;
   // A pair outside the list was at least r_i + r_j + skin apart at the build, so it can touch
   // only once |dx_i| + |dx_j| > skin: the two largest displacements since the build decide.
-  TopTwo top;
-#pragma omp declare reduction(top_two:TopTwo : omp_out.merge(omp_in))
-#pragma omp parallel for schedule(static) num_threads(threads_) reduction(top_two : top)
-  for (std::size_t i = 0; i < n; ++i) {
-    v[i] += (h * inv_m[i]) * f[i];
-    w[i] += (h * inv_i[i]) * t[i];
-    member[i].v = v[i], member[i].w = w[i];
-    x[i] += dt_ * v[i];
-    top.add(norm2(x[i] - x0[i]));
-  }
+  // Compiled with and without the AVX-512 walk's records (a test per particle cost 2-3 %).
+  auto drift = [&](auto with_reach) {
+    TopTwo top;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(top_two : top)
+    for (std::size_t i = 0; i < n; ++i) {
+      v[i] += (h * inv_m[i]) * f[i];
+      w[i] += (h * inv_i[i]) * t[i];
+      member[i].v = v[i], member[i].w = w[i];
+      x[i] += dt * v[i];
+      if constexpr (decltype(with_reach)::value) reach[i] = PairReach{x[i].x, x[i].y, x[i].z, r[i]};
+      top.add(norm2(x[i] - x0[i]));
+    }
+    return top;
+  };
+  const TopTwo top = reach_.empty() ? drift(std::false_type{}) : drift(std::true_type{});
   if (std::sqrt(top.first) + std::sqrt(top.second) > skin_) rebuild();
   compute_forces(h);
   time_ += dt_;

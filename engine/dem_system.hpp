@@ -14,18 +14,11 @@
 #include "engine/contact/params.hpp"
 #include "engine/dem_state.hpp"
 #include "engine/neighbor_list.hpp"
+#include "engine/pair_walk.hpp"
 #include "engine/particles.hpp"
 #include "engine/walls.hpp"
 
 namespace repose::engine {
-
-// Force [N] and torque [N m] of a particle-particle contact on its pair's second member, kept
-// per transposed list entry (zero unless the pair touches) for the pairs whose members lie in
-// different pair-pass blocks; one 48-byte record, so a contact's share is mostly one cache line.
-struct PairShare {
-  Vec3 force;
-  Vec3 torque;
-};
 
 // Particles per block of the pair pass, for a system of n particles. A block's pairs are
 // resolved by one thread, in slot order, which adds both members' shares when both lie in the
@@ -91,7 +84,7 @@ class DemSystem {
  private:
   Vec3 pair_offset(Vec3 xi, Vec3 xj) const;  // xi - xj, minimum image when periodic
   void rebuild();
-  void pack_members();  // members_ from p_, whole
+  void pack_members();  // members_ and reach_ from p_, whole
   void sort_spatially();
   // Forces and torques of the current state; then, if kick_h > 0, v and w advanced by kick_h [s]
   // under them (the closing half-kick, fused into the last sweep over the particles).
@@ -139,6 +132,9 @@ class DemSystem {
   // every rebuild (which may renumber the particles), and v, w at every step's first half-kick,
   // so the force pass reads them as of that kick.
   std::vector<PairMember> members_;
+  // Per particle, x and r for the AVX-512 pair walk, as of the last drift (empty where the
+  // portable walk runs).
+  std::vector<PairReach> reach_;
   std::size_t pair_block_ = pair_block_size(0);  // the pair pass's block, set at each rebuild
   NeighborList list_;
   std::vector<Vec3> x_at_build_;

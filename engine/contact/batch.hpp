@@ -14,9 +14,13 @@ namespace repose::engine {
 // Particle-particle contacts P = first member, I = second member of a list slot.
 struct ContactBatch {
   static constexpr int kCapacity = 64;
+  // Spare rows past kCapacity of the rows the pair walk fills (slot, dx, dy, dz), which stores
+  // eight at a time (engine/pair_walk.hpp).
+  static constexpr int kSlack = 8;
   int size = 0;
   // Inputs.
-  double dx[kCapacity], dy[kCapacity], dz[kCapacity];     // x_P - x_I (minimum image) [m]
+  double dx[kCapacity + kSlack], dy[kCapacity + kSlack];  // x_P - x_I (minimum image) [m]
+  double dz[kCapacity + kSlack];
   double rp[kCapacity], ri[kCapacity];                    // radii [m]
   double mp[kCapacity], mi[kCapacity];                    // masses [kg]
   double vx[kCapacity], vy[kCapacity], vz[kCapacity];     // v_P - v_I [m/s]
@@ -30,7 +34,7 @@ struct ContactBatch {
   double tpx[kCapacity], tpy[kCapacity], tpz[kCapacity];
   double tix[kCapacity], tiy[kCapacity], tiz[kCapacity];
   // Bookkeeping for the caller: the list slot of each contact (its members are the list's).
-  std::uint32_t slot[kCapacity];
+  std::uint32_t slot[kCapacity + kSlack];
 };
 
 // Resolves contacts [0, b.size) of b with the particle-particle parameters p. Each contact's

@@ -16,17 +16,19 @@ namespace repose::engine {
 // The axial offset dy [m] wrapped to the nearest image of a period [m] (inv_period = 1/period).
 // The nearest whole number of periods is rounded by adding and subtracting 1.5 * 2^52 (to
 // nearest, ties to even, as nearbyint does, for |dy| < 2^51 periods), which unlike nearbyint
-// lets a loop over offsets vectorise.
+// lets a loop over offsets vectorise. The fused multiply-adds are written out, so that every
+// compiler and the pair walk's vector build (engine/pair_walk_avx512.cpp) round alike.
 inline double nearest_image(double dy, double period, double inv_period) {
   constexpr double kRound = 6755399441055744.0;
-  const double periods = (dy * inv_period + kRound) - kRound;
-  return dy - period * periods;
+  const double periods = std::fma(dy, inv_period, kRound) - kRound;
+  return std::fma(-period, periods, dy);
 }
 
 // True when the spheres overlap; the test of the loops over every neighbour (no square root).
+// |d|^2 with its fused multiply-adds written out, as nearest_image's.
 inline bool spheres_touch(Vec3 d, double rp, double ri) {
   const double rs = rp + ri;
-  return norm2(d) < rs * rs;
+  return std::fma(d.z, d.z, std::fma(d.x, d.x, d.y * d.y)) < rs * rs;
 }
 
 struct PairGeometry {
