@@ -31,11 +31,6 @@ struct PairPassArrays {
   std::size_t i1;  // the block's end: a second member before it is the block's own
 };
 
-// Slot k's transposed share, from its byte offset (a slot's one load and no multiply by 48).
-inline PairShare& share_at(PairShare* share, std::uint32_t offset) {
-  return *reinterpret_cast<PairShare*>(reinterpret_cast<char*>(share) + offset);
-}
-
 // The pair walk's flush (engine/pair_walk.hpp): resolves the batch's first `size` contacts
 // (rows with their slot and offset d; resolve_slots reads their members' records and springs
 // and writes the springs back) and adds their shares: the first member's into f, t in slot

@@ -6,15 +6,10 @@
 namespace repose::engine {
 namespace {
 
-// A slot's share, from its byte offset (a slot's one load and no multiply by 48).
-inline PairShare& share_at(PairShare* share, std::uint32_t offset) {
-  return *reinterpret_cast<PairShare*>(reinterpret_cast<char*>(share) + offset);
-}
-
 // One slot at a time. Slots not in contact write only a batch row, which the next one
 // overwrites, unless the contact has just broken.
 template <bool kPeriodic>
-void walk(const PairWalkArrays& a, std::size_t k0, std::size_t k1, ContactBatch& batch,
+void walk_slots(const PairWalkArrays& a, std::size_t k0, std::size_t k1, ContactBatch& batch,
           PairFlush flush, void* context) {
   const Vec3* const x = a.x;
   const double* const r = a.r;
@@ -66,9 +61,9 @@ void walk(const PairWalkArrays& a, std::size_t k0, std::size_t k1, ContactBatch&
 void walk_pairs_portable(const PairWalkArrays& a, std::size_t k0, std::size_t k1,
                          ContactBatch& batch, PairFlush flush, void* context) {
   if (a.periodic) {
-    walk<true>(a, k0, k1, batch, flush, context);
+    walk_slots<true>(a, k0, k1, batch, flush, context);
   } else {
-    walk<false>(a, k0, k1, batch, flush, context);
+    walk_slots<false>(a, k0, k1, batch, flush, context);
   }
 }
 

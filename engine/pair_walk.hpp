@@ -28,6 +28,11 @@ struct PairShare {
   Vec3 torque;
 };
 
+// The share at a byte offset into the transposed shares (a slot's one load, no multiply by 48).
+inline PairShare& share_at(PairShare* share, std::uint32_t offset) {
+  return *reinterpret_cast<PairShare*>(reinterpret_cast<char*>(share) + offset);
+}
+
 // What a walk reads and writes, per particle and per slot (the neighbour list's arrays).
 struct PairWalkArrays {
   const Vec3* x;                       // per particle: position, read by the portable build,

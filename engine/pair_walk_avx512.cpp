@@ -10,7 +10,8 @@ namespace {
 
 constexpr std::size_t kLanes = 8;
 
-inline PairShare& share_at(PairShare* share, std::uint32_t offset) {
+// share_at's own copy (pair_walk.hpp), so that no header's inline function is emitted here.
+inline PairShare& share_record(PairShare* share, std::uint32_t offset) {
   return *reinterpret_cast<PairShare*>(reinterpret_cast<char*>(share) + offset);
 }
 
@@ -81,7 +82,7 @@ void walk(const PairWalkArrays& a, std::size_t k0, std::size_t k1, ContactBatch&
         touching[s] = now ? 1 : 0;
         if (!now) {
           hist[s] = ContactHistory{};
-          share_at(a.share, a.share_offset[s]) = PairShare{};
+          share_record(a.share, a.share_offset[s]) = PairShare{};
         }
       }
     }
