@@ -35,9 +35,8 @@ struct PairPassArrays {
 // (rows with their slot and offset d; resolve_slots reads their members' records and springs
 // and writes the springs back) and adds their shares: the first member's into f, t in slot
 // order (only this block owns those particles), and so is the second member's when it lies in
-// the block [.., i1); else it goes to the slot's transposed entry. Out of line: inlined into the
-// slot loop, its pointers and temporaries pushed the loop's own into stack slots.
-[[gnu::noinline]] void flush_batch(void* context, ContactBatch& batch, int size) {
+// the block [.., i1); else it goes to the slot's transposed entry.
+void flush_batch(void* context, ContactBatch& batch, int size) {
   const PairPassArrays& a = *static_cast<const PairPassArrays*>(context);
   Vec3* const f = a.f;
   Vec3* const t = a.t;
