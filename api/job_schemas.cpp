@@ -34,7 +34,9 @@ Json job() {
        {"spec_hash", string("hash of the resolved spec: identical specs share it")},
        {"progress", fraction("share of the expected run done")},
        {"eta_s", nullable(number("seconds to the expected end, while queued or running"))},
-       {"phase", nullable(one_of_strings({"fill", "settle", "rotate"}, "while running"))},
+       {"phase", nullable(one_of_strings({"pending", "fill", "settle", "rotate"},
+                                         "while running; pending: its executor holds it for "
+                                         "resources (Slurm PENDING)"))},
        {"current_aor_deg", nullable(number("the latest instantaneous AoR while running"))},
        {"steady", boolean("the AoR has become steady")},
        {"attempts", integer("runs interrupted by a server exit or lost by the executor")},

@@ -126,6 +126,16 @@ void JobQueue::set_executor_ref(std::int64_t id, const std::string& ref) {
   });
 }
 
+void JobQueue::set_phase(std::int64_t id, const std::string& phase) {
+  db_.with([&](Connection& db) {
+    Statement q(db.handle(), sql_now("UPDATE jobs SET phase = ?2, updated_at = $NOW WHERE id = ?1 "
+                                     "AND status = " +
+                                     sql_status(JobStatus::kRunning)));
+    q.bind(1, id).bind(2, phase);
+    q.run();
+  });
+}
+
 bool JobQueue::retry_or_fail(std::int64_t id, const std::string& reason, int max_attempts,
                              const Series& series) {
   const bool retried = db_.with([&](Connection& db) {

@@ -55,6 +55,8 @@ class JobQueue {
                        const Series* so_far = nullptr);
   // Records where a running job runs outside this process (its Slurm job id).
   void set_executor_ref(std::int64_t id, const std::string& ref);
+  // Sets a running job's phase alone ("pending" while its executor holds it for resources).
+  void set_phase(std::int64_t id, const std::string& phase);
   bool cancel_requested(std::int64_t id);
   // running -> done, with its result and series, in one transaction; returns the result id.
   std::int64_t complete(std::int64_t id, ResultRecord result, const Series& series);

@@ -24,7 +24,7 @@ CREATE TABLE jobs (
   status           TEXT NOT NULL CHECK (status IN ('queued','running','done','failed','cancelled')),
   progress         REAL NOT NULL DEFAULT 0, -- 0..1
   eta_s            REAL,
-  phase            TEXT,                   -- fill | settle | rotate while running
+  phase            TEXT,                   -- pending | fill | settle | rotate while running
   current_aor_deg  REAL,
   steady           INTEGER NOT NULL DEFAULT 0,
   attempts         INTEGER NOT NULL DEFAULT 0, -- runs interrupted by a server crash

@@ -144,6 +144,15 @@ JobCallbacks Dispatcher::callbacks_for(const storage::JobRecord& job) {
       service::log_line(label + ": recording where it runs (" + ref + ") failed: " + e.what());
     }
   };
+  // Held by the executor (Slurm PENDING): "pending"; started: "fill", as at the claim, until the
+  // run reports its own phase.
+  callbacks.waiting = [this, id = job.id, label = job_label(job)](bool waiting) {
+    try {
+      jobs_.set_phase(id, waiting ? "pending" : "fill");
+    } catch (const std::exception& e) {
+      service::log_line(label + ": recording its phase failed: " + e.what());
+    }
+  };
   callbacks.progress = [this, id = job.id, label = job_label(job)](const RunReport& r) {
     try {
       jobs_.update_progress(id, r.progress, r.series_so_far ? &*r.series_so_far : nullptr);

@@ -53,6 +53,9 @@ struct JobCallbacks {
   std::function<void(const std::string& ref)> placed;  // where it runs (a Slurm job id); optional
   std::function<void(const RunReport&)> progress;      // any number of times, none after finished
   std::function<void(JobOutcome)> finished;            // exactly once per submitted job
+  // True when the executor starts holding the job for resources (Slurm PENDING), false when it
+  // starts it (before its run has reported); optional.
+  std::function<void(bool waiting)> waiting;
 };
 
 using service::ExecutorStatus;

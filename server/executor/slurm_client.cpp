@@ -59,6 +59,11 @@ bool slurm_state_is_final(const std::string& state) {
   return false;
 }
 
+bool slurm_state_is_waiting(const std::string& state) {
+  const std::string base = base_state(state);
+  return base == "PENDING" || base == "CONFIGURING" || base == "REQUEUED";
+}
+
 std::map<std::string, SlurmJobState> parse_squeue(const std::string& out) {
   std::map<std::string, SlurmJobState> jobs;
   std::istringstream in(out);

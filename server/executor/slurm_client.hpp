@@ -25,6 +25,8 @@ struct SlurmJobState {
 // A state Slurm never leaves (COMPLETED, FAILED, CANCELLED, TIMEOUT, OUT_OF_MEMORY, NODE_FAIL,
 // BOOT_FAIL, DEADLINE, PREEMPTED, ...).
 bool slurm_state_is_final(const std::string& state);
+// A state of a job Slurm lists but has not started (PENDING, CONFIGURING, REQUEUED).
+bool slurm_state_is_waiting(const std::string& state);
 
 // `squeue -h -o "%i|%T|%r|%Z"` lines -> job id -> state.
 std::map<std::string, SlurmJobState> parse_squeue(const std::string& out);

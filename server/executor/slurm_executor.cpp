@@ -142,7 +142,7 @@ ExecutorStatus SlurmExecutor::status() const {
   std::lock_guard lock(mutex_);
   s.submitted = submitted_;
   for (const auto& [id, t] : tracked_) {
-    if (t->state == "PENDING" || t->state == "CONFIGURING" || t->state == "REQUEUED")
+    if (slurm_state_is_waiting(t->state))
       ++s.pending;
     else
       ++s.running;
@@ -178,6 +178,13 @@ void SlurmExecutor::report_progress(Tracked& t) {
   t.callbacks.progress(*report);
 }
 
+void SlurmExecutor::report_waiting(Tracked& t, bool waiting) {
+  if (waiting == t.waiting) return;
+  t.waiting = waiting;
+  // Once the run has reported, its progress holds the phase.
+  if (t.callbacks.waiting && (waiting || t.last_progress.empty())) t.callbacks.waiting(waiting);
+}
+
 void SlurmExecutor::poll_once() {
   std::vector<std::shared_ptr<Tracked>> jobs;
   {
@@ -211,8 +218,11 @@ void SlurmExecutor::poll_once() {
     std::optional<SlurmJobState> state;
     if (auto it = queue->find(t->slurm_id); it != queue->end()) {
       if (!slurm_state_is_final(it->second.state)) {
-        std::lock_guard lock(mutex_);
-        t->state = it->second.state;
+        {
+          std::lock_guard lock(mutex_);
+          t->state = it->second.state;
+        }
+        report_waiting(*t, slurm_state_is_waiting(it->second.state));
         continue;
       }
       state = it->second;

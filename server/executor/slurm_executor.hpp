@@ -56,6 +56,7 @@ class SlurmExecutor final : public Executor {
     bool cancel_sent = false;
     std::string state = "PENDING";  // as squeue last listed it
     std::string last_progress;      // progress.json as last reported
+    bool waiting = false;           // as last told through callbacks.waiting (poller only)
   };
 
   void track(const storage::JobRecord& job, JobCallbacks callbacks, const std::string& slurm_id,
@@ -63,6 +64,8 @@ class SlurmExecutor final : public Executor {
   void poll_loop();
   void poll_once();
   void report_progress(Tracked& t);
+  // Tells the dispatcher when Slurm starts holding the job for resources, or stops.
+  void report_waiting(Tracked& t, bool waiting);
 
   const SlurmConfig config_;
   const SlurmClient client_;

@@ -4,6 +4,8 @@
 
   1. a sweep of 8 tiny jobs runs to done through Slurm, with results, series and a refit, and
      each AoR equals the same spec run by `repose serve --executor local` (bit for bit);
+     1b. a job Slurm holds PENDING (submitted with --hold) reads phase "pending" until released,
+     then runs to done;
   2. a job scancel'ed behind the daemon's back is noticed and submitted again (attempts 1, a
      second sbatch, running again under a new Slurm id);
   3. that job, then cancelled through the API (a `coarse` one, which cannot finish first),
@@ -160,10 +162,13 @@ def main():
         wrappers = tmp / "bin"
         wrappers.mkdir()
         sbatch_log = tmp / "sbatch.log"
+        hold_next = tmp / "hold-next"  # while it exists, the next sbatch submits held (drill 1b)
         real_sbatch = subprocess.run(["sh", "-c", "command -v sbatch"], capture_output=True,
                                      text=True, check=True).stdout.strip()
         (wrappers / "sbatch").write_text(
-            f'#!/bin/sh\necho "$@" >> {sbatch_log}\nexec {real_sbatch} "$@"\n')
+            f'#!/bin/sh\necho "$@" >> {sbatch_log}\n'
+            f'if rm {hold_next} 2>/dev/null; then exec {real_sbatch} --hold "$@"; fi\n'
+            f'exec {real_sbatch} "$@"\n')
         (wrappers / "sbatch").chmod(0o755)
         env["PATH"] = f"{wrappers}:{env['PATH']}"
 
@@ -200,6 +205,28 @@ def main():
             print(f"slurm test: sweep of {len(jobs)} tiny jobs done through Slurm in {wall:.1f} s "
                   f"(local {local_wall:.1f} s), AoR identical; refit to version "
                   f"{model['version']}")
+
+            # 1b. A job Slurm holds PENDING reads phase "pending", not "fill" as if it ran, and
+            # leaves it when Slurm starts it.
+            hold_next.touch()
+            held = post_job(slurm, {"preset": "tiny", "mu_s": 0.5, "mu_r": 0.2, "rpm": 20})
+            hsid = wait_for("the held job's Slurm id",
+                            lambda: slurm_id(slurm.get(f"/v1/jobs/{held}")), 60)
+            check(squeue_ids(env).get(hsid) == "PENDING", f"held job: {squeue_ids(env)}")
+            job = wait_for("the held job to read phase pending",
+                           lambda: (j := slurm.get(f"/v1/jobs/{held}"))["phase"] == "pending"
+                           and j, 30)
+            check(job["status"] == "running", f"held job: {job}")
+            time.sleep(1.5)  # three polls later, still held
+            job = slurm.get(f"/v1/jobs/{held}")
+            check(job["phase"] == "pending", f"held job after 1.5 s: {job}")
+            check(slurm.get("/v1/executor")["pending"] == 1, "GET /v1/executor: not 1 pending")
+            subprocess.run(["scontrol", "release", hsid], env=env, check=True)
+            wait_for("the released job to leave phase pending",
+                     lambda: (j := slurm.get(f"/v1/jobs/{held}"))["phase"] != "pending", 120)
+            job = wait_final(slurm, [held], 300)[0]
+            check(job["status"] == "done", f"released job ended {job['status']}: {job['error']}")
+            print(f"slurm test: a held job read phase pending, then ran to done once released")
 
             # 2. scancel behind the daemon's back: noticed, submitted again and running again;
             # 3. then cancelled through the API. A `coarse` job (20 s of wall time or more), not

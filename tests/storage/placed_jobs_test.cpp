@@ -1,6 +1,6 @@
 // Jobs placed outside the daemon (a Slurm job id in executor_ref): the store keeps where each
 // runs, leaves them running across a restart when asked, runs a lost one again up to the
-// attempts limit, and keeps the series of a running job readable.
+// attempts limit, keeps the series of a running job readable, and takes a held job's phase.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -54,6 +54,22 @@ TEST_F(PlacedJobsTest, RecoveryKeepsPlacedJobsRunningAndRequeuesTheRest) {
   EXPECT_EQ(again.requeued, 1);
   EXPECT_EQ(jobs.get(placed)->status, JobStatus::kQueued);
   EXPECT_EQ(jobs.get(placed)->executor_ref, "");  // cleared with the move to queued
+}
+
+TEST_F(PlacedJobsTest, APhaseIsSetOnARunningJobOnly) {
+  JobQueue& jobs = store_->jobs();
+  const auto held = running_job("a");
+  EXPECT_EQ(jobs.get(held)->phase, "fill");  // as the claim leaves it
+  jobs.set_phase(held, "pending");           // its executor holds it (Slurm PENDING)
+  EXPECT_EQ(jobs.get(held)->phase, "pending");
+  EXPECT_EQ(jobs.get(held)->status, JobStatus::kRunning);
+  jobs.set_phase(held, "fill");
+  EXPECT_EQ(jobs.get(held)->phase, "fill");
+  // A job no longer running keeps what its end wrote.
+  jobs.fail(held, "lost", {});
+  jobs.set_phase(held, "pending");
+  EXPECT_TRUE(jobs.get(held)->phase.empty());
+  EXPECT_EQ(jobs.get(held)->status, JobStatus::kFailed);
 }
 
 TEST_F(PlacedJobsTest, ALostRunIsRetriedThenFailedWithTheReason) {
