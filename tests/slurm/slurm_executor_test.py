@@ -226,7 +226,7 @@ def main():
                      lambda: (j := slurm.get(f"/v1/jobs/{held}"))["phase"] != "pending", 120)
             job = wait_final(slurm, [held], 300)[0]
             check(job["status"] == "done", f"released job ended {job['status']}: {job['error']}")
-            print(f"slurm test: a held job read phase pending, then ran to done once released")
+            print("slurm test: a held job read phase pending, then ran to done once released")
 
             # 2. scancel behind the daemon's back: noticed, submitted again and running again;
             # 3. then cancelled through the API. A `coarse` job (20 s of wall time or more), not
