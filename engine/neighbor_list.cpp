@@ -1,7 +1,6 @@
 #include "engine/neighbor_list.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include <omp.h>
@@ -14,42 +13,46 @@ namespace {
 struct Grid {
   int nx, ny, nz;
   double sx, sy, sz;  // cell size per axis
+  double ix, iy, iz;  // their inverses
   Vec3 lo;
   bool periodic_y;
 
-  // The cell of coordinate v along an axis starting at `from` with n cells of size s (clamped to
+  // The cell of coordinate v along an axis starting at `from` with n cells of 1 / inv (clamped to
   // the edge cells): monotone in v, so the cells of [v - a, v + a] are those from
   // index(v - a) to index(v + a).
-  static int index(double v, double from, double s, int n) {
-    const int c = static_cast<int>(std::floor((v - from) / s));
+  static int index(double v, double from, double inv, int n) {
+    const int c = static_cast<int>(std::floor((v - from) * inv));
     return c < 0 ? 0 : (c >= n ? n - 1 : c);
   }
   std::uint32_t cell(Vec3 p) const {
-    const int cx = index(p.x, lo.x, sx, nx);
-    const int cy = index(p.y, lo.y, sy, ny);
-    const int cz = index(p.z, lo.z, sz, nz);
+    const int cx = index(p.x, lo.x, ix, nx);
+    const int cy = index(p.y, lo.y, iy, ny);
+    const int cz = index(p.z, lo.z, iz, nz);
     return static_cast<std::uint32_t>((cz * ny + cy) * nx + cx);
   }
 };
 
-// Cells at least `cell` wide; widened when the box is so sparse that the grid would hold more
-// than a few cells per particle (wider cells stay correct, they only add candidates).
-Grid make_grid(const CellGridBox& box, double cell, std::size_t particles) {
+// Cells at least `cell_x` wide along x and `cell` along y and z; widened when the box is so sparse
+// that the grid would hold more than a few cells per particle (wider cells stay correct, they
+// only add candidates).
+Grid make_grid(const CellGridBox& box, double cell_x, double cell, std::size_t particles) {
   Grid g{};
   g.lo = box.lo;
   g.periodic_y = box.periodic_y;
   const double max_cells = 4.0 * static_cast<double>(particles) + 64.0;
   auto count = [&cell](double extent) { return std::max(1, static_cast<int>(extent / cell)); };
   for (;;) {
-    g.nx = count(box.hi.x - box.lo.x);
+    g.nx = std::max(1, static_cast<int>((box.hi.x - box.lo.x) / cell_x));
     g.ny = count(box.hi.y - box.lo.y);
     g.nz = count(box.hi.z - box.lo.z);
     if (static_cast<double>(g.nx) * g.ny * g.nz <= max_cells) break;
     cell *= 1.25;
+    cell_x *= 1.25;
   }
   g.sx = (box.hi.x - box.lo.x) / g.nx;
   g.sy = (box.hi.y - box.lo.y) / g.ny;
   g.sz = (box.hi.z - box.lo.z) / g.nz;
+  g.ix = 1.0 / g.sx, g.iy = 1.0 / g.sy, g.iz = 1.0 / g.sz;
   return g;
 }
 
@@ -60,7 +63,10 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   const std::size_t n = x.size();
   double r_max = 0.0;
   for (double ri : r) r_max = std::max(r_max, ri);
-  const Grid grid = make_grid(box, 2.0 * r_max + skin, n);
+  // Cells as wide as the largest pair's reach across the rows (y, z), a quarter of it along them
+  // (x), where a row's cells are one run of memory: finer cells along x cost no more rows.
+  const double reach_max = 2.0 * r_max + skin;
+  const Grid grid = make_grid(box, reach_max / 4.0, reach_max, n);
   const double period = box.hi.y - box.lo.y;
   const std::size_t ncell = static_cast<std::size_t>(grid.nx) * grid.ny * grid.nz;
 
@@ -87,127 +93,135 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     cell_x_[q] = x[j].x, cell_y_[q] = x[j].y, cell_z_[q] = x[j].z, cell_r_[q] = r[j];
   }
 
-  // Appends to out[used...] the partners j > i of particle i closer than r_i + r_j + skin. The
-  // cells around i's form up to nine rows of three cells along x, each a contiguous run in cell
-  // order: a run's distance tests are one vectorised loop into `keep`, and a second loop keeps
-  // the near partners after i, without branching.
+  // Each pair is found once, from its larger member (of equal radii, the lower index): a
+  // partner j no larger than i is within r_i + r_j + skin <= 2 r_i + skin of it, so a small
+  // sphere, however large the largest, looks only at the cells within 2 r_i + skin of its own,
+  // and the cells can be a fraction of the largest pair's reach. found(i) appends to out[used...]
+  // the pairs (lower index << 32 | higher index) of i with the partners no larger than it: per
+  // row of cells along x within reach, one vectorised loop of distance tests into `keep`, then
+  // the near ones' places gathered without a branch per candidate into `spot`.
   const double inv_period = 1.0 / period;
-  auto visit = [&](std::size_t i, std::vector<std::uint32_t>& out, std::size_t used,
-                   std::vector<std::int64_t>& keep) {
-    const std::uint32_t c = cell_of_[i];
-    const int cx = static_cast<int>(c % grid.nx);
-    const int cy = static_cast<int>((c / grid.nx) % grid.ny);
-    const int cz = static_cast<int>(c / (grid.nx * grid.ny));
-    // A partner lies within reach = r_i + r_max + skin of x_i along each axis: of the cells
-    // around, only those overlapping [x_i - reach, x_i + reach] (a small particle away from its
-    // cell's faces skips a layer of them).
+  auto found = [&](std::size_t i, std::vector<std::uint64_t>& out, std::size_t used,
+                   std::vector<std::int64_t>& keep, std::vector<std::uint32_t>& spot) {
     const Vec3 xi = x[i];
-    const double reach = r[i] + r_max + skin;
+    const double ri = r[i];
+    // (Widened by a part in 1e9, far beyond the rounding of the cell indices below.)
+    const double reach = (2.0 * ri + skin) * (1.0 + 1e-9);
     const std::uint32_t self = static_cast<std::uint32_t>(i);
-    auto span = [](int c, int from_reach, int to_reach, int* lo, int* hi) {
-      *lo = std::max(c - 1, from_reach);
-      *hi = std::min(c + 1, to_reach);
-    };
-    int x0, x1, z0, z1;
-    span(cx, Grid::index(xi.x - reach, grid.lo.x, grid.sx, grid.nx),
-         Grid::index(xi.x + reach, grid.lo.x, grid.sx, grid.nx), &x0, &x1);
-    span(cz, Grid::index(xi.z - reach, grid.lo.z, grid.sz, grid.nz),
-         Grid::index(xi.z + reach, grid.lo.z, grid.sz, grid.nz), &z0, &z1);
-    // The distinct rows in y. A periodic axis wraps (all three rows; fewer than three cells reach
-    // one twice); a bounded one is trimmed like x and z.
-    std::array<int, 3> ys;
-    int nys = 0;
+    const int x0 = Grid::index(xi.x - reach, grid.lo.x, grid.ix, grid.nx);
+    const int x1 = Grid::index(xi.x + reach, grid.lo.x, grid.ix, grid.nx);
+    const int z0 = Grid::index(xi.z - reach, grid.lo.z, grid.iz, grid.nz);
+    const int z1 = Grid::index(xi.z + reach, grid.lo.z, grid.iz, grid.nz);
+    // The rows in y: a periodic axis wraps (every row once when the reach spans the period), a
+    // bounded one is clamped like x and z.
+    int y0, y1;
     if (grid.periodic_y) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int y = (cy + dy + grid.ny) % grid.ny;
-        if (std::find(ys.begin(), ys.begin() + nys, y) == ys.begin() + nys) ys[nys++] = y;
-      }
+      y0 = static_cast<int>(std::floor((xi.y - reach - grid.lo.y) * grid.iy));
+      y1 = static_cast<int>(std::floor((xi.y + reach - grid.lo.y) * grid.iy));
+      if (y1 - y0 + 1 >= grid.ny) y0 = 0, y1 = grid.ny - 1;
     } else {
-      int y0, y1;
-      span(cy, Grid::index(xi.y - reach, grid.lo.y, grid.sy, grid.ny),
-           Grid::index(xi.y + reach, grid.lo.y, grid.sy, grid.ny), &y0, &y1);
-      for (int y = y0; y <= y1; ++y) ys[nys++] = y;
+      y0 = Grid::index(xi.y - reach, grid.lo.y, grid.iy, grid.ny);
+      y1 = Grid::index(xi.y + reach, grid.lo.y, grid.iy, grid.ny);
     }
-    const double ri_skin = r[i] + skin;  // the cut-off is ri_skin + r_j
     for (int z = z0; z <= z1; ++z) {
-      for (int k = 0; k < nys; ++k) {
-        const std::size_t row = (static_cast<std::size_t>(z) * grid.ny + ys[k]) * grid.nx;
-        // Past the row's leading cells that hold no index above i (their items are in index
-        // order, so a cell's last is its largest; after a spatial sort, whole rows below i).
-        int first = x0;
-        while (first <= x1 && (cell_start_[row + first] == cell_start_[row + first + 1] ||
-                               cell_items_[cell_start_[row + first + 1] - 1] <= self))
-          ++first;
-        if (first > x1) continue;
-        const std::uint32_t lo = cell_start_[row + first], hi = cell_start_[row + x1 + 1];
+      for (int yy = y0; yy <= y1; ++yy) {
+        // y0 >= -ny and y1 < 2 ny: the row's y is yy wrapped once at most.
+        const int y = yy < 0 ? yy + grid.ny : (yy >= grid.ny ? yy - grid.ny : yy);
+        const std::size_t row = (static_cast<std::size_t>(z) * grid.ny + y) * grid.nx;
+        const std::uint32_t lo = cell_start_[row + x0], hi = cell_start_[row + x1 + 1];
         const std::uint32_t len = hi - lo;
+        if (len == 0) continue;
         if (out.size() < used + len) out.resize(2 * (used + len));
-        if (keep.size() < len) keep.resize(2 * len);
+        if (keep.size() < len) keep.resize(2 * len), spot.resize(2 * len);
         const double* __restrict px = cell_x_.data() + lo;
         const double* __restrict py = cell_y_.data() + lo;
         const double* __restrict pz = cell_z_.data() + lo;
         const double* __restrict pr = cell_r_.data() + lo;
+        const std::uint32_t* __restrict items = cell_items_.data() + lo;
         std::int64_t* __restrict near = keep.data();
+        // The cut-off r_i + r_j + skin, summed so that it is the same from either member.
         if (grid.periodic_y) {
           for (std::uint32_t q = 0; q < len; ++q) {
             const double dy = nearest_image(xi.y - py[q], period, inv_period);
-            const double dx = xi.x - px[q], dz = xi.z - pz[q], cut = ri_skin + pr[q];
-            near[q] = dx * dx + dy * dy + dz * dz < cut * cut ? 1 : 0;
+            const double dx = xi.x - px[q], dz = xi.z - pz[q], cut = (ri + pr[q]) + skin;
+            near[q] = (dx * dx + dy * dy + dz * dz < cut * cut) & (pr[q] <= ri) ? 1 : 0;
           }
         } else {
           for (std::uint32_t q = 0; q < len; ++q) {
             const double dx = xi.x - px[q], dy = xi.y - py[q], dz = xi.z - pz[q];
-            const double cut = ri_skin + pr[q];
-            near[q] = dx * dx + dy * dy + dz * dz < cut * cut ? 1 : 0;
+            const double cut = (ri + pr[q]) + skin;
+            near[q] = (dx * dx + dy * dy + dz * dz < cut * cut) & (pr[q] <= ri) ? 1 : 0;
           }
         }
-        const std::uint32_t* const items = cell_items_.data() + lo;
-        std::uint32_t* const dst = out.data();
-        auto keep_near = [&](std::uint32_t q) {
-          const std::uint32_t j = items[q];
-          dst[used] = j;
-          used += static_cast<std::size_t>(near[q] & (j > self ? 1 : 0));
-        };
-        // About one candidate in thirty is near: groups of four with none are passed over.
-        std::uint32_t q = 0;
-        for (; q + 4 <= len; q += 4) {
-          if ((near[q] | near[q + 1] | near[q + 2] | near[q + 3]) == 0) continue;
-          for (std::uint32_t u = q; u < q + 4; ++u) keep_near(u);
+        // The near candidates' places, without a branch per candidate, then their pairs. Of two
+        // equal radii (both find the pair, and i itself is near), the pair is kept from its
+        // lower index.
+        std::uint64_t* const dst = out.data();
+        std::uint32_t* __restrict at = spot.data();
+        std::uint32_t kept = 0;
+        for (std::uint32_t q = 0; q < len; ++q) {
+          at[kept] = q;
+          kept += static_cast<std::uint32_t>(near[q]);
         }
-        for (; q < len; ++q) keep_near(q);
+        for (std::uint32_t k = 0; k < kept; ++k) {
+          const std::uint32_t q = at[k];
+          const std::uint64_t j = items[q];
+          dst[used] = j < self ? (j << 32 | self) : (std::uint64_t{self} << 32 | j);
+          used += static_cast<std::size_t>(pr[q] < ri || j > self);
+        }
       }
     }
     return used;
   };
 
-  // One visit per particle: each thread appends the sorted partners of its contiguous range to
-  // its own buffer, then the buffers are laid end to end (in particle order, whatever the count).
+  // Each thread finds the pairs of a contiguous range of particles, counts them per first
+  // member and, once the counts of all are summed in order, places them; then each first
+  // member's partners are sorted, so the list is the same for any thread count.
   const int parts = threads < 1 ? 1 : threads;
-  part_j_.resize(static_cast<std::size_t>(parts));
-  count_.resize(n);  // every entry is written by the visit below
+  part_pairs_.resize(static_cast<std::size_t>(parts));
+  part_count_.resize(static_cast<std::size_t>(parts));
+  new_begin_.resize(n + 1);
 #pragma omp parallel num_threads(parts)
   {
     const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
-    std::vector<std::uint32_t>& out = part_j_[tid];
+    std::vector<std::uint64_t>& out = part_pairs_[tid];
     std::vector<std::int64_t> keep;
+    std::vector<std::uint32_t> spot;
     std::size_t used = 0;
-    for (std::size_t i = n * tid / nt; i < n * (tid + 1) / nt; ++i) {
-      const std::size_t from = used;
-      used = visit(i, out, used, keep);
-      std::sort(out.begin() + static_cast<std::ptrdiff_t>(from),
-                out.begin() + static_cast<std::ptrdiff_t>(used));
-      count_[i] = static_cast<std::uint32_t>(used - from);
-    }
+    for (std::size_t i = n * tid / nt; i < n * (tid + 1) / nt; ++i) used = found(i, out, used, keep, spot);
+    std::vector<std::uint32_t>& next = part_count_[tid];  // counts, then next slots, per i
+    next.assign(n, 0);
+    for (std::size_t p = 0; p < used; ++p) ++next[out[p] >> 32];
 #pragma omp barrier
 #pragma omp single
     {
-      new_begin_.assign(n + 1, 0);
-      for (std::size_t i = 0; i < n; ++i) new_begin_[i + 1] = new_begin_[i] + count_[i];
-      new_j_.resize(new_begin_[n]);
+      std::uint32_t at = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        new_begin_[i] = at;
+        for (std::size_t u = 0; u < nt; ++u) {
+          const std::uint32_t c = part_count_[u][i];
+          part_count_[u][i] = at;
+          at += c;
+        }
+      }
+      new_begin_[n] = at;
+      new_j_.resize(at);
     }
-    std::copy(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(used),
-              new_j_.begin() + new_begin_[n * tid / nt]);
+    for (std::size_t p = 0; p < used; ++p)
+      new_j_[next[out[p] >> 32]++] = static_cast<std::uint32_t>(out[p]);
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t* const row = new_j_.data() + new_begin_[i];
+      const std::uint32_t len = new_begin_[i + 1] - new_begin_[i];
+      for (std::uint32_t a = 1; a < len; ++a) {  // insertion sort: a few partners each
+        const std::uint32_t v = row[a];
+        std::uint32_t b = a;
+        for (; b > 0 && row[b - 1] > v; --b) row[b] = row[b - 1];
+        row[b] = v;
+      }
+    }
   }
 
   // Carry contact history over: both lists are sorted by (i, j).
@@ -239,8 +253,13 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   // slot order. Each thread counts, then places, the slots of a contiguous range of first
   // members; j's entries from one thread follow those from the threads before it, so the order
   // is the slots' for any thread count.
-  auto across = [block](std::size_t i, std::size_t j) {
-    return block == 0 || i / block != j / block;
+  // j > i, so the pair lies across blocks when j is at or past the end of i's block.
+  auto block_end = [block, n](std::size_t i) {
+    return block == 0 ? i + 1 : std::min(n, (i / block + 1) * block);
+  };
+  // The same, carried from particle to particle without a division.
+  auto next_end = [&](std::size_t i, std::size_t end) {
+    return i < end ? end : block_end(i);
   };
   second_begin_.assign(n + 1, 0);
   entry_of_slot_.resize(j_.size());
@@ -253,9 +272,11 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     const std::size_t i0 = n * tid / nt, i1 = n * (tid + 1) / nt;
     std::vector<std::uint32_t>& next = part_count_[tid];  // counts, then next entries, per j
     next.assign(n, 0);
+    std::size_t end = block_end(i0);
     for (std::size_t i = i0; i < i1; ++i) {
+      end = next_end(i, end);
       for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k)
-        if (across(i, j_[k])) ++next[j_[k]];
+        if (j_[k] >= end) ++next[j_[k]];
     }
 #pragma omp barrier
 #pragma omp single
@@ -272,12 +293,14 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
       second_of_entry_.resize(second_begin_[n]);
     }
     const std::uint32_t none = second_begin_[n];
+    end = block_end(i0);
     for (std::size_t i = i0; i < i1; ++i) {
+      end = next_end(i, end);
       for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k) {
         const std::uint32_t j = j_[k];
         first_of_slot_[k] = static_cast<std::uint32_t>(i);
         entry_of_slot_[k] = none;
-        if (across(i, j)) {
+        if (j >= end) {
           entry_of_slot_[k] = next[j]++;
           second_of_entry_[entry_of_slot_[k]] = j;
         }

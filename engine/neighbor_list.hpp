@@ -1,6 +1,7 @@
 // NeighborList: half Verlet list (each pair once, i < j) of spheres closer than r_i + r_j + skin,
-// built from a cell list whose cells are 2 r_max + skin wide, so size ratios such as the paper's
-// 1:4 cost only the candidates each pair really needs. Contact history lives per list slot and is
+// built from a cell list in which each sphere looks only for partners no larger than itself,
+// within 2 r_i + skin, so that under size ratios such as the paper's 1:4 the many small spheres
+// search a small neighbourhood. Contact history lives per list slot and is
 // carried over on rebuild by merging the old and new sorted lists. Periodic in y on request.
 // Builds use OpenMP with a result independent of the thread count. Not thread-safe to share.
 #pragma once
@@ -73,11 +74,11 @@ class NeighborList {
   std::vector<std::uint32_t> first_of_slot_;
   std::vector<std::uint32_t> second_of_entry_;
   // Cell list scratch, kept to avoid reallocating at every rebuild.
-  std::vector<std::uint32_t> cell_of_, cell_start_, cell_items_, count_;
+  std::vector<std::uint32_t> cell_of_, cell_start_, cell_items_;
   std::vector<double> cell_x_, cell_y_, cell_z_, cell_r_;  // per cell item: position, radius
   std::vector<std::uint32_t> new_begin_, new_j_;
-  std::vector<std::vector<std::uint32_t>> part_j_;      // per thread: partners found by one build
-  std::vector<std::vector<std::uint32_t>> part_count_;  // per thread: its entries per j
+  std::vector<std::vector<std::uint64_t>> part_pairs_;  // per thread: pairs found by one build
+  std::vector<std::vector<std::uint32_t>> part_count_;  // per thread: its entries per i, per j
   std::vector<ContactHistory> new_history_;
 };
 

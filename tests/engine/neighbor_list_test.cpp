@@ -1,7 +1,8 @@
 // NeighborList against brute force: every pair closer than r_i + r_j + skin, once, i < j, sorted
 // by partner, for a polydisperse 1:4 mixture (the paper's size ratio) in a bounded and in a
-// periodic box, with particles outside the box, at one and at two threads; the springs carried
-// to the same pairs at the next build; and the transposed index of the pairs across blocks.
+// periodic box, with particles outside the box, at one and at two threads, also among equal radii
+// and across a period shorter than the search; the springs carried to the same pairs at the next
+// build; and the transposed index of the pairs across blocks.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -82,6 +83,29 @@ TEST(NeighborList, ListsExactlyThePairsWithinTheSkin) {
     }
 }
 
+// The list finds each pair from its larger member, and of two equal radii from one of them: a
+// monodisperse cloud (every pair a tie) must list each pair once, as must a box whose period in
+// y is shorter than two reaches (every row of cells wraps into the search).
+TEST(NeighborList, ListsEachPairOnceAmongEqualRadiiAndAcrossAShortPeriod) {
+  const double skin = 0.5e-3;
+  for (bool periodic : {false, true})
+    for (int threads : {1, 2}) {
+      Cloud equal = cloud(13, 3000, periodic);
+      for (double& r : equal.r) r = 1.0e-3;
+      Cloud narrow = cloud(17, 600, true);
+      narrow.box.lo.y = -0.003, narrow.box.hi.y = 0.003;
+      for (Vec3& p : narrow.x) p.y = -0.003 + std::fmod(p.y + 0.015, 0.006);
+      for (const Cloud* c : {&equal, &narrow}) {
+        NeighborList list;
+        list.build(c->x, c->r, c->box, skin, threads);
+        const auto expected = brute_force(*c, skin);
+        ASSERT_GT(expected.size(), 500u);
+        EXPECT_EQ(list.pairs(), expected.size()) << "periodic " << periodic;
+        EXPECT_EQ(listed(list, c->x.size()), expected) << "periodic " << periodic;
+      }
+    }
+}
+
 TEST(NeighborList, ARebuildCarriesEachSpringToItsPair) {
   Cloud c = cloud(9, 2000, true);
   const double skin = 0.5e-3;
@@ -119,7 +143,7 @@ TEST(NeighborList, ARebuildCarriesEachSpringToItsPair) {
 // entry past them.
 TEST(NeighborList, TransposesThePairsAcrossBlocks) {
   const Cloud c = cloud(11, 3000, false);
-  for (std::size_t block : {std::size_t{0}, std::size_t{64}, std::size_t{1024}}) {
+  for (std::size_t block : {std::size_t{0}, std::size_t{64}, std::size_t{1000}, std::size_t{1024}}) {
     NeighborList list;
     list.build(c.x, c.r, c.box, 0.5e-3, 2, block);
     const std::size_t n = c.x.size();
