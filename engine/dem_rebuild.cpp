@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <vector>
 
 #include "engine/contact/geometry.hpp"
 #include "engine/dem_system.hpp"
@@ -16,13 +17,18 @@ CellGridBox DemSystem::grid_box() const {
   // The particles' bounding box (cells beyond it would stay empty); the full period in y when
   // periodic, so that cells wrap.
   CellGridBox box;
-  box.lo = {1e300, 1e300, 1e300};
-  box.hi = {-1e300, -1e300, -1e300};
-  for (const Vec3& x : p_.x) {
-    box.lo = {std::min(box.lo.x, x.x), std::min(box.lo.y, x.y), std::min(box.lo.z, x.z)};
-    box.hi = {std::max(box.hi.x, x.x), std::max(box.hi.y, x.y), std::max(box.hi.z, x.z)};
+  double lx = 1e300, ly = 1e300, lz = 1e300, hx = -1e300, hy = -1e300, hz = -1e300;
+  const Vec3* const x = p_.x.data();
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static) num_threads(threads_) \
+    reduction(min : lx, ly, lz) reduction(max : hx, hy, hz)
+  for (std::size_t i = 0; i < n; ++i) {
+    lx = std::min(lx, x[i].x), ly = std::min(ly, x[i].y), lz = std::min(lz, x[i].z);
+    hx = std::max(hx, x[i].x), hy = std::max(hy, x[i].y), hz = std::max(hz, x[i].z);
   }
-  if (p_.x.empty()) box.lo = box.hi = Vec3{};
+  box.lo = {lx, ly, lz};
+  box.hi = {hx, hy, hz};
+  if (n == 0) box.lo = box.hi = Vec3{};
   box.hi = box.hi + Vec3{1e-9, 1e-9, 1e-9};
   box.periodic_y = walls_.periodic_axial;
   if (box.periodic_y) {
@@ -61,14 +67,18 @@ void DemSystem::sort_spatially() {
 }
 
 void DemSystem::rebuild() {
+  // Every per-particle and per-slot sweep here runs on the threads (each part of a rebuild left
+  // to one thread idled the other; rebuilds come every 20-odd steps while the drum turns).
+  const std::size_t n = p_.size();
   if (walls_.periodic_axial) {
     const double len = walls_.length_m;
-    for (Vec3& x : p_.x) x.y -= len * std::floor(x.y / len + 0.5);
+    Vec3* const x = p_.x.data();
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (std::size_t i = 0; i < n; ++i) x[i].y -= len * std::floor(x[i].y / len + 0.5);
   }
   if (sort_every_ > 0 && rebuilds_ % sort_every_ == 0) sort_spatially();
   pair_block_ = pair_block_size(p_.size());
   list_.build(p_.x, p_.r, grid_box(), skin_, threads_, pair_block_);
-  x_at_build_ = p_.x;
   pack_members();
   // A slot with a carried spring was touching at the last evaluation (a touching contact with
   // zero springs has nothing to clear). Second-member shares are zero except behind a contact,
@@ -89,7 +99,10 @@ void DemSystem::rebuild() {
     touching[k] = has_spring(hist[k]) ? 1 : 0;
     share_offset[k] = static_cast<std::uint32_t>(entry[k] * sizeof(PairShare));
   }
-  second_share_.assign(list_.transposed_size() + 1, PairShare{});
+  second_share_.resize(list_.transposed_size() + 1);
+  PairShare* const share = second_share_.data();
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::size_t q = 0; q < second_share_.size(); ++q) share[q] = PairShare{};
   find_share_sources();
   find_wall_candidates();
   ++rebuilds_;
@@ -98,12 +111,17 @@ void DemSystem::rebuild() {
 void DemSystem::pack_members() {
   const std::size_t n = p_.size();
   members_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) members_[i] = PairMember{p_.v[i], p_.w[i], p_.r[i], p_.m[i]};
+  x_at_build_.resize(n);
   // Only the AVX-512 walk reads the records (the portable one, x and r: without the copy, 2-3 %
   // faster there).
   reach_.resize(walk_pairs_reads_reach() ? n : 0);
-  for (std::size_t i = 0; i < reach_.size(); ++i)
-    reach_[i] = PairReach{p_.x[i].x, p_.x[i].y, p_.x[i].z, p_.r[i]};
+  const bool reach = !reach_.empty();
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::size_t i = 0; i < n; ++i) {
+    members_[i] = PairMember{p_.v[i], p_.w[i], p_.r[i], p_.m[i]};
+    x_at_build_[i] = p_.x[i];
+    if (reach) reach_[i] = PairReach{p_.x[i].x, p_.x[i].y, p_.x[i].z, p_.r[i]};
+  }
 }
 
 void DemSystem::find_share_sources() {
@@ -112,13 +130,24 @@ void DemSystem::find_share_sources() {
   share_source_.resize(blocks);
   for (std::size_t b = 0; b < blocks; ++b)
     share_source_[b] = static_cast<std::uint32_t>(b * kSecondPassBlock / pair_block_);
-  // A pair writes (and reads) its second member's block from its first member's pair block.
-  const std::uint32_t* const first = list_.first_members();
+  // A pair writes (and reads) its second member's block from its first member's pair block:
+  // the lowest such block per second-pass block, found per thread and merged (a minimum, in any
+  // order).
+  const std::uint32_t* const begin = list_.begins();
   const std::uint32_t* const partner = list_.partners();
-  for (std::size_t k = 0, slots = list_.pairs(); k < slots; ++k) {
-    const std::uint32_t src = static_cast<std::uint32_t>(first[k] / pair_block_);
-    std::uint32_t& lowest = share_source_[partner[k] / kSecondPassBlock];
-    lowest = std::min(lowest, src);
+#pragma omp parallel num_threads(threads_)
+  {
+    std::vector<std::uint32_t> lowest(share_source_);
+#pragma omp for schedule(static) nowait
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t src = static_cast<std::uint32_t>(i / pair_block_);
+      for (std::uint32_t k = begin[i]; k < begin[i + 1]; ++k) {
+        std::uint32_t& low = lowest[partner[k] / kSecondPassBlock];
+        low = std::min(low, src);
+      }
+    }
+#pragma omp critical(repose_share_sources)
+    for (std::size_t b = 0; b < blocks; ++b) share_source_[b] = std::min(share_source_[b], lowest[b]);
   }
 }
 
@@ -128,19 +157,29 @@ void DemSystem::find_wall_candidates() {
   const double reach = walls_.radius_m - skin_;
   const double half = 0.5 * walls_.length_m - skin_;
   const std::size_t blocks = (n + kSecondPassBlock - 1) / kSecondPassBlock;
-  wall_candidates_.clear();
-  wall_candidate_begin_.assign(blocks + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
+  auto candidate = [&](std::size_t i) {
     const Vec3 x = p_.x[i];
     const double r = p_.r[i];
     const bool cylinder = walls_.cylinder && may_touch_cylinder(x, r, reach);
     const bool plates = !walls_.periodic_axial && std::fabs(x.y) > half - r;
-    if (cylinder || plates || wall_touch_[i] != 0) {
-      wall_candidates_.push_back(static_cast<std::uint32_t>(i));
-      ++wall_candidate_begin_[i / kSecondPassBlock + 1];
-    }
+    return cylinder || plates || wall_touch_[i] != 0;
+  };
+  // Counted per block, summed, then listed per block: ascending for any thread count.
+  wall_candidate_begin_.assign(blocks + 1, 0);
+  std::uint32_t* const begin = wall_candidate_begin_.data();
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::size_t b = 0; b < blocks; ++b)
+    for (std::size_t i = b * kSecondPassBlock; i < std::min(n, (b + 1) * kSecondPassBlock); ++i)
+      begin[b + 1] += candidate(i) ? 1 : 0;
+  for (std::size_t b = 0; b < blocks; ++b) begin[b + 1] += begin[b];
+  wall_candidates_.resize(begin[blocks]);
+  std::uint32_t* const out = wall_candidates_.data();
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    std::uint32_t at = begin[b];
+    for (std::size_t i = b * kSecondPassBlock; i < std::min(n, (b + 1) * kSecondPassBlock); ++i)
+      if (candidate(i)) out[at++] = static_cast<std::uint32_t>(i);
   }
-  for (std::size_t b = 0; b < blocks; ++b) wall_candidate_begin_[b + 1] += wall_candidate_begin_[b];
 }
 
 }  // namespace repose::engine

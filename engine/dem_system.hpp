@@ -84,7 +84,7 @@ class DemSystem {
  private:
   Vec3 pair_offset(Vec3 xi, Vec3 xj) const;  // xi - xj, minimum image when periodic
   void rebuild();
-  void pack_members();  // members_ and reach_ from p_, whole
+  void pack_members();  // members_, reach_ and x_at_build_ from p_, whole
   void sort_spatially();
   // Forces and torques of the current state; then, if kick_h > 0, v and w advanced by kick_h [s]
   // under them (the closing half-kick, fused into the last sweep over the particles).

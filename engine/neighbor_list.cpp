@@ -70,27 +70,50 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   const double period = box.hi.y - box.lo.y;
   const std::size_t ncell = static_cast<std::size_t>(grid.nx) * grid.ny * grid.nz;
 
-  // Counting sort of particles into cells; within a cell, particles stay in index order.
+  // Counting sort of particles into cells, within a cell in index order: each thread counts the
+  // cells of a contiguous range of particles, and places them after those of the threads before
+  // it once the counts are summed.
+  const int parts = threads < 1 ? 1 : threads;
   cell_of_.resize(n);
-  cell_start_.assign(ncell + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    cell_of_[i] = grid.cell(x[i]);
-    ++cell_start_[cell_of_[i] + 1];
-  }
-  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_start_.resize(ncell + 1);
   cell_items_.resize(n);
-  {
-    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      cell_items_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
-  }
-
-  // The cells' particles laid out in cell order (positions and radii side by side), so that the
-  // candidates of a row of cells are one contiguous run of memory.
   cell_x_.resize(n), cell_y_.resize(n), cell_z_.resize(n), cell_r_.resize(n);
-  for (std::size_t q = 0; q < n; ++q) {
-    const std::uint32_t j = cell_items_[q];
-    cell_x_[q] = x[j].x, cell_y_[q] = x[j].y, cell_z_[q] = x[j].z, cell_r_[q] = r[j];
+  part_cells_.resize(static_cast<std::size_t>(parts));
+#pragma omp parallel num_threads(parts)
+  {
+    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t i0 = n * tid / nt, i1 = n * (tid + 1) / nt;
+    std::vector<std::uint32_t>& next = part_cells_[tid];  // counts, then next places, per cell
+    next.assign(ncell, 0);
+    for (std::size_t i = i0; i < i1; ++i) {
+      cell_of_[i] = grid.cell(x[i]);
+      ++next[cell_of_[i]];
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      std::uint32_t at = 0;
+      for (std::size_t c = 0; c < ncell; ++c) {
+        cell_start_[c] = at;
+        for (std::size_t u = 0; u < nt; ++u) {
+          const std::uint32_t count = part_cells_[u][c];
+          part_cells_[u][c] = at;
+          at += count;
+        }
+      }
+      cell_start_[ncell] = at;
+    }
+    for (std::size_t i = i0; i < i1; ++i)
+      cell_items_[next[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+#pragma omp barrier
+    // The cells' particles laid out in cell order (positions and radii side by side), so that
+    // the candidates of a row of cells are one contiguous run of memory.
+#pragma omp for schedule(static)
+    for (std::size_t q = 0; q < n; ++q) {
+      const std::uint32_t j = cell_items_[q];
+      cell_x_[q] = x[j].x, cell_y_[q] = x[j].y, cell_z_[q] = x[j].z, cell_r_[q] = r[j];
+    }
   }
 
   // Each pair is found once, from its larger member (of equal radii, the lower index): a
@@ -177,7 +200,6 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   // Each thread finds the pairs of a contiguous range of particles, counts them per first
   // member and, once the counts of all are summed in order, places them; then each first
   // member's partners are sorted, so the list is the same for any thread count.
-  const int parts = threads < 1 ? 1 : threads;
   part_pairs_.resize(static_cast<std::size_t>(parts));
   part_count_.resize(static_cast<std::size_t>(parts));
   new_begin_.resize(n + 1);

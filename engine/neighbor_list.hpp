@@ -77,6 +77,7 @@ class NeighborList {
   std::vector<std::uint32_t> cell_of_, cell_start_, cell_items_;
   std::vector<double> cell_x_, cell_y_, cell_z_, cell_r_;  // per cell item: position, radius
   std::vector<std::uint32_t> new_begin_, new_j_;
+  std::vector<std::vector<std::uint32_t>> part_cells_;  // per thread: its particles per cell
   std::vector<std::vector<std::uint64_t>> part_pairs_;  // per thread: pairs found by one build
   std::vector<std::vector<std::uint32_t>> part_count_;  // per thread: its entries per i, per j
   std::vector<ContactHistory> new_history_;
