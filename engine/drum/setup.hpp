@@ -34,8 +34,10 @@ DrumWalls walls_of(const DrumSpec& spec, double omega);
 double skin_of(const SizeDistribution& psd);
 
 // Neighbour-list rebuilds between spatial re-sorts of a drum's particles (DemSystem): a flowing
-// bed mixes in a few drum turns, and a partner far away in memory costs a cache miss.
-inline constexpr int kSortInterval = 10;
+// bed mixes in a few drum turns, and a partner far away in memory costs a cache miss. On the
+// flowing paper drum (a rebuild every ~27 steps) the force passes ran as fast sorted every 2, 10
+// or 30 rebuilds, while each sort (5 ms, one thread) cost two threads 3-4 % at 10.
+inline constexpr int kSortInterval = 30;
 
 // A drum turning at omega [rad/s] with contact parameters `table`, holding spheres at rest at
 // positions x with radii r [m] and density [kg/m^3], forces initialised.
