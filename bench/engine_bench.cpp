@@ -1,6 +1,7 @@
 // Google Benchmark of the DEM inner loop: one contact through the three sub-models, a full
-// batch of pair contacts through the SIMD loop (the pair pass's contact maths, on its own), and
-// whole steps of a settled tiny drum. Reports contacts or particle-steps per second as counters.
+// batch of pair contacts through the SIMD loop (the pair pass's contact maths, on its own), the
+// neighbour-list build on a bed of the paper drum's size, and whole steps of a settled tiny
+// drum. Reports contacts, pairs or particle-steps per second as counters.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -11,6 +12,9 @@
 #include "engine/drum/settle.hpp"
 #include "engine/drum/setup.hpp"
 #include "engine/drum/time_step.hpp"
+#include "engine/neighbor_list.hpp"
+#include "engine/random.hpp"
+#include "engine/spatial_sort.hpp"
 
 namespace {
 
@@ -72,6 +76,43 @@ void BM_ContactBatch(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(b.size) * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ContactBatch);
+
+// The list build on the paper drum's 25 860 spheres (its PSD and skin) placed at random in a
+// 14 x 18 x 4 cm box, overlaps allowed, about as many pairs per sphere as in its flowing bed:
+// the build that the flowing drum repeats every 20-30 steps. Anchors (one / two threads, the
+// AVX-512 machine of docs/validation.md): here 9.2 / 4.9 ms before the search from the larger
+// member and 6.8 / 3.7 ms after; the flowing bed's own build 8.7 / 4.6 and 6.9 / 3.7 ms; and
+// 0.8 ms of force passes per step of that bed on one thread.
+void BM_NeighborListBuild(benchmark::State& state) {
+  DrumSpec spec;
+  preset_spec("paper", &spec);
+  const SizeDistribution psd = *spec_psd(spec);
+  Random rng(5);
+  const std::size_t n = 25860;
+  std::vector<Vec3> x(n);
+  std::vector<double> r(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    r[i] = psd.sample_radius(rng);  // (radii and places independent: only the places are sorted)
+    x[i] = {-0.07 + 0.14 * rng.uniform(), -0.09 + 0.18 * rng.uniform(), -0.07 + 0.04 * rng.uniform()};
+  }
+  CellGridBox box;
+  box.lo = {-0.07, -0.09, -0.07};
+  box.hi = {0.07, 0.09, -0.03};
+  // Numbered in cell order, as the drum's periodic re-sort leaves them (longest axis first).
+  CellOrder order;
+  order.lo = box.lo;
+  order.cell = 2.0 * psd.max_radius() + skin_of(psd);
+  order.axis = {1, 0, 2};
+  order.cells = {1e9, std::floor(0.14 / order.cell), std::floor(0.04 / order.cell)};
+  order.radix = {order.cells[1], order.cells[2]};
+  reorder(x, cell_order(x, order));
+  const int threads = static_cast<int>(state.range(0));
+  NeighborList list;
+  list.build(x, r, box, skin_of(psd), threads, pair_block_size(n));
+  for (auto _ : state) list.build(x, r, box, skin_of(psd), threads, pair_block_size(n));
+  state.counters["pairs"] = static_cast<double>(list.pairs());
+}
+BENCHMARK(BM_NeighborListBuild)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 void BM_TinyDrumStep(benchmark::State& state) {
   static const SettledBed bed = [] {
