@@ -25,6 +25,7 @@ add_library(repose_engine STATIC
   drum/time_step.cpp
   neighbor_list.cpp
   neighbor_springs.cpp
+  neighbor_transposed.cpp
   pair_walk.cpp
   particles.cpp
   psd.cpp

@@ -66,6 +66,11 @@ class NeighborList {
   const std::vector<ContactHistory>& history() const { return history_; }
 
  private:
+  // The last steps of build(): the springs carried from the current list to the new one
+  // (new_begin_, new_j_), which then replaces it; and the transposed index for `block`.
+  void carry_springs(int threads);
+  void index_across_blocks(std::size_t block, int parts);
+
   std::vector<std::uint32_t> begin_;         // n + 1
   std::vector<std::uint32_t> j_;             // second member per slot
   std::vector<ContactHistory> history_;      // per slot

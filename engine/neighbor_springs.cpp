@@ -1,12 +1,41 @@
-// The contact springs a NeighborList carries (neighbor_list.hpp): renaming them when the
-// particles are renumbered, and reading and storing them for a saved state; the list's build,
-// which carries them over to a new list, is in neighbor_list.cpp.
+// The contact springs a NeighborList carries (neighbor_list.hpp): carried over to a newly built
+// list, renamed when the particles are renumbered, and read and stored for a saved state; the
+// search of the build is in neighbor_list.cpp.
 #include <algorithm>
 #include <utility>
 
 #include "engine/neighbor_list.hpp"
 
 namespace repose::engine {
+
+void NeighborList::carry_springs(int threads) {
+  // The new list (new_begin_, new_j_) takes the springs of the pairs in both: both lists are
+  // sorted by (i, j).
+  const std::size_t n = new_begin_.size() - 1;
+  new_history_.resize(new_j_.size());
+  const bool carry = !j_.empty() && begin_.size() == n + 1;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::fill(new_history_.begin() + new_begin_[i], new_history_.begin() + new_begin_[i + 1],
+              ContactHistory{});
+    if (carry) {
+      std::uint32_t a = begin_[i], b = new_begin_[i];
+      const std::uint32_t ae = begin_[i + 1], be = new_begin_[i + 1];
+      while (a < ae && b < be) {
+        if (j_[a] < new_j_[b]) {
+          ++a;
+        } else if (new_j_[b] < j_[a]) {
+          ++b;
+        } else {
+          new_history_[b++] = history_[a++];
+        }
+      }
+    }
+  }
+  begin_.swap(new_begin_);
+  j_.swap(new_j_);
+  history_.swap(new_history_);
+}
 
 void NeighborList::renumber(const std::vector<std::uint32_t>& new_of_old) {
   const std::size_t n = new_of_old.size();
