@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include "engine/contact/geometry.hpp"
+#include "engine/ordered_places.hpp"
 
 namespace repose::engine {
 namespace {
@@ -92,18 +93,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     }
 #pragma omp barrier
 #pragma omp single
-    {
-      std::uint32_t at = 0;
-      for (std::size_t c = 0; c < ncell; ++c) {
-        cell_start_[c] = at;
-        for (std::size_t u = 0; u < nt; ++u) {
-          const std::uint32_t count = part_cells_[u][c];
-          part_cells_[u][c] = at;
-          at += count;
-        }
-      }
-      cell_start_[ncell] = at;
-    }
+    places_from_counts(part_cells_, nt, ncell, cell_start_.data());
     for (std::size_t i = i0; i < i1; ++i)
       cell_items_[next[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
 #pragma omp barrier
@@ -218,17 +208,8 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
 #pragma omp barrier
 #pragma omp single
     {
-      std::uint32_t at = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        new_begin_[i] = at;
-        for (std::size_t u = 0; u < nt; ++u) {
-          const std::uint32_t c = part_count_[u][i];
-          part_count_[u][i] = at;
-          at += c;
-        }
-      }
-      new_begin_[n] = at;
-      new_j_.resize(at);
+      places_from_counts(part_count_, nt, n, new_begin_.data());
+      new_j_.resize(new_begin_[n]);
     }
     for (std::size_t p = 0; p < used; ++p)
       new_j_[next[out[p] >> 32]++] = static_cast<std::uint32_t>(out[p]);

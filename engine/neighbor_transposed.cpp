@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include "engine/neighbor_list.hpp"
+#include "engine/ordered_places.hpp"
 
 namespace repose::engine {
 
@@ -24,7 +25,7 @@ void NeighborList::index_across_blocks(std::size_t block, int parts) {
   auto next_end = [&](std::size_t i, std::size_t end) {
     return i < end ? end : block_end(i);
   };
-  second_begin_.assign(n + 1, 0);
+  second_begin_.resize(n + 1);
   entry_of_slot_.resize(j_.size());
   first_of_slot_.resize(j_.size());
   part_count_.resize(static_cast<std::size_t>(parts));
@@ -44,15 +45,7 @@ void NeighborList::index_across_blocks(std::size_t block, int parts) {
 #pragma omp barrier
 #pragma omp single
     {
-      for (std::size_t j = 0; j < n; ++j) {
-        std::uint32_t at = second_begin_[j];
-        for (std::size_t u = 0; u < nt; ++u) {
-          const std::uint32_t c = part_count_[u][j];
-          part_count_[u][j] = at;
-          at += c;
-        }
-        second_begin_[j + 1] = at;
-      }
+      places_from_counts(part_count_, nt, n, second_begin_.data());
       second_of_entry_.resize(second_begin_[n]);
     }
     const std::uint32_t none = second_begin_[n];
