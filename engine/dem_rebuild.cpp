@@ -67,8 +67,8 @@ void DemSystem::sort_spatially() {
 }
 
 void DemSystem::rebuild() {
-  // Every per-particle and per-slot sweep here runs on the threads (each part of a rebuild left
-  // to one thread idled the other; rebuilds come every 20-odd steps while the drum turns).
+  // Every per-particle and per-slot sweep here but the occasional re-sort runs on the threads:
+  // a part left to one thread idles the others, and a flowing drum rebuilds every 30-odd steps.
   const std::size_t n = p_.size();
   if (walls_.periodic_axial) {
     const double len = walls_.length_m;
