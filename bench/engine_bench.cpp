@@ -93,7 +93,8 @@ void BM_NeighborListBuild(benchmark::State& state) {
   std::vector<double> r(n);
   for (std::size_t i = 0; i < n; ++i) {
     r[i] = psd.sample_radius(rng);  // (radii and places independent: only the places are sorted)
-    x[i] = {-0.07 + 0.14 * rng.uniform(), -0.09 + 0.18 * rng.uniform(), -0.07 + 0.04 * rng.uniform()};
+    x[i] = {-0.07 + 0.14 * rng.uniform(), -0.09 + 0.18 * rng.uniform(),
+            -0.07 + 0.04 * rng.uniform()};
   }
   CellGridBox box;
   box.lo = {-0.07, -0.09, -0.07};

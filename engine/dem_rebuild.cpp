@@ -147,7 +147,8 @@ void DemSystem::find_share_sources() {
       }
     }
 #pragma omp critical(repose_share_sources)
-    for (std::size_t b = 0; b < blocks; ++b) share_source_[b] = std::min(share_source_[b], lowest[b]);
+    for (std::size_t b = 0; b < blocks; ++b)
+      share_source_[b] = std::min(share_source_[b], lowest[b]);
   }
 }
 

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <omp.h>
-
 #include "engine/contact/geometry.hpp"
 #include "engine/ordered_places.hpp"
 
@@ -82,19 +80,17 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   part_cells_.resize(static_cast<std::size_t>(parts));
 #pragma omp parallel num_threads(parts)
   {
-    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t i0 = n * tid / nt, i1 = n * (tid + 1) / nt;
-    std::vector<std::uint32_t>& next = part_cells_[tid];  // counts, then next places, per cell
+    const ThreadRange own = thread_range(n);
+    std::vector<std::uint32_t>& next = part_cells_[own.thread];  // counts, then places, per cell
     next.assign(ncell, 0);
-    for (std::size_t i = i0; i < i1; ++i) {
+    for (std::size_t i = own.begin; i < own.end; ++i) {
       cell_of_[i] = grid.cell(x[i]);
       ++next[cell_of_[i]];
     }
 #pragma omp barrier
 #pragma omp single
-    places_from_counts(part_cells_, nt, ncell, cell_start_.data());
-    for (std::size_t i = i0; i < i1; ++i)
+    places_from_counts(part_cells_, own.threads, ncell, cell_start_.data());
+    for (std::size_t i = own.begin; i < own.end; ++i)
       cell_items_[next[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
 #pragma omp barrier
     // The cells' particles laid out in cell order (positions and radii side by side), so that
@@ -195,20 +191,19 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   new_begin_.resize(n + 1);
 #pragma omp parallel num_threads(parts)
   {
-    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
-    std::vector<std::uint64_t>& out = part_pairs_[tid];
+    const ThreadRange own = thread_range(n);
+    std::vector<std::uint64_t>& out = part_pairs_[own.thread];
     std::vector<std::int64_t> keep;
     std::vector<std::uint32_t> spot;
     std::size_t used = 0;
-    for (std::size_t i = n * tid / nt; i < n * (tid + 1) / nt; ++i) used = found(i, out, used, keep, spot);
-    std::vector<std::uint32_t>& next = part_count_[tid];  // counts, then next slots, per i
+    for (std::size_t i = own.begin; i < own.end; ++i) used = found(i, out, used, keep, spot);
+    std::vector<std::uint32_t>& next = part_count_[own.thread];  // counts, then slots, per i
     next.assign(n, 0);
     for (std::size_t p = 0; p < used; ++p) ++next[out[p] >> 32];
 #pragma omp barrier
 #pragma omp single
     {
-      places_from_counts(part_count_, nt, n, new_begin_.data());
+      places_from_counts(part_count_, own.threads, n, new_begin_.data());
       new_j_.resize(new_begin_[n]);
     }
     for (std::size_t p = 0; p < used; ++p)
@@ -227,7 +222,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     }
   }
 
-  carry_springs(threads);
+  carry_springs(parts);
   index_across_blocks(block, parts);
 }
 

@@ -67,8 +67,9 @@ class NeighborList {
 
  private:
   // The last steps of build(): the springs carried from the current list to the new one
-  // (new_begin_, new_j_), which then replaces it; and the transposed index for `block`.
-  void carry_springs(int threads);
+  // (new_begin_, new_j_), which then replaces it; and the transposed index for `block`; each on
+  // `parts` threads.
+  void carry_springs(int parts);
   void index_across_blocks(std::size_t block, int parts);
 
   std::vector<std::uint32_t> begin_;         // n + 1

@@ -8,13 +8,13 @@
 
 namespace repose::engine {
 
-void NeighborList::carry_springs(int threads) {
+void NeighborList::carry_springs(int parts) {
   // The new list (new_begin_, new_j_) takes the springs of the pairs in both: both lists are
   // sorted by (i, j).
   const std::size_t n = new_begin_.size() - 1;
   new_history_.resize(new_j_.size());
   const bool carry = !j_.empty() && begin_.size() == n + 1;
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(static) num_threads(parts)
   for (std::size_t i = 0; i < n; ++i) {
     std::fill(new_history_.begin() + new_begin_[i], new_history_.begin() + new_begin_[i + 1],
               ContactHistory{});

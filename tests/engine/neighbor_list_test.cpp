@@ -143,7 +143,8 @@ TEST(NeighborList, ARebuildCarriesEachSpringToItsPair) {
 // entry past them.
 TEST(NeighborList, TransposesThePairsAcrossBlocks) {
   const Cloud c = cloud(11, 3000, false);
-  for (std::size_t block : {std::size_t{0}, std::size_t{64}, std::size_t{1000}, std::size_t{1024}}) {
+  for (std::size_t block :
+       {std::size_t{0}, std::size_t{64}, std::size_t{1000}, std::size_t{1024}}) {
     NeighborList list;
     list.build(c.x, c.r, c.box, 0.5e-3, 2, block);
     const std::size_t n = c.x.size();
